@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(brdf_block LANGUAGES C CXX)
+
+# Debian's SystemC 2.3.4 is built as C++17: C++20 fails to link.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})
+find_package(Catch2 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+include(Catch)
+
+add_compile_options(-Wall -Wextra)
+
+# Where the committed PROM images and RTL live, for harnesses and tests.
+set(BRDF_ROM_DIR ${CMAKE_SOURCE_DIR}/rom)
+set(BRDF_RTL_DIR ${CMAKE_SOURCE_DIR}/rtl)
+
+enable_testing()
+add_subdirectory(model)
+add_subdirectory(rtl)
+add_subdirectory(tb)

@@ -1,0 +1,1 @@
+# The SystemC model of the block.

@@ -1,0 +1,1 @@
+# The PROM generator and the accuracy summary.

@@ -1,0 +1,1 @@
+# The RTL: Verilated libraries and lint/synthesis checks.

@@ -1,0 +1,35 @@
+# Sourced by scripts/run and scripts/test: installs the Debian packages the
+# project needs when any is missing, then configures and builds into build/.
+set -euo pipefail
+
+BRDF_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+BRDF_BUILD=${BRDF_ROOT}/build
+
+brdf_packages=(
+  cmake ninja-build g++ clang pkg-config
+  verilator libsystemc-dev catch2 nlohmann-json3-dev libcli11-dev libssl-dev
+  libbenchmark-dev srecord yosys iverilog gtkwave
+)
+
+brdf_install_missing() {
+  local missing=() p
+  for p in "${brdf_packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "setup: installing ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+brdf_build() {
+  if [ ! -f "${BRDF_BUILD}/build.ninja" ]; then
+    cmake -S "${BRDF_ROOT}" -B "${BRDF_BUILD}" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  fi
+  cmake --build "${BRDF_BUILD}" --parallel "$(nproc)" "$@"
+}
+
+brdf_install_missing
+brdf_build

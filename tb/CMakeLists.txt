@@ -1,0 +1,5 @@
+add_subdirectory(unit)
+add_subdirectory(prom)
+add_subdirectory(exhaustive)
+add_subdirectory(icarus)
+add_subdirectory(lockstep)

@@ -1,0 +1,1 @@
+# Catch2 unit tests of the golden reference.
