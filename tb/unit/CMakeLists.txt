@@ -1,1 +1,8 @@
 # Catch2 unit tests of the golden reference.
+add_executable(golden_tests
+  coeff_test.cpp
+  shading_test.cpp
+  fixed_test.cpp
+)
+target_link_libraries(golden_tests PRIVATE brdf_golden Catch2::Catch2WithMain quadmath)
+catch_discover_tests(golden_tests TEST_PREFIX "golden: ")
