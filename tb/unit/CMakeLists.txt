@@ -5,4 +5,4 @@ add_executable(golden_tests
   fixed_test.cpp
 )
 target_link_libraries(golden_tests PRIVATE brdf_golden Catch2::Catch2WithMain quadmath)
-catch_discover_tests(golden_tests TEST_PREFIX "golden: ")
+catch_discover_tests(golden_tests TEST_PREFIX "golden.")

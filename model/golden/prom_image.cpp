@@ -1,0 +1,415 @@
+#include "brdf/prom_image.h"
+
+#include <fcntl.h>
+#include <openssl/evp.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "brdf/coeff.h"
+#include "brdf/format.h"
+
+namespace brdf {
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+
+int hex_digits(int bits) { return (bits + 3) / 4; }
+int bytes_per_word(int bits) { return (bits + 7) / 8; }
+
+// value in exactly `digits` lowercase hex digits (the low ones).
+std::string hex_word(uint64_t value, int digits) {
+  std::string out(static_cast<size_t>(digits), '0');
+  for (int i = digits - 1; i >= 0; --i, value >>= 4) out[i] = "0123456789abcdef"[value & 0xf];
+  return out;
+}
+
+std::string q_notation(const PromFormat& f) {
+  return "UQ" + std::to_string(f.word_bits - f.frac_bits) + "." + std::to_string(f.frac_bits);
+}
+
+// One comment line shared by the MIF and the COE, so a reader of either knows
+// what the words are without the manifest.
+std::string describe(const PromFormat& f) {
+  return "a(n) of formula (7), n = " + std::to_string(fmt::kNMin) + ".." +
+         std::to_string(fmt::kNMax) + " at address n (address 0: a(" + std::to_string(fmt::kNMin) +
+         "), above " + std::to_string(fmt::kNMax) + ": a(" + std::to_string(fmt::kNMax) + ")), " +
+         q_notation(f) + ", rounded to nearest";
+}
+
+std::string errno_text() { return std::strerror(errno); }
+
+// Reads a whole file; nullopt (errno set) when it cannot be opened or read.
+std::optional<std::string> read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return ss.str();
+}
+
+std::string printable(char c) {
+  if (c >= 0x20 && c < 0x7f) return std::string("'") + c + "'";
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned char>(c));
+  return buf;
+}
+
+int hex_value(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// The manifest's integer field, or an error line.
+std::optional<int> int_field(const ordered_json& j, const char* key, const std::string& path,
+                             std::string& error) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number_integer()) {
+    error = path + ": field " + key + ": expected an integer";
+    return std::nullopt;
+  }
+  return it->get<int>();
+}
+
+}  // namespace
+
+const char* image_format_name(ImageFormat f) {
+  switch (f) {
+    case ImageFormat::kHex:
+      return "hex";
+    case ImageFormat::kMif:
+      return "mif";
+    case ImageFormat::kCoe:
+      return "coe";
+    case ImageFormat::kBin:
+      return "bin";
+    case ImageFormat::kJson:
+      return "json";
+  }
+  return "?";
+}
+
+std::vector<ImageFormat> all_image_formats() {
+  return {ImageFormat::kHex, ImageFormat::kMif, ImageFormat::kCoe, ImageFormat::kBin,
+          ImageFormat::kJson};
+}
+
+std::optional<ImageFormat> parse_image_format(const std::string& name) {
+  for (ImageFormat f : all_image_formats())
+    if (name == image_format_name(f)) return f;
+  return std::nullopt;
+}
+
+std::string prom_hex(const std::vector<uint32_t>& words, const PromFormat& f) {
+  std::string out;
+  for (uint32_t w : words) out += hex_word(w, hex_digits(f.word_bits)) + "\n";
+  return out;
+}
+
+std::string prom_mif(const std::vector<uint32_t>& words, const PromFormat& f) {
+  std::string out = "-- " + describe(f) + "\n";
+  out += "WIDTH=" + std::to_string(f.word_bits) + ";\n";
+  out += "DEPTH=" + std::to_string(words.size()) + ";\n\n";
+  out += "ADDRESS_RADIX=HEX;\nDATA_RADIX=HEX;\n\nCONTENT BEGIN\n";
+  for (size_t addr = 0; addr < words.size(); ++addr)
+    out += "  " + hex_word(addr, hex_digits(fmt::kNBits)) + " : " +
+           hex_word(words[addr], hex_digits(f.word_bits)) + ";\n";
+  out += "END;\n";
+  return out;
+}
+
+std::string prom_coe(const std::vector<uint32_t>& words, const PromFormat& f) {
+  std::string out = "; " + describe(f) + "\n";
+  out += "memory_initialization_radix=16;\nmemory_initialization_vector=\n";
+  for (size_t addr = 0; addr < words.size(); ++addr)
+    out +=
+        hex_word(words[addr], hex_digits(f.word_bits)) + (addr + 1 == words.size() ? ";\n" : ",\n");
+  return out;
+}
+
+std::string prom_bin(const std::vector<uint32_t>& words, const PromFormat& f) {
+  std::string out;
+  const int n = bytes_per_word(f.word_bits);
+  for (uint32_t w : words)
+    for (int b = 0; b < n; ++b) out += static_cast<char>((w >> (8 * b)) & 0xffu);
+  return out;
+}
+
+std::string prom_manifest(const PromFormat& f, const std::vector<ImageFile>& images) {
+  const std::vector<uint32_t> words = prom_table(f);
+  const std::string n_min = std::to_string(fmt::kNMin);
+  const std::string n_max = std::to_string(fmt::kNMax);
+  const double worst = prom_worst_quantization_error(f);
+
+  ordered_json j;
+  j["description"] =
+      "PROM of the coefficient a(n) of the specular term a*t^2 + (1 - a)*t ~ t^n, "
+      "t = cos(gamma)";
+  j["generator"] = "brdf-promgen (model/tools/promgen.cpp) from model/golden/brdf/format.h";
+  j["word_bits"] = f.word_bits;
+  j["frac_bits"] = f.frac_bits;
+  j["int_bits"] = f.word_bits - f.frac_bits;
+  j["signed"] = false;
+  j["q_notation"] = q_notation(f);
+  j["depth"] = fmt::kPromDepth;
+  j["address_bits"] = fmt::kNBits;
+  j["n_min"] = fmt::kNMin;
+  j["n_max"] = fmt::kNMax;
+  j["address_map"] = {
+      {"0", "a(" + n_min + ") = " + std::to_string(words[0])},
+      {n_min + ".." + n_max, "a(n), n = address"},
+      {std::to_string(fmt::kNMax + 1) + ".." + std::to_string(fmt::kPromDepth - 1),
+       "a(" + n_max + ")"},
+      {"why",
+       "RG1 addresses the PROM with the raw n: out-of-range n read the a of the "
+       "nearest valid n, so the datapath needs no clamp on n (range_err_o flags them)"},
+  };
+  j["formula"] = "(7) a = ( cos^(n-1)(arctg(1/sqrt(n-1))) - 1 ) / ( cos(arctg(1/sqrt(n-1))) - 1 )";
+  j["evaluation"] =
+      "a = -expm1((n - 1) * ln t) * n * (1 + t), t = sqrt((n - 1) / n) = "
+      "cos(arctg(1/sqrt(n-1))), ln t = log1p(-1/n) / 2: (7) with 1 - t = (1/n) / "
+      "(1 + t), free of its cancellation; a(1) = 0 (the limit of 0/0), a(2) = 1 "
+      "(brdf::a_of_n, model/golden/coeff.cpp)";
+  j["rounding"] =
+      "word = round(a * 2^" + std::to_string(f.frac_bits) + "), to nearest, ties away from zero";
+  j["a_n_max"] = {{"n", fmt::kNMax}, {"a", a_of_n(fmt::kNMax)}, {"word", words[fmt::kNMax]}};
+  j["worst_quantization_error"] = worst;
+  j["worst_quantization_error_lsb"] = std::ldexp(worst, f.frac_bits);
+  ordered_json files = ordered_json::object();
+  for (const ImageFile& img : images) {
+    if (img.format == ImageFormat::kJson) continue;
+    files[image_format_name(img.format)] = {
+        {"file", img.name}, {"bytes", img.contents.size()}, {"sha256", sha256_hex(img.contents)}};
+  }
+  j["files"] = files;
+  return j.dump(2) + "\n";
+}
+
+std::vector<ImageFile> prom_image_set(const PromFormat& f, const std::string& basename,
+                                      const std::vector<ImageFormat>& formats) {
+  const std::vector<uint32_t> words = prom_table(f);
+  std::vector<ImageFile> images;
+  for (ImageFormat fm : formats) {
+    ImageFile img{fm, basename + "." + image_format_name(fm), {}};
+    switch (fm) {
+      case ImageFormat::kHex:
+        img.contents = prom_hex(words, f);
+        break;
+      case ImageFormat::kMif:
+        img.contents = prom_mif(words, f);
+        break;
+      case ImageFormat::kCoe:
+        img.contents = prom_coe(words, f);
+        break;
+      case ImageFormat::kBin:
+        img.contents = prom_bin(words, f);
+        break;
+      case ImageFormat::kJson:
+        break;  // needs the others first
+    }
+    images.push_back(std::move(img));
+  }
+  for (ImageFile& img : images)
+    if (img.format == ImageFormat::kJson) img.contents = prom_manifest(f, images);
+  return images;
+}
+
+std::string verilog_format_header() {
+  const std::pair<const char*, int> macros[] = {
+      {"N_BITS", fmt::kNBits},        {"N_MIN", fmt::kNMin},       {"N_MAX", fmt::kNMax},
+      {"COS_FRAC", fmt::kCosFrac},    {"COS_BITS", fmt::kCosBits}, {"A_WORD", fmt::kAWordDefault},
+      {"A_FRAC", fmt::kAFracDefault}, {"OUT_BITS", fmt::kOutBits}, {"LATENCY", fmt::kLatency},
+  };
+  std::string out =
+      "// Generated by `brdf-promgen --verilog-header` from model/golden/brdf/format.h:\n"
+      "// do not edit; scripts/update-generated rewrites it and ctest checks it.\n"
+      "`ifndef BRDF_FORMAT_VH\n"
+      "`define BRDF_FORMAT_VH\n";
+  for (const auto& [name, value] : macros)
+    out += std::string("`define BRDF_") + name + " " + std::to_string(value) + "\n";
+  out += "`endif\n";
+  return out;
+}
+
+std::string sha256_hex(const std::string& bytes) {
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  if (EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr) != 1) return {};
+  std::string out;
+  for (unsigned int i = 0; i < len; ++i) out += hex_word(md[i], 2);
+  return out;
+}
+
+std::string write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> temps;
+  auto remove_temps = [&temps](size_t from) {
+    for (size_t i = from; i < temps.size(); ++i) ::unlink(temps[i].c_str());
+  };
+  for (const auto& [path, contents] : files) {
+    // A hidden name in the target's directory, so the rename stays on one
+    // file system and half-written files never carry the final name.
+    const size_t slash = path.rfind('/');
+    const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+    const std::string file = slash == std::string::npos ? path : path.substr(slash + 1);
+    const std::string tmp = dir + "." + file + ".tmp" + std::to_string(::getpid());
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) {
+      const std::string why = errno_text();
+      remove_temps(0);
+      return path + ": cannot create temporary file " + tmp + ": " + why;
+    }
+    temps.push_back(tmp);
+    size_t done = 0;
+    while (done < contents.size()) {
+      const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      done += static_cast<size_t>(n);
+    }
+    const std::string why = done < contents.size() ? errno_text() : "";
+    if (::close(fd) != 0 || done < contents.size()) {
+      const std::string cause = why.empty() ? errno_text() : why;
+      remove_temps(0);
+      return path + ": cannot write temporary file " + tmp + ": " + cause;
+    }
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (std::rename(temps[i].c_str(), files[i].first.c_str()) != 0) {
+      const std::string why = errno_text();
+      remove_temps(i);
+      return files[i].first + ": cannot rename " + temps[i] + " into place: " + why;
+    }
+  }
+  return {};
+}
+
+LoadedProm load_checked_prom(const std::string& hex_path, const std::string& manifest_path) {
+  LoadedProm r;
+  std::string mpath = manifest_path;
+  if (mpath.empty()) {
+    const size_t slash = hex_path.rfind('/');
+    const size_t dot = hex_path.rfind('.');
+    const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+    mpath = (has_ext ? hex_path.substr(0, dot) : hex_path) + ".json";
+  }
+
+  const std::optional<std::string> text = read_file(hex_path);
+  if (!text) {
+    r.error = hex_path + ": cannot read (" + errno_text() + "); expected a $readmemh PROM image";
+    return r;
+  }
+  // The manifest before the words: it says how wide a word may be.
+  const std::optional<std::string> mtext = read_file(mpath);
+  if (!mtext) {
+    r.error =
+        mpath + ": cannot read (" + errno_text() + "); expected the JSON manifest of " + hex_path;
+    return r;
+  }
+  ordered_json m;
+  try {
+    m = ordered_json::parse(*mtext);
+  } catch (const nlohmann::json::exception& e) {
+    r.error = mpath + ": not valid JSON: " + e.what();
+    return r;
+  }
+  if (!m.is_object()) {
+    r.error = mpath + ": expected a JSON object";
+    return r;
+  }
+  const std::optional<int> word_bits = int_field(m, "word_bits", mpath, r.error);
+  if (!word_bits) return r;
+  const std::optional<int> frac_bits = int_field(m, "frac_bits", mpath, r.error);
+  if (!frac_bits) return r;
+  const std::optional<int> depth = int_field(m, "depth", mpath, r.error);
+  if (!depth) return r;
+  if (*depth != fmt::kPromDepth) {
+    r.error = mpath + ": field depth: expected " + std::to_string(fmt::kPromDepth) + ", got " +
+              std::to_string(*depth);
+    return r;
+  }
+  r.format = PromFormat{*word_bits, *frac_bits};
+  if (const std::string bad = check_prom_format(r.format); !bad.empty()) {
+    r.error = mpath + ": field " + bad;
+    return r;
+  }
+  const char* kShaField = "files.hex.sha256";
+  std::string want_sha;
+  if (m.contains("files") && m["files"].is_object() && m["files"].contains("hex") &&
+      m["files"]["hex"].is_object() && m["files"]["hex"].contains("sha256") &&
+      m["files"]["hex"]["sha256"].is_string())
+    want_sha = m["files"]["hex"]["sha256"].get<std::string>();
+  if (want_sha.size() != 64) {
+    r.error = mpath + ": field " + kShaField + ": expected the 64-digit SHA-256 of " + hex_path;
+    return r;
+  }
+
+  const int max_digits = hex_digits(*word_bits);
+  size_t pos = 0;
+  int line = 0;
+  while (pos < text->size()) {
+    size_t end = text->find('\n', pos);
+    if (end == std::string::npos) end = text->size();
+    ++line;
+    const std::string where = hex_path + ": line " + std::to_string(line) + ": ";
+    if (line > fmt::kPromDepth) {
+      r.error = where + "expected exactly " + std::to_string(fmt::kPromDepth) +
+                " lines, one word per address";
+      r.words.clear();
+      return r;
+    }
+    if (end == pos) {
+      r.error = where + "empty; expected a word in hex";
+      r.words.clear();
+      return r;
+    }
+    uint64_t value = 0;
+    for (size_t i = pos; i < end; ++i) {
+      const int d = hex_value((*text)[i]);
+      if (d < 0) {
+        r.error = where + "expected only hex digits, got " + printable((*text)[i]);
+        r.words.clear();
+        return r;
+      }
+      if (static_cast<int>(i - pos) >= max_digits) {
+        r.error = where + "expected at most " + std::to_string(max_digits) +
+                  " hex digits (word_bits " + std::to_string(*word_bits) + " in " + mpath + ")";
+        r.words.clear();
+        return r;
+      }
+      value = value * 16 + static_cast<uint64_t>(d);
+    }
+    if (value >> *word_bits != 0) {
+      r.error = where + "word 0x" + text->substr(pos, end - pos) + " does not fit word_bits " +
+                std::to_string(*word_bits) + " of " + mpath;
+      r.words.clear();
+      return r;
+    }
+    r.words.push_back(static_cast<uint32_t>(value));
+    pos = end + 1;
+  }
+  if (line != fmt::kPromDepth) {
+    r.error = hex_path + ": " + std::to_string(line) + " lines; expected exactly " +
+              std::to_string(fmt::kPromDepth) + ", one word per address";
+    r.words.clear();
+    return r;
+  }
+  const std::string got_sha = sha256_hex(*text);
+  if (got_sha != want_sha) {
+    r.error = hex_path + ": SHA-256 " + got_sha + " differs from " + kShaField + " " + want_sha +
+              " in " + mpath;
+    r.words.clear();
+    return r;
+  }
+  return r;
+}
+
+}  // namespace brdf

@@ -1,0 +1,113 @@
+// brdf-promgen: writes the PROM image set of a(n) (hex, MIF, COE, binary,
+// JSON manifest) and, on request, rtl/brdf_format.vh.
+//
+// Exit status: 0 written; 2 bad input or usage (one line on stderr, nothing
+// written). All files of a run are written to temporary names first and
+// renamed together, so a failed run leaves existing files as they were.
+#include <sys/stat.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "brdf/format.h"
+#include "brdf/prom.h"
+#include "brdf/prom_image.h"
+
+namespace {
+
+constexpr int kExitUsage = 2;
+
+int fail(const std::string& message) {
+  std::string line = message;
+  for (char& c : line)
+    if (c == '\n') c = ' ';  // one line, whatever the parser said
+  std::cerr << "brdf-promgen: " << line << "\n";
+  return kExitUsage;
+}
+
+bool is_directory(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string out_dir = ".";
+  std::string basename = "a_coeffs";
+  brdf::PromFormat format;
+  std::string formats_text = "hex,mif,coe,bin,json";
+  std::string header_path;
+  bool quiet = false;
+
+  CLI::App app{
+      "Writes the PROM image set of a(n), the coefficient of the specular term\n"
+      "a*t^2 + (1 - a)*t ~ cos^n(gamma), n = 1..1000: BASENAME.hex ($readmemh), .mif (Intel),\n"
+      ".coe (Xilinx), .bin (raw, little-endian) and .json (manifest with SHA-256 of each).\n"
+      "Exit: 0 written, 2 bad input or usage (nothing written).",
+      "brdf-promgen"};
+  app.add_option("--out-dir", out_dir, "Existing directory to write the images to")
+      ->capture_default_str();
+  app.add_option("--basename", basename, "File name of the images, without extension")
+      ->capture_default_str();
+  app.add_option("--word-bits", format.word_bits, "Width of a PROM word (unsigned)")
+      ->capture_default_str();
+  app.add_option("--frac-bits", format.frac_bits, "Fraction bits of a PROM word")
+      ->capture_default_str();
+  app.add_option("--formats", formats_text, "Comma-separated subset of hex,mif,coe,bin,json")
+      ->capture_default_str();
+  app.add_option("--verilog-header", header_path,
+                 "Also write the Verilog `define header of model/golden/brdf/format.h "
+                 "(rtl/brdf_format.vh; its widths are format.h's, not --word-bits/--frac-bits)");
+  app.add_flag("--quiet", quiet, "Print nothing on success");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    return fail(e.what());
+  }
+
+  if (const std::string bad = brdf::check_prom_format(format); !bad.empty()) {
+    // check_prom_format names the field ("frac_bits: ..."); say the option.
+    const std::string field = bad.substr(0, bad.find(':'));
+    return fail((field == "frac_bits" ? "--frac-bits" : "--word-bits") + bad.substr(field.size()));
+  }
+
+  std::vector<brdf::ImageFormat> formats;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = formats_text.find(',', start);
+    const std::string name = formats_text.substr(start, comma - start);
+    const std::optional<brdf::ImageFormat> f = brdf::parse_image_format(name);
+    if (!f)
+      return fail("--formats: unknown format '" + name + "'; expected hex, mif, coe, bin or json");
+    for (brdf::ImageFormat seen : formats)
+      if (seen == *f) return fail("--formats: " + name + " given twice");
+    formats.push_back(*f);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+
+  if (basename.empty() || basename == "." || basename == ".." ||
+      basename.find('/') != std::string::npos)
+    return fail("--basename: expected a file name without directory, got '" + basename + "'");
+  if (!is_directory(out_dir))
+    return fail("--out-dir: " + out_dir + " is not an existing directory");
+
+  std::vector<std::pair<std::string, std::string>> files;
+  for (brdf::ImageFile& img : brdf::prom_image_set(format, basename, formats))
+    files.emplace_back(out_dir + "/" + img.name, std::move(img.contents));
+  if (!header_path.empty()) files.emplace_back(header_path, brdf::verilog_format_header());
+
+  if (const std::string error = brdf::write_files_atomically(files); !error.empty())
+    return fail(error);
+  if (!quiet)
+    for (const auto& [path, contents] : files)
+      std::cout << "wrote " << path << " (" << contents.size() << " bytes)\n";
+  return 0;
+}

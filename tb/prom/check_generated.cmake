@@ -1,0 +1,28 @@
+# Regenerates the default image set and the Verilog header into WORK_DIR and
+# fails when any committed copy differs (OpenTitan's check-generated).
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+execute_process(
+  COMMAND ${PROMGEN} --out-dir ${WORK_DIR} --verilog-header ${WORK_DIR}/brdf_format.vh --quiet
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "brdf-promgen failed (${rc}): ${err}")
+endif()
+set(stale "")
+foreach(name a_coeffs.hex a_coeffs.mif a_coeffs.coe a_coeffs.bin a_coeffs.json)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/${name} ${ROM_DIR}/${name}
+    RESULT_VARIABLE diff)
+  if(NOT diff EQUAL 0)
+    list(APPEND stale rom/${name})
+  endif()
+endforeach()
+execute_process(
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/brdf_format.vh ${RTL_DIR}/brdf_format.vh
+  RESULT_VARIABLE diff)
+if(NOT diff EQUAL 0)
+  list(APPEND stale rtl/brdf_format.vh)
+endif()
+if(stale)
+  string(REPLACE ";" ", " stale "${stale}")
+  message(FATAL_ERROR "stale generated files: ${stale}; run scripts/update-generated")
+endif()
