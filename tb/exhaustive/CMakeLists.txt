@@ -1,1 +1,55 @@
-# (to be filled)
+# brdf-exhaustive: all 2^28 (n, cos) codes through the Verilated RTL against
+# the golden datapath, and the tests that show it catches faults.
+add_executable(brdf-exhaustive exhaustive.cpp)
+target_link_libraries(brdf-exhaustive PRIVATE brdf_golden CLI11::CLI11 Threads::Threads)
+target_compile_definitions(brdf-exhaustive PRIVATE BRDF_DEFAULT_PROM="${BRDF_ROM_DIR}/a_coeffs.hex")
+# The image is loaded through prom_backdoor.vlt at run time, not $readmemh.
+brdf_verilate_block(brdf-exhaustive NO_PROM_FILE
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/prom_backdoor.vlt
+)
+
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+set(bad_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_images)
+
+# Every code, 2^10 x 2^18 = 268435456 vectors: a few seconds on two threads.
+add_test(NAME exhaustive_all_codes
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=: 268435456 vectors \\(n 0\\.\\.1023 x 262144 cos codes\\), all equal"
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2
+)
+set_tests_properties(exhaustive_all_codes PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+
+# One flipped bit, even the LSB, in one PROM word of the RTL is caught and
+# the message names that n.
+add_test(NAME exhaustive_catches_prom_fault
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at n=517 "
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --n-range 500:540 --fault-prom 517:0
+)
+# Address 1023 stands for n = 1023 (out of range, reads a(1000)).
+add_test(NAME exhaustive_catches_prom_fault_out_of_range
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at n=1023 .*range_err=1"
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --n-range 1020:1023 --fault-prom 1023:23
+)
+
+# Bad images: written by make_bad_images.cmake from the committed one, each
+# with a manifest whose SHA-256 matches, so that the intended check fires.
+add_test(NAME exhaustive_bad_images_setup
+  COMMAND ${CMAKE_COMMAND} -DSRC=${BRDF_ROM_DIR}/a_coeffs.hex -DOUT_DIR=${bad_dir}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/make_bad_images.cmake
+)
+set_tests_properties(exhaustive_bad_images_setup PROPERTIES FIXTURES_SETUP brdf_bad_images)
+
+add_test(NAME exhaustive_refuses_missing_image
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=missing\\.(json|hex): cannot read"
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --prom ${bad_dir}/missing.hex
+)
+add_test(NAME exhaustive_refuses_short_image
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=short\\.hex: 1023 lines; expected exactly 1024"
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --prom ${bad_dir}/short.hex
+)
+# Well-formed, matching its manifest, but one word differs from prom_table().
+add_test(NAME exhaustive_refuses_wrong_image
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=wrong\\.hex: word at address 3 "
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --prom ${bad_dir}/wrong.hex
+)
+set_tests_properties(exhaustive_refuses_missing_image exhaustive_refuses_short_image
+                     exhaustive_refuses_wrong_image PROPERTIES FIXTURES_REQUIRED brdf_bad_images)

@@ -1,1 +1,78 @@
-# (to be filled)
+# brdf-lockstep: the SystemC model, the Verilated RTL and the golden reference
+# on one clock, compared every cycle.
+add_executable(brdf-lockstep lockstep.cpp stimulus.cpp rtl_block.cpp)
+target_compile_definitions(brdf-lockstep PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
+target_link_libraries(brdf-lockstep PRIVATE brdf_sc brdf_golden CLI11::CLI11 PkgConfig::SYSTEMC)
+brdf_verilate_block(brdf-lockstep NO_PROM_FILE
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/prom_backdoor.vlt)
+# Verilator's headers and generated sources: their warnings are not ours.
+target_include_directories(brdf-lockstep SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
+get_target_property(lockstep_sources brdf-lockstep SOURCES)
+foreach(src IN LISTS lockstep_sources)
+  if(IS_ABSOLUTE "${src}" AND NOT src MATCHES "^${CMAKE_CURRENT_SOURCE_DIR}/")
+    set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
+  endif()
+endforeach()
+
+# Each run elaborates SystemC once: one process per test.
+set(lockstep $<TARGET_FILE:brdf-lockstep>)
+set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+function(lockstep_test name rc regex)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=${rc} "-DEXPECT_REGEX=${regex}" ${ARGN})
+endfunction()
+set(script -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake ${lockstep})
+# How a model's line of a mismatch report looks when it agrees.
+set(ok "out_valid=[01] spec=0x[0-9a-f]+ range_err=[01]  ok")
+
+# The hard cases, back to back, with bubbles and with resets of 1 and 3 cycles.
+lockstep_test(lockstep_directed 0
+  "mismatches 0;vectors 252, cycles 299 \\(5 in reset\\)"
+  ${script} --stimulus directed --seed 1)
+lockstep_test(lockstep_random 0 "mismatches 0;cycles 200004 "
+  ${script} --stimulus random --seed 20240601 --cycles 200000)
+# Random vectors with a reset of 1 to 4 cycles about every 16 cycles: resets
+# at every fill level of the pipeline.
+lockstep_test(lockstep_reset_mid_stream 0 "mismatches 0;cycles 20004 \\([0-9][0-9][0-9]+ in reset\\)"
+  ${script} --stimulus resets --seed 3 --cycles 20000)
+lockstep_test(lockstep_sc_only 0 "models sc,;lockstep \\(sc, golden\\): .*mismatches 0"
+  ${script} --stimulus all --seed 5 --cycles 20000 --models sc)
+
+# Faults injected by the bench: the checker stops at the right cycle and
+# names the right model, the other one agreeing.
+lockstep_test(lockstep_fault_sc_lsb 1 "mismatch at cycle 100 in sc[^ ];rtl: +${ok}"
+  ${script} --stimulus directed --fault sc:lsb:100)
+# Cycle 102 shows the result of a bubble: data are checked there too.
+lockstep_test(lockstep_fault_rtl_lsb_in_bubble 1
+  "mismatch at cycle 102 in rtl[^ ];in_valid=0;expected: out_valid=0;sc: +${ok}"
+  ${script} --stimulus directed --fault rtl:lsb:102)
+lockstep_test(lockstep_fault_sc_valid 1 "mismatch at cycle 150 in sc[^ ];rtl: +${ok}"
+  ${script} --stimulus directed --fault sc:valid:150)
+lockstep_test(lockstep_fault_rtl_range 1 "mismatch at cycle 60 in rtl[^ ];sc: +${ok}"
+  ${script} --stimulus directed --fault rtl:range:60)
+# A bit of a(500) in the RTL's image: first seen at n = 500, cos = 1 - 1 LSB.
+lockstep_test(lockstep_fault_rtl_prom 1
+  "mismatch at cycle 39 in rtl[^ ];stimulus: cycle 36 rst_n=1 in_valid=1 n=500 cos=0x0ffff;sc: +${ok}"
+  ${script} --stimulus directed --fault rtl:prom:500:20)
+lockstep_test(lockstep_fault_sc_prom_random 1
+  "mismatch at cycle [0-9]+ in sc[^ ];stimulus: cycle [0-9]+ rst_n=1 in_valid=[01] n=777 ;rtl: +${ok}"
+  ${script} --stimulus random --seed 7 --cycles 200000 --fault sc:prom:777:10)
+# A model that misses the 1-cycle reset at cycle 204 of the directed set.
+lockstep_test(lockstep_fault_sc_reset 1
+  "mismatch at cycle 204 in sc[^ ];none since the reset sampled at cycle 204;rtl: +${ok}"
+  ${script} --stimulus directed --fault sc:reset:204)
+lockstep_test(lockstep_fault_rtl_reset 1
+  "mismatch at cycle 204 in rtl[^ ];none since the reset sampled at cycle 204;sc: +${ok}"
+  ${script} --stimulus directed --fault rtl:reset:204)
+
+# Bad input: one line on stderr, exit 2.
+set(bad_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_images)
+add_test(NAME lockstep_bad_image_setup
+  COMMAND ${CMAKE_COMMAND} -DSRC=${BRDF_ROM_DIR}/a_coeffs.hex -DOUT=${bad_dir}/short.hex
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/make_short_image.cmake)
+set_tests_properties(lockstep_bad_image_setup PROPERTIES FIXTURES_SETUP lockstep_bad_images)
+lockstep_test(lockstep_bad_image 2 "short\\.hex: 1023 lines; expected exactly 1024"
+  -DEXPECT_STDERR_LINES=1 ${script} --prom ${bad_dir}/short.hex)
+set_tests_properties(lockstep_bad_image PROPERTIES FIXTURES_REQUIRED lockstep_bad_images)
+lockstep_test(lockstep_bad_fault 2 "--fault rtl:prom:1024:0: ADDR: expected 0\\.\\.1023"
+  -DEXPECT_STDERR_LINES=1 ${script} --fault rtl:prom:1024:0)

@@ -37,7 +37,7 @@ TEST_CASE("the quadratic goes negative below the zero crossing 1 - 1/a, hence th
   CHECK(brdf::quadratic(1.0 - 1.0 / a, a) == Approx(0.0).margin(1e-12));
 }
 
-TEST_CASE("the paper's claim: <= 4 % relative error above 0.56 for every n in (1, 512]") {
+TEST_CASE("the paper's claim: <= 4 % relative error above 0.56 for every n from 2 to 512") {
   double worst = 0.0;
   int worst_n = 0;
   for (int n = 2; n <= 512; ++n) {
@@ -56,7 +56,7 @@ TEST_CASE("the paper's claim: <= 4 % relative error above 0.56 for every n in (1
   CHECK(e1000.worst_abs == Approx(0.28).margin(0.001));
 }
 
-TEST_CASE("the ideal cos^n saturates outside [0, 1]") {
+TEST_CASE("the ideal cos^n saturates below 0 and above 1") {
   CHECK(brdf::ideal_spec(-0.5, 10) == 0.0);
   CHECK(brdf::ideal_spec(0.0, 10) == 0.0);
   CHECK(brdf::ideal_spec(1.5, 10) == 1.0);
@@ -100,7 +100,7 @@ TEST_CASE("degenerate vectors give 0, never NaN") {
   CHECK(brdf::cos_blinn({den, 0, den}, {den, 0, 0}, {0, den, 0}) == Approx(0.5).epsilon(1e-15));
 }
 
-TEST_CASE("the cosines stay in [-1, 1] when rounding pushes them past") {
+TEST_CASE("the cosines stay within -1..1 when rounding pushes them past") {
   // L = V = N: 2 (L.N)(N.V) - V.L is 1 in exact arithmetic and rounds above
   // 1 for some directions; the result must still be exactly 1.
   int rounded_above = 0;

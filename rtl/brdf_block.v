@@ -1,0 +1,182 @@
+// The specular block of the paper's Fig. 1: cos^n(gamma) approximated by
+// a*t^2 + (1 - a)*t, t = cos(gamma), a = a(n) from a PROM.
+//
+//   stage 1  rg1: n, range flag           rg2: c = saturate(cos)
+//   stage 2  prom_a: a = PROM[n]          mul1: c^2            c copy
+//   stage 3  add1: c^2 - c (comb.)        mul2: a * (c^2 - c)  c copy
+//   stage 4  add2: + c + 1/2 LSB (comb.)  spec: round, clamp at 0
+//
+// Latency `BRDF_LATENCY clock edges. Every register, data included, loads
+// every cycle whether the sample is valid or not and resets asynchronously
+// to 0, so the outputs are exactly the function of the inputs `BRDF_LATENCY
+// cycles earlier, or 0 and not valid while a reset lies in between.
+// model/golden/brdf/fixed.h is the bit-exact specification.
+`default_nettype none
+`include "brdf_format.vh"
+
+module brdf_block #(
+  parameter integer NW       = `BRDF_N_BITS,    // n: unsigned integer
+  parameter integer CosW     = `BRDF_COS_BITS,  // cos: SQ1.f
+  parameter integer AW       = `BRDF_A_WORD,    // PROM word a: UQ(AW-AF).AF
+  parameter integer AFrac    = `BRDF_A_FRAC,
+  parameter integer OutW     = `BRDF_OUT_BITS,  // spec: UQ1.f
+  parameter         PromFile = ""               // $readmemh image of a(n)
+) (
+  input  wire            clk_i,
+  input  wire            rst_ni,
+  input  wire            in_valid_i,
+  input  wire [NW-1:0]   n_i,
+  input  wire [CosW-1:0] cos_i,
+  output wire            out_valid_o,
+  output wire [OutW-1:0] spec_o,
+  output wire            range_err_o
+);
+
+  localparam integer COS_FRAC = CosW - 2;                // f: sign + 1 integer bit
+  localparam integer RG2_W    = COS_FRAC + 1;            // c: UQ1.f
+  localparam integer SQ_W     = 2 * RG2_W;               // c^2: UQ2.2f
+  localparam integer DIFF_W   = 2 * COS_FRAC - 1;        // c^2 - c: SQ0.2f in [-1/4, 0]
+  localparam integer PROD_W   = 1 + AW + DIFF_W;         // a (c^2 - c): signed product
+
+  // Stage 1
+  wire [NW-1:0]    n_q;
+  wire             range_err_q1;
+  wire [RG2_W-1:0] c_q;
+  reg              valid_q1;
+
+  brdf_rg1 #(
+    .NW (NW)
+  ) rg1 (
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .n_i         (n_i),
+    .n_o         (n_q),
+    .range_err_o (range_err_q1)
+  );
+
+  brdf_rg2 #(
+    .CosW (CosW)
+  ) rg2 (
+    .clk_i  (clk_i),
+    .rst_ni (rst_ni),
+    .cos_i  (cos_i),
+    .c_o    (c_q)
+  );
+
+  // Stage 2
+  wire [AW-1:0]    a_q;
+  wire [SQ_W-1:0]  sq_d;
+  reg  [SQ_W-1:0]  sq_q;
+  reg  [RG2_W-1:0] c_q2;
+  reg              valid_q2;
+  reg              range_err_q2;
+
+  brdf_prom #(
+    .AddrW       (NW),
+    .DataW       (AW),
+    .MemInitFile (PromFile)
+  ) prom_a (
+    .clk_i  (clk_i),
+    .rst_ni (rst_ni),
+    .addr_i (n_q),
+    .data_o (a_q)
+  );
+
+  brdf_mul1 #(
+    .CW (RG2_W)
+  ) mul1 (
+    .c_i  (c_q),
+    .sq_o (sq_d)
+  );
+
+  // Stage 3
+  wire [DIFF_W-1:0] diff;
+  wire [PROD_W-1:0] prod_d;
+  reg  [PROD_W-1:0] prod_q;
+  reg  [RG2_W-1:0]  c_q3;
+  reg               valid_q3;
+  reg               range_err_q3;
+
+  brdf_add1 #(
+    .CW (RG2_W)
+  ) add1 (
+    .sq_i   (sq_q),
+    .c_i    (c_q2),
+    .diff_o (diff)
+  );
+
+  brdf_mul2 #(
+    .AW    (AW),
+    .DiffW (DIFF_W)
+  ) mul2 (
+    .a_i    (a_q),
+    .diff_i (diff),
+    .prod_o (prod_d)
+  );
+
+  // Stage 4
+  wire [PROD_W-1:0] sum;
+  wire [OutW-1:0]   spec_d;
+  reg  [OutW-1:0]   spec_q;
+  reg               valid_q4;
+  reg               range_err_q4;
+
+  brdf_add2 #(
+    .ProdW (PROD_W),
+    .CW    (RG2_W),
+    .AFrac (AFrac)
+  ) add2 (
+    .prod_i (prod_q),
+    .c_i    (c_q3),
+    .sum_o  (sum)
+  );
+
+  brdf_clamp #(
+    .ProdW (PROD_W),
+    .CW    (RG2_W),
+    .AFrac (AFrac),
+    .OutW  (OutW)
+  ) spec (
+    .sum_i  (sum),
+    .spec_o (spec_d)
+  );
+
+  // The pipeline registers between the parts, and the valid and range
+  // flags travelling alongside the data.
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      valid_q1     <= 1'b0;
+      sq_q         <= {SQ_W{1'b0}};
+      c_q2         <= {RG2_W{1'b0}};
+      valid_q2     <= 1'b0;
+      range_err_q2 <= 1'b0;
+      prod_q       <= {PROD_W{1'b0}};
+      c_q3         <= {RG2_W{1'b0}};
+      valid_q3     <= 1'b0;
+      range_err_q3 <= 1'b0;
+      spec_q       <= {OutW{1'b0}};
+      valid_q4     <= 1'b0;
+      range_err_q4 <= 1'b0;
+    end else begin
+      valid_q1     <= in_valid_i;
+      sq_q         <= sq_d;
+      c_q2         <= c_q;
+      valid_q2     <= valid_q1;
+      range_err_q2 <= range_err_q1;
+      prod_q       <= prod_d;
+      c_q3         <= c_q2;
+      valid_q3     <= valid_q2;
+      range_err_q3 <= range_err_q2;
+      spec_q       <= spec_d;
+      valid_q4     <= valid_q3;
+      range_err_q4 <= range_err_q3;
+    end
+  end
+
+  assign out_valid_o = valid_q4;
+  assign spec_o      = spec_q;
+  assign range_err_o = range_err_q4;
+
+endmodule
+
+`default_nettype wire

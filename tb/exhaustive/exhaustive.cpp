@@ -1,0 +1,367 @@
+// brdf-exhaustive: every (n, cos) input code through the Verilated
+// brdf_block, one per clock, compared bit for bit with the golden datapath
+// (brdf::fixed::spec with a from brdf::prom_table()) at the fixed latency.
+//
+// The PROM image is checked first (brdf::load_checked_prom, then equal to
+// prom_table()) and written into the model's memory through a backdoor
+// (prom_backdoor.vlt), so that the image is chosen at run time and a fault
+// can be injected into the RTL's copy alone (--fault-prom). The Verilog
+// $readmemh path is exercised by icarus_matches_verilator and the lockstep
+// testbench.
+//
+// Exit: 0 all equal, 1 a mismatch (or an image that differs from
+// prom_table()), 2 bad usage or an unreadable/malformed image.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "Vbrdf_block.h"
+#include "Vbrdf_block___024root.h"
+#include "brdf/fixed.h"
+#include "brdf/format.h"
+#include "brdf/prom.h"
+#include "brdf/prom_image.h"
+#include "verilated.h"
+
+namespace {
+
+namespace fmt = brdf::fmt;
+namespace fixed = brdf::fixed;
+
+constexpr const char* kTool = "brdf-exhaustive";
+constexpr int kLatency = fmt::kLatency;
+constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
+constexpr uint32_t kCosMask = kCosCodes - 1;
+
+// The three outputs of one cycle in one word, compared at once.
+constexpr uint32_t pack(uint32_t spec, bool range_err, bool valid) {
+  return spec | uint32_t{range_err} << fmt::kOutBits | uint32_t{valid} << (fmt::kOutBits + 1);
+}
+constexpr uint32_t packed_spec(uint32_t p) { return p & ((1u << fmt::kOutBits) - 1); }
+constexpr bool packed_range_err(uint32_t p) { return (p >> fmt::kOutBits) & 1u; }
+constexpr bool packed_valid(uint32_t p) { return (p >> (fmt::kOutBits + 1)) & 1u; }
+
+// in_valid_i for a vector: a fixed pseudo-random pattern, so that bubbles
+// sit anywhere; the data path loads regardless, out_valid_o must follow.
+constexpr bool in_valid_of(uint32_t n, uint32_t cos) {
+  return (((cos * 2654435761u) >> 31) ^ (n & 1u)) == 0;
+}
+
+struct Fault {
+  int address = 0;
+  int bit = 0;
+};
+
+struct Mismatch {
+  uint32_t n = 0;
+  uint32_t cos = 0;
+  uint32_t expected = 0;
+  uint32_t got = 0;
+  uint64_t cycle = 0;  // cycle of the output, counted from the end of reset
+};
+
+// One thread's share: n in [n_lo, n_hi] times every code of cos_codes.
+struct Job {
+  uint32_t n_lo = 0;
+  uint32_t n_hi = 0;
+  uint64_t vectors = 0;
+  std::optional<Mismatch> mismatch;
+};
+
+struct Shared {
+  const std::vector<uint32_t>* table;      // golden a words, prom_table()
+  const std::vector<uint32_t>* image;      // the checked image, for the RTL
+  const std::vector<uint32_t>* cos_codes;  // the cos_i codes driven per n
+  std::optional<Fault> fault;
+  std::atomic<bool> stop{false};
+};
+
+void run_rtl(Shared& sh, Job& job) {
+  VerilatedContext ctx;
+  Vbrdf_block m{&ctx, "brdf_block"};
+  auto& mem = m.rootp->brdf_block__DOT__prom_a__DOT__mem;
+  for (int a = 0; a < fmt::kPromDepth; ++a) mem[a] = (*sh.image)[a];
+  if (sh.fault) mem[sh.fault->address] ^= 1u << sh.fault->bit;
+
+  // A true negative edge of rst_ni, then one clock in reset.
+  m.clk_i = 0;
+  m.rst_ni = 1;
+  m.in_valid_i = 0;
+  m.n_i = 0;
+  m.cos_i = 0;
+  m.eval();
+  m.rst_ni = 0;
+  m.eval();
+  m.clk_i = 1;
+  m.eval();
+  m.clk_i = 0;
+  m.eval();
+  m.rst_ni = 1;
+  m.eval();
+
+  // expected[k]: the outputs due kLatency cycles after the input stored at
+  // k; until then the reset values (0, not valid, no range error).
+  uint32_t expected[kLatency] = {};
+  uint32_t input[kLatency] = {};  // n << kCosBits | cos, for the message
+  int k = 0;
+  uint64_t cycle = 0;
+  const std::vector<uint32_t>& codes = *sh.cos_codes;
+
+  // One clock: compare what the outputs show now, then drive and clock.
+  auto step = [&](uint32_t n, uint32_t cos, uint32_t want) -> bool {
+    const uint32_t got = pack(m.spec_o, m.range_err_o, m.out_valid_o);
+    if (got != expected[k]) {
+      job.mismatch =
+          Mismatch{input[k] >> fmt::kCosBits, input[k] & kCosMask, expected[k], got, cycle};
+      return false;
+    }
+    expected[k] = want;
+    input[k] = n << fmt::kCosBits | cos;
+    k = k + 1 == kLatency ? 0 : k + 1;
+    ++cycle;
+    m.in_valid_i = packed_valid(want);
+    m.n_i = n;
+    m.cos_i = cos;
+    m.clk_i = 0;
+    m.eval();
+    m.clk_i = 1;
+    m.eval();
+    return true;
+  };
+
+  for (uint32_t n = job.n_lo; n <= job.n_hi; ++n) {
+    if (sh.stop.load(std::memory_order_relaxed)) return;
+    const uint32_t a = (*sh.table)[n];
+    const bool range_err = fixed::range_error(n);
+    for (const uint32_t cos : codes) {
+      const uint32_t want = pack(fixed::spec(a, cos), range_err, in_valid_of(n, cos));
+      if (!step(n, cos, want)) {
+        sh.stop = true;
+        return;
+      }
+    }
+    job.vectors += codes.size();
+  }
+  // Drain the pipeline: the last kLatency results.
+  for (int i = 0; i < kLatency; ++i) {
+    if (!step(0, 0, pack(fixed::spec((*sh.table)[0], 0), fixed::range_error(0), false))) {
+      sh.stop = true;
+      return;
+    }
+  }
+  m.final();
+}
+
+// The golden function alone over the same codes: the reference speed.
+uint32_t run_golden(const Shared& sh, uint32_t n_lo, uint32_t n_hi) {
+  uint32_t sum = 0;
+  for (uint32_t n = n_lo; n <= n_hi; ++n) {
+    const uint32_t a = (*sh.table)[n];
+    const bool range_err = fixed::range_error(n);
+    for (const uint32_t cos : *sh.cos_codes)
+      sum += pack(fixed::spec(a, cos), range_err, in_valid_of(n, cos));
+  }
+  return sum;
+}
+
+std::string describe(uint32_t p) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "spec=0x%05x range_err=%d out_valid=%d", packed_spec(p),
+                packed_range_err(p), packed_valid(p));
+  return buf;
+}
+
+// "LO:HI" with both in [min, max]; nullopt if malformed.
+std::optional<std::pair<int, int>> parse_pair(const std::string& s) {
+  const size_t colon = s.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  try {
+    size_t used1 = 0, used2 = 0;
+    const int lo = std::stoi(s.substr(0, colon), &used1, 0);
+    const int hi = std::stoi(s.substr(colon + 1), &used2, 0);
+    if (used1 != colon || used2 != s.size() - colon - 1) return std::nullopt;
+    return std::make_pair(lo, hi);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::vector<std::pair<uint32_t, uint32_t>> split(uint32_t lo, uint32_t hi, unsigned parts) {
+  const uint32_t count = hi - lo + 1;
+  parts = std::max(1u, std::min<unsigned>(parts, count));
+  std::vector<std::pair<uint32_t, uint32_t>> out;
+  uint32_t start = lo;
+  for (unsigned i = 0; i < parts; ++i) {
+    const uint32_t size = count / parts + (i < count % parts ? 1 : 0);
+    out.emplace_back(start, start + size - 1);
+    start += size;
+  }
+  return out;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int usage_error(const std::string& what) {
+  std::fprintf(stderr, "%s: %s\n", kTool, what.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Drives every (n, cos) code through the Verilated brdf_block and compares each "
+      "output with the golden datapath at latency " +
+      std::to_string(kLatency) + "."};
+  std::string prom = BRDF_DEFAULT_PROM;
+  std::string manifest;
+  std::string n_range;
+  unsigned threads = 2;
+  bool in_range_only = false;
+  std::string fault_text;
+  app.add_option("--prom", prom, "PROM image ($readmemh hex) checked and loaded into the RTL")
+      ->capture_default_str();
+  app.add_option("--manifest", manifest, "its JSON manifest (default: the image's .json)");
+  app.add_option(
+      "--n-range", n_range,
+      "n codes LO:HI, inclusive (default 0:" + std::to_string(fmt::kPromDepth - 1) + ")");
+  app.add_option("--threads", threads, "worker threads, each with its own model")
+      ->capture_default_str();
+  app.add_flag("--in-range-only", in_range_only,
+               "only n in " + std::to_string(fmt::kNMin) + ".." + std::to_string(fmt::kNMax) +
+                   " and cos codes 0..1.0 plus a few outside");
+  app.add_option("--fault-prom", fault_text,
+                 "ADDR:BIT: flip that bit of the RTL's PROM word after the image check "
+                 "(shows that a corrupted word is caught)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::printf("%s", app.help().c_str());
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    return usage_error(e.what());
+  }
+  if (threads < 1 || threads > 64)
+    return usage_error("--threads: expected 1..64, got " + std::to_string(threads));
+
+  uint32_t n_lo = 0, n_hi = fmt::kPromDepth - 1;
+  if (!n_range.empty()) {
+    const auto r = parse_pair(n_range);
+    if (!r || r->first < 0 || r->first > r->second || r->second >= fmt::kPromDepth)
+      return usage_error("--n-range: expected LO:HI with 0 <= LO <= HI <= " +
+                         std::to_string(fmt::kPromDepth - 1) + ", got '" + n_range + "'");
+    n_lo = static_cast<uint32_t>(r->first);
+    n_hi = static_cast<uint32_t>(r->second);
+  }
+  if (in_range_only) {
+    n_lo = std::max<uint32_t>(n_lo, fmt::kNMin);
+    n_hi = std::min<uint32_t>(n_hi, fmt::kNMax);
+    if (n_lo > n_hi)
+      return usage_error("--n-range: '" + n_range + "' holds no n in " +
+                         std::to_string(fmt::kNMin) + ".." + std::to_string(fmt::kNMax) +
+                         " for --in-range-only");
+  }
+
+  const brdf::LoadedProm img = brdf::load_checked_prom(prom, manifest);
+  if (!img.error.empty()) return usage_error(img.error);
+  const brdf::PromFormat rtl_format{};  // the RTL is Verilated with its default widths
+  if (img.format.word_bits != rtl_format.word_bits || img.format.frac_bits != rtl_format.frac_bits)
+    return usage_error(prom + ": format " + std::to_string(img.format.word_bits) + " bits, " +
+                       std::to_string(img.format.frac_bits) + " fraction bits; expected " +
+                       std::to_string(rtl_format.word_bits) + ", " +
+                       std::to_string(rtl_format.frac_bits) + " as the Verilated RTL");
+  const std::vector<uint32_t> table = brdf::prom_table(rtl_format);
+  for (int a = 0; a < fmt::kPromDepth; ++a) {
+    if (img.words[a] != table[a]) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "word at address %d is 0x%06x, prom_table() gives 0x%06x", a,
+                    img.words[a], table[a]);
+      std::fprintf(stderr, "%s: %s: %s\n", kTool, prom.c_str(), buf);
+      return 1;
+    }
+  }
+
+  std::optional<Fault> fault;
+  if (!fault_text.empty()) {
+    const auto f = parse_pair(fault_text);
+    if (!f || f->first < 0 || f->first >= fmt::kPromDepth || f->second < 0 ||
+        f->second >= img.format.word_bits)
+      return usage_error("--fault-prom: expected ADDR:BIT with ADDR 0.." +
+                         std::to_string(fmt::kPromDepth - 1) + " and BIT 0.." +
+                         std::to_string(img.format.word_bits - 1) + ", got '" + fault_text + "'");
+    fault = Fault{f->first, f->second};
+  }
+
+  std::vector<uint32_t> cos_codes;
+  if (in_range_only) {
+    for (uint32_t c = 0; c <= static_cast<uint32_t>(fmt::kCosOne); ++c) cos_codes.push_back(c);
+    // Just above 1.0, the largest positive code, the most negative, -1 LSB.
+    for (uint32_t c : {uint32_t(fmt::kCosOne) + 1, kCosCodes / 2 - 1, kCosCodes / 2, kCosMask})
+      cos_codes.push_back(c);
+  } else {
+    for (uint32_t c = 0; c < kCosCodes; ++c) cos_codes.push_back(c);
+  }
+
+  Shared sh{&table, &img.words, &cos_codes, fault, {}};
+  const auto parts = split(n_lo, n_hi, threads);
+  std::vector<Job> jobs(parts.size());
+  for (size_t i = 0; i < parts.size(); ++i) jobs[i] = Job{parts[i].first, parts[i].second, 0, {}};
+
+  std::printf("%s: image %s: %d words, UQ%d.%d, equal to prom_table()%s\n", kTool, prom.c_str(),
+              fmt::kPromDepth, img.format.word_bits - img.format.frac_bits, img.format.frac_bits,
+              fault ? " (fault injected into the RTL's copy)" : "");
+  std::fflush(stdout);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    std::vector<std::thread> pool;
+    for (Job& j : jobs) pool.emplace_back([&sh, &j] { run_rtl(sh, j); });
+    for (std::thread& t : pool) t.join();
+  }
+  const double rtl_s = seconds_since(t0);
+
+  // The first mismatch in n order, if any thread found one.
+  for (const Job& j : jobs) {
+    if (!j.mismatch) continue;
+    const Mismatch& mm = *j.mismatch;
+    std::fprintf(stderr,
+                 "%s: mismatch at n=%u cos=0x%05x (output cycle %llu of n %u..%u): "
+                 "expected %s, got %s\n",
+                 kTool, mm.n, mm.cos, static_cast<unsigned long long>(mm.cycle), j.n_lo, j.n_hi,
+                 describe(mm.expected).c_str(), describe(mm.got).c_str());
+    return 1;
+  }
+
+  uint64_t vectors = 0;
+  for (const Job& j : jobs) vectors += j.vectors;
+
+  // The reference: the golden function alone over the same codes and threads.
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<uint32_t> sums(parts.size());
+  {
+    std::vector<std::thread> pool;
+    for (size_t i = 0; i < parts.size(); ++i)
+      pool.emplace_back([&, i] { sums[i] = run_golden(sh, parts[i].first, parts[i].second); });
+    for (std::thread& t : pool) t.join();
+  }
+  const double golden_s = seconds_since(t1);
+  uint32_t checksum = 0;
+  for (uint32_t s : sums) checksum += s;
+
+  std::printf("%s: %llu vectors (n %u..%u x %zu cos codes), all equal, %u thread(s)\n", kTool,
+              static_cast<unsigned long long>(vectors), n_lo, n_hi, cos_codes.size(),
+              static_cast<unsigned>(parts.size()));
+  std::printf("%s: RTL + golden: %.2f s, %.3g vectors/s\n", kTool, rtl_s, vectors / rtl_s);
+  std::printf("%s: golden alone: %.2f s, %.3g vectors/s (checksum %08x); RTL run / golden = %.1f\n",
+              kTool, golden_s, vectors / golden_s, checksum, rtl_s / golden_s);
+  return 0;
+}

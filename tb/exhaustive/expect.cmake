@@ -1,0 +1,28 @@
+# cmake -DEXPECT_RC=<code> -DEXPECT_REGEX=<regex> -P expect.cmake -- <command> [args...]
+# Runs the command; fails unless it exits with EXPECT_RC and its stdout +
+# stderr match EXPECT_REGEX, matched with every run of white space made one
+# space (CMake wraps its error messages). ("--" keeps cmake from reading
+# the arguments.)
+set(cmd)
+set(take OFF)
+math(EXPR last "${CMAKE_ARGC} - 1")
+foreach(i RANGE ${last})
+  if(take)
+    list(APPEND cmd "${CMAKE_ARGV${i}}")
+  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
+    set(take ON)
+  endif()
+endforeach()
+list(LENGTH cmd cmd_len)
+if(cmd_len EQUAL 0)
+  message(FATAL_ERROR "expect.cmake: no command given after the script")
+endif()
+execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "expected exit code ${EXPECT_RC}, got ${rc}")
+endif()
+string(REGEX REPLACE "[ \t\r\n]+" " " flat "${out}${err}")
+if(NOT flat MATCHES "${EXPECT_REGEX}")
+  message(FATAL_ERROR "expected the output to match '${EXPECT_REGEX}'")
+endif()

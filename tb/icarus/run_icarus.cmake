@@ -1,0 +1,101 @@
+# The flow of icarus_matches_verilator:
+#   cmake -DVECTORS=<brdf-vectors> -DIVERILOG=<iverilog> -DVVP=<vvp>
+#         -DRTL_DIR=<rtl/> -DTB=<brdf_block_tb.v> -DPROM=<abs .hex>
+#         -DWORK_DIR=<dir> [-DSEED=<n>] [-DRANDOM=<n>] -P run_icarus.cmake
+# Writes a stimulus with brdf-vectors, runs it through the Verilated block
+# (checked there against the golden) and through Icarus, then requires no
+# x/z in Icarus' outputs from the first reset on, the two output files
+# identical, and no warning from Icarus.
+foreach(v VECTORS IVERILOG VVP RTL_DIR TB PROM WORK_DIR)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "run_icarus.cmake: -D${v}=... expected")
+  endif()
+endforeach()
+if(NOT DEFINED SEED)
+  set(SEED 1)
+endif()
+if(NOT DEFINED RANDOM)
+  set(RANDOM 50000)
+endif()
+file(MAKE_DIRECTORY "${WORK_DIR}")
+set(stim "${WORK_DIR}/stim.txt")
+set(out_v "${WORK_DIR}/verilator.txt")
+set(out_i "${WORK_DIR}/icarus.txt")
+set(vvp_file "${WORK_DIR}/brdf_block_tb.vvp")
+file(REMOVE "${stim}" "${out_v}" "${out_i}" "${vvp_file}")
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (exit ${rc})")
+  endif()
+  set(run_output "${out}${err}" PARENT_SCOPE)
+endfunction()
+
+run("brdf-vectors gen" "${VECTORS}" gen --out "${stim}" --seed ${SEED} --random ${RANDOM})
+run("brdf-vectors run" "${VECTORS}" run --stim "${stim}" --out "${out_v}")
+
+# One module per file: every .v of rtl/ is part of the design.
+file(GLOB rtl_sources "${RTL_DIR}/*.v")
+run("iverilog" "${IVERILOG}" -g2012 -Wall -I "${RTL_DIR}" "-Pbrdf_block_tb.PromFile=\"${PROM}\""
+    -o "${vvp_file}" "${TB}" ${rtl_sources})
+set(iverilog_output "${run_output}")
+run("vvp" "${VVP}" -n "${vvp_file}" "+stim=${stim}" "+out=${out_i}")
+set(vvp_output "${run_output}")
+
+file(STRINGS "${stim}" stim_lines REGEX "^[^#]")
+file(STRINGS "${out_i}" icarus_lines)
+file(STRINGS "${out_v}" verilator_lines)
+list(LENGTH stim_lines n_stim)
+list(LENGTH icarus_lines n_icarus)
+list(LENGTH verilator_lines n_verilator)
+if(NOT n_icarus EQUAL n_stim OR NOT n_verilator EQUAL n_stim)
+  message(FATAL_ERROR "${n_stim} stimulus cycles, but ${n_icarus} Icarus and ${n_verilator} Verilator output lines")
+endif()
+
+# From the first cycle with rst_n = 0 on, every output bit must be 0 or 1.
+set(first_reset -1)
+set(i 0)
+foreach(line IN LISTS stim_lines)
+  if(line MATCHES "^0 ")
+    set(first_reset ${i})
+    break()
+  endif()
+  math(EXPR i "${i} + 1")
+endforeach()
+if(first_reset LESS 0)
+  message(FATAL_ERROR "${stim}: no cycle with rst_n = 0; expected a reset to check from")
+endif()
+set(i 0)
+foreach(line IN LISTS icarus_lines)
+  if(i GREATER_EQUAL first_reset AND line MATCHES "[xXzZ]")
+    message(FATAL_ERROR "${out_i}: cycle ${i}: x/z in the outputs after the reset at cycle ${first_reset}: '${line}'")
+  endif()
+  math(EXPR i "${i} + 1")
+endforeach()
+
+# Identical, line by line. A differing output names the stimulus that
+# produced it, BRDF_LATENCY cycles earlier.
+file(STRINGS "${RTL_DIR}/brdf_format.vh" latency_line REGEX "define BRDF_LATENCY ")
+string(REGEX REPLACE ".*BRDF_LATENCY ([0-9]+).*" "\\1" latency "${latency_line}")
+set(i 0)
+foreach(a b IN ZIP_LISTS icarus_lines verilator_lines)
+  if(NOT a STREQUAL b)
+    set(from "?")
+    if(i GREATER_EQUAL latency)
+      math(EXPR k "${i} - ${latency}")
+      list(GET stim_lines ${k} s)
+      set(from "cycle ${k}, '${s}'")
+    endif()
+    message(FATAL_ERROR "cycle ${i}: Icarus '${a}', Verilator '${b}' (stimulus of ${from})")
+  endif()
+  math(EXPR i "${i} + 1")
+endforeach()
+
+# A warning or error message (a short or unreadable $readmemh image, a
+# width mismatch) fails even when the outputs agree.
+if("${iverilog_output}${vvp_output}" MATCHES "[Ww]arning|WARNING|[Ee]rror|ERROR")
+  message(FATAL_ERROR "Icarus reported a problem (see above)")
+endif()
+message("icarus_matches_verilator: ${n_stim} cycles identical, no x/z after cycle ${first_reset}")

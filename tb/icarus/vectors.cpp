@@ -1,0 +1,309 @@
+// brdf-vectors: the stimulus of icarus_matches_verilator, and its run
+// through the Verilated brdf_block.
+//
+//   brdf-vectors gen --out stim.txt [--seed S] [--random N]
+//       directed hard cases, seeded random cases with bubbles, and resets
+//       mid-stream, one line per cycle: "rst_n in_valid n cos" in hex.
+//   brdf-vectors run --stim stim.txt --out out.txt [--trace wave.fst]
+//       drives them into the Verilated block (PromFile: the committed image)
+//       and writes, per cycle, "out_valid spec range_err" in hex, sampled
+//       as brdf_block_tb.v does; every line is also checked against the
+//       golden datapath with a reset-aware delay line. --trace writes an
+//       FST waveform (off by default).
+//
+// Exit: 0 done, 1 the Verilated output differs from the golden (or the
+// image from prom_table()), 2 bad usage or input.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "Vbrdf_block.h"
+#include "brdf/fixed.h"
+#include "brdf/format.h"
+#include "brdf/prom.h"
+#include "brdf/prom_image.h"
+#include "verilated.h"
+#include "verilated_fst_c.h"
+
+namespace {
+
+namespace fmt = brdf::fmt;
+namespace fixed = brdf::fixed;
+
+constexpr const char* kTool = "brdf-vectors";
+constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
+
+struct Cycle {
+  bool rst_n = true;
+  bool in_valid = false;
+  uint32_t n = 0;
+  uint32_t cos = 0;
+};
+
+struct Outputs {
+  bool out_valid = false;
+  uint32_t spec = 0;
+  bool range_err = false;
+  bool operator==(const Outputs& o) const {
+    return out_valid == o.out_valid && spec == o.spec && range_err == o.range_err;
+  }
+};
+
+std::string format_cycle(const Cycle& c) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%x %x %03x %05x\n", c.rst_n, c.in_valid, c.n, c.cos);
+  return buf;
+}
+
+// The %h widths of brdf_block_tb.v: 1, 5 and 1 hex digits.
+std::string format_outputs(const Outputs& o) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%x %05x %x\n", o.out_valid, o.spec, o.range_err);
+  return buf;
+}
+
+int fail(int code, const std::string& what) {
+  std::fprintf(stderr, "%s: %s\n", kTool, what.c_str());
+  return code;
+}
+
+// ---------------------------------------------------------------- gen
+
+// The sum before the clamp, to find where the clamp starts to bite.
+int64_t sum_of(uint32_t a, uint32_t c) {
+  return fixed::add2(fixed::mul2(a, fixed::add1(fixed::mul1(c), c)), c, fmt::kAFracDefault);
+}
+
+std::vector<Cycle> directed(const std::vector<uint32_t>& table) {
+  const uint32_t one = fmt::kCosOne;
+  const uint32_t neg = kCosCodes / 2;  // the most negative code
+  // 0, 1 LSB, 1/2 (where c^2 - c is most negative), just below, at and
+  // just above 1.0, the largest positive code, the most negative codes, -1 LSB.
+  const std::vector<uint32_t> cos_codes = {
+      0, 1, one / 2, one / 2 + 1, one - 1, one, one + 1, neg - 1, neg, neg + 1, kCosCodes - 1};
+  const std::vector<uint32_t> ns = {0, 1, 2, 3, 10, 100, 511, 512, 999, 1000, 1001, 1022, 1023};
+  std::vector<Cycle> out;
+  for (uint32_t n : ns) {
+    std::vector<uint32_t> codes = cos_codes;
+    // Per n: the last c whose sum is negative (clamped) and the first that
+    // is not; the last c that gives 0 and the first that gives more; the
+    // first rounding tie (the bits below the output LSB exactly one half).
+    const uint32_t a = table[n];
+    bool seen_tie = false;
+    for (uint32_t c = 0; c < one; ++c) {
+      const int64_t s0 = sum_of(a, c), s1 = sum_of(a, c + 1);
+      if (s0 < 0 && s1 >= 0) codes.insert(codes.end(), {c, c + 1});
+      if (fixed::spec(a, c) == 0 && fixed::spec(a, c + 1) != 0)
+        codes.insert(codes.end(), {c, c + 1});
+      const int shift = fmt::kAFracDefault + fmt::kCosFrac;
+      if (!seen_tie && s0 >= 0 && (s0 & ((int64_t{1} << shift) - 1)) == 0) {
+        codes.push_back(c);
+        seen_tie = true;
+      }
+    }
+    for (uint32_t c : codes) out.push_back(Cycle{true, true, n, c});
+  }
+  return out;
+}
+
+std::vector<Cycle> random_cycles(uint64_t seed, int count) {
+  std::mt19937_64 rng(seed);
+  auto below = [&rng](uint32_t n) { return static_cast<uint32_t>(rng() % n); };
+  std::vector<Cycle> out;
+  int bubble_run = 0;
+  for (int i = 0; i < count; ++i) {
+    Cycle c;
+    // Bubbles: single ones (1 in 8) and runs of up to 5 (1 in 64).
+    if (bubble_run == 0 && below(64) == 0) bubble_run = 1 + static_cast<int>(below(5));
+    c.in_valid = bubble_run > 0 ? false : below(8) != 0;
+    if (bubble_run > 0) --bubble_run;
+    c.n = below(4) == 0 ? below(fmt::kPromDepth) : fmt::kNMin + below(fmt::kNMax - fmt::kNMin + 1);
+    c.cos = below(2) == 0 ? below(fmt::kCosOne + 1) : below(kCosCodes);
+    out.push_back(c);
+  }
+  return out;
+}
+
+int gen(const std::string& out_path, uint64_t seed, int random_count) {
+  const std::vector<uint32_t> table = brdf::prom_table();
+  std::vector<Cycle> cycles;
+  // Reset with busy inputs: the reset must win over them.
+  for (int i = 0; i < 3; ++i) cycles.push_back(Cycle{false, true, 1000, fmt::kCosOne});
+  const std::vector<Cycle> dir = directed(table);
+  cycles.insert(cycles.end(), dir.begin(), dir.end());
+  std::vector<Cycle> rnd = random_cycles(seed, random_count);
+  // Resets mid-stream, one of one cycle and one of three, inputs still busy.
+  std::mt19937_64 rng(seed ^ 0x5eedu);
+  for (int len : {1, 3}) {
+    const size_t at = rnd.size() / 4 + rng() % (rnd.size() / 2 + 1);
+    for (int i = 0; i < len && at + i < rnd.size(); ++i) rnd[at + i].rst_n = false;
+  }
+  cycles.insert(cycles.end(), rnd.begin(), rnd.end());
+  // Drain the pipeline.
+  for (int i = 0; i < fmt::kLatency; ++i) cycles.push_back(Cycle{true, false, 0, 0});
+
+  std::string text = "# brdf-vectors gen --seed " + std::to_string(seed) + " --random " +
+                     std::to_string(random_count) + "\n" +
+                     "# one cycle per line: rst_n in_valid n cos (hex; cos: 18-bit SQ1.16 code)\n";
+  for (const Cycle& c : cycles) text += format_cycle(c);
+  if (const std::string err = brdf::write_files_atomically({{out_path, text}}); !err.empty())
+    return fail(2, err);
+  std::printf("%s: %zu cycles (%zu directed, %d random) to %s\n", kTool, cycles.size(), dir.size(),
+              random_count, out_path.c_str());
+  return 0;
+}
+
+// ---------------------------------------------------------------- run
+
+// The stimulus file, strictly: a bad line is named and refused.
+bool read_stim(const std::string& path, std::vector<Cycle>& out, std::string& error) {
+  std::ifstream in(path);
+  if (!in) {
+    error = path + ": cannot read";
+    return false;
+  }
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line[0] == '#') continue;
+    std::istringstream ss(line);
+    unsigned r = 0, v = 0, n = 0, c = 0;
+    std::string extra;
+    if (!(ss >> std::hex >> r >> v >> n >> c) || (ss >> extra) || r > 1 || v > 1 ||
+        n >= static_cast<unsigned>(fmt::kPromDepth) || c >= kCosCodes) {
+      error = path + ": line " + std::to_string(line_no) +
+              ": expected 'rst_n in_valid n cos' in hex: 0/1, 0/1, n < 2^" +
+              std::to_string(fmt::kNBits) + ", cos < 2^" + std::to_string(fmt::kCosBits);
+      return false;
+    }
+    out.push_back(Cycle{r != 0, v != 0, n, c});
+  }
+  if (out.empty()) {
+    error = path + ": no cycles; expected one line per cycle";
+    return false;
+  }
+  return true;
+}
+
+int run(const std::string& stim_path, const std::string& out_path, const std::string& trace_path) {
+  const std::string prom = BRDF_VERILATED_PROM_FILE;
+  // Verilator reads a missing image as zeros with only a warning: check it.
+  const brdf::LoadedProm img = brdf::load_checked_prom(prom);
+  if (!img.error.empty()) return fail(2, img.error);
+  const std::vector<uint32_t> table = brdf::prom_table();
+  if (img.words != table) return fail(1, prom + ": differs from prom_table()");
+
+  std::vector<Cycle> cycles;
+  std::string error;
+  if (!read_stim(stim_path, cycles, error)) return fail(2, error);
+
+  VerilatedContext ctx;
+  ctx.traceEverOn(!trace_path.empty());
+  Vbrdf_block m{&ctx, "TOP"};
+  // The waveform goes to a temporary name, renamed when complete.
+  const std::string trace_tmp = trace_path + ".tmp";
+  std::unique_ptr<VerilatedFstC> fst;
+  if (!trace_path.empty()) {
+    fst = std::make_unique<VerilatedFstC>();
+    m.trace(fst.get(), 99);
+    fst->open(trace_tmp.c_str());
+    if (!fst->isOpen()) return fail(2, trace_path + ": cannot create");
+  }
+  uint64_t time = 0;  // 10 units a cycle: inputs at 0, rising edge at 5
+  auto eval = [&](uint64_t t) {
+    m.eval();
+    if (fst) fst->dump(t);
+  };
+  // rst_ni high first, so that a first rst_n = 0 is an edge, as in Icarus.
+  m.clk_i = 0;
+  m.rst_ni = 1;
+  m.eval();
+
+  // Golden: the expected outputs of the last kLatency cycles' inputs, the
+  // oldest first; a reset clears them to the reset values.
+  std::vector<Outputs> pipe(fmt::kLatency);
+  std::string text;
+  for (size_t i = 0; i < cycles.size(); ++i) {
+    const Cycle& c = cycles[i];
+    m.rst_ni = c.rst_n;
+    m.in_valid_i = c.in_valid;
+    m.n_i = c.n;
+    m.cos_i = c.cos;
+    m.clk_i = 0;
+    time += 10;
+    eval(time);
+    const Outputs got{m.out_valid_o != 0, m.spec_o, m.range_err_o != 0};
+    text += format_outputs(got);
+
+    if (!c.rst_n) pipe.assign(fmt::kLatency, Outputs{});
+    const Outputs want = pipe.front();
+    if (!(got == want)) {
+      std::string w = format_outputs(want), g = format_outputs(got);
+      w.pop_back();
+      g.pop_back();
+      if (fst) fst->close();
+      return fail(1, stim_path + ": cycle " + std::to_string(i) + " (n=" + std::to_string(c.n) +
+                         "): Verilated outputs '" + g + "', golden '" + w + "'");
+    }
+    if (c.rst_n) {
+      pipe.erase(pipe.begin());
+      pipe.push_back(Outputs{c.in_valid, fixed::spec(table[c.n], c.cos), fixed::range_error(c.n)});
+    }
+    m.clk_i = 1;
+    eval(time + 5);
+  }
+  m.final();
+  if (fst) {
+    fst->close();
+    if (std::rename(trace_tmp.c_str(), trace_path.c_str()) != 0)
+      return fail(2, trace_path + ": cannot rename " + trace_tmp + " into place");
+  }
+  if (const std::string err = brdf::write_files_atomically({{out_path, text}}); !err.empty())
+    return fail(2, err);
+  std::printf("%s: %zu cycles through the Verilated block, equal to the golden, to %s\n", kTool,
+              cycles.size(), out_path.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Stimulus for brdf_block_tb.v (Icarus) and its run through the Verilated block."};
+  app.require_subcommand(1);
+
+  std::string gen_out;
+  uint64_t seed = 1;
+  int random_count = 50000;
+  CLI::App* g =
+      app.add_subcommand("gen", "write directed + random stimuli with bubbles and resets");
+  g->add_option("--out", gen_out, "stimulus file")->required();
+  g->add_option("--seed", seed, "random seed")->capture_default_str();
+  g->add_option("--random", random_count, "random cycles")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
+
+  std::string stim, run_out, trace;
+  CLI::App* r = app.add_subcommand("run", "run stimuli through the Verilated block (" +
+                                              std::string(BRDF_VERILATED_PROM_FILE) + ")");
+  r->add_option("--stim", stim, "stimulus file")->required();
+  r->add_option("--out", run_out, "output file")->required();
+  r->add_option("--trace", trace, "FST waveform file (off by default)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::printf("%s", app.help().c_str());
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    return fail(2, e.what());
+  }
+  if (g->parsed()) return gen(gen_out, seed, random_count);
+  return run(stim, run_out, trace);
+}

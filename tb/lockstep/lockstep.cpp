@@ -1,0 +1,486 @@
+// brdf-lockstep: the SystemC model, the Verilated RTL and the golden
+// reference on one clock and one stimulus, compared on every cycle.
+//
+// One sc_clock. On its falling edge a stimulus SC_METHOD drives the inputs of
+// the next rising edge and a checker SC_METHOD monitors the inputs the last
+// rising edge sampled, steps the golden model with them and compares its
+// prediction with the outputs of each model: out_valid, spec and range_err,
+// on every cycle, bubbles and resets included (data registers load every
+// cycle, so their values are defined throughout). The first mismatch is
+// printed with its cycle and stimulus, and the run exits 1.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <systemc>
+#include <vector>
+
+#include "brdf/fixed.h"
+#include "brdf/format.h"
+#include "brdf/prom.h"
+#include "brdf/prom_image.h"
+#include "brdf_sc/brdf_block.h"
+#include "golden_model.h"
+#include "rtl_block.h"
+#include "stimulus.h"
+
+#ifndef BRDF_ROM_DIR
+#error "BRDF_ROM_DIR: the directory of the committed PROM images, set by CMake"
+#endif
+
+namespace brdf::lockstep {
+namespace {
+
+constexpr const char* kProg = "brdf-lockstep";
+
+enum class Model { kSc, kRtl };
+const char* model_name(Model m) { return m == Model::kSc ? "sc" : "rtl"; }
+
+// --fault MODEL:KIND:...: a deliberate error, injected by the bench (never by
+// the models) to prove that the checker reports it.
+struct Fault {
+  enum class Kind { kLsb, kValid, kRange, kReset, kProm } kind;
+  Model model;
+  int64_t cycle = -1;             // lsb, valid, range, reset: the cycle it acts on
+  uint32_t address = 0, bit = 0;  // prom: the word and bit flipped in that model's image
+};
+
+const char* kFaultHelp =
+    "MODEL:KIND:ARGS, MODEL sc or rtl: lsb:CYCLE, valid:CYCLE, range:CYCLE flip spec bit 0, "
+    "out_valid or range_err as the checker sees them at that cycle; reset:CYCLE keeps that "
+    "model's rst_n high at the rising edge of that cycle when the stimulus resets; "
+    "prom:ADDR:BIT flips one bit of one word of that model's copy of the PROM image";
+
+std::optional<uint64_t> parse_uint(const std::string& s) {
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 18)
+    return std::nullopt;
+  return std::stoull(s);
+}
+
+// An empty string on success, else what was expected.
+std::string parse_fault(const std::string& text, const PromFormat& f, Fault& out) {
+  std::vector<std::string> parts;
+  for (size_t start = 0;;) {
+    const size_t colon = text.find(':', start);
+    parts.push_back(text.substr(start, colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  const std::string where = "--fault " + text + ": ";
+  if (parts.size() < 3) return where + "expected " + kFaultHelp;
+  if (parts[0] == "sc")
+    out.model = Model::kSc;
+  else if (parts[0] == "rtl")
+    out.model = Model::kRtl;
+  else
+    return where + "MODEL: expected sc or rtl, got '" + parts[0] + "'";
+  const std::string& kind = parts[1];
+  if (kind == "prom") {
+    if (parts.size() != 4) return where + "expected MODEL:prom:ADDR:BIT";
+    const auto addr = parse_uint(parts[2]);
+    const auto bit = parse_uint(parts[3]);
+    if (!addr || *addr >= static_cast<uint64_t>(fmt::kPromDepth))
+      return where + "ADDR: expected 0.." + std::to_string(fmt::kPromDepth - 1);
+    if (!bit || *bit >= static_cast<uint64_t>(f.word_bits))
+      return where + "BIT: expected 0.." + std::to_string(f.word_bits - 1) + " (word_bits)";
+    out.kind = Fault::Kind::kProm;
+    out.address = static_cast<uint32_t>(*addr);
+    out.bit = static_cast<uint32_t>(*bit);
+    return {};
+  }
+  if (kind == "lsb")
+    out.kind = Fault::Kind::kLsb;
+  else if (kind == "valid")
+    out.kind = Fault::Kind::kValid;
+  else if (kind == "range")
+    out.kind = Fault::Kind::kRange;
+  else if (kind == "reset")
+    out.kind = Fault::Kind::kReset;
+  else
+    return where + "KIND: expected lsb, valid, range, reset or prom, got '" + kind + "'";
+  const auto cycle = parse_uint(parts[2]);
+  if (parts.size() != 3 || !cycle) return where + "expected MODEL:" + kind + ":CYCLE";
+  out.cycle = static_cast<int64_t>(*cycle);
+  return {};
+}
+
+std::string describe(const Outputs& o) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "out_valid=%d spec=0x%05x range_err=%d", o.valid, o.spec,
+                o.range_err);
+  return buf;
+}
+
+std::string describe(const Inputs& in) {
+  char buf[120];
+  std::snprintf(buf, sizeof buf, "rst_n=%d in_valid=%d n=%u cos=0x%05x (%.6f)", in.rst_n, in.valid,
+                in.n, in.cos, static_cast<double>(fixed::decode_cos(in.cos)) / fmt::kCosOne);
+  return buf;
+}
+
+// The signals of one model that are its own: its view of rst_n (so that a
+// reset fault can withhold a reset from it alone) and its outputs.
+struct ModelSignals {
+  sc_core::sc_signal<bool> rst_n;  // false: reset until the first vector
+  sc_core::sc_signal<bool> out_valid;
+  sc_core::sc_signal<sc_dt::sc_uint<fmt::kOutBits>> spec;
+  sc_core::sc_signal<bool> range_err;
+};
+
+// What the bench and the checker see of one model, and the faults to inject.
+struct Probe {
+  Model model;
+  ModelSignals* sig;
+  std::vector<Fault> faults;  // lsb, valid, range, reset
+
+  bool reset_withheld(int64_t cycle) const {
+    for (const Fault& f : faults)
+      if (f.kind == Fault::Kind::kReset && f.cycle == cycle) return true;
+    return false;
+  }
+};
+
+class Bench : public sc_core::sc_module {
+ public:
+  sc_core::sc_clock clk{"clk", 10, sc_core::SC_NS};
+  sc_core::sc_signal<bool> rst_n{"rst_n", false};
+  sc_core::sc_signal<bool> in_valid{"in_valid"};
+  sc_core::sc_signal<sc_dt::sc_uint<fmt::kNBits>> n{"n"};
+  sc_core::sc_signal<sc_dt::sc_uint<fmt::kCosBits>> cos{"cos"};
+
+  SC_HAS_PROCESS(Bench);
+  Bench(const sc_core::sc_module_name& name, Stimulus stimulus, GoldenModel golden)
+      : sc_core::sc_module(name),
+        stimulus_(std::move(stimulus)),
+        golden_(std::move(golden)),
+        // Cycle 0 samples the initial reset; vector i is sampled at cycle
+        // i + 1 and seen at the outputs kLatency - 1 cycles later.
+        last_cycle_(static_cast<int64_t>(stimulus_.length()) + fmt::kLatency - 1) {
+    SC_METHOD(drive);
+    sensitive << clk.negedge_event();
+    dont_initialize();
+    SC_METHOD(check);
+    sensitive << clk.negedge_event();
+    dont_initialize();
+  }
+
+  template <typename Block>
+  void attach(Block& block, Model model, std::vector<Fault> faults) {
+    auto sig = std::make_unique<ModelSignals>();
+    block.clk(clk);
+    block.rst_n(sig->rst_n);
+    block.in_valid(in_valid);
+    block.n(n);
+    block.cos(cos);
+    block.out_valid(sig->out_valid);
+    block.spec(sig->spec);
+    block.range_err(sig->range_err);
+    probes_.push_back(Probe{model, sig.get(), std::move(faults)});
+    signals_.push_back(std::move(sig));
+  }
+
+  int status() const { return status_; }
+  int64_t cycles() const { return cycle_; }
+  uint64_t vectors() const { return vectors_; }
+  uint64_t reset_cycles() const { return reset_cycles_; }
+
+ private:
+  void drive() {
+    const Inputs v = stimulus_.next();
+    ++drive_cycle_;  // the cycle whose rising edge samples v
+    rst_n.write(v.rst_n);
+    for (const Probe& p : probes_) p.sig->rst_n.write(v.rst_n || p.reset_withheld(drive_cycle_));
+    in_valid.write(v.valid);
+    n.write(v.n);
+    cos.write(v.cos);
+  }
+
+  void check() {
+    // The signals still hold what the last rising edge sampled: drive()'s
+    // writes of this edge take effect only after this evaluation phase.
+    const Inputs in{rst_n.read(), in_valid.read(), static_cast<uint32_t>(n.read()),
+                    static_cast<uint32_t>(cos.read())};
+    const Prediction& p = golden_.step(in, cycle_);
+    vectors_ += in.rst_n && in.valid;
+    reset_cycles_ += !in.rst_n;
+    bool ok = true;
+    Outputs got[2];
+    for (size_t i = 0; i < probes_.size(); ++i) {
+      got[i] = see(probes_[i]);
+      ok &= got[i] == p.out;
+    }
+    if (!ok) {
+      report(p, got);
+      status_ = 1;
+      sc_core::sc_stop();
+      return;
+    }
+    if (cycle_++ == last_cycle_) sc_core::sc_stop();
+  }
+
+  Outputs see(const Probe& probe) const {
+    Outputs o{probe.sig->out_valid.read(), static_cast<uint32_t>(probe.sig->spec.read()),
+              probe.sig->range_err.read()};
+    for (const Fault& f : probe.faults) {
+      if (f.cycle != cycle_) continue;
+      if (f.kind == Fault::Kind::kLsb) o.spec ^= 1u;
+      if (f.kind == Fault::Kind::kValid) o.valid = !o.valid;
+      if (f.kind == Fault::Kind::kRange) o.range_err = !o.range_err;
+    }
+    return o;
+  }
+
+  void report(const Prediction& p, const Outputs* got) const {
+    std::string bad;
+    for (size_t i = 0; i < probes_.size(); ++i)
+      if (got[i] != p.out)
+        bad += std::string(bad.empty() ? "" : " and ") + model_name(probes_[i].model);
+    std::fprintf(stderr, "%s: mismatch at cycle %" PRId64 " in %s\n", kProg, cycle_, bad.c_str());
+    if (p.from_reset)
+      std::fprintf(stderr, "  stimulus: none since the reset sampled at cycle %" PRId64 "\n",
+                   p.source_cycle);
+    else
+      std::fprintf(stderr, "  stimulus: cycle %" PRId64 " %s\n", p.source_cycle,
+                   describe(p.source).c_str());
+    std::fprintf(stderr, "  expected: %s\n", describe(p.out).c_str());
+    for (size_t i = 0; i < probes_.size(); ++i)
+      std::fprintf(stderr, "  %-8s  %s  %s\n",
+                   (std::string(model_name(probes_[i].model)) + ":").c_str(),
+                   describe(got[i]).c_str(), got[i] == p.out ? "ok" : "MISMATCH");
+  }
+
+  Stimulus stimulus_;
+  GoldenModel golden_;
+  int64_t last_cycle_;
+  std::vector<std::unique_ptr<ModelSignals>> signals_;
+  std::vector<Probe> probes_;
+  int64_t drive_cycle_ = 0;
+  int64_t cycle_ = 0;
+  uint64_t vectors_ = 0;
+  uint64_t reset_cycles_ = 0;
+  int status_ = 0;
+};
+
+struct Options {
+  std::string stimulus = "all";
+  uint64_t seed = 0;
+  bool seed_given = false;
+  uint64_t cycles = 1000000;
+  std::string prom = BRDF_ROM_DIR "/a_coeffs.hex";
+  std::string manifest;
+  std::string models = "both";
+  bool bench = false;
+  std::vector<std::string> faults;
+};
+
+struct RunResult {
+  int status = 0;
+  int64_t cycles = 0;
+  uint64_t vectors = 0;
+  uint64_t reset_cycles = 0;
+  double seconds = 0;
+};
+
+// One elaboration and simulation (SystemC allows one per process).
+RunResult simulate(const Options& opt, const LoadedProm& image, const std::vector<Fault>& faults,
+                   bool with_sc, bool with_rtl, std::vector<Inputs> directed,
+                   uint64_t random_cycles) {
+  const std::vector<uint32_t> table = prom_table(image.format);
+  const int reset_period =
+      opt.stimulus == "resets" ? RandomStimulus::kOftenPeriodLog2 : RandomStimulus::kRarePeriodLog2;
+  Bench bench("bench",
+              Stimulus(std::move(directed), random_cycles, RandomStimulus(opt.seed, reset_period)),
+              GoldenModel(table, image.format.frac_bits));
+
+  auto faults_of = [&](Model m, bool prom) {
+    std::vector<Fault> v;
+    for (const Fault& f : faults)
+      if (f.model == m && (f.kind == Fault::Kind::kProm) == prom) v.push_back(f);
+    return v;
+  };
+  auto image_of = [&](Model m) {
+    LoadedProm copy = image;
+    for (const Fault& f : faults_of(m, true)) copy.words[f.address] ^= uint32_t{1} << f.bit;
+    return copy;
+  };
+
+  std::unique_ptr<sc::BrdfBlock> sc_model;
+  std::unique_ptr<RtlBlock> rtl_model;
+  if (with_sc) {
+    sc_model = std::make_unique<sc::BrdfBlock>("sc", image_of(Model::kSc));
+    bench.attach(*sc_model, Model::kSc, faults_of(Model::kSc, false));
+  }
+  if (with_rtl) {
+    rtl_model = std::make_unique<RtlBlock>("rtl", image_of(Model::kRtl).words);
+    bench.attach(*rtl_model, Model::kRtl, faults_of(Model::kRtl, false));
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  sc_core::sc_start();
+  const auto t1 = std::chrono::steady_clock::now();
+  return RunResult{bench.status(), bench.cycles(), bench.vectors(), bench.reset_cycles(),
+                   std::chrono::duration<double>(t1 - t0).count()};
+}
+
+void print_run(const char* what, const RunResult& r) {
+  std::printf("%s: vectors %" PRIu64 ", cycles %" PRId64 " (%" PRIu64
+              " in reset), mismatches %d, %.3f s, %.3g cycles/s\n",
+              what, r.vectors, r.cycles, r.reset_cycles, r.status == 1 ? 1 : 0, r.seconds,
+              r.seconds > 0 ? static_cast<double>(r.cycles) / r.seconds : 0.0);
+}
+
+int run(int argc, char** argv) {
+  Options opt;
+  CLI::App app{
+      "Three-way lockstep of the block: the SystemC model, the Verilated RTL and the golden "
+      "reference, compared on every clock cycle. Exit 0: all agree; 1: a mismatch (printed); "
+      "2: bad input."};
+  app.add_option("--stimulus", opt.stimulus,
+                 "directed (hard cases, bubbles, resets), random (--cycles of them), resets "
+                 "(random with a reset about every 16 cycles) or all (directed, then random)")
+      ->check(CLI::IsMember({"directed", "random", "resets", "all"}))
+      ->capture_default_str();
+  app.add_option("--seed", opt.seed, "seed of the random stimulus (default: drawn and printed)")
+      ->each([&](const std::string&) { opt.seed_given = true; });
+  app.add_option("--cycles", opt.cycles, "cycles of random stimulus (random, resets, all)")
+      ->capture_default_str();
+  app.add_option("--prom", opt.prom, "$readmemh PROM image")->capture_default_str();
+  app.add_option("--manifest", opt.manifest, "its JSON manifest (default: the image with .json)");
+  app.add_option("--models", opt.models,
+                 "models checked against the golden reference: both (sc and rtl), sc, rtl or "
+                 "none (the floor)")
+      ->check(CLI::IsMember({"both", "sc", "rtl", "none"}))
+      ->capture_default_str();
+  app.add_flag("--bench", opt.bench,
+               "also run the floor (clock, stimulus and checker, no models) in a child process "
+               "first and print the ratio");
+  app.add_option("--fault", opt.faults, kFaultHelp);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s\n", kProg, e.what());
+    return 2;
+  }
+
+  const LoadedProm image = load_checked_prom(opt.prom, opt.manifest);
+  if (!image.error.empty()) {
+    std::fprintf(stderr, "%s: %s\n", kProg, image.error.c_str());
+    return 2;
+  }
+  if (const std::string why = check_prom_format(image.format); !why.empty()) {
+    std::fprintf(stderr, "%s: %s: %s\n", kProg, opt.prom.c_str(), why.c_str());
+    return 2;
+  }
+  const bool with_sc = opt.models == "both" || opt.models == "sc";
+  const bool with_rtl = opt.models == "both" || opt.models == "rtl";
+  // The RTL's widths are fixed when it is Verilated, from format.h.
+  if (with_rtl && (image.format.word_bits != fmt::kAWordDefault ||
+                   image.format.frac_bits != fmt::kAFracDefault)) {
+    std::fprintf(stderr,
+                 "%s: %s: word_bits %d, frac_bits %d; the RTL is built for %d and %d "
+                 "(use --models sc for another format)\n",
+                 kProg, opt.prom.c_str(), image.format.word_bits, image.format.frac_bits,
+                 fmt::kAWordDefault, fmt::kAFracDefault);
+    return 2;
+  }
+  std::vector<Fault> faults;
+  for (const std::string& text : opt.faults) {
+    Fault f{};
+    if (const std::string why = parse_fault(text, image.format, f); !why.empty()) {
+      std::fprintf(stderr, "%s: %s\n", kProg, why.c_str());
+      return 2;
+    }
+    if ((f.model == Model::kSc && !with_sc) || (f.model == Model::kRtl && !with_rtl)) {
+      std::fprintf(stderr, "%s: --fault %s: model %s is not in --models %s\n", kProg, text.c_str(),
+                   model_name(f.model), opt.models.c_str());
+      return 2;
+    }
+    faults.push_back(f);
+  }
+  if (!opt.seed_given) opt.seed = std::random_device{}();
+
+  std::vector<Inputs> directed;
+  if (opt.stimulus == "directed" || opt.stimulus == "all")
+    directed = directed_vectors(prom_table(image.format), image.format.frac_bits);
+  const uint64_t random_cycles = opt.stimulus == "directed" ? 0 : opt.cycles;
+  std::printf("%s: stimulus %s (%zu directed + %" PRIu64 " random cycles), seed %" PRIu64
+              ", models %s, prom %s\n",
+              kProg, opt.stimulus.c_str(), directed.size(), random_cycles, opt.seed,
+              opt.models.c_str(), opt.prom.c_str());
+  std::fflush(stdout);
+
+  std::optional<RunResult> floor;
+  if (opt.bench) {
+    // The floor in a process of its own, since SystemC elaborates only once.
+    int fds[2];
+    if (pipe(fds) != 0) {
+      std::fprintf(stderr, "%s: --bench: cannot create a pipe\n", kProg);
+      return 2;
+    }
+    const pid_t pid = fork();
+    if (pid < 0) {
+      std::fprintf(stderr, "%s: --bench: cannot fork\n", kProg);
+      return 2;
+    }
+    if (pid == 0) {
+      close(fds[0]);
+      const RunResult r = simulate(opt, image, {}, false, false, directed, random_cycles);
+      const bool sent = write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
+      _exit(sent ? 0 : 2);
+    }
+    close(fds[1]);
+    RunResult r;
+    const bool got = read(fds[0], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
+    close(fds[0]);
+    int wstatus = 0;
+    waitpid(pid, &wstatus, 0);
+    if (!got || !WIFEXITED(wstatus) || WEXITSTATUS(wstatus) != 0) {
+      std::fprintf(stderr, "%s: --bench: the floor run failed\n", kProg);
+      return 2;
+    }
+    floor = r;
+  }
+
+  const RunResult r = simulate(opt, image, faults, with_sc, with_rtl, directed, random_cycles);
+  if (floor) print_run("floor (clock, stimulus, checker, no models)", *floor);
+  print_run(("lockstep (" + std::string(with_sc && with_rtl ? "sc, rtl" : opt.models) + ", golden)")
+                .c_str(),
+            r);
+  if (floor && r.seconds > 0)
+    std::printf("ratio: the lockstep runs at %.2f of the floor's cycles/s\n",
+                floor->seconds / r.seconds * static_cast<double>(r.cycles) /
+                    static_cast<double>(floor->cycles));
+  return r.status;
+}
+
+}  // namespace
+}  // namespace brdf::lockstep
+
+int sc_main(int argc, char** argv) {
+  // No note on sc_stop(): a mismatch has its own report.
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO,
+                                          sc_core::SC_DO_NOTHING);
+  try {
+    return brdf::lockstep::run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", brdf::lockstep::kProg, e.what());
+    return 2;
+  }
+}
+
+// SystemC prints its banner on entry to sc_elab_and_sim unless told not to.
+int main(int argc, char** argv) {
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+  return sc_core::sc_elab_and_sim(argc, argv);
+}
