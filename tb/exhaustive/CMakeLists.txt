@@ -5,10 +5,10 @@ target_link_libraries(brdf-exhaustive PRIVATE brdf_golden CLI11::CLI11 Threads::
 target_compile_definitions(brdf-exhaustive PRIVATE BRDF_DEFAULT_PROM="${BRDF_ROM_DIR}/a_coeffs.hex")
 # The image is loaded through prom_backdoor.vlt at run time, not $readmemh.
 brdf_verilate_block(brdf-exhaustive NO_PROM_FILE
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/prom_backdoor.vlt
+  SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt
 )
 
-set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
 set(bad_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_images)
 
 # Every code, 2^10 x 2^18 = 268435456 vectors: a few seconds on two threads.

@@ -21,7 +21,7 @@ add_test(NAME icarus_matches_verilator
 # outputs once data reaches them.
 add_test(NAME icarus_xz_check_bites
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=cycle [0-9]+: x/z in the outputs after the reset"
-          -P ${CMAKE_SOURCE_DIR}/tb/exhaustive/expect.cmake --
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
           ${CMAKE_COMMAND} ${run_icarus} -DPROM=${CMAKE_CURRENT_BINARY_DIR}/no_such_image.hex
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/no_image -DRANDOM=100
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake
@@ -31,7 +31,7 @@ add_test(NAME icarus_xz_check_bites
 # few LSBs (from exhaustive_bad_images_setup) disagrees with Verilator.
 add_test(NAME icarus_compare_bites
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=Icarus '[^']+', Verilator '[^']+' \\(stimulus of cycle [0-9]+, '1 1 003 "
-          -P ${CMAKE_SOURCE_DIR}/tb/exhaustive/expect.cmake --
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
           ${CMAKE_COMMAND} ${run_icarus} -DPROM=${CMAKE_BINARY_DIR}/tb/exhaustive/bad_images/wrong.hex
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/wrong_image -DRANDOM=100
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake

@@ -4,7 +4,7 @@ add_executable(brdf-lockstep lockstep.cpp stimulus.cpp rtl_block.cpp)
 target_compile_definitions(brdf-lockstep PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
 target_link_libraries(brdf-lockstep PRIVATE brdf_sc brdf_golden CLI11::CLI11 PkgConfig::SYSTEMC)
 brdf_verilate_block(brdf-lockstep NO_PROM_FILE
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/prom_backdoor.vlt)
+  SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt)
 # Verilator's headers and generated sources: their warnings are not ours.
 target_include_directories(brdf-lockstep SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
 get_target_property(lockstep_sources brdf-lockstep SOURCES)
@@ -16,12 +16,12 @@ endforeach()
 
 # Each run elaborates SystemC once: one process per test.
 set(lockstep $<TARGET_FILE:brdf-lockstep>)
-set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+set(expect ${CMAKE_COMMAND} -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
 function(lockstep_test name rc regex)
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=${rc} "-DEXPECT_REGEX=${regex}" ${ARGN})
 endfunction()
-set(script -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake ${lockstep})
+set(script -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake ${lockstep})
 # How a model's line of a mismatch report looks when it agrees.
 set(ok "out_valid=[01] spec=0x[0-9a-f]+ range_err=[01]  ok")
 

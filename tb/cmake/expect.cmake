@@ -1,7 +1,10 @@
-# cmake -DEXPECT_RC=<code> [-DEXPECT_REGEX=<regex>]... -P expect.cmake <command> [args...]
+# cmake -DEXPECT_RC=<code> [-DEXPECT_REGEX=<regex;...>] [-DEXPECT_STDERR_LINES=<k>]
+#       -P expect.cmake [--] <command> [args...]
 # Runs the command; fails unless it exits with EXPECT_RC, its stdout + stderr
-# match every regex of EXPECT_REGEX (a CMake list) and, when EXPECT_STDERR_LINES
-# is given, stderr has exactly that many lines.
+# match every regex of EXPECT_REGEX (a CMake list; each tried on the output
+# as it is and with every run of white space made one space, since CMake
+# wraps its own messages) and, when EXPECT_STDERR_LINES is given, stderr has
+# exactly that many lines. "--" keeps cmake from reading the arguments.
 set(cmd)
 set(take OFF)
 math(EXPR last "${CMAKE_ARGC} - 1")
@@ -15,7 +18,15 @@ foreach(i RANGE ${last})
     set(take ON)
   endif()
 endforeach()
-if(NOT cmd)
+list(LENGTH cmd cmd_len)
+if(cmd_len GREATER 0)
+  list(GET cmd 0 first)
+  if(first STREQUAL "--")
+    list(REMOVE_AT cmd 0)
+    list(LENGTH cmd cmd_len)
+  endif()
+endif()
+if(cmd_len EQUAL 0)
   message(FATAL_ERROR "expect.cmake: no command given after the script")
 endif()
 execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -23,8 +34,9 @@ message("${out}${err}")
 if(NOT rc STREQUAL "${EXPECT_RC}")
   message(FATAL_ERROR "expected exit code ${EXPECT_RC}, got ${rc}")
 endif()
+string(REGEX REPLACE "[ \t\r\n]+" " " flat "${out}${err}")
 foreach(regex IN LISTS EXPECT_REGEX)
-  if(NOT "${out}${err}" MATCHES "${regex}")
+  if(NOT "${out}${err}" MATCHES "${regex}" AND NOT flat MATCHES "${regex}")
     message(FATAL_ERROR "expected the output to match '${regex}'")
   endif()
 endforeach()
