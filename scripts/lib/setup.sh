@@ -8,7 +8,8 @@ BRDF_BUILD=${BRDF_ROOT}/build
 brdf_packages=(
   cmake ninja-build g++ clang pkg-config
   verilator libsystemc-dev catch2 nlohmann-json3-dev libcli11-dev libssl-dev
-  libbenchmark-dev srecord yosys iverilog gtkwave
+  libbenchmark-dev libpng-dev srecord yosys iverilog gtkwave
+  nextpnr-ice40 fpga-icestorm gnuplot-nox
 )
 
 brdf_install_missing() {
