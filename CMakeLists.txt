@@ -24,6 +24,14 @@ include(Catch)
 
 add_compile_options(-Wall -Wextra)
 
+# scripts/test-sanitized builds a second tree with these on and runs ctest.
+option(BRDF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(BRDF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -O1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Where the committed PROM images and RTL live, for harnesses and tests.
 set(BRDF_ROM_DIR ${CMAKE_SOURCE_DIR}/rom)
 set(BRDF_RTL_DIR ${CMAKE_SOURCE_DIR}/rtl)
