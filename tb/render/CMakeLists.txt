@@ -1,0 +1,165 @@
+# brdf-render: scenes rendered through the block (docs/render.md).
+find_package(PNG REQUIRED)
+
+# Scene parsing, ray casting, culling, the golden engine and PNG encoding:
+# everything but the simulators, so that unit tests need no SystemC kernel.
+add_library(brdf_render STATIC scene.cpp trace.cpp cull.cpp engines.cpp image.cpp)
+target_include_directories(brdf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(brdf_render PUBLIC brdf_golden PRIVATE nlohmann_json::nlohmann_json
+                      PNG::PNG Threads::Threads)
+
+add_executable(brdf-render main.cpp render.cpp sc_engine.cpp rtl_engine.cpp)
+target_link_libraries(brdf-render PRIVATE brdf_render brdf_sc CLI11::CLI11 PkgConfig::SYSTEMC
+                      Threads::Threads)
+# The RTL reads the committed image through $readmemh; every engine is given
+# the same file (rtl_prom_file()).
+brdf_verilate_block(brdf-render PREFIX Vbrdf_render)
+# Verilator's generated sources and runtime: their warnings are not ours.
+get_target_property(render_sources brdf-render SOURCES)
+foreach(src IN LISTS render_sources)
+  if(IS_ABSOLUTE "${src}" AND NOT src MATCHES "^${CMAKE_CURRENT_SOURCE_DIR}/")
+    set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
+  endif()
+endforeach()
+
+# Unit tests of the parts without a simulator.
+add_executable(brdf_render_tests test/render_test.cpp)
+target_link_libraries(brdf_render_tests PRIVATE brdf_render Catch2::Catch2WithMain)
+catch_discover_tests(brdf_render_tests TEST_PREFIX "render.")
+
+# Command-line tests. Each runs brdf-render in a fresh directory of its own,
+# @DIR@ in ARGS, and checks the exit code, the report, the stderr line count
+# and exactly which files were written (FILES; none for bad input).
+set(render_case ${CMAKE_CURRENT_SOURCE_DIR}/render_case.cmake)
+set(render_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(render_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+set(render_scenes ${CMAKE_SOURCE_DIR}/tb/scenes)
+function(render_test name)
+  cmake_parse_arguments(T "" "RC;STDERR_LINES" "REGEX;FILES;ARGS" ${ARGN})
+  set(dir ${render_work}/${name})
+  string(REPLACE "@DIR@" "${dir}" args "${T_ARGS}")
+  add_test(NAME render.${name}
+    COMMAND ${CMAKE_COMMAND} -DDIR=${dir} -DEXPECT_RC=${T_RC} "-DEXPECT_REGEX=${T_REGEX}"
+            "-DEXPECT_STDERR_LINES=${T_STDERR_LINES}" "-DEXPECT_FILES=${T_FILES}"
+            -P ${render_case} -- $<TARGET_FILE:brdf-render> ${args})
+endfunction()
+
+render_test(cli_help RC 0 REGEX "Usage: .*--engine" ARGS --help)
+
+# The hand-checked 2x2 scene (tests/tiny.json, test/render_test.cpp): two
+# pixels hit the floor; of the 8 fragments light 0 lights 2 (the only ones
+# simulated), light 1 is below the floor, the sphere out of view shadows
+# light 2, and light 3 gives a negative cos. 2 samples + kLatency = 6 cycles.
+render_test(tiny_counts RC 0 FILES tiny.png
+  REGEX "pixels 4: hit 2, missed 2\n"
+        "fragments 8: simulated 2, skipped 6 \\(back-facing 2, shadowed 2, below threshold 2\\)"
+        "cos evaluations: phong 4, blinn 0\n" "cycles: systemc 6, rtl 6\n"
+        "agree on all 2 simulated fragments"
+  ARGS ${render_tests}/tiny.json --engine all -o @DIR@/tiny.png)
+
+# Every lit fragment lies below c0(1000): no engine runs, no cycle is simulated.
+render_test(no_lit_specular_no_simulation RC 0 FILES dark.png
+  REGEX "fragments 4096: simulated 0, skipped 4096 \\(back-facing 0, shadowed 0, below threshold 4096\\)"
+        "cycles: 0 \\(no fragment needs the block: nothing simulated\\)" "engines \\(not run\\)"
+  ARGS ${render_tests}/dark.json --engine all -o @DIR@/dark.png)
+
+render_test(all_agree_default RC 0 FILES default.png heat.png
+  REGEX "engines: golden, systemc and rtl agree on all [1-9][0-9]* simulated fragments"
+        "cycles: systemc [1-9][0-9]*, rtl [1-9][0-9]*\n" "heat map: "
+  ARGS ${render_scenes}/default.json --size 128x128 --engine all -o @DIR@/default.png
+       --heatmap @DIR@/heat.png)
+render_test(exact_engine RC 0 FILES default.png
+  REGEX "engine exact" "fragments [0-9]+: evaluated [1-9]"
+  ARGS ${render_scenes}/default.json --size 64x64 --engine exact -o @DIR@/default.png)
+# A waveform only when asked: the VCD beside the image here, none elsewhere.
+render_test(systemc_wave RC 0 FILES tiny.png tiny.vcd REGEX "cycles: systemc 6\n"
+  ARGS ${render_tests}/tiny.json --engine systemc -o @DIR@/tiny.png --wave @DIR@/tiny.vcd)
+
+# `all` bites: a result flipped in one engine's adapter at one fragment stops
+# the run there, names the odd engine and writes no image.
+render_test(all_catches_rtl_fault RC 1 STDERR_LINES 1
+  REGEX "engines differ at pixel \\(19, 52\\) light 0 \\(rtl differs; simulated fragment 80 \\(from 0\\) of 291, material red, n 10, cos code 65497 = 0\\.999405\\): golden 65210, systemc 65210, rtl 65211\n"
+  ARGS ${render_scenes}/default.json --size 128x128 --engine all -o @DIR@/default.png
+       --fault rtl:19:52:0)
+render_test(all_catches_systemc_fault RC 1 STDERR_LINES 1
+  REGEX "at pixel \\(20, 50\\) light 0 \\(systemc differs; .*golden 48062, systemc 48063, rtl 48062\n"
+  ARGS ${render_scenes}/default.json --size 128x128 --engine all -o @DIR@/default.png
+       --fault systemc:20:50:0)
+render_test(all_catches_golden_fault RC 1 STDERR_LINES 1
+  REGEX "at pixel \\(20, 50\\) light 0 \\(golden differs; .*golden 48063, systemc 48062, rtl 48062\n"
+  ARGS ${render_scenes}/default.json --size 128x128 --engine all -o @DIR@/default.png
+       --fault golden:20:50:0)
+
+# Culling changes nothing: every shipped scene, through all three engines,
+# with and without it, gives the same PNG bytes and the same specular code
+# at every fragment.
+file(GLOB shipped_scenes CONFIGURE_DEPENDS ${render_scenes}/*.json)
+foreach(scene IN LISTS shipped_scenes)
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME render.cull_identity.${name}
+    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render> -DSCENE=${scene}
+            -DDIR=${render_work}/cull_identity.${name} -DSIZE=128x128
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+endforeach()
+# ... and the check bites: thresholds 300 codes too high cull fragments the
+# block does not map to 0.
+add_test(NAME render.cull_identity_catches_bad_threshold
+  COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render> -DSCENE=${render_scenes}/default.json
+          -DDIR=${render_work}/cull_identity_bad_threshold -DSIZE=128x128
+          "-DPLANT=--test-cull-offset;300" -DEXPECT_DIFFERENT=ON
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+
+# Bad input: exit 2, one line naming the file and the field, nothing written.
+set(bad_cases
+  "malformed|malformed\\.json: camera: malformed JSON: parse error at line 4, column 10"
+  "empty|empty\\.json: malformed JSON: parse error at line 1, column 1"
+  "not_object|not_object\\.json: expected an object, got an array"
+  "missing_key|missing_key\\.json: camera\\.fov_deg: missing \\(required\\)"
+  "unknown_key|unknown_key\\.json: materials\\.matte\\.shininess: unknown key"
+  "unknown_top_key|unknown_top_key\\.json: scale: unknown key"
+  "duplicate_key|duplicate_key\\.json: materials\\.matte\\.n: duplicate key"
+  "wrong_type|wrong_type\\.json: objects\\[1\\]\\.radius: expected a number, got a string"
+  "n_zero|n_zero\\.json: materials\\.matte\\.n: expected an integer 1\\.\\.1000, got 0"
+  "n_1001|n_1001\\.json: materials\\.matte\\.n: expected an integer 1\\.\\.1000, got 1001"
+  "n_fraction|n_fraction\\.json: materials\\.matte\\.n: expected an integer, got a number 2\\.5"
+  "unknown_material|unknown_material\\.json: objects\\[1\\]\\.material: unknown material \"glass\""
+  "unknown_model|unknown_model\\.json: materials\\.matte\\.model: expected \"phong\" or \"blinn\", got \"ward\""
+  "unknown_light_type|unknown_light_type\\.json: lights\\[2\\]\\.type: expected \"directional\" or \"point\""
+  "zero_width|zero_width\\.json: image\\.width: expected a width of 1\\.\\.4096 pixels, got 0"
+  "huge_height|huge_height\\.json: image\\.height: expected a height of 1\\.\\.4096 pixels, got 100000"
+  "negative_radius|negative_radius\\.json: objects\\[1\\]\\.radius: expected a length in \\(0, 1e6., got -0\\.8"
+  "zero_normal|zero_normal\\.json: objects\\[0\\]\\.normal: expected a non-zero vector"
+  "zero_direction|zero_direction\\.json: lights\\[1\\]\\.direction: expected a non-zero vector"
+  "up_parallel|up_parallel\\.json: camera\\.up: expected a vector not parallel"
+  "nan|nan\\.json: lights\\[2\\]\\.position\\[1\\]: malformed JSON: .*invalid literal"
+  "inf|inf\\.json: camera\\.position\\[1\\]: malformed JSON: number overflow parsing '1e400'"
+  "negative_inf|negative_inf\\.json: lights\\[0\\]\\.color\\[1\\]: malformed JSON: number overflow parsing '-1e999'"
+)
+foreach(case IN LISTS bad_cases)
+  string(FIND "${case}" "|" bar)
+  string(SUBSTRING "${case}" 0 ${bar} name)
+  math(EXPR from "${bar} + 1")
+  string(SUBSTRING "${case}" ${from} -1 regex)
+  render_test(bad.${name} RC 2 STDERR_LINES 1 REGEX "^brdf-render: [^\n]*tests/bad/${regex}"
+    ARGS ${render_tests}/bad/${name}.json --engine all -o @DIR@/out.png --heatmap @DIR@/heat.png)
+endforeach()
+render_test(bad.missing_file RC 2 STDERR_LINES 1 REGEX "no_such\\.json: cannot read"
+  ARGS ${render_tests}/no_such.json -o @DIR@/out.png)
+render_test(bad.size_zero RC 2 STDERR_LINES 1 REGEX "--size 0x64: expected a width and height"
+  ARGS ${render_tests}/tiny.json --size 0x64 -o @DIR@/out.png)
+render_test(bad.size_huge RC 2 STDERR_LINES 1
+  REGEX "--size 5000x64: expected a width of 1\\.\\.4096 pixels, got 5000"
+  ARGS ${render_tests}/tiny.json --size 5000x64 -o @DIR@/out.png)
+render_test(bad.size_syntax RC 2 STDERR_LINES 1 REGEX "--size 64: expected WxH"
+  ARGS ${render_tests}/tiny.json --size 64 -o @DIR@/out.png)
+render_test(bad.engine RC 2 STDERR_LINES 1 REGEX "--engine: spline not in"
+  ARGS ${render_tests}/tiny.json --engine spline -o @DIR@/out.png)
+render_test(bad.wave_without_systemc RC 2 STDERR_LINES 1
+  REGEX "--wave [^ ]*t\\.vcd: only the systemc engine writes waveforms"
+  ARGS ${render_tests}/tiny.json --engine rtl -o @DIR@/out.png --wave @DIR@/t.vcd)
+render_test(bad.fault_not_simulated RC 2 STDERR_LINES 1
+  REGEX "--fault rtl:0:0:0: that fragment does not go to the engine \\(the pixel hits nothing\\)"
+  ARGS ${render_tests}/tiny.json --engine all -o @DIR@/out.png --fault rtl:0:0:0)
+render_test(bad.fault_engine_not_run RC 2 STDERR_LINES 1
+  REGEX "--fault rtl:0:1:0: engine rtl does not run with --engine golden"
+  ARGS ${render_tests}/tiny.json --engine golden -o @DIR@/out.png --fault rtl:0:1:0)

@@ -1,0 +1,40 @@
+#include "cull.h"
+
+#include "brdf/fixed.h"
+#include "brdf/format.h"
+
+namespace brdf::render {
+
+int32_t zero_threshold(uint32_t a_word, int a_frac) {
+  auto spec = [&](int32_t c) { return fixed::spec(a_word, static_cast<uint32_t>(c), a_frac); };
+  // spec(0) == 0 and spec(kCosOne) == kOutOne; keep spec(lo) == 0 < spec(hi).
+  int32_t lo = 0, hi = fmt::kCosOne;
+  while (hi - lo > 1) {
+    const int32_t mid = lo + (hi - lo) / 2;
+    (spec(mid) == 0 ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+Selection select_fragments(const Scene& scene, const Casting& casting, bool exact, bool cull,
+                           const std::vector<int32_t>& thresholds) {
+  Selection s;
+  const auto& frags = casting.fragments;
+  s.samples.reserve(frags.size());
+  s.fragment_of.reserve(frags.size());
+  for (size_t i = 0; i < frags.size(); ++i) {
+    const Fragment& f = frags[i];
+    const uint32_t bits = f.has_cos ? quantize_cos(f.cos) : 0;
+    bool needed = true;
+    if (cull) {
+      needed = f.lit && (exact ? f.cos > 0.0 : cos_code(bits) > thresholds[f.material]);
+      s.below_threshold += f.lit && !needed;
+    }
+    if (!needed) continue;
+    s.samples.push_back(Sample{static_cast<uint32_t>(scene.materials[f.material].n), bits});
+    s.fragment_of.push_back(static_cast<uint32_t>(i));
+  }
+  return s;
+}
+
+}  // namespace brdf::render

@@ -1,0 +1,34 @@
+// Which fragments need the block: the work of a scene is derived from it, so
+// that the cycle-accurate engines simulate only what can change the image.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engines.h"
+#include "scene.h"
+#include "trace.h"
+
+namespace brdf::render {
+
+// The largest cos code c0 in [0, fmt::kCosOne] for which the golden datapath
+// gives spec == 0 with this PROM word. spec is monotonic in cos (proven at
+// every code by the exhaustive tests), so every code <= c0 gives 0: a
+// fragment there needs no simulation. Found by bisection on fixed::spec.
+int32_t zero_threshold(uint32_t a_word, int a_frac);
+
+// Which fragments go to the engine, and why the others do not.
+struct Selection {
+  std::vector<Sample> samples;        // in fragment order
+  std::vector<uint32_t> fragment_of;  // sample index -> fragment index, ascending
+  int64_t below_threshold = 0;        // lit, but the engine is known to give 0
+};
+
+// With cull, a bit-exact engine sees only the lit fragments whose cos code is
+// above their material's c0 (thresholds, one per material), the exact engine
+// only the lit ones with cos > 0; without it every fragment goes to the
+// engine, and shading ignores the results of those that are not lit.
+Selection select_fragments(const Scene& scene, const Casting& casting, bool exact, bool cull,
+                           const std::vector<int32_t>& thresholds);
+
+}  // namespace brdf::render

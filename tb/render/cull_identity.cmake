@@ -1,0 +1,50 @@
+# cmake -DRENDER=<brdf-render> -DSCENE=<json> -DDIR=<dir> -DSIZE=<WxH> [-DPLANT=<args>]
+#       [-DEXPECT_DIFFERENT=ON] -P cull_identity.cmake
+# Renders the scene through --engine all with and without culling and fails
+# unless the two PNG files are identical byte for byte, the spec digests
+# (every fragment's specular code as shading used it) are equal, and culling
+# simulated fewer fragments. PLANT adds arguments to the culled run only;
+# with EXPECT_DIFFERENT the digests must differ instead (a planted fault).
+file(REMOVE_RECURSE "${DIR}")
+file(MAKE_DIRECTORY "${DIR}")
+foreach(mode cull nocull)
+  set(args)
+  if(mode STREQUAL "nocull")
+    set(args --no-cull)
+  else()
+    set(args ${PLANT})
+  endif()
+  execute_process(COMMAND ${RENDER} ${SCENE} --engine all --size ${SIZE} -o ${DIR}/${mode}.png
+                          ${args}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${mode}: expected exit code 0, got ${rc}")
+  endif()
+  if(NOT out MATCHES "spec digest: ([0-9a-f]+)")
+    message(FATAL_ERROR "${mode}: no spec digest in the report")
+  endif()
+  set(digest_${mode} ${CMAKE_MATCH_1})
+  if(NOT out MATCHES "fragments [0-9]+: simulated ([0-9]+),")
+    message(FATAL_ERROR "${mode}: no simulated count in the report")
+  endif()
+  set(simulated_${mode} ${CMAKE_MATCH_1})
+endforeach()
+if(EXPECT_DIFFERENT)
+  if(digest_cull STREQUAL digest_nocull)
+    message(FATAL_ERROR "expected the planted fault to change the spec digest")
+  endif()
+  return()
+endif()
+if(NOT digest_cull STREQUAL digest_nocull)
+  message(FATAL_ERROR "spec digests differ: ${digest_cull} with culling, ${digest_nocull} without")
+endif()
+file(SHA256 ${DIR}/cull.png png_cull)
+file(SHA256 ${DIR}/nocull.png png_nocull)
+if(NOT png_cull STREQUAL png_nocull)
+  message(FATAL_ERROR "the PNG images differ")
+endif()
+if(NOT simulated_cull LESS simulated_nocull)
+  message(FATAL_ERROR "culling simulated ${simulated_cull} of ${simulated_nocull} fragments: nothing culled")
+endif()
+message("identical: ${simulated_cull} fragments simulated with culling, ${simulated_nocull} without")

@@ -1,0 +1,49 @@
+// The engines that evaluate the specular term of the fragments that need it:
+// the bit-exact golden datapath, the SystemC model under an sc_clock and the
+// Verilated RTL, each fed the same stream of (n, cos code) samples.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "brdf/format.h"
+#include "brdf/prom_image.h"
+
+namespace brdf::render {
+
+// One input of the block.
+struct Sample {
+  uint32_t n;         // 1 .. fmt::kNMax
+  uint32_t cos_bits;  // the 18 bits of cos_i, SQ1.16 two's complement
+};
+
+// cos in [-1, 1] rounded to the nearest SQ1.16 code (ties away from zero),
+// as the 18 bits of the block's cos_i.
+uint32_t quantize_cos(double cos);
+// The signed code of those bits.
+int32_t cos_code(uint32_t cos_bits);
+
+struct EngineRun {
+  std::vector<uint32_t> spec;  // one result per sample, in order
+  uint64_t cycles = 0;         // clock cycles simulated (0 for golden)
+  double seconds = 0;
+  std::string error;  // the engine misbehaved (no valid output where due): one line
+};
+
+EngineRun run_golden(const std::vector<Sample>& samples, const LoadedProm& image);
+
+// brdf::sc::BrdfBlock under an sc_clock, one sample per cycle back to back,
+// each result taken kLatency cycles later. Elaborates SystemC, so call it at
+// most once per process, from sc_main; with no samples it elaborates nothing.
+// wave_vcd: when not empty, a VCD of the block's ports (a name ending in .vcd).
+EngineRun run_systemc(const std::vector<Sample>& samples, const LoadedProm& image,
+                      const std::string& wave_vcd);
+
+// The Verilated RTL (--cc), driven from a plain loop; the same protocol.
+// Its PROM is the $readmemh image below, fixed when Verilating.
+EngineRun run_rtl(const std::vector<Sample>& samples);
+// The PROM image the RTL reads: every engine is given the same.
+std::string rtl_prom_file();
+
+}  // namespace brdf::render

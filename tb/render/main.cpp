@@ -1,0 +1,106 @@
+// brdf-render: renders a scene through the block (docs/render.md).
+//
+// An sc_main program, since the systemc engine elaborates SystemC; the
+// kernel starts only when that engine runs, and at most once.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <systemc>
+#include <thread>
+
+#include "render.h"
+
+namespace {
+
+constexpr const char* kProg = "brdf-render";
+
+int run(int argc, char** argv) {
+  brdf::render::Options opt;
+  std::string engine = "golden", size;
+  std::vector<std::string> faults;
+  opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  CLI::App app{
+      "Renders a JSON scene (docs/render.md) to a PNG image: ray casting in double, the specular "
+      "term of each lit fragment through the chosen engine. Exit 0: done; 1: the engines differ "
+      "(printed); 2: bad input."};
+  app.add_option("scene", opt.scene, "scene file (JSON)")->required();
+  app.add_option("--engine", engine,
+                 "exact (pow in double), golden (the bit-exact model), systemc, rtl (Verilated) or "
+                 "all (golden, systemc and rtl, compared at every fragment)")
+      ->check(CLI::IsMember({"exact", "golden", "systemc", "rtl", "all"}))
+      ->capture_default_str();
+  app.add_option("-o,--output", opt.output, "PNG image (default: the scene's name with .png)");
+  app.add_option("--heatmap", opt.heatmap, "also write a PNG of |spec - cos^n| per pixel");
+  app.add_flag(
+      "--no-cull", [&](int64_t) { opt.cull = false; },
+      "send every fragment to the engine (the image must not change)");
+  app.add_option("--size", size, "WxH: override the scene's image size");
+  app.add_option("--wave", opt.wave,
+                 "write a VCD of the SystemC engine's ports (name ending .vcd)");
+  app.add_option("--threads", opt.threads, "threads for ray casting")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  app.add_option("--test-cull-offset", opt.test_cull_offset,
+                 "test only: add CODES to every zero threshold c0 (culls too much)")
+      ->check(CLI::Range(0, 1 << 17));
+  app.add_option("--fault", faults,
+                 "test only: ENGINE:X:Y:LIGHT flips bit 0 of that engine's result (golden, "
+                 "systemc or rtl) for that fragment");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s\n", kProg, e.what());
+    return 2;
+  }
+  opt.engine = *brdf::render::parse_engine(engine);
+  if (!size.empty()) {
+    const size_t x = size.find('x');
+    const auto digits = [](const std::string& s) {
+      return !s.empty() && s.size() <= 6 && s.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (x == std::string::npos || !digits(size.substr(0, x)) || !digits(size.substr(x + 1))) {
+      std::fprintf(stderr, "%s: --size %s: expected WxH, e.g. 64x64\n", kProg, size.c_str());
+      return 2;
+    }
+    opt.width = std::stoi(size.substr(0, x));
+    opt.height = std::stoi(size.substr(x + 1));
+    if (opt.width == 0 || opt.height == 0) {
+      std::fprintf(stderr, "%s: --size %s: expected a width and height of at least 1\n", kProg,
+                   size.c_str());
+      return 2;
+    }
+  }
+  for (const std::string& text : faults) {
+    brdf::render::Fault f{};
+    if (const std::string why = brdf::render::parse_fault(text, f); !why.empty()) {
+      std::fprintf(stderr, "%s: %s\n", kProg, why.c_str());
+      return 2;
+    }
+    opt.faults.push_back(f);
+  }
+  return brdf::render::render(opt);
+}
+
+}  // namespace
+
+int sc_main(int argc, char** argv) {
+  // No note on sc_stop(): the engine stops the kernel when the stream is done.
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO,
+                                          sc_core::SC_DO_NOTHING);
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", kProg, e.what());
+    return 2;
+  }
+}
+
+// SystemC prints its banner on entry to sc_elab_and_sim unless told not to.
+int main(int argc, char** argv) {
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+  return sc_core::sc_elab_and_sim(argc, argv);
+}

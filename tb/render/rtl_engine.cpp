@@ -1,0 +1,72 @@
+// The Verilated RTL driven from a plain C++ loop: no SystemC kernel, two
+// eval() per clock (Verilator sees a rising edge only after a falling one).
+#include <chrono>
+
+#include "Vbrdf_render.h"
+#include "engines.h"
+#include "verilated.h"
+
+#ifndef BRDF_VERILATED_PROM_FILE
+#error "BRDF_VERILATED_PROM_FILE: set by brdf_verilate_block()"
+#endif
+
+namespace brdf::render {
+
+std::string rtl_prom_file() { return BRDF_VERILATED_PROM_FILE; }
+
+EngineRun run_rtl(const std::vector<Sample>& samples) {
+  EngineRun r;
+  if (samples.empty()) return r;
+  const auto t0 = std::chrono::steady_clock::now();
+  VerilatedContext context;
+  Vbrdf_render m{&context, "rtl"};
+  r.spec.resize(samples.size());
+
+  // A true falling edge of rst_ni, then one clock in reset.
+  m.clk_i = 0;
+  m.rst_ni = 1;
+  m.in_valid_i = 0;
+  m.n_i = 0;
+  m.cos_i = 0;
+  m.eval();
+  m.rst_ni = 0;
+  m.eval();
+  m.clk_i = 1;
+  m.eval();
+  m.clk_i = 0;
+  m.eval();
+  m.rst_ni = 1;
+  m.eval();
+  r.cycles = 1;
+
+  // The sample driven before rising edge k is on the outputs after edge
+  // k + kLatency - 1.
+  const size_t count = samples.size();
+  const size_t edges = count + fmt::kLatency - 1;
+  for (size_t k = 0; k < edges; ++k) {
+    const bool valid = k < count;
+    m.in_valid_i = valid;
+    m.n_i = valid ? samples[k].n : 0;
+    m.cos_i = valid ? samples[k].cos_bits : 0;
+    m.clk_i = 1;
+    m.eval();
+    ++r.cycles;
+    if (k + 1 >= static_cast<size_t>(fmt::kLatency)) {
+      const size_t j = k + 1 - fmt::kLatency;
+      if (!m.out_valid_o || m.range_err_o) {
+        r.error = "rtl: sample " + std::to_string(j) + ": out_valid " +
+                  std::to_string(m.out_valid_o) + ", range_err " + std::to_string(m.range_err_o) +
+                  " at cycle " + std::to_string(r.cycles) + "; expected 1 and 0";
+        break;
+      }
+      r.spec[j] = m.spec_o;
+    }
+    m.clk_i = 0;
+    m.eval();
+  }
+  m.final();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace brdf::render

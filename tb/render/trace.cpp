@@ -1,0 +1,181 @@
+#include "trace.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace brdf::render {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 mul(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+// The parser refuses zero vectors, so every vector here has a length.
+Vec3 normalize(const Vec3& v) {
+  const double m = std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
+  const Vec3 s = mul(v, 1.0 / m);
+  return mul(s, 1.0 / std::sqrt(dot(s, s)));
+}
+
+// Nearest t > t_min along the unit direction d, or kInf.
+double hit_t(const Object& o, const Vec3& origin, const Vec3& d, double t_min) {
+  if (o.type == Object::Type::kSphere) {
+    const Vec3 oc = sub(origin, o.center);
+    const double b = dot(oc, d);
+    const double c = dot(oc, oc) - o.radius * o.radius;
+    const double disc = b * b - c;
+    if (disc < 0.0) return kInf;
+    const double s = std::sqrt(disc);
+    if (-b - s > t_min) return -b - s;
+    if (-b + s > t_min) return -b + s;
+    return kInf;
+  }
+  const double denom = dot(d, o.normal);
+  if (denom == 0.0) return kInf;
+  const double t = dot(sub(o.point, origin), o.normal) / denom;
+  return t > t_min ? t : kInf;
+}
+
+// The scene with unit plane normals, and the camera's basis.
+struct Prepared {
+  const Scene& scene;
+  std::vector<Object> objects;
+  Vec3 eye, forward, right, up;
+  double half_w, half_h;  // tan(fov/2) times the aspect ratio, and tan(fov/2)
+};
+
+Prepared prepare(const Scene& s) {
+  Prepared p{s, s.objects, s.camera.position, {}, {}, {}, 0, 0};
+  for (Object& o : p.objects)
+    if (o.type == Object::Type::kPlane) o.normal = normalize(o.normal);
+  p.forward = normalize(sub(s.camera.look_at, s.camera.position));
+  p.right = normalize(cross(p.forward, s.camera.up));
+  p.up = cross(p.right, p.forward);
+  p.half_h = std::tan(s.camera.fov_deg * kPi / 360.0);
+  p.half_w = p.half_h * s.width / s.height;
+  return p;
+}
+
+bool occluded(const Prepared& p, const Vec3& origin, const Vec3& d, double t_max) {
+  for (const Object& o : p.objects)
+    if (hit_t(o, origin, d, 0.0) < t_max) return true;
+  return false;
+}
+
+void cast_rows(const Prepared& p, bool cos_for_all, int y0, int y1, Casting& out) {
+  const Scene& s = p.scene;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const uint32_t pixel = static_cast<uint32_t>(y) * s.width + x;
+      const double sx = (2.0 * (x + 0.5) / s.width - 1.0) * p.half_w;
+      const double sy = (1.0 - 2.0 * (y + 0.5) / s.height) * p.half_h;
+      const Vec3 d = normalize(add(p.forward, add(mul(p.right, sx), mul(p.up, sy))));
+      double t = kInf;
+      const Object* hit = nullptr;
+      for (const Object& o : p.objects) {
+        const double ti = hit_t(o, p.eye, d, 0.0);
+        if (ti < t) t = ti, hit = &o;
+      }
+      if (!hit) continue;
+      out.pixel_material[pixel] = hit->material;
+      ++out.pixels_hit;
+      const Vec3 point = add(p.eye, mul(d, t));
+      Vec3 normal = hit->type == Object::Type::kSphere
+                        ? mul(sub(point, hit->center), 1.0 / hit->radius)
+                        : hit->normal;
+      // Planes are two-sided, and a camera inside a sphere sees its inside.
+      if (dot(normal, d) > 0.0) normal = mul(normal, -1.0);
+      const Vec3 view = mul(d, -1.0);
+      // Shadow rays leave just off the surface, so that it does not shadow itself.
+      const double scale =
+          std::max({1.0, std::fabs(point[0]), std::fabs(point[1]), std::fabs(point[2])});
+      const Vec3 origin = add(point, mul(normal, 1e-9 * scale));
+      const Material& m = s.materials[hit->material];
+      for (size_t li = 0; li < s.lights.size(); ++li) {
+        const Light& light = s.lights[li];
+        Vec3 l;
+        double t_max = kInf;
+        if (light.type == Light::Type::kDirectional) {
+          l = normalize(mul(light.direction, -1.0));
+        } else {
+          const Vec3 to = sub(light.position, point);
+          t_max = std::sqrt(dot(to, to));
+          l = t_max > 0.0 ? mul(to, 1.0 / t_max) : normal;
+        }
+        Fragment f{pixel,
+                   static_cast<uint16_t>(li),
+                   static_cast<uint16_t>(hit->material),
+                   false,
+                   false,
+                   false,
+                   dot(normal, l),
+                   0.0};
+        f.faces_light = f.n_dot_l > 0.0;
+        if (!f.faces_light)
+          ++out.back_facing;
+        else if (occluded(p, origin, l, t_max))
+          ++out.shadowed;
+        else
+          f.lit = true;
+        if (f.lit || cos_for_all) {
+          f.has_cos = true;
+          if (m.model == CosModel::kPhong) {
+            f.cos = cos_phong(normal, l, view);
+            ++out.cos_phong;
+          } else {
+            f.cos = cos_blinn(normal, l, view);
+            ++out.cos_blinn;
+          }
+        }
+        out.fragments.push_back(f);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Casting cast(const Scene& scene, bool cos_for_all, int threads) {
+  const Prepared p = prepare(scene);
+  const size_t pixels = static_cast<size_t>(scene.width) * scene.height;
+  threads = std::clamp(threads, 1, scene.height);
+  // Each thread casts a band of rows into its own Casting; the bands are
+  // joined in row order, so the result does not depend on the thread count.
+  std::vector<Casting> parts(threads);
+  std::vector<std::thread> workers;
+  for (int i = 0; i < threads; ++i) {
+    parts[i].pixel_material.assign(pixels, -1);
+    parts[i].fragments.reserve(pixels * scene.lights.size() / threads);
+    const int y0 = scene.height * i / threads, y1 = scene.height * (i + 1) / threads;
+    if (i + 1 == threads)
+      cast_rows(p, cos_for_all, y0, y1, parts[i]);
+    else
+      workers.emplace_back(cast_rows, std::cref(p), cos_for_all, y0, y1, std::ref(parts[i]));
+  }
+  for (std::thread& w : workers) w.join();
+
+  Casting out = std::move(parts[0]);
+  for (int i = 1; i < threads; ++i) {
+    const int y0 = scene.height * i / threads, y1 = scene.height * (i + 1) / threads;
+    std::copy(parts[i].pixel_material.begin() + static_cast<size_t>(y0) * scene.width,
+              parts[i].pixel_material.begin() + static_cast<size_t>(y1) * scene.width,
+              out.pixel_material.begin() + static_cast<size_t>(y0) * scene.width);
+    out.fragments.insert(out.fragments.end(), parts[i].fragments.begin(), parts[i].fragments.end());
+    out.pixels_hit += parts[i].pixels_hit;
+    out.back_facing += parts[i].back_facing;
+    out.shadowed += parts[i].shadowed;
+    out.cos_phong += parts[i].cos_phong;
+    out.cos_blinn += parts[i].cos_blinn;
+  }
+  return out;
+}
+
+}  // namespace brdf::render
