@@ -5,6 +5,9 @@ add_library(brdf_golden
   golden/prom.cpp
   golden/prom_image.cpp
   golden/accuracy.cpp
+  golden/error_sweep.cpp
+  golden/squarings.cpp
+  golden/methods.cpp
 )
 target_include_directories(brdf_golden PUBLIC golden)
 target_link_libraries(brdf_golden PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json)

@@ -1,0 +1,62 @@
+#include "plot.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "brdf/prom_image.h"
+
+namespace brdf::sweep {
+
+std::string csv_number(double v, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+std::string write_outputs(const std::string& dir,
+                          const std::vector<std::pair<std::string, std::string>>& files) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return dir + ": cannot create the directory: " + ec.message();
+  std::vector<std::pair<std::string, std::string>> paths;
+  for (const auto& [name, contents] : files) paths.emplace_back(dir + "/" + name, contents);
+  return write_files_atomically(paths);
+}
+
+std::string plot_png(const std::string& gnuplot, const std::string& script, const std::string& dir,
+                     const std::string& png_name) {
+  const std::string final_path = dir + "/" + png_name;
+  const std::string tmp = final_path + ".tmp";
+  // Single quotes delimit gnuplot strings: refuse paths holding one.
+  const std::string plot_dir = std::filesystem::path(script).parent_path().string();
+  if (dir.find('\'') != std::string::npos || plot_dir.find('\'') != std::string::npos)
+    return dir + ": a quote in a path cannot be passed to gnuplot";
+  const std::string vars =
+      "datadir='" + dir + "'; outfile='" + tmp + "'; plotdir='" + plot_dir + "'";
+  const pid_t pid = fork();
+  if (pid < 0) return std::string("gnuplot: cannot fork: ") + std::strerror(errno);
+  if (pid == 0) {
+    execlp(gnuplot.c_str(), gnuplot.c_str(), "-e", vars.c_str(), script.c_str(),
+           static_cast<char*>(nullptr));
+    std::fprintf(stderr, "%s: cannot run: %s\n", gnuplot.c_str(), std::strerror(errno));
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return std::string("gnuplot: wait: ") + std::strerror(errno);
+  std::error_code ec;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !std::filesystem::exists(tmp, ec)) {
+    std::filesystem::remove(tmp, ec);
+    return script + ": gnuplot failed (exit " +
+           std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "), no " + png_name;
+  }
+  std::filesystem::rename(tmp, final_path, ec);
+  if (ec) return final_path + ": cannot rename: " + ec.message();
+  return {};
+}
+
+}  // namespace brdf::sweep

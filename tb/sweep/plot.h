@@ -1,0 +1,25 @@
+// What the figure tools share: numbers for CSV, the output files, gnuplot.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace brdf::sweep {
+
+// A double as CSV text, %.<digits>g: the same bytes on every run. Nine
+// digits tell every figure apart; six keep the per-n tables small.
+std::string csv_number(double v, int digits = 9);
+
+// Writes every (name, contents) into dir, each through a temporary file
+// renamed when all are complete. Empty on success, else one line.
+std::string write_outputs(const std::string& dir,
+                          const std::vector<std::pair<std::string, std::string>>& files);
+
+// Runs `gnuplot -e "datadir='<dir>'; outfile='<tmp>'; plotdir='<script's
+// dir>'" <script>` and renames the PNG it wrote to <dir>/<png_name>. Empty
+// on success, else one line.
+std::string plot_png(const std::string& gnuplot, const std::string& script, const std::string& dir,
+                     const std::string& png_name);
+
+}  // namespace brdf::sweep
