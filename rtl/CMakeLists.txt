@@ -75,6 +75,21 @@ function(brdf_verilate_block target)
                              ${VERILATOR_ROOT}/include/vltstd)
   file(GLOB runtime ${VERILATOR_ROOT}/include/*.cpp)
   set_source_files_properties(${runtime} PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
+  if(BRDF_SANITIZE)
+    # Verilator's FST tracing breaks UBSan's rules, and it is not ours to fix:
+    # verilated_fst_c.cpp includes gtkwave's fstapi.c (unaligned stores,
+    # shifts of negative values), and GCC 12's null check misfires there on
+    # the runtime's thread_local context; the generated trace code reads
+    # 64-bit values from 32-bit slots. ASan still covers them.
+    set_source_files_properties(${VERILATOR_ROOT}/include/verilated_fst_c.cpp PROPERTIES
+                                COMPILE_OPTIONS "-Wno-unused-parameter;-fno-sanitize=undefined")
+    get_target_property(generated ${target} SOURCES)
+    foreach(src IN LISTS generated)
+      if(src MATCHES "__Trace")
+        set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS -fno-sanitize=alignment)
+      endif()
+    endforeach()
+  endif()
 endfunction()
 
 # Lint: every Verilator -Wall warning is an error; no waivers.

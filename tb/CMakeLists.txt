@@ -1,4 +1,5 @@
 add_subdirectory(unit)
+add_subdirectory(wave)
 add_subdirectory(prom)
 add_subdirectory(exhaustive)
 add_subdirectory(icarus)

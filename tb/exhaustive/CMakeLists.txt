@@ -1,10 +1,11 @@
 # brdf-exhaustive: all 2^28 (n, cos) codes through the Verilated RTL against
 # the golden datapath, and the tests that show it catches faults.
 add_executable(brdf-exhaustive exhaustive.cpp)
-target_link_libraries(brdf-exhaustive PRIVATE brdf_golden CLI11::CLI11 Threads::Threads)
+target_link_libraries(brdf-exhaustive PRIVATE brdf_golden brdf_wave CLI11::CLI11 Threads::Threads)
 target_compile_definitions(brdf-exhaustive PRIVATE BRDF_DEFAULT_PROM="${BRDF_ROM_DIR}/a_coeffs.hex")
 # The image is loaded through prom_backdoor.vlt at run time, not $readmemh.
-brdf_verilate_block(brdf-exhaustive NO_PROM_FILE
+# TRACE_FST for --trace; untraced it costs nothing measurable (docs/waveforms.md).
+brdf_verilate_block(brdf-exhaustive NO_PROM_FILE TRACE_FST
   SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt
 )
 
@@ -53,3 +54,27 @@ add_test(NAME exhaustive_refuses_wrong_image
 )
 set_tests_properties(exhaustive_refuses_missing_image exhaustive_refuses_short_image
                      exhaustive_refuses_wrong_image PROPERTIES FIXTURES_REQUIRED brdf_bad_images)
+
+# A failing run keeps its waveform (--trace), complete up to the mismatch
+# and readable by brdf-vcddiff: a(1) = 0.5 instead of 0 shows at cos = 2
+# LSB, output cycle 6, so the waveform holds 7 rising edges (the reset's
+# included).
+set(trace_dir ${CMAKE_CURRENT_BINARY_DIR}/trace)
+file(MAKE_DIRECTORY ${trace_dir})
+add_test(NAME exhaustive_trace_of_failing_run
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=waveform .*fault\\.fst;mismatch at n=1 cos=0x00002 \\(output cycle 6 "
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --n-range 1:1 --in-range-only
+          --fault-prom 1:13 --trace ${trace_dir}/fault.fst
+)
+set_tests_properties(exhaustive_trace_of_failing_run PROPERTIES FIXTURES_SETUP exhaustive_trace)
+add_test(NAME exhaustive_trace_readable
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=same: 127 signals equal over 7 cycles"
+          -P ${expect} -- $<TARGET_FILE:brdf-vcddiff> ${trace_dir}/fault.fst ${trace_dir}/fault.fst
+)
+set_tests_properties(exhaustive_trace_readable PROPERTIES FIXTURES_REQUIRED exhaustive_trace)
+add_test(NAME exhaustive_trace_needs_one_thread
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--trace: one waveform, one thread; expected --threads 1"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 --trace ${trace_dir}/x.fst
+)

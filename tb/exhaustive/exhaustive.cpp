@@ -9,6 +9,10 @@
 // $readmemh path is exercised by icarus_matches_verilator and the lockstep
 // testbench.
 //
+// --trace FILE writes the RTL's waveform (FST or VCD, docs/waveforms.md; one
+// thread; meant for a few n with --n-range: about 50 bytes of FST a cycle,
+// 2^18 cycles per n), that of a failing run too.
+//
 // Exit: 0 all equal, 1 a mismatch (or an image that differs from
 // prom_table()), 2 bad usage or an unreadable/malformed image.
 #include <CLI/CLI.hpp>
@@ -17,6 +21,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
@@ -29,6 +34,8 @@
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
 #include "verilated.h"
+#include "verilated_fst_c.h"
+#include "wave_io.h"
 
 namespace {
 
@@ -80,31 +87,49 @@ struct Shared {
   const std::vector<uint32_t>* image;      // the checked image, for the RTL
   const std::vector<uint32_t>* cos_codes;  // the cos_i codes driven per n
   std::optional<Fault> fault;
+  std::string fst_path;  // "": no waveform; else the one thread writes it
   std::atomic<bool> stop{false};
 };
 
+// The waveform's time base, ps: a clock of 10 ns, as in brdf-lockstep's.
+constexpr uint64_t kPeriodPs = 10000;
+
 void run_rtl(Shared& sh, Job& job) {
   VerilatedContext ctx;
-  Vbrdf_block m{&ctx, "brdf_block"};
+  ctx.traceEverOn(!sh.fst_path.empty());
+  Vbrdf_block m{&ctx, "TOP"};
   auto& mem = m.rootp->brdf_block__DOT__prom_a__DOT__mem;
   for (int a = 0; a < fmt::kPromDepth; ++a) mem[a] = (*sh.image)[a];
   if (sh.fault) mem[sh.fault->address] ^= 1u << sh.fault->bit;
+  // Closed on every way out, a mismatch's included.
+  std::unique_ptr<VerilatedFstC> fst;
+  if (!sh.fst_path.empty()) {
+    fst = std::make_unique<VerilatedFstC>();
+    m.trace(fst.get(), 99);
+    fst->open(sh.fst_path.c_str());
+  }
+  auto eval = [&](uint64_t at_ps) {
+    m.eval();
+    if (fst) fst->dump(at_ps);
+  };
 
-  // A true negative edge of rst_ni, then one clock in reset.
+  // A true negative edge of rst_ni, then one clock in reset (rising at
+  // 5 ns); cycle k >= 1 then drives its inputs at k * 10 ns + 5 ns and
+  // clocks them in 5 ns later.
   m.clk_i = 0;
   m.rst_ni = 1;
   m.in_valid_i = 0;
   m.n_i = 0;
   m.cos_i = 0;
-  m.eval();
+  eval(0);
   m.rst_ni = 0;
-  m.eval();
+  eval(kPeriodPs / 4);
   m.clk_i = 1;
-  m.eval();
+  eval(kPeriodPs / 2);
   m.clk_i = 0;
-  m.eval();
+  eval(kPeriodPs);
   m.rst_ni = 1;
-  m.eval();
+  eval(kPeriodPs * 5 / 4);
 
   // expected[k]: the outputs due kLatency cycles after the input stored at
   // k; until then the reset values (0, not valid, no range error).
@@ -130,9 +155,9 @@ void run_rtl(Shared& sh, Job& job) {
     m.n_i = n;
     m.cos_i = cos;
     m.clk_i = 0;
-    m.eval();
+    eval(cycle * kPeriodPs + kPeriodPs / 2);
     m.clk_i = 1;
-    m.eval();
+    eval((cycle + 1) * kPeriodPs);
     return true;
   };
 
@@ -228,6 +253,7 @@ int main(int argc, char** argv) {
   unsigned threads = 2;
   bool in_range_only = false;
   std::string fault_text;
+  std::string trace, trace_format;
   app.add_option("--prom", prom, "PROM image ($readmemh hex) checked and loaded into the RTL")
       ->capture_default_str();
   app.add_option("--manifest", manifest, "its JSON manifest (default: the image's .json)");
@@ -242,6 +268,11 @@ int main(int argc, char** argv) {
   app.add_option("--fault-prom", fault_text,
                  "ADDR:BIT: flip that bit of the RTL's PROM word after the image check "
                  "(shows that a corrupted word is caught)");
+  auto* trace_opt = app.add_option(
+      "--trace", trace,
+      "write the RTL's waveform to this file (off by default; one thread; use --n-range)");
+  app.add_option("--trace-format", trace_format, brdf::wave::kTraceFormatHelp)
+      ->check(CLI::IsMember({"vcd", "fst"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -252,6 +283,15 @@ int main(int argc, char** argv) {
   }
   if (threads < 1 || threads > 64)
     return usage_error("--threads: expected 1..64, got " + std::to_string(threads));
+  std::optional<brdf::wave::Format> trace_as;
+  if (*trace_opt) {
+    std::string why;
+    trace_as = brdf::wave::format_for(trace, trace_format, why);
+    if (!trace_as) return usage_error("--trace " + why);
+    if (app.count("--threads") && threads != 1)
+      return usage_error("--trace: one waveform, one thread; expected --threads 1");
+    threads = 1;
+  }
 
   uint32_t n_lo = 0, n_hi = fmt::kPromDepth - 1;
   if (!n_range.empty()) {
@@ -311,7 +351,10 @@ int main(int argc, char** argv) {
     for (uint32_t c = 0; c < kCosCodes; ++c) cos_codes.push_back(c);
   }
 
-  Shared sh{&table, &img.words, &cos_codes, fault, {}};
+  // Verilator writes FST; a .vcd is converted when the run ends.
+  std::optional<brdf::wave::TraceOutput> trace_out;
+  if (trace_as) trace_out.emplace(trace, *trace_as, brdf::wave::Format::kFst);
+  Shared sh{&table, &img.words, &cos_codes, fault, trace_out ? trace_out->writer_path() : "", {}};
   const auto parts = split(n_lo, n_hi, threads);
   std::vector<Job> jobs(parts.size());
   for (size_t i = 0; i < parts.size(); ++i) jobs[i] = Job{parts[i].first, parts[i].second, 0, {}};
@@ -328,6 +371,10 @@ int main(int argc, char** argv) {
     for (std::thread& t : pool) t.join();
   }
   const double rtl_s = seconds_since(t0);
+  if (trace_out) {
+    if (const std::string err = trace_out->finish(); !err.empty()) return usage_error(err);
+    std::printf("%s: waveform %s\n", kTool, trace.c_str());
+  }
 
   // The first mismatch in n order, if any thread found one.
   for (const Job& j : jobs) {

@@ -3,7 +3,10 @@
 //
 //   iverilog -g2012 -I rtl -Pbrdf_block_tb.PromFile='"<abs>/rom/a_coeffs.hex"' \
 //            -o tb.vvp tb/icarus/brdf_block_tb.v rtl/*.v
-//   vvp -n tb.vvp +stim=<stimulus file> +out=<output file> [+vcd=<waveform>]
+//   vvp -n tb.vvp [-fst] +stim=<stimulus file> +out=<output file> [+vcd=<waveform>]
+//
+// +vcd writes the waveform (VCD; FST with vvp's -fst), brdf_block_tb and the
+// block below it as brdf_block_tb.brdf_block.
 //
 // Stimulus line: "rst_n in_valid n cos" in hex (cos: the 18-bit SQ1.16
 // code); lines starting with '#' are comments. Output line for that cycle:
@@ -35,7 +38,7 @@ module brdf_block_tb;
 
   brdf_block #(
     .PromFile (PromFile)
-  ) dut (
+  ) brdf_block (  // named as in the other harnesses' waveforms (docs/waveforms.md)
     .clk_i       (clk),
     .rst_ni      (rst_n),
     .in_valid_i  (in_valid),

@@ -1,11 +1,13 @@
 # The flow of icarus_matches_verilator:
 #   cmake -DVECTORS=<brdf-vectors> -DIVERILOG=<iverilog> -DVVP=<vvp>
 #         -DRTL_DIR=<rtl/> -DTB=<brdf_block_tb.v> -DPROM=<abs .hex>
-#         -DWORK_DIR=<dir> [-DSEED=<n>] [-DRANDOM=<n>] -P run_icarus.cmake
+#         -DWORK_DIR=<dir> [-DSEED=<n>] [-DRANDOM=<n>]
+#         [-DTRACE=<prefix>] -P run_icarus.cmake
 # Writes a stimulus with brdf-vectors, runs it through the Verilated block
 # (checked there against the golden) and through Icarus, then requires no
 # x/z in Icarus' outputs from the first reset on, the two output files
-# identical, and no warning from Icarus.
+# identical, and no warning from Icarus. TRACE=<dir>/w writes the two
+# waveforms, <dir>/w.verilator.fst and <dir>/w.icarus.vcd (off by default).
 foreach(v VECTORS IVERILOG VVP RTL_DIR TB PROM WORK_DIR)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "run_icarus.cmake: -D${v}=... expected")
@@ -34,14 +36,20 @@ function(run what)
 endfunction()
 
 run("brdf-vectors gen" "${VECTORS}" gen --out "${stim}" --seed ${SEED} --random ${RANDOM})
-run("brdf-vectors run" "${VECTORS}" run --stim "${stim}" --out "${out_v}")
+set(trace_v)
+set(trace_i)
+if(DEFINED TRACE)
+  set(trace_v --trace "${TRACE}.verilator.fst")
+  set(trace_i "+vcd=${TRACE}.icarus.vcd")
+endif()
+run("brdf-vectors run" "${VECTORS}" run --stim "${stim}" --out "${out_v}" ${trace_v})
 
 # One module per file: every .v of rtl/ is part of the design.
 file(GLOB rtl_sources "${RTL_DIR}/*.v")
 run("iverilog" "${IVERILOG}" -g2012 -Wall -I "${RTL_DIR}" "-Pbrdf_block_tb.PromFile=\"${PROM}\""
     -o "${vvp_file}" "${TB}" ${rtl_sources})
 set(iverilog_output "${run_output}")
-run("vvp" "${VVP}" -n "${vvp_file}" "+stim=${stim}" "+out=${out_i}")
+run("vvp" "${VVP}" -n "${vvp_file}" "+stim=${stim}" "+out=${out_i}" ${trace_i})
 set(vvp_output "${run_output}")
 
 file(STRINGS "${stim}" stim_lines REGEX "^[^#]")

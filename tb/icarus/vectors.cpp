@@ -4,12 +4,13 @@
 //   brdf-vectors gen --out stim.txt [--seed S] [--random N]
 //       directed hard cases, seeded random cases with bubbles, and resets
 //       mid-stream, one line per cycle: "rst_n in_valid n cos" in hex.
-//   brdf-vectors run --stim stim.txt --out out.txt [--trace wave.fst]
+//   brdf-vectors run --stim stim.txt --out out.txt [--trace wave.fst|wave.vcd]
 //       drives them into the Verilated block (PromFile: the committed image)
 //       and writes, per cycle, "out_valid spec range_err" in hex, sampled
 //       as brdf_block_tb.v does; every line is also checked against the
-//       golden datapath with a reset-aware delay line. --trace writes an
-//       FST waveform (off by default).
+//       golden datapath with a reset-aware delay line. --trace writes a
+//       waveform (off by default; FST or VCD by the name or --trace-format),
+//       that of a failing run too.
 //
 // Exit: 0 done, 1 the Verilated output differs from the golden (or the
 // image from prom_table()), 2 bad usage or input.
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -30,6 +32,7 @@
 #include "brdf/prom_image.h"
 #include "verilated.h"
 #include "verilated_fst_c.h"
+#include "wave_io.h"
 
 namespace {
 
@@ -192,7 +195,14 @@ bool read_stim(const std::string& path, std::vector<Cycle>& out, std::string& er
   return true;
 }
 
-int run(const std::string& stim_path, const std::string& out_path, const std::string& trace_path) {
+int run(const std::string& stim_path, const std::string& out_path, const std::string& trace_path,
+        const std::string& trace_format) {
+  std::optional<brdf::wave::Format> trace_as;
+  if (!trace_path.empty()) {
+    std::string why;
+    trace_as = brdf::wave::format_for(trace_path, trace_format, why);
+    if (!trace_as) return fail(2, "--trace " + why);
+  }
   const std::string prom = BRDF_VERILATED_PROM_FILE;
   // Verilator reads a missing image as zeros with only a warning: check it.
   const brdf::LoadedProm img = brdf::load_checked_prom(prom);
@@ -207,16 +217,26 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
   VerilatedContext ctx;
   ctx.traceEverOn(!trace_path.empty());
   Vbrdf_block m{&ctx, "TOP"};
-  // The waveform goes to a temporary name, renamed when complete.
-  const std::string trace_tmp = trace_path + ".tmp";
+  // The waveform goes to a temporary name (FST, Verilator's format), then is
+  // converted if need be and renamed: on success and on a mismatch alike.
+  std::optional<brdf::wave::TraceOutput> trace_out;
   std::unique_ptr<VerilatedFstC> fst;
-  if (!trace_path.empty()) {
+  if (trace_as) {
+    trace_out.emplace(trace_path, *trace_as, brdf::wave::Format::kFst);
     fst = std::make_unique<VerilatedFstC>();
     m.trace(fst.get(), 99);
-    fst->open(trace_tmp.c_str());
+    fst->open(trace_out->writer_path().c_str());
     if (!fst->isOpen()) return fail(2, trace_path + ": cannot create");
   }
-  uint64_t time = 0;  // 10 units a cycle: inputs at 0, rising edge at 5
+  auto close_trace = [&]() -> std::string {
+    if (!fst) return {};
+    fst->close();
+    fst.reset();
+    return trace_out->finish();
+  };
+  // 10 ns a cycle, as brdf-lockstep's: inputs at 0, rising edge at 5 ns.
+  constexpr uint64_t kPeriodPs = 10000;
+  uint64_t time = 0;
   auto eval = [&](uint64_t t) {
     m.eval();
     if (fst) fst->dump(t);
@@ -237,7 +257,7 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
     m.n_i = c.n;
     m.cos_i = c.cos;
     m.clk_i = 0;
-    time += 10;
+    time += kPeriodPs;
     eval(time);
     const Outputs got{m.out_valid_o != 0, m.spec_o, m.range_err_o != 0};
     text += format_outputs(got);
@@ -248,7 +268,7 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
       std::string w = format_outputs(want), g = format_outputs(got);
       w.pop_back();
       g.pop_back();
-      if (fst) fst->close();
+      if (const std::string err = close_trace(); !err.empty()) return fail(2, err);
       return fail(1, stim_path + ": cycle " + std::to_string(i) + " (n=" + std::to_string(c.n) +
                          "): Verilated outputs '" + g + "', golden '" + w + "'");
     }
@@ -257,14 +277,10 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
       pipe.push_back(Outputs{c.in_valid, fixed::spec(table[c.n], c.cos), fixed::range_error(c.n)});
     }
     m.clk_i = 1;
-    eval(time + 5);
+    eval(time + kPeriodPs / 2);
   }
   m.final();
-  if (fst) {
-    fst->close();
-    if (std::rename(trace_tmp.c_str(), trace_path.c_str()) != 0)
-      return fail(2, trace_path + ": cannot rename " + trace_tmp + " into place");
-  }
+  if (const std::string err = close_trace(); !err.empty()) return fail(2, err);
   if (const std::string err = brdf::write_files_atomically({{out_path, text}}); !err.empty())
     return fail(2, err);
   std::printf("%s: %zu cycles through the Verilated block, equal to the golden, to %s\n", kTool,
@@ -289,12 +305,14 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100000000));
 
-  std::string stim, run_out, trace;
+  std::string stim, run_out, trace, trace_format;
   CLI::App* r = app.add_subcommand("run", "run stimuli through the Verilated block (" +
                                               std::string(BRDF_VERILATED_PROM_FILE) + ")");
   r->add_option("--stim", stim, "stimulus file")->required();
   r->add_option("--out", run_out, "output file")->required();
-  r->add_option("--trace", trace, "FST waveform file (off by default)");
+  r->add_option("--trace", trace, "waveform file, .fst or .vcd (off by default)");
+  r->add_option("--trace-format", trace_format, brdf::wave::kTraceFormatHelp)
+      ->check(CLI::IsMember({"vcd", "fst"}));
 
   try {
     app.parse(argc, argv);
@@ -305,5 +323,5 @@ int main(int argc, char** argv) {
     return fail(2, e.what());
   }
   if (g->parsed()) return gen(gen_out, seed, random_count);
-  return run(stim, run_out, trace);
+  return run(stim, run_out, trace, trace_format);
 }

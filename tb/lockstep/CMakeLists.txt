@@ -2,17 +2,10 @@
 # on one clock, compared every cycle.
 add_executable(brdf-lockstep lockstep.cpp stimulus.cpp rtl_block.cpp)
 target_compile_definitions(brdf-lockstep PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(brdf-lockstep PRIVATE brdf_sc brdf_golden CLI11::CLI11 PkgConfig::SYSTEMC)
-brdf_verilate_block(brdf-lockstep NO_PROM_FILE
+target_link_libraries(brdf-lockstep PRIVATE brdf_sc brdf_golden brdf_wave CLI11::CLI11
+                      PkgConfig::SYSTEMC)
+brdf_verilate_block(brdf-lockstep NO_PROM_FILE TRACE_FST
   SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt)
-# Verilator's headers and generated sources: their warnings are not ours.
-target_include_directories(brdf-lockstep SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
-get_target_property(lockstep_sources brdf-lockstep SOURCES)
-foreach(src IN LISTS lockstep_sources)
-  if(IS_ABSOLUTE "${src}" AND NOT src MATCHES "^${CMAKE_CURRENT_SOURCE_DIR}/")
-    set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
-  endif()
-endforeach()
 
 # Each run elaborates SystemC once: one process per test.
 set(lockstep $<TARGET_FILE:brdf-lockstep>)
@@ -76,3 +69,11 @@ lockstep_test(lockstep_bad_image 2 "short\\.hex: 1023 lines; expected exactly 10
 set_tests_properties(lockstep_bad_image PROPERTIES FIXTURES_REQUIRED lockstep_bad_images)
 lockstep_test(lockstep_bad_fault 2 "--fault rtl:prom:1024:0: ADDR: expected 0\\.\\.1023"
   -DEXPECT_STDERR_LINES=1 ${script} --fault rtl:prom:1024:0)
+# Waveforms (tb/wave tests them): a name that says no format, a model not
+# simulated.
+lockstep_test(lockstep_bad_trace_type 2 "--trace-rtl wave\\.txt: unknown waveform type"
+  -DEXPECT_STDERR_LINES=1 ${script} --stimulus wave --trace-rtl wave.txt)
+lockstep_test(lockstep_bad_trace_model 2 "--trace-sc: model sc is not in --models rtl"
+  -DEXPECT_STDERR_LINES=1 ${script} --stimulus wave --models rtl --trace-sc wave.vcd)
+lockstep_test(lockstep_bad_trace_dir 2 "--trace-sc /nonexistent/w\\.vcd: cannot create"
+  -DEXPECT_STDERR_LINES=1 ${script} --stimulus wave --trace-sc /nonexistent/w.vcd)

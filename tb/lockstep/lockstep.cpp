@@ -8,7 +8,11 @@
 // on every cycle, bubbles and resets included (data registers load every
 // cycle, so their values are defined throughout). The first mismatch is
 // printed with its cycle and stimulus, and the run exits 1.
+//
+// --trace-rtl / --trace-sc write each model's waveform (docs/waveforms.md);
+// a failing run writes them too, complete up to the cycle that failed.
 #include <sys/wait.h>
+#include <sysc/tracing/sc_tracing_ids.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -31,6 +35,7 @@
 #include "golden_model.h"
 #include "rtl_block.h"
 #include "stimulus.h"
+#include "wave_io.h"
 
 #ifndef BRDF_ROM_DIR
 #error "BRDF_ROM_DIR: the directory of the committed PROM images, set by CMake"
@@ -170,6 +175,9 @@ class Bench : public sc_core::sc_module {
     SC_METHOD(check);
     sensitive << clk.negedge_event();
     dont_initialize();
+    SC_METHOD(stop);
+    sensitive << stop_event_;
+    dont_initialize();
   }
 
   template <typename Block>
@@ -220,11 +228,16 @@ class Bench : public sc_core::sc_module {
     if (!ok) {
       report(p, got);
       status_ = 1;
-      sc_core::sc_stop();
+      stop_event_.notify(sc_core::sc_time(1, sc_core::SC_PS));
       return;
     }
-    if (cycle_++ == last_cycle_) sc_core::sc_stop();
+    if (cycle_++ == last_cycle_) stop_event_.notify(sc_core::sc_time(1, sc_core::SC_PS));
   }
+
+  // A moment after the last check, so that its time step (the falling edge,
+  // the inputs it drove) is complete in the waveforms: SystemC traces a time
+  // step only once it is over.
+  void stop() { sc_core::sc_stop(); }
 
   Outputs see(const Probe& probe) const {
     Outputs o{probe.sig->out_valid.read(), static_cast<uint32_t>(probe.sig->spec.read()),
@@ -260,6 +273,7 @@ class Bench : public sc_core::sc_module {
   Stimulus stimulus_;
   GoldenModel golden_;
   int64_t last_cycle_;
+  sc_core::sc_event stop_event_;
   std::vector<std::unique_ptr<ModelSignals>> signals_;
   std::vector<Probe> probes_;
   int64_t drive_cycle_ = 0;
@@ -279,6 +293,7 @@ struct Options {
   std::string models = "both";
   bool bench = false;
   std::vector<std::string> faults;
+  std::string trace_rtl, trace_sc, trace_format;
 };
 
 struct RunResult {
@@ -289,10 +304,18 @@ struct RunResult {
   double seconds = 0;
 };
 
-// One elaboration and simulation (SystemC allows one per process).
+// A waveform to write: where, and in which format.
+struct TraceRequest {
+  std::string path;
+  wave::Format format;
+};
+
+// One elaboration and simulation (SystemC allows one per process). A
+// waveform that cannot be written leaves its reason in trace_error.
 RunResult simulate(const Options& opt, const LoadedProm& image, const std::vector<Fault>& faults,
                    bool with_sc, bool with_rtl, std::vector<Inputs> directed,
-                   uint64_t random_cycles) {
+                   uint64_t random_cycles, const std::optional<TraceRequest>& rtl_trace,
+                   const std::optional<TraceRequest>& sc_trace, std::string& trace_error) {
   const std::vector<uint32_t> table = prom_table(image.format);
   const int reset_period =
       opt.stimulus == "resets" ? RandomStimulus::kOftenPeriodLog2 : RandomStimulus::kRarePeriodLog2;
@@ -312,20 +335,44 @@ RunResult simulate(const Options& opt, const LoadedProm& image, const std::vecto
     return copy;
   };
 
+  // Verilator writes FST, SystemC VCD; TraceOutput converts when asked for
+  // the other.
+  std::unique_ptr<wave::TraceOutput> rtl_out, sc_out;
+  if (with_rtl && rtl_trace)
+    rtl_out =
+        std::make_unique<wave::TraceOutput>(rtl_trace->path, rtl_trace->format, wave::Format::kFst);
+  if (with_sc && sc_trace)
+    sc_out =
+        std::make_unique<wave::TraceOutput>(sc_trace->path, sc_trace->format, wave::Format::kVcd);
+
   std::unique_ptr<sc::BrdfBlock> sc_model;
   std::unique_ptr<RtlBlock> rtl_model;
+  sc_core::sc_trace_file* sc_file = nullptr;
   if (with_sc) {
     sc_model = std::make_unique<sc::BrdfBlock>("sc", image_of(Model::kSc));
     bench.attach(*sc_model, Model::kSc, faults_of(Model::kSc, false));
+    if (sc_out) {
+      sc_file = sc_core::sc_create_vcd_trace_file(sc_out->writer_stem().c_str());
+      sc_file->set_time_unit(1, sc_core::SC_PS);
+      sc_model->trace(sc_file, "brdf_block");
+    }
   }
   if (with_rtl) {
-    rtl_model = std::make_unique<RtlBlock>("rtl", image_of(Model::kRtl).words);
+    rtl_model = std::make_unique<RtlBlock>("rtl", image_of(Model::kRtl).words,
+                                           rtl_out ? rtl_out->writer_path() : "");
     bench.attach(*rtl_model, Model::kRtl, faults_of(Model::kRtl, false));
   }
 
   const auto t0 = std::chrono::steady_clock::now();
   sc_core::sc_start();
   const auto t1 = std::chrono::steady_clock::now();
+
+  // Closed and put in place whatever the outcome: the waveform of a failing
+  // run is the one wanted most.
+  if (rtl_model) rtl_model->close_trace();
+  if (rtl_out) trace_error = rtl_out->finish();
+  if (sc_file) sc_core::sc_close_vcd_trace_file(sc_file);
+  if (sc_out && trace_error.empty()) trace_error = sc_out->finish();
   return RunResult{bench.status(), bench.cycles(), bench.vectors(), bench.reset_cycles(),
                    std::chrono::duration<double>(t1 - t0).count()};
 }
@@ -344,9 +391,10 @@ int run(int argc, char** argv) {
       "reference, compared on every clock cycle. Exit 0: all agree; 1: a mismatch (printed); "
       "2: bad input."};
   app.add_option("--stimulus", opt.stimulus,
-                 "directed (hard cases, bubbles, resets), random (--cycles of them), resets "
-                 "(random with a reset about every 16 cycles) or all (directed, then random)")
-      ->check(CLI::IsMember({"directed", "random", "resets", "all"}))
+                 "directed (hard cases, bubbles, resets), wave (a shorter directed set, the "
+                 "waveform regression's), random (--cycles of them), resets (random with a "
+                 "reset about every 16 cycles) or all (directed, then random)")
+      ->check(CLI::IsMember({"directed", "wave", "random", "resets", "all"}))
       ->capture_default_str();
   app.add_option("--seed", opt.seed, "seed of the random stimulus (default: drawn and printed)")
       ->each([&](const std::string&) { opt.seed_given = true; });
@@ -363,6 +411,12 @@ int run(int argc, char** argv) {
                "also run the floor (clock, stimulus and checker, no models) in a child process "
                "first and print the ratio");
   app.add_option("--fault", opt.faults, kFaultHelp);
+  app.add_option("--trace-rtl", opt.trace_rtl,
+                 "write the RTL's waveform to this file (off by default)");
+  app.add_option("--trace-sc", opt.trace_sc,
+                 "write the SystemC model's waveform to this file (off by default)");
+  app.add_option("--trace-format", opt.trace_format, wave::kTraceFormatHelp)
+      ->check(CLI::IsMember({"vcd", "fst"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -408,12 +462,41 @@ int run(int argc, char** argv) {
     }
     faults.push_back(f);
   }
+  std::optional<TraceRequest> traces[2];  // rtl, sc
+  for (int i = 0; i < 2; ++i) {
+    const std::string& path = i == 0 ? opt.trace_rtl : opt.trace_sc;
+    if (path.empty()) continue;
+    const char* option = i == 0 ? "--trace-rtl" : "--trace-sc";
+    if (!(i == 0 ? with_rtl : with_sc)) {
+      std::fprintf(stderr, "%s: %s: model %s is not in --models %s\n", kProg, option,
+                   i == 0 ? "rtl" : "sc", opt.models.c_str());
+      return 2;
+    }
+    std::string why;
+    const auto format = wave::format_for(path, opt.trace_format, why);
+    if (!format) {
+      std::fprintf(stderr, "%s: %s %s\n", kProg, option, why.c_str());
+      return 2;
+    }
+    // Fail now rather than after the simulation.
+    if (FILE* f = std::fopen((path + ".tmp").c_str(), "w")) {
+      std::fclose(f);
+      std::remove((path + ".tmp").c_str());
+    } else {
+      std::fprintf(stderr, "%s: %s %s: cannot create\n", kProg, option, path.c_str());
+      return 2;
+    }
+    traces[i] = TraceRequest{path, *format};
+  }
   if (!opt.seed_given) opt.seed = std::random_device{}();
 
   std::vector<Inputs> directed;
   if (opt.stimulus == "directed" || opt.stimulus == "all")
     directed = directed_vectors(prom_table(image.format), image.format.frac_bits);
-  const uint64_t random_cycles = opt.stimulus == "directed" ? 0 : opt.cycles;
+  if (opt.stimulus == "wave")
+    directed = wave_vectors(prom_table(image.format), image.format.frac_bits);
+  const uint64_t random_cycles =
+      opt.stimulus == "directed" || opt.stimulus == "wave" ? 0 : opt.cycles;
   std::printf("%s: stimulus %s (%zu directed + %" PRIu64 " random cycles), seed %" PRIu64
               ", models %s, prom %s\n",
               kProg, opt.stimulus.c_str(), directed.size(), random_cycles, opt.seed,
@@ -435,7 +518,9 @@ int run(int argc, char** argv) {
     }
     if (pid == 0) {
       close(fds[0]);
-      const RunResult r = simulate(opt, image, {}, false, false, directed, random_cycles);
+      std::string ignored;
+      const RunResult r =
+          simulate(opt, image, {}, false, false, directed, random_cycles, {}, {}, ignored);
       const bool sent = write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
       _exit(sent ? 0 : 2);
     }
@@ -452,7 +537,9 @@ int run(int argc, char** argv) {
     floor = r;
   }
 
-  const RunResult r = simulate(opt, image, faults, with_sc, with_rtl, directed, random_cycles);
+  std::string trace_error;
+  const RunResult r = simulate(opt, image, faults, with_sc, with_rtl, directed, random_cycles,
+                               traces[0], traces[1], trace_error);
   if (floor) print_run("floor (clock, stimulus, checker, no models)", *floor);
   print_run(("lockstep (" + std::string(with_sc && with_rtl ? "sc, rtl" : opt.models) + ", golden)")
                 .c_str(),
@@ -461,6 +548,13 @@ int run(int argc, char** argv) {
     std::printf("ratio: the lockstep runs at %.2f of the floor's cycles/s\n",
                 floor->seconds / r.seconds * static_cast<double>(r.cycles) /
                     static_cast<double>(floor->cycles));
+  if (!trace_error.empty()) {
+    std::fprintf(stderr, "%s: %s\n", kProg, trace_error.c_str());
+    return 2;
+  }
+  for (int i = 0; i < 2; ++i)
+    if (traces[i])
+      std::printf("waveform of %s: %s\n", i == 0 ? "rtl" : "sc", traces[i]->path.c_str());
   return r.status;
 }
 
@@ -470,6 +564,9 @@ int run(int argc, char** argv) {
 int sc_main(int argc, char** argv) {
   // No note on sc_stop(): a mismatch has its own report.
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO,
+                                          sc_core::SC_DO_NOTHING);
+  // Nor on the waveform's time unit, which is always 1 ps.
+  sc_core::sc_report_handler::set_actions(sc_core::SC_ID_TRACING_TIMESCALE_UNIT_, sc_core::SC_INFO,
                                           sc_core::SC_DO_NOTHING);
   try {
     return brdf::lockstep::run(argc, argv);

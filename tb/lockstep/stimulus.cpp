@@ -1,6 +1,7 @@
 #include "stimulus.h"
 
 #include <algorithm>
+#include <initializer_list>
 
 namespace brdf::lockstep {
 
@@ -29,19 +30,47 @@ std::vector<int32_t> directed_cos_codes(uint32_t a_word, int a_frac) {
   return codes;
 }
 
-std::vector<Inputs> directed_vectors(const std::vector<uint32_t>& prom_words, int a_frac) {
+namespace {
+
+std::vector<Inputs> hard_cases(const std::vector<uint32_t>& prom_words, int a_frac,
+                               std::initializer_list<uint32_t> ns) {
   std::vector<Inputs> list;
-  for (uint32_t n : {1u, 2u, 3u, 500u, 1000u, 0u, 1001u, 1023u})
+  for (uint32_t n : ns)
     for (int32_t code : directed_cos_codes(prom_words[n], a_frac))
       list.push_back(Inputs{true, true, n, cos_bits(code)});
+  return list;
+}
 
+// Bubbles: in_valid low on two of every five cycles, inputs still changing.
+Inputs with_bubbles(Inputs v, size_t i) {
+  v.valid = i % 5 != 1 && i % 5 != 3;
+  return v;
+}
+
+}  // namespace
+
+std::vector<Inputs> wave_vectors(const std::vector<uint32_t>& prom_words, int a_frac) {
+  const std::vector<Inputs> list = hard_cases(prom_words, a_frac, {1u, 2u, 1000u, 1001u});
   std::vector<Inputs> out = list;
-  // Bubbles: in_valid low on two of every five cycles, inputs still changing.
   for (size_t i = 0; i < list.size(); ++i) {
-    Inputs v = list[i];
-    v.valid = i % 5 != 1 && i % 5 != 3;
-    out.push_back(v);
+    // Resets as in directed_vectors(), inputs busy while reset is low.
+    if (i == 9 || i == 18) {
+      for (int k = 0; k < (i == 9 ? 1 : 3); ++k) {
+        Inputs r = list[list.size() - 1 - i - static_cast<size_t>(k)];
+        r.rst_n = false;
+        out.push_back(r);
+      }
+    }
+    out.push_back(with_bubbles(list[i], i));
   }
+  return out;
+}
+
+std::vector<Inputs> directed_vectors(const std::vector<uint32_t>& prom_words, int a_frac) {
+  const std::vector<Inputs> list =
+      hard_cases(prom_words, a_frac, {1u, 2u, 3u, 500u, 1000u, 0u, 1001u, 1023u});
+  std::vector<Inputs> out = list;
+  for (size_t i = 0; i < list.size(); ++i) out.push_back(with_bubbles(list[i], i));
   // Resets in the middle of a full pipeline: 1 cycle after 9 vectors, 3
   // cycles (fewer than kLatency, so partly refilled stages are seen) after
   // 9 more; the inputs keep changing while reset is low.

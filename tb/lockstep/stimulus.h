@@ -18,6 +18,11 @@ namespace brdf::lockstep {
 // and 3 cycles in the middle of the stream.
 std::vector<Inputs> directed_vectors(const std::vector<uint32_t>& prom_words, int a_frac);
 
+// The short set of the waveform regression (tb/wave/golden/): n = 1, 2, 1000
+// and the out-of-range 1001, each with directed_cos_codes(), once back to
+// back and once with bubbles, a 1-cycle and a 3-cycle reset.
+std::vector<Inputs> wave_vectors(const std::vector<uint32_t>& prom_words, int a_frac);
+
 // cos codes (signed, SQ1.16) of the directed set for one n.
 std::vector<int32_t> directed_cos_codes(uint32_t a_word, int a_frac);
 

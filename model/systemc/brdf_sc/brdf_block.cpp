@@ -1,6 +1,7 @@
 #include "brdf_sc/brdf_block.h"
 
 #include <stdexcept>
+#include <vector>
 
 namespace brdf::sc {
 
@@ -52,6 +53,7 @@ void BrdfBlock::step() {
   if (!rst_n.read()) {
     reset();
     write_outputs();
+    if (traced_) update_traced();
     return;
   }
   // Every comb() reads only register outputs (the _q of its sources), so the
@@ -80,6 +82,7 @@ void BrdfBlock::step() {
   mul2_.tick();
   clamp_.tick();
   write_outputs();
+  if (traced_) update_traced();
 }
 
 void BrdfBlock::reset() {
@@ -116,6 +119,92 @@ StageValues BrdfBlock::stages() const {
   s.add2 = add2_.eval(mul2_.q(), rg2_copy_.q(1));
   s.spec = clamp_.q();
   return s;
+}
+
+void BrdfBlock::update_traced() {
+  const StageValues v = stages();
+  Traced& t = *traced_;
+  t.n_q = v.rg1;
+  t.c_q = v.rg2[0];
+  t.a_q = v.prom_a;
+  t.data_d = prom_.word(v.rg1);
+  t.sq_q = v.mul1;
+  t.sq_d = Mul1::eval(v.rg2[0]);
+  t.c_q2 = v.rg2[1];
+  t.diff = v.add1;
+  t.prod_q = v.mul2;
+  t.prod_d = mul2_.eval(v.prom_a, v.add1);
+  t.c_q3 = v.rg2[2];
+  t.sum = v.add2;
+  t.spec_q = v.spec;
+  t.spec_d = clamp_.eval(v.add2);
+  for (int i = 0; i < fmt::kLatency; ++i) {
+    t.valid[i] = v.valid[i];
+    t.range_err[i] = v.range[i];
+  }
+}
+
+void BrdfBlock::trace(sc_core::sc_trace_file* tf, const std::string& scope) {
+  if (!traced_) traced_ = std::make_unique<Traced>();
+  update_traced();
+  const Traced& t = *traced_;
+  const int a_bits = prom_.format().word_bits;
+  const int prod_bits = fmt::kProdBits(a_bits);
+  const std::string s = scope + ".";
+
+  // Ports, under the RTL's port names, in the block and in the parts that
+  // see them.
+  for (const std::string& where : {s, s + "rg1.", s + "rg2.", s + "prom_a."}) {
+    sc_core::sc_trace(tf, clk, where + "clk_i");
+    sc_core::sc_trace(tf, rst_n, where + "rst_ni");
+  }
+  sc_core::sc_trace(tf, in_valid, s + "in_valid_i");
+  for (const std::string& name : {s + "n_i", s + "rg1.n_i"}) sc_core::sc_trace(tf, n, name);
+  for (const std::string& name : {s + "cos_i", s + "rg2.cos_i"}) sc_core::sc_trace(tf, cos, name);
+  sc_core::sc_trace(tf, out_valid, s + "out_valid_o");
+  sc_core::sc_trace(tf, spec, s + "spec_o");
+  sc_core::sc_trace(tf, range_err, s + "range_err_o");
+
+  // A value under each of its names: the wire in the block and the ports of
+  // the parts it connects.
+  auto u32 = [&](const uint32_t& v, int bits, const std::vector<std::string>& names) {
+    for (const std::string& name : names) sc_core::sc_trace(tf, v, s + name, bits);
+  };
+  auto u64 = [&](const uint64_t& v, int bits, const std::vector<std::string>& names) {
+    for (const std::string& name : names) sc_core::sc_trace(tf, v, s + name, bits);
+  };
+  auto i64 = [&](const int64_t& v, int bits, const std::vector<std::string>& names) {
+    for (const std::string& name : names) sc_core::sc_trace(tf, v, s + name, bits);
+  };
+  auto flag = [&](const bool& v, const std::vector<std::string>& names) {
+    for (const std::string& name : names) sc_core::sc_trace(tf, v, s + name);
+  };
+  // Stage 1.
+  u32(t.n_q, fmt::kNBits, {"n_q", "rg1.n_o", "rg1.n_q", "prom_a.addr_i"});
+  flag(t.range_err[0], {"range_err_q1", "rg1.range_err_o", "rg1.range_err_q"});
+  u32(t.c_q, fmt::kRg2Bits, {"c_q", "rg2.c_o", "rg2.c_q", "mul1.c_i"});
+  flag(t.valid[0], {"valid_q1"});
+  // Stage 2.
+  u32(t.a_q, a_bits, {"a_q", "prom_a.data_o", "prom_a.data_q", "mul2.a_i"});
+  u32(t.data_d, a_bits, {"prom_a.data_d"});
+  u64(t.sq_d, fmt::kSqBits, {"sq_d", "mul1.sq_o"});
+  u64(t.sq_q, fmt::kSqBits, {"sq_q", "add1.sq_i"});
+  u32(t.c_q2, fmt::kRg2Bits, {"c_q2", "add1.c_i"});
+  flag(t.valid[1], {"valid_q2"});
+  flag(t.range_err[1], {"range_err_q2"});
+  // Stage 3.
+  i64(t.diff, fmt::kDiffBits, {"diff", "add1.diff_o", "mul2.diff_i"});
+  i64(t.prod_d, prod_bits, {"prod_d", "mul2.prod_o"});
+  i64(t.prod_q, prod_bits, {"prod_q", "add2.prod_i"});
+  u32(t.c_q3, fmt::kRg2Bits, {"c_q3", "add2.c_i"});
+  flag(t.valid[2], {"valid_q3"});
+  flag(t.range_err[2], {"range_err_q3"});
+  // Stage 4.
+  i64(t.sum, prod_bits, {"sum", "add2.sum_o", "spec.sum_i"});
+  u32(t.spec_d, fmt::kOutBits, {"spec_d", "spec.spec_o"});
+  u32(t.spec_q, fmt::kOutBits, {"spec_q"});
+  flag(t.valid[3], {"valid_q4"});
+  flag(t.range_err[3], {"range_err_q4"});
 }
 
 }  // namespace brdf::sc

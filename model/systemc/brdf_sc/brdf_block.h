@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <systemc>
 
@@ -49,10 +50,29 @@ class BrdfBlock : public sc_core::sc_module {
 
   StageValues stages() const;
 
+  // Adds the block to a waveform: its ports and stage values under `scope`,
+  // with the names and widths of the RTL (brdf_block.v and its parts), so
+  // that both models' waveforms show the same signals in the same place
+  // (docs/waveforms.md). Call during elaboration, before sc_start; from then
+  // on every clock edge and reset also updates the traced copies. Untraced,
+  // the model does no extra work.
+  void trace(sc_core::sc_trace_file* tf, const std::string& scope = "brdf_block");
+
  private:
+  // The RTL's named wires and registers (and the combinational values of its
+  // parts) as plain variables that sc_trace reads at the end of each time step.
+  struct Traced {
+    uint32_t n_q = 0, c_q = 0, a_q = 0, data_d = 0, c_q2 = 0, c_q3 = 0, spec_d = 0, spec_q = 0;
+    uint64_t sq_d = 0, sq_q = 0;
+    int64_t diff = 0, prod_d = 0, prod_q = 0, sum = 0;
+    bool valid[fmt::kLatency] = {};
+    bool range_err[fmt::kLatency] = {};
+  };
+
   void step();
   void reset();
   void write_outputs();
+  void update_traced();
 
   Rg1 rg1_;
   Rg2 rg2_;
@@ -65,6 +85,7 @@ class BrdfBlock : public sc_core::sc_module {
   Delay<bool, fmt::kLatency> valid_;
   Delay<bool, fmt::kLatency - 1> range_;  // RG1's flag after stages 2 .. kLatency
   Delay<uint32_t, 2> rg2_copy_;           // RG2 after stages 2 and 3
+  std::unique_ptr<Traced> traced_;        // null: not traced
 };
 
 }  // namespace brdf::sc

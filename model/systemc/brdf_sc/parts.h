@@ -7,7 +7,8 @@
 // A register part has comb(inputs), which computes its next value from the
 // current register outputs of its sources, tick(), which loads it (every
 // cycle, valid or not, as the RTL), and reset(), which clears it to 0.
-// Combinational parts (Add1, Add2) have only eval(). The arithmetic of each
+// Combinational parts (Add1, Add2) have only eval(); the others' eval()
+// gives the combinational value their register would load (for waveforms). The arithmetic of each
 // part is the one function of brdf/fixed.h for that part; what this model adds
 // is the structure: which register holds what, at which width, when.
 #pragma once
@@ -82,7 +83,8 @@ class Rg2 : public sc_core::sc_module {
 class Prom : public sc_core::sc_module {
  public:
   Prom(const sc_core::sc_module_name& name, const LoadedProm& image);
-  void comb(uint32_t address) { a_d_ = words_[address & (fmt::kPromDepth - 1)]; }
+  uint32_t word(uint32_t address) const { return words_[address & (fmt::kPromDepth - 1)]; }
+  void comb(uint32_t address) { a_d_ = word(address); }
   void tick() { a_q_ = a_d_; }
   void reset() { a_d_ = a_q_ = 0; }
   uint32_t q() const { return a_q_; }
@@ -98,7 +100,8 @@ class Prom : public sc_core::sc_module {
 class Mul1 : public sc_core::sc_module {
  public:
   explicit Mul1(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
-  void comb(uint32_t c) { sq_d_ = wrap_unsigned(fixed::mul1(c), fmt::kSqBits); }
+  static uint64_t eval(uint32_t c) { return wrap_unsigned(fixed::mul1(c), fmt::kSqBits); }
+  void comb(uint32_t c) { sq_d_ = eval(c); }
   void tick() { sq_q_ = sq_d_; }
   void reset() { sq_d_ = sq_q_ = 0; }
   uint64_t q() const { return sq_q_; }
@@ -121,7 +124,10 @@ class Mul2 : public sc_core::sc_module {
  public:
   Mul2(const sc_core::sc_module_name& name, int a_word_bits)
       : sc_core::sc_module(name), prod_bits_(fmt::kProdBits(a_word_bits)) {}
-  void comb(uint32_t a, int64_t diff) { prod_d_ = wrap_signed(fixed::mul2(a, diff), prod_bits_); }
+  int64_t eval(uint32_t a, int64_t diff) const {
+    return wrap_signed(fixed::mul2(a, diff), prod_bits_);
+  }
+  void comb(uint32_t a, int64_t diff) { prod_d_ = eval(a, diff); }
   void tick() { prod_q_ = prod_d_; }
   void reset() { prod_d_ = prod_q_ = 0; }
   int64_t q() const { return prod_q_; }
@@ -149,9 +155,10 @@ class Clamp : public sc_core::sc_module {
  public:
   Clamp(const sc_core::sc_module_name& name, int a_frac)
       : sc_core::sc_module(name), a_frac_(a_frac) {}
-  void comb(int64_t sum) {
-    spec_d_ = static_cast<uint32_t>(wrap_unsigned(fixed::clamp_out(sum, a_frac_), fmt::kOutBits));
+  uint32_t eval(int64_t sum) const {
+    return static_cast<uint32_t>(wrap_unsigned(fixed::clamp_out(sum, a_frac_), fmt::kOutBits));
   }
+  void comb(int64_t sum) { spec_d_ = eval(sum); }
   void tick() { spec_q_ = spec_d_; }
   void reset() { spec_d_ = spec_q_ = 0; }
   uint32_t q() const { return spec_q_; }

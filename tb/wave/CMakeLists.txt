@@ -1,0 +1,147 @@
+# Waveforms: the VCD reader/writer and comparator (brdf-vcddiff), the
+# helpers every harness uses to write VCD or FST, and the waveform regression
+# against the goldens in golden/ (docs/waveforms.md).
+find_program(BRDF_FST2VCD fst2vcd REQUIRED)
+find_program(BRDF_VCD2FST vcd2fst REQUIRED)
+
+add_library(brdf_wave vcd.cpp compare.cpp wave_io.cpp)
+target_include_directories(brdf_wave PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(brdf_wave PRIVATE BRDF_FST2VCD="${BRDF_FST2VCD}"
+                                             BRDF_VCD2FST="${BRDF_VCD2FST}")
+
+add_executable(brdf-vcddiff vcddiff.cpp)
+target_link_libraries(brdf-vcddiff PRIVATE brdf_wave CLI11::CLI11)
+
+# Deliberate edits of a waveform, for the tests below.
+add_executable(brdf-vcdedit vcdedit.cpp)
+target_link_libraries(brdf-vcdedit PRIVATE brdf_wave brdf_golden CLI11::CLI11)
+
+add_executable(brdf_wave_tests test/vcd_test.cpp)
+target_link_libraries(brdf_wave_tests PRIVATE brdf_wave Catch2::Catch2WithMain)
+catch_discover_tests(brdf_wave_tests TEST_PREFIX "wave.")
+
+# ---------------------------------------------------------------- regression
+# brdf-lockstep's short directed set ("wave": n = 1, 2, 1000, 1001 at the
+# hard cos codes, bubbles, two resets) writes both models' waveforms; each
+# must equal its golden, and the two models must agree on every signal they
+# share. scripts/update-golden rewrites the goldens from the same run.
+set(golden ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${out})
+set(vcddiff $<TARGET_FILE:brdf-vcddiff>)
+# The two models' scopes: Verilator's top is TOP, SystemC's SystemC.
+set(models --scope-a TOP.brdf_block --scope-b SystemC.brdf_block --only-shared)
+function(wave_test name rc regex)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=${rc} "-DEXPECT_REGEX=${regex}" ${ARGN})
+endfunction()
+set(run -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --)
+
+wave_test(wave_generate 0 "mismatches 0;waveform of rtl: ;waveform of sc: "
+  ${run} $<TARGET_FILE:brdf-lockstep> --stimulus wave --seed 1
+  --trace-rtl ${out}/rtl.vcd --trace-sc ${out}/sc.vcd)
+set_tests_properties(wave_generate PROPERTIES FIXTURES_SETUP wave_out)
+
+# The whole waveform, every signal of each model, against its golden.
+wave_test(wave_rtl_matches_golden 0 "same: [0-9]+ signals equal over 100 cycles"
+  ${run} ${vcddiff} ${golden}/rtl.vcd ${out}/rtl.vcd)
+wave_test(wave_sc_matches_golden 0 "same: [0-9]+ signals equal over 100 cycles"
+  ${run} ${vcddiff} ${golden}/sc.vcd ${out}/sc.vcd)
+# The SystemC model names all of its 60 signals as the RTL does.
+wave_test(wave_rtl_matches_sc 0 "same: 60 signals equal over 100 cycles; 59 only in A, 0 only in B"
+  ${run} ${vcddiff} ${out}/rtl.vcd ${out}/sc.vcd ${models})
+set_tests_properties(wave_rtl_matches_golden wave_sc_matches_golden wave_rtl_matches_sc
+                     PROPERTIES FIXTURES_REQUIRED wave_out)
+
+# FST, Verilator's own format (the VCD above is converted from it).
+wave_test(wave_generate_fst 0 "mismatches 0;waveform of rtl: "
+  ${run} $<TARGET_FILE:brdf-lockstep> --stimulus wave --seed 1 --models rtl
+  --trace-rtl ${out}/rtl_native.wave --trace-format fst)
+set_tests_properties(wave_generate_fst PROPERTIES FIXTURES_SETUP wave_fst)
+add_test(NAME wave_fst_rename COMMAND ${CMAKE_COMMAND} -E copy ${out}/rtl_native.wave ${out}/rtl_native.fst)
+set_tests_properties(wave_fst_rename PROPERTIES FIXTURES_REQUIRED wave_fst FIXTURES_SETUP wave_fst_named)
+wave_test(wave_rtl_fst_matches_golden 0 "same: [0-9]+ signals equal over 100 cycles"
+  ${run} ${vcddiff} ${golden}/rtl.vcd ${out}/rtl_native.fst)
+set_tests_properties(wave_rtl_fst_matches_golden PROPERTIES FIXTURES_REQUIRED wave_fst_named)
+
+# A failing run keeps its waveforms, complete up to the failing cycle: with
+# bit 20 of a(1000) flipped in the RTL's PROM, prom_a reads the wrong word
+# from cycle 19 on and spec_o differs at cycle 25, where the lockstep stops;
+# both waveforms (one of them FST) read, hold cycles 0..25, and differ where
+# the models do.
+wave_test(wave_fault_run 1 "mismatch at cycle 25 in rtl;waveform of rtl: ;waveform of sc: "
+  ${run} $<TARGET_FILE:brdf-lockstep> --stimulus wave --seed 1 --fault rtl:prom:1000:20
+  --trace-rtl ${out}/fault_rtl.vcd --trace-sc ${out}/fault_sc.fst)
+set_tests_properties(wave_fault_run PROPERTIES FIXTURES_SETUP wave_fault)
+wave_test(wave_fault_run_waveforms 1
+  "60 signals over 26 cycles;  a_q: cycle 20, time 200 ns: expected 0xc49c12, got 0xd49c12;different: 16 of 60 signals differ \\(first at cycle 19\\)"
+  ${run} ${vcddiff} ${out}/fault_sc.fst ${out}/fault_rtl.vcd
+  --scope-a SystemC.brdf_block --scope-b TOP.brdf_block --only-shared)
+set_tests_properties(wave_fault_run_waveforms PROPERTIES FIXTURES_REQUIRED wave_fault)
+
+# What the regression catches, and what it ignores: edits of the RTL golden
+# by brdf-vcdedit (make_edits.cmake), and bad files. The edits fix the
+# signals and the cycles; the values and line numbers are the golden's, so
+# they are left open here (scripts/update-golden may change them).
+set(edits ${CMAKE_CURRENT_BINARY_DIR}/edits)
+add_test(NAME wave_edits_setup
+  COMMAND ${CMAKE_COMMAND} -DGOLDEN=${golden}/rtl.vcd -DVCDEDIT=$<TARGET_FILE:brdf-vcdedit>
+          -DVCD2FST=${BRDF_VCD2FST} -DOUT_DIR=${edits}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/make_edits.cmake)
+set_tests_properties(wave_edits_setup PROPERTIES FIXTURES_SETUP wave_edits)
+set(g ${golden}/rtl.vcd)
+set(top "TOP\\.brdf_block")
+wave_test(wave_bites_latency 1
+  "${top}\\.out_valid_o: cycle [0-9]+, time [0-9]+ ns: expected 1, got 0;${top}\\.spec_o: cycle [0-9]+, time [0-9]+ ns: expected 0x[0-9a-f]+, got 0x[0-9a-f]+;different: 6 of [0-9]+ signals"
+  ${run} ${vcddiff} ${g} ${edits}/latency.vcd)
+wave_test(wave_bites_one_lsb 1
+  "${top}\\.spec_o: cycle 25, time 250 ns: expected 0x[0-9a-f]+, got 0x[0-9a-f]+ \\(differs in [0-9]+ cycles?\\);different: 2 of [0-9]+ signals"
+  ${run} ${vcddiff} ${g} ${edits}/lsb.vcd)
+wave_test(wave_bites_renamed 1
+  "${top}\\.mul1\\.sq_o: cycle 0: only in [^ ]*rtl\\.vcd, missing from [^ ]*renamed\\.vcd;${top}\\.mul1\\.square_o: cycle 0: only in [^ ]*renamed\\.vcd"
+  ${run} ${vcddiff} ${g} ${edits}/renamed.vcd)
+wave_test(wave_bites_missing 1
+  "${top}\\.valid_q3: cycle 0: only in [^ ]*rtl\\.vcd, missing from [^ ]*missing\\.vcd"
+  ${run} ${vcddiff} ${g} ${edits}/missing.vcd)
+# --only-shared is what lets a missing signal pass: never in the goldens' tests.
+wave_test(wave_only_shared_ignores_missing 0 "same: [0-9]+ signals .* 1 only in A, 0 only in B \\(ignored\\)"
+  ${run} ${vcddiff} ${g} ${edits}/missing.vcd --only-shared)
+foreach(same dated reordered recoded)
+  wave_test(wave_ignores_${same} 0 "same: [0-9]+ signals equal over 100 cycles; 0 only in A, 0 only in B"
+    ${run} ${vcddiff} ${g} ${edits}/${same}.vcd)
+endforeach()
+wave_test(wave_reads_fst 0 "same: [0-9]+ signals equal over 100 cycles"
+  ${run} ${vcddiff} ${g} ${edits}/golden.fst)
+# By period instead of a clock: the same 100 rising edges, at 0, 10, ... ns.
+wave_test(wave_by_period 1 "sampled every 10ns;${top}\\.spec_o: cycle 25, time 250 ns"
+  ${run} ${vcddiff} ${g} ${edits}/lsb.vcd --period 10ns)
+
+# Bad input: exit 2, one line on stderr naming the file (and the line).
+function(wave_bad name regex)
+  wave_test(${name} 2 "${regex}" -DEXPECT_STDERR_LINES=1 ${run} ${vcddiff} ${ARGN})
+endfunction()
+wave_bad(wave_bad_empty "empty\\.vcd: empty file" ${g} ${edits}/empty.vcd)
+wave_bad(wave_bad_truncated "truncated\\.vcd:[0-9]+: value 'b[01]+' without an identifier code \\(truncated\\?\\)"
+  ${g} ${edits}/truncated.vcd)
+wave_bad(wave_bad_truncated_header "truncated_header\\.vcd:[0-9]+: .*\\(truncated\\?\\)"
+  ${edits}/truncated_header.vcd ${g})
+wave_bad(wave_bad_malformed "malformed\\.vcd:[0-9]+: \\$var: width 'one': expected 1\\.\\.65536"
+  ${edits}/malformed.vcd ${g})
+wave_bad(wave_bad_unknown_type "golden\\.txt: unknown file type; expected a name ending in \\.vcd or \\.fst"
+  ${g} ${edits}/golden.txt)
+wave_bad(wave_bad_missing_file "no_such\\.vcd: cannot open: No such file or directory"
+  ${g} ${edits}/no_such.vcd)
+wave_bad(wave_bad_fst_garbage "garbage\\.fst: not an FST file \\(block type 110 at byte 0\\)"
+  ${g} ${edits}/garbage.fst)
+wave_bad(wave_bad_fst_truncated "truncated\\.fst: truncated FST file \\(block at byte [0-9]+ claims"
+  ${g} ${edits}/truncated.fst)
+wave_bad(wave_bad_no_clock "rtl\\.vcd: no clock signal 'nope'" ${g} ${g} --clock nope)
+wave_bad(wave_bad_scope "rtl\\.vcd: no signals under scope 'TOP\\.nowhere'" ${g} ${g} --scope-b TOP.nowhere)
+wave_bad(wave_bad_usage "brdf-vcddiff: .*--period" ${g} ${g} --period)
+set_tests_properties(wave_bites_latency wave_bites_one_lsb wave_bites_renamed wave_bites_missing
+                     wave_only_shared_ignores_missing wave_ignores_dated wave_ignores_reordered
+                     wave_ignores_recoded wave_reads_fst wave_by_period wave_bad_empty
+                     wave_bad_truncated wave_bad_truncated_header wave_bad_malformed
+                     wave_bad_unknown_type wave_bad_missing_file wave_bad_fst_garbage
+                     wave_bad_fst_truncated
+                     PROPERTIES FIXTURES_REQUIRED wave_edits)
