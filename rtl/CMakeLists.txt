@@ -12,6 +12,7 @@ set(BRDF_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/brdf_mul2.v
   ${CMAKE_CURRENT_SOURCE_DIR}/brdf_add2.v
   ${CMAKE_CURRENT_SOURCE_DIR}/brdf_clamp.v
+  ${CMAKE_CURRENT_SOURCE_DIR}/brdf_square.v
 )
 # Global, so that brdf_verilate_block() sees them from any directory
 # (Verilator itself tracks the included brdf_format.vh).
@@ -21,20 +22,22 @@ set(BRDF_PROM_HEX ${BRDF_ROM_DIR}/a_coeffs.hex)
 
 # brdf_verilate_block(<target>
 #                     [PREFIX <class>]            default Vbrdf_block
+#                     [SQUARINGS <k>]             the Squarings parameter, default 0
 #                     [PROM_FILE <path> | NO_PROM_FILE]
 #                     [TRACE_FST]
 #                     [SOURCES <file>...]         extra .v/.vlt files
 #                     [VERILATOR_ARGS <arg>...])
 #
 # Adds the Verilated brdf_block (--cc, C++ compiled with -O3) to <target>.
-# PROM_FILE (default: the committed rom/a_coeffs.hex) becomes the PromFile
+# PROM_FILE (default: the committed rom/a_coeffs.hex, rom/a_coeffs_k<k>.hex
+# with SQUARINGS k > 0) becomes the PromFile
 # parameter, made absolute; NO_PROM_FILE leaves it "" (contents loaded by
 # the testbench). Verilator reads the image at run time and reads zeros,
 # with only a warning, when it is missing: the testbench should check it
 # first with brdf::load_checked_prom(BRDF_VERILATED_PROM_FILE), the path
 # baked in, which is defined for <target> ("" with NO_PROM_FILE).
 function(brdf_verilate_block target)
-  cmake_parse_arguments(ARG "NO_PROM_FILE;TRACE_FST" "PREFIX;PROM_FILE" "SOURCES;VERILATOR_ARGS"
+  cmake_parse_arguments(ARG "NO_PROM_FILE;TRACE_FST" "PREFIX;PROM_FILE;SQUARINGS" "SOURCES;VERILATOR_ARGS"
                         ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "brdf_verilate_block: unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
@@ -45,12 +48,25 @@ function(brdf_verilate_block target)
   if(ARG_NO_PROM_FILE AND ARG_PROM_FILE)
     message(FATAL_ERROR "brdf_verilate_block: PROM_FILE and NO_PROM_FILE exclude each other")
   endif()
+  if(NOT ARG_SQUARINGS)
+    set(ARG_SQUARINGS 0)
+  endif()
+  if(NOT ARG_SQUARINGS MATCHES "^[0-3]$")
+    message(FATAL_ERROR "brdf_verilate_block: SQUARINGS: expected 0..3, got ${ARG_SQUARINGS}")
+  endif()
+  set(squarings_arg)
+  set(image a_coeffs.hex)
+  if(ARG_SQUARINGS GREATER 0)
+    # Only then: a block without squarings is Verilated exactly as before.
+    set(squarings_arg -GSquarings=${ARG_SQUARINGS})
+    set(image a_coeffs_k${ARG_SQUARINGS}.hex)
+  endif()
   set(prom "")
   if(NOT ARG_NO_PROM_FILE)
     if(ARG_PROM_FILE)
       get_filename_component(prom "${ARG_PROM_FILE}" ABSOLUTE)
     else()
-      set(prom "${BRDF_ROM_DIR}/a_coeffs.hex")
+      set(prom "${BRDF_ROM_DIR}/${image}")
     endif()
   endif()
   set(trace)
@@ -66,7 +82,7 @@ function(brdf_verilate_block target)
     # Verilator's own -Os would override -O3 given any other way.
     OPT_FAST -O3
     OPT_GLOBAL -O3
-    VERILATOR_ARGS -I${BRDF_RTL_DIR} "-GPromFile=\"${prom}\"" ${ARG_VERILATOR_ARGS}
+    VERILATOR_ARGS -I${BRDF_RTL_DIR} "-GPromFile=\"${prom}\"" ${squarings_arg} ${ARG_VERILATOR_ARGS}
   )
   target_compile_definitions(${target} PRIVATE BRDF_VERILATED_PROM_FILE="${prom}")
   # Verilator's runtime as system code: its warnings under the project's
@@ -92,27 +108,64 @@ function(brdf_verilate_block target)
   endif()
 endfunction()
 
-# Lint: every Verilator -Wall warning is an error; no waivers.
-add_test(NAME rtl_lint
-  COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_block ${BRDF_RTL_SOURCES}
-)
+# Lint: every Verilator -Wall warning is an error; no waivers. rtl_lint is
+# the paper's block, rtl_lint_k<K> the block with K squaring stages.
+foreach(k 0 1 2 3)
+  set(name rtl_lint_k${k})
+  set(gen -GSquarings=${k})
+  if(k EQUAL 0)
+    set(name rtl_lint)
+    set(gen)
+  endif()
+  add_test(NAME ${name}
+    COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_block ${gen}
+            ${BRDF_RTL_SOURCES}
+  )
+endforeach()
 
 # Generic synthesis with the committed image: the RTL must elaborate and
 # pass Yosys' design checks (no combinational loops, no multiple drivers,
-# no undriven wires).
+# no undriven wires), for every Squarings (rtl_synth_yosys_k<K>).
 find_program(BRDF_YOSYS yosys REQUIRED)
-add_test(NAME rtl_synth_yosys
-  COMMAND ${CMAKE_COMMAND} -E env BRDF_SYNTH=generic BRDF_PROM_FILE=${BRDF_PROM_HEX}
-          ${BRDF_YOSYS} -q -c ${CMAKE_CURRENT_SOURCE_DIR}/synth.tcl
+foreach(k 0 1 2 3)
+  set(name rtl_synth_yosys_k${k})
+  set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
+  if(k EQUAL 0)
+    set(name rtl_synth_yosys)
+    set(image ${BRDF_PROM_HEX})
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -E env BRDF_SYNTH=generic BRDF_SQUARINGS=${k} BRDF_PROM_FILE=${image}
+            ${BRDF_YOSYS} -q -c ${CMAKE_CURRENT_SOURCE_DIR}/synth.tcl
+  )
+endforeach()
+# A Squarings the block does not have leaves the outputs undriven: refused.
+add_test(NAME rtl_lint_refuses_k4
+  COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_block -GSquarings=4
+          ${BRDF_RTL_SOURCES}
 )
+set_tests_properties(rtl_lint_refuses_k4 PROPERTIES WILL_FAIL TRUE)
 
 # The resource figures for an iCE40 (not a test): cmake --build <dir> --target rtl_synth_ice40
-add_custom_target(rtl_synth_ice40
-  COMMAND ${CMAKE_COMMAND} -E env BRDF_SYNTH=ice40 BRDF_PROM_FILE=${BRDF_PROM_HEX}
-          BRDF_SYNTH_JSON=${CMAKE_CURRENT_BINARY_DIR}/brdf_block_ice40.json
-          ${BRDF_YOSYS} -q -l ${CMAKE_CURRENT_BINARY_DIR}/synth_ice40.log -c ${CMAKE_CURRENT_SOURCE_DIR}/synth.tcl
-  COMMAND grep -E "Number of cells|SB_" ${CMAKE_CURRENT_BINARY_DIR}/synth_ice40.log
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  USES_TERMINAL
-  VERBATIM
-)
+# (the paper's block), rtl_synth_ice40_k<K> (K squaring stages).
+foreach(k 0 1 2 3)
+  set(name rtl_synth_ice40_k${k})
+  set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
+  set(out brdf_block_ice40_k${k})
+  set(log synth_ice40_k${k})
+  if(k EQUAL 0)
+    set(name rtl_synth_ice40)
+    set(image ${BRDF_PROM_HEX})
+    set(out brdf_block_ice40)
+    set(log synth_ice40)
+  endif()
+  add_custom_target(${name}
+    COMMAND ${CMAKE_COMMAND} -E env BRDF_SYNTH=ice40 BRDF_SQUARINGS=${k} BRDF_PROM_FILE=${image}
+            BRDF_SYNTH_JSON=${CMAKE_CURRENT_BINARY_DIR}/${out}.json
+            ${BRDF_YOSYS} -q -l ${CMAKE_CURRENT_BINARY_DIR}/${log}.log -c ${CMAKE_CURRENT_SOURCE_DIR}/synth.tcl
+    COMMAND grep -E "Number of cells|SB_" ${CMAKE_CURRENT_BINARY_DIR}/${log}.log
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    USES_TERMINAL
+    VERBATIM
+  )
+endforeach()

@@ -5,8 +5,14 @@
 //   stage 2  prom_a: a = PROM[n]          mul1: c^2            c copy
 //   stage 3  add1: c^2 - c (comb.)        mul2: a * (c^2 - c)  c copy
 //   stage 4  add2: + c + 1/2 LSB (comb.)  spec: round, clamp at 0
+//   stage 4+i (i = 1 .. Squarings)  sq<i>: y^2 rounded when j >= i, else y
 //
-// Latency `BRDF_LATENCY clock edges. Every register, data included, loads
+// The squarings (docs/accuracy.md) are the accuracy knob: Squarings = 0 is
+// the paper's block, signal for signal; with Squarings = k the PROM word
+// holds j (0..k, $clog2(k + 1) bits) above a, j is delayed alongside the
+// data, and the latency is `BRDF_LATENCY + k.
+//
+// Latency `BRDF_LATENCY (+ Squarings) clock edges. Every register, data included, loads
 // every cycle whether the sample is valid or not and resets asynchronously
 // to 0, so the outputs are exactly the function of the inputs `BRDF_LATENCY
 // cycles earlier, or 0 and not valid while a reset lies in between.
@@ -20,7 +26,12 @@ module brdf_block #(
   parameter integer AW       = `BRDF_A_WORD,    // PROM word a: UQ(AW-AF).AF
   parameter integer AFrac    = `BRDF_A_FRAC,
   parameter integer OutW     = `BRDF_OUT_BITS,  // spec: UQ1.f
-  parameter         PromFile = ""               // $readmemh image of a(n)
+  parameter         PromFile = "",              // $readmemh image: a(n), j above it
+  // Out of the waveforms, like the localparams it sets, so that a block
+  // without squarings traces exactly the paper's signals.
+  /* verilator tracing_off */
+  parameter integer Squarings = 0               // squaring stages, 0 .. 3
+  /* verilator tracing_on */
 ) (
   input  wire            clk_i,
   input  wire            rst_ni,
@@ -37,6 +48,10 @@ module brdf_block #(
   localparam integer SQ_W     = 2 * RG2_W;               // c^2: UQ2.2f
   localparam integer DIFF_W   = 2 * COS_FRAC - 1;        // c^2 - c: SQ0.2f in [-1/4, 0]
   localparam integer PROD_W   = 1 + AW + DIFF_W;         // a (c^2 - c): signed product
+  /* verilator tracing_off */
+  localparam integer J_W      = $clog2(Squarings + 1);   // j: 0 .. Squarings
+  localparam integer WORD_W   = AW + J_W;                // the PROM word: j above a
+  /* verilator tracing_on */
 
   // Stage 1
   wire [NW-1:0]    n_q;
@@ -64,7 +79,7 @@ module brdf_block #(
   );
 
   // Stage 2
-  wire [AW-1:0]    a_q;
+  wire [WORD_W-1:0] a_q;  // the PROM word: a in [AW-1:0], j above it
   wire [SQ_W-1:0]  sq_d;
   reg  [SQ_W-1:0]  sq_q;
   reg  [RG2_W-1:0] c_q2;
@@ -73,7 +88,7 @@ module brdf_block #(
 
   brdf_prom #(
     .AddrW       (NW),
-    .DataW       (AW),
+    .DataW       (WORD_W),
     .MemInitFile (PromFile)
   ) prom_a (
     .clk_i  (clk_i),
@@ -109,7 +124,7 @@ module brdf_block #(
     .AW    (AW),
     .DiffW (DIFF_W)
   ) mul2 (
-    .a_i    (a_q),
+    .a_i    (a_q[AW-1:0]),
     .diff_i (diff),
     .prod_o (prod_d)
   );
@@ -173,9 +188,127 @@ module brdf_block #(
     end
   end
 
-  assign out_valid_o = valid_q4;
-  assign spec_o      = spec_q;
-  assign range_err_o = range_err_q4;
+  // Stages 5 .. 4 + Squarings: one block per squaring stage, each with its
+  // part and its registers (none for Squarings = 0). sq1 also holds the j
+  // field's copies beside stages 3 and 4.
+  if (Squarings >= 1) begin : sq1
+    reg  [J_W-1:0]  j_q3;
+    reg  [J_W-1:0]  j_q;  // beside this stage's input, spec_q
+    wire [OutW-1:0] y_d;
+    reg  [OutW-1:0] y_q;
+    reg             valid_q;
+    reg             range_err_q;
+
+    brdf_square #(
+      .CW    (OutW),
+      .JW    (J_W),
+      .Stage (1)
+    ) square (
+      .y_i (spec_q),
+      .j_i (j_q),
+      .y_o (y_d)
+    );
+
+    always @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        j_q3        <= {J_W{1'b0}};
+        j_q         <= {J_W{1'b0}};
+        y_q         <= {OutW{1'b0}};
+        valid_q     <= 1'b0;
+        range_err_q <= 1'b0;
+      end else begin
+        j_q3        <= a_q[AW +: J_W];
+        j_q         <= j_q3;
+        y_q         <= y_d;
+        valid_q     <= valid_q4;
+        range_err_q <= range_err_q4;
+      end
+    end
+  end
+
+  if (Squarings >= 2) begin : sq2
+    reg  [J_W-1:0]  j_q;  // beside this stage's input, sq1.y_q
+    wire [OutW-1:0] y_d;
+    reg  [OutW-1:0] y_q;
+    reg             valid_q;
+    reg             range_err_q;
+
+    brdf_square #(
+      .CW    (OutW),
+      .JW    (J_W),
+      .Stage (2)
+    ) square (
+      .y_i (sq1.y_q),
+      .j_i (j_q),
+      .y_o (y_d)
+    );
+
+    always @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        j_q         <= {J_W{1'b0}};
+        y_q         <= {OutW{1'b0}};
+        valid_q     <= 1'b0;
+        range_err_q <= 1'b0;
+      end else begin
+        j_q         <= sq1.j_q;
+        y_q         <= y_d;
+        valid_q     <= sq1.valid_q;
+        range_err_q <= sq1.range_err_q;
+      end
+    end
+  end
+
+  if (Squarings >= 3) begin : sq3
+    reg  [J_W-1:0]  j_q;  // beside this stage's input, sq2.y_q
+    wire [OutW-1:0] y_d;
+    reg  [OutW-1:0] y_q;
+    reg             valid_q;
+    reg             range_err_q;
+
+    brdf_square #(
+      .CW    (OutW),
+      .JW    (J_W),
+      .Stage (3)
+    ) square (
+      .y_i (sq2.y_q),
+      .j_i (j_q),
+      .y_o (y_d)
+    );
+
+    always @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        j_q         <= {J_W{1'b0}};
+        y_q         <= {OutW{1'b0}};
+        valid_q     <= 1'b0;
+        range_err_q <= 1'b0;
+      end else begin
+        j_q         <= sq2.j_q;
+        y_q         <= y_d;
+        valid_q     <= sq2.valid_q;
+        range_err_q <= sq2.range_err_q;
+      end
+    end
+  end
+
+  // The outputs: the last stage's registers. A Squarings above 3 leaves
+  // them undriven, which lint and synthesis refuse.
+  if (Squarings == 0) begin : out0
+    assign out_valid_o = valid_q4;
+    assign spec_o      = spec_q;
+    assign range_err_o = range_err_q4;
+  end else if (Squarings == 1) begin : out1
+    assign out_valid_o = sq1.valid_q;
+    assign spec_o      = sq1.y_q;
+    assign range_err_o = sq1.range_err_q;
+  end else if (Squarings == 2) begin : out2
+    assign out_valid_o = sq2.valid_q;
+    assign spec_o      = sq2.y_q;
+    assign range_err_o = sq2.range_err_q;
+  end else if (Squarings == 3) begin : out3
+    assign out_valid_o = sq3.valid_q;
+    assign spec_o      = sq3.y_q;
+    assign range_err_o = sq3.range_err_q;
+  end
 
 endmodule
 

@@ -2,9 +2,11 @@
 
 #include <fcntl.h>
 #include <openssl/evp.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -14,6 +16,7 @@
 
 #include "brdf/coeff.h"
 #include "brdf/format.h"
+#include "brdf/squarings.h"
 
 namespace brdf {
 namespace {
@@ -30,17 +33,31 @@ std::string hex_word(uint64_t value, int digits) {
   return out;
 }
 
+// "hi:lo" of a field of `bits` bits from bit `lo`.
+std::string bit_range(int lo, int bits) {
+  return std::to_string(lo + bits - 1) + ":" + std::to_string(lo);
+}
+
+int word_bits_of(const PromFormat& f, int squarings) { return squarings_word_bits(squarings, f); }
+
 std::string q_notation(const PromFormat& f) {
   return "UQ" + std::to_string(f.word_bits - f.frac_bits) + "." + std::to_string(f.frac_bits);
 }
 
 // One comment line shared by the MIF and the COE, so a reader of either knows
 // what the words are without the manifest.
-std::string describe(const PromFormat& f) {
-  return "a(n) of formula (7), n = " + std::to_string(fmt::kNMin) + ".." +
-         std::to_string(fmt::kNMax) + " at address n (address 0: a(" + std::to_string(fmt::kNMin) +
-         "), above " + std::to_string(fmt::kNMax) + ": a(" + std::to_string(fmt::kNMax) + ")), " +
-         q_notation(f) + ", rounded to nearest";
+std::string describe(const PromFormat& f, int squarings) {
+  const std::string n_min = std::to_string(fmt::kNMin);
+  const std::string n_max = std::to_string(fmt::kNMax);
+  if (squarings == 0)
+    return "a(n) of formula (7), n = " + n_min + ".." + n_max + " at address n (address 0: a(" +
+           n_min + "), above " + n_max + ": a(" + n_max + ")), " + q_notation(f) +
+           ", rounded to nearest";
+  return "block with " + std::to_string(squarings) + " squaring stages: word(n) = j << " +
+         std::to_string(f.word_bits) + " | a, j and a fitted per n, n = " + n_min + ".." + n_max +
+         " at address n (address 0: word(" + n_min + "), above " + n_max + ": word(" + n_max +
+         ")); bits " + bit_range(f.word_bits, squarings_j_bits(squarings)) + " j, bits " +
+         bit_range(0, f.word_bits) + " a " + q_notation(f) + ", rounded to nearest";
 }
 
 std::string errno_text() { return std::strerror(errno); }
@@ -73,7 +90,10 @@ int hex_value(char c) {
 std::optional<int> int_field(const ordered_json& j, const char* key, const std::string& path,
                              std::string& error) {
   const auto it = j.find(key);
-  if (it == j.end() || !it->is_number_integer()) {
+  // In int's range: get<int>() would wrap 2^32 + 24 to 24.
+  if (it == j.end() || !it->is_number_integer() ||
+      (it->is_number_unsigned() ? it->get<uint64_t>() > INT_MAX
+                                : it->get<int64_t>() < INT_MIN || it->get<int64_t>() > INT_MAX)) {
     error = path + ": field " + key + ": expected an integer";
     return std::nullopt;
   }
@@ -109,42 +129,55 @@ std::optional<ImageFormat> parse_image_format(const std::string& name) {
   return std::nullopt;
 }
 
-std::string prom_hex(const std::vector<uint32_t>& words, const PromFormat& f) {
+std::string prom_hex(const std::vector<uint32_t>& words, const PromFormat& f, int squarings) {
   std::string out;
-  for (uint32_t w : words) out += hex_word(w, hex_digits(f.word_bits)) + "\n";
+  for (uint32_t w : words) out += hex_word(w, hex_digits(word_bits_of(f, squarings))) + "\n";
   return out;
 }
 
-std::string prom_mif(const std::vector<uint32_t>& words, const PromFormat& f) {
-  std::string out = "-- " + describe(f) + "\n";
-  out += "WIDTH=" + std::to_string(f.word_bits) + ";\n";
+std::string prom_mif(const std::vector<uint32_t>& words, const PromFormat& f, int squarings) {
+  std::string out = "-- " + describe(f, squarings) + "\n";
+  out += "WIDTH=" + std::to_string(word_bits_of(f, squarings)) + ";\n";
   out += "DEPTH=" + std::to_string(words.size()) + ";\n\n";
   out += "ADDRESS_RADIX=HEX;\nDATA_RADIX=HEX;\n\nCONTENT BEGIN\n";
   for (size_t addr = 0; addr < words.size(); ++addr)
     out += "  " + hex_word(addr, hex_digits(fmt::kNBits)) + " : " +
-           hex_word(words[addr], hex_digits(f.word_bits)) + ";\n";
+           hex_word(words[addr], hex_digits(word_bits_of(f, squarings))) + ";\n";
   out += "END;\n";
   return out;
 }
 
-std::string prom_coe(const std::vector<uint32_t>& words, const PromFormat& f) {
-  std::string out = "; " + describe(f) + "\n";
+std::string prom_coe(const std::vector<uint32_t>& words, const PromFormat& f, int squarings) {
+  std::string out = "; " + describe(f, squarings) + "\n";
   out += "memory_initialization_radix=16;\nmemory_initialization_vector=\n";
+  const int digits = hex_digits(word_bits_of(f, squarings));
   for (size_t addr = 0; addr < words.size(); ++addr)
-    out +=
-        hex_word(words[addr], hex_digits(f.word_bits)) + (addr + 1 == words.size() ? ";\n" : ",\n");
+    out += hex_word(words[addr], digits) + (addr + 1 == words.size() ? ";\n" : ",\n");
   return out;
 }
 
-std::string prom_bin(const std::vector<uint32_t>& words, const PromFormat& f) {
+std::string prom_bin(const std::vector<uint32_t>& words, const PromFormat& f, int squarings) {
   std::string out;
-  const int n = bytes_per_word(f.word_bits);
+  const int n = bytes_per_word(word_bits_of(f, squarings));
   for (uint32_t w : words)
     for (int b = 0; b < n; ++b) out += static_cast<char>((w >> (8 * b)) & 0xffu);
   return out;
 }
 
-std::string prom_manifest(const PromFormat& f, const std::vector<ImageFile>& images) {
+namespace {
+
+ordered_json file_list(const std::vector<ImageFile>& images) {
+  ordered_json files = ordered_json::object();
+  for (const ImageFile& img : images) {
+    if (img.format == ImageFormat::kJson) continue;
+    files[image_format_name(img.format)] = {
+        {"file", img.name}, {"bytes", img.contents.size()}, {"sha256", sha256_hex(img.contents)}};
+  }
+  return files;
+}
+
+// The paper's manifest (k = 0), unchanged since the first image set.
+std::string paper_manifest(const PromFormat& f, const std::vector<ImageFile>& images) {
   const std::vector<uint32_t> words = prom_table(f);
   const std::string n_min = std::to_string(fmt::kNMin);
   const std::string n_max = std::to_string(fmt::kNMax);
@@ -184,34 +217,136 @@ std::string prom_manifest(const PromFormat& f, const std::vector<ImageFile>& ima
   j["a_n_max"] = {{"n", fmt::kNMax}, {"a", a_of_n(fmt::kNMax)}, {"word", words[fmt::kNMax]}};
   j["worst_quantization_error"] = worst;
   j["worst_quantization_error_lsb"] = std::ldexp(worst, f.frac_bits);
-  ordered_json files = ordered_json::object();
-  for (const ImageFile& img : images) {
-    if (img.format == ImageFormat::kJson) continue;
-    files[image_format_name(img.format)] = {
-        {"file", img.name}, {"bytes", img.contents.size()}, {"sha256", sha256_hex(img.contents)}};
-  }
-  j["files"] = files;
+  j["files"] = file_list(images);
   return j.dump(2) + "\n";
 }
 
+// The manifest of a k-stage image (k > 0): the paper's fields where they
+// apply, word_bits the whole word, and where a and j sit in it.
+std::string squarings_manifest(const PromFormat& f, const std::vector<ImageFile>& images,
+                               const SquaringsPlan& plan, const std::vector<uint32_t>& words) {
+  const int k = plan.k;
+  const int j_bits = squarings_j_bits(k);
+  const std::string n_min = std::to_string(fmt::kNMin);
+  const std::string n_max = std::to_string(fmt::kNMax);
+
+  ordered_json j;
+  j["description"] =
+      "PROM of the specular block with " + std::to_string(k) + " squaring stages: per n, j (0.." +
+      std::to_string(k) +
+      ") and a, the block computing "
+      "clamp(a*t^2 + (1 - a)*t, 0, 1)^(2^j) ~ t^n, t = cos(gamma) (docs/accuracy.md)";
+  j["generator"] = "brdf-promgen --squarings " + std::to_string(k) +
+                   " (model/tools/promgen.cpp) from model/golden/brdf/format.h";
+  j["squarings"] = k;
+  j["word_bits"] = f.word_bits + j_bits;
+  j["frac_bits"] = f.frac_bits;
+  j["int_bits"] = f.word_bits - f.frac_bits;
+  j["signed"] = false;
+  j["q_notation"] = q_notation(f);
+  j["fields"] = {
+      {"a",
+       {{"bits", bit_range(0, f.word_bits)},
+        {"word_bits", f.word_bits},
+        {"frac_bits", f.frac_bits},
+        {"q_notation", q_notation(f)},
+        {"meaning", "the coefficient a fitted for (n, j)"}}},
+      {"j",
+       {{"bits", bit_range(f.word_bits, j_bits)},
+        {"word_bits", j_bits},
+        {"range", "0.." + std::to_string(k)},
+        {"meaning", "the squaring stages n uses: stage i squares when j >= i"}}},
+  };
+  j["depth"] = fmt::kPromDepth;
+  j["address_bits"] = fmt::kNBits;
+  j["n_min"] = fmt::kNMin;
+  j["n_max"] = fmt::kNMax;
+  j["address_map"] = {
+      {"0", "word(" + n_min + ") = " + std::to_string(words[0])},
+      {n_min + ".." + n_max, "word(n), n = address"},
+      {std::to_string(fmt::kNMax + 1) + ".." + std::to_string(fmt::kPromDepth - 1),
+       "word(" + n_max + ")"},
+      {"why",
+       "RG1 addresses the PROM with the raw n: out-of-range n read the word of the "
+       "nearest valid n, so the datapath needs no clamp on n (range_err_o flags them)"},
+  };
+  // The plan as ranges of n per j, and the largest a.
+  ordered_json plan_j = ordered_json::object();
+  int largest = fmt::kNMin;
+  for (int n = fmt::kNMin; n <= fmt::kNMax;) {
+    int m = n;
+    while (m < fmt::kNMax && plan.per_n[m + 1].j == plan.per_n[n].j) ++m;
+    plan_j[std::to_string(n) + ".." + std::to_string(m)] = plan.per_n[n].j;
+    n = m + 1;
+  }
+  for (int n = fmt::kNMin; n <= fmt::kNMax; ++n)
+    if (plan.per_n[n].a > plan.per_n[largest].a) largest = n;
+  j["j_of_n"] = plan_j;
+  j["fit"] =
+      "per (n, j): the a >= 0 minimising the worst relative error of the double model "
+      "where t^n >= 0.56; per n: the j of 0.." +
+      std::to_string(k) +
+      " with the smallest (ties: fewer stages) (brdf::plan_squarings, model/golden/squarings.cpp)";
+  j["rounding"] =
+      "a field = round(a * 2^" + std::to_string(f.frac_bits) + "), to nearest, ties away from zero";
+  j["largest_a"] = {{"n", largest}, {"a", plan.per_n[largest].a}, {"word", words[largest]}};
+  j["files"] = file_list(images);
+  return j.dump(2) + "\n";
+}
+
+struct Table {
+  std::vector<uint32_t> words;
+  SquaringsPlan plan;  // k > 0 only
+};
+
+Table table_of(const PromFormat& f, int squarings) {
+  Table t;
+  if (squarings == 0) {
+    t.words = prom_table(f);
+    return t;
+  }
+  t.plan = plan_squarings(squarings, fit_all_squarings(squarings));
+  t.words = prom_table_squarings(t.plan, f);
+  return t;
+}
+
+std::string manifest_of(const PromFormat& f, const std::vector<ImageFile>& images, int squarings,
+                        const Table& t) {
+  return squarings == 0 ? paper_manifest(f, images)
+                        : squarings_manifest(f, images, t.plan, t.words);
+}
+
+}  // namespace
+
+std::string prom_manifest(const PromFormat& f, const std::vector<ImageFile>& images,
+                          int squarings) {
+  if (squarings == 0) return paper_manifest(f, images);
+  return manifest_of(f, images, squarings, table_of(f, squarings));
+}
+
+std::string prom_basename(int squarings) {
+  return squarings == 0 ? "a_coeffs" : "a_coeffs_k" + std::to_string(squarings);
+}
+
 std::vector<ImageFile> prom_image_set(const PromFormat& f, const std::string& basename,
-                                      const std::vector<ImageFormat>& formats) {
-  const std::vector<uint32_t> words = prom_table(f);
+                                      const std::vector<ImageFormat>& formats, int squarings) {
+  const Table table = table_of(f, squarings);
+  const std::vector<uint32_t>& words = table.words;
   std::vector<ImageFile> images;
   for (ImageFormat fm : formats) {
     ImageFile img{fm, basename + "." + image_format_name(fm), {}};
     switch (fm) {
       case ImageFormat::kHex:
-        img.contents = prom_hex(words, f);
+        img.contents = prom_hex(words, f, squarings);
         break;
       case ImageFormat::kMif:
-        img.contents = prom_mif(words, f);
+        img.contents = prom_mif(words, f, squarings);
         break;
       case ImageFormat::kCoe:
-        img.contents = prom_coe(words, f);
+        img.contents = prom_coe(words, f, squarings);
         break;
       case ImageFormat::kBin:
-        img.contents = prom_bin(words, f);
+        img.contents = prom_bin(words, f, squarings);
         break;
       case ImageFormat::kJson:
         break;  // needs the others first
@@ -219,7 +354,7 @@ std::vector<ImageFile> prom_image_set(const PromFormat& f, const std::string& ba
     images.push_back(std::move(img));
   }
   for (ImageFile& img : images)
-    if (img.format == ImageFormat::kJson) img.contents = prom_manifest(f, images);
+    if (img.format == ImageFormat::kJson) img.contents = manifest_of(f, images, squarings, table);
   return images;
 }
 
@@ -254,6 +389,13 @@ std::string write_files_atomically(const std::vector<std::pair<std::string, std:
   auto remove_temps = [&temps](size_t from) {
     for (size_t i = from; i < temps.size(); ++i) ::unlink(temps[i].c_str());
   };
+  // A rename fails onto a directory: refuse it before any file is replaced,
+  // so that the set is written whole or not at all.
+  for (const auto& [path, contents] : files) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+      return path + ": is a directory; expected a file name";
+  }
   for (const auto& [path, contents] : files) {
     // A hidden name in the target's directory, so the rename stays on one
     // file system and half-written files never carry the final name.
@@ -336,8 +478,21 @@ LoadedProm load_checked_prom(const std::string& hex_path, const std::string& man
               std::to_string(*depth);
     return r;
   }
-  r.format = PromFormat{*word_bits, *frac_bits};
-  if (const std::string bad = check_prom_format(r.format); !bad.empty()) {
+  // "squarings" absent: the paper's image, word_bits all of a.
+  int squarings = 0;
+  if (m.contains("squarings")) {
+    const std::optional<int> k = int_field(m, "squarings", mpath, r.error);
+    if (!k) return r;
+    if (*k < 1 || *k > fmt::kMaxSquarings) {
+      r.error = mpath + ": field squarings: expected 1.." + std::to_string(fmt::kMaxSquarings) +
+                " (absent for none), got " + std::to_string(*k);
+      return r;
+    }
+    squarings = *k;
+  }
+  r.format = PromFormat{*word_bits - squarings_j_bits(squarings), *frac_bits};
+  r.squarings = squarings;
+  if (const std::string bad = check_squarings_format(squarings, r.format); !bad.empty()) {
     r.error = mpath + ": field " + bad;
     return r;
   }

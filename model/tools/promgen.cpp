@@ -1,5 +1,6 @@
 // brdf-promgen: writes the PROM image set of a(n) (hex, MIF, COE, binary,
-// JSON manifest) and, on request, rtl/brdf_format.vh.
+// JSON manifest), or with --squarings K that of a block with K squaring
+// stages (j and a per n), and, on request, rtl/brdf_format.vh.
 //
 // Exit status: 0 written; 2 bad input or usage (one line on stderr, nothing
 // written). All files of a run are written to temporary names first and
@@ -16,6 +17,7 @@
 #include "brdf/format.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
+#include "brdf/squarings.h"
 
 namespace {
 
@@ -38,7 +40,8 @@ bool is_directory(const std::string& path) {
 
 int main(int argc, char** argv) {
   std::string out_dir = ".";
-  std::string basename = "a_coeffs";
+  std::string basename;
+  int squarings = 0;
   brdf::PromFormat format;
   std::string formats_text = "hex,mif,coe,bin,json";
   std::string header_path;
@@ -48,11 +51,17 @@ int main(int argc, char** argv) {
       "Writes the PROM image set of a(n), the coefficient of the specular term\n"
       "a*t^2 + (1 - a)*t ~ cos^n(gamma), n = 1..1000: BASENAME.hex ($readmemh), .mif (Intel),\n"
       ".coe (Xilinx), .bin (raw, little-endian) and .json (manifest with SHA-256 of each).\n"
+      "--squarings K writes the image of a block with K squaring stages instead: j above a\n"
+      "in each word (docs/accuracy.md).\n"
       "Exit: 0 written, 2 bad input or usage (nothing written).",
       "brdf-promgen"};
   app.add_option("--out-dir", out_dir, "Existing directory to write the images to")
       ->capture_default_str();
-  app.add_option("--basename", basename, "File name of the images, without extension")
+  app.add_option("--basename", basename,
+                 "File name of the images, without extension (default a_coeffs, or "
+                 "a_coeffs_kK with --squarings K)");
+  app.add_option("--squarings", squarings,
+                 "Squaring stages of the block, 0..3 (0: the paper's image)")
       ->capture_default_str();
   app.add_option("--word-bits", format.word_bits, "Width of a PROM word (unsigned)")
       ->capture_default_str();
@@ -72,11 +81,15 @@ int main(int argc, char** argv) {
     return fail(e.what());
   }
 
-  if (const std::string bad = brdf::check_prom_format(format); !bad.empty()) {
-    // check_prom_format names the field ("frac_bits: ..."); say the option.
+  if (const std::string bad = brdf::check_squarings_format(squarings, format); !bad.empty()) {
+    // The check names the field ("frac_bits: ..."); say the option.
     const std::string field = bad.substr(0, bad.find(':'));
-    return fail((field == "frac_bits" ? "--frac-bits" : "--word-bits") + bad.substr(field.size()));
+    const char* option = field == "frac_bits"   ? "--frac-bits"
+                         : field == "squarings" ? "--squarings"
+                                                : "--word-bits";
+    return fail(option + bad.substr(field.size()));
   }
+  if (basename.empty()) basename = brdf::prom_basename(squarings);
 
   std::vector<brdf::ImageFormat> formats;
   size_t start = 0;
@@ -100,7 +113,7 @@ int main(int argc, char** argv) {
     return fail("--out-dir: " + out_dir + " is not an existing directory");
 
   std::vector<std::pair<std::string, std::string>> files;
-  for (brdf::ImageFile& img : brdf::prom_image_set(format, basename, formats))
+  for (brdf::ImageFile& img : brdf::prom_image_set(format, basename, formats, squarings))
     files.emplace_back(out_dir + "/" + img.name, std::move(img.contents));
   if (!header_path.empty()) files.emplace_back(header_path, brdf::verilog_format_header());
 

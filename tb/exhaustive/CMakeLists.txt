@@ -8,6 +8,12 @@ target_compile_definitions(brdf-exhaustive PRIVATE BRDF_DEFAULT_PROM="${BRDF_ROM
 brdf_verilate_block(brdf-exhaustive NO_PROM_FILE TRACE_FST
   SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt
 )
+# One Verilated class per Squarings: the image's manifest picks one.
+foreach(k 1 2 3)
+  brdf_verilate_block(brdf-exhaustive NO_PROM_FILE TRACE_FST PREFIX Vbrdf_block_k${k} SQUARINGS ${k}
+    SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt
+  )
+endforeach()
 
 set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
 set(bad_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_images)
@@ -18,6 +24,25 @@ add_test(NAME exhaustive_all_codes
           -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2
 )
 set_tests_properties(exhaustive_all_codes PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+# The blocks with squaring stages, with their images: every in-range code
+# (n 1..1000, cos 0..1.0 and a few outside), about 4 s each; all 2^28 codes
+# take 12-16 s each (docs/accuracy.md), too long for every ctest run:
+#   brdf-exhaustive --threads 2 --prom rom/a_coeffs_k<K>.hex
+foreach(k 1 2 3)
+  add_test(NAME exhaustive_in_range_k${k}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+            "-DEXPECT_REGEX=${k} squarings, equal to prom_table_squarings\\(\\);: 65541000 vectors \\(n 1\\.\\.1000 x 65541 cos codes\\), all equal"
+            -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 --in-range-only
+            --prom ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex
+  )
+  set_tests_properties(exhaustive_in_range_k${k} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+endforeach()
+# A flipped j bit (n = 700: j 2 -> 0) in the 2-stage RTL's PROM is caught.
+add_test(NAME exhaustive_k2_catches_prom_j_fault
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at n=700 "
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --n-range 690:710 --fault-prom 700:25
+          --prom ${BRDF_ROM_DIR}/a_coeffs_k2.hex
+)
 
 # One flipped bit, even the LSB, in one PROM word of the RTL is caught and
 # the message names that n.

@@ -1,6 +1,9 @@
 // brdf-exhaustive: every (n, cos) input code through the Verilated
 // brdf_block, one per clock, compared bit for bit with the golden datapath
 // (brdf::fixed::spec with a from brdf::prom_table()) at the fixed latency.
+// An image of a block with k squaring stages (its manifest says k) runs the
+// RTL Verilated with Squarings = k against fixed::spec_squarings and
+// prom_table_squarings(k), at latency 4 + k: one Verilated class per k.
 //
 // The PROM image is checked first (brdf::load_checked_prom, then equal to
 // prom_table()) and written into the model's memory through a backdoor
@@ -29,10 +32,17 @@
 
 #include "Vbrdf_block.h"
 #include "Vbrdf_block___024root.h"
+#include "Vbrdf_block_k1.h"
+#include "Vbrdf_block_k1___024root.h"
+#include "Vbrdf_block_k2.h"
+#include "Vbrdf_block_k2___024root.h"
+#include "Vbrdf_block_k3.h"
+#include "Vbrdf_block_k3___024root.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
+#include "brdf/squarings.h"
 #include "verilated.h"
 #include "verilated_fst_c.h"
 #include "wave_io.h"
@@ -43,7 +53,6 @@ namespace fmt = brdf::fmt;
 namespace fixed = brdf::fixed;
 
 constexpr const char* kTool = "brdf-exhaustive";
-constexpr int kLatency = fmt::kLatency;
 constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
 constexpr uint32_t kCosMask = kCosCodes - 1;
 
@@ -83,7 +92,8 @@ struct Job {
 };
 
 struct Shared {
-  const std::vector<uint32_t>* table;      // golden a words, prom_table()
+  int squarings;                           // of the block and the image
+  const std::vector<uint32_t>* table;      // golden words, prom_table_squarings()
   const std::vector<uint32_t>* image;      // the checked image, for the RTL
   const std::vector<uint32_t>* cos_codes;  // the cos_i codes driven per n
   std::optional<Fault> fault;
@@ -94,10 +104,17 @@ struct Shared {
 // The waveform's time base, ps: a clock of 10 ns, as in brdf-lockstep's.
 constexpr uint64_t kPeriodPs = 10000;
 
+// The golden datapath of the block under test.
+uint32_t golden_spec(const Shared& sh, uint32_t word, uint32_t cos) {
+  return fixed::spec_squarings(sh.squarings, word, cos);
+}
+
+// Model: the Verilated class of the block's Squarings, kLatency its latency.
+template <typename Model, int kLatency>
 void run_rtl(Shared& sh, Job& job) {
   VerilatedContext ctx;
   ctx.traceEverOn(!sh.fst_path.empty());
-  Vbrdf_block m{&ctx, "TOP"};
+  Model m{&ctx, "TOP"};
   auto& mem = m.rootp->brdf_block__DOT__prom_a__DOT__mem;
   for (int a = 0; a < fmt::kPromDepth; ++a) mem[a] = (*sh.image)[a];
   if (sh.fault) mem[sh.fault->address] ^= 1u << sh.fault->bit;
@@ -166,7 +183,7 @@ void run_rtl(Shared& sh, Job& job) {
     const uint32_t a = (*sh.table)[n];
     const bool range_err = fixed::range_error(n);
     for (const uint32_t cos : codes) {
-      const uint32_t want = pack(fixed::spec(a, cos), range_err, in_valid_of(n, cos));
+      const uint32_t want = pack(golden_spec(sh, a, cos), range_err, in_valid_of(n, cos));
       if (!step(n, cos, want)) {
         sh.stop = true;
         return;
@@ -176,7 +193,7 @@ void run_rtl(Shared& sh, Job& job) {
   }
   // Drain the pipeline: the last kLatency results.
   for (int i = 0; i < kLatency; ++i) {
-    if (!step(0, 0, pack(fixed::spec((*sh.table)[0], 0), fixed::range_error(0), false))) {
+    if (!step(0, 0, pack(golden_spec(sh, (*sh.table)[0], 0), fixed::range_error(0), false))) {
       sh.stop = true;
       return;
     }
@@ -191,7 +208,7 @@ uint32_t run_golden(const Shared& sh, uint32_t n_lo, uint32_t n_hi) {
     const uint32_t a = (*sh.table)[n];
     const bool range_err = fixed::range_error(n);
     for (const uint32_t cos : *sh.cos_codes)
-      sum += pack(fixed::spec(a, cos), range_err, in_valid_of(n, cos));
+      sum += pack(golden_spec(sh, a, cos), range_err, in_valid_of(n, cos));
   }
   return sum;
 }
@@ -235,6 +252,19 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+void run_block(Shared& sh, Job& job) {
+  switch (sh.squarings) {
+    case 0:
+      return run_rtl<Vbrdf_block, fmt::latency(0)>(sh, job);
+    case 1:
+      return run_rtl<Vbrdf_block_k1, fmt::latency(1)>(sh, job);
+    case 2:
+      return run_rtl<Vbrdf_block_k2, fmt::latency(2)>(sh, job);
+    default:
+      return run_rtl<Vbrdf_block_k3, fmt::latency(3)>(sh, job);
+  }
+}
+
 int usage_error(const std::string& what) {
   std::fprintf(stderr, "%s: %s\n", kTool, what.c_str());
   return 2;
@@ -246,7 +276,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Drives every (n, cos) code through the Verilated brdf_block and compares each "
       "output with the golden datapath at latency " +
-      std::to_string(kLatency) + "."};
+      std::to_string(fmt::kLatency) + " (" + std::to_string(fmt::kLatency) +
+      " + k for an image of k squaring stages)."};
   std::string prom = BRDF_DEFAULT_PROM;
   std::string manifest;
   std::string n_range;
@@ -319,12 +350,15 @@ int main(int argc, char** argv) {
                        std::to_string(img.format.frac_bits) + " fraction bits; expected " +
                        std::to_string(rtl_format.word_bits) + ", " +
                        std::to_string(rtl_format.frac_bits) + " as the Verilated RTL");
-  const std::vector<uint32_t> table = brdf::prom_table(rtl_format);
+  const int k = img.squarings;
+  const std::vector<uint32_t> table = brdf::prom_table_squarings(k, rtl_format);
+  const char* table_name = k == 0 ? "prom_table()" : "prom_table_squarings()";
+  const int word_bits = brdf::squarings_word_bits(k, img.format);
   for (int a = 0; a < fmt::kPromDepth; ++a) {
     if (img.words[a] != table[a]) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "word at address %d is 0x%06x, prom_table() gives 0x%06x", a,
-                    img.words[a], table[a]);
+      std::snprintf(buf, sizeof buf, "word at address %d is 0x%0*x, %s gives 0x%0*x", a,
+                    (word_bits + 3) / 4, img.words[a], table_name, (word_bits + 3) / 4, table[a]);
       std::fprintf(stderr, "%s: %s: %s\n", kTool, prom.c_str(), buf);
       return 1;
     }
@@ -334,10 +368,10 @@ int main(int argc, char** argv) {
   if (!fault_text.empty()) {
     const auto f = parse_pair(fault_text);
     if (!f || f->first < 0 || f->first >= fmt::kPromDepth || f->second < 0 ||
-        f->second >= img.format.word_bits)
+        f->second >= word_bits)
       return usage_error("--fault-prom: expected ADDR:BIT with ADDR 0.." +
                          std::to_string(fmt::kPromDepth - 1) + " and BIT 0.." +
-                         std::to_string(img.format.word_bits - 1) + ", got '" + fault_text + "'");
+                         std::to_string(word_bits - 1) + ", got '" + fault_text + "'");
     fault = Fault{f->first, f->second};
   }
 
@@ -354,20 +388,21 @@ int main(int argc, char** argv) {
   // Verilator writes FST; a .vcd is converted when the run ends.
   std::optional<brdf::wave::TraceOutput> trace_out;
   if (trace_as) trace_out.emplace(trace, *trace_as, brdf::wave::Format::kFst);
-  Shared sh{&table, &img.words, &cos_codes, fault, trace_out ? trace_out->writer_path() : "", {}};
+  Shared sh{k, &table, &img.words, &cos_codes, fault, trace_out ? trace_out->writer_path() : "",
+            {}};
   const auto parts = split(n_lo, n_hi, threads);
   std::vector<Job> jobs(parts.size());
   for (size_t i = 0; i < parts.size(); ++i) jobs[i] = Job{parts[i].first, parts[i].second, 0, {}};
 
-  std::printf("%s: image %s: %d words, UQ%d.%d, equal to prom_table()%s\n", kTool, prom.c_str(),
-              fmt::kPromDepth, img.format.word_bits - img.format.frac_bits, img.format.frac_bits,
-              fault ? " (fault injected into the RTL's copy)" : "");
+  std::printf("%s: image %s: %d words, UQ%d.%d, %d squarings, equal to %s%s\n", kTool, prom.c_str(),
+              fmt::kPromDepth, img.format.word_bits - img.format.frac_bits, img.format.frac_bits, k,
+              table_name, fault ? " (fault injected into the RTL's copy)" : "");
   std::fflush(stdout);
 
   const auto t0 = std::chrono::steady_clock::now();
   {
     std::vector<std::thread> pool;
-    for (Job& j : jobs) pool.emplace_back([&sh, &j] { run_rtl(sh, j); });
+    for (Job& j : jobs) pool.emplace_back([&sh, &j] { run_block(sh, j); });
     for (std::thread& t : pool) t.join();
   }
   const double rtl_s = seconds_since(t0);

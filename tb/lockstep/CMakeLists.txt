@@ -6,6 +6,11 @@ target_link_libraries(brdf-lockstep PRIVATE brdf_sc brdf_golden brdf_wave CLI11:
                       PkgConfig::SYSTEMC)
 brdf_verilate_block(brdf-lockstep NO_PROM_FILE TRACE_FST
   SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt)
+# One Verilated class per Squarings (--squarings K picks one).
+foreach(k 1 2 3)
+  brdf_verilate_block(brdf-lockstep NO_PROM_FILE TRACE_FST PREFIX Vbrdf_block_k${k} SQUARINGS ${k}
+    SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt)
+endforeach()
 
 # Each run elaborates SystemC once: one process per test.
 set(lockstep $<TARGET_FILE:brdf-lockstep>)
@@ -77,3 +82,34 @@ lockstep_test(lockstep_bad_trace_model 2 "--trace-sc: model sc is not in --model
   -DEXPECT_STDERR_LINES=1 ${script} --stimulus wave --models rtl --trace-sc wave.vcd)
 lockstep_test(lockstep_bad_trace_dir 2 "--trace-sc /nonexistent/w\\.vcd: cannot create"
   -DEXPECT_STDERR_LINES=1 ${script} --stimulus wave --trace-sc /nonexistent/w.vcd)
+
+# The blocks with squaring stages (--squarings K: the RTL Verilated with
+# Squarings = K, the SystemC model and the golden reference with K stages).
+foreach(k 1 2 3)
+  lockstep_test(lockstep_k${k}_all 0 "prom [^ ]*a_coeffs_k${k}\\.hex;mismatches 0;cycles 200[0-9][0-9][0-9] "
+    ${script} --squarings ${k} --stimulus all --seed 11 --cycles 200000)
+  lockstep_test(lockstep_k${k}_reset_mid_stream 0 "mismatches 0;cycles 2000[0-9] \\([0-9][0-9][0-9]+ in reset\\)"
+    ${script} --squarings ${k} --stimulus resets --seed 3 --cycles 20000)
+endforeach()
+# The checker bites with squarings too. The j field's high bit of n = 1000
+# (j 2 -> 0: no squaring) in the RTL's image: seen at cycle 50.
+lockstep_test(lockstep_k2_fault_rtl_prom_j 1
+  "mismatch at cycle 50 in rtl[^ ];stimulus: cycle 45 rst_n=1 in_valid=1 n=1000 cos=0x0ffff;sc: +${ok}"
+  ${script} --squarings 2 --stimulus directed --fault rtl:prom:1000:25)
+# j's low bit of n = 1000 in the SystemC model's image: j 2 -> 3, which a
+# 2-stage block treats as 2 (every stage squares), so nothing may differ.
+lockstep_test(lockstep_k2_fault_sc_prom_j_beyond_k 0 "mismatches 0"
+  ${script} --squarings 2 --stimulus directed --fault sc:prom:1000:24)
+# Latency 4 + k: a valid flag flipped, and a missed reset, are caught at their cycle.
+lockstep_test(lockstep_k2_fault_sc_valid 1 "mismatch at cycle 150 in sc[^ ];rtl: +${ok}"
+  ${script} --squarings 2 --stimulus directed --fault sc:valid:150)
+lockstep_test(lockstep_k3_fault_rtl_lsb 1 "mismatch at cycle 100 in rtl[^ ];sc: +${ok}"
+  ${script} --squarings 3 --stimulus directed --fault rtl:lsb:100)
+lockstep_test(lockstep_k2_fault_rtl_reset 1
+  "mismatch at cycle 204 in rtl[^ ];none since the reset sampled at cycle 204;sc: +${ok}"
+  ${script} --squarings 2 --stimulus directed --fault rtl:reset:204)
+lockstep_test(lockstep_bad_squarings_image 2
+  "a_coeffs_k2\\.hex: an image for 2 squarings \\(its manifest\\); expected 0 \\(--squarings\\)"
+  -DEXPECT_STDERR_LINES=1 ${script} --prom ${BRDF_ROM_DIR}/a_coeffs_k2.hex)
+lockstep_test(lockstep_bad_squarings 2 "--squarings: expected 0\\.\\.3, got 4"
+  -DEXPECT_STDERR_LINES=1 ${script} --squarings 4)

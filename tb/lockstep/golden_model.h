@@ -1,8 +1,8 @@
 // The golden reference behind a small interface, as in ibex's co-simulation:
 // step() takes the inputs one rising edge samples and returns the outputs the
-// block must show after that edge. A delay line of fmt::kLatency entries of
-// brdf::fixed::spec stands for the pipeline: entry i is what stage i + 1
-// holds, so latency needs no hand-counted offsets in the checker.
+// block must show after that edge. A delay line of fmt::latency(k) entries of
+// brdf::fixed::spec_squarings stands for the pipeline: entry i is what stage
+// i + 1 holds, so latency needs no hand-counted offsets in the checker.
 #pragma once
 
 #include <array>
@@ -12,6 +12,7 @@
 
 #include "brdf/fixed.h"
 #include "brdf/format.h"
+#include "brdf/squarings.h"
 
 namespace brdf::lockstep {
 
@@ -43,10 +44,16 @@ struct Prediction {
 
 class GoldenModel {
  public:
-  // table: kPromDepth words computed from a(n) (brdf::prom_table), not read
-  // from the image under test.
-  GoldenModel(std::vector<uint32_t> table, int a_frac)
-      : table_(std::move(table)), a_frac_(a_frac) {}
+  // table: kPromDepth words computed from a(n) (brdf::prom_table, or
+  // prom_table_squarings for a block with squarings), not read from the
+  // image under test; a_word_bits: the width of its a field.
+  GoldenModel(std::vector<uint32_t> table, int a_frac, int squarings = 0,
+              int a_word_bits = fmt::kAWordDefault)
+      : table_(std::move(table)),
+        a_frac_(a_frac),
+        a_word_bits_(a_word_bits),
+        squarings_(squarings),
+        latency_(fmt::latency(squarings)) {}
 
   // in: what the rising edge of `cycle` sampled. Reset clears every stage to
   // zero outputs at once (asynchronous, all registers reset to 0).
@@ -58,22 +65,25 @@ class GoldenModel {
       line_.fill(cleared);
       return line_[head_];
     }
-    head_ = head_ + 1 == fmt::kLatency ? 0 : head_ + 1;
+    head_ = head_ + 1 == latency_ ? 0 : head_ + 1;
     Prediction& p = line_[head_];
     p.out.valid = in.valid;
-    p.out.spec = fixed::spec(table_[in.n & (fmt::kPromDepth - 1)], in.cos, a_frac_);
+    p.out.spec = fixed::spec_squarings(squarings_, table_[in.n & (fmt::kPromDepth - 1)], in.cos,
+                                       a_word_bits_, a_frac_);
     p.out.range_err = fixed::range_error(in.n);
     p.source = in;
     p.source_cycle = cycle;
     p.from_reset = false;
-    // The oldest entry: the sample of kLatency - 1 edges ago.
-    return line_[head_ + 1 == fmt::kLatency ? 0 : head_ + 1];
+    // The oldest entry: the sample of latency - 1 edges ago.
+    return line_[head_ + 1 == latency_ ? 0 : head_ + 1];
   }
+
+  int latency() const { return latency_; }
 
  private:
   std::vector<uint32_t> table_;
-  int a_frac_;
-  std::array<Prediction, fmt::kLatency> line_{};
+  int a_frac_, a_word_bits_, squarings_, latency_;
+  std::array<Prediction, fmt::kLatencyMax> line_{};
   int head_ = 0;
 };
 

@@ -31,6 +31,7 @@
 #include "brdf/format.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
+#include "brdf/squarings.h"
 #include "brdf_sc/brdf_block.h"
 #include "golden_model.h"
 #include "rtl_block.h"
@@ -167,8 +168,8 @@ class Bench : public sc_core::sc_module {
         stimulus_(std::move(stimulus)),
         golden_(std::move(golden)),
         // Cycle 0 samples the initial reset; vector i is sampled at cycle
-        // i + 1 and seen at the outputs kLatency - 1 cycles later.
-        last_cycle_(static_cast<int64_t>(stimulus_.length()) + fmt::kLatency - 1) {
+        // i + 1 and seen at the outputs latency - 1 cycles later.
+        last_cycle_(static_cast<int64_t>(stimulus_.length()) + golden_.latency() - 1) {
     SC_METHOD(drive);
     sensitive << clk.negedge_event();
     dont_initialize();
@@ -288,7 +289,8 @@ struct Options {
   uint64_t seed = 0;
   bool seed_given = false;
   uint64_t cycles = 1000000;
-  std::string prom = BRDF_ROM_DIR "/a_coeffs.hex";
+  std::string prom;  // default: the committed image of --squarings
+  int squarings = 0;
   std::string manifest;
   std::string models = "both";
   bool bench = false;
@@ -312,16 +314,17 @@ struct TraceRequest {
 
 // One elaboration and simulation (SystemC allows one per process). A
 // waveform that cannot be written leaves its reason in trace_error.
-RunResult simulate(const Options& opt, const LoadedProm& image, const std::vector<Fault>& faults,
-                   bool with_sc, bool with_rtl, std::vector<Inputs> directed,
-                   uint64_t random_cycles, const std::optional<TraceRequest>& rtl_trace,
+// table: the golden reference's PROM words, computed (not read).
+RunResult simulate(const Options& opt, const LoadedProm& image, const std::vector<uint32_t>& table,
+                   const std::vector<Fault>& faults, bool with_sc, bool with_rtl,
+                   std::vector<Inputs> directed, uint64_t random_cycles,
+                   const std::optional<TraceRequest>& rtl_trace,
                    const std::optional<TraceRequest>& sc_trace, std::string& trace_error) {
-  const std::vector<uint32_t> table = prom_table(image.format);
   const int reset_period =
       opt.stimulus == "resets" ? RandomStimulus::kOftenPeriodLog2 : RandomStimulus::kRarePeriodLog2;
   Bench bench("bench",
               Stimulus(std::move(directed), random_cycles, RandomStimulus(opt.seed, reset_period)),
-              GoldenModel(table, image.format.frac_bits));
+              GoldenModel(table, image.format.frac_bits, image.squarings, image.format.word_bits));
 
   auto faults_of = [&](Model m, bool prom) {
     std::vector<Fault> v;
@@ -359,7 +362,7 @@ RunResult simulate(const Options& opt, const LoadedProm& image, const std::vecto
   }
   if (with_rtl) {
     rtl_model = std::make_unique<RtlBlock>("rtl", image_of(Model::kRtl).words,
-                                           rtl_out ? rtl_out->writer_path() : "");
+                                           rtl_out ? rtl_out->writer_path() : "", image.squarings);
     bench.attach(*rtl_model, Model::kRtl, faults_of(Model::kRtl, false));
   }
 
@@ -400,7 +403,13 @@ int run(int argc, char** argv) {
       ->each([&](const std::string&) { opt.seed_given = true; });
   app.add_option("--cycles", opt.cycles, "cycles of random stimulus (random, resets, all)")
       ->capture_default_str();
-  app.add_option("--prom", opt.prom, "$readmemh PROM image")->capture_default_str();
+  app.add_option("--squarings", opt.squarings,
+                 "squaring stages of the block, 0..3: the RTL built with that Squarings, the "
+                 "SystemC model and the golden reference with that many stages")
+      ->capture_default_str();
+  app.add_option("--prom", opt.prom,
+                 "$readmemh PROM image (default: rom/a_coeffs.hex, rom/a_coeffs_kK.hex with "
+                 "--squarings K); its manifest's squarings must be K");
   app.add_option("--manifest", opt.manifest, "its JSON manifest (default: the image with .json)");
   app.add_option("--models", opt.models,
                  "models checked against the golden reference: both (sc and rtl), sc, rtl or "
@@ -427,12 +436,24 @@ int run(int argc, char** argv) {
     return 2;
   }
 
+  if (opt.squarings < 0 || opt.squarings > fmt::kMaxSquarings) {
+    std::fprintf(stderr, "%s: --squarings: expected 0..%d, got %d\n", kProg, fmt::kMaxSquarings,
+                 opt.squarings);
+    return 2;
+  }
+  if (opt.prom.empty()) opt.prom = BRDF_ROM_DIR "/" + prom_basename(opt.squarings) + ".hex";
   const LoadedProm image = load_checked_prom(opt.prom, opt.manifest);
   if (!image.error.empty()) {
     std::fprintf(stderr, "%s: %s\n", kProg, image.error.c_str());
     return 2;
   }
-  if (const std::string why = check_prom_format(image.format); !why.empty()) {
+  if (image.squarings != opt.squarings) {
+    std::fprintf(stderr,
+                 "%s: %s: an image for %d squarings (its manifest); expected %d (--squarings)\n",
+                 kProg, opt.prom.c_str(), image.squarings, opt.squarings);
+    return 2;
+  }
+  if (const std::string why = check_squarings_format(image.squarings, image.format); !why.empty()) {
     std::fprintf(stderr, "%s: %s: %s\n", kProg, opt.prom.c_str(), why.c_str());
     return 2;
   }
@@ -451,7 +472,10 @@ int run(int argc, char** argv) {
   std::vector<Fault> faults;
   for (const std::string& text : opt.faults) {
     Fault f{};
-    if (const std::string why = parse_fault(text, image.format, f); !why.empty()) {
+    // A planted PROM fault may flip any bit of the word, j included.
+    const PromFormat word{squarings_word_bits(image.squarings, image.format),
+                          image.format.frac_bits};
+    if (const std::string why = parse_fault(text, word, f); !why.empty()) {
       std::fprintf(stderr, "%s: %s\n", kProg, why.c_str());
       return 2;
     }
@@ -491,10 +515,13 @@ int run(int argc, char** argv) {
   if (!opt.seed_given) opt.seed = std::random_device{}();
 
   std::vector<Inputs> directed;
+  // The hard cos codes of each n depend on its a (the clamp's edge).
+  const std::vector<uint32_t> table = prom_table_squarings(image.squarings, image.format);
+  std::vector<uint32_t> a_words = table;
+  for (uint32_t& w : a_words) w = fixed::squarings_a(w, image.format.word_bits);
   if (opt.stimulus == "directed" || opt.stimulus == "all")
-    directed = directed_vectors(prom_table(image.format), image.format.frac_bits);
-  if (opt.stimulus == "wave")
-    directed = wave_vectors(prom_table(image.format), image.format.frac_bits);
+    directed = directed_vectors(a_words, image.format.frac_bits);
+  if (opt.stimulus == "wave") directed = wave_vectors(a_words, image.format.frac_bits);
   const uint64_t random_cycles =
       opt.stimulus == "directed" || opt.stimulus == "wave" ? 0 : opt.cycles;
   std::printf("%s: stimulus %s (%zu directed + %" PRIu64 " random cycles), seed %" PRIu64
@@ -520,7 +547,7 @@ int run(int argc, char** argv) {
       close(fds[0]);
       std::string ignored;
       const RunResult r =
-          simulate(opt, image, {}, false, false, directed, random_cycles, {}, {}, ignored);
+          simulate(opt, image, table, {}, false, false, directed, random_cycles, {}, {}, ignored);
       const bool sent = write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
       _exit(sent ? 0 : 2);
     }
@@ -538,8 +565,8 @@ int run(int argc, char** argv) {
   }
 
   std::string trace_error;
-  const RunResult r = simulate(opt, image, faults, with_sc, with_rtl, directed, random_cycles,
-                               traces[0], traces[1], trace_error);
+  const RunResult r = simulate(opt, image, table, faults, with_sc, with_rtl, directed,
+                               random_cycles, traces[0], traces[1], trace_error);
   if (floor) print_run("floor (clock, stimulus, checker, no models)", *floor);
   print_run(("lockstep (" + std::string(with_sc && with_rtl ? "sc, rtl" : opt.models) + ", golden)")
                 .c_str(),

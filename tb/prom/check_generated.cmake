@@ -1,4 +1,4 @@
-# Regenerates the default image set and the Verilog header into WORK_DIR and
+# Regenerates every committed image set (k = 0..3) and the Verilog header into WORK_DIR and
 # fails when any committed copy differs (OpenTitan's check-generated).
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
@@ -8,13 +8,25 @@ execute_process(
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "brdf-promgen failed (${rc}): ${err}")
 endif()
-set(stale "")
-foreach(name a_coeffs.hex a_coeffs.mif a_coeffs.coe a_coeffs.bin a_coeffs.json)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/${name} ${ROM_DIR}/${name}
-    RESULT_VARIABLE diff)
-  if(NOT diff EQUAL 0)
-    list(APPEND stale rom/${name})
+# The image sets of the blocks with squaring stages, rom/a_coeffs_k<K>.*
+foreach(k 1 2 3)
+  execute_process(
+    COMMAND ${PROMGEN} --out-dir ${WORK_DIR} --squarings ${k} --quiet
+    RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "brdf-promgen --squarings ${k} failed (${rc}): ${err}")
   endif()
+endforeach()
+set(stale "")
+foreach(base a_coeffs a_coeffs_k1 a_coeffs_k2 a_coeffs_k3)
+  foreach(ext hex mif coe bin json)
+    set(name ${base}.${ext})
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/${name} ${ROM_DIR}/${name}
+      RESULT_VARIABLE diff)
+    if(NOT diff EQUAL 0)
+      list(APPEND stale rom/${name})
+    endif()
+  endforeach()
 endforeach()
 execute_process(
   COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/brdf_format.vh ${RTL_DIR}/brdf_format.vh

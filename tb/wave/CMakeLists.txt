@@ -53,6 +53,36 @@ wave_test(wave_rtl_matches_sc 0 "same: 60 signals equal over 100 cycles; 59 only
 set_tests_properties(wave_rtl_matches_golden wave_sc_matches_golden wave_rtl_matches_sc
                      PROPERTIES FIXTURES_REQUIRED wave_out)
 
+# The same per squarings count K = 1..3 (golden/rtl_k<K>.vcd, sc_k<K>.vcd):
+# both models with the squaring stages sq1 .. sq<K>, same names as the RTL.
+set(shared_k1 74)
+set(shared_k2 87)
+set(shared_k3 100)
+set(only_rtl_k1 69)
+set(only_rtl_k2 79)
+set(only_rtl_k3 89)
+foreach(k 1 2 3)
+  math(EXPR cycles "100 + ${k}")
+  wave_test(wave_generate_k${k} 0 "mismatches 0;waveform of rtl: ;waveform of sc: "
+    ${run} $<TARGET_FILE:brdf-lockstep> --squarings ${k} --stimulus wave --seed 1
+    --trace-rtl ${out}/rtl_k${k}.vcd --trace-sc ${out}/sc_k${k}.vcd)
+  set_tests_properties(wave_generate_k${k} PROPERTIES FIXTURES_SETUP wave_out_k${k})
+  wave_test(wave_rtl_matches_golden_k${k} 0 "same: [0-9]+ signals equal over ${cycles} cycles"
+    ${run} ${vcddiff} ${golden}/rtl_k${k}.vcd ${out}/rtl_k${k}.vcd)
+  wave_test(wave_sc_matches_golden_k${k} 0 "same: [0-9]+ signals equal over ${cycles} cycles"
+    ${run} ${vcddiff} ${golden}/sc_k${k}.vcd ${out}/sc_k${k}.vcd)
+  wave_test(wave_rtl_matches_sc_k${k} 0
+    "same: ${shared_k${k}} signals equal over ${cycles} cycles; ${only_rtl_k${k}} only in A, 0 only in B"
+    ${run} ${vcddiff} ${out}/rtl_k${k}.vcd ${out}/sc_k${k}.vcd ${models})
+  set_tests_properties(wave_rtl_matches_golden_k${k} wave_sc_matches_golden_k${k}
+                       wave_rtl_matches_sc_k${k} PROPERTIES FIXTURES_REQUIRED wave_out_k${k})
+endforeach()
+# The k = 2 golden against the k = 3 run: the extra stage is caught.
+wave_test(wave_bites_squarings 1
+  "sq3\\.square\\.j_i: cycle 0: only in [^ ]*rtl_k3\\.vcd;different: [0-9]+ of [0-9]+ signals differ"
+  ${run} ${vcddiff} ${golden}/rtl_k2.vcd ${out}/rtl_k3.vcd)
+set_tests_properties(wave_bites_squarings PROPERTIES FIXTURES_REQUIRED "wave_out_k3")
+
 # FST, Verilator's own format (the VCD above is converted from it).
 wave_test(wave_generate_fst 0 "mismatches 0;waveform of rtl: "
   ${run} $<TARGET_FILE:brdf-lockstep> --stimulus wave --seed 1 --models rtl

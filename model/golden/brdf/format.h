@@ -44,8 +44,24 @@ inline constexpr int kOutFrac = 16;
 inline constexpr int kOutBits = 1 + kOutFrac;
 inline constexpr uint32_t kOutOne = 1u << kOutFrac;
 
+// The accuracy knob (docs/accuracy.md): k = 0 .. kMaxSquarings squaring
+// stages after the clamp, one register each (rtl/brdf_block.v's Squarings).
+inline constexpr int kMaxSquarings = 3;
+
+// Bits of the j field (0 .. k) that sits above a in the PROM word of a
+// k-stage block: ceil(log2(k + 1)), i.e. 0, 1, 2, 2 for k = 0 .. 3, as the
+// RTL's $clog2(Squarings + 1). k = 0 has no field: the paper's word.
+constexpr int squarings_j_bits(int k) {
+  int bits = 0;
+  while ((1 << bits) < k + 1) ++bits;
+  return bits;
+}
+
 // Clock edges from a sample on the inputs to its result on the outputs:
-// RG1/RG2 -> PROM read and MUL1 -> ADD1 and MUL2 -> ADD2, round and clamp.
-inline constexpr int kLatency = 4;
+// RG1/RG2 -> PROM read and MUL1 -> ADD1 and MUL2 -> ADD2, round and clamp,
+// then one edge per squaring stage.
+constexpr int latency(int squarings) { return 4 + squarings; }
+inline constexpr int kLatency = latency(0);
+inline constexpr int kLatencyMax = latency(kMaxSquarings);
 
 }  // namespace brdf::fmt

@@ -22,9 +22,15 @@ namespace brdf {
 // fmt::kPromDepth words, each fitting the manifest's word width, and the
 // file's SHA-256 equal to the manifest's. error is empty on success, else one
 // line naming the file, the field and what was expected.
+//
+// The image of a block with k squaring stages (docs/accuracy.md) says so in
+// its manifest's "squarings" field (absent: 0, the paper's image); its
+// word_bits is then the whole word, j included. format is always the a
+// field's: bits [format.word_bits - 1 : 0] of each word.
 struct LoadedProm {
   std::vector<uint32_t> words;
   PromFormat format;
+  int squarings = 0;
   std::string error;
 };
 
@@ -39,11 +45,13 @@ std::optional<ImageFormat> parse_image_format(const std::string& name);
 std::vector<ImageFormat> all_image_formats();
 
 // One file per word, in address order. Preconditions of prom_table hold and
-// words has fmt::kPromDepth entries.
-std::string prom_hex(const std::vector<uint32_t>& words, const PromFormat& f);
-std::string prom_mif(const std::vector<uint32_t>& words, const PromFormat& f);
-std::string prom_coe(const std::vector<uint32_t>& words, const PromFormat& f);
-std::string prom_bin(const std::vector<uint32_t>& words, const PromFormat& f);
+// words has fmt::kPromDepth entries. f is the a field's format; with
+// squarings k > 0 each word also holds j above a (squarings_word_bits(k, f)
+// bits in all).
+std::string prom_hex(const std::vector<uint32_t>& words, const PromFormat& f, int squarings = 0);
+std::string prom_mif(const std::vector<uint32_t>& words, const PromFormat& f, int squarings = 0);
+std::string prom_coe(const std::vector<uint32_t>& words, const PromFormat& f, int squarings = 0);
+std::string prom_bin(const std::vector<uint32_t>& words, const PromFormat& f, int squarings = 0);
 
 struct ImageFile {
   ImageFormat format;
@@ -52,14 +60,22 @@ struct ImageFile {
 };
 
 // The JSON manifest of f, listing name, size and SHA-256 of each of images
-// (the JSON entries among them are skipped).
-std::string prom_manifest(const PromFormat& f, const std::vector<ImageFile>& images);
+// (the JSON entries among them are skipped). squarings = 0 gives the paper's
+// manifest; k > 0 adds the fields "squarings" and "fields" (where a and j sit
+// in the word) and the plan of j per n.
+std::string prom_manifest(const PromFormat& f, const std::vector<ImageFile>& images,
+                          int squarings = 0);
 
-// The files of one image set, in the order of formats. The manifest, when
+// The files of one image set, in the order of formats: prom_table(f) for
+// squarings = 0, prom_table_squarings(k, f) otherwise. The manifest, when
 // requested, describes the other images requested with it.
-// Precondition: check_prom_format(f) is empty.
+// Precondition: check_squarings_format(squarings, f) is empty.
 std::vector<ImageFile> prom_image_set(const PromFormat& f, const std::string& basename,
-                                      const std::vector<ImageFormat>& formats);
+                                      const std::vector<ImageFormat>& formats, int squarings = 0);
+
+// The committed image set of a k-stage block: "a_coeffs" for k = 0 (the
+// paper's), "a_coeffs_k1" .. "a_coeffs_k3".
+std::string prom_basename(int squarings);
 
 // rtl/brdf_format.vh: `define macros of the format.h constants the RTL uses.
 std::string verilog_format_header();

@@ -26,12 +26,9 @@
 
 namespace brdf {
 
-// The largest number of squaring stages a block can be built with.
-inline constexpr int kMaxSquarings = 3;
-
-// Bits of the j field of a PROM word of a k-stage block: 0 for k = 0 (no
-// field: the paper's word), 1 for k = 1, 2 for k = 2 and 3.
-constexpr int squarings_j_bits(int k) { return k <= 0 ? 0 : k == 1 ? 1 : 2; }
+// The stage count and the j field's width are format.h's.
+using fmt::kMaxSquarings;
+using fmt::squarings_j_bits;
 
 // Width of the whole PROM word of a k-stage block: a's bits, then j's.
 constexpr int squarings_word_bits(int k, const PromFormat& f = {}) {

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "brdf/squarings.h"
+
 namespace brdf::sc {
 
 Prom::Prom(const sc_core::sc_module_name& name, const LoadedProm& image)
@@ -11,10 +13,15 @@ Prom::Prom(const sc_core::sc_module_name& name, const LoadedProm& image)
   if (image.words.size() != words_.size())
     throw std::invalid_argument("PROM image: expected " + std::to_string(words_.size()) +
                                 " words, got " + std::to_string(image.words.size()));
+  if (image.squarings < 0 || image.squarings > fmt::kMaxSquarings)
+    throw std::invalid_argument("PROM image: squarings " + std::to_string(image.squarings) +
+                                "; expected 0.." + std::to_string(fmt::kMaxSquarings));
+  // The whole word: a, and j above it for a block with squarings.
+  const int bits = squarings_word_bits(image.squarings, format_);
   for (size_t i = 0; i < words_.size(); ++i) {
-    if (wrap_unsigned(image.words[i], format_.word_bits) != image.words[i])
+    if (wrap_unsigned(image.words[i], bits) != image.words[i])
       throw std::invalid_argument("PROM image: word " + std::to_string(i) + " does not fit " +
-                                  std::to_string(format_.word_bits) + " bits");
+                                  std::to_string(bits) + " bits");
     words_[i] = image.words[i];
   }
 }
@@ -37,9 +44,13 @@ BrdfBlock::BrdfBlock(const sc_core::sc_module_name& name, const LoadedProm& imag
       mul2_("mul2", prom_.format().word_bits),
       add2_("add2", prom_.format()),
       clamp_("clamp", prom_.format().frac_bits),
+      squarings_(image.squarings),
       valid_("valid"),
       range_("range"),
-      rg2_copy_("rg2_copy") {
+      rg2_copy_("rg2_copy"),
+      j_("j") {
+  for (int i = 1; i <= squarings_; ++i)
+    sq_.push_back(std::make_unique<Square>(("sq" + std::to_string(i)).c_str(), i));
   SC_METHOD(step);
   sensitive << clk.pos() << rst_n.neg();
   dont_initialize();
@@ -68,9 +79,16 @@ void BrdfBlock::step() {
   rg2_copy_.comb(rg2_.q());
   range_.comb(rg1_.range_q());
   // Stage 3.
-  mul2_.comb(prom_.q(), Add1::eval(mul1_.q(), rg2_copy_.q(0)));
+  mul2_.comb(fixed::squarings_a(prom_.q(), prom_.format().word_bits),
+             Add1::eval(mul1_.q(), rg2_copy_.q(0)));
   // Stage 4.
   clamp_.comb(add2_.eval(mul2_.q(), rg2_copy_.q(1)));
+  // Stages 5 .. 4 + squarings, j beside them from stage 3 on.
+  if (squarings_ > 0) {
+    j_.comb(j_field(prom_.q()));
+    for (int i = 0; i < squarings_; ++i)
+      sq_[i]->comb(i == 0 ? clamp_.q() : sq_[i - 1]->q(), j_.q(i + 1));
+  }
 
   rg1_.tick();
   rg2_.tick();
@@ -81,6 +99,8 @@ void BrdfBlock::step() {
   range_.tick();
   mul2_.tick();
   clamp_.tick();
+  j_.tick();
+  for (auto& sq : sq_) sq->tick();
   write_outputs();
   if (traced_) update_traced();
 }
@@ -95,20 +115,35 @@ void BrdfBlock::reset() {
   range_.reset();
   mul2_.reset();
   clamp_.reset();
+  j_.reset();
+  for (auto& sq : sq_) sq->reset();
+}
+
+uint32_t BrdfBlock::j_field(uint32_t word) const {
+  return fixed::squarings_j(word, squarings_, prom_.format().word_bits);
+}
+
+uint32_t BrdfBlock::output_spec() const {
+  return squarings_ == 0 ? clamp_.q() : sq_[squarings_ - 1]->q();
 }
 
 void BrdfBlock::write_outputs() {
-  out_valid.write(valid_.out());
-  spec.write(clamp_.q());
-  range_err.write(range_.out());
+  out_valid.write(valid_.q(latency() - 1));
+  spec.write(output_spec());
+  range_err.write(range_.q(latency() - 2));
 }
 
 StageValues BrdfBlock::stages() const {
   StageValues s{};
-  for (int i = 0; i < fmt::kLatency; ++i) s.valid[i] = valid_.q(i);
+  for (int i = 0; i < latency(); ++i) s.valid[i] = valid_.q(i);
   s.rg1 = rg1_.n_q();
   s.range[0] = rg1_.range_q();
-  for (int i = 1; i < fmt::kLatency; ++i) s.range[i] = range_.q(i - 1);
+  for (int i = 1; i < latency(); ++i) s.range[i] = range_.q(i - 1);
+  for (int i = 0; i < squarings_; ++i) {
+    s.sq[i] = sq_[i]->q();
+    s.j[i] = j_.q(i);
+  }
+  if (squarings_ > 0) s.j[squarings_] = j_.q(squarings_);
   s.rg2[0] = rg2_.q();
   s.rg2[1] = rg2_copy_.q(0);
   s.rg2[2] = rg2_copy_.q(1);
@@ -133,14 +168,25 @@ void BrdfBlock::update_traced() {
   t.c_q2 = v.rg2[1];
   t.diff = v.add1;
   t.prod_q = v.mul2;
-  t.prod_d = mul2_.eval(v.prom_a, v.add1);
+  t.prod_d = mul2_.eval(fixed::squarings_a(v.prom_a, prom_.format().word_bits), v.add1);
   t.c_q3 = v.rg2[2];
   t.sum = v.add2;
   t.spec_q = v.spec;
   t.spec_d = clamp_.eval(v.add2);
-  for (int i = 0; i < fmt::kLatency; ++i) {
+  for (int i = 0; i < latency(); ++i) {
     t.valid[i] = v.valid[i];
     t.range_err[i] = v.range[i];
+  }
+  t.a_field = fixed::squarings_a(v.prom_a, prom_.format().word_bits);
+  for (int i = 0; i <= squarings_; ++i) t.j[i] = v.j[i];
+  for (int i = 0; i < squarings_; ++i) {
+    const uint32_t y = i == 0 ? v.spec : v.sq[i - 1];
+    t.sq_y_in[i] = y;
+    t.sq_y_d[i] = sq_[i]->eval(y, v.j[i + 1]);
+    t.sq_y_q[i] = v.sq[i];
+    t.sq_square[i] = fixed::mul1(y);
+    t.sq_half[i] = t.sq_square[i] + (uint64_t{1} << (fmt::kOutFrac - 1));
+    t.sq_rnd[i] = fixed::square_stage(y);
   }
 }
 
@@ -149,6 +195,7 @@ void BrdfBlock::trace(sc_core::sc_trace_file* tf, const std::string& scope) {
   update_traced();
   const Traced& t = *traced_;
   const int a_bits = prom_.format().word_bits;
+  const int word_bits = squarings_word_bits(squarings_, prom_.format());
   const int prod_bits = fmt::kProdBits(a_bits);
   const std::string s = scope + ".";
 
@@ -185,8 +232,14 @@ void BrdfBlock::trace(sc_core::sc_trace_file* tf, const std::string& scope) {
   u32(t.c_q, fmt::kRg2Bits, {"c_q", "rg2.c_o", "rg2.c_q", "mul1.c_i"});
   flag(t.valid[0], {"valid_q1"});
   // Stage 2.
-  u32(t.a_q, a_bits, {"a_q", "prom_a.data_o", "prom_a.data_q", "mul2.a_i"});
-  u32(t.data_d, a_bits, {"prom_a.data_d"});
+  if (squarings_ == 0) {
+    u32(t.a_q, a_bits, {"a_q", "prom_a.data_o", "prom_a.data_q", "mul2.a_i"});
+  } else {
+    // The word holds j above a; MUL2 sees a only.
+    u32(t.a_q, word_bits, {"a_q", "prom_a.data_o", "prom_a.data_q"});
+    u32(t.a_field, a_bits, {"mul2.a_i"});
+  }
+  u32(t.data_d, word_bits, {"prom_a.data_d"});
   u64(t.sq_d, fmt::kSqBits, {"sq_d", "mul1.sq_o"});
   u64(t.sq_q, fmt::kSqBits, {"sq_q", "add1.sq_i"});
   u32(t.c_q2, fmt::kRg2Bits, {"c_q2", "add1.c_i"});
@@ -205,6 +258,22 @@ void BrdfBlock::trace(sc_core::sc_trace_file* tf, const std::string& scope) {
   u32(t.spec_q, fmt::kOutBits, {"spec_q"});
   flag(t.valid[3], {"valid_q4"});
   flag(t.range_err[3], {"range_err_q4"});
+  // Stages 5 .. 4 + squarings: the blocks sq1 .. sq<k> of brdf_block.v.
+  if (squarings_ == 0) return;
+  const int j_bits = fmt::squarings_j_bits(squarings_);
+  u32(t.j[0], j_bits, {"sq1.j_q3"});
+  for (int i = 0; i < squarings_; ++i) {
+    const std::string b = "sq" + std::to_string(i + 1) + ".";
+    u32(t.j[i + 1], j_bits, {b + "j_q", b + "square.j_i"});
+    u32(t.sq_y_in[i], fmt::kOutBits, {b + "square.y_i", b + "square.mul.c_i"});
+    u32(t.sq_y_d[i], fmt::kOutBits, {b + "y_d", b + "square.y_o"});
+    u32(t.sq_y_q[i], fmt::kOutBits, {b + "y_q"});
+    u64(t.sq_square[i], 2 * fmt::kOutBits, {b + "square.sq", b + "square.mul.sq_o"});
+    u64(t.sq_half[i], 2 * fmt::kOutBits, {b + "square.sq_half"});
+    u32(t.sq_rnd[i], fmt::kOutBits, {b + "square.rnd"});
+    flag(t.valid[4 + i], {b + "valid_q"});
+    flag(t.range_err[4 + i], {b + "range_err_q"});
+  }
 }
 
 }  // namespace brdf::sc

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <systemc>
+#include <vector>
 
 #include "brdf/format.h"
 #include "brdf/prom_image.h"
@@ -16,12 +17,15 @@ namespace brdf::sc {
 
 // The register outputs of every stage at one moment, and the two adders'
 // combinational values they drive: what a waveform of the model would show.
+// Entries past the block's latency (or squarings) are 0.
 struct StageValues {
-  bool valid[fmt::kLatency];  // valid copy after stage 1 .. kLatency
+  bool valid[fmt::kLatencyMax];  // valid copy after stage 1 .. latency
   uint32_t rg1;
-  bool range[fmt::kLatency];  // range flag after stage 1 .. kLatency
-  uint32_t rg2[3];            // RG2 and its copies after stages 2 and 3
-  uint32_t prom_a;
+  bool range[fmt::kLatencyMax];        // range flag after stage 1 .. latency
+  uint32_t rg2[3];                     // RG2 and its copies after stages 2 and 3
+  uint32_t prom_a;                     // the PROM word: a, and j above it
+  uint32_t j[fmt::kMaxSquarings + 1];  // j after stages 3 .. 3 + squarings
+  uint32_t sq[fmt::kMaxSquarings];     // the squaring stages' registers
   uint64_t mul1;
   int64_t add1;
   int64_t mul2;
@@ -41,14 +45,18 @@ class BrdfBlock : public sc_core::sc_module {
   sc_core::sc_out<bool> range_err;
 
   SC_HAS_PROCESS(BrdfBlock);
-  // image: as load_checked_prom returns it. Throws std::invalid_argument
-  // with its one-line reason when the image is bad.
+  // image: as load_checked_prom returns it; its squarings k (0 .. 3, from
+  // the manifest) sets the squaring stages the block is built with, as the
+  // RTL's Squarings parameter, and the latency fmt::latency(k). Throws
+  // std::invalid_argument with its one-line reason when the image is bad.
   BrdfBlock(const sc_core::sc_module_name& name, const LoadedProm& image);
   // Reads the image through load_checked_prom(hex_path, manifest_path).
   BrdfBlock(const sc_core::sc_module_name& name, const std::string& hex_path,
             const std::string& manifest_path = "");
 
   StageValues stages() const;
+  int squarings() const { return squarings_; }
+  int latency() const { return fmt::latency(squarings_); }
 
   // Adds the block to a waveform: its ports and stage values under `scope`,
   // with the names and widths of the RTL (brdf_block.v and its parts), so
@@ -65,8 +73,14 @@ class BrdfBlock : public sc_core::sc_module {
     uint32_t n_q = 0, c_q = 0, a_q = 0, data_d = 0, c_q2 = 0, c_q3 = 0, spec_d = 0, spec_q = 0;
     uint64_t sq_d = 0, sq_q = 0;
     int64_t diff = 0, prod_d = 0, prod_q = 0, sum = 0;
-    bool valid[fmt::kLatency] = {};
-    bool range_err[fmt::kLatency] = {};
+    bool valid[fmt::kLatencyMax] = {};
+    bool range_err[fmt::kLatencyMax] = {};
+    uint32_t a_field = 0;
+    uint32_t j[fmt::kMaxSquarings + 1] = {};
+    uint32_t sq_y_in[fmt::kMaxSquarings] = {}, sq_y_d[fmt::kMaxSquarings] = {};
+    uint32_t sq_y_q[fmt::kMaxSquarings] = {};
+    uint64_t sq_square[fmt::kMaxSquarings] = {}, sq_half[fmt::kMaxSquarings] = {};
+    uint32_t sq_rnd[fmt::kMaxSquarings] = {};
   };
 
   void step();
@@ -82,10 +96,16 @@ class BrdfBlock : public sc_core::sc_module {
   Mul2 mul2_;
   Add2 add2_;
   Clamp clamp_;
-  Delay<bool, fmt::kLatency> valid_;
-  Delay<bool, fmt::kLatency - 1> range_;  // RG1's flag after stages 2 .. kLatency
-  Delay<uint32_t, 2> rg2_copy_;           // RG2 after stages 2 and 3
-  std::unique_ptr<Traced> traced_;        // null: not traced
+  uint32_t j_field(uint32_t word) const;
+  uint32_t output_spec() const;
+
+  int squarings_;
+  Delay<bool, fmt::kLatencyMax> valid_;        // the first latency() are the block's
+  Delay<bool, fmt::kLatencyMax - 1> range_;    // RG1's flag after stages 2 .. latency()
+  Delay<uint32_t, 2> rg2_copy_;                // RG2 after stages 2 and 3
+  Delay<uint32_t, fmt::kMaxSquarings + 1> j_;  // j after stages 3 .. 3 + squarings
+  std::vector<std::unique_ptr<Square>> sq_;    // sq1 .. sq<squarings>
+  std::unique_ptr<Traced> traced_;             // null: not traced
 };
 
 }  // namespace brdf::sc

@@ -22,6 +22,7 @@
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/prom_image.h"
+#include "brdf/squarings.h"
 
 namespace brdf::sc {
 
@@ -168,8 +169,29 @@ class Clamp : public sc_core::sc_module {
   uint32_t spec_d_ = 0, spec_q_ = 0;
 };
 
+// One squaring stage (rtl/brdf_square.v in a block sq<stage> of
+// brdf_block.v) and its output register: y squared and rounded
+// (fixed::square_stage) when j >= stage, else y, UQ1.16.
+class Square : public sc_core::sc_module {
+ public:
+  Square(const sc_core::sc_module_name& name, int stage)
+      : sc_core::sc_module(name), stage_(static_cast<uint32_t>(stage)) {}
+  uint32_t eval(uint32_t y, uint32_t j) const {
+    return static_cast<uint32_t>(
+        wrap_unsigned(j >= stage_ ? fixed::square_stage(y) : y, fmt::kOutBits));
+  }
+  void comb(uint32_t y, uint32_t j) { y_d_ = eval(y, j); }
+  void tick() { y_q_ = y_d_; }
+  void reset() { y_d_ = y_q_ = 0; }
+  uint32_t q() const { return y_q_; }
+
+ private:
+  uint32_t stage_;
+  uint32_t y_d_ = 0, y_q_ = 0;
+};
+
 // The pipeline copies that travel beside the datapath (valid, range flag,
-// RG2): N registers in a row, out() is the last.
+// RG2, j): N registers in a row, out() is the last.
 template <typename T, int N>
 class Delay : public sc_core::sc_module {
   static_assert(N >= 1);

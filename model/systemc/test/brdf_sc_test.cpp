@@ -140,6 +140,47 @@ TEST_CASE("one sample moves one stage per rising edge") {
   CHECK(h.spec.read() > 0);  // the sample is in the highlight, not clamped
 }
 
+TEST_CASE("with 2 squaring stages a sample squares twice and leaves after 6 edges") {
+  const brdf::LoadedProm image = brdf::load_checked_prom(BRDF_ROM_DIR "/a_coeffs_k2.hex");
+  REQUIRE(image.error.empty());
+  REQUIRE(image.squarings == 2);
+  Harness h(image);
+  CHECK(h.dut.squarings() == 2);
+  CHECK(h.dut.latency() == 6);
+  h.rst_n.write(false);
+  h.edge();
+  h.rst_n.write(true);
+
+  const uint32_t n = 1000, cos = 0x0fff0;
+  const uint32_t word = image.words[n];
+  REQUIRE(fixed::squarings_j(word, 2) == 2);  // n = 1000 uses both stages
+  const uint32_t y0 = fixed::spec(fixed::squarings_a(word), cos);
+  h.drive(true, n, cos);
+  h.edge();
+  h.drive(false, 3, 0x3ffff);
+  for (int i = 0; i < 3; ++i) h.edge();
+  brdf::sc::StageValues s = h.dut.stages();
+  CHECK(s.valid[3]);
+  CHECK(s.spec == y0);  // the clamp's register: the quadratic, before squaring
+  CHECK(s.j[1] == 2);   // j beside it
+  CHECK_FALSE(h.out_valid.read());
+
+  h.edge();
+  s = h.dut.stages();
+  CHECK(s.valid[4]);
+  CHECK(s.sq[0] == fixed::square_stage(y0));
+  CHECK(s.j[2] == 2);
+  CHECK_FALSE(h.out_valid.read());
+
+  h.edge();
+  s = h.dut.stages();
+  CHECK(s.valid[5]);
+  CHECK(s.sq[1] == fixed::square_stage(fixed::square_stage(y0)));
+  CHECK(h.out_valid.read());
+  CHECK(h.spec.read() == fixed::spec_squarings(2, word, cos));
+  CHECK(h.spec.read() != y0);  // the stages did square
+}
+
 TEST_CASE("reset clears every stage at once, without a clock edge") {
   Harness h(committed_image());
   h.rst_n.write(true);
