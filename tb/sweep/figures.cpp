@@ -290,6 +290,13 @@ int main(int argc, char** argv) {
     std::printf("%s: fault planted: bit %d of the RTL's PROM word %d flipped\n", kTool, bit, addr);
   }
 
+  // Every input checked: now gnuplot and the output directory, before the sweeps.
+  if (!no_png)
+    if (const std::string why = brdf::sweep::check_gnuplot(gnuplot); !why.empty())
+      return fail(2, why);
+  if (const std::string why = brdf::sweep::check_output_dir(out_dir); !why.empty())
+    return fail(2, why);
+
   std::vector<std::pair<std::string, std::string>> files;
   std::vector<std::pair<std::string, std::string>> plots;  // script, png
   std::string error;

@@ -156,6 +156,12 @@ int main(int argc, char** argv) {
     ns = parse_n_list(n_list, error);
     if (!error.empty()) return fail(2, error);
   }
+  if (!out_dir.empty() && !no_png)
+    if (const std::string why = brdf::sweep::check_gnuplot(gnuplot); !why.empty())
+      return fail(2, why);
+  if (!out_dir.empty())
+    if (const std::string why = brdf::sweep::check_output_dir(out_dir); !why.empty())
+      return fail(2, why);
   const bool every_n = static_cast<int>(ns.size()) == fmt::kNMax - fmt::kNMin + 1;
 
   // The fits of every (n, j), then the plan of every k.

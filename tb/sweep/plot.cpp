@@ -1,10 +1,12 @@
 #include "plot.h"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -16,6 +18,43 @@ std::string csv_number(double v, int digits) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
+}
+
+std::string check_output_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return dir + ": cannot create the directory: " + ec.message();
+  const std::string probe = dir + "/.probe.tmp" + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) return dir + ": cannot create a file in it: " + std::strerror(errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return {};
+}
+
+std::string check_gnuplot(const std::string& gnuplot) {
+  // execlp's search: a name with a slash as it is, else each PATH entry.
+  std::vector<std::string> candidates;
+  if (gnuplot.find('/') != std::string::npos) {
+    candidates.push_back(gnuplot);
+  } else if (!gnuplot.empty()) {
+    const char* env = std::getenv("PATH");
+    const std::string path = env ? env : "/usr/bin:/bin";
+    for (size_t start = 0; start <= path.size();) {
+      size_t colon = path.find(':', start);
+      if (colon == std::string::npos) colon = path.size();
+      const std::string dir = colon > start ? path.substr(start, colon - start) : ".";
+      candidates.push_back(dir + "/" + gnuplot);
+      start = colon + 1;
+    }
+  }
+  for (const std::string& c : candidates) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(c, ec) && ::access(c.c_str(), X_OK) == 0) return {};
+  }
+  return "--gnuplot " + gnuplot + ": not an executable" +
+         (gnuplot.find('/') == std::string::npos ? " on PATH" : "") +
+         " (or --no-png for the CSV files only)";
 }
 
 std::string write_outputs(const std::string& dir,

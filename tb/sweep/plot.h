@@ -11,6 +11,16 @@ namespace brdf::sweep {
 // digits tell every figure apart; six keep the per-n tables small.
 std::string csv_number(double v, int digits = 9);
 
+// Creates dir if need be and checks that a file can be created in it, so
+// that a tool refuses an unwritable --out before its computation rather
+// than after. Empty on success, else one line.
+std::string check_output_dir(const std::string& dir);
+
+// Checks that `gnuplot` names an executable (a path, or a name on PATH), so
+// that a tool refuses a bad --gnuplot before it writes anything. Empty on
+// success, else one line.
+std::string check_gnuplot(const std::string& gnuplot);
+
 // Writes every (name, contents) into dir, each through a temporary file
 // renamed when all are complete. Empty on success, else one line.
 std::string write_outputs(const std::string& dir,

@@ -1,0 +1,191 @@
+# What accuracy costs in time: the configuration sweep (scripts/sweep).
+#   brdf-cost            configurations, golden accuracy, place and route, report
+#   brdf-cost-bench      software ns per evaluation of every method (Google Benchmark)
+#   brdf-cost-rtl-<id>   one Verilated build per line of configs.txt: latency,
+#                        accuracy from the RTL's output, Verilator cycles/s
+# ctest runs `scripts/sweep --quick` (the first configuration through the whole
+# pipeline) and the checks of each stage's failures.
+find_package(benchmark REQUIRED)
+find_program(BRDF_COST_GNUPLOT gnuplot)
+if(NOT BRDF_COST_GNUPLOT)
+  set(BRDF_COST_GNUPLOT gnuplot)  # the report then fails saying so
+endif()
+
+set(configs ${CMAKE_CURRENT_SOURCE_DIR}/configs.txt)
+set(harness ${CMAKE_CURRENT_SOURCE_DIR}/brdf_timing_harness.v)
+# A new configuration re-runs CMake.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${configs})
+
+add_library(brdf_cost STATIC
+  config.cpp code_accuracy.cpp flow.cpp precision.cpp report.cpp results.cpp software.cpp)
+target_include_directories(brdf_cost PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tb/sweep)
+target_link_libraries(brdf_cost PUBLIC brdf_golden brdf_sweep_plot nlohmann_json::nlohmann_json
+                      Threads::Threads)
+
+add_executable(brdf-cost cost_tool.cpp)
+target_link_libraries(brdf-cost PRIVATE brdf_cost CLI11::CLI11)
+target_compile_definitions(brdf-cost PRIVATE
+  BRDF_COST_CONFIGS="${configs}"
+  BRDF_COST_HARNESS="${harness}"
+  BRDF_RTL_DIR_PATH="${BRDF_RTL_DIR}"
+  BRDF_COST_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots"
+  BRDF_GNUPLOT="${BRDF_COST_GNUPLOT}")
+
+add_executable(brdf-cost-bench cost_bench.cpp)
+target_link_libraries(brdf-cost-bench PRIVATE brdf_cost benchmark::benchmark)
+
+# One Verilated block per configuration. Only the first is built by default
+# (ctest needs it); scripts/sweep builds the others (brdf-cost-rtl-all).
+file(STRINGS ${configs} config_lines REGEX "^[ \t]*[A-Za-z0-9_]+[ \t]")
+add_custom_target(brdf-cost-rtl-all)
+set(first_config "")
+foreach(line IN LISTS config_lines)
+  string(REGEX REPLACE "#.*" "" line "${line}")
+  string(REGEX MATCHALL "[^ \t]+" f "${line}")
+  list(LENGTH f nf)
+  if(NOT nf EQUAL 5)
+    message(FATAL_ERROR "${configs}: expected 'id squarings cos_frac a_word a_frac', got '${line}'")
+  endif()
+  list(GET f 0 id)
+  list(GET f 1 k)
+  list(GET f 2 cos_frac)
+  list(GET f 3 a_word)
+  list(GET f 4 a_frac)
+  if(first_config STREQUAL "")
+    set(first_config ${id})
+  endif()
+  math(EXPR cos_w "${cos_frac} + 2")
+  math(EXPR out_w "${cos_frac} + 1")
+  set(target brdf-cost-rtl-${id})
+  if(id STREQUAL first_config)
+    add_executable(${target} rtl_cost.cpp)
+  else()
+    add_executable(${target} EXCLUDE_FROM_ALL rtl_cost.cpp)
+  endif()
+  add_dependencies(brdf-cost-rtl-all ${target})
+  target_link_libraries(${target} PRIVATE brdf_cost CLI11::CLI11)
+  target_compile_definitions(${target} PRIVATE
+    BRDF_COST_ID="${id}" BRDF_COST_K=${k} BRDF_COST_COS_FRAC=${cos_frac}
+    BRDF_COST_A_WORD=${a_word} BRDF_COST_A_FRAC=${a_frac})
+  # The PROM is written through the backdoor: every configuration its own image.
+  brdf_verilate_block(${target} NO_PROM_FILE
+    SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt
+    VERILATOR_ARGS -GCosW=${cos_w} -GAW=${a_word} -GAFrac=${a_frac} -GOutW=${out_w}
+                   -GSquarings=${k})
+endforeach()
+
+add_executable(cost_tests cost_test.cpp)
+target_link_libraries(cost_tests PRIVATE brdf_cost Catch2::Catch2WithMain)
+target_compile_definitions(cost_tests PRIVATE BRDF_COST_CONFIGS="${configs}"
+                           BRDF_COST_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
+catch_discover_tests(cost_tests TEST_PREFIX "cost.")
+
+set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/out)
+set(cost $<TARGET_FILE:brdf-cost>)
+
+# The whole pipeline on its quick subset: the first configuration through the
+# RTL on a few n and through Yosys and nextpnr on the UP5K, the golden
+# methods on the same n, a few benchmarks, the report and its plots.
+add_test(NAME cost.sweep_quick
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=brdf-cost-rtl-${first_config}: the RTL equals the golden datapath at every code of 5 n;brdf-cost pnr: ${first_config} on up5k: fmax [0-9.]+ MHz;brdf-cost report: wrote .*report\\.md, sweep\\.csv, precision\\.csv and the plots;quick run done"
+          -P ${expect} -- ${CMAKE_SOURCE_DIR}/scripts/sweep --quick --no-build
+          --build ${CMAKE_BINARY_DIR} --work ${work}/quick --out ${work}/quick/report)
+set_tests_properties(cost.sweep_quick PROPERTIES FIXTURES_SETUP brdf_cost_quick)
+
+# A failed tool, a missing report, a malformed report: one line, exit 2.
+add_test(NAME cost.pnr_reports_failed_yosys
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+          "-DEXPECT_REGEX=^brdf-cost: yosys failed \\(exit 1\\) for ${first_config} on up5k: .*\\(log .*yosys\\.log\\)"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} pnr --config ${first_config} --device up5k --work ${work}/fail1 --yosys false)
+add_test(NAME cost.pnr_reports_failed_nextpnr
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+          "-DEXPECT_REGEX=^brdf-cost: nextpnr-ice40 failed \\(exit [0-9]+\\) for ${first_config} on hx8k: ERROR: .*\\(log .*nextpnr\\.log\\)"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} pnr --config ${first_config} --device hx8k --work ${work}/fail2 --yosys true)
+add_test(NAME cost.pnr_reports_missing_report
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+          "-DEXPECT_REGEX=report\\.json: nextpnr-ice40 exited 0 but wrote no report for ${first_config} on up5k"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} pnr --config ${first_config} --device up5k --work ${work}/fail3
+          --yosys true --nextpnr true)
+add_test(NAME cost.pnr_refuses_unknown_config
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--config: no configuration 'nosuch' in .*configs\\.txt"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} pnr --config nosuch --device up5k --work ${work}/fail4)
+add_test(NAME cost.pnr_refuses_unknown_device
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--device: expected hx8k or up5k, got 'ecp5'"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} pnr --config ${first_config} --device ecp5 --work ${work}/fail5)
+add_test(NAME cost.parse_report_good
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=clock clk_i\\$SB_IO_IN_\\$glb_clk, fmax 56\\.74 MHz, 285 LC of 5280, 5 DSP, 6 RAM"
+          -P ${expect} -- ${cost} parse-report ${CMAKE_CURRENT_SOURCE_DIR}/testdata/up5k_report.json)
+foreach(bad not_json no_clock no_lc bad_fmax)
+  set(regex_not_json "not_json\\.json: expected nextpnr's JSON report \\(an object\\), got no valid JSON")
+  set(regex_no_clock "no_clock\\.json: fmax: expected one clock named clk_i\\.\\.\\., found 0")
+  set(regex_no_lc "no_lc\\.json: utilization\\.ICESTORM_LC\\.used: expected a count")
+  set(regex_bad_fmax "bad_fmax\\.json: fmax\\.clk_i\\$SB_IO_IN_\\$glb_clk\\.achieved: expected a frequency in MHz above 0")
+  add_test(NAME cost.parse_report_refuses_${bad}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=${regex_${bad}}" -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- ${cost} parse-report ${CMAKE_CURRENT_SOURCE_DIR}/testdata/${bad}.json)
+endforeach()
+
+# The RTL stage catches a planted PROM fault against the golden datapath.
+add_test(NAME cost.rtl_catches_prom_fault
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=brdf-cost-rtl-${first_config}: at n=300, cos code [0-9]+ the RTL gives [0-9]+, the golden datapath [0-9]+"
+          -P ${expect} -- $<TARGET_FILE:brdf-cost-rtl-${first_config}> --n-list 300
+          --bench-seconds 0 --fault-prom 300:12)
+
+# The report: doctored stage files from the quick run.
+add_test(NAME cost.report_bad_work_setup
+  COMMAND ${CMAKE_COMMAND} -DSRC=${work}/quick -DOUT=${work}/bad -DFIRST=${first_config}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/make_bad_work.cmake)
+set_tests_properties(cost.report_bad_work_setup PROPERTIES FIXTURES_REQUIRED brdf_cost_quick
+                     FIXTURES_SETUP brdf_cost_bad)
+add_test(NAME cost.report_catches_rtl_golden_difference
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=rtl/${first_config}\\.json: ${first_config} differs from the golden model: rel_1000: RTL 0\\.5 "
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} report --work ${work}/bad/differs --out ${work}/bad/out1 --no-png)
+add_test(NAME cost.report_refuses_stale_config
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+          "-DEXPECT_REGEX=pnr/${first_config}-up5k\\.json: config: expected ${first_config} as .*configs\\.txt defines it"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} report --work ${work}/bad/stale --out ${work}/bad/out2 --no-png)
+add_test(NAME cost.report_refuses_malformed_rtl
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+          "-DEXPECT_REGEX=rtl/${first_config}\\.json: accuracy\\.rel_1000: expected an object, missing"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} report --work ${work}/bad/malformed --out ${work}/bad/out3 --no-png)
+# A failed plot writes nothing: not the report, not the CSV.
+add_test(NAME cost.report_failed_plot_writes_nothing
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=gnuplot failed \\(exit 1\\), no pareto_latency\\.png"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} report --work ${work}/quick --out ${work}/bad/out4
+          --gnuplot false)
+add_test(NAME cost.report_failed_plot_left_no_file
+  COMMAND ${CMAKE_COMMAND} -DPATH=${work}/bad/out4/report.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_absent.cmake)
+set_tests_properties(cost.report_failed_plot_left_no_file PROPERTIES
+                     DEPENDS cost.report_failed_plot_writes_nothing)
+set_tests_properties(cost.report_catches_rtl_golden_difference cost.report_refuses_stale_config
+                     cost.report_refuses_malformed_rtl cost.report_failed_plot_writes_nothing
+                     cost.report_failed_plot_left_no_file
+                     PROPERTIES FIXTURES_REQUIRED brdf_cost_bad)
+# The harness is lint-clean like the RTL, with and without squarings.
+get_property(rtl_sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
+foreach(k 0 3)
+  add_test(NAME cost.harness_lint_k${k}
+    COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_timing_harness
+            -GSquarings=${k} ${harness} ${rtl_sources})
+endforeach()
+add_test(NAME cost.help
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=parse-report" -P ${expect} -- ${cost} --help)
+add_test(NAME cost.software_refuses_bad_n
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--n-list: expected increasing n in 1\\.\\.1000"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} software --out ${work}/x.json --n-list 5,1001)

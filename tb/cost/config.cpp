@@ -1,0 +1,106 @@
+#include "config.h"
+
+#include <cctype>
+#include <sstream>
+#include <stdexcept>
+
+#include "brdf/squarings.h"
+
+namespace brdf::cost {
+
+namespace {
+
+// cos_frac: the RTL's product a * (c^2 - c) has 1 + a_word + 2 cos_frac - 1
+// bits and must fit the 64 bits a Verilated port or variable holds whole.
+constexpr int kCosFracMin = 8;
+constexpr int kCosFracMax = 20;
+constexpr int kProductBitsMax = 64;
+
+}  // namespace
+
+std::string check_config(const HwConfig& c) {
+  if (c.id.empty()) return "id: expected a name";
+  for (const char ch : c.id)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_')
+      return "id: expected letters, digits and _, got '" + c.id + "'";
+  if (c.k < 0 || c.k > kMaxSquarings)
+    return "squarings: expected 0.." + std::to_string(kMaxSquarings) + ", got " +
+           std::to_string(c.k);
+  if (c.cos_frac < kCosFracMin || c.cos_frac > kCosFracMax)
+    return "cos_frac: expected " + std::to_string(kCosFracMin) + ".." +
+           std::to_string(kCosFracMax) + ", got " + std::to_string(c.cos_frac);
+  if (const std::string why = check_squarings_format(c.k, c.prom_format()); !why.empty())
+    return why;
+  if (1 + c.a_word + 2 * c.cos_frac - 1 > kProductBitsMax)
+    return "a_word: the product a (c^2 - c) needs " + std::to_string(c.a_word + 2 * c.cos_frac) +
+           " bits, more than " + std::to_string(kProductBitsMax);
+  return {};
+}
+
+std::vector<HwConfig> parse_configs(const std::string& text, const std::string& file,
+                                    std::string& error) {
+  std::vector<HwConfig> out;
+  std::istringstream in(text);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream fields(line);
+    HwConfig c;
+    std::string extra;
+    if (!(fields >> c.id)) continue;
+    const std::string where = file + ": line " + std::to_string(number) + ": ";
+    if (!(fields >> c.k >> c.cos_frac >> c.a_word >> c.a_frac) || (fields >> extra)) {
+      error = where + "expected 'id squarings cos_frac a_word a_frac', got '" + line + "'";
+      return {};
+    }
+    if (const std::string why = check_config(c); !why.empty()) {
+      error = where + why;
+      return {};
+    }
+    if (find_config(out, c.id)) {
+      error = where + "id: '" + c.id + "' is defined twice";
+      return {};
+    }
+    out.push_back(c);
+  }
+  if (out.empty()) error = file + ": expected at least one configuration";
+  return out;
+}
+
+const HwConfig* find_config(const std::vector<HwConfig>& configs, const std::string& id) {
+  for (const HwConfig& c : configs)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+std::vector<int> parse_n_list(const std::string& text, std::string& error) {
+  std::vector<int> ns;
+  // Every item between commas, the empty ones (as in "1,,2" or "1,") too.
+  for (size_t start = 0;;) {
+    const size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma - start);
+    size_t used = 0;
+    int n = 0;
+    try {
+      n = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || n < fmt::kNMin || n > fmt::kNMax ||
+        (!ns.empty() && n <= ns.back())) {
+      error = "--n-list: expected increasing n in " + std::to_string(fmt::kNMin) + ".." +
+              std::to_string(fmt::kNMax) + " separated by commas, got '" + item + "'";
+      return {};
+    }
+    ns.push_back(n);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return ns;
+}
+
+std::string quadratic_method_id(int k) {
+  return k == 0 ? "paper" : "squarings_k" + std::to_string(k);
+}
+
+}  // namespace brdf::cost

@@ -1,0 +1,242 @@
+// The cost sweep's own parts: the configurations file, the accuracy figures
+// against brdf::code_errors, the input-precision figures, the nextpnr report
+// parser and the Pareto front.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "brdf/error_sweep.h"
+#include "brdf/fixed.h"
+#include "brdf/methods.h"
+#include "brdf/prom.h"
+#include "code_accuracy.h"
+#include "config.h"
+#include "flow.h"
+#include "pareto.h"
+#include "precision.h"
+
+namespace {
+
+namespace fmt = brdf::fmt;
+using namespace brdf::cost;
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string parse_error(const std::string& text) {
+  std::string error;
+  parse_configs(text, "c.txt", error);
+  return error;
+}
+
+}  // namespace
+
+TEST_CASE("the committed configs.txt parses, the paper first") {
+  std::string error;
+  const std::vector<HwConfig> c = parse_configs(read_file(BRDF_COST_CONFIGS), "configs.txt", error);
+  REQUIRE(error.empty());
+  REQUIRE(c.size() >= 4);
+  CHECK(c[0].id == "paper");
+  CHECK(c[0].k == 0);
+  CHECK(c[0].default_widths());
+  CHECK(c[0].cos_bits() == fmt::kCosBits);
+  CHECK(c[0].out_bits() == fmt::kOutBits);
+  CHECK(c[0].latency() == fmt::kLatency);
+  for (int k = 1; k <= 3; ++k) {
+    const HwConfig* q = find_config(c, "k" + std::to_string(k));
+    REQUIRE(q);
+    CHECK(q->k == k);
+    CHECK(q->latency() == fmt::kLatency + k);
+    CHECK(q->default_widths());
+  }
+}
+
+TEST_CASE("configs.txt errors name the line and the field") {
+  CHECK(parse_error("# only a comment\n") == "c.txt: expected at least one configuration");
+  CHECK(parse_error("a 0 16 24\n") ==
+        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac', got 'a 0 16 24'");
+  CHECK(parse_error("a 0 16 24 14 9\n") ==
+        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac', got 'a 0 16 24 14 9'");
+  CHECK(parse_error("a 0 16 24 14\n\nb 4 16 24 14\n") ==
+        "c.txt: line 3: squarings: expected 0..3, got 4");
+  CHECK(parse_error("a 0 7 24 14\n") == "c.txt: line 1: cos_frac: expected 8..20, got 7");
+  CHECK(parse_error("a-b 0 16 24 14\n") ==
+        "c.txt: line 1: id: expected letters, digits and _, got 'a-b'");
+  CHECK(parse_error("a 0 16 24 14\na 1 16 24 14\n") == "c.txt: line 2: id: 'a' is defined twice");
+  CHECK(parse_error("a 0 20 30 20\n") ==
+        "c.txt: line 1: a_word: the product a (c^2 - c) needs 70 bits, more than 64");
+  // The PROM format's own check: a(1000) = 786.4 needs 10 integer bits.
+  CHECK(parse_error("a 0 16 20 12\n").rfind("c.txt: line 1: ", 0) == 0);
+  CHECK(parse_error("a 0 16 20 12\n").size() > std::string("c.txt: line 1: ").size());
+}
+
+TEST_CASE("an n list is increasing, within 1..1000, and its errors say so") {
+  std::string error;
+  CHECK(parse_n_list("1,2,100,1000", error) == std::vector<int>{1, 2, 100, 1000});
+  CHECK(error.empty());
+  for (const char* bad : {"", "0", "1001", "5,3", "2,2", "1,x", "1,"}) {
+    error.clear();
+    CHECK(parse_n_list(bad, error).empty());
+    CHECK(error.rfind("--n-list: expected", 0) == 0);
+  }
+}
+
+TEST_CASE("the quadratic methods are named as comparison_methods names them") {
+  CHECK(quadratic_method_id(0) == "paper");
+  CHECK(quadratic_method_id(2) == "squarings_k2");
+}
+
+TEST_CASE("code_accuracy gives brdf::code_errors' figures bit for bit at UQ1.16") {
+  const std::vector<uint32_t> prom = brdf::prom_table();
+  for (const int n : {1, 2, 7, 100, 300, 512, 1000}) {
+    std::vector<uint32_t> out(brdf::kCosCodes);
+    for (uint32_t c = 0; c < out.size(); ++c) out[c] = brdf::fixed::spec(prom[n], c);
+    const std::vector<double> ideal = ideal_at(fmt::kCosFrac, n);
+    CHECK(ideal == brdf::ideal_at_codes(n));
+    const CodeAccuracy a = code_accuracy(out, ideal, fmt::kCosFrac, fmt::kOutFrac, n);
+    const brdf::CodeFigures f = brdf::code_errors(ideal, [&](uint32_t c) { return out[c]; });
+    CHECK(a.rel == f.errors.worst_rel);
+    CHECK(a.abs == f.errors.worst_abs);
+    CHECK(a.monotonic == f.monotonic);
+    CHECK(a.monotonic);
+    // Rounding the input can only add error.
+    CHECK(a.rel_rounded >= a.rel);
+  }
+}
+
+TEST_CASE("code_accuracy finds a drop, the step and the input's rounding") {
+  const int f = 10, n = 100;
+  std::vector<uint32_t> out(1025);
+  for (uint32_t c = 0; c < out.size(); ++c) out[c] = brdf::methods::pow_fixed(c << 6, n) >> 6;
+  const std::vector<double> ideal = ideal_at(f, n);
+  CodeAccuracy a = code_accuracy(out, ideal, f, f, n);
+  CHECK(a.monotonic);
+  // An exact pow rounded to the output's LSB: the step is t^n's own, the
+  // error from rounding the input about half of it.
+  CHECK(a.max_step == Approx(exact_step(n, f)).epsilon(0.02));
+  CHECK(a.rel_rounded == Approx(rounding_error(n, f)).epsilon(0.05));
+  out[700] = out[701] + 1;  // a planted drop from code 700 to 701
+  a = code_accuracy(out, ideal, f, f, n);
+  CHECK_FALSE(a.monotonic);
+  CHECK(a.first_drop == 700);
+}
+
+TEST_CASE("accumulate keeps the worst of each range and where it lies") {
+  RangeAccuracy r;
+  CodeAccuracy a;
+  a.rel = 0.02, a.abs = 0.1, a.rel_rounded = 0.03;
+  accumulate(r, 512, a);
+  a.rel = 0.01, a.abs = 0.2, a.rel_rounded = 0.04, a.monotonic = false, a.first_drop = 9;
+  accumulate(r, 1000, a);
+  CHECK(r.rel_512.value == 0.02);
+  CHECK(r.rel_512.n == 512);
+  CHECK(r.rel_1000.value == 0.02);
+  CHECK(r.abs.value == 0.2);
+  CHECK(r.abs.n == 1000);
+  CHECK(r.rel_rounded_512.value == 0.03);
+  CHECK(r.rel_rounded_1000.value == 0.04);
+  CHECK_FALSE(r.monotonic);
+  CHECK(r.first_drop_n == 1000);
+  CHECK(r.first_drop_code == 9);
+  CHECK(r.ns == std::vector<int>{512, 1000});
+  CHECK(r.max_step.count(512) == 1);
+  CHECK(r.max_step.count(1000) == 1);
+}
+
+TEST_CASE("the input-precision figures: 1.5 % per LSB at n = 1000 and 16 bits") {
+  CHECK(analytic_step(1000, 16) == 1000.0 / 65536);
+  CHECK(exact_step(1000, 16) == Approx(0.0154).epsilon(0.01));
+  CHECK(exact_step(1000, 16) > analytic_step(1000, 16));
+  CHECK(rounding_error(1000, 16) == Approx(exact_step(1000, 16) / 2).epsilon(0.02));
+  CHECK(analytic_bits(1000, 0.01) == 17);
+  CHECK(analytic_bits(1000, 0.005) == 18);
+  CHECK(analytic_bits(64, 0.01) == 13);
+  CHECK(bits_needed(1000, 0.01, exact_step) == 17);
+  CHECK(bits_needed(1000, 0.005, exact_step) == 18);
+  CHECK(bits_needed(1000, 0.005, rounding_error) == 17);
+  // Below the bits needed the highlight falls between two codes.
+  CHECK(std::isinf(exact_step(1000, 8)));
+  for (const int n : step_ns())
+    for (const double x : {0.01, 0.005, 0.001}) {
+      const int f = bits_needed(n, x, exact_step);
+      CHECK(exact_step(n, f) <= x);
+      CHECK(exact_step(n, f - 1) > x);
+      CHECK(std::abs(f - analytic_bits(n, x)) <= 1);
+    }
+}
+
+TEST_CASE("the nextpnr report parser reads the committed report and names what is wrong") {
+  std::string error;
+  const auto f = parse_nextpnr_report(read_file(BRDF_COST_TESTDATA "/up5k_report.json"), "r.json",
+                                      "clk_i", error);
+  REQUIRE(f);
+  CHECK(error.empty());
+  CHECK(f->clock == "clk_i$SB_IO_IN_$glb_clk");
+  CHECK(f->fmax_mhz == Approx(56.744).epsilon(1e-4));
+  CHECK(f->lc == 285);
+  CHECK(f->lc_available == 5280);
+  CHECK(f->dsp == 5);
+  CHECK(f->ram == 6);
+  CHECK_FALSE(parse_nextpnr_report("[]", "r.json", "clk_i", error));
+  CHECK(error == "r.json: expected nextpnr's JSON report (an object), got no valid JSON");
+  CHECK_FALSE(parse_nextpnr_report(R"({"fmax": {"clk_i$a": {"achieved": 50}, "clk_i$b":
+      {"achieved": 60}}})",
+                                   "r.json", "clk_i", error));
+  CHECK(error == "r.json: fmax: expected one clock named clk_i..., found 2");
+  CHECK_FALSE(
+      parse_nextpnr_report(R"({"fmax": {"clk_i": {"achieved": 50}}})", "r.json", "clk_i", error));
+  CHECK(error == "r.json: utilization: expected an object of cell types");
+  CHECK_FALSE(parse_nextpnr_report(R"({"fmax": {"clk_i": {"achieved": 50}}, "utilization":
+      {"ICESTORM_LC": {"used": 0, "available": 10}, "ICESTORM_RAM": {"used": 0}}})",
+                                   "r.json", "clk_i", error));
+  CHECK(error == "r.json: utilization.ICESTORM_LC.used: expected logic cells, got 0");
+  CHECK_FALSE(parse_nextpnr_report(R"({"fmax": {"clk_i": {"achieved": 50}}, "utilization":
+      {"ICESTORM_LC": {"used": 5, "available": 10}}})",
+                                   "r.json", "clk_i", error));
+  CHECK(error == "r.json: utilization.ICESTORM_RAM.used: expected a count");
+  // An HX8K lists no DSP: none used.
+  const auto hx = parse_nextpnr_report(R"({"fmax": {"clk_i": {"achieved": 50}}, "utilization":
+      {"ICESTORM_LC": {"used": 5, "available": 10}, "ICESTORM_RAM": {"used": 2}}})",
+                                       "r.json", "clk_i", error);
+  REQUIRE(hx);
+  CHECK(hx->dsp == 0);
+  CHECK(hx->ram == 2);
+}
+
+TEST_CASE("a design too large for the device is told apart from a failed tool") {
+  const std::string log =
+      "Info: Device utilisation:\n"
+      "Info: \t         ICESTORM_LC:   324/ 5280     6%\n"
+      "Info: \t        ICESTORM_DSP:     9/    8   112%\n"
+      "ERROR: Unable to place cell 'dut.prod_d_SB_MAC16_O_DSP', no BELs remaining to implement "
+      "cell type 'ICESTORM_DSP'\n";
+  CHECK(resource_overflow(log) == "9 of 8 ICESTORM_DSP");
+  CHECK(resource_overflow("ERROR: Failed to open JSON file x.json\n").empty());
+}
+
+TEST_CASE("first_error_line finds the tool's ERROR line") {
+  CHECK(first_error_line("Info: x\nERROR: no such module\nERROR: second\n") ==
+        "ERROR: no such module");
+  CHECK(first_error_line("Warning: x\n").empty());
+}
+
+TEST_CASE("the Pareto front keeps exactly the points nothing beats") {
+  // (cost, error)
+  const std::vector<std::pair<double, double>> p{{10, 0.03},   {12, 0.015}, {11, 0.03},
+                                                 {14, 0.007},  {14, 0.008}, {20, 0.007},
+                                                 {16, 0.0035}, {16, 0.0035}};
+  const std::vector<bool> front = pareto_front(p);
+  CHECK(front == std::vector<bool>{true, true, false, true, false, false, true, true});
+  CHECK(pareto_front({}).empty());
+  // Within 1 %, errors tie: the cheaper point wins.
+  const std::vector<std::pair<double, double>> q{
+      {75, 0.03158}, {92, 0.03157}, {97, 0.0149}, {111, 0.0149}};
+  CHECK(pareto_front(q) == std::vector<bool>{true, true, true, false});
+  CHECK(pareto_front(q, 0.01) == std::vector<bool>{true, false, true, false});
+  CHECK(pareto_front({{1, 1}}) == std::vector<bool>{true});
+}

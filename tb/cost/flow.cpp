@@ -1,0 +1,261 @@
+#include "flow.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "brdf/prom_image.h"
+#include "brdf/squarings.h"
+
+extern char** environ;
+
+namespace brdf::cost {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kHarnessTop = "brdf_timing_harness";
+constexpr const char* kClockPort = "clk_i";
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Yosys' command language splits at white space and takes quotes literally
+// only around the one string parameter: refuse paths that would need more.
+bool plain_path(const std::string& p) {
+  return !p.empty() && p.find_first_of(" \t\n\"'\\;") == std::string::npos;
+}
+
+// The used count of one utilisation entry.
+std::optional<int> used_of(const json& util, const char* name, const std::string& file,
+                           std::string& error, int* available = nullptr) {
+  const auto it = util.find(name);
+  if (it == util.end() || !it->is_object() || !it->contains("used") ||
+      !(*it)["used"].is_number_integer() || (*it)["used"].get<int>() < 0) {
+    error = file + ": utilization." + name + ".used: expected a count";
+    return std::nullopt;
+  }
+  if (available) {
+    if (!it->contains("available") || !(*it)["available"].is_number_integer()) {
+      error = file + ": utilization." + name + ".available: expected a count";
+      return std::nullopt;
+    }
+    *available = (*it)["available"].get<int>();
+  }
+  return (*it)["used"].get<int>();
+}
+
+}  // namespace
+
+const std::vector<Device>& devices() {
+  static const std::vector<Device> d{{"hx8k", "ct256", false}, {"up5k", "sg48", true}};
+  return d;
+}
+
+const Device* find_device(const std::string& id) {
+  for (const Device& d : devices())
+    if (d.id == id) return &d;
+  return nullptr;
+}
+
+std::optional<PnrFigures> parse_nextpnr_report(const std::string& text, const std::string& file,
+                                               const std::string& clock_port, std::string& error) {
+  const json r = json::parse(text, nullptr, false);
+  if (r.is_discarded() || !r.is_object()) {
+    error = file + ": expected nextpnr's JSON report (an object), got no valid JSON";
+    return std::nullopt;
+  }
+  PnrFigures f;
+  if (!r.contains("fmax") || !r["fmax"].is_object()) {
+    error = file + ": fmax: expected an object of clocks";
+    return std::nullopt;
+  }
+  int clocks = 0;
+  for (const auto& [name, entry] : r["fmax"].items()) {
+    if (name.rfind(clock_port, 0) != 0) continue;
+    ++clocks;
+    if (!entry.is_object() || !entry.contains("achieved") || !entry["achieved"].is_number() ||
+        !(entry["achieved"].get<double>() > 0)) {
+      error = file + ": fmax." + name + ".achieved: expected a frequency in MHz above 0";
+      return std::nullopt;
+    }
+    f.clock = name;
+    f.fmax_mhz = entry["achieved"].get<double>();
+  }
+  if (clocks != 1) {
+    error = file + ": fmax: expected one clock named " + clock_port + "..., found " +
+            std::to_string(clocks);
+    return std::nullopt;
+  }
+  if (!r.contains("utilization") || !r["utilization"].is_object()) {
+    error = file + ": utilization: expected an object of cell types";
+    return std::nullopt;
+  }
+  const json& u = r["utilization"];
+  const auto lc = used_of(u, "ICESTORM_LC", file, error, &f.lc_available);
+  if (!lc) return std::nullopt;
+  if (*lc == 0) {
+    error = file + ": utilization.ICESTORM_LC.used: expected logic cells, got 0";
+    return std::nullopt;
+  }
+  f.lc = *lc;
+  // An HX8K has no DSP: nextpnr then lists none.
+  if (u.contains("ICESTORM_DSP")) {
+    const auto dsp = used_of(u, "ICESTORM_DSP", file, error);
+    if (!dsp) return std::nullopt;
+    f.dsp = *dsp;
+  }
+  const auto ram = used_of(u, "ICESTORM_RAM", file, error);
+  if (!ram) return std::nullopt;
+  f.ram = *ram;
+  return f;
+}
+
+int run_command(const std::vector<std::string>& argv, const std::string& output_path,
+                std::string& error) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0666);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) {
+    error = argv[0] + ": cannot run: " + std::strerror(rc);
+    return -1;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      error = argv[0] + ": wait: " + std::strerror(errno);
+      return -1;
+    }
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  error = argv[0] + ": killed by signal " + std::to_string(WTERMSIG(status));
+  return -1;
+}
+
+std::string first_error_line(const std::string& log_text) {
+  std::istringstream in(log_text);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("ERROR:", 0) == 0) return line;
+  return {};
+}
+
+std::string resource_overflow(const std::string& log_text) {
+  static const std::regex kNoBels(R"(no BELs remaining to implement cell type '(\w+)')");
+  std::smatch m;
+  if (!std::regex_search(log_text, m, kNoBels)) return {};
+  const std::string type = m[1];
+  const std::regex row("\\b" + type + R"(:\s+(\d+)/\s*(\d+))");
+  if (!std::regex_search(log_text, m, row)) return "more " + type + " than the device has";
+  return std::string(m[1]) + " of " + std::string(m[2]) + " " + type;
+}
+
+FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o) {
+  namespace fs = std::filesystem;
+  FlowResult result;
+  const std::string what = c.id + " on " + d.id;
+  const std::string base = o.work + "/" + c.id + "-" + d.id;
+  const std::string hex = o.work + "/" + c.id + ".hex";
+  for (const std::string& p : {o.rtl_dir, o.harness, o.work}) {
+    if (!plain_path(p)) {
+      result.error = p + ": a path with white space, quotes or ';' cannot be passed to Yosys";
+      return result;
+    }
+  }
+  std::error_code ec;
+  fs::create_directories(o.work, ec);
+  // The PROM image of this configuration, as brdf-promgen would write it.
+  const PromFormat f = c.prom_format();
+  const std::vector<uint32_t> words = prom_table_squarings(c.k, f);
+  const PromFormat word_format{squarings_word_bits(c.k, f), f.frac_bits};
+  if (const std::string why = write_files_atomically({{hex, prom_hex(words, word_format)}});
+      !why.empty()) {
+    result.error = why;
+    return result;
+  }
+
+  std::vector<std::string> sources;
+  for (const auto& e : fs::directory_iterator(o.rtl_dir, ec))
+    if (e.path().extension() == ".v") sources.push_back(e.path().string());
+  std::sort(sources.begin(), sources.end());
+  sources.push_back(o.harness);
+  std::ostringstream ys;
+  ys << "read_verilog -I" << o.rtl_dir;
+  for (const std::string& s : sources) ys << " " << s;
+  ys << "; chparam -set CosW " << c.cos_bits() << " -set AW " << c.a_word << " -set AFrac "
+     << c.a_frac << " -set OutW " << c.out_bits() << " -set Squarings " << c.k
+     << " -set PromFile \"" << hex << "\" " << kHarnessTop << "; synth_ice40"
+     << (d.dsp ? " -dsp" : "") << " -top " << kHarnessTop << " -json " << base << ".json";
+  const std::string yosys_log = base + ".yosys.log";
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string error;
+  int rc =
+      run_command({o.yosys, "-q", "-l", yosys_log, "-p", ys.str()}, base + ".yosys.out", error);
+  result.synth_seconds = seconds_since(t0);
+  if (rc != 0) {
+    const std::string line =
+        first_error_line(read_text(yosys_log) + read_text(base + ".yosys.out"));
+    result.error = rc < 0
+                       ? error
+                       : "yosys failed (exit " + std::to_string(rc) + ") for " + what + ": " +
+                             (line.empty() ? "no ERROR line" : line) + " (log " + yosys_log + ")";
+    return result;
+  }
+
+  const std::string report = base + ".report.json", pnr_log = base + ".nextpnr.log";
+  fs::remove(report, ec);
+  char freq[32];
+  std::snprintf(freq, sizeof freq, "%g", o.freq_mhz);
+  const auto t1 = std::chrono::steady_clock::now();
+  rc = run_command({o.nextpnr, "--" + d.id, "--package", d.package, "--json", base + ".json",
+                    "--freq", freq, "--seed", std::to_string(o.seed), "--pcf-allow-unconstrained",
+                    "--timing-allow-fail", "--report", report, "-l", pnr_log, "-q"},
+                   base + ".nextpnr.out", error);
+  result.pnr_seconds = seconds_since(t1);
+  if (rc != 0) {
+    const std::string text = read_text(pnr_log) + read_text(base + ".nextpnr.out");
+    result.does_not_fit = resource_overflow(text);
+    if (rc > 0 && !result.does_not_fit.empty()) return result;
+    const std::string line = first_error_line(text);
+    result.error = rc < 0 ? error
+                          : "nextpnr-ice40 failed (exit " + std::to_string(rc) + ") for " + what +
+                                ": " + (line.empty() ? "no ERROR line" : line) + " (log " +
+                                pnr_log + ")";
+    return result;
+  }
+  if (!fs::exists(report, ec)) {
+    result.error = report + ": nextpnr-ice40 exited 0 but wrote no report for " + what;
+    return result;
+  }
+  result.pnr = parse_nextpnr_report(read_text(report), report, kClockPort, result.error);
+  return result;
+}
+
+}  // namespace brdf::cost

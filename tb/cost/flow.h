@@ -1,0 +1,75 @@
+// Place and route of one hardware configuration on one iCE40: the block in
+// its timing harness (brdf_timing_harness.v) through Yosys' synth_ice40 and
+// nextpnr-ice40, and the figures of nextpnr's JSON report.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config.h"
+
+namespace brdf::cost {
+
+// The devices of the sweep. The HX8K has no DSP blocks: its multipliers are
+// LUTs. The UP5K's eight SB_MAC16 are used (synth_ice40 -dsp).
+struct Device {
+  std::string id;       // "hx8k", "up5k"
+  std::string package;  // nextpnr --package
+  bool dsp = false;
+};
+const std::vector<Device>& devices();
+const Device* find_device(const std::string& id);
+
+// What nextpnr reports for the harness's clock and the utilisation.
+struct PnrFigures {
+  std::string clock;  // the net name, e.g. "clk_i$SB_IO_IN_$glb_clk"
+  double fmax_mhz = 0.0;
+  int lc = 0, lc_available = 0;  // ICESTORM_LC: logic cells (LUT4 + flip-flop)
+  int dsp = 0;                   // ICESTORM_DSP (SB_MAC16)
+  int ram = 0;                   // ICESTORM_RAM (SB_RAM40_4K, 4 kbit each)
+};
+
+// Parses the text of nextpnr-ice40's --report file. The clock is the one
+// entry of "fmax" whose name starts with clock_port (nextpnr adds suffixes;
+// the constant nets it also lists are skipped). Nothing, and error set to
+// one line ("<file>: <field>: expected ..."), when the report is malformed.
+std::optional<PnrFigures> parse_nextpnr_report(const std::string& text, const std::string& file,
+                                               const std::string& clock_port, std::string& error);
+
+struct FlowOptions {
+  std::string yosys = "yosys";
+  std::string nextpnr = "nextpnr-ice40";
+  std::string rtl_dir;      // every *.v there is read
+  std::string harness;      // brdf_timing_harness.v
+  std::string work;         // the PROM image, netlist, logs and report go here
+  double freq_mhz = 100.0;  // the target: above what any configuration reaches
+  int seed = 1;
+};
+
+struct FlowResult {
+  std::optional<PnrFigures> pnr;
+  // When the design needs more of a resource than the device has (nextpnr:
+  // "no BELs remaining"): e.g. "9 of 8 ICESTORM_DSP". A result, not an error.
+  std::string does_not_fit;
+  double synth_seconds = 0.0, pnr_seconds = 0.0;
+  std::string error;  // one line when both pnr and does_not_fit are empty
+};
+
+// Writes <work>/<id>.hex (the configuration's PROM image), then runs Yosys
+// and nextpnr with their logs in <work>/<id>-<device>.*.
+FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o);
+
+// Runs argv with stdout and stderr into output_path; the exit status, or -1
+// when it could not be started (error set).
+int run_command(const std::vector<std::string>& argv, const std::string& output_path,
+                std::string& error);
+
+// The first line of a log that starts with "ERROR:", or "".
+std::string first_error_line(const std::string& log_text);
+
+// From a nextpnr log that failed for want of a resource, "<used> of
+// <available> <cell type>" (its utilisation table); "" for any other failure.
+std::string resource_overflow(const std::string& log_text);
+
+}  // namespace brdf::cost

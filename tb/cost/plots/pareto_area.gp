@@ -1,0 +1,25 @@
+# Error against area in logic cells (LUT4 + flip-flop) on each device, the
+# UP5K's DSP blocks in its labels; the Pareto front (on logic cells) as a
+# staircase, its points labelled.
+load plotdir."/common.gp"
+set multiplot layout 1,2 title "What accuracy costs in area: iCE40 logic cells (UP5K: + SB\\_MAC16 DSPs)" font ",14"
+set logscale xy
+set format y "%g"
+set xlabel "logic cells (ICESTORM\\_LC)"
+set key top right
+do for [e in "rel abs"] {
+  if (e eq "rel") {
+    set title "worst relative error where cos^n ≥ 0.56, n ≤ 1000"
+    set ylabel "relative error"
+  } else {
+    set title "worst absolute error over cos in [0, 1]"
+    set ylabel "absolute error"
+  }
+  plot datadir."/front_".e."_lc_hx8k.csv" using "x":"y" with steps lw 2 lc rgb hx dt 2 title "HX8K front", \
+       datadir."/front_".e."_lc_up5k.csv" using "x":"y" with steps lw 2 lc rgb up dt 2 title "UP5K front", \
+       datadir."/points_hx8k.csv" using "lc":e with points pt 7 ps 1.6 lc rgb hx title "HX8K (LUT multipliers)", \
+       datadir."/points_up5k.csv" using "lc":e with points pt 5 ps 1.6 lc rgb up title "UP5K (DSPs in the labels)", \
+       datadir."/front_".e."_lc_hx8k.csv" using "x":"y":"label" with labels offset char 0.7,0.6 left font ",9" tc rgb hx noenhanced notitle, \
+       datadir."/front_".e."_lc_up5k.csv" using "x":"y":"label" with labels offset char -0.7,-0.7 right font ",9" tc rgb up noenhanced notitle
+}
+unset multiplot

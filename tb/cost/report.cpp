@@ -1,0 +1,660 @@
+#include "report.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include "brdf/prom_image.h"
+#include "config.h"
+#include "pareto.h"
+#include "plot.h"
+#include "precision.h"
+#include "results.h"
+
+namespace brdf::cost {
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr double kGoalRel = 0.005;  // the issue's second goal: 0.5 % for every n <= 1000
+constexpr int kGoalExtraCycles = 1;
+// Worst errors within 1 % of each other tie on the Pareto front.
+constexpr double kFrontTolerance = 0.01;
+const std::array<double, 3> kStepLimits{0.01, 0.005, 0.001};
+const std::array<int, 5> kPlotFracs{12, 14, 16, 18, 20};
+
+struct Row {
+  std::string id;         // the configuration's, or the method's
+  std::string method_id;  // the golden method it is, if any
+  std::string name, hardware;
+  bool is_config = false;
+  HwConfig cfg;
+  int k = -1;  // -1: not the quadratic
+  std::optional<RangeAccuracy> acc;
+  std::string acc_source;  // "RTL = golden", "RTL", "golden"
+  std::optional<int> latency;
+  std::array<std::optional<PnrFigures>, 2> pnr;  // by devices() index
+  std::array<std::string, 2> no_fit;             // e.g. "9 of 8 ICESTORM_DSP"
+  std::array<double, 2> pnr_seconds{};
+  std::optional<double> fixed_ns, double_ns;
+  std::optional<double> vl_cycles, vl_golden;
+  // Pareto fronts the row is on: {rel, abs} x {ns, lc}, device ids.
+  std::array<std::array<std::string, 2>, 2> fronts;
+
+  std::optional<double> latency_ns(size_t d) const {
+    if (!latency || !pnr[d]) return std::nullopt;
+    return *latency * 1000.0 / pnr[d]->fmax_mhz;
+  }
+  std::optional<double> error(int which) const {
+    if (!acc) return std::nullopt;
+    return which == 0 ? acc->rel_1000.value : acc->abs.value;
+  }
+  std::optional<double> cost(int which, size_t d) const {
+    if (which == 0) return latency_ns(d);
+    if (!pnr[d]) return std::nullopt;
+    return static_cast<double>(pnr[d]->lc);
+  }
+};
+
+std::string pct(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g %%", 100 * v);
+  return b;
+}
+std::string num(double v, const char* f = "%.4g") {
+  char b[32];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+template <typename T, typename F>
+std::string opt(const std::optional<T>& v, F f) {
+  return v ? f(*v) : "—";
+}
+std::string csv_opt(const std::optional<double>& v) { return v ? sweep::csv_number(*v) : ""; }
+std::string csv_int(const std::optional<int>& v) { return v ? std::to_string(*v) : ""; }
+
+std::string at_n(const Worst& w) { return pct(w.value) + " (" + std::to_string(w.n) + ")"; }
+
+bool every_n(const RangeAccuracy& r) {
+  return static_cast<int>(r.ns.size()) == fmt::kNMax - fmt::kNMin + 1;
+}
+
+std::string n_set(const std::vector<int>& ns) {
+  std::string s;
+  for (const int n : ns) s += (s.empty() ? "" : ", ") + std::to_string(n);
+  return s;
+}
+
+bool same_figures(const RangeAccuracy& a, const RangeAccuracy& b, std::string& what) {
+  const auto eq = [&](const Worst& x, const Worst& y, const char* name) {
+    if (x.value == y.value && x.n == y.n) return true;
+    what = std::string(name) + ": RTL " + sweep::csv_number(x.value, 17) +
+           " (n = " + std::to_string(x.n) + "), golden " + sweep::csv_number(y.value, 17) +
+           " (n = " + std::to_string(y.n) + ")";
+    return false;
+  };
+  if (!eq(a.rel_512, b.rel_512, "rel_512") || !eq(a.rel_1000, b.rel_1000, "rel_1000") ||
+      !eq(a.abs, b.abs, "abs") || !eq(a.rel_rounded_512, b.rel_rounded_512, "rel_rounded_512") ||
+      !eq(a.rel_rounded_1000, b.rel_rounded_1000, "rel_rounded_1000"))
+    return false;
+  if (a.monotonic != b.monotonic) {
+    what = "monotonic: RTL " + std::string(a.monotonic ? "yes" : "no") + ", golden " +
+           (b.monotonic ? "yes" : "no");
+    return false;
+  }
+  return true;
+}
+
+// Google Benchmark's JSON: ns per item of each benchmark.
+std::map<std::string, double> bench_ns(const json& j, const std::string& file) {
+  std::map<std::string, double> ns;
+  for (const json& b : array_at(j, "benchmarks", file)) {
+    const std::string where = file + ": benchmarks[" + b.value("name", "?") + "]";
+    const std::string name = string_at(b, "name", where);
+    if (b.value("run_type", "iteration") != "iteration") continue;
+    const double ips = number_at(b, "items_per_second", where);
+    if (!(ips > 0)) throw InputError(where + ".items_per_second: expected a rate above 0");
+    ns[name] = 1e9 / ips;
+  }
+  return ns;
+}
+
+void mark_fronts(std::vector<Row>& rows) {
+  for (int e = 0; e < 2; ++e)
+    for (int c = 0; c < 2; ++c)
+      for (size_t d = 0; d < devices().size(); ++d) {
+        std::vector<Row*> taken;
+        std::vector<std::pair<double, double>> points;
+        for (Row& r : rows)
+          if (r.is_config && r.error(e) && r.cost(c, d))
+            taken.push_back(&r), points.emplace_back(*r.cost(c, d), *r.error(e));
+        const std::vector<bool> front = pareto_front(points, kFrontTolerance);
+        for (size_t i = 0; i < taken.size(); ++i)
+          if (front[i]) {
+            std::string& f = taken[i]->fronts[e][c];
+            f += (f.empty() ? "" : " ") + devices()[d].id;
+          }
+      }
+}
+
+bool on_front(const Row& r, int e, int c, size_t d) {
+  return r.fronts[e][c].find(devices()[d].id) != std::string::npos;
+}
+
+// The files gnuplot reads, into dir.
+std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row>& rows,
+                                                           const std::string& precision_csv) {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (size_t d = 0; d < devices().size(); ++d) {
+    const std::string dev = devices()[d].id;
+    std::ostringstream pts;
+    pts << "id,latency_ns,lc,dsp,rel,abs,label\n";
+    for (const Row& r : rows) {
+      if (!r.is_config || !r.acc || !r.pnr[d] || !r.latency) continue;
+      const std::string label =
+          r.id + (devices()[d].dsp ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)" : "");
+      pts << r.id << "," << sweep::csv_number(*r.latency_ns(d)) << "," << r.pnr[d]->lc << ","
+          << r.pnr[d]->dsp << "," << sweep::csv_number(r.acc->rel_1000.value) << ","
+          << sweep::csv_number(r.acc->abs.value) << ",\"" << label << "\"\n";
+    }
+    files.emplace_back("points_" + dev + ".csv", pts.str());
+    for (int e = 0; e < 2; ++e)
+      for (int c = 0; c < 2; ++c) {
+        // (cost, error) and the point's label, cheapest first.
+        std::vector<std::pair<std::pair<double, double>, std::string>> front;
+        for (const Row& r : rows)
+          if (r.is_config && on_front(r, e, c, d))
+            front.push_back(
+                {{*r.cost(c, d), *r.error(e)},
+                 r.id + (c == 1 && devices()[d].dsp ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)"
+                                                    : "")});
+        std::sort(front.begin(), front.end());
+        std::ostringstream f;
+        f << "x,y,label\n";
+        for (const auto& [p, label] : front)
+          f << sweep::csv_number(p.first) << "," << sweep::csv_number(p.second) << ",\"" << label
+            << "\"\n";
+        // gnuplot refuses a file without data: one point off the axes.
+        if (front.empty()) f << "NaN,NaN,\"\"\n";
+        files.emplace_back(std::string("front_") + (e == 0 ? "rel" : "abs") + "_" +
+                               (c == 0 ? "ns" : "lc") + "_" + dev + ".csv",
+                           f.str());
+      }
+  }
+  // The steps the RTL's own outputs show, per configuration with k = 0.
+  std::ostringstream steps;
+  steps << "id,cos_frac,n,step\n";
+  bool any = false;
+  for (const Row& r : rows)
+    if (r.is_config && r.k == 0 && r.acc && r.cfg.a_frac == fmt::kAFracDefault)
+      for (const auto& [n, s] : r.acc->max_step)
+        steps << r.id << "," << r.cfg.cos_frac << "," << n << "," << sweep::csv_number(s) << "\n",
+            any = true;
+  if (!any) steps << "none,0,NaN,NaN\n";
+  files.emplace_back("rtl_steps.csv", steps.str());
+  files.emplace_back("precision.csv", precision_csv);
+  return files;
+}
+
+std::string precision_csv() {
+  std::ostringstream s;
+  s << "n";
+  for (const double x : kStepLimits) {
+    const std::string p = num(100 * x, "%g");
+    s << ",bits_step_" << p << "pct_analytic,bits_step_" << p << "pct_exact,bits_rounding_" << p
+      << "pct_exact";
+  }
+  for (const int f : kPlotFracs) s << ",step_f" << f << "_exact";
+  s << ",step_f16_analytic\n";
+  for (int n = 2; n <= fmt::kNMax; ++n) {
+    s << n;
+    for (const double x : kStepLimits)
+      s << "," << analytic_bits(n, x) << "," << bits_needed(n, x, exact_step) << ","
+        << bits_needed(n, x, rounding_error);
+    for (const int f : kPlotFracs) {
+      const double st = exact_step(n, f);
+      s << "," << (std::isfinite(st) ? sweep::csv_number(st) : "NaN");
+    }
+    s << "," << sweep::csv_number(analytic_step(n, 16)) << "\n";
+  }
+  return s.str();
+}
+
+// "18 of 8 ICESTORM_DSP" as "18 of 8 DSP".
+std::string short_resource(std::string s) {
+  const std::string prefix = "ICESTORM_";
+  if (const size_t at = s.find(prefix); at != std::string::npos) s.erase(at, prefix.size());
+  return s;
+}
+
+std::string config_label(const HwConfig& c) {
+  return "SQ1." + std::to_string(c.cos_frac) + " / UQ" + std::to_string(c.a_word - c.a_frac) + "." +
+         std::to_string(c.a_frac) + " / " + std::to_string(c.out_bits());
+}
+
+}  // namespace
+
+int write_report(const ReportOptions& o, std::string& error) {
+  try {
+    std::ifstream cin(o.configs);
+    if (!cin) throw InputError(o.configs + ": cannot read the configurations");
+    std::ostringstream ctext;
+    ctext << cin.rdbuf();
+    std::string why;
+    const std::vector<HwConfig> configs = parse_configs(ctext.str(), o.configs, why);
+    if (!why.empty()) throw InputError(why);
+
+    // The golden methods.
+    const std::string sw_file = o.work + "/software.json";
+    const json sw = read_json_file(sw_file);
+    std::vector<Row> methods;
+    for (const json& m : array_at(sw, "rows", sw_file)) {
+      Row r;
+      const std::string where = sw_file + ": rows[" + std::to_string(methods.size()) + "]";
+      r.id = r.method_id = string_at(m, "id", where);
+      r.name = string_at(m, "name", where);
+      r.hardware = string_at(m, "hardware", where);
+      r.k = integer_at(m, "k", where);
+      r.acc = range_from_json(object_at(m, "accuracy", where), where + ".accuracy");
+      r.acc_source = "golden";
+      if (r.k >= 0) {
+        r.cfg.k = r.k;
+        r.latency = r.cfg.latency();
+      }
+      methods.push_back(std::move(r));
+    }
+    if (methods.empty()) throw InputError(sw_file + ": rows: expected the methods");
+
+    std::map<std::string, double> ns;
+    std::string bench_note;
+    const std::string bench_file = o.work + "/bench.json";
+    if (fs::exists(bench_file)) {
+      const json b = read_json_file(bench_file);
+      ns = bench_ns(b, bench_file);
+      if (b.contains("context") && b["context"].is_object()) {
+        const json& c = b["context"];
+        bench_note = "Google Benchmark on " + std::to_string(c.value("num_cpus", 0)) + " CPUs at " +
+                     std::to_string(c.value("mhz_per_cpu", 0)) + " MHz";
+      }
+    }
+    const auto bench = [&](const std::string& name) -> std::optional<double> {
+      const auto it = ns.find(name);
+      if (it == ns.end()) return std::nullopt;
+      return it->second;
+    };
+    const std::optional<double> ref_pow = bench("reference/std_pow");
+    for (Row& m : methods)
+      m.fixed_ns = bench("fixed/" + m.id), m.double_ns = bench("double/" + m.id);
+
+    // The hardware configurations, merged with the method they are.
+    std::vector<Row> rows;
+    std::vector<bool> merged(methods.size(), false);
+    for (const HwConfig& c : configs) {
+      Row r;
+      r.id = c.id;
+      r.cfg = c;
+      r.k = c.k;
+      r.is_config = true;
+      r.latency = c.latency();
+      r.name = c.k == 0 ? "quadratic"
+                        : "quadratic + " + std::to_string(c.k) + " squaring" + (c.k > 1 ? "s" : "");
+      if (c.default_widths())
+        for (size_t m = 0; m < methods.size(); ++m)
+          if (methods[m].id == quadratic_method_id(c.k)) {
+            merged[m] = true;
+            r.method_id = methods[m].id;
+            r.name = methods[m].name;
+            r.hardware = methods[m].hardware;
+            r.acc = methods[m].acc;
+            r.acc_source = "golden";
+            r.fixed_ns = methods[m].fixed_ns;
+            r.double_ns = methods[m].double_ns;
+          }
+      const std::string rtl_file = o.work + "/rtl/" + c.id + ".json";
+      if (fs::exists(rtl_file)) {
+        const json j = read_json_file(rtl_file);
+        const HwConfig got =
+            config_from_json(object_at(j, "config", rtl_file), rtl_file + ": config");
+        if (got.k != c.k || got.cos_frac != c.cos_frac || got.a_word != c.a_word ||
+            got.a_frac != c.a_frac)
+          throw InputError(rtl_file + ": config: expected " + c.id + " as " + o.configs +
+                           " defines it; rebuild brdf-cost-rtl-" + c.id);
+        const int lat = integer_at(j, "latency_cycles", rtl_file);
+        if (lat != c.latency())
+          throw InputError(rtl_file + ": latency_cycles: expected " + std::to_string(c.latency()) +
+                           ", got " + std::to_string(lat));
+        const RangeAccuracy rtl =
+            range_from_json(object_at(j, "accuracy", rtl_file), rtl_file + ": accuracy");
+        if (r.acc && r.acc->ns == rtl.ns) {
+          std::string what;
+          if (!same_figures(rtl, *r.acc, what)) {
+            error = rtl_file + ": " + c.id + " differs from the golden model: " + what;
+            return 1;
+          }
+          r.acc_source = "RTL = golden";
+        } else {
+          r.acc = rtl;
+          // The RTL stage compared every output with the golden datapath.
+          r.acc_source = bool_at(j, "golden_checked", rtl_file) ? "RTL = golden" : "RTL";
+        }
+        if (j.contains("speed") && j["speed"].is_object()) {
+          r.vl_cycles = number_at(j["speed"], "verilator_cycles_per_s", rtl_file + ": speed");
+          r.vl_golden = number_at(j["speed"], "golden_samples_per_s", rtl_file + ": speed");
+        }
+      }
+      for (size_t d = 0; d < devices().size(); ++d) {
+        const std::string pnr_file = o.work + "/pnr/" + c.id + "-" + devices()[d].id + ".json";
+        if (!fs::exists(pnr_file)) continue;
+        const json j = read_json_file(pnr_file);
+        const HwConfig got =
+            config_from_json(object_at(j, "config", pnr_file), pnr_file + ": config");
+        if (got.k != c.k || got.cos_frac != c.cos_frac || got.a_word != c.a_word ||
+            got.a_frac != c.a_frac)
+          throw InputError(pnr_file + ": config: expected " + c.id + " as " + o.configs +
+                           " defines it");
+        if (string_at(j, "device", pnr_file) != devices()[d].id)
+          throw InputError(pnr_file + ": device: expected " + devices()[d].id);
+        r.no_fit[d] = string_at(j, "does_not_fit", pnr_file);
+        if (r.no_fit[d].empty())
+          r.pnr[d] = pnr_from_json(object_at(j, "figures", pnr_file), pnr_file + ": figures");
+        r.pnr_seconds[d] =
+            number_at(j, "synth_seconds", pnr_file) + number_at(j, "pnr_seconds", pnr_file);
+      }
+      rows.push_back(std::move(r));
+    }
+    const size_t n_configs = rows.size();
+    for (size_t m = 0; m < methods.size(); ++m)
+      if (!merged[m]) rows.push_back(methods[m]);
+    mark_fronts(rows);
+
+    // The paper's row, for the goals.
+    const Row* paper = nullptr;
+    for (const Row& r : rows)
+      if (r.k == 0 && r.cfg.default_widths() && r.acc) {
+        paper = &r;
+        break;
+      }
+
+    bool partial_n = false;
+    std::vector<int> some_ns;
+    for (const Row& r : rows)
+      if (r.acc && !every_n(*r.acc)) partial_n = true, some_ns = r.acc->ns;
+
+    // sweep.csv
+    std::ostringstream csv;
+    csv << "id,kind,method,k,cos_frac,a_word,a_frac,out_bits,accuracy_source,n_count,rel_n512,"
+           "rel_n512_at,rel_n1000,rel_n1000_at,abs,abs_at,monotonic,rel_rounded_n512,"
+           "rel_rounded_n1000,latency_cycles";
+    for (const Device& d : devices())
+      csv << "," << d.id << "_fmax_mhz," << d.id << "_latency_ns," << d.id << "_lc," << d.id
+          << "_dsp," << d.id << "_ram," << d.id << "_does_not_fit";
+    csv << ",sw_fixed_ns,sw_double_ns,sw_ref_pow_ns,verilator_cycles_per_s,golden_samples_per_s,"
+           "pareto_rel_ns,pareto_rel_lc,pareto_abs_ns,pareto_abs_lc\n";
+    for (const Row& r : rows) {
+      const bool quad = r.k >= 0;
+      csv << r.id << "," << (r.is_config ? "hardware" : "method") << "," << r.method_id << ","
+          << (quad ? std::to_string(r.k) : "") << "," << r.cfg.cos_frac << ","
+          << (quad ? std::to_string(r.cfg.a_word) : "") << ","
+          << (quad ? std::to_string(r.cfg.a_frac) : "") << "," << r.cfg.out_bits() << ","
+          << r.acc_source << ",";
+      if (r.acc)
+        csv << r.acc->ns.size() << "," << sweep::csv_number(r.acc->rel_512.value) << ","
+            << r.acc->rel_512.n << "," << sweep::csv_number(r.acc->rel_1000.value) << ","
+            << r.acc->rel_1000.n << "," << sweep::csv_number(r.acc->abs.value) << ","
+            << r.acc->abs.n << "," << (r.acc->monotonic ? 1 : 0) << ","
+            << sweep::csv_number(r.acc->rel_rounded_512.value) << ","
+            << sweep::csv_number(r.acc->rel_rounded_1000.value);
+      else
+        csv << ",,,,,,,,,";
+      csv << "," << csv_int(r.latency);
+      for (size_t d = 0; d < devices().size(); ++d) {
+        const auto& p = r.pnr[d];
+        csv << "," << (p ? sweep::csv_number(p->fmax_mhz) : "") << "," << csv_opt(r.latency_ns(d))
+            << "," << (p ? std::to_string(p->lc) : "") << "," << (p ? std::to_string(p->dsp) : "")
+            << "," << (p ? std::to_string(p->ram) : "") << "," << r.no_fit[d];
+      }
+      csv << "," << csv_opt(r.fixed_ns) << "," << csv_opt(r.double_ns) << ","
+          << csv_opt(r.fixed_ns || r.double_ns ? ref_pow : std::nullopt) << ","
+          << csv_opt(r.vl_cycles) << "," << csv_opt(r.vl_golden);
+      for (int e = 0; e < 2; ++e)
+        for (int c = 0; c < 2; ++c) csv << "," << r.fronts[e][c];
+      csv << "\n";
+    }
+
+    // report.md
+    std::ostringstream md;
+    md << "# What accuracy costs in time: the configuration sweep\n\n"
+       << "Generated by `" << o.command << "`"
+       << (o.seconds > 0 ? " in " + num(o.seconds / 60, "%.1f") + " min" : std::string()) << "; "
+       << (o.machine.empty() ? std::string() : o.machine + "; ") << bench_note
+       << ". Do not edit: `docs/cost.md` explains the method and the columns.\n\n";
+    if (partial_n)
+      md << "**Quick run: the accuracy figures cover n = " << n_set(some_ns)
+         << " only, not every n.**\n\n";
+    md << "Files: `sweep.csv` (every row and column below, and more), `precision.csv`, "
+          "`pareto_latency.png`, `pareto_area.png`, `precision.png`.\n\n";
+
+    md << "## Hardware configurations\n\n"
+       << "Accuracy over every cos code of every n (fixed point, the block's own output); "
+          "**rel**: worst relative error where cos^n ≥ 0.56, (n) where; **abs**: worst absolute "
+          "error over cos in [0, 1]; **rounded**: rel when the real cos is rounded to the "
+          "input's code (the input's precision counted). Time: Fmax from nextpnr-ice40 (block "
+          "in its timing harness, seed 1), latency in ns = cycles / Fmax. Area: logic cells "
+          "(LUT4 + flip-flop; the harness adds CosW + 12 flip-flops and a few LUTs), DSPs (UP5K), "
+          "4-kbit RAMs.\n\n"
+       << "| config | k | cos / a / out bits | rel, n ≤ 512 | rel, n ≤ 1000 | abs | mono | "
+          "rounded, n ≤ 1000 | cycles | HX8K MHz | HX8K ns | HX8K LC | UP5K MHz | UP5K ns | "
+          "UP5K LC + DSP | RAM | figures from | Verilator Mcycles/s (÷ golden) |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (size_t i = 0; i < n_configs; ++i) {
+      const Row& r = rows[i];
+      const auto& hx = r.pnr[0];
+      const auto& up = r.pnr[1];
+      const auto mark = [&](size_t d) { return on_front(r, 0, 0, d) ? " ◆" : ""; };
+      const auto fmax = [&](size_t d) {
+        if (!r.no_fit[d].empty()) return "does not fit: " + short_resource(r.no_fit[d]);
+        return opt(r.pnr[d], [](const PnrFigures& p) { return num(p.fmax_mhz, "%.1f"); });
+      };
+      md << "| " << r.id << " | " << r.k << " | " << config_label(r.cfg) << " | "
+         << opt(r.acc, [](const RangeAccuracy& a) { return at_n(a.rel_512); }) << " | "
+         << opt(r.acc, [](const RangeAccuracy& a) { return at_n(a.rel_1000); }) << " | "
+         << opt(r.acc, [](const RangeAccuracy& a) { return num(a.abs.value); }) << " | "
+         << opt(r.acc,
+                [](const RangeAccuracy& a) { return std::string(a.monotonic ? "yes" : "NO"); })
+         << " | "
+         << opt(r.acc, [](const RangeAccuracy& a) { return pct(a.rel_rounded_1000.value); })
+         << " | " << *r.latency << " | " << fmax(0) << " | "
+         << opt(r.latency_ns(0), [](double v) { return num(v, "%.1f"); }) << mark(0) << " | "
+         << opt(hx, [](const PnrFigures& p) { return std::to_string(p.lc); }) << " | " << fmax(1)
+         << " | " << opt(r.latency_ns(1), [](double v) { return num(v, "%.1f"); }) << mark(1)
+         << " | "
+         << opt(up,
+                [](const PnrFigures& p) {
+                  return std::to_string(p.lc) + " + " + std::to_string(p.dsp);
+                })
+         << " | " << opt(up ? up : hx, [](const PnrFigures& p) { return std::to_string(p.ram); })
+         << " | " << r.acc_source << " | ";
+      if (r.vl_cycles)
+        md << num(*r.vl_cycles / 1e6, "%.1f") << " (" << num(*r.vl_cycles / *r.vl_golden, "%.3f")
+           << ")";
+      else
+        md << "—";
+      md << " |\n";
+    }
+    md << "\n◆: on the Pareto front of rel (n ≤ 1000) against latency in ns for that device. "
+          "\"figures from\": RTL = golden means the Verilated RTL and the golden model gave the "
+          "same figures bit for bit; RTL alone where the golden functions do not model the "
+          "widths (cos other than SQ1.16).\n";
+
+    md << "\n## Pareto fronts\n\n"
+       << "Per device, against latency in ns and against logic cells (the UP5K's DSPs in "
+          "brackets). The fronts use the code-only errors, where fewer cos bits cost nothing; "
+          "the \"rounded\" column counts the input's precision. Worst errors within 1 % of each "
+          "other count as equal.\n\n"
+       << "![error against latency](pareto_latency.png)\n\n"
+       << "![error against area](pareto_area.png)\n\n";
+    for (int e = 0; e < 2; ++e)
+      for (int c = 0; c < 2; ++c)
+        for (size_t d = 0; d < devices().size(); ++d) {
+          std::vector<const Row*> on;
+          for (const Row& r : rows)
+            if (r.is_config && on_front(r, e, c, d)) on.push_back(&r);
+          std::sort(on.begin(), on.end(),
+                    [&](const Row* a, const Row* b) { return *a->cost(c, d) < *b->cost(c, d); });
+          std::string list;
+          for (const Row* r : on)
+            list +=
+                (list.empty() ? "" : ", ") + r->id + " (" +
+                (e == 0 ? pct(*r->error(e)) : num(*r->error(e))) + ", " +
+                (c == 0 ? num(*r->cost(c, d), "%.1f") + " ns"
+                        : std::to_string(static_cast<int>(*r->cost(c, d))) + " LC" +
+                              (devices()[d].dsp ? " + " + std::to_string(r->pnr[d]->dsp) + " DSP"
+                                                : "")) +
+                ")";
+          md << "- " << (e == 0 ? "rel" : "abs") << " against " << (c == 0 ? "latency" : "area")
+             << ", " << devices()[d].id << ": " << (list.empty() ? "—" : list) << "\n";
+        }
+
+    md << "\n## The goals\n\n";
+    if (!paper) {
+      md << "No row of the paper's block (k = 0 at the default widths) has figures.\n";
+    } else {
+      md << "The paper's block (" << paper->id << "): rel " << pct(paper->acc->rel_1000.value)
+         << " (n ≤ 1000), " << pct(paper->acc->rel_512.value) << " (n ≤ 512), abs "
+         << num(paper->acc->abs.value) << ", " << *paper->latency << " cycles.\n\n";
+      std::string g1, g2, g3;
+      for (const Row& r : rows) {
+        if (!r.acc || !r.latency || &r == paper) continue;
+        const RangeAccuracy& a = *r.acc;
+        std::string hw;
+        for (size_t d = 0; d < devices().size(); ++d)
+          if (r.latency_ns(d))
+            hw += ", " + devices()[d].id + " " + num(*r.latency_ns(d), "%.1f") + " ns";
+        const std::string line = "  - " + r.id + ": rel " + pct(a.rel_1000.value) +
+                                 " (n ≤ 1000), " + pct(a.rel_512.value) + " (n ≤ 512), abs " +
+                                 num(a.abs.value) + ", " + std::to_string(*r.latency) + " cycles" +
+                                 hw + "; with the input rounded " + pct(a.rel_rounded_1000.value) +
+                                 " [" + r.acc_source + "]\n";
+        if (*r.latency <= *paper->latency + kGoalExtraCycles &&
+            a.rel_1000.value < paper->acc->rel_1000.value &&
+            a.rel_512.value < paper->acc->rel_512.value && a.abs.value < paper->acc->abs.value)
+          g1 += line;
+        if (a.rel_1000.value <= kGoalRel) g2 += line;
+        if (a.rel_rounded_1000.value <= kGoalRel) g3 += line;
+      }
+      md << "- **Better than the paper on both worst relative and worst absolute error at no "
+            "more than one extra cycle:** "
+         << (g1.empty() ? "none.\n" : "\n" + g1)
+         << "- **≤ 0.5 % worst relative error above 0.56 for every n ≤ 1000:** "
+         << (g2.empty() ? "none.\n" : "\n" + g2)
+         << "- **The same, counting the input's precision** (the real cos rounded to the "
+            "block's input code): "
+         << (g3.empty() ? "none.\n" : "\n" + g3)
+         << "\nThe first two goals are stated at the block's inputs, its cos codes. Counting the "
+            "input's own precision, no SQ1.16 input can meet 0.5 % at n = 1000: rounding a real "
+            "cos to 16 fraction bits alone moves cos^1000 by up to "
+         << pct(rounding_error(1000, 16)) << " (next section).\n";
+    }
+
+    md << "\n## The input-precision hard case\n\n"
+       << "Near the highlight d(t^n)/dt = n t^(n−1): one input LSB 2^−f moves t^n by about n "
+          "2^−f relative, whatever computes it — "
+       << pct(analytic_step(1000, 16)) << " at n = 1000, f = 16 (exactly "
+       << pct(exact_step(1000, 16))
+       << " from the lowest code above 0.56 to the next). The fraction bits of cos a largest n "
+          "needs, from the first-order figure ⌈log2(n / x)⌉ and checked exactly at the codes "
+          "((1 + 1/c₀)^n − 1, c₀ the lowest code with (c₀/2^f)^n ≥ 0.56), and for an exact pow "
+          "fed with the real cos rounded to f bits (error (c₀/(c₀ − ½))^n − 1, half a step):\n\n"
+       << "| largest n | step per LSB at f = 16 | f for step ≤ 1 % (analytic / exact) | "
+          "≤ 0.5 % | ≤ 0.1 % | f for rounding error ≤ 1 % | ≤ 0.5 % | ≤ 0.1 % |\n"
+       << "|---|---|---|---|---|---|---|---|\n";
+    for (const int n : step_ns()) {
+      md << "| " << n << " | " << pct(exact_step(n, 16));
+      for (const double x : kStepLimits)
+        md << " | " << analytic_bits(n, x) << " / " << bits_needed(n, x, exact_step);
+      for (const double x : kStepLimits) md << " | " << bits_needed(n, x, rounding_error);
+      md << " |\n";
+    }
+    md << "\n![input precision](precision.png)\n\n"
+       << "Checked on the RTL's own output: the largest relative step of spec_o from one cos "
+          "code to the next where spec_o ≥ 0.56, k = 0. The quadratic is almost a straight line "
+          "near cos = 1, of slope 1 + a(n), so its relative step (1 + a) 2^−f / y grows as y falls "
+          "to 0.56: about 1.4 times that of t^n at n = 1000 (a = 786):\n\n"
+       << "| config | cos bits |";
+    for (const int n : step_ns()) md << " n = " << n << " |";
+    md << "\n|---|---|";
+    for (size_t i = 0; i < step_ns().size(); ++i) md << "---|";
+    md << "\n";
+    for (size_t i = 0; i < n_configs; ++i) {
+      const Row& r = rows[i];
+      if (r.k != 0 || !r.acc || r.acc->max_step.empty() || r.cfg.a_frac != fmt::kAFracDefault)
+        continue;
+      md << "| " << r.id << " | SQ1." << r.cfg.cos_frac << " |";
+      for (const int n : step_ns()) {
+        const auto it = r.acc->max_step.find(n);
+        md << " " << (it == r.acc->max_step.end() ? "—" : pct(it->second)) << " ("
+           << pct(exact_step(n, r.cfg.cos_frac)) << ") |";
+      }
+      md << "\n";
+    }
+    md << "\n(in brackets: the exact figure of t^n itself at those bits)\n";
+
+    md << "\n## Every method in software\n\n"
+       << "Fixed point at UQ1.16 in and out, every cos code of every n (the golden functions of "
+          "`model/golden/brdf/methods.h`); ns per evaluation over 4096 random (n, cos) pairs, "
+          "one core, and in brackets its ratio to `std::pow` in the same run"
+       << (ref_pow ? " (" + num(*ref_pow, "%.2f") + " ns)" : std::string()) << ".\n\n"
+       << "| method | rel, n ≤ 512 | rel, n ≤ 1000 | abs | mono | rounded, n ≤ 1000 | fixed ns "
+          "(÷ pow) | double ns (÷ pow) | what it needs |\n"
+       << "|---|---|---|---|---|---|---|---|---|\n";
+    for (const Row& m : methods) {
+      const auto time = [&](const std::optional<double>& t) {
+        if (!t) return std::string("—");
+        return num(*t, "%.2f") + (ref_pow ? " (" + num(*t / *ref_pow, "%.2f") + ")" : "");
+      };
+      md << "| " << m.name << " | " << at_n(m.acc->rel_512) << " | " << at_n(m.acc->rel_1000)
+         << " | " << num(m.acc->abs.value) << " | " << (m.acc->monotonic ? "yes" : "NO") << " | "
+         << pct(m.acc->rel_rounded_1000.value) << " | " << time(m.fixed_ns) << " | "
+         << time(m.double_ns) << " | " << m.hardware << " |\n";
+    }
+
+    // The plots first, in the work folder; then every file into out at once,
+    // so that a failed plot leaves out as it was.
+    std::vector<std::pair<std::string, std::string>> outputs = {
+        {"sweep.csv", csv.str()}, {"report.md", md.str()}, {"precision.csv", precision_csv()}};
+    if (o.png) {
+      const std::string plot_work = o.work + "/plot";
+      if (const std::string w = sweep::write_outputs(plot_work, plot_data(rows, outputs[2].second));
+          !w.empty())
+        throw InputError(w);
+      for (const char* name : {"pareto_latency", "pareto_area", "precision"}) {
+        const std::string png = std::string(name) + ".png";
+        if (const std::string w =
+                sweep::plot_png(o.gnuplot, o.plot_dir + "/" + name + ".gp", plot_work, png);
+            !w.empty())
+          throw InputError(w);
+        std::ifstream in(plot_work + "/" + png, std::ios::binary);
+        std::ostringstream bytes;
+        bytes << in.rdbuf();
+        if (!in || bytes.str().empty()) throw InputError(plot_work + "/" + png + ": cannot read");
+        outputs.emplace_back(png, bytes.str());
+      }
+    }
+    if (const std::string w = sweep::write_outputs(o.out, outputs); !w.empty()) throw InputError(w);
+  } catch (const InputError& e) {
+    error = e.what();
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace brdf::cost

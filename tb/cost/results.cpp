@@ -1,0 +1,155 @@
+#include "results.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace brdf::cost {
+
+using nlohmann::json;
+
+namespace {
+
+const json& field(const json& j, const std::string& key, const std::string& where,
+                  const char* expected) {
+  if (!j.is_object() || !j.contains(key))
+    throw InputError(where + "." + key + ": expected " + expected + ", missing");
+  return j[key];
+}
+
+json worst_json(const Worst& w) { return {{"value", w.value}, {"n", w.n}}; }
+
+Worst worst_from(const json& j, const std::string& key, const std::string& where) {
+  const json& o = object_at(j, key, where);
+  Worst w;
+  w.value = number_at(o, "value", where + "." + key);
+  w.n = integer_at(o, "n", where + "." + key);
+  if (!(w.value >= 0)) throw InputError(where + "." + key + ".value: expected a figure >= 0");
+  return w;
+}
+
+}  // namespace
+
+double number_at(const json& j, const std::string& key, const std::string& where) {
+  const json& v = field(j, key, where, "a number");
+  if (!v.is_number()) throw InputError(where + "." + key + ": expected a number, got " + v.dump());
+  return v.get<double>();
+}
+
+int integer_at(const json& j, const std::string& key, const std::string& where) {
+  const json& v = field(j, key, where, "an integer");
+  if (!v.is_number_integer())
+    throw InputError(where + "." + key + ": expected an integer, got " + v.dump());
+  return v.get<int>();
+}
+
+std::string string_at(const json& j, const std::string& key, const std::string& where) {
+  const json& v = field(j, key, where, "a string");
+  if (!v.is_string()) throw InputError(where + "." + key + ": expected a string, got " + v.dump());
+  return v.get<std::string>();
+}
+
+bool bool_at(const json& j, const std::string& key, const std::string& where) {
+  const json& v = field(j, key, where, "true or false");
+  if (!v.is_boolean())
+    throw InputError(where + "." + key + ": expected true or false, got " + v.dump());
+  return v.get<bool>();
+}
+
+const json& object_at(const json& j, const std::string& key, const std::string& where) {
+  const json& v = field(j, key, where, "an object");
+  if (!v.is_object()) throw InputError(where + "." + key + ": expected an object");
+  return v;
+}
+
+const json& array_at(const json& j, const std::string& key, const std::string& where) {
+  const json& v = field(j, key, where, "an array");
+  if (!v.is_array()) throw InputError(where + "." + key + ": expected an array");
+  return v;
+}
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  json j = json::parse(s.str(), nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw InputError(path + ": expected a JSON object, got no valid JSON");
+  return j;
+}
+
+json to_json(const HwConfig& c) {
+  return {{"id", c.id},         {"k", c.k},           {"cos_frac", c.cos_frac},
+          {"a_word", c.a_word}, {"a_frac", c.a_frac}, {"out_bits", c.out_bits()}};
+}
+
+HwConfig config_from_json(const json& j, const std::string& where) {
+  HwConfig c;
+  c.id = string_at(j, "id", where);
+  c.k = integer_at(j, "k", where);
+  c.cos_frac = integer_at(j, "cos_frac", where);
+  c.a_word = integer_at(j, "a_word", where);
+  c.a_frac = integer_at(j, "a_frac", where);
+  if (const std::string why = check_config(c); !why.empty()) throw InputError(where + ": " + why);
+  return c;
+}
+
+json to_json(const RangeAccuracy& r) {
+  json steps = json::object();
+  for (const auto& [n, s] : r.max_step) steps[std::to_string(n)] = s;
+  return {{"ns", r.ns},
+          {"rel_512", worst_json(r.rel_512)},
+          {"rel_1000", worst_json(r.rel_1000)},
+          {"abs", worst_json(r.abs)},
+          {"rel_rounded_512", worst_json(r.rel_rounded_512)},
+          {"rel_rounded_1000", worst_json(r.rel_rounded_1000)},
+          {"monotonic", r.monotonic},
+          {"first_drop_n", r.first_drop_n},
+          {"first_drop_code", r.first_drop_code},
+          {"max_step", steps}};
+}
+
+RangeAccuracy range_from_json(const json& j, const std::string& where) {
+  RangeAccuracy r;
+  for (const json& n : array_at(j, "ns", where)) {
+    if (!n.is_number_integer() || n.get<int>() < fmt::kNMin || n.get<int>() > fmt::kNMax ||
+        (!r.ns.empty() && n.get<int>() <= r.ns.back()))
+      throw InputError(where + ".ns: expected increasing n in 1..1000, got " + n.dump());
+    r.ns.push_back(n.get<int>());
+  }
+  if (r.ns.empty()) throw InputError(where + ".ns: expected at least one n");
+  r.rel_512 = worst_from(j, "rel_512", where);
+  r.rel_1000 = worst_from(j, "rel_1000", where);
+  r.abs = worst_from(j, "abs", where);
+  r.rel_rounded_512 = worst_from(j, "rel_rounded_512", where);
+  r.rel_rounded_1000 = worst_from(j, "rel_rounded_1000", where);
+  r.monotonic = bool_at(j, "monotonic", where);
+  r.first_drop_n = integer_at(j, "first_drop_n", where);
+  r.first_drop_code = integer_at(j, "first_drop_code", where);
+  for (const auto& [n, s] : object_at(j, "max_step", where).items()) {
+    if (!s.is_number() || n.empty() || n.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError(where + ".max_step." + n + ": expected n: a number");
+    r.max_step[std::stoi(n)] = s.get<double>();
+  }
+  return r;
+}
+
+json to_json(const PnrFigures& f) {
+  return {{"clock", f.clock}, {"fmax_mhz", f.fmax_mhz},         {"lc", f.lc},
+          {"dsp", f.dsp},     {"lc_available", f.lc_available}, {"ram", f.ram}};
+}
+
+PnrFigures pnr_from_json(const json& j, const std::string& where) {
+  PnrFigures f;
+  f.clock = string_at(j, "clock", where);
+  f.fmax_mhz = number_at(j, "fmax_mhz", where);
+  f.lc = integer_at(j, "lc", where);
+  f.lc_available = integer_at(j, "lc_available", where);
+  f.dsp = integer_at(j, "dsp", where);
+  f.ram = integer_at(j, "ram", where);
+  if (!(f.fmax_mhz > 0)) throw InputError(where + ".fmax_mhz: expected a frequency above 0");
+  if (f.lc <= 0) throw InputError(where + ".lc: expected a count above 0");
+  return f;
+}
+
+}  // namespace brdf::cost

@@ -1,0 +1,45 @@
+// The JSON files the stages of the sweep hand to the report (brdf-cost
+// report): one per Verilated configuration (brdf-cost-rtl-<id>), one per
+// place-and-route run (brdf-cost pnr), one of the golden methods (brdf-cost
+// software). Reading one that is malformed throws InputError with one line:
+// "<file>: <field>: expected ...".
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "code_accuracy.h"
+#include "config.h"
+#include "flow.h"
+
+namespace brdf::cost {
+
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+nlohmann::json to_json(const HwConfig& c);
+nlohmann::json to_json(const RangeAccuracy& r);
+nlohmann::json to_json(const PnrFigures& f);
+
+// where: "<file>: <path of the object>" for the messages.
+HwConfig config_from_json(const nlohmann::json& j, const std::string& where);
+RangeAccuracy range_from_json(const nlohmann::json& j, const std::string& where);
+PnrFigures pnr_from_json(const nlohmann::json& j, const std::string& where);
+
+// The parsed contents of a file; throws InputError when it cannot be read
+// or is not JSON.
+nlohmann::json read_json_file(const std::string& path);
+
+// Typed fields; each throws InputError naming where.key.
+double number_at(const nlohmann::json& j, const std::string& key, const std::string& where);
+int integer_at(const nlohmann::json& j, const std::string& key, const std::string& where);
+std::string string_at(const nlohmann::json& j, const std::string& key, const std::string& where);
+bool bool_at(const nlohmann::json& j, const std::string& key, const std::string& where);
+const nlohmann::json& object_at(const nlohmann::json& j, const std::string& key,
+                                const std::string& where);
+const nlohmann::json& array_at(const nlohmann::json& j, const std::string& key,
+                               const std::string& where);
+
+}  // namespace brdf::cost

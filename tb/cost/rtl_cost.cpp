@@ -1,0 +1,370 @@
+// brdf-cost-rtl-<id>: one hardware configuration of the cost sweep, the
+// Verilated brdf_block built with that configuration's parameters
+// (tb/cost/CMakeLists.txt). It measures
+//   - the latency in cycles, from in_valid_i to out_valid_o;
+//   - the accuracy from the RTL's own output at every cos code of every n
+//     (bit-exact by construction; at UQ1.16 also compared with the golden
+//     datapath, brdf::fixed::spec_squarings, at every code: exit 1 on any
+//     difference);
+//   - Verilator cycles per second (a bare --cc loop, one random input per
+//     clock) beside the golden function on the same stimulus in the same
+//     run,
+// and writes them as JSON for brdf-cost report.
+//
+// The configuration is compiled in: BRDF_COST_ID, BRDF_COST_K,
+// BRDF_COST_COS_FRAC, BRDF_COST_A_WORD, BRDF_COST_A_FRAC.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+// clang-format off
+#include "Vbrdf_block.h"
+#include "Vbrdf_block___024root.h"
+#include "verilated.h"
+// clang-format on
+
+#include "brdf/fixed.h"
+#include "brdf/prom_image.h"
+#include "brdf/squarings.h"
+#include "code_accuracy.h"
+#include "config.h"
+#include "results.h"
+
+namespace {
+
+namespace fmt = brdf::fmt;
+using brdf::cost::HwConfig;
+
+const std::string kTool = std::string("brdf-cost-rtl-") + BRDF_COST_ID;
+// A constant, so that the golden reference is compiled for this k alone.
+constexpr int kK = BRDF_COST_K;
+
+int fail(int rc, const std::string& what) {
+  std::fprintf(stderr, "%s: %s\n", kTool.c_str(), what.c_str());
+  return rc;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+HwConfig compiled_config() {
+  HwConfig c;
+  c.id = BRDF_COST_ID;
+  c.k = kK;
+  c.cos_frac = BRDF_COST_COS_FRAC;
+  c.a_word = BRDF_COST_A_WORD;
+  c.a_frac = BRDF_COST_A_FRAC;
+  return c;
+}
+
+// The Verilated block, its PROM written through the backdoor of
+// tb/cmake/prom_backdoor.vlt, reset once.
+class Rtl {
+ public:
+  explicit Rtl(const std::vector<uint32_t>& words)
+      : context_(std::make_unique<VerilatedContext>()) {
+    top_ = std::make_unique<Vbrdf_block>(context_.get(), "brdf_block");
+    auto& mem = top_->rootp->brdf_block__DOT__prom_a__DOT__mem;
+    for (int a = 0; a < fmt::kPromDepth; ++a) mem[a] = words[static_cast<size_t>(a)];
+    top_->clk_i = 0;
+    top_->rst_ni = 1;
+    top_->in_valid_i = 0;
+    top_->n_i = 0;
+    top_->cos_i = 0;
+    top_->eval();
+    top_->rst_ni = 0;
+    top_->eval();
+    tick();
+    top_->rst_ni = 1;
+    top_->eval();
+  }
+  ~Rtl() { top_->final(); }
+  Rtl(const Rtl&) = delete;
+  Rtl& operator=(const Rtl&) = delete;
+
+  void flip_prom_bit(int address, int bit) {
+    top_->rootp->brdf_block__DOT__prom_a__DOT__mem[address] ^= 1u << bit;
+  }
+
+  void tick() {
+    top_->clk_i = 1;
+    top_->eval();
+    top_->clk_i = 0;
+    top_->eval();
+  }
+
+  // Clock edges from one valid sample to its out_valid_o, the pipeline
+  // empty before; 0 when it never comes within `limit`.
+  int measure_latency(int limit = 64) {
+    top_->in_valid_i = 1;
+    top_->n_i = 1;
+    top_->cos_i = 0;
+    tick();
+    top_->in_valid_i = 0;
+    for (int edges = 1; edges <= limit; ++edges) {
+      if (top_->out_valid_o) {
+        for (int i = 0; i < limit; ++i) tick();  // drain
+        return edges;
+      }
+      tick();
+    }
+    return 0;
+  }
+
+  // spec_o for n at cos codes 0 .. 2^cos_frac, back to back; throws when
+  // out_valid_o does not follow in_valid_i at the given latency.
+  std::vector<uint32_t> every_code(uint32_t n, int cos_frac, int latency) {
+    const size_t codes = (size_t{1} << cos_frac) + 1;
+    std::vector<uint32_t> out;
+    out.reserve(codes);
+    const size_t lat = static_cast<size_t>(latency);
+    for (size_t i = 0; i < codes + lat; ++i) {
+      const bool valid = i < codes;
+      top_->in_valid_i = valid;
+      top_->n_i = n;
+      top_->cos_i = valid ? static_cast<uint32_t>(i) : 0u;
+      tick();
+      const bool due = i + 1 >= lat && i + 1 - lat < codes;
+      if (static_cast<bool>(top_->out_valid_o) != due)
+        throw std::runtime_error("out_valid_o is " + std::to_string(top_->out_valid_o) +
+                                 " at cycle " + std::to_string(i) + " of n=" + std::to_string(n) +
+                                 "; expected " + std::to_string(due));
+      if (due) out.push_back(top_->spec_o);
+    }
+    return out;
+  }
+
+  Vbrdf_block& top() { return *top_; }
+
+ private:
+  std::unique_ptr<VerilatedContext> context_;
+  std::unique_ptr<Vbrdf_block> top_;
+};
+
+// Random inputs for the speed loops: raw n_i (10 bits, out-of-range values
+// included) and raw cos_i bits of the configuration's width and of the
+// golden model's, from the same draws.
+struct Stimulus {
+  // Small enough to stay in the L2 cache: with 2^16 entries the golden loop
+  // runs an order of magnitude slower on this machine class.
+  static constexpr size_t kSize = 1 << 12;
+  std::vector<uint32_t> n, cos, cos_golden;
+  explicit Stimulus(int cos_bits) : n(kSize), cos(kSize), cos_golden(kSize) {
+    std::mt19937 rng(1);
+    for (size_t i = 0; i < kSize; ++i) {
+      n[i] = rng() & ((1u << fmt::kNBits) - 1);
+      const uint32_t r = rng();
+      cos[i] = r & ((1u << cos_bits) - 1);
+      cos_golden[i] = r & ((1u << fmt::kCosBits) - 1);
+    }
+  }
+};
+
+// Runs batch() (kSize steps each) until `seconds` have passed: steps per second.
+template <typename Batch>
+double rate(double seconds, Batch batch) {
+  const auto t0 = std::chrono::steady_clock::now();
+  size_t steps = 0;
+  do {
+    batch();
+    steps += Stimulus::kSize;
+  } while (seconds_since(t0) < seconds);
+  return static_cast<double>(steps) / seconds_since(t0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Progress and results in order when stdout is a pipe.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  const HwConfig cfg = compiled_config();
+  CLI::App app{"The cost sweep's configuration " + cfg.id + " in the Verilated RTL (k = " +
+               std::to_string(cfg.k) + ", cos SQ1." + std::to_string(cfg.cos_frac) + ", a UQ" +
+               std::to_string(cfg.a_word - cfg.a_frac) + "." + std::to_string(cfg.a_frac) +
+               "): latency, accuracy over every cos code of every n, Verilator cycles/s."};
+  std::string out_path, n_list, fault;
+  unsigned threads = 2;
+  double bench_seconds = 1.0;
+  app.add_option("--out", out_path, "write the figures to this JSON file");
+  app.add_option("--n-list", n_list, "only these n, increasing, e.g. 1,2,100 (default 1..1000)");
+  app.add_option("--threads", threads, "threads for the accuracy run")->capture_default_str();
+  app.add_option("--bench-seconds", bench_seconds,
+                 "time each speed loop this long (0: no speed figures)")
+      ->capture_default_str();
+  app.add_option("--fault-prom", fault, "flip bit BIT of the RTL's PROM word ADDR (ADDR:BIT)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::printf("%s", app.help().c_str());
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    return fail(2, e.what());
+  }
+  if (threads < 1 || threads > 64)
+    return fail(2, "--threads: expected 1..64, got " + std::to_string(threads));
+  if (!(bench_seconds >= 0 && bench_seconds <= 60))
+    return fail(2, "--bench-seconds: expected 0..60, got " + std::to_string(bench_seconds));
+  std::vector<int> ns;
+  if (n_list.empty()) {
+    for (int n = fmt::kNMin; n <= fmt::kNMax; ++n) ns.push_back(n);
+  } else {
+    std::string error;
+    ns = brdf::cost::parse_n_list(n_list, error);
+    if (!error.empty()) return fail(2, error);
+  }
+  int fault_addr = -1, fault_bit = -1;
+  if (!fault.empty()) {
+    char tail = 0;
+    const int word_bits = brdf::squarings_word_bits(cfg.k, cfg.prom_format());
+    if (std::sscanf(fault.c_str(), "%d:%d%c", &fault_addr, &fault_bit, &tail) != 2 ||
+        fault_addr < 0 || fault_addr >= fmt::kPromDepth || fault_bit < 0 || fault_bit >= word_bits)
+      return fail(2, "--fault-prom: expected ADDR:BIT, ADDR 0..1023, BIT 0.." +
+                         std::to_string(word_bits - 1) + ", got '" + fault + "'");
+  }
+  if (const std::string why = brdf::cost::check_config(cfg); !why.empty()) return fail(2, why);
+
+  // The PROM of this configuration and of the default widths (the speed
+  // loop's golden reference), from one plan.
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<uint32_t> words, golden_words;
+  if (cfg.k == 0) {
+    words = brdf::prom_table(cfg.prom_format());
+    golden_words = brdf::prom_table();
+  } else {
+    const brdf::SquaringsPlan plan = brdf::plan_squarings(cfg.k, brdf::fit_all_squarings(cfg.k));
+    words = brdf::prom_table_squarings(plan, cfg.prom_format());
+    golden_words = brdf::prom_table_squarings(plan);
+  }
+  std::fprintf(stderr, "%s: PROM of k = %d, %d-bit a, in %.1f s\n", kTool.c_str(), cfg.k,
+               cfg.a_word, seconds_since(t0));
+
+  int latency = 0;
+  {
+    Rtl rtl(words);
+    latency = rtl.measure_latency();
+  }
+  if (latency != cfg.latency())
+    return fail(1,
+                "latency: the RTL gives out_valid_o " + std::to_string(latency) +
+                    " edges after in_valid_i; expected 4 + k = " + std::to_string(cfg.latency()));
+
+  // Accuracy: every code of every n, on `threads` models.
+  std::vector<brdf::cost::CodeAccuracy> per_n(fmt::kNMax + 1);
+  std::atomic<size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex error_mutex;
+  std::string mismatch, run_error;
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto worker = [&] {
+    try {
+      Rtl rtl(words);
+      if (fault_addr >= 0) rtl.flip_prom_bit(fault_addr, fault_bit);
+      for (size_t i; (i = next.fetch_add(1)) < ns.size();) {
+        const int n = ns[i];
+        const std::vector<uint32_t> out =
+            rtl.every_code(static_cast<uint32_t>(n), cfg.cos_frac, latency);
+        if (cfg.golden_widths()) {
+          const uint32_t word = words[static_cast<size_t>(n)];
+          for (uint32_t c = 0; c < out.size(); ++c) {
+            const uint32_t g = brdf::fixed::spec_squarings(cfg.k, word, c, cfg.a_word, cfg.a_frac);
+            if (out[c] != g) {
+              std::lock_guard<std::mutex> lock(error_mutex);
+              if (mismatch.empty())
+                mismatch = "at n=" + std::to_string(n) + ", cos code " + std::to_string(c) +
+                           " the RTL gives " + std::to_string(out[c]) + ", the golden datapath " +
+                           std::to_string(g);
+              break;
+            }
+          }
+        }
+        per_n[static_cast<size_t>(n)] = brdf::cost::code_accuracy(
+            out, brdf::cost::ideal_at(cfg.cos_frac, n), cfg.cos_frac, cfg.out_frac(), n);
+        const int d = ++done;
+        if (d % 100 == 0 || d == static_cast<int>(ns.size()))
+          std::fprintf(stderr, "%s: %d of %zu n, %zu cos codes each, %.1f s\n", kTool.c_str(), d,
+                       ns.size(), out.size(), seconds_since(t1));
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (run_error.empty()) run_error = e.what();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned i = 0; i < std::min<size_t>(threads, ns.size()); ++i) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  if (!run_error.empty()) return fail(1, "RTL: " + run_error);
+  if (!mismatch.empty()) return fail(1, mismatch);
+  brdf::cost::RangeAccuracy acc;
+  for (const int n : ns) brdf::cost::accumulate(acc, n, per_n[static_cast<size_t>(n)]);
+  if (cfg.golden_widths())
+    std::printf("%s: the RTL equals the golden datapath at every code of %zu n\n", kTool.c_str(),
+                ns.size());
+  std::printf(
+      "%s: latency %d; worst rel %.4g %% (n <= 512), %.4g %% (n <= 1000, at n = %d), abs %.4g, "
+      "%s; with the input rounded %.4g %%\n",
+      kTool.c_str(), latency, 100 * acc.rel_512.value, 100 * acc.rel_1000.value, acc.rel_1000.n,
+      acc.abs.value, acc.monotonic ? "monotonic" : "NOT monotonic",
+      100 * acc.rel_rounded_1000.value);
+
+  // Speed: the Verilated block alone, then the golden function, same inputs.
+  nlohmann::json speed = nullptr;
+  if (bench_seconds > 0) {
+    const Stimulus st(cfg.cos_bits());
+    Rtl rtl(words);
+    Vbrdf_block& top = rtl.top();
+    uint64_t sink = 0;
+    const double cycles = rate(bench_seconds, [&] {
+      top.in_valid_i = 1;
+      for (size_t i = 0; i < Stimulus::kSize; ++i) {
+        top.n_i = st.n[i];
+        top.cos_i = st.cos[i];
+        rtl.tick();
+        sink += top.spec_o;
+      }
+    });
+    volatile uint64_t keep = sink;
+    // Into an array, as golden_bench does: the loop then vectorises.
+    std::vector<uint32_t> out(Stimulus::kSize);
+    const double golden = rate(bench_seconds, [&] {
+      const uint32_t* words_p = golden_words.data();
+      for (size_t i = 0; i < Stimulus::kSize; ++i)
+        out[i] = brdf::fixed::spec_squarings(kK, words_p[st.n[i]], st.cos_golden[i]);
+      keep = keep + out[st.n[0]];
+    });
+    std::printf(
+        "%s: Verilator %.3g cycles/s; golden spec_squarings(k = %d) %.3g samples/s, same run "
+        "(ratio %.3g)\n",
+        kTool.c_str(), cycles, cfg.k, golden, cycles / golden);
+    speed = {{"verilator_cycles_per_s", cycles},
+             {"golden_samples_per_s", golden},
+             {"seconds_each", bench_seconds}};
+  }
+
+  if (!out_path.empty()) {
+    std::error_code ec;
+    const std::filesystem::path parent = std::filesystem::path(out_path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    const nlohmann::json j = {{"tool", "brdf-cost-rtl"},
+                              {"config", brdf::cost::to_json(cfg)},
+                              {"latency_cycles", latency},
+                              {"golden_checked", cfg.golden_widths()},
+                              {"accuracy", brdf::cost::to_json(acc)},
+                              {"speed", speed}};
+    if (const std::string why = brdf::write_files_atomically({{out_path, j.dump(1) + "\n"}});
+        !why.empty())
+      return fail(2, why);
+    std::fprintf(stderr, "%s: wrote %s\n", kTool.c_str(), out_path.c_str());
+  }
+  return 0;
+}
