@@ -8,6 +8,7 @@ add_library(brdf_golden
   golden/error_sweep.cpp
   golden/squarings.cpp
   golden/methods.cpp
+  golden/temp_files.cpp
 )
 target_include_directories(brdf_golden PUBLIC golden)
 target_link_libraries(brdf_golden PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json)

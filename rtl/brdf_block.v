@@ -188,6 +188,37 @@ module brdf_block #(
     end
   end
 
+  // Simulation-only range checks (docs/stability.md): every intermediate of
+  // the datapath within the range docs/arithmetic.md derives, sampled at the
+  // clock edge (the values are settled then) in every simulator; synthesis
+  // does not see them. They add no signal: the wide values are the parts'
+  // own (add1.diff_full, add2.c_and_half). The registers and the
+  // combinational adders are checked, not the parts' outputs that load the
+  // registers: a value out of range shows a cycle later, and checking both
+  // slows the bare Verilated block by about 16 % instead of 5 %. An x (Icarus before the first reset) fails no
+  // check: the x/z checks of the testbenches cover x.
+`ifndef SYNTHESIS
+  always @(posedge clk_i) begin
+    // RG2: 0 .. 1.0 (its copies c_q2, c_q3 load from it).
+    if (c_q > {1'b1, {COS_FRAC{1'b0}}}) $error("RG2 c_q = 0x%h above 1.0", c_q);
+    // MUL1: c^2 in 0 .. 1.0 (2^2f).
+    if (sq_q > {2'b01, {(2 * COS_FRAC){1'b0}}}) $error("MUL1 sq_q = 0x%h above 1.0", sq_q);
+    // ADD1: the full difference in [-1/4, 0], so that the DIFF_W bits kept
+    // are exact: 0, or negative with every bit from DIFF_W - 1 up set.
+    if (!(add1.diff_full == 0 || &add1.diff_full[SQ_W:DIFF_W-1]))
+      $error("ADD1 diff = 0x%h (full 0x%h) outside [-1/4, 0]", diff, add1.diff_full);
+    // MUL2: a (c^2 - c) in [-2^(PROD_W-2), 0], i.e. |a| < 2^AW times
+    // |c^2 - c| <= 2^(2f-2): 0, or negative with the top two bits set.
+    if (!(prod_q == 0 || &prod_q[PROD_W-1:PROD_W-2]))
+      $error("MUL2 prod_q = 0x%h outside [-2^%0d, 0]", prod_q, PROD_W - 2);
+    // ADD2: at most c + 1/2 LSB (prod <= 0), at least the product's minimum.
+    if (sum[PROD_W-1] ? !(&sum[PROD_W-1:PROD_W-2]) : (sum > add2.c_and_half))
+      $error("ADD2 sum = 0x%h outside [-2^%0d, c + 1/2 LSB]", sum, PROD_W - 2);
+    // CLAMP, the output register: 0 .. 1.0.
+    if (spec_q > {1'b1, {(OutW - 1){1'b0}}}) $error("CLAMP spec_q = 0x%h above 1.0", spec_q);
+  end
+`endif
+
   // Stages 5 .. 4 + Squarings: one block per squaring stage, each with its
   // part and its registers (none for Squarings = 0). sq1 also holds the j
   // field's copies beside stages 3 and 4.
@@ -224,6 +255,16 @@ module brdf_block #(
         range_err_q <= range_err_q4;
       end
     end
+
+`ifndef SYNTHESIS
+    // The squarer (docs/stability.md): y^2 + 1/2 LSB below 2^(2f+1), its
+    // top bit 0, and the stage's register within 0 .. 1.0.
+    always @(posedge clk_i) begin
+      if (square.sq_half[2 * OutW - 1])
+        $error("sq1 square.sq_half = 0x%h, top bit set", square.sq_half);
+      if (y_q > {1'b1, {(OutW - 1){1'b0}}}) $error("sq1 y_q = 0x%h above 1.0", y_q);
+    end
+`endif
   end
 
   if (Squarings >= 2) begin : sq2
@@ -256,6 +297,16 @@ module brdf_block #(
         range_err_q <= sq1.range_err_q;
       end
     end
+
+`ifndef SYNTHESIS
+    // The squarer (docs/stability.md): y^2 + 1/2 LSB below 2^(2f+1), its
+    // top bit 0, and the stage's register within 0 .. 1.0.
+    always @(posedge clk_i) begin
+      if (square.sq_half[2 * OutW - 1])
+        $error("sq2 square.sq_half = 0x%h, top bit set", square.sq_half);
+      if (y_q > {1'b1, {(OutW - 1){1'b0}}}) $error("sq2 y_q = 0x%h above 1.0", y_q);
+    end
+`endif
   end
 
   if (Squarings >= 3) begin : sq3
@@ -288,6 +339,16 @@ module brdf_block #(
         range_err_q <= sq2.range_err_q;
       end
     end
+
+`ifndef SYNTHESIS
+    // The squarer (docs/stability.md): y^2 + 1/2 LSB below 2^(2f+1), its
+    // top bit 0, and the stage's register within 0 .. 1.0.
+    always @(posedge clk_i) begin
+      if (square.sq_half[2 * OutW - 1])
+        $error("sq3 square.sq_half = 0x%h, top bit set", square.sq_half);
+      if (y_q > {1'b1, {(OutW - 1){1'b0}}}) $error("sq3 y_q = 0x%h above 1.0", y_q);
+    end
+`endif
   end
 
   // The outputs: the last stage's registers. A Squarings above 3 leaves

@@ -17,6 +17,7 @@
 #include "brdf/coeff.h"
 #include "brdf/format.h"
 #include "brdf/squarings.h"
+#include "brdf/temp_files.h"
 
 namespace brdf {
 namespace {
@@ -387,7 +388,10 @@ std::string sha256_hex(const std::string& bytes) {
 std::string write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
   std::vector<std::string> temps;
   auto remove_temps = [&temps](size_t from) {
-    for (size_t i = from; i < temps.size(); ++i) ::unlink(temps[i].c_str());
+    for (size_t i = from; i < temps.size(); ++i) {
+      ::unlink(temps[i].c_str());
+      temp_files::remove(temps[i]);
+    }
   };
   // A rename fails onto a directory: refuse it before any file is replaced,
   // so that the set is written whole or not at all.
@@ -403,9 +407,11 @@ std::string write_files_atomically(const std::vector<std::pair<std::string, std:
     const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
     const std::string file = slash == std::string::npos ? path : path.substr(slash + 1);
     const std::string tmp = dir + "." + file + ".tmp" + std::to_string(::getpid());
+    temp_files::add(tmp);  // unlinked if the run is interrupted
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) {
       const std::string why = errno_text();
+      temp_files::remove(tmp);
       remove_temps(0);
       return path + ": cannot create temporary file " + tmp + ": " + why;
     }
@@ -430,6 +436,7 @@ std::string write_files_atomically(const std::vector<std::pair<std::string, std:
       remove_temps(i);
       return files[i].first + ": cannot rename " + temps[i] + " into place: " + why;
     }
+    temp_files::remove(temps[i]);
   }
   return {};
 }

@@ -19,7 +19,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-6, 1.0));
   app.add_option("--word-bits", format.word_bits, "PROM word width");
   app.add_option("--frac-bits", format.frac_bits, "PROM fraction bits");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    // Exit 2 and one line, as every tool (CLI11_PARSE would exit 105, 109, ...).
+    std::fprintf(stderr, "brdf-accuracy: %s\n", e.what());
+    return 2;
+  }
   if (const std::string why = brdf::check_prom_format(format); !why.empty()) {
     std::fprintf(stderr, "brdf-accuracy: %s\n", why.c_str());
     return 2;

@@ -6,7 +6,7 @@ BRDF_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 BRDF_BUILD=${BRDF_ROOT}/build
 
 brdf_packages=(
-  cmake ninja-build g++ clang pkg-config
+  cmake ninja-build g++ clang libclang-rt-14-dev pkg-config
   verilator libsystemc-dev catch2 nlohmann-json3-dev libcli11-dev libssl-dev
   libbenchmark-dev libpng-dev srecord yosys iverilog gtkwave
   nextpnr-ice40 fpga-icestorm gnuplot-nox

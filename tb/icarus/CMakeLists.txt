@@ -1,15 +1,25 @@
 # The RTL under Icarus Verilog against the Verilated RTL, on one stimulus.
+# brdf-vectors is the paper's block (Squarings = 0); brdf-vectors-k<K> the
+# same tool with K squaring stages and the image rom/a_coeffs_k<K>.hex.
 add_executable(brdf-vectors vectors.cpp)
 target_link_libraries(brdf-vectors PRIVATE brdf_golden brdf_wave CLI11::CLI11)
 brdf_verilate_block(brdf-vectors TRACE_FST)
+foreach(k 1 2 3)
+  add_executable(brdf-vectors-k${k} vectors.cpp)
+  target_link_libraries(brdf-vectors-k${k} PRIVATE brdf_golden brdf_wave CLI11::CLI11)
+  target_compile_definitions(brdf-vectors-k${k} PRIVATE BRDF_VECTORS_SQUARINGS=${k}
+                             BRDF_VECTORS_TOOL="brdf-vectors-k${k}")
+  brdf_verilate_block(brdf-vectors-k${k} TRACE_FST SQUARINGS ${k})
+endforeach()
 
 find_program(BRDF_IVERILOG iverilog REQUIRED)
 find_program(BRDF_VVP vvp REQUIRED)
 
-set(run_icarus
-  -DVECTORS=$<TARGET_FILE:brdf-vectors> -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP}
+set(run_icarus_common
+  -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP} -DROM_DIR=${BRDF_ROM_DIR}
   -DRTL_DIR=${BRDF_RTL_DIR} -DTB=${CMAKE_CURRENT_SOURCE_DIR}/brdf_block_tb.v
 )
+set(run_icarus -DVECTORS=$<TARGET_FILE:brdf-vectors> ${run_icarus_common})
 
 add_test(NAME icarus_matches_verilator
   COMMAND ${CMAKE_COMMAND} ${run_icarus} -DPROM=${BRDF_ROM_DIR}/a_coeffs.hex
@@ -57,3 +67,52 @@ add_test(NAME icarus_waveform_matches_verilator
           --scope-a TOP.brdf_block --scope-b brdf_block_tb.brdf_block --only-shared
 )
 set_tests_properties(icarus_waveform_matches_verilator PROPERTIES FIXTURES_REQUIRED icarus_waveform)
+
+# The blocks with K squaring stages (Squarings = K in both simulators, the
+# image rom/a_coeffs_k<K>.hex, latency 4 + K), each against brdf-vectors-k<K>.
+# 20000 random cycles: the directed cases and both resets are there anyway.
+foreach(k 1 2 3)
+  set(run_icarus_k -DVECTORS=$<TARGET_FILE:brdf-vectors-k${k}> -DSQUARINGS=${k}
+                   ${run_icarus_common})
+  add_test(NAME icarus_matches_verilator_k${k}
+    COMMAND ${CMAKE_COMMAND} ${run_icarus_k} -DRANDOM=20000
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/match_k${k}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake
+  )
+  # No image: the a and j fields are x, and so are the squared outputs.
+  add_test(NAME icarus_xz_check_bites_k${k}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=cycle [0-9]+: x/z in the outputs after the reset"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${CMAKE_COMMAND} ${run_icarus_k} -DPROM=${CMAKE_CURRENT_BINARY_DIR}/no_such_image.hex
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/no_image_k${k} -DRANDOM=100
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake
+  )
+endforeach()
+
+# The comparison bites with squarings: the high bit of j of n = 1000 (j 2 ->
+# 0: no squaring) flipped in Icarus' 2-stage image; Verilator's is intact.
+add_test(NAME icarus_compare_bites_k2
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=Icarus '[^']+', Verilator '[^']+' \\(stimulus of cycle [0-9]+, '1 1 3e8 "
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+          ${CMAKE_COMMAND} -DVECTORS=$<TARGET_FILE:brdf-vectors-k2> -DSQUARINGS=2 ${run_icarus_common}
+          -DPROM_FAULT=1000:25 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fault_k2 -DRANDOM=100
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake
+)
+
+# Waveforms of the 3-stage block: the paper's signals and those of sq1..sq3.
+add_test(NAME icarus_waveform_setup_k3
+  COMMAND ${CMAKE_COMMAND} -DVECTORS=$<TARGET_FILE:brdf-vectors-k3> -DSQUARINGS=3 ${run_icarus_common}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/waveform_k3 -DRANDOM=100
+          -DTRACE=${CMAKE_CURRENT_BINARY_DIR}/waveform_k3/w
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake
+)
+set_tests_properties(icarus_waveform_setup_k3 PROPERTIES FIXTURES_SETUP icarus_waveform_k3)
+add_test(NAME icarus_waveform_matches_verilator_k3
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=same: 116 signals equal over 297 cycles"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+          $<TARGET_FILE:brdf-vcddiff> ${CMAKE_CURRENT_BINARY_DIR}/waveform_k3/w.verilator.fst
+          ${CMAKE_CURRENT_BINARY_DIR}/waveform_k3/w.icarus.vcd
+          --scope-a TOP.brdf_block --scope-b brdf_block_tb.brdf_block --only-shared
+)
+set_tests_properties(icarus_waveform_matches_verilator_k3 PROPERTIES FIXTURES_REQUIRED icarus_waveform_k3)

@@ -2,7 +2,10 @@
 // line out, per clock cycle.
 //
 //   iverilog -g2012 -I rtl -Pbrdf_block_tb.PromFile='"<abs>/rom/a_coeffs.hex"' \
-//            -o tb.vvp tb/icarus/brdf_block_tb.v rtl/*.v
+//            [-Pbrdf_block_tb.Squarings=K] -o tb.vvp tb/icarus/brdf_block_tb.v rtl/*.v
+//
+// Squarings (default 0, the paper's block) goes to brdf_block: K = 1..3
+// squaring stages, with the image rom/a_coeffs_k<K>.hex, latency 4 + K.
 //   vvp -n tb.vvp [-fst] +stim=<stimulus file> +out=<output file> [+vcd=<waveform>]
 //
 // +vcd writes the waveform (VCD; FST with vvp's -fst), brdf_block_tb and the
@@ -22,6 +25,7 @@
 module brdf_block_tb;
 
   parameter PromFile = "";
+  parameter integer Squarings = 0;
 
   localparam integer NW   = `BRDF_N_BITS;
   localparam integer CosW = `BRDF_COS_BITS;
@@ -37,7 +41,8 @@ module brdf_block_tb;
   wire           range_err;
 
   brdf_block #(
-    .PromFile (PromFile)
+    .PromFile  (PromFile),
+    .Squarings (Squarings)
   ) brdf_block (  // named as in the other harnesses' waveforms (docs/waveforms.md)
     .clk_i       (clk),
     .rst_ni      (rst_n),
@@ -110,7 +115,8 @@ module brdf_block_tb;
     end
     $fclose(stim_fd);
     $fclose(out_fd);
-    $display("brdf_block_tb: %0d cycles", cycles);
+    $display("brdf_block_tb: %0d cycles, Squarings %0d (latency %0d)", cycles, Squarings,
+             `BRDF_LATENCY + Squarings);
     $finish;
   end
 

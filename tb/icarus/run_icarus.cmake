@@ -1,18 +1,49 @@
 # The flow of icarus_matches_verilator:
-#   cmake -DVECTORS=<brdf-vectors> -DIVERILOG=<iverilog> -DVVP=<vvp>
-#         -DRTL_DIR=<rtl/> -DTB=<brdf_block_tb.v> -DPROM=<abs .hex>
+#   cmake -DVECTORS=<brdf-vectors[-k<K>]> -DIVERILOG=<iverilog> -DVVP=<vvp>
+#         -DRTL_DIR=<rtl/> -DTB=<brdf_block_tb.v>
+#         (-DROM_DIR=<rom/> | -DPROM=<abs .hex>) [-DSQUARINGS=<K>]
+#         [-DPROM_FAULT=<address>:<bit>]
 #         -DWORK_DIR=<dir> [-DSEED=<n>] [-DRANDOM=<n>]
 #         [-DTRACE=<prefix>] -P run_icarus.cmake
+# SQUARINGS K (0..3, default 0) is Icarus' Squarings and, without PROM, picks
+# Icarus' image: ROM_DIR/a_coeffs.hex for 0, ROM_DIR/a_coeffs_k<K>.hex else;
+# VECTORS must be the tool built with the same K (brdf-vectors-k<K>).
+# PROM_FAULT flips one bit of one word of Icarus' image (a copy in WORK_DIR):
+# a planted fault the comparison must catch.
 # Writes a stimulus with brdf-vectors, runs it through the Verilated block
 # (checked there against the golden) and through Icarus, then requires no
 # x/z in Icarus' outputs from the first reset on, the two output files
 # identical, and no warning from Icarus. TRACE=<dir>/w writes the two
 # waveforms, <dir>/w.verilator.fst and <dir>/w.icarus.vcd (off by default).
-foreach(v VECTORS IVERILOG VVP RTL_DIR TB PROM WORK_DIR)
+foreach(v VECTORS IVERILOG VVP RTL_DIR TB WORK_DIR)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "run_icarus.cmake: -D${v}=... expected")
   endif()
 endforeach()
+if(NOT DEFINED SQUARINGS)
+  set(SQUARINGS 0)
+endif()
+if(NOT SQUARINGS MATCHES "^[0-3]$")
+  message(FATAL_ERROR "run_icarus.cmake: SQUARINGS: expected 0..3, got '${SQUARINGS}'")
+endif()
+# The Verilated side's Squarings is built into the tool: its name says it.
+get_filename_component(vectors_name "${VECTORS}" NAME)
+set(vectors_expected brdf-vectors)
+if(SQUARINGS GREATER 0)
+  set(vectors_expected brdf-vectors-k${SQUARINGS})
+endif()
+if(NOT vectors_name STREQUAL vectors_expected)
+  message(FATAL_ERROR "run_icarus.cmake: VECTORS: expected ${vectors_expected} for SQUARINGS ${SQUARINGS}, got ${vectors_name}")
+endif()
+if(NOT DEFINED PROM)
+  if(NOT DEFINED ROM_DIR)
+    message(FATAL_ERROR "run_icarus.cmake: -DPROM=... or -DROM_DIR=... expected")
+  endif()
+  set(PROM "${ROM_DIR}/a_coeffs.hex")
+  if(SQUARINGS GREATER 0)
+    set(PROM "${ROM_DIR}/a_coeffs_k${SQUARINGS}.hex")
+  endif()
+endif()
 if(NOT DEFINED SEED)
   set(SEED 1)
 endif()
@@ -25,6 +56,36 @@ set(out_v "${WORK_DIR}/verilator.txt")
 set(out_i "${WORK_DIR}/icarus.txt")
 set(vvp_file "${WORK_DIR}/brdf_block_tb.vvp")
 file(REMOVE "${stim}" "${out_v}" "${out_i}" "${vvp_file}")
+
+if(DEFINED PROM_FAULT)
+  if(NOT PROM_FAULT MATCHES "^([0-9]+):([0-9]+)$")
+    message(FATAL_ERROR "run_icarus.cmake: PROM_FAULT: expected <address>:<bit>, got '${PROM_FAULT}'")
+  endif()
+  set(fault_addr ${CMAKE_MATCH_1})
+  set(fault_bit ${CMAKE_MATCH_2})
+  file(STRINGS "${PROM}" words)
+  list(LENGTH words n_words)
+  if(fault_addr GREATER_EQUAL n_words OR fault_bit GREATER 30)
+    message(FATAL_ERROR "run_icarus.cmake: PROM_FAULT: address < ${n_words} and bit < 31 expected, got '${PROM_FAULT}'")
+  endif()
+  list(GET words ${fault_addr} word)
+  math(EXPR flipped "0x${word} ^ (1 << ${fault_bit})" OUTPUT_FORMAT HEXADECIMAL)
+  string(REGEX REPLACE "^0x" "" flipped "${flipped}")
+  string(TOLOWER "${flipped}" flipped)
+  # Zero-padded to the word's width, as $readmemh images are written.
+  string(LENGTH "${word}" width)
+  string(LENGTH "${flipped}" len)
+  while(len LESS width)
+    string(PREPEND flipped 0)
+    math(EXPR len "${len} + 1")
+  endwhile()
+  list(REMOVE_AT words ${fault_addr})
+  list(INSERT words ${fault_addr} "${flipped}")
+  list(JOIN words "\n" faulty)
+  set(PROM "${WORK_DIR}/fault.hex")
+  file(WRITE "${PROM}" "${faulty}\n")
+  message("PROM_FAULT: word ${fault_addr} ${word} -> ${flipped} in ${PROM}")
+endif()
 
 function(run what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -47,6 +108,7 @@ run("brdf-vectors run" "${VECTORS}" run --stim "${stim}" --out "${out_v}" ${trac
 # One module per file: every .v of rtl/ is part of the design.
 file(GLOB rtl_sources "${RTL_DIR}/*.v")
 run("iverilog" "${IVERILOG}" -g2012 -Wall -I "${RTL_DIR}" "-Pbrdf_block_tb.PromFile=\"${PROM}\""
+    "-Pbrdf_block_tb.Squarings=${SQUARINGS}"
     -o "${vvp_file}" "${TB}" ${rtl_sources})
 set(iverilog_output "${run_output}")
 run("vvp" "${VVP}" -n "${vvp_file}" "+stim=${stim}" "+out=${out_i}" ${trace_i})
@@ -84,9 +146,10 @@ foreach(line IN LISTS icarus_lines)
 endforeach()
 
 # Identical, line by line. A differing output names the stimulus that
-# produced it, BRDF_LATENCY cycles earlier.
+# produced it, BRDF_LATENCY + SQUARINGS cycles earlier.
 file(STRINGS "${RTL_DIR}/brdf_format.vh" latency_line REGEX "define BRDF_LATENCY ")
 string(REGEX REPLACE ".*BRDF_LATENCY ([0-9]+).*" "\\1" latency "${latency_line}")
+math(EXPR latency "${latency} + ${SQUARINGS}")
 set(i 0)
 foreach(a b IN ZIP_LISTS icarus_lines verilator_lines)
   if(NOT a STREQUAL b)
@@ -106,4 +169,4 @@ endforeach()
 if("${iverilog_output}${vvp_output}" MATCHES "[Ww]arning|WARNING|[Ee]rror|ERROR")
   message(FATAL_ERROR "Icarus reported a problem (see above)")
 endif()
-message("icarus_matches_verilator: ${n_stim} cycles identical, no x/z after cycle ${first_reset}")
+message("icarus_matches_verilator: Squarings ${SQUARINGS}, ${n_stim} cycles identical, no x/z after cycle ${first_reset}")

@@ -12,8 +12,13 @@
 //       waveform (off by default; FST or VCD by the name or --trace-format),
 //       that of a failing run too.
 //
+// brdf-vectors-k<K> (K = 1..3) is the same tool built with K squaring
+// stages (Squarings = K, the image rom/a_coeffs_k<K>.hex, latency 4 + K):
+// its stimulus drains 4 + K cycles and its golden is spec_squarings.
+//
 // Exit: 0 done, 1 the Verilated output differs from the golden (or the
-// image from prom_table()), 2 bad usage or input.
+// image from prom_table() / prom_table_squarings(K)), 2 bad usage or input
+// (an image for another number of squarings included).
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
@@ -30,6 +35,7 @@
 #include "brdf/format.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
+#include "brdf/squarings.h"
 #include "verilated.h"
 #include "verilated_fst_c.h"
 #include "wave_io.h"
@@ -39,8 +45,28 @@ namespace {
 namespace fmt = brdf::fmt;
 namespace fixed = brdf::fixed;
 
-constexpr const char* kTool = "brdf-vectors";
+// The build's squaring stages (CMake defines both for brdf-vectors-k<K>).
+#ifndef BRDF_VECTORS_SQUARINGS
+#define BRDF_VECTORS_SQUARINGS 0
+#endif
+#ifndef BRDF_VECTORS_TOOL
+#define BRDF_VECTORS_TOOL "brdf-vectors"
+#endif
+constexpr int kSquarings = BRDF_VECTORS_SQUARINGS;
+static_assert(kSquarings >= 0 && kSquarings <= fmt::kMaxSquarings, "Squarings: 0..3");
+constexpr int kLatency = fmt::latency(kSquarings);
+
+constexpr const char* kTool = BRDF_VECTORS_TOOL;
 constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
+
+// The PROM words the golden expects: the paper's table for k = 0, else the
+// k-stage one (j above a; fitted, about two seconds for k = 3).
+std::vector<uint32_t> golden_table() {
+  return kSquarings == 0 ? brdf::prom_table() : brdf::prom_table_squarings(kSquarings);
+}
+const char* golden_table_name() {
+  return kSquarings == 0 ? "prom_table()" : "prom_table_squarings()";
+}
 
 struct Cycle {
   bool rst_n = true;
@@ -97,12 +123,14 @@ std::vector<Cycle> directed(const std::vector<uint32_t>& table) {
     // Per n: the last c whose sum is negative (clamped) and the first that
     // is not; the last c that gives 0 and the first that gives more; the
     // first rounding tie (the bits below the output LSB exactly one half).
-    const uint32_t a = table[n];
+    // With squarings: the a field, and the last c whose squared result is 0.
+    const uint32_t a = fixed::squarings_a(table[n]);
     bool seen_tie = false;
     for (uint32_t c = 0; c < one; ++c) {
       const int64_t s0 = sum_of(a, c), s1 = sum_of(a, c + 1);
       if (s0 < 0 && s1 >= 0) codes.insert(codes.end(), {c, c + 1});
-      if (fixed::spec(a, c) == 0 && fixed::spec(a, c + 1) != 0)
+      if (fixed::spec_squarings(kSquarings, table[n], c) == 0 &&
+          fixed::spec_squarings(kSquarings, table[n], c + 1) != 0)
         codes.insert(codes.end(), {c, c + 1});
       const int shift = fmt::kAFracDefault + fmt::kCosFrac;
       if (!seen_tie && s0 >= 0 && (s0 & ((int64_t{1} << shift) - 1)) == 0) {
@@ -134,7 +162,7 @@ std::vector<Cycle> random_cycles(uint64_t seed, int count) {
 }
 
 int gen(const std::string& out_path, uint64_t seed, int random_count) {
-  const std::vector<uint32_t> table = brdf::prom_table();
+  const std::vector<uint32_t> table = golden_table();
   std::vector<Cycle> cycles;
   // Reset with busy inputs: the reset must win over them.
   for (int i = 0; i < 3; ++i) cycles.push_back(Cycle{false, true, 1000, fmt::kCosOne});
@@ -149,10 +177,10 @@ int gen(const std::string& out_path, uint64_t seed, int random_count) {
   }
   cycles.insert(cycles.end(), rnd.begin(), rnd.end());
   // Drain the pipeline.
-  for (int i = 0; i < fmt::kLatency; ++i) cycles.push_back(Cycle{true, false, 0, 0});
+  for (int i = 0; i < kLatency; ++i) cycles.push_back(Cycle{true, false, 0, 0});
 
-  std::string text = "# brdf-vectors gen --seed " + std::to_string(seed) + " --random " +
-                     std::to_string(random_count) + "\n" +
+  std::string text = "# " + std::string(kTool) + " gen --seed " + std::to_string(seed) +
+                     " --random " + std::to_string(random_count) + "\n" +
                      "# one cycle per line: rst_n in_valid n cos (hex; cos: 18-bit SQ1.16 code)\n";
   for (const Cycle& c : cycles) text += format_cycle(c);
   if (const std::string err = brdf::write_files_atomically({{out_path, text}}); !err.empty())
@@ -207,8 +235,12 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
   // Verilator reads a missing image as zeros with only a warning: check it.
   const brdf::LoadedProm img = brdf::load_checked_prom(prom);
   if (!img.error.empty()) return fail(2, img.error);
-  const std::vector<uint32_t> table = brdf::prom_table();
-  if (img.words != table) return fail(1, prom + ": differs from prom_table()");
+  if (img.squarings != kSquarings)
+    return fail(2, prom + ": an image for " + std::to_string(img.squarings) +
+                       " squarings (its manifest); expected " + std::to_string(kSquarings) +
+                       " (the build's Squarings)");
+  const std::vector<uint32_t> table = golden_table();
+  if (img.words != table) return fail(1, prom + ": differs from " + golden_table_name());
 
   std::vector<Cycle> cycles;
   std::string error;
@@ -248,7 +280,7 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
 
   // Golden: the expected outputs of the last kLatency cycles' inputs, the
   // oldest first; a reset clears them to the reset values.
-  std::vector<Outputs> pipe(fmt::kLatency);
+  std::vector<Outputs> pipe(kLatency);
   std::string text;
   for (size_t i = 0; i < cycles.size(); ++i) {
     const Cycle& c = cycles[i];
@@ -262,7 +294,7 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
     const Outputs got{m.out_valid_o != 0, m.spec_o, m.range_err_o != 0};
     text += format_outputs(got);
 
-    if (!c.rst_n) pipe.assign(fmt::kLatency, Outputs{});
+    if (!c.rst_n) pipe.assign(kLatency, Outputs{});
     const Outputs want = pipe.front();
     if (!(got == want)) {
       std::string w = format_outputs(want), g = format_outputs(got);
@@ -274,7 +306,8 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
     }
     if (c.rst_n) {
       pipe.erase(pipe.begin());
-      pipe.push_back(Outputs{c.in_valid, fixed::spec(table[c.n], c.cos), fixed::range_error(c.n)});
+      pipe.push_back(Outputs{c.in_valid, fixed::spec_squarings(kSquarings, table[c.n], c.cos),
+                             fixed::range_error(c.n)});
     }
     m.clk_i = 1;
     eval(time + kPeriodPs / 2);

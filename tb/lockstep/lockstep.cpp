@@ -32,6 +32,7 @@
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
+#include "brdf/temp_files.h"
 #include "brdf_sc/brdf_block.h"
 #include "golden_model.h"
 #include "rtl_block.h"
@@ -503,6 +504,7 @@ int run(int argc, char** argv) {
       return 2;
     }
     // Fail now rather than after the simulation.
+    const brdf::temp_files::Tracked probe(path + ".tmp");
     if (FILE* f = std::fopen((path + ".tmp").c_str(), "w")) {
       std::fclose(f);
       std::remove((path + ".tmp").c_str());

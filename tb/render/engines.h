@@ -29,6 +29,9 @@ struct EngineRun {
   uint64_t cycles = 0;         // clock cycles simulated (0 for golden)
   double seconds = 0;
   std::string error;  // the engine misbehaved (no valid output where due): one line
+  // run_systemc with a wave: the complete VCD under a temporary name, renamed
+  // by the caller once the other outputs are written.
+  std::string wave_tmp;
 };
 
 EngineRun run_golden(const std::vector<Sample>& samples, const LoadedProm& image);

@@ -1,10 +1,14 @@
 #include "render.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 #include <utility>
 
@@ -12,6 +16,7 @@
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
 #include "brdf/shading.h"
+#include "brdf/temp_files.h"
 #include "image.h"
 
 namespace brdf::render {
@@ -157,6 +162,10 @@ int render(const Options& opt) {
                        ": only the systemc engine writes waveforms (--engine systemc or all)");
     if (!ends_with(opt.wave, ".vcd") || opt.wave.size() <= 4)
       return bad_input("--wave " + opt.wave + ": expected a file name ending in .vcd");
+    // The rename at the end would fail, after the images are in place.
+    struct stat st {};
+    if (::stat(opt.wave.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+      return bad_input("--wave " + opt.wave + ": is a directory; expected a file name");
   }
   if (!opt.heatmap.empty() && opt.engine == Engine::kExact)
     return bad_input("--heatmap " + opt.heatmap +
@@ -249,6 +258,28 @@ int render(const Options& opt) {
 
   // The engines.
   EngineRun golden, systemc, rtl;
+  // The VCD keeps its temporary name until the images are written, so that
+  // a run that fails writes neither; a run whose engines differ keeps it.
+  struct RemoveOnReturn {
+    std::string path;
+    ~RemoveOnReturn() {
+      if (path.empty()) return;
+      std::remove(path.c_str());
+      temp_files::remove(path);
+    }
+  } wave_tmp;
+  auto publish_wave = [&]() -> std::string {
+    if (wave_tmp.path.empty()) return {};
+    std::string tmp;
+    tmp.swap(wave_tmp.path);
+    std::string why;
+    if (std::rename(tmp.c_str(), opt.wave.c_str()) != 0) {
+      why = opt.wave + ": cannot rename " + tmp + " into place: " + std::strerror(errno);
+      std::remove(tmp.c_str());
+    }
+    temp_files::remove(tmp);
+    return why;
+  };
   const EngineRun* chosen = nullptr;   // the bit-exact engine whose codes are shaded
   std::vector<double> spec_of_sample;  // the exact engine's values
   const auto t_sim = Clock::now();
@@ -269,6 +300,7 @@ int render(const Options& opt) {
     if (runs(opt.engine, Engine::kRtl))
       rtl_thread = std::thread([&] { rtl = run_rtl(sel.samples); });
     if (runs(opt.engine, Engine::kSystemc)) systemc = run_systemc(sel.samples, image, opt.wave);
+    wave_tmp.path = systemc.wave_tmp;
     if (rtl_thread.joinable()) rtl_thread.join();
     for (Engine e : {Engine::kGolden, Engine::kSystemc, Engine::kRtl}) {
       if (!runs(opt.engine, e)) continue;
@@ -276,6 +308,7 @@ int render(const Options& opt) {
       stages.push_back({engine_name(e), r.seconds});
       if (!r.error.empty()) {
         std::fprintf(stderr, "%s: %s\n", kProg, r.error.c_str());
+        publish_wave();
         return 1;
       }
     }
@@ -301,6 +334,7 @@ int render(const Options& opt) {
                      kProg, f.pixel % scene.width, f.pixel / scene.width, f.light, who, i,
                      sel.samples.size(), scene.materials[f.material].name.c_str(), sel.samples[i].n,
                      cos_code(bits), static_cast<double>(cos_code(bits)) / fmt::kCosOne, g, sc, r);
+        publish_wave();
         return 1;
       }
     }
@@ -385,6 +419,7 @@ int render(const Options& opt) {
   if (!opt.heatmap.empty()) files.emplace_back(opt.heatmap, encode_png(heat, png_error));
   if (!png_error.empty()) return bad_input(output + ": " + png_error);
   if (const std::string why = write_files_atomically(files); !why.empty()) return bad_input(why);
+  if (const std::string why = publish_wave(); !why.empty()) return bad_input(why);
   stages.push_back({"png", since(t0)});
 
   if (simulating) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <systemc>
 
+#include "brdf/temp_files.h"
 #include "brdf_sc/brdf_block.h"
 #include "engines.h"
 
@@ -91,11 +92,14 @@ EngineRun run_systemc(const std::vector<Sample>& samples, const LoadedProm& imag
   std::string tmp_stem;
   if (!wave_vcd.empty()) {
     // SystemC appends ".vcd" to the name it is given; the trace is written
-    // under a hidden temporary name and renamed when complete.
+    // under a hidden temporary name (EngineRun::wave_tmp).
     const std::string stem = wave_vcd.substr(0, wave_vcd.size() - 4);
     const size_t slash = stem.rfind('/');
     tmp_stem = (slash == std::string::npos ? "" : stem.substr(0, slash + 1)) + "." +
                stem.substr(slash + 1) + ".tmp" + std::to_string(::getpid());
+    // Registered until render() renames or removes it, so that an
+    // interrupt leaves no temporary (brdf/temp_files.h).
+    brdf::temp_files::add(tmp_stem + ".vcd");
     trace = sc_core::sc_create_vcd_trace_file(tmp_stem.c_str());
     sc_core::sc_trace(trace, streamer.clk, "clk");
     sc_core::sc_trace(trace, streamer.rst_n, "rst_n");
@@ -109,8 +113,7 @@ EngineRun run_systemc(const std::vector<Sample>& samples, const LoadedProm& imag
   sc_core::sc_start();
   if (trace) {
     sc_core::sc_close_vcd_trace_file(trace);
-    if (std::rename((tmp_stem + ".vcd").c_str(), wave_vcd.c_str()) != 0 && r.error.empty())
-      r.error = wave_vcd + ": cannot rename the trace into place";
+    r.wave_tmp = tmp_stem + ".vcd";
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

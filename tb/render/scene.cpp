@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <initializer_list>
@@ -342,6 +343,23 @@ std::string where(const std::string& file, const std::string& path) {
   return path.empty() ? file + ": " : file + ": " + path + ": ";
 }
 
+// A message on one line: keys and names in it come from the file, where a
+// JSON string may hold "\n"; control characters become \xNN.
+std::string one_line(const std::string& message) {
+  std::string out;
+  for (const char c : message) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string check_image_size(int64_t width, int64_t height, size_t lights) {
@@ -365,7 +383,7 @@ ParsedScene parse_scene(const std::string& text, const std::string& file) {
       return tracker.event(ev, parsed);
     });
   } catch (const BadField& b) {
-    return {std::nullopt, where(file, b.path) + b.what};
+    return {std::nullopt, one_line(where(file, b.path) + b.what)};
   } catch (const nlohmann::json::exception& e) {
     // Drop the library's "[json.exception.parse_error.101] " tag.
     std::string what = e.what();
@@ -373,12 +391,12 @@ ParsedScene parse_scene(const std::string& text, const std::string& file) {
         what.rfind("[json.exception.", 0) == 0 && close != std::string::npos)
       what = what.substr(close + 2);
     if (e.id == 406) what += " (NaN and Inf are not numbers)";
-    return {std::nullopt, where(file, tracker.path()) + "malformed JSON: " + what};
+    return {std::nullopt, one_line(where(file, tracker.path()) + "malformed JSON: " + what)};
   }
   try {
     return {parse_root(root), {}};
   } catch (const BadField& b) {
-    return {std::nullopt, where(file, b.path) + b.what};
+    return {std::nullopt, one_line(where(file, b.path) + b.what)};
   }
 }
 

@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "brdf/prom_image.h"
+#include "brdf/temp_files.h"
 
 namespace brdf::sweep {
 
@@ -25,6 +26,7 @@ std::string check_output_dir(const std::string& dir) {
   std::filesystem::create_directories(dir, ec);
   if (ec) return dir + ": cannot create the directory: " + ec.message();
   const std::string probe = dir + "/.probe.tmp" + std::to_string(::getpid());
+  const temp_files::Tracked tracked(probe);  // unlinked if the run is interrupted
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) return dir + ": cannot create a file in it: " + std::strerror(errno);
   ::close(fd);
@@ -71,6 +73,7 @@ std::string plot_png(const std::string& gnuplot, const std::string& script, cons
                      const std::string& png_name) {
   const std::string final_path = dir + "/" + png_name;
   const std::string tmp = final_path + ".tmp";
+  const temp_files::Tracked tracked(tmp);  // gnuplot's output, unlinked on an interrupt
   // Single quotes delimit gnuplot strings: refuse paths holding one.
   const std::string plot_dir = std::filesystem::path(script).parent_path().string();
   if (dir.find('\'') != std::string::npos || plot_dir.find('\'') != std::string::npos)

@@ -6,6 +6,8 @@ find_program(BRDF_VCD2FST vcd2fst REQUIRED)
 
 add_library(brdf_wave vcd.cpp compare.cpp wave_io.cpp)
 target_include_directories(brdf_wave PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# brdf_golden: temp_files, the cleanup of temporaries on an interrupt.
+target_link_libraries(brdf_wave PUBLIC brdf_golden)
 target_compile_definitions(brdf_wave PRIVATE BRDF_FST2VCD="${BRDF_FST2VCD}"
                                              BRDF_VCD2FST="${BRDF_VCD2FST}")
 

@@ -229,6 +229,17 @@ class Parser {
     std::string name;
     for (const std::string& s : scopes) name += s + ".";
     name += ref;
+    // '.' separates scopes in a name (as in SystemC's dotted trace names):
+    // a dot inside a reference or a scope name is a level of hierarchy, and
+    // write_vcd gives it back as a $scope. An empty level has no such form,
+    // so a name with one is refused rather than rewritten into another.
+    if (name.front() == '.' || name.back() == '.' || name.find("..") != std::string::npos) {
+      fail(r,
+           "$var " + quote(args[3]) + ": name " + quote(name) +
+               " has an empty part between dots ('.' separates scopes)",
+           line);
+      return false;
+    }
 
     Var v;
     v.name = name;

@@ -5,7 +5,8 @@
 // parse_vcd on any bytes).
 //
 // What is kept: the timescale, every $var with its hierarchical name (scopes
-// joined by '.'), width and identifier code, and every value change with its
+// joined by '.'; a '.' inside a name is a scope too, and a name with an
+// empty part, "a..b" or "a.", is refused), width and identifier code, and every value change with its
 // time. What is skipped: $date, $version, $comment, unknown $keyword sections
 // and the $dumpvars/$dumpall/$dumpon/$dumpoff brackets (their values are
 // ordinary changes). Values are normalized to exactly `width` characters of

@@ -11,6 +11,9 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
+
+#include "brdf/temp_files.h"
 
 #ifndef BRDF_FST2VCD
 #define BRDF_FST2VCD "fst2vcd"
@@ -27,6 +30,34 @@ namespace {
 bool ends_with(const std::string& s, const char* suffix) {
   const size_t n = std::strlen(suffix);
   return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
+}
+
+// An FST file's block structure, read back: a writer that meets a full disk
+// carries on and closes a cut file without a word (Verilator's does).
+std::string check_fst_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.eof() && in.fail()) return std::string("cannot read it back: ") + std::strerror(errno);
+  if (bytes.empty()) return "empty file";
+  return check_fst_blocks(bytes);
+}
+
+// A VCD file's ends, read back: SystemC's writer, too, carries on past a
+// failed write. A file cut short by a full disk almost always ends inside a
+// line; one cut exactly at a line's end is not seen here.
+std::string check_vcd_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : -1;
+  if (size < 0) return std::string("cannot read it back: ") + std::strerror(errno);
+  if (size == 0) return "empty file";
+  char first = 0, last = 0;
+  in.seekg(0);
+  in.get(first);
+  in.seekg(size - 1);
+  in.get(last);
+  if (!in) return std::string("cannot read it back: ") + std::strerror(errno);
+  if (first != '$' || last != '\n') return "cut short (it does not end with a whole line)";
+  return {};
 }
 
 std::string program_name(const std::string& path) {
@@ -178,12 +209,22 @@ TraceOutput::TraceOutput(std::string path, Format wanted, Format native)
       writer_path_(path_ + ".tmp" + extension(native)),
       wanted_(wanted),
       native_(native) {
+  // Every temporary goes if the run is interrupted (brdf/temp_files.h),
+  // the FST writers' hierarchy files (NAME.hier, removed at their close)
+  // included.
+  for (const std::string& t : temporaries()) temp_files::add(t);
   std::remove(writer_path_.c_str());
 }
 
 TraceOutput::~TraceOutput() {
-  std::remove(writer_path_.c_str());
-  std::remove((path_ + ".tmp").c_str());
+  for (const std::string& t : temporaries()) {
+    std::remove(t.c_str());
+    temp_files::remove(t);
+  }
+}
+
+std::vector<std::string> TraceOutput::temporaries() const {
+  return {writer_path_, writer_path_ + ".hier", path_ + ".tmp", path_ + ".tmp.hier"};
 }
 
 std::string TraceOutput::writer_stem() const {
@@ -194,6 +235,11 @@ std::string TraceOutput::finish() {
   if (finished_) return {};
   finished_ = true;
   std::string ready = writer_path_;
+  // Writers do not say when a write fails (a full disk): read back.
+  const std::string written =
+      native_ == Format::kFst ? check_fst_file(writer_path_) : check_vcd_file(writer_path_);
+  if (!written.empty())
+    return path_ + ": writing " + writer_path_ + " failed (disk full?): " + written;
   if (wanted_ != native_) {
     ready = path_ + ".tmp";
     const std::vector<std::string> argv =
@@ -203,9 +249,15 @@ std::string TraceOutput::finish() {
     if (const std::string why = run_program(argv, nullptr); !why.empty())
       return path_ + ": converting " + writer_path_ + ": " + why;
     std::remove(writer_path_.c_str());
+    const std::string converted =
+        wanted_ == Format::kFst ? check_fst_file(ready) : check_vcd_file(ready);
+    if (!converted.empty())
+      return path_ + ": writing " + ready + " failed (disk full?): " + converted;
   }
   if (std::rename(ready.c_str(), path_.c_str()) != 0)
     return path_ + ": cannot rename " + ready + " into place: " + std::strerror(errno);
+  // Untracked only once renamed: an interrupt before would leave it.
+  temp_files::remove(ready);
   return {};
 }
 

@@ -61,6 +61,8 @@ class TraceOutput {
   std::string finish();
 
  private:
+  std::vector<std::string> temporaries() const;
+
   std::string path_, writer_path_;
   Format wanted_, native_;
   bool finished_ = false;

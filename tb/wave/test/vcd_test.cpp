@@ -1,7 +1,11 @@
 // The VCD reader, writer and comparator on small hand-written files.
 #include "vcd.h"
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "compare.h"
@@ -209,6 +213,29 @@ TEST_CASE("malformed input is refused with its line") {
   }
 }
 
+TEST_CASE("a dot in a name is a scope, and a name with an empty part is refused") {
+  // A dotted reference is written back as scopes, with the same name.
+  const Waveform w = parsed(
+      "$scope module top $end\n"
+      "$var wire 4 ! su.b [3:0] $end\n"
+      "$upscope $end $enddefinitions $end\n#0\nb1 !\n");
+  CHECK(w.vars[0].name == "top.su.b");
+  const Waveform back = parsed(write_vcd(w));
+  REQUIRE(back.vars.size() == 1);
+  CHECK(back.vars[0].name == "top.su.b");
+  CHECK(write_vcd(back) == write_vcd(w));
+  // No $scope can give an empty level back: refused, with the line.
+  for (const char* ref : {"su.", ".su", "a..b", "."}) {
+    INFO(ref);
+    const ParseResult r = failed(std::string("$scope module top $end\n$var wire 1 ! ") + ref +
+                                 " $end\n$upscope $end $enddefinitions $end\n");
+    CHECK(r.line == 2);
+    CHECK(r.error.find("empty part between dots") != std::string::npos);
+  }
+  const ParseResult r = failed("$scope module a.. $end\n$var wire 1 ! x $end\n");
+  CHECK(r.line == 2);
+}
+
 TEST_CASE("the writer's output reads back the same, whatever the layout") {
   const Waveform w = parsed(kSmall);
   for (const bool reverse : {false, true}) {
@@ -346,4 +373,52 @@ TEST_CASE("the format of a waveform comes from the flag or the name") {
   CHECK(why ==
         "a.wave: unknown waveform type; expected a name ending in .vcd or .fst, or "
         "--trace-format");
+}
+
+// A writer cut short by a full disk closes its file without a word: finish()
+// reads each file back and refuses a cut one, leaving the old file as it was.
+TEST_CASE("a waveform cut short is not put in place") {
+  char dir_template[] = "/tmp/brdf-wave-test.XXXXXX";
+  REQUIRE(mkdtemp(dir_template) != nullptr);
+  const std::string dir = dir_template;
+  auto write = [](const std::string& path, const std::string& bytes) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    REQUIRE(f != nullptr);
+    std::fwrite(bytes.data(), 1, bytes.size(), f);
+    std::fclose(f);
+  };
+  auto read = [](const std::string& path) {
+    std::string text;
+    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+      for (int c; (c = std::fgetc(f)) != EOF;) text += static_cast<char>(c);
+      std::fclose(f);
+    }
+    return text;
+  };
+  const std::string whole = "$date x $end\n$enddefinitions $end\n#0\n";
+  const std::string fst_block("\x00\x00\x00\x00\x00\x00\x00\x00\x09Z", 10);
+  struct Case {
+    Format native;
+    std::string written;
+    bool accepted;
+  };
+  for (const Case& c :
+       {Case{Format::kVcd, whole, true}, Case{Format::kVcd, "$", false},
+        Case{Format::kVcd, whole.substr(0, 20), false}, Case{Format::kVcd, "", false},
+        Case{Format::kFst, fst_block, true}, Case{Format::kFst, fst_block.substr(0, 5), false}}) {
+    const std::string path = dir + "/w" + extension(c.native);
+    write(path, "old");
+    std::string error;
+    {
+      TraceOutput out(path, c.native, c.native);
+      write(out.writer_path(), c.written);
+      error = out.finish();
+    }
+    INFO(error);
+    CHECK(error.empty() == c.accepted);
+    CHECK(read(path) == (c.accepted ? c.written : "old"));
+    if (!c.accepted) CHECK(error.find("failed (disk full?)") != std::string::npos);
+    std::remove(path.c_str());
+  }
+  CHECK(rmdir(dir.c_str()) == 0);  // no temporary left
 }

@@ -1,0 +1,19 @@
+# Sourced by scripts/test-sanitized and scripts/fuzz: the one sanitized build
+# tree, build-fuzz/. clang with AddressSanitizer and UndefinedBehaviorSanitizer
+# everywhere, -fsanitize=fuzzer-no-link everywhere (libFuzzer then sees the
+# coverage of the libraries under test, not only of its targets) and the
+# libFuzzer targets of tb/fuzz. The same binaries serve the sanitized test
+# run and the fuzzing, so CI compiles the project twice, not three times.
+BRDF_SANITIZED_BUILD=${BRDF_ROOT:?}/build-fuzz
+
+brdf_configure_sanitized() {
+  [ -f "${BRDF_SANITIZED_BUILD}/build.ninja" ] && return 0
+  cmake -S "${BRDF_ROOT}" -B "${BRDF_SANITIZED_BUILD}" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_C_FLAGS=-fsanitize=fuzzer-no-link -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
+    -DBRDF_SANITIZE=ON -DBRDF_FUZZ=ON >/dev/null
+}
+
+# Any sanitizer report ends the process with a failure.
+export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1
+export UBSAN_OPTIONS=abort_on_error=1:halt_on_error=1:print_stacktrace=1

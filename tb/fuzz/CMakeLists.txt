@@ -1,0 +1,122 @@
+# Fuzz targets for every reader of outside input, and the CLI robustness
+# tests (docs/robustness.md).
+#
+# With BRDF_FUZZ (clang; scripts/fuzz sets it) each target links libFuzzer;
+# without it, the same source links replay_main.cpp, and ctest replays the
+# committed corpus and every regression input through it with any compiler.
+option(BRDF_FUZZ "Build the fuzz targets with libFuzzer (clang only; see scripts/fuzz)" OFF)
+if(BRDF_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "BRDF_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++ "
+                      "-DCMAKE_C_COMPILER=clang")
+endif()
+if(BRDF_FUZZ AND NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
+  message(WARNING "BRDF_FUZZ without -fsanitize=fuzzer-no-link in CMAKE_CXX_FLAGS: the libraries "
+                  "under test are not instrumented, so libFuzzer sees only the targets' own code")
+endif()
+
+add_library(brdf_cli_run STATIC cli_run.cpp)
+target_include_directories(brdf_cli_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(brdf_cli_run PUBLIC brdf_golden)
+
+set(fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set(fuzz_regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
+set(fuzz_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+set(fuzz_open ${CMAKE_CURRENT_SOURCE_DIR}/open)
+
+# brdf_fuzz_target(NAME SOURCES ... [LIBS ...] [DEFINES ...] [DEPENDS ...]):
+# the executable fuzz_NAME, fed from corpus/NAME, the ctest fuzz.NAME.replay
+# over that corpus and regressions/NAME, and fuzz.NAME.open over open/NAME.
+function(brdf_fuzz_target name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS;DEFINES;DEPENDS" ${ARGN})
+  set(target fuzz_${name})
+  if(BRDF_FUZZ)
+    add_executable(${target} ${F_SOURCES})
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${target} ${F_SOURCES} replay_main.cpp)
+  endif()
+  target_link_libraries(${target} PRIVATE brdf_cli_run ${F_LIBS})
+  target_compile_definitions(${target} PRIVATE ${F_DEFINES})
+  if(F_DEPENDS)
+    add_dependencies(${target} ${F_DEPENDS})
+  endif()
+  set(inputs ${fuzz_corpus}/${name})
+  if(EXISTS ${fuzz_regressions}/${name})
+    list(APPEND inputs ${fuzz_regressions}/${name})
+  endif()
+  if(BRDF_FUZZ)
+    # -runs=0: execute the given corpora once, fuzz nothing, write nothing.
+    add_test(NAME fuzz.${name}.replay COMMAND ${target} -runs=0 ${inputs})
+  else()
+    add_test(NAME fuzz.${name}.replay COMMAND ${target} ${inputs})
+  endif()
+  set_tests_properties(fuzz.${name}.replay PROPERTIES LABELS fuzz)
+  # Open findings (docs/robustness.md): passes while each input still fails.
+  if(EXISTS ${fuzz_open}/${name} AND NOT BRDF_FUZZ)
+    add_test(NAME fuzz.${name}.open COMMAND ${target} --open ${fuzz_open}/${name})
+    set_tests_properties(fuzz.${name}.open PROPERTIES LABELS fuzz)
+  endif()
+  set_property(GLOBAL APPEND PROPERTY BRDF_FUZZ_TARGETS ${name})
+endfunction()
+
+# ---------------------------------------------------------------- readers
+brdf_fuzz_target(prom SOURCES fuzz_prom.cpp LIBS nlohmann_json::nlohmann_json)
+brdf_fuzz_target(scene SOURCES fuzz_scene.cpp LIBS brdf_render)
+brdf_fuzz_target(wave SOURCES fuzz_wave.cpp LIBS brdf_wave)
+
+# ---------------------------------------------------------------- command lines
+# One target per tool, each running the real binary (cli_fuzz.cpp says why
+# and what it checks); FIXTURES are copied into every run's directory.
+set(rom_set ${BRDF_ROM_DIR}/a_coeffs.hex ${BRDF_ROM_DIR}/a_coeffs.json)
+function(brdf_cli_fuzz tool)
+  cmake_parse_arguments(F "" "" "FIXTURES" ${ARGN})
+  if(NOT TARGET ${tool})
+    message(WARNING "tb/fuzz: no target ${tool}; its fuzz target and tests are left out")
+    return()
+  endif()
+  string(REPLACE "brdf-" "" short ${tool})
+  list(JOIN F_FIXTURES "|" fixtures)
+  brdf_fuzz_target(cli_${short} SOURCES cli_fuzz.cpp DEPENDS ${tool}
+    DEFINES BRDF_FUZZ_TOOL="$<TARGET_FILE:${tool}>" BRDF_FUZZ_FIXTURES="${fixtures}"
+            BRDF_FUZZ_SANITIZED=$<BOOL:${BRDF_SANITIZE}>)
+endfunction()
+brdf_cli_fuzz(brdf-promgen)
+brdf_cli_fuzz(brdf-accuracy)
+brdf_cli_fuzz(brdf-lockstep FIXTURES ${rom_set})
+brdf_cli_fuzz(brdf-exhaustive FIXTURES ${rom_set})
+brdf_cli_fuzz(brdf-vectors FIXTURES ${fuzz_fixtures}/stim.txt)
+brdf_cli_fuzz(brdf-render FIXTURES ${CMAKE_SOURCE_DIR}/tb/render/tests/tiny.json)
+brdf_cli_fuzz(brdf-figures FIXTURES ${rom_set} ${fuzz_fixtures}/fig3.csv)
+brdf_cli_fuzz(brdf-methods)
+brdf_cli_fuzz(brdf-vcddiff FIXTURES ${fuzz_fixtures}/a.vcd ${fuzz_fixtures}/b.vcd)
+
+# The list scripts/fuzz runs.
+get_property(all_fuzz GLOBAL PROPERTY BRDF_FUZZ_TARGETS)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/fuzz_targets.txt CONTENT "$<JOIN:${all_fuzz},\n>\n")
+
+# ---------------------------------------------------------------- robustness
+# Every tool against nonsense arguments, bad inputs, unwritable and full
+# outputs, a second run and an interrupt (cli_robust_test.cpp). Not in a
+# BRDF_FUZZ build: its tools carry the sanitizers and run slowly.
+set(robust_tools promgen accuracy lockstep exhaustive vectors render figures methods vcddiff)
+set(robust_ok ON)
+foreach(t IN LISTS robust_tools)
+  if(NOT TARGET brdf-${t})
+    set(robust_ok OFF)
+  endif()
+endforeach()
+if(robust_ok AND NOT BRDF_FUZZ)
+  add_executable(cli_robust_tests cli_robust_test.cpp)
+  target_link_libraries(cli_robust_tests PRIVATE brdf_cli_run Catch2::Catch2WithMain)
+  set(defs BRDF_ROBUST_WORK="${CMAKE_CURRENT_BINARY_DIR}/robust"
+           BRDF_FUZZ_FIXTURES="${fuzz_fixtures}" BRDF_SCENES="${CMAKE_SOURCE_DIR}/tb/scenes"
+           BRDF_RENDER_TESTS="${CMAKE_SOURCE_DIR}/tb/render/tests" BRDF_FST2VCD="${BRDF_FST2VCD}")
+  foreach(t IN LISTS robust_tools)
+    string(TOUPPER ${t} T)
+    list(APPEND defs BRDF_TOOL_${T}="$<TARGET_FILE:brdf-${t}>")
+    add_dependencies(cli_robust_tests brdf-${t})
+  endforeach()
+  target_compile_definitions(cli_robust_tests PRIVATE ${defs})
+  catch_discover_tests(cli_robust_tests TEST_PREFIX "robust.")
+endif()

@@ -1,0 +1,470 @@
+// The command-line contract of every tool (docs/robustness.md), case by
+// case: nonsense arguments, a missing input, an unreadable input, an
+// unwritable output, a full disk, a second run over existing outputs and an
+// interrupt in the middle of a long run. Bad input and failed writes: exit 2,
+// one line "TOOL: ..." on stderr naming the file, the directory as it was.
+//
+// The tests run as root on CI, where chmod 000 does not stop a read: an
+// unreadable input is a directory given as the file, or /proc/self/mem
+// (opens, then every read fails with EIO); an unwritable output lies under
+// /proc; a full disk is RLIMIT_FSIZE, under which a write fails with EFBIG.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "brdf/temp_files.h"
+#include "cli_run.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using brdf::fuzz::ChildResult;
+using brdf::fuzz::ChildSpec;
+using brdf::fuzz::count_lines;
+using brdf::fuzz::Snapshot;
+
+const std::string kTiny = BRDF_RENDER_TESTS "/tiny.json";
+const std::string kDefaultScene = BRDF_SCENES "/default.json";
+const std::string kStim = BRDF_FUZZ_FIXTURES "/stim.txt";
+const std::string kVcdA = BRDF_FUZZ_FIXTURES "/a.vcd";
+const std::string kFig3 = BRDF_FUZZ_FIXTURES "/fig3.csv";
+
+// One tool, or one subcommand of it, and the argument lists its cases use.
+// @OUT@ is a directory the run may write to, @IN@ the input under test.
+struct Tool {
+  std::string name;  // the program, as it names itself on stderr
+  std::string path;
+  std::vector<std::string> valid;       // a quick run that writes below @OUT@ only
+  std::vector<std::string> reads;       // reads @IN@
+  std::vector<std::string> unwritable;  // writes below /proc
+  std::vector<std::string> long_run;    // seconds of work, writing what valid writes
+  std::vector<std::string> prepare;     // run in the test directory before long_run
+  // long_run writes a waveform under a temporary name as it goes: the
+  // interrupt comes once that file exists.
+  bool streams = false;
+  // Progress lines "TOOL: ..." on stderr may come before the error line.
+  bool progress_on_stderr = false;
+};
+
+struct Run {
+  ChildResult r;
+  Snapshot before, after;
+  std::vector<std::string> changed, temps;
+};
+
+struct Scratch {
+  std::string dir = brdf::fuzz::make_temp_dir("case-", BRDF_ROBUST_WORK);
+  std::string out = dir + "/out";
+  Scratch() { fs::create_directory(out); }
+  ~Scratch() { brdf::fuzz::remove_tree(dir); }
+};
+
+std::vector<std::string> expand(const Tool& t, const std::vector<std::string>& args,
+                                const Scratch& s, const std::string& in = "") {
+  std::vector<std::string> argv{t.path};
+  for (std::string a : args) {
+    for (size_t at; (at = a.find("@OUT@")) != std::string::npos;) a.replace(at, 5, s.out);
+    for (size_t at; (at = a.find("@IN@")) != std::string::npos;) a.replace(at, 4, in);
+    argv.push_back(a);
+  }
+  return argv;
+}
+
+std::string report(const Run& run) {
+  std::string s = run.r.describe() + " after " + std::to_string(run.r.seconds) + " s";
+  for (const std::string& c : run.changed) s += "\n  file: " + c;
+  s += "\n  stderr: " + run.r.err.substr(0, 2000);
+  s += "\n  stdout: " + run.r.out.substr(0, 1000);
+  return s;
+}
+
+Run run_in(const Scratch& s, const std::vector<std::string>& argv, ChildSpec spec = {}) {
+  Run run;
+  run.before = brdf::fuzz::snapshot(s.dir);
+  spec.argv = argv;
+  spec.cwd = s.dir;
+  spec.timeout_s = 120;
+  run.r = brdf::fuzz::run_child(spec);
+  run.after = brdf::fuzz::snapshot(s.dir);
+  run.changed = brdf::fuzz::changes(run.before, run.after);
+  run.temps = brdf::fuzz::temporaries(run.before, run.after);
+  return run;
+}
+
+void prepare(const Tool& t, const Scratch& s) {
+  if (t.prepare.empty()) return;
+  const Run run = run_in(s, expand(t, t.prepare, s));
+  INFO("preparing: " << report(run));
+  REQUIRE(run.r.exited(0));
+}
+
+// Exit 2, one line naming the tool (and `mention`), nothing changed.
+void check_refused(const Tool& t, const Run& run, const std::string& mention) {
+  INFO(t.name << ": " << report(run));
+  CHECK(run.r.exited(2));
+  std::string last = run.r.err;
+  if (t.progress_on_stderr && count_lines(last) > 1) {
+    for (size_t nl; (nl = last.find('\n')) != std::string::npos && nl + 1 < last.size();) {
+      CHECK(last.rfind(t.name + ": ", 0) == 0);
+      last.erase(0, nl + 1);
+    }
+  }
+  CHECK(count_lines(last) == 1);
+  CHECK(last.rfind(t.name + ": ", 0) == 0);
+  if (!mention.empty()) CHECK(last.find(mention) != std::string::npos);
+  CHECK(run.changed.empty());
+}
+
+void nonsense(const Tool& t) {
+  Scratch s;
+  for (const char* arg : {"--no-such-option", "stray-positional-argument"}) {
+    std::vector<std::string> args = t.valid.empty() ? t.reads : t.valid;
+    args.push_back(arg);
+    for (std::string& a : args)  // a valid @IN@, so that only the nonsense is wrong
+      if (a == "@IN@") a = t.name == "brdf-vcddiff" ? kVcdA : kTiny;
+    check_refused(t, run_in(s, expand(t, args, s)), arg);
+  }
+}
+
+void missing_input(const Tool& t) {
+  Scratch s;
+  const std::string in = s.dir + "/no-such-input.vcd";
+  check_refused(t, run_in(s, expand(t, t.reads, s, in)), in);
+}
+
+void unreadable_input(const Tool& t, bool proc_mem) {
+  Scratch s;
+  std::string in = "/proc/self/mem";
+  if (!proc_mem) {
+    in = s.dir + "/a-directory.vcd";
+    fs::create_directory(in);
+  }
+  check_refused(t, run_in(s, expand(t, t.reads, s, in)), in);
+}
+
+void unwritable_output(const Tool& t) {
+  Scratch s;
+  check_refused(t, run_in(s, expand(t, t.unwritable, s)), "/proc");
+}
+
+// The outputs of a first run stay as they are when the second cannot write.
+void full_disk(const Tool& t) {
+  Scratch s;
+  const Run first = run_in(s, expand(t, t.valid, s));
+  INFO("first run: " << report(first));
+  REQUIRE(first.r.exited(0));
+  ChildSpec limited;
+  limited.file_size_limit = 1;
+  check_refused(t, run_in(s, expand(t, t.valid, s), limited), "");
+}
+
+// A file's bytes, a waveform's as VCD text without its $date (FST through
+// fst2vcd): waveforms carry the date of the run, nothing else may differ.
+std::string comparable(const std::string& path) {
+  std::string text = brdf::fuzz::read_file(path);
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".fst") == 0) {
+    ChildSpec spec;
+    spec.argv = {BRDF_FST2VCD, "-f", path};
+    spec.output_limit = size_t{1} << 30;
+    const ChildResult r = brdf::fuzz::run_child(spec);
+    if (!r.exited(0)) return "fst2vcd failed: " + r.describe();
+    text = r.out;
+  }
+  const size_t at = text.find("$date");
+  const size_t end = at == std::string::npos ? at : text.find("$end", at);
+  return end == std::string::npos ? text : text.substr(0, at) + text.substr(end);
+}
+
+void second_run(const Tool& t) {
+  Scratch s;
+  const Run first = run_in(s, expand(t, t.valid, s));
+  INFO("first run: " << report(first));
+  REQUIRE(first.r.exited(0));
+  REQUIRE(!first.changed.empty());
+  std::vector<std::string> keep, saved;
+  for (const auto& [path, what] : first.after) {
+    if (what == "dir") continue;
+    keep.push_back(path);
+    saved.push_back(comparable(s.dir + "/" + path));
+  }
+
+  const Run second = run_in(s, expand(t, t.valid, s));
+  INFO("second run: " << report(second));
+  CHECK(second.r.exited(0));
+  CHECK(second.temps.empty());
+  for (const std::string& c : second.changed) {
+    // A changed file must differ in its VCD date alone.
+    const std::string path = c.substr(c.find(' ') + 1);
+    INFO(c);
+    REQUIRE(c.rfind("changed ", 0) == 0);
+    const size_t i = std::find(keep.begin(), keep.end(), path) - keep.begin();
+    REQUIRE(i < keep.size());
+    CHECK((comparable(s.dir + "/" + path) == saved[i]));
+  }
+}
+
+// Ctrl-C in the middle of a long run: the run stops, no temporary is left,
+// and the outputs of an earlier run are as they were.
+void interrupt(const Tool& t, int signal) {
+  Scratch s;
+  prepare(t, s);
+  if (!t.valid.empty()) {
+    const Run first = run_in(s, expand(t, t.valid, s));
+    INFO("first run: " << report(first));
+    REQUIRE(first.r.exited(0));
+  }
+  ChildSpec spec;
+  spec.interrupt_signal = signal;
+  spec.interrupt_after_s = 1.0;
+  if (t.streams) {
+    spec.interrupt_watch_dir = s.out;
+    spec.interrupt_marker = ".tmp";
+    spec.interrupt_after_s = 0.3;
+  }
+  const Run run = run_in(s, expand(t, t.long_run, s), spec);
+  INFO(t.name << ": " << report(run));
+  REQUIRE(run.r.interrupted);
+  CHECK(!run.r.timed_out);
+  CHECK(!run.r.exited(0));
+  CHECK(run.temps.empty());
+  CHECK(run.changed.empty());
+}
+
+const Tool kPromgen{"brdf-promgen",
+                    BRDF_TOOL_PROMGEN,
+                    {"--out-dir", "@OUT@", "--formats", "hex,json", "--quiet"},
+                    {},
+                    {"--out-dir", "/proc", "--formats", "hex"},
+                    {},
+                    {}};
+const Tool kAccuracy{"brdf-accuracy", BRDF_TOOL_ACCURACY, {}, {}, {}, {}, {}};
+const Tool kLockstep{"brdf-lockstep",
+                     BRDF_TOOL_LOCKSTEP,
+                     {"--stimulus", "wave", "--seed", "1", "--trace-rtl", "@OUT@/rtl.vcd"},
+                     {"--prom", "@IN@", "--stimulus", "directed"},
+                     {"--stimulus", "wave", "--seed", "1", "--trace-rtl", "/proc/rtl.vcd"},
+                     {"--stimulus", "random", "--cycles", "1000000000", "--seed", "1",
+                      "--trace-rtl", "@OUT@/rtl.vcd"},
+                     {},
+                     true};
+// The SystemC model's waveform: VCD from SystemC's own writer.
+const Tool kLockstepSc{"brdf-lockstep",
+                       BRDF_TOOL_LOCKSTEP,
+                       {"--stimulus", "wave", "--seed", "1", "--trace-sc", "@OUT@/sc.vcd"},
+                       {},
+                       {},
+                       {},
+                       {}};
+const Tool kExhaustive{"brdf-exhaustive",
+                       BRDF_TOOL_EXHAUSTIVE,
+                       {"--n-range", "1:1", "--trace", "@OUT@/t.fst"},
+                       {"--prom", "@IN@", "--n-range", "1:1"},
+                       {"--n-range", "1:1", "--trace", "/proc/t.fst"},
+                       {"--trace", "@OUT@/t.fst"},
+                       {},
+                       true};
+const Tool kVectorsGen{"brdf-vectors",
+                       BRDF_TOOL_VECTORS,
+                       {"gen", "--random", "10", "--out", "@OUT@/stim.txt"},
+                       {},
+                       {"gen", "--random", "10", "--out", "/proc/stim.txt"},
+                       {},
+                       {}};
+const Tool kVectorsRun{
+    "brdf-vectors",
+    BRDF_TOOL_VECTORS,
+    {"run", "--stim", kStim, "--out", "@OUT@/o.txt", "--trace", "@OUT@/w.vcd"},
+    {"run", "--stim", "@IN@", "--out", "@OUT@/o.txt"},
+    {"run", "--stim", kStim, "--out", "/proc/o.txt"},
+    {"run", "--stim", "big.txt", "--out", "@OUT@/o.txt", "--trace", "@OUT@/w.vcd"},
+    {"gen", "--random", "1000000", "--out", "big.txt"},
+    true};
+const Tool kRender{"brdf-render",
+                   BRDF_TOOL_RENDER,
+                   {kTiny, "--engine", "systemc", "-o", "@OUT@/tiny.png", "--heatmap",
+                    "@OUT@/heat.png", "--wave", "@OUT@/w.vcd"},
+                   {"@IN@", "-o", "@OUT@/x.png"},
+                   {kTiny, "-o", "/proc/x.png"},
+                   {kDefaultScene, "--size", "2048x2048", "--engine", "systemc", "-o",
+                    "@OUT@/tiny.png", "--wave", "@OUT@/w.vcd"},
+                   {},
+                   true};
+const Tool kFigures{"brdf-figures",
+                    BRDF_TOOL_FIGURES,
+                    {"--out", "@OUT@", "--only", "fig2"},
+                    {"--prom", "@IN@", "--out", "@OUT@", "--only", "fig2"},
+                    {"--out", "/proc/figures", "--only", "fig2", "--no-png"},
+                    {"--out", "@OUT@"},
+                    {}};
+const Tool kFiguresCheck{
+    "brdf-figures", BRDF_TOOL_FIGURES, {}, {"--check-fig3", "@IN@"}, {}, {}, {}};
+const Tool kMethods{"brdf-methods",
+                    BRDF_TOOL_METHODS,
+                    {"--n-list", "5", "--no-png", "--out", "@OUT@"},
+                    {},
+                    {"--n-list", "5", "--no-png", "--out", "/proc/methods"},
+                    {"--no-png", "--out", "@OUT@"},
+                    {},
+                    false,
+                    true};
+const Tool kVcddiff{"brdf-vcddiff", BRDF_TOOL_VCDDIFF, {}, {kVcdA, "@IN@"}, {}, {}, {}};
+
+}  // namespace
+
+// [!shouldfail]: an open finding (docs/robustness.md): the test passes while
+// the tool still fails it, and fails once the tool is fixed, to drop the tag.
+TEST_CASE("promgen: nonsense arguments") { nonsense(kPromgen); }
+TEST_CASE("promgen: unwritable output directory") { unwritable_output(kPromgen); }
+TEST_CASE("promgen: full disk") { full_disk(kPromgen); }
+TEST_CASE("promgen: second run") { second_run(kPromgen); }
+
+TEST_CASE("accuracy: nonsense arguments") { nonsense(kAccuracy); }
+TEST_CASE("accuracy: interrupt") { interrupt(kAccuracy, SIGINT); }
+
+TEST_CASE("lockstep: nonsense arguments") { nonsense(kLockstep); }
+TEST_CASE("lockstep: missing PROM image") { missing_input(kLockstep); }
+TEST_CASE("lockstep: PROM image is a directory") { unreadable_input(kLockstep, false); }
+TEST_CASE("lockstep: PROM image unreadable") { unreadable_input(kLockstep, true); }
+TEST_CASE("lockstep: unwritable waveform") { unwritable_output(kLockstep); }
+TEST_CASE("lockstep: full disk") { full_disk(kLockstep); }
+TEST_CASE("lockstep: full disk, SystemC waveform") { full_disk(kLockstepSc); }
+TEST_CASE("lockstep: second run") { second_run(kLockstep); }
+TEST_CASE("lockstep: interrupt") { interrupt(kLockstep, SIGINT); }
+
+TEST_CASE("exhaustive: nonsense arguments") { nonsense(kExhaustive); }
+TEST_CASE("exhaustive: missing PROM image") { missing_input(kExhaustive); }
+TEST_CASE("exhaustive: PROM image is a directory") { unreadable_input(kExhaustive, false); }
+TEST_CASE("exhaustive: PROM image unreadable") { unreadable_input(kExhaustive, true); }
+TEST_CASE("exhaustive: unwritable waveform") { unwritable_output(kExhaustive); }
+TEST_CASE("exhaustive: full disk") { full_disk(kExhaustive); }
+TEST_CASE("exhaustive: second run") { second_run(kExhaustive); }
+TEST_CASE("exhaustive: interrupt") { interrupt(kExhaustive, SIGINT); }
+
+TEST_CASE("vectors gen: nonsense arguments") { nonsense(kVectorsGen); }
+TEST_CASE("vectors gen: unwritable output") { unwritable_output(kVectorsGen); }
+TEST_CASE("vectors gen: full disk") { full_disk(kVectorsGen); }
+TEST_CASE("vectors gen: second run") { second_run(kVectorsGen); }
+TEST_CASE("vectors run: missing stimulus") { missing_input(kVectorsRun); }
+TEST_CASE("vectors run: stimulus is a directory") { unreadable_input(kVectorsRun, false); }
+TEST_CASE("vectors run: stimulus unreadable") { unreadable_input(kVectorsRun, true); }
+TEST_CASE("vectors run: unwritable output") { unwritable_output(kVectorsRun); }
+TEST_CASE("vectors run: full disk") { full_disk(kVectorsRun); }
+TEST_CASE("vectors run: second run") { second_run(kVectorsRun); }
+TEST_CASE("vectors run: interrupt") { interrupt(kVectorsRun, SIGINT); }
+
+TEST_CASE("render: nonsense arguments") { nonsense(kRender); }
+TEST_CASE("render: missing scene") { missing_input(kRender); }
+TEST_CASE("render: scene is a directory") { unreadable_input(kRender, false); }
+TEST_CASE("render: scene unreadable") { unreadable_input(kRender, true); }
+TEST_CASE("render: unwritable image") { unwritable_output(kRender); }
+TEST_CASE("render: full disk") { full_disk(kRender); }
+TEST_CASE("render: second run") { second_run(kRender); }
+TEST_CASE("render: interrupt") { interrupt(kRender, SIGINT); }
+TEST_CASE("render: terminate") { interrupt(kRender, SIGTERM); }
+
+TEST_CASE("figures: nonsense arguments") { nonsense(kFigures); }
+TEST_CASE("figures: missing PROM image") { missing_input(kFigures); }
+TEST_CASE("figures: PROM image is a directory") { unreadable_input(kFigures, false); }
+TEST_CASE("figures: unwritable output directory") { unwritable_output(kFigures); }
+TEST_CASE("figures: full disk") { full_disk(kFigures); }
+TEST_CASE("figures: second run") { second_run(kFigures); }
+TEST_CASE("figures: interrupt") { interrupt(kFigures, SIGINT); }
+TEST_CASE("figures: gnuplot missing") {
+  Scratch s;
+  check_refused(kFigures,
+                run_in(s, expand(kFigures, {"--out", "@OUT@", "--gnuplot", "no-such-gnuplot"}, s)),
+                "no-such-gnuplot");
+}
+TEST_CASE("figures check: missing CSV") { missing_input(kFiguresCheck); }
+TEST_CASE("figures check: CSV is a directory") { unreadable_input(kFiguresCheck, false); }
+TEST_CASE("figures check: CSV unreadable") { unreadable_input(kFiguresCheck, true); }
+
+TEST_CASE("methods: nonsense arguments") { nonsense(kMethods); }
+TEST_CASE("methods: unwritable output directory") { unwritable_output(kMethods); }
+TEST_CASE("methods: full disk") { full_disk(kMethods); }
+TEST_CASE("methods: second run") { second_run(kMethods); }
+TEST_CASE("methods: gnuplot missing") {
+  Scratch s;
+  check_refused(
+      kMethods,
+      run_in(s, expand(kMethods,
+                       {"--n-list", "5", "--out", "@OUT@", "--gnuplot", "/nonexistent/gp"}, s)),
+      "/nonexistent/gp");
+}
+TEST_CASE("methods: interrupt") { interrupt(kMethods, SIGINT); }
+
+TEST_CASE("vcddiff: nonsense arguments") { nonsense(kVcddiff); }
+TEST_CASE("vcddiff: missing waveform") { missing_input(kVcddiff); }
+TEST_CASE("vcddiff: waveform is a directory") { unreadable_input(kVcddiff, false); }
+
+// The checks bite: a run that leaves a temporary, one that exits 2 with two
+// lines, and one that changes a file are each caught.
+TEST_CASE("robust: the checks catch a broken tool") {
+  Scratch s;
+  Run run = run_in(s, {"/bin/sh", "-c", "echo 'sh: bad' >&2; echo x > out/.a.tmp1; exit 2"});
+  CHECK(run.r.exited(2));
+  CHECK(run.temps == std::vector<std::string>{"out/.a.tmp1"});
+  CHECK(run.changed == std::vector<std::string>{"new out/.a.tmp1"});
+  run = run_in(s, {"/bin/sh", "-c", "printf 'sh: a\\nsh: b\\n' >&2; exit 2"});
+  CHECK(count_lines(run.r.err) == 2);
+  ChildSpec spec;
+  spec.interrupt_signal = SIGINT;
+  spec.interrupt_after_s = 0.2;
+  run = run_in(s, {"/bin/sh", "-c", "echo y > out/.b.tmp2; sleep 20"}, spec);
+  CHECK(run.r.interrupted);
+  CHECK(run.r.signal == SIGINT);
+  CHECK(run.temps == std::vector<std::string>{"out/.b.tmp2"});
+  spec = {};
+  spec.file_size_limit = 1;
+  run = run_in(s, {"/bin/sh", "-c", "echo 0123456789 > out/big || exit 7"}, spec);
+  CHECK(run.r.exited(7));
+  CHECK(brdf::fuzz::read_file(s.out + "/big").size() <= 1);
+}
+
+// The cleanup every tool relies on (brdf/temp_files.h), in a child process:
+// a registered name is unlinked on the signal, an unregistered one is not,
+// the child still dies of the signal, and a signal it ignores stays ignored.
+TEST_CASE("robust: registered temporaries go on a signal, others stay") {
+  Scratch s;
+  const std::string kept = s.out + "/kept.tmp", gone = s.out + "/gone.tmp";
+  auto make = [](const std::string& path) { brdf::fuzz::write_file(path, "x"); };
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    INFO("signal " << sig);
+    make(kept);
+    make(gone);
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      brdf::temp_files::add(gone);
+      brdf::temp_files::add(kept);
+      brdf::temp_files::remove(kept);
+      raise(sig);
+      _exit(0);
+    }
+    int status = 0;
+    REQUIRE(waitpid(pid, &status, 0) == pid);
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == sig);
+    CHECK(fs::exists(kept));
+    CHECK_FALSE(fs::exists(gone));
+  }
+  make(gone);
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    signal(SIGHUP, SIG_IGN);  // as under nohup
+    brdf::temp_files::add(gone);
+    raise(SIGHUP);
+    _exit(7);
+  }
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 7);
+  CHECK(fs::exists(gone));
+}

@@ -1,0 +1,73 @@
+# The numerical-stability suite (docs/stability.md): the golden model's hard
+# cases, static bounds and exhaustive ranges (stability_tests), and the
+# SystemC model and the Verilated RTL on the hard-case codes against it
+# (brdf-stability), with the RTL's range checks shown to bite.
+add_executable(stability_tests stability_test.cpp)
+target_compile_definitions(stability_tests PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
+target_link_libraries(stability_tests PRIVATE brdf_golden Catch2::Catch2WithMain quadmath
+                      Threads::Threads)
+catch_discover_tests(stability_tests TEST_PREFIX "stability.")
+
+# brdf-stability: the hard-case codes, every n_i code, every k, through the
+# SystemC model and the RTL (one Verilated class per k) against the golden.
+add_executable(brdf-stability harness.cpp)
+target_compile_definitions(brdf-stability PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
+target_link_libraries(brdf-stability PRIVATE brdf_sc brdf_golden CLI11::CLI11 PkgConfig::SYSTEMC)
+brdf_verilate_block(brdf-stability NO_PROM_FILE
+  SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt ${CMAKE_CURRENT_SOURCE_DIR}/range_plant.vlt)
+foreach(k 1 2 3)
+  brdf_verilate_block(brdf-stability NO_PROM_FILE PREFIX Vbrdf_block_k${k} SQUARINGS ${k}
+    SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt ${CMAKE_CURRENT_SOURCE_DIR}/range_plant.vlt)
+endforeach()
+
+set(expect -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --)
+set(stability $<TARGET_FILE:brdf-stability>)
+add_test(NAME stability.rtl_sc_hard_cases
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=: [0-9]+ vectors \\(n 0\\.\\.1023 x the hard-case cos codes\\) for each k of 0\\.\\.3: rtl and sc equal to the golden"
+          ${expect} ${stability})
+# The comparison bites, in either model and any k: one PROM bit of one n in
+# one model's copy (n = 1000: the largest a; n = 1: a = 0; n = 700 at k = 1:
+# j 1 -> 0). The a field's lowest bits move the output by less than the
+# rounding at these few codes: the exhaustive tests cover those.
+add_test(NAME stability.rtl_sc_catches_rtl_fault
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch in rtl, k=2: n=1000 "
+          ${expect} ${stability} --fault rtl:2:1000:10)
+add_test(NAME stability.rtl_sc_catches_rtl_j_fault
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch in rtl, k=1: n=700 "
+          ${expect} ${stability} --fault rtl:1:700:24)
+add_test(NAME stability.rtl_sc_catches_sc_fault
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch in sc, k=0: n=1 "
+          ${expect} ${stability} --fault sc:0:1:13)
+add_test(NAME stability.rtl_sc_catches_sc_fault_k3
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch in sc, k=3: n=700 "
+          ${expect} ${stability} --fault sc:3:700:5)
+add_test(NAME stability.rtl_sc_bad_fault
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--fault rtl:4:1:0: K: expected 0\\.\\.3"
+          -DEXPECT_STDERR_LINES=1 ${expect} ${stability} --fault rtl:4:1:0)
+# The RTL's range checks (rtl/brdf_block.v) are active in the Verilated
+# block and stop it on a planted out-of-range register, naming it.
+add_test(NAME stability.rtl_range_check_bites_sq_q
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=Assertion failed in TOP\\.brdf_block: MUL1 sq_q = 0x200000001 above 1\\.0;rtl, k=0: a range check of the RTL failed"
+          ${expect} ${stability} --plant-range sq_q)
+add_test(NAME stability.rtl_range_check_bites_prod_q_k3
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=Assertion failed in TOP\\.brdf_block: MUL2 prod_q = 0x0+1 outside \\[-2\\^54, 0\\];rtl, k=3: a range check of the RTL failed"
+          ${expect} ${stability} --plant-range prod_q --plant-k 3)
+# The output register above 1.0 feeds the first squarer of a k = 1 block.
+add_test(NAME stability.rtl_range_check_bites_squarer_k1
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=Assertion failed in TOP\\.brdf_block: CLAMP spec_q = 0x1ffff above 1\\.0;Assertion failed in TOP\\.brdf_block\\.sq1: sq1 square\\.sq_half = 0x[0-9a-f]+, top bit set;rtl, k=1: a range check of the RTL failed"
+          ${expect} ${stability} --plant-range spec_q --plant-k 1)
+# The same checks under Icarus: forced registers raise their $error by name;
+# the clean cycles before raise none.
+find_program(BRDF_IVERILOG iverilog REQUIRED)
+find_program(BRDF_VVP vvp REQUIRED)
+add_test(NAME stability.icarus_range_check_bites
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=clean cycles done[\r\n]+ERROR: [^ ]*brdf_block\\.v:[0-9]+: MUL2 prod_q = 0x0+1 outside;ERROR: [^ ]*brdf_block\\.v:[0-9]+: RG2 c_q = 0x1ffff above 1\\.0;range_check_tb: done"
+          ${expect} ${CMAKE_COMMAND} -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP}
+          -DRTL_DIR=${BRDF_RTL_DIR} -DTB=${CMAKE_CURRENT_SOURCE_DIR}/range_check_tb.v
+          -DPROM=${BRDF_ROM_DIR}/a_coeffs.hex -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/icarus
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake)
