@@ -32,6 +32,22 @@ if(BRDF_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libquadmath, for the tests that check against __float128. clang (the
+# sanitized build) uses GCC's library but does not search GCC's own include
+# directory, where quadmath.h lives: that header alone is copied for it.
+add_library(brdf_quadmath INTERFACE)
+target_link_libraries(brdf_quadmath INTERFACE quadmath)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  execute_process(COMMAND gcc -print-file-name=include OUTPUT_VARIABLE gcc_include
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT EXISTS "${gcc_include}/quadmath.h")
+    message(FATAL_ERROR "quadmath.h: not in GCC's include directory '${gcc_include}' (apt-get install g++)")
+  endif()
+  file(COPY ${gcc_include}/quadmath.h ${gcc_include}/quadmath_weak.h
+       DESTINATION ${CMAKE_BINARY_DIR}/quadmath)
+  target_include_directories(brdf_quadmath SYSTEM INTERFACE ${CMAKE_BINARY_DIR}/quadmath)
+endif()
+
 # Where the committed PROM images and RTL live, for harnesses and tests.
 set(BRDF_ROM_DIR ${CMAKE_SOURCE_DIR}/rom)
 set(BRDF_RTL_DIR ${CMAKE_SOURCE_DIR}/rtl)

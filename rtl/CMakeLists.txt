@@ -74,14 +74,20 @@ function(brdf_verilate_block target)
     set(trace TRACE_FST)
   endif()
   get_property(sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
+  # Verilator's own -Os would override -O3 given any other way. The
+  # sanitized build takes -O1, as for the rest of its code: the generated
+  # code is large, and its compile time counts twice in CI.
+  set(opt -O3)
+  if(BRDF_SANITIZE)
+    set(opt -O1)
+  endif()
   verilate(${target} ${trace}
     PREFIX ${ARG_PREFIX}
     TOP_MODULE brdf_block
     SOURCES ${ARG_SOURCES} ${sources}
     INCLUDE_DIRS ${BRDF_RTL_DIR}
-    # Verilator's own -Os would override -O3 given any other way.
-    OPT_FAST -O3
-    OPT_GLOBAL -O3
+    OPT_FAST ${opt}
+    OPT_GLOBAL ${opt}
     VERILATOR_ARGS -I${BRDF_RTL_DIR} "-GPromFile=\"${prom}\"" ${squarings_arg} ${ARG_VERILATOR_ARGS}
   )
   target_compile_definitions(${target} PRIVATE BRDF_VERILATED_PROM_FILE="${prom}")
@@ -91,6 +97,15 @@ function(brdf_verilate_block target)
                              ${VERILATOR_ROOT}/include/vltstd)
   file(GLOB runtime ${VERILATOR_ROOT}/include/*.cpp)
   set_source_files_properties(${runtime} PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # Verilator 5.006 writes ~ on 1-bit values held in bools; clang warns.
+    get_target_property(generated ${target} SOURCES)
+    foreach(src IN LISTS generated)
+      if(src MATCHES "${ARG_PREFIX}\\.dir/")
+        set_property(SOURCE ${src} APPEND PROPERTY COMPILE_OPTIONS -Wno-bool-operation)
+      endif()
+    endforeach()
+  endif()
   if(BRDF_SANITIZE)
     # Verilator's FST tracing breaks UBSan's rules, and it is not ours to fix:
     # verilated_fst_c.cpp includes gtkwave's fstapi.c (unaligned stores,
@@ -102,7 +117,7 @@ function(brdf_verilate_block target)
     get_target_property(generated ${target} SOURCES)
     foreach(src IN LISTS generated)
       if(src MATCHES "__Trace")
-        set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS -fno-sanitize=alignment)
+        set_property(SOURCE ${src} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=alignment)
       endif()
     endforeach()
   endif()

@@ -19,9 +19,23 @@ set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
 set(bad_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_images)
 
 # Every code, 2^10 x 2^18 = 268435456 vectors: a few seconds on two threads.
+# Under the sanitizers (ten times slower) the runs take the top 64 addresses
+# (n = 1000 and the out-of-range ones) instead of every n: ASan and UBSan
+# see the same code paths, and the plain build keeps the proof.
+if(BRDF_SANITIZE)
+  set(all_n_args --n-range 960:1023)
+  set(all_n_regex "16777216 vectors \\(n 960\\.\\.1023 x")
+  set(in_range_args --n-range 937:1000)
+  set(in_range_regex "4194624 vectors \\(n 937\\.\\.1000 x")
+else()
+  set(all_n_args)
+  set(all_n_regex "268435456 vectors \\(n 0\\.\\.1023 x")
+  set(in_range_args)
+  set(in_range_regex "65541000 vectors \\(n 1\\.\\.1000 x")
+endif()
 add_test(NAME exhaustive_all_codes
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=: 268435456 vectors \\(n 0\\.\\.1023 x 262144 cos codes\\), all equal"
-          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=: ${all_n_regex} 262144 cos codes\\), all equal"
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 ${all_n_args}
 )
 set_tests_properties(exhaustive_all_codes PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 # The blocks with squaring stages, with their images: every in-range code
@@ -31,8 +45,8 @@ set_tests_properties(exhaustive_all_codes PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
 foreach(k 1 2 3)
   add_test(NAME exhaustive_in_range_k${k}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-            "-DEXPECT_REGEX=${k} squarings, equal to prom_table_squarings\\(\\);: 65541000 vectors \\(n 1\\.\\.1000 x 65541 cos codes\\), all equal"
-            -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 --in-range-only
+            "-DEXPECT_REGEX=${k} squarings, equal to prom_table_squarings\\(\\);: ${in_range_regex} 65541 cos codes\\), all equal"
+            -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 --in-range-only ${in_range_args}
             --prom ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex
   )
   set_tests_properties(exhaustive_in_range_k${k} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)

@@ -4,8 +4,11 @@
 # (brdf-stability), with the RTL's range checks shown to bite.
 add_executable(stability_tests stability_test.cpp)
 target_compile_definitions(stability_tests PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(stability_tests PRIVATE brdf_golden Catch2::Catch2WithMain quadmath
+target_link_libraries(stability_tests PRIVATE brdf_golden Catch2::Catch2WithMain brdf_quadmath
                       Threads::Threads)
+if(BRDF_SANITIZE)
+  target_compile_definitions(stability_tests PRIVATE BRDF_SANITIZED_SUBSET)
+endif()
 catch_discover_tests(stability_tests TEST_PREFIX "stability.")
 
 # brdf-stability: the hard-case codes, every n_i code, every k, through the

@@ -383,6 +383,16 @@ uint32_t range_flags(int k, uint32_t word, Clamp clamp, int32_t* bad_code) {
   return bad;
 }
 
+// Under the sanitizers (ten times slower) the exhaustive case takes every
+// 16th n and n = 1000, at every code: the same code paths for ASan and
+// UBSan; the plain build keeps every n.
+#ifdef BRDF_SANITIZED_SUBSET
+constexpr int kNStep = 16;
+#else
+constexpr int kNStep = 1;
+#endif
+static bool n_covered(int n) { return (n - fmt::kNMin) % kNStep == 0 || n == fmt::kNMax; }
+
 TEST_CASE("golden: exhaustive: every intermediate stays in its range, the output in 0..1.0 and "
           "monotonic in cos, all n, all codes, every k") {
   for (int k : kAllK) image(k);  // loaded before the threads start
@@ -392,6 +402,7 @@ TEST_CASE("golden: exhaustive: every intermediate stays in its range, the output
   };
   auto run = [](int k, int n_lo, int n_hi, Result& r) {
     for (int n = n_lo; n <= n_hi; ++n) {
+      if (!n_covered(n)) continue;
       int32_t code = 0;
       const uint32_t bad =
           range_flags(k, image(k)[n], [](int64_t sum) { return fx::clamp_out(sum, kAF); }, &code);
@@ -421,7 +432,10 @@ TEST_CASE("golden: exhaustive: every intermediate stays in its range, the output
     INFO(r.failure);
     CHECK(r.failure.empty());
   }
-  CHECK(samples == uint64_t{4} * fmt::kNMax * (1u << fmt::kCosBits));
+  uint64_t covered = 0;
+  for (int n = fmt::kNMin; n <= fmt::kNMax; ++n) covered += n_covered(n);
+  CHECK(covered == (kNStep == 1 ? 1000u : 64u));
+  CHECK(samples == uint64_t{4} * covered * (1u << fmt::kCosBits));
 }
 
 TEST_CASE("golden: the exhaustive range check bites on an output stage without its clamp at 0") {

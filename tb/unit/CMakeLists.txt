@@ -4,5 +4,5 @@ add_executable(golden_tests
   shading_test.cpp
   fixed_test.cpp
 )
-target_link_libraries(golden_tests PRIVATE brdf_golden Catch2::Catch2WithMain quadmath)
+target_link_libraries(golden_tests PRIVATE brdf_golden Catch2::Catch2WithMain brdf_quadmath)
 catch_discover_tests(golden_tests TEST_PREFIX "golden.")

@@ -65,6 +65,7 @@ class BrdfBlock : public sc_core::sc_module {
   // on every clock edge and reset also updates the traced copies. Untraced,
   // the model does no extra work.
   void trace(sc_core::sc_trace_file* tf, const std::string& scope = "brdf_block");
+  using sc_core::sc_module::trace;  // sc_object's one-argument form stays visible
 
  private:
   // The RTL's named wires and registers (and the combinational values of its
