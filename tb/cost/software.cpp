@@ -1,26 +1,13 @@
 #include "software.h"
 
 #include <atomic>
-#include <thread>
 
 #include "brdf/methods.h"
+#include "parallel.h"
 
 namespace brdf::cost {
 
-namespace {
-
-template <typename Body>
-void parallel_for(const std::vector<int>& ns, unsigned threads, Body body) {
-  std::atomic<size_t> next{0};
-  std::vector<std::thread> pool;
-  for (unsigned i = 0; i < threads; ++i)
-    pool.emplace_back([&] {
-      for (size_t k; (k = next.fetch_add(1)) < ns.size();) body(ns[k]);
-    });
-  for (std::thread& t : pool) t.join();
-}
-
-}  // namespace
+using sweep::parallel_for;
 
 SquaringsFits fit_squarings_parallel(const std::vector<int>& ns, unsigned threads) {
   SquaringsFits fits(fmt::kNMax + 1);

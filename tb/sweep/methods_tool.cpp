@@ -19,18 +19,19 @@
 #include <cstdio>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "brdf/error_sweep.h"
 #include "brdf/format.h"
 #include "brdf/methods.h"
 #include "brdf/squarings.h"
+#include "parallel.h"
 #include "plot.h"
 
 namespace {
 
 namespace fmt = brdf::fmt;
+using brdf::sweep::parallel_for;
 using brdf::sweep::csv_number;
 
 constexpr const char* kTool = "brdf-methods";
@@ -44,18 +45,6 @@ int fail(int rc, const std::string& what) {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Runs body(n) for every n of ns on `threads` threads.
-template <typename Body>
-void parallel_for(const std::vector<int>& ns, unsigned threads, Body body) {
-  std::atomic<size_t> next{0};
-  std::vector<std::thread> pool;
-  for (unsigned i = 0; i < threads; ++i)
-    pool.emplace_back([&] {
-      for (size_t k; (k = next.fetch_add(1)) < ns.size();) body(ns[k]);
-    });
-  for (std::thread& t : pool) t.join();
 }
 
 struct PerN {
