@@ -106,9 +106,14 @@ int main(int argc, char** argv) {
     start = comma + 1;
   }
 
-  if (basename.empty() || basename == "." || basename == ".." ||
-      basename.find('/') != std::string::npos)
-    return fail("--basename: expected a file name without directory, got '" + basename + "'");
+  // The portable file-name characters only: the name goes into the JSON
+  // manifest, which holds UTF-8 text, and into every flow's scripts.
+  const bool portable =
+      basename.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                 "0123456789._-") == std::string::npos;
+  if (basename.empty() || basename == "." || basename == ".." || !portable)
+    return fail("--basename: expected a file name of letters, digits, '.', '_' and '-', got '" +
+                basename + "'");
   if (!is_directory(out_dir))
     return fail("--out-dir: " + out_dir + " is not an existing directory");
 
