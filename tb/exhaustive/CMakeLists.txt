@@ -38,19 +38,49 @@ add_test(NAME exhaustive_all_codes
           -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 ${all_n_args}
 )
 set_tests_properties(exhaustive_all_codes PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
-# The blocks with squaring stages, with their images: every in-range code
-# (n 1..1000, cos 0..1.0 and a few outside), about 4 s each; all 2^28 codes
-# take 12-16 s each (docs/accuracy.md), too long for every ctest run:
-#   brdf-exhaustive --threads 2 --prom rom/a_coeffs_k<K>.hex
+# The blocks with squaring stages, with their images: every code too, 4-7 s
+# each on two threads. The sanitized build keeps its subset (above).
 foreach(k 1 2 3)
-  add_test(NAME exhaustive_in_range_k${k}
+  add_test(NAME exhaustive_all_codes_k${k}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-            "-DEXPECT_REGEX=${k} squarings, equal to prom_table_squarings\\(\\);: ${in_range_regex} 65541 cos codes\\), all equal"
-            -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 --in-range-only ${in_range_args}
+            "-DEXPECT_REGEX=${k} squarings, equal to prom_table_squarings\\(\\);: ${all_n_regex} 262144 cos codes\\), all equal"
+            -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 ${all_n_args}
             --prom ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex
   )
-  set_tests_properties(exhaustive_in_range_k${k} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  set_tests_properties(exhaustive_all_codes_k${k} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 endforeach()
+
+# The SystemC model's datapath against the golden one at every code of
+# every k (BrdfBlock::evaluate: the parts' own arithmetic, no kernel).
+add_executable(brdf-sc-exhaustive sc_exhaustive.cpp)
+target_compile_definitions(brdf-sc-exhaustive PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
+target_link_libraries(brdf-sc-exhaustive PRIVATE brdf_sc brdf_golden CLI11::CLI11 Threads::Threads)
+if(BRDF_SANITIZE)
+  set(sc_n_args --n-lo 960)
+  set(sc_n_regex "16777216 vectors \\(n 960\\.\\.1023 x")
+else()
+  set(sc_n_args)
+  set(sc_n_regex "268435456 vectors \\(n 0\\.\\.1023 x")
+endif()
+foreach(k 0 1 2 3)
+  if(k EQUAL 0)
+    set(image ${BRDF_ROM_DIR}/a_coeffs.hex)
+  else()
+    set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
+  endif()
+  add_test(NAME sc_exhaustive_k${k}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+            "-DEXPECT_REGEX=k=${k} [^ ]+: ${sc_n_regex} 262144 cos codes\\), all equal"
+            -P ${expect} -- $<TARGET_FILE:brdf-sc-exhaustive> --threads 2 ${sc_n_args} ${image}
+  )
+  set_tests_properties(sc_exhaustive_k${k} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+endforeach()
+add_test(NAME sc_exhaustive_bad_image
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=missing\\.(json|hex): cannot read"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- $<TARGET_FILE:brdf-sc-exhaustive> ${BRDF_ROM_DIR}/missing.hex
+)
+
 # A flipped j bit (n = 700: j 2 -> 0) in the 2-stage RTL's PROM is caught.
 add_test(NAME exhaustive_k2_catches_prom_j_fault
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at n=700 "

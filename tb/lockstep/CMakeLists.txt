@@ -52,8 +52,10 @@ lockstep_test(lockstep_fault_rtl_range 1 "mismatch at cycle 60 in rtl[^ ];sc: +$
 lockstep_test(lockstep_fault_rtl_prom 1
   "mismatch at cycle 39 in rtl[^ ];stimulus: cycle 36 rst_n=1 in_valid=1 n=500 cos=0x0ffff;sc: +${ok}"
   ${script} --stimulus directed --fault rtl:prom:500:20)
+# Bit 10 of a(777) in the SystemC model's image, under random stimulus
+# (seed 7): n = 777 first meets a cos that shows it at cycle 11819.
 lockstep_test(lockstep_fault_sc_prom_random 1
-  "mismatch at cycle [0-9]+ in sc[^ ];stimulus: cycle [0-9]+ rst_n=1 in_valid=[01] n=777 ;rtl: +${ok}"
+  "mismatch at cycle 11822 in sc[^ ];stimulus: cycle 11819 rst_n=1 in_valid=1 n=777 cos=0x0ff9e;rtl: +${ok}"
   ${script} --stimulus random --seed 7 --cycles 200000 --fault sc:prom:777:10)
 # A model that misses the 1-cycle reset at cycle 204 of the directed set.
 lockstep_test(lockstep_fault_sc_reset 1

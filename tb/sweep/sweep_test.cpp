@@ -4,6 +4,7 @@
 // bound of its double version and is monotonic, and a perturbed table word
 // is caught.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -73,17 +74,38 @@ std::string check_table(const brdf::SquaringsPlan& plan, const std::vector<uint3
 
 }  // namespace
 
-TEST_CASE("k = 0 is the paper: prom_table and fixed::spec bit for bit") {
+TEST_CASE("k = 0 is the paper: a(n) by formula (7), and the rounded quadratic") {
+  // The image: round(a(n) 2^f) at address n, a(1) at 0 and a(1000) above
+  // 1000, written out here rather than through prom_table().
   for (const brdf::PromFormat f : {brdf::PromFormat{}, brdf::PromFormat{28, 18}}) {
-    CHECK(brdf::prom_table_squarings(0, f) == brdf::prom_table(f));
+    const std::vector<uint32_t> words = brdf::prom_table_squarings(0, f);
+    REQUIRE(words.size() == static_cast<size_t>(fmt::kPromDepth));
+    for (int address = 0; address < fmt::kPromDepth; ++address) {
+      const int n = address < fmt::kNMin ? fmt::kNMin : std::min(address, fmt::kNMax);
+      const double want = std::floor(std::ldexp(brdf::a_of_n(n), f.frac_bits) + 0.5);
+      if (words[address] != static_cast<uint32_t>(want))
+        FAIL("frac_bits " << f.frac_bits << " address " << address << ": " << words[address]
+                          << ", expected " << want);
+    }
   }
-  const std::vector<uint32_t> prom = brdf::prom_table();
+  // The datapath: a t^2 + (1 - a) t with a = w / 2^14, t = c / 2^16, in
+  // exact integers scaled by 2^46, rounded half up at 2^30 and clamped at 0.
+  const std::vector<uint32_t> prom = brdf::prom_table_squarings(0);
   for (int n = 0; n < fmt::kPromDepth; ++n) {
     // Every code for a few n, the in-range codes for every n.
     const uint32_t last = n % 97 == 0 ? (1u << fmt::kCosBits) - 1 : kOne;
-    for (uint32_t c = 0; c <= last; ++c) {
-      if (fx::spec_squarings(0, prom[n], c) != fx::spec(prom[n], c)) {
-        FAIL("n=" << n << " cos=" << c);
+    const __int128 w = prom[n];
+    for (uint32_t cos = 0; cos <= last; ++cos) {
+      const int32_t code = cos >= (1u << (fmt::kCosBits - 1)) ? -1 : static_cast<int32_t>(cos);
+      const __int128 c = code <= 0 ? 0 : std::min<int32_t>(code, fmt::kCosOne);
+      const __int128 one_a = __int128{1} << fmt::kAFracDefault;  // 1.0 in a's format
+      const __int128 exact = w * c * c + (one_a - w) * c * (__int128{1} << fmt::kCosFrac);
+      constexpr int kShift = fmt::kAFracDefault + fmt::kCosFrac;  // 2^46 down to 2^16
+      const __int128 half_up = exact + (__int128{1} << (kShift - 1));
+      const uint32_t want = half_up < 0 ? 0u : static_cast<uint32_t>(half_up >> kShift);
+      if (fx::spec_squarings(0, prom[n], cos) != want) {
+        FAIL("n=" << n << " cos=" << cos << ": " << fx::spec_squarings(0, prom[n], cos)
+                  << ", expected " << want);
       }
     }
   }

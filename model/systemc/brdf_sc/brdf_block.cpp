@@ -3,13 +3,17 @@
 #include <stdexcept>
 #include <vector>
 
-#include "brdf/squarings.h"
-
 namespace brdf::sc {
 
 Prom::Prom(const sc_core::sc_module_name& name, const LoadedProm& image)
-    : sc_core::sc_module(name), format_(image.format) {
+    : sc_core::sc_module(name), squarings_(image.squarings) {
   if (!image.error.empty()) throw std::invalid_argument(image.error);
+  if (image.format.word_bits != kAWordBits || image.format.frac_bits != kAFracBits)
+    throw std::invalid_argument(
+        "PROM image: a in " + std::to_string(image.format.word_bits) + " bits with " +
+        std::to_string(image.format.frac_bits) + " fraction bits; expected " +
+        std::to_string(kAWordBits) + " with " + std::to_string(kAFracBits) +
+        " (the SystemC model's widths)");
   if (image.words.size() != words_.size())
     throw std::invalid_argument("PROM image: expected " + std::to_string(words_.size()) +
                                 " words, got " + std::to_string(image.words.size()));
@@ -17,9 +21,9 @@ Prom::Prom(const sc_core::sc_module_name& name, const LoadedProm& image)
     throw std::invalid_argument("PROM image: squarings " + std::to_string(image.squarings) +
                                 "; expected 0.." + std::to_string(fmt::kMaxSquarings));
   // The whole word: a, and j above it for a block with squarings.
-  const int bits = squarings_word_bits(image.squarings, format_);
+  const int bits = kAWordBits + fmt::squarings_j_bits(image.squarings);
   for (size_t i = 0; i < words_.size(); ++i) {
-    if (wrap_unsigned(image.words[i], bits) != image.words[i])
+    if ((uint64_t{image.words[i]} >> bits) != 0)
       throw std::invalid_argument("PROM image: word " + std::to_string(i) + " does not fit " +
                                   std::to_string(bits) + " bits");
     words_[i] = image.words[i];
@@ -41,16 +45,16 @@ BrdfBlock::BrdfBlock(const sc_core::sc_module_name& name, const LoadedProm& imag
       prom_("prom", image),
       mul1_("mul1"),
       add1_("add1"),
-      mul2_("mul2", prom_.format().word_bits),
-      add2_("add2", prom_.format()),
-      clamp_("clamp", prom_.format().frac_bits),
+      mul2_("mul2"),
+      add2_("add2"),
+      clamp_("clamp"),
       squarings_(image.squarings),
       valid_("valid"),
       range_("range"),
       rg2_copy_("rg2_copy"),
       j_("j") {
   for (int i = 1; i <= squarings_; ++i)
-    sq_.push_back(std::make_unique<Square>(("sq" + std::to_string(i)).c_str(), i));
+    sq_.push_back(std::make_unique<Squarer>(("sq" + std::to_string(i)).c_str(), i));
   SC_METHOD(step);
   sensitive << clk.pos() << rst_n.neg();
   dont_initialize();
@@ -70,8 +74,8 @@ void BrdfBlock::step() {
   // Every comb() reads only register outputs (the _q of its sources), so the
   // order of the calls within a stage does not matter; tick() then loads all.
   // Stage 1.
-  rg1_.comb(static_cast<uint32_t>(n.read()));
-  rg2_.comb(static_cast<uint32_t>(cos.read()));
+  rg1_.comb(n.read());
+  rg2_.comb(CosCode(cos.read()));
   valid_.comb(in_valid.read());
   // Stage 2.
   prom_.comb(rg1_.n_q());
@@ -79,13 +83,12 @@ void BrdfBlock::step() {
   rg2_copy_.comb(rg2_.q());
   range_.comb(rg1_.range_q());
   // Stage 3.
-  mul2_.comb(fixed::squarings_a(prom_.q(), prom_.format().word_bits),
-             Add1::eval(mul1_.q(), rg2_copy_.q(0)));
+  mul2_.comb(Prom::a_field(prom_.q()), Add1::eval(mul1_.q(), rg2_copy_.q(0)));
   // Stage 4.
-  clamp_.comb(add2_.eval(mul2_.q(), rg2_copy_.q(1)));
+  clamp_.comb(Add2::eval(mul2_.q(), rg2_copy_.q(1)));
   // Stages 5 .. 4 + squarings, j beside them from stage 3 on.
   if (squarings_ > 0) {
-    j_.comb(j_field(prom_.q()));
+    j_.comb(Prom::j_field(prom_.q()));
     for (int i = 0; i < squarings_; ++i)
       sq_[i]->comb(i == 0 ? clamp_.q() : sq_[i - 1]->q(), j_.q(i + 1));
   }
@@ -105,6 +108,17 @@ void BrdfBlock::step() {
   if (traced_) update_traced();
 }
 
+BrdfBlock::Result BrdfBlock::evaluate(uint32_t n_code, uint32_t cos_bits) const {
+  const NCode n_in = n_code;
+  const C c = Rg2::eval(CosCode(cos_bits));
+  const PromWord word = prom_.eval(n_in);
+  const Prod prod = Mul2::eval(Prom::a_field(word), Add1::eval(Mul1::eval(c), c));
+  Spec y = Clamp::eval(Add2::eval(prod, c));
+  const JField j = Prom::j_field(word);
+  for (const auto& sq : sq_) y = sq->eval(y, j);
+  return {static_cast<uint32_t>(y), Rg1::range_error(n_in)};
+}
+
 void BrdfBlock::reset() {
   rg1_.reset();
   rg2_.reset();
@@ -119,11 +133,7 @@ void BrdfBlock::reset() {
   for (auto& sq : sq_) sq->reset();
 }
 
-uint32_t BrdfBlock::j_field(uint32_t word) const {
-  return fixed::squarings_j(word, squarings_, prom_.format().word_bits);
-}
-
-uint32_t BrdfBlock::output_spec() const {
+Spec BrdfBlock::output_spec() const {
   return squarings_ == 0 ? clamp_.q() : sq_[squarings_ - 1]->q();
 }
 
@@ -136,23 +146,23 @@ void BrdfBlock::write_outputs() {
 StageValues BrdfBlock::stages() const {
   StageValues s{};
   for (int i = 0; i < latency(); ++i) s.valid[i] = valid_.q(i);
-  s.rg1 = rg1_.n_q();
+  s.rg1 = static_cast<uint32_t>(rg1_.n_q());
   s.range[0] = rg1_.range_q();
   for (int i = 1; i < latency(); ++i) s.range[i] = range_.q(i - 1);
   for (int i = 0; i < squarings_; ++i) {
-    s.sq[i] = sq_[i]->q();
-    s.j[i] = j_.q(i);
+    s.sq[i] = static_cast<uint32_t>(sq_[i]->q());
+    s.j[i] = static_cast<uint32_t>(j_.q(i));
   }
-  if (squarings_ > 0) s.j[squarings_] = j_.q(squarings_);
-  s.rg2[0] = rg2_.q();
-  s.rg2[1] = rg2_copy_.q(0);
-  s.rg2[2] = rg2_copy_.q(1);
-  s.prom_a = prom_.q();
-  s.mul1 = mul1_.q();
-  s.add1 = Add1::eval(mul1_.q(), rg2_copy_.q(0));
-  s.mul2 = mul2_.q();
-  s.add2 = add2_.eval(mul2_.q(), rg2_copy_.q(1));
-  s.spec = clamp_.q();
+  if (squarings_ > 0) s.j[squarings_] = static_cast<uint32_t>(j_.q(squarings_));
+  s.rg2[0] = static_cast<uint32_t>(rg2_.q());
+  s.rg2[1] = static_cast<uint32_t>(rg2_copy_.q(0));
+  s.rg2[2] = static_cast<uint32_t>(rg2_copy_.q(1));
+  s.prom_a = static_cast<uint32_t>(prom_.q());
+  s.mul1 = mul1_.q().to_uint64();
+  s.add1 = Add1::eval(mul1_.q(), rg2_copy_.q(0)).to_int64();
+  s.mul2 = mul2_.q().to_int64();
+  s.add2 = Add2::eval(mul2_.q(), rg2_copy_.q(1)).to_int64();
+  s.spec = static_cast<uint32_t>(clamp_.q());
   return s;
 }
 
@@ -162,31 +172,32 @@ void BrdfBlock::update_traced() {
   t.n_q = v.rg1;
   t.c_q = v.rg2[0];
   t.a_q = v.prom_a;
-  t.data_d = prom_.word(v.rg1);
+  t.data_d = static_cast<uint32_t>(prom_.eval(rg1_.n_q()));
   t.sq_q = v.mul1;
-  t.sq_d = Mul1::eval(v.rg2[0]);
+  t.sq_d = Mul1::eval(rg2_.q()).to_uint64();
   t.c_q2 = v.rg2[1];
   t.diff = v.add1;
   t.prod_q = v.mul2;
-  t.prod_d = mul2_.eval(fixed::squarings_a(v.prom_a, prom_.format().word_bits), v.add1);
+  t.prod_d = Mul2::eval(Prom::a_field(prom_.q()), Add1::eval(mul1_.q(), rg2_copy_.q(0))).to_int64();
   t.c_q3 = v.rg2[2];
   t.sum = v.add2;
   t.spec_q = v.spec;
-  t.spec_d = clamp_.eval(v.add2);
+  t.spec_d = static_cast<uint32_t>(Clamp::eval(Add2::eval(mul2_.q(), rg2_copy_.q(1))));
   for (int i = 0; i < latency(); ++i) {
     t.valid[i] = v.valid[i];
     t.range_err[i] = v.range[i];
   }
-  t.a_field = fixed::squarings_a(v.prom_a, prom_.format().word_bits);
+  t.a_field = static_cast<uint32_t>(Prom::a_field(prom_.q()));
   for (int i = 0; i <= squarings_; ++i) t.j[i] = v.j[i];
   for (int i = 0; i < squarings_; ++i) {
-    const uint32_t y = i == 0 ? v.spec : v.sq[i - 1];
-    t.sq_y_in[i] = y;
-    t.sq_y_d[i] = sq_[i]->eval(y, v.j[i + 1]);
+    const Spec y = i == 0 ? clamp_.q() : sq_[i - 1]->q();
+    const Square square = Squarer::squared(y);
+    t.sq_y_in[i] = static_cast<uint32_t>(y);
+    t.sq_y_d[i] = static_cast<uint32_t>(sq_[i]->eval(y, j_.q(i + 1)));
     t.sq_y_q[i] = v.sq[i];
-    t.sq_square[i] = fixed::mul1(y);
-    t.sq_half[i] = t.sq_square[i] + (uint64_t{1} << (fmt::kOutFrac - 1));
-    t.sq_rnd[i] = fixed::square_stage(y);
+    t.sq_square[i] = square.to_uint64();
+    t.sq_half[i] = Squarer::plus_half(square).to_uint64();
+    t.sq_rnd[i] = static_cast<uint32_t>(Squarer::rounded(Squarer::plus_half(square)));
   }
 }
 
@@ -194,9 +205,9 @@ void BrdfBlock::trace(sc_core::sc_trace_file* tf, const std::string& scope) {
   if (!traced_) traced_ = std::make_unique<Traced>();
   update_traced();
   const Traced& t = *traced_;
-  const int a_bits = prom_.format().word_bits;
-  const int word_bits = squarings_word_bits(squarings_, prom_.format());
-  const int prod_bits = fmt::kProdBits(a_bits);
+  const int a_bits = kAWordBits;
+  const int word_bits = kAWordBits + fmt::squarings_j_bits(squarings_);
+  const int prod_bits = kProdBits;
   const std::string s = scope + ".";
 
   // Ports, under the RTL's port names, in the block and in the parts that

@@ -56,6 +56,16 @@ class BrdfBlock : public sc_core::sc_module {
 
   StageValues stages() const;
   int squarings() const { return squarings_; }
+
+  // One sample through the datapath without the kernel or the registers:
+  // the parts' eval()s that step() calls, chained in pipeline order. What
+  // the block puts out latency() edges after (n, cos) were on its inputs;
+  // const and thread-safe, for the exhaustive check (sc_exhaustive).
+  struct Result {
+    uint32_t spec;
+    bool range_err;
+  };
+  Result evaluate(uint32_t n_code, uint32_t cos_bits) const;
   int latency() const { return fmt::latency(squarings_); }
 
   // Adds the block to a waveform: its ports and stage values under `scope`,
@@ -97,15 +107,14 @@ class BrdfBlock : public sc_core::sc_module {
   Mul2 mul2_;
   Add2 add2_;
   Clamp clamp_;
-  uint32_t j_field(uint32_t word) const;
-  uint32_t output_spec() const;
+  Spec output_spec() const;
 
   int squarings_;
-  Delay<bool, fmt::kLatencyMax> valid_;        // the first latency() are the block's
-  Delay<bool, fmt::kLatencyMax - 1> range_;    // RG1's flag after stages 2 .. latency()
-  Delay<uint32_t, 2> rg2_copy_;                // RG2 after stages 2 and 3
-  Delay<uint32_t, fmt::kMaxSquarings + 1> j_;  // j after stages 3 .. 3 + squarings
-  std::vector<std::unique_ptr<Square>> sq_;    // sq1 .. sq<squarings>
+  Delay<bool, fmt::kLatencyMax> valid_;      // the first latency() are the block's
+  Delay<bool, fmt::kLatencyMax - 1> range_;  // RG1's flag after stages 2 .. latency()
+  Delay<C, 2> rg2_copy_;                     // RG2 after stages 2 and 3
+  Delay<JField, fmt::kMaxSquarings + 1> j_;  // j after stages 3 .. 3 + squarings
+  std::vector<std::unique_ptr<Squarer>> sq_;  // sq1 .. sq<squarings>
   std::unique_ptr<Traced> traced_;             // null: not traced
 };
 

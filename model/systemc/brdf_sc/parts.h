@@ -1,16 +1,26 @@
 // The parts of the paper's Fig. 1 as SystemC modules without ports: each holds
 // its registers and offers member functions that the top's one SC_METHOD calls
 // in pipeline order, so parts exchange values by plain calls and no delta
-// cycle or signal update lies between them (conventions.md: twice as fast as
-// parts joined by sc_signals).
+// cycle or signal update lies between them (about twice as fast as parts
+// joined by sc_signals).
 //
-// A register part has comb(inputs), which computes its next value from the
-// current register outputs of its sources, tick(), which loads it (every
-// cycle, valid or not, as the RTL), and reset(), which clears it to 0.
-// Combinational parts (Add1, Add2) have only eval(); the others' eval()
-// gives the combinational value their register would load (for waveforms). The arithmetic of each
-// part is the one function of brdf/fixed.h for that part; what this model adds
-// is the structure: which register holds what, at which width, when.
+// This is the project's second implementation of the datapath: every part
+// computes in SystemC's bit-accurate datatypes, and each value's type is its
+// register or wire in rtl/ (the widths below, written from format.h): a
+// value assigned to a narrower type keeps its low bits, as a part-select
+// does. Part-selects (range(), operator[]) are avoided on purpose: SystemC
+// takes their proxies from one global pool, which is slow and not
+// thread-safe, and the exhaustive check runs the parts on every core. It
+// shares with the golden model only the formats and the PROM image, never
+// its arithmetic: nothing here includes brdf/fixed.h or brdf/squarings.h, so
+// a fault in either shows as a mismatch against this model (ctest
+// sc_exhaustive.*, docs/mutation.md).
+//
+// A register part has eval(inputs), a pure function giving the value its
+// register loads; comb(inputs), which stores eval's result as the next value;
+// tick(), which loads it (every cycle, valid or not, as the RTL); and
+// reset(), which clears it to 0. Combinational parts (Add1, Add2) have only
+// eval(). The exhaustive check calls the same eval()s without the kernel.
 #pragma once
 
 #include <array>
@@ -19,32 +29,45 @@
 #include <systemc>
 #include <vector>
 
-#include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/prom_image.h"
-#include "brdf/squarings.h"
 
 namespace brdf::sc {
 
-// A register of `bits` bits keeps only those bits, as hardware does; the
-// golden model then catches any value that would not fit.
-constexpr uint64_t wrap_unsigned(uint64_t v, int bits) {
-  return bits >= 64 ? v : v & ((uint64_t{1} << bits) - 1);
-}
-constexpr int64_t wrap_signed(int64_t v, int bits) {
-  if (bits >= 64) return v;
-  const uint64_t sign = uint64_t{1} << (bits - 1);
-  const uint64_t field = static_cast<uint64_t>(v) & ((sign << 1) - 1);
-  return static_cast<int64_t>(field ^ sign) - static_cast<int64_t>(sign);
-}
+// The PROM's a field: UQ10.14. The model's widths are types, fixed when it
+// is compiled: it takes images of format.h's default a format (any k).
+inline constexpr int kAWordBits = fmt::kAWordDefault;
+inline constexpr int kAFracBits = fmt::kAFracDefault;
+// The j field above a, at its widest (k = kMaxSquarings).
+inline constexpr int kJBitsMax = fmt::squarings_j_bits(fmt::kMaxSquarings);
+inline constexpr int kPromWordBits = kAWordBits + kJBitsMax;
+// MUL2's product and ADD2's sum: SQ23.46 in 1 + 24 + 31 = 56 bits.
+inline constexpr int kProdBits = fmt::kProdBits(kAWordBits);
+// ADD2 aligns c to the product's binary point; CLAMP shifts back by as much.
+inline constexpr int kAlignShift = kAFracBits + fmt::kCosFrac;
+// The squarer's exact y^2: UQ2.32.
+inline constexpr int kSquareBits = 2 * fmt::kOutBits;
+
+using NCode = sc_dt::sc_uint<fmt::kNBits>;       // n_i, RG1
+using CosCode = sc_dt::sc_int<fmt::kCosBits>;    // cos_i: SQ1.16
+using C = sc_dt::sc_uint<fmt::kRg2Bits>;         // RG2: UQ1.16, 0 .. 1.0
+using PromWord = sc_dt::sc_uint<kPromWordBits>;  // j above a
+using AWord = sc_dt::sc_uint<kAWordBits>;        // a: UQ10.14
+using JField = sc_dt::sc_uint<kJBitsMax>;        // j: 0 .. k
+using Sq = sc_dt::sc_uint<fmt::kSqBits>;         // MUL1: c^2, UQ2.32
+using Diff = sc_dt::sc_int<fmt::kDiffBits>;      // ADD1: c^2 - c, SQ0.32 in 31 bits
+using Prod = sc_dt::sc_int<kProdBits>;           // MUL2, ADD2: SQ23.46
+using Spec = sc_dt::sc_uint<fmt::kOutBits>;      // CLAMP, squarers: UQ1.16
+using Square = sc_dt::sc_uint<kSquareBits>;      // a squarer's y^2, UQ2.32
 
 // RG1: the exponent n (addresses the PROM directly) and the range flag.
 class Rg1 : public sc_core::sc_module {
  public:
   explicit Rg1(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
-  void comb(uint32_t n_in) {
-    n_d_ = static_cast<uint32_t>(wrap_unsigned(n_in, fmt::kNBits));
-    range_d_ = fixed::range_error(n_d_);
+  static bool range_error(NCode n) { return n < fmt::kNMin || n > fmt::kNMax; }
+  void comb(NCode n_in) {
+    n_d_ = n_in;
+    range_d_ = range_error(n_in);
   }
   void tick() {
     n_q_ = n_d_;
@@ -54,140 +77,154 @@ class Rg1 : public sc_core::sc_module {
     n_d_ = n_q_ = 0;
     range_d_ = range_q_ = false;
   }
-  uint32_t n_q() const { return n_q_; }
+  NCode n_q() const { return n_q_; }
   bool range_q() const { return range_q_; }
 
  private:
-  uint32_t n_d_ = 0, n_q_ = 0;
+  NCode n_d_ = 0, n_q_ = 0;
   bool range_d_ = false, range_q_ = false;
 };
 
-// RG2: cos_i decoded (SQ1.16) and saturated to [0, 1.0], held as UQ1.16.
+// RG2: cos_i saturated to [0, 1.0]: negative gives 0, 1.0 and above give
+// 1.0, else the code fits UQ1.16 as it is.
 class Rg2 : public sc_core::sc_module {
  public:
   explicit Rg2(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
-  void comb(uint32_t cos_bits) {
-    c_d_ = static_cast<uint32_t>(
-        wrap_unsigned(fixed::rg2_saturate(fixed::decode_cos(cos_bits)), fmt::kRg2Bits));
+  static C eval(CosCode cos) {
+    if (cos < 0) return 0;
+    if (cos >= fmt::kCosOne) return C(fmt::kCosOne);
+    return C(cos);
   }
+  void comb(CosCode cos) { c_d_ = eval(cos); }
   void tick() { c_q_ = c_d_; }
   void reset() { c_d_ = c_q_ = 0; }
-  uint32_t q() const { return c_q_; }
+  C q() const { return c_q_; }
 
  private:
-  uint32_t c_d_ = 0, c_q_ = 0;
+  C c_d_ = 0, c_q_ = 0;
 };
 
-// The PROM with its synchronous read register: a <= PROM[RG1]. It takes an
-// image already read by load_checked_prom and refuses one that failed that
-// check or does not have exactly kPromDepth words of the declared width.
+// The PROM with its synchronous read register: word <= PROM[RG1]. It takes
+// an image already read by load_checked_prom and refuses one that failed
+// that check, is not of the model's a format, or does not have exactly
+// kPromDepth words of the declared width. Its fields: a in the low
+// kAWordBits bits, j (0 .. k) above it.
 class Prom : public sc_core::sc_module {
  public:
   Prom(const sc_core::sc_module_name& name, const LoadedProm& image);
-  uint32_t word(uint32_t address) const { return words_[address & (fmt::kPromDepth - 1)]; }
-  void comb(uint32_t address) { a_d_ = word(address); }
-  void tick() { a_q_ = a_d_; }
-  void reset() { a_d_ = a_q_ = 0; }
-  uint32_t q() const { return a_q_; }
-  const PromFormat& format() const { return format_; }
+  PromWord eval(NCode address) const { return words_[address]; }
+  static AWord a_field(PromWord word) { return AWord(word); }  // the low bits
+  static JField j_field(PromWord word) { return JField(word >> kAWordBits); }
+  void comb(NCode address) { word_d_ = eval(address); }
+  void tick() { word_q_ = word_d_; }
+  void reset() { word_d_ = word_q_ = 0; }
+  PromWord q() const { return word_q_; }
+  int squarings() const { return squarings_; }
 
  private:
-  std::array<uint32_t, fmt::kPromDepth> words_{};
-  PromFormat format_;
-  uint32_t a_d_ = 0, a_q_ = 0;
+  std::array<PromWord, fmt::kPromDepth> words_{};
+  int squarings_ = 0;
+  PromWord word_d_ = 0, word_q_ = 0;
 };
 
-// Multiplier 1 and its register: c^2, UQ2.32.
+// Multiplier 1 and its register: c^2, exact.
 class Mul1 : public sc_core::sc_module {
  public:
   explicit Mul1(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
-  static uint64_t eval(uint32_t c) { return wrap_unsigned(fixed::mul1(c), fmt::kSqBits); }
-  void comb(uint32_t c) { sq_d_ = eval(c); }
+  static Sq eval(C c) { return Sq(c * c); }
+  void comb(C c) { sq_d_ = eval(c); }
   void tick() { sq_q_ = sq_d_; }
   void reset() { sq_d_ = sq_q_ = 0; }
-  uint64_t q() const { return sq_q_; }
+  Sq q() const { return sq_q_; }
 
  private:
-  uint64_t sq_d_ = 0, sq_q_ = 0;
+  Sq sq_d_ = 0, sq_q_ = 0;
 };
 
-// Adder 1 (combinational): c^2 - c in kDiffBits signed bits.
+// Adder 1 (combinational): c^2 - c, c aligned to c^2's 32 fraction bits.
+// The difference lies in [-1/4, 0], so the 31 bits of Diff hold it exactly;
+// the full difference needs one bit more than c^2.
 class Add1 : public sc_core::sc_module {
  public:
   explicit Add1(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
-  static int64_t eval(uint64_t sq, uint32_t c) {
-    return wrap_signed(fixed::add1(sq, c), fmt::kDiffBits);
+  static Diff eval(Sq sq, C c) {
+    using Full = sc_dt::sc_int<fmt::kSqBits + 1>;
+    const Full full = Full(sq) - (Full(c) << fmt::kCosFrac);
+    return Diff(full);
   }
 };
 
 // Multiplier 2 and its register: a * (c^2 - c), a zero-extended to signed.
 class Mul2 : public sc_core::sc_module {
  public:
-  Mul2(const sc_core::sc_module_name& name, int a_word_bits)
-      : sc_core::sc_module(name), prod_bits_(fmt::kProdBits(a_word_bits)) {}
-  int64_t eval(uint32_t a, int64_t diff) const {
-    return wrap_signed(fixed::mul2(a, diff), prod_bits_);
+  explicit Mul2(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
+  static Prod eval(AWord a, Diff diff) {
+    using ASigned = sc_dt::sc_int<kAWordBits + 1>;  // a, zero-extended
+    return Prod(ASigned(a) * diff);
   }
-  void comb(uint32_t a, int64_t diff) { prod_d_ = eval(a, diff); }
+  void comb(AWord a, Diff diff) { prod_d_ = eval(a, diff); }
   void tick() { prod_q_ = prod_d_; }
   void reset() { prod_d_ = prod_q_ = 0; }
-  int64_t q() const { return prod_q_; }
+  Prod q() const { return prod_q_; }
 
  private:
-  int prod_bits_;
-  int64_t prod_d_ = 0, prod_q_ = 0;
+  Prod prod_d_ = 0, prod_q_ = 0;
 };
 
-// Adder 2 (combinational): prod + c aligned + the rounding half, same width.
+// Adder 2 (combinational): prod + c and the rounding half in one operand.
+// c aligned to the product's binary point has zeros below it, so the half
+// (the bit just below the output's LSB) is set by an OR, as the RTL's
+// concatenation {c, 1, 0...} does.
 class Add2 : public sc_core::sc_module {
  public:
-  Add2(const sc_core::sc_module_name& name, const PromFormat& f)
-      : sc_core::sc_module(name), a_frac_(f.frac_bits), sum_bits_(fmt::kProdBits(f.word_bits)) {}
-  int64_t eval(int64_t prod, uint32_t c) const {
-    return wrap_signed(fixed::add2(prod, c, a_frac_), sum_bits_);
+  explicit Add2(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
+  static Prod c_and_half(C c) {
+    return (Prod(c) << kAlignShift) | (Prod(1) << (kAlignShift - 1));
   }
-
- private:
-  int a_frac_, sum_bits_;
+  static Prod eval(Prod prod, C c) { return Prod(prod + c_and_half(c)); }
 };
 
-// Round (the shift) and clamp at 0 into the output register spec, UQ1.16.
+// The output register spec: the sum's 17 bits from the output's LSB up, or
+// 0 when the sum is negative (the clamp).
 class Clamp : public sc_core::sc_module {
  public:
-  Clamp(const sc_core::sc_module_name& name, int a_frac)
-      : sc_core::sc_module(name), a_frac_(a_frac) {}
-  uint32_t eval(int64_t sum) const {
-    return static_cast<uint32_t>(wrap_unsigned(fixed::clamp_out(sum, a_frac_), fmt::kOutBits));
+  explicit Clamp(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
+  static Spec eval(Prod sum) {
+    if (sum < 0) return 0;
+    return Spec(sum >> kAlignShift);
   }
-  void comb(int64_t sum) { spec_d_ = eval(sum); }
+  void comb(Prod sum) { spec_d_ = eval(sum); }
   void tick() { spec_q_ = spec_d_; }
   void reset() { spec_d_ = spec_q_ = 0; }
-  uint32_t q() const { return spec_q_; }
+  Spec q() const { return spec_q_; }
 
  private:
-  int a_frac_;
-  uint32_t spec_d_ = 0, spec_q_ = 0;
+  Spec spec_d_ = 0, spec_q_ = 0;
 };
 
 // One squaring stage (rtl/brdf_square.v in a block sq<stage> of
-// brdf_block.v) and its output register: y squared and rounded
-// (fixed::square_stage) when j >= stage, else y, UQ1.16.
-class Square : public sc_core::sc_module {
+// brdf_block.v) and its output register: y^2 + 1/2 LSB, its bits from the
+// LSB up, when j >= stage; else y. y <= 1.0 keeps y^2 + 1/2 below 2^33.
+class Squarer : public sc_core::sc_module {
  public:
-  Square(const sc_core::sc_module_name& name, int stage)
-      : sc_core::sc_module(name), stage_(static_cast<uint32_t>(stage)) {}
-  uint32_t eval(uint32_t y, uint32_t j) const {
-    return static_cast<uint32_t>(
-        wrap_unsigned(j >= stage_ ? fixed::square_stage(y) : y, fmt::kOutBits));
+  Squarer(const sc_core::sc_module_name& name, int stage)
+      : sc_core::sc_module(name), stage_(static_cast<unsigned>(stage)) {}
+  static Square squared(Spec y) { return Square(y * y); }
+  static Square plus_half(Square sq) {
+    return Square(sq + (Square(1) << (fmt::kOutFrac - 1)));
   }
-  void comb(uint32_t y, uint32_t j) { y_d_ = eval(y, j); }
+  static Spec rounded(Square sq_half) { return Spec(sq_half >> fmt::kOutFrac); }
+  Spec eval(Spec y, JField j) const {
+    return j >= stage_ ? rounded(plus_half(squared(y))) : y;
+  }
+  void comb(Spec y, JField j) { y_d_ = eval(y, j); }
   void tick() { y_q_ = y_d_; }
   void reset() { y_d_ = y_q_ = 0; }
-  uint32_t q() const { return y_q_; }
+  Spec q() const { return y_q_; }
 
  private:
-  uint32_t stage_;
-  uint32_t y_d_ = 0, y_q_ = 0;
+  unsigned stage_;
+  Spec y_d_ = 0, y_q_ = 0;
 };
 
 // The pipeline copies that travel beside the datapath (valid, range flag,

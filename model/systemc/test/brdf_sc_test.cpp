@@ -12,6 +12,7 @@
 #include "brdf/fixed.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
+#include "brdf/squarings.h"
 #include "brdf_sc/brdf_block.h"
 
 #ifndef BRDF_ROM_DIR

@@ -1,0 +1,165 @@
+// brdf-sc-exhaustive: the SystemC model's datapath against the golden one at
+// every (n, cos) input code, for every image given (default: the committed
+// images of k = 0 .. 3, 2^28 codes each).
+//
+// The SystemC side is BrdfBlock::evaluate: the parts' eval()s that the
+// model's SC_METHOD calls, chained without the kernel, so that 2^30 samples
+// take seconds; the lockstep checks the same parts under the kernel,
+// cycle by cycle. The golden side is fixed::spec_squarings on the image's
+// word for n. Both read one image; that the image is what the generator
+// gives is the PROM tests' job.
+//
+// Exit: 0 all equal, 1 a mismatch, 2 bad usage or an unreadable image.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "brdf/fixed.h"
+#include "brdf/format.h"
+#include "brdf/prom_image.h"
+#include "brdf/squarings.h"
+#include "brdf_sc/brdf_block.h"
+
+#ifndef BRDF_ROM_DIR
+#error "BRDF_ROM_DIR: the directory of the committed PROM images, set by CMake"
+#endif
+
+namespace {
+
+namespace fmt = brdf::fmt;
+namespace fixed = brdf::fixed;
+
+constexpr const char* kTool = "brdf-sc-exhaustive";
+constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
+
+struct Mismatch {
+  uint32_t n = 0, cos = 0;
+  brdf::sc::BrdfBlock::Result sc{}, golden{};
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Runs body(n) for n in [lo, hi] on `threads` threads, each taking the next
+// n; stops early when body returns false.
+template <typename Body>
+void for_each_n(uint32_t lo, uint32_t hi, unsigned threads, Body body) {
+  std::atomic<uint32_t> next{lo};
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> pool;
+  for (unsigned i = 0; i < threads; ++i)
+    pool.emplace_back([&] {
+      for (uint32_t n; !stop && (n = next.fetch_add(1)) <= hi;)
+        if (!body(n)) stop = true;
+    });
+  for (std::thread& t : pool) t.join();
+}
+
+brdf::sc::BrdfBlock::Result golden(const brdf::LoadedProm& img, uint32_t n, uint32_t cos) {
+  return {fixed::spec_squarings(img.squarings, img.words[n], cos), fixed::range_error(n)};
+}
+
+// One image: the model against the golden datapath over n in [lo, hi] and
+// every cos code. Returns the exit status.
+int check_image(const std::string& path, uint32_t lo, uint32_t hi, unsigned threads) {
+  const brdf::LoadedProm img = brdf::load_checked_prom(path);
+  if (!img.error.empty()) {
+    std::fprintf(stderr, "%s: %s\n", kTool, img.error.c_str());
+    return 2;
+  }
+  std::optional<brdf::sc::BrdfBlock> model;
+  try {
+    model.emplace(("sc_k" + std::to_string(img.squarings)).c_str(), img);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "%s: %s: %s\n", kTool, path.c_str(), e.what());
+    return 2;
+  }
+
+  std::vector<std::optional<Mismatch>> found(hi - lo + 1);
+  const auto t0 = std::chrono::steady_clock::now();
+  for_each_n(lo, hi, threads, [&](uint32_t n) {
+    for (uint32_t cos = 0; cos < kCosCodes; ++cos) {
+      const auto sc = model->evaluate(n, cos);
+      const auto want = golden(img, n, cos);
+      if (sc.spec != want.spec || sc.range_err != want.range_err) {
+        found[n - lo] = Mismatch{n, cos, sc, want};
+        return false;
+      }
+    }
+    return true;
+  });
+  const double sc_s = seconds_since(t0);
+  for (const auto& m : found) {
+    if (!m) continue;
+    std::fprintf(stderr,
+                 "%s: %s: mismatch at k=%d n=%u cos=0x%05x: systemc spec=0x%05x range_err=%d, "
+                 "golden spec=0x%05x range_err=%d\n",
+                 kTool, path.c_str(), img.squarings, m->n, m->cos, m->sc.spec, m->sc.range_err,
+                 m->golden.spec, m->golden.range_err);
+    return 1;
+  }
+
+  // The reference: the golden datapath alone over the same codes.
+  std::atomic<uint32_t> checksum{0};
+  const auto t1 = std::chrono::steady_clock::now();
+  for_each_n(lo, hi, threads, [&](uint32_t n) {
+    uint32_t sum = 0;
+    for (uint32_t cos = 0; cos < kCosCodes; ++cos) sum += golden(img, n, cos).spec;
+    checksum += sum;
+    return true;
+  });
+  const double golden_s = seconds_since(t1);
+  const uint64_t vectors = uint64_t{hi - lo + 1} * kCosCodes;
+  std::printf(
+      "%s: k=%d %s: %llu vectors (n %u..%u x %u cos codes), all equal; systemc + golden %.2f s, "
+      "golden alone %.2f s (checksum %08x), ratio %.1f\n",
+      kTool, img.squarings, path.c_str(), static_cast<unsigned long long>(vectors), lo, hi,
+      kCosCodes, sc_s, golden_s, checksum.load(), sc_s / golden_s);
+  return 0;
+}
+
+}  // namespace
+
+int sc_main(int argc, char** argv) {
+  CLI::App app{"Compares the SystemC model's datapath with the golden one at every (n, cos) code."};
+  std::vector<std::string> images;
+  for (int k = 0; k <= fmt::kMaxSquarings; ++k)
+    images.push_back(std::string(BRDF_ROM_DIR) + "/" + brdf::prom_basename(k) + ".hex");
+  unsigned threads = 2;
+  uint32_t n_lo = 0, n_hi = fmt::kPromDepth - 1;
+  app.add_option("images", images, "PROM images (default: the committed ones, k = 0..3)");
+  app.add_option("--threads", threads, "worker threads")->capture_default_str()->check(
+      CLI::Range(1, 64));
+  app.add_option("--n-lo", n_lo, "first n code")->check(CLI::Range(0, fmt::kPromDepth - 1));
+  app.add_option("--n-hi", n_hi, "last n code")->check(CLI::Range(0, fmt::kPromDepth - 1));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::printf("%s", app.help().c_str());
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s\n", kTool, e.what());
+    return 2;
+  }
+  if (n_lo > n_hi) {
+    std::fprintf(stderr, "%s: --n-lo %u above --n-hi %u\n", kTool, n_lo, n_hi);
+    return 2;
+  }
+  for (const std::string& path : images)
+    if (const int rc = check_image(path, n_lo, n_hi, threads); rc != 0) return rc;
+  return 0;
+}
+
+// No SystemC banner in the output.
+int main(int argc, char** argv) {
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+  return sc_core::sc_elab_and_sim(argc, argv);
+}
