@@ -20,6 +20,10 @@ set_property(GLOBAL PROPERTY BRDF_RTL_SOURCES ${BRDF_RTL_SOURCES})
 
 set(BRDF_PROM_HEX ${BRDF_ROM_DIR}/a_coeffs.hex)
 
+set(BRDF_RTL_MUTANTS "" CACHE PATH
+    "Directory of Yosys mutant netlists (scripts/mutate); empty: the RTL as it is")
+set(BRDF_MUTANT_SELECT ${CMAKE_SOURCE_DIR}/tb/mutation/mutant_select.cpp)
+
 # brdf_verilate_block(<target>
 #                     [PREFIX <class>]            default Vbrdf_block
 #                     [SQUARINGS <k>]             the Squarings parameter, default 0
@@ -74,6 +78,20 @@ function(brdf_verilate_block target)
     set(trace TRACE_FST)
   endif()
   get_property(sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
+  # The mutation run (scripts/mutate, docs/mutation.md) builds the benches
+  # with Yosys netlists of mutants in place of the RTL, for the k it has
+  # netlists of; BRDF_MUTANT selects a mutant at run time (0: none).
+  set(mutant_netlist ${BRDF_RTL_MUTANTS}/brdf_block_k${ARG_SQUARINGS}.v)
+  if(BRDF_RTL_MUTANTS AND EXISTS ${mutant_netlist})
+    set(sources ${mutant_netlist} ${BRDF_RTL_MUTANTS}/brdf_block_mutants_k${ARG_SQUARINGS}.v)
+    set(ARG_SOURCES)  # the PROM backdoor's module is flattened away
+    list(APPEND ARG_VERILATOR_ARGS -Wno-fatal -Wno-lint -Wno-style)
+    target_compile_definitions(${target} PRIVATE BRDF_RTL_MUTANTS)
+    get_target_property(target_sources ${target} SOURCES)
+    if(NOT "${BRDF_MUTANT_SELECT}" IN_LIST target_sources)
+      target_sources(${target} PRIVATE ${BRDF_MUTANT_SELECT})
+    endif()
+  endif()
   # Verilator's own -Os would override -O3 given any other way. The
   # sanitized build takes -O1, as for the rest of its code: the generated
   # code is large, and its compile time counts twice in CI.
@@ -95,6 +113,7 @@ function(brdf_verilate_block target)
   # -Wall -Wextra are not ours to fix.
   target_include_directories(${target} SYSTEM PRIVATE ${VERILATOR_ROOT}/include
                              ${VERILATOR_ROOT}/include/vltstd)
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tb/common)
   file(GLOB runtime ${VERILATOR_ROOT}/include/*.cpp)
   set_source_files_properties(${runtime} PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -43,6 +43,7 @@
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
+#include "prom_backdoor.h"
 #include "verilated.h"
 #include "verilated_fst_c.h"
 #include "wave_io.h"
@@ -89,6 +90,7 @@ struct Job {
   uint32_t n_hi = 0;
   uint64_t vectors = 0;
   std::optional<Mismatch> mismatch;
+  std::string refused;  // why the job could not run
 };
 
 struct Shared {
@@ -115,9 +117,12 @@ void run_rtl(Shared& sh, Job& job) {
   VerilatedContext ctx;
   ctx.traceEverOn(!sh.fst_path.empty());
   Model m{&ctx, "TOP"};
-  auto& mem = m.rootp->brdf_block__DOT__prom_a__DOT__mem;
-  for (int a = 0; a < fmt::kPromDepth; ++a) mem[a] = (*sh.image)[a];
-  if (sh.fault) mem[sh.fault->address] ^= 1u << sh.fault->bit;
+  std::vector<uint32_t> words = *sh.image;
+  if (sh.fault) words[sh.fault->address] ^= 1u << sh.fault->bit;
+  if (!brdf::harness::write_prom(m, words, fmt::kPromDepth) && sh.fault) {
+    job.refused = "--fault-prom: this netlist has no PROM backdoor";
+    return;
+  }
   // Closed on every way out, a mismatch's included.
   std::unique_ptr<VerilatedFstC> fst;
   if (!sh.fst_path.empty()) {
@@ -392,7 +397,7 @@ int main(int argc, char** argv) {
             {}};
   const auto parts = split(n_lo, n_hi, threads);
   std::vector<Job> jobs(parts.size());
-  for (size_t i = 0; i < parts.size(); ++i) jobs[i] = Job{parts[i].first, parts[i].second, 0, {}};
+  for (size_t i = 0; i < parts.size(); ++i) jobs[i] = Job{parts[i].first, parts[i].second, 0, {}, {}};
 
   std::printf("%s: image %s: %d words, UQ%d.%d, %d squarings, equal to %s%s\n", kTool, prom.c_str(),
               fmt::kPromDepth, img.format.word_bits - img.format.frac_bits, img.format.frac_bits, k,
@@ -411,6 +416,8 @@ int main(int argc, char** argv) {
     std::printf("%s: waveform %s\n", kTool, trace.c_str());
   }
 
+  for (const Job& j : jobs)
+    if (!j.refused.empty()) return usage_error(j.refused);
   // The first mismatch in n order, if any thread found one.
   for (const Job& j : jobs) {
     if (!j.mismatch) continue;

@@ -4,7 +4,8 @@
 #         (-DROM_DIR=<rom/> | -DPROM=<abs .hex>) [-DSQUARINGS=<K>]
 #         [-DPROM_FAULT=<address>:<bit>]
 #         -DWORK_DIR=<dir> [-DSEED=<n>] [-DRANDOM=<n>]
-#         [-DTRACE=<prefix>] -P run_icarus.cmake
+#         [-DTRACE=<prefix>] [-DRTL_SOURCES=<a.v|b.v>] [-DPLUSARGS=<+x=1>]
+#         -P run_icarus.cmake
 # SQUARINGS K (0..3, default 0) is Icarus' Squarings and, without PROM, picks
 # Icarus' image: ROM_DIR/a_coeffs.hex for 0, ROM_DIR/a_coeffs_k<K>.hex else;
 # VECTORS must be the tool built with the same K (brdf-vectors-k<K>).
@@ -15,6 +16,8 @@
 # x/z in Icarus' outputs from the first reset on, the two output files
 # identical, and no warning from Icarus. TRACE=<dir>/w writes the two
 # waveforms, <dir>/w.verilator.fst and <dir>/w.icarus.vcd (off by default).
+# RTL_SOURCES puts other sources in place of rtl/*.v under Icarus (the
+# mutation tests' netlists), PLUSARGS goes to vvp.
 foreach(v VECTORS IVERILOG VVP RTL_DIR TB WORK_DIR)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "run_icarus.cmake: -D${v}=... expected")
@@ -106,12 +109,16 @@ endif()
 run("brdf-vectors run" "${VECTORS}" run --stim "${stim}" --out "${out_v}" ${trace_v})
 
 # One module per file: every .v of rtl/ is part of the design.
-file(GLOB rtl_sources "${RTL_DIR}/*.v")
+if(DEFINED RTL_SOURCES)
+  string(REPLACE "|" ";" rtl_sources "${RTL_SOURCES}")
+else()
+  file(GLOB rtl_sources "${RTL_DIR}/*.v")
+endif()
 run("iverilog" "${IVERILOG}" -g2012 -Wall -I "${RTL_DIR}" "-Pbrdf_block_tb.PromFile=\"${PROM}\""
     "-Pbrdf_block_tb.Squarings=${SQUARINGS}"
     -o "${vvp_file}" "${TB}" ${rtl_sources})
 set(iverilog_output "${run_output}")
-run("vvp" "${VVP}" -n "${vvp_file}" "+stim=${stim}" "+out=${out_i}" ${trace_i})
+run("vvp" "${VVP}" -n "${vvp_file}" "+stim=${stim}" "+out=${out_i}" ${trace_i} ${PLUSARGS})
 set(vvp_output "${run_output}")
 
 file(STRINGS "${stim}" stim_lines REGEX "^[^#]")

@@ -12,6 +12,7 @@
 #include "verilated.h"
 #include "verilated_fst_c.h"
 
+#include "prom_backdoor.h"
 #include "rtl_block.h"
 // clang-format on
 
@@ -37,9 +38,8 @@ class Verilated final : public VerilatedBlock {
   bool out_valid() const override { return top_.out_valid_o; }
   uint32_t spec() const override { return top_.spec_o; }
   bool range_err() const override { return top_.range_err_o; }
-  void write_prom(const std::vector<uint32_t>& words) override {
-    auto& mem = top_.rootp->brdf_block__DOT__prom_a__DOT__mem;
-    for (int a = 0; a < fmt::kPromDepth; ++a) mem[a] = words[a];
+  bool write_prom(const std::vector<uint32_t>& words) override {
+    return harness::write_prom(top_, words, fmt::kPromDepth);
   }
   void trace(VerilatedFstC* fst) override { top_.trace(fst, 99); }
   void final() override { top_.final(); }

@@ -36,7 +36,8 @@ class VerilatedBlock {
   virtual bool out_valid() const = 0;
   virtual uint32_t spec() const = 0;
   virtual bool range_err() const = 0;
-  virtual void write_prom(const std::vector<uint32_t>& words) = 0;
+  // false: a mutation netlist, whose PROM holds the committed image.
+  virtual bool write_prom(const std::vector<uint32_t>& words) = 0;
   virtual void trace(VerilatedFstC* fst) = 0;
   virtual void final() = 0;
 };

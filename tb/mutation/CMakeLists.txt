@@ -1,0 +1,126 @@
+# Mutation testing (docs/mutation.md). scripts/mutate runs every mutant of
+# cpp_mutants.tsv and of Yosys's mutate pass against the whole suite; here
+# ctest keeps a fixed handful, each of which must be killed, so that the
+# machinery cannot rot: a mutant whose text no longer occurs in its file
+# stops the configure.
+
+set(mutants_tsv ${CMAKE_CURRENT_SOURCE_DIR}/cpp_mutants.tsv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${mutants_tsv})
+file(STRINGS ${mutants_tsv} mutant_lines REGEX "^[^#]")
+
+# Writes the mutated copy of mutant <id>'s file under mutants/<id>/, at the
+# same path as in the source tree, and sets <out_root> to mutants/<id>.
+function(brdf_cpp_mutant id out_root)
+  set(found OFF)
+  foreach(line IN LISTS mutant_lines)
+    if(line MATCHES "^([^\t]+)\t([^\t]+)\t([^\t]+)\t([^\t]+)\t([^\t]+)\t([^\t]+)\t([^\t]+)$"
+       AND CMAKE_MATCH_1 STREQUAL id)
+      set(found ON)
+      set(file ${CMAKE_MATCH_4})
+      set(text "${CMAKE_MATCH_5}")
+      set(mutated "${CMAKE_MATCH_6}")
+    endif()
+  endforeach()
+  if(NOT found)
+    message(FATAL_ERROR "${mutants_tsv}: no mutant '${id}'")
+  endif()
+  set(source ${CMAKE_SOURCE_DIR}/${file})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+  file(READ ${source} code)
+  string(FIND "${code}" "${text}" at)
+  string(FIND "${code}" "${text}" last REVERSE)
+  if(at EQUAL -1 OR NOT at EQUAL last)
+    message(FATAL_ERROR "${mutants_tsv}: mutant ${id}: '${text}' must occur exactly once in ${file}")
+  endif()
+  string(REPLACE "${text}" "${mutated}" code "${code}")
+  set(root ${CMAKE_BINARY_DIR}/mutants/${id})
+  file(WRITE ${root}/${file} "${code}")
+  set(${out_root} ${root} PARENT_SCOPE)
+endfunction()
+
+set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
+
+# A golden mutant: ADD2 without its rounding half, in the golden header
+# alone. The SystemC model, which shares none of that arithmetic, catches it.
+brdf_cpp_mutant(golden_add2_half root)
+add_executable(mutant-golden_add2_half ${CMAKE_SOURCE_DIR}/tb/exhaustive/sc_exhaustive.cpp)
+target_include_directories(mutant-golden_add2_half BEFORE PRIVATE ${root}/model/golden)
+target_compile_definitions(mutant-golden_add2_half PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
+target_link_libraries(mutant-golden_add2_half PRIVATE brdf_sc brdf_golden CLI11::CLI11
+                      Threads::Threads)
+add_test(NAME mutation.golden_add2_half
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at k=0 n=[0-9]+ cos=0x"
+          -P ${expect} -- $<TARGET_FILE:mutant-golden_add2_half> --n-lo 1 --n-hi 64
+          ${BRDF_ROM_DIR}/a_coeffs.hex)
+
+# A SystemC model built from mutated sources: its library, then the check
+# that must kill it.
+function(brdf_sc_mutant_library id)
+  brdf_cpp_mutant(${id} root)
+  set(block ${CMAKE_SOURCE_DIR}/model/systemc/brdf_sc/brdf_block.cpp)
+  if(EXISTS ${root}/model/systemc/brdf_sc/brdf_block.cpp)
+    set(block ${root}/model/systemc/brdf_sc/brdf_block.cpp)
+  endif()
+  add_library(brdf_sc_${id} ${block})
+  # A mutated header comes first; brdf_block.cpp's own headers after it.
+  target_include_directories(brdf_sc_${id} BEFORE PUBLIC ${root}/model/systemc)
+  target_include_directories(brdf_sc_${id} PUBLIC ${CMAKE_SOURCE_DIR}/model/systemc)
+  target_link_libraries(brdf_sc_${id} PUBLIC PkgConfig::SYSTEMC brdf_golden)
+endfunction()
+
+# CLAMP without its clamp: the exhaustive SystemC check.
+brdf_sc_mutant_library(sc_clamp_removed)
+add_executable(mutant-sc_clamp_removed ${CMAKE_SOURCE_DIR}/tb/exhaustive/sc_exhaustive.cpp)
+target_compile_definitions(mutant-sc_clamp_removed PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
+target_link_libraries(mutant-sc_clamp_removed PRIVATE brdf_sc_sc_clamp_removed CLI11::CLI11
+                      Threads::Threads)
+add_test(NAME mutation.sc_clamp_removed
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at k=0 n=[0-9]+ cos=0x"
+          -P ${expect} -- $<TARGET_FILE:mutant-sc_clamp_removed> --n-lo 1000 --n-hi 1000
+          ${BRDF_ROM_DIR}/a_coeffs.hex)
+
+# out_valid one cycle early: the model's unit test of the pipeline stages
+# fails both checks of out_valid (Catch2 exits with the failed assertions).
+brdf_sc_mutant_library(sc_valid_delay)
+add_executable(mutant-sc_valid_delay ${CMAKE_SOURCE_DIR}/model/systemc/test/brdf_sc_test.cpp)
+target_compile_definitions(mutant-sc_valid_delay PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
+target_link_libraries(mutant-sc_valid_delay PRIVATE brdf_sc_sc_valid_delay Catch2::Catch2)
+add_test(NAME mutation.sc_valid_delay
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+          "-DEXPECT_REGEX=CHECK_FALSE\\( h.out_valid.read\\(\\) \\);test cases: +1 \\| +0 passed \\| +1 failed"
+          -P ${expect} -- $<TARGET_FILE:mutant-sc_valid_delay> "one sample moves one stage per rising edge")
+
+# Three RTL mutants of Yosys's mutate pass (the paper's block, seed 1), in
+# three parts, run under Icarus against the Verilated RTL on the stimulus of
+# icarus_matches_verilator: each must differ. Mutant 0, the netlist without
+# a mutation, must match it.
+set(rtl_mutants_dir ${CMAKE_CURRENT_BINARY_DIR}/rtl_k0)
+set(rtl_mutants_netlist ${rtl_mutants_dir}/brdf_block_k0.v ${rtl_mutants_dir}/brdf_block_mutants_k0.v)
+get_property(rtl_sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
+add_custom_command(OUTPUT ${rtl_mutants_netlist}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rtl_mutants.sh --squarings 0 --count 20 --seed 1
+          --out ${rtl_mutants_dir}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rtl_mutants.sh ${rtl_sources} ${BRDF_ROM_DIR}/a_coeffs.hex
+  COMMENT "Yosys mutate: 20 mutants of brdf_block, Squarings = 0"
+  VERBATIM)
+add_custom_target(rtl_mutants_k0 ALL DEPENDS ${rtl_mutants_netlist})
+string(REPLACE ";" "|" netlist_arg "${rtl_mutants_netlist}")
+function(rtl_mutant_test name mutant)
+  set(run -DVECTORS=$<TARGET_FILE:brdf-vectors> -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP}
+      -DROM_DIR=${BRDF_ROM_DIR} -DRTL_DIR=${BRDF_RTL_DIR}
+      -DTB=${CMAKE_SOURCE_DIR}/tb/icarus/brdf_block_tb.v -DRTL_SOURCES=${netlist_arg}
+      -DPLUSARGS=+brdf_mutant=${mutant} -DRANDOM=2000
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${name}
+      -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
+  if(mutant EQUAL 0)
+    add_test(NAME mutation.${name} COMMAND ${CMAKE_COMMAND} ${run})
+  else()
+    add_test(NAME mutation.${name}
+      COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=Icarus '[^']+', Verilator '[^']+'"
+              -P ${expect} -- ${CMAKE_COMMAND} ${run})
+  endif()
+endfunction()
+rtl_mutant_test(rtl_k0_none 0)
+rtl_mutant_test(rtl_k0_01_rg2_inverted_bit 1)
+rtl_mutant_test(rtl_k0_11_rg1_range_flag_inverted 11)
+rtl_mutant_test(rtl_k0_20_clamp_bit_stuck_at_0 20)
