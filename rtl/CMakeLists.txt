@@ -20,9 +20,39 @@ set_property(GLOBAL PROPERTY BRDF_RTL_SOURCES ${BRDF_RTL_SOURCES})
 
 set(BRDF_PROM_HEX ${BRDF_ROM_DIR}/a_coeffs.hex)
 
+# One Verilator runtime for the whole build (verilated.cpp and the rest,
+# compiled once, not once per Verilated executable): every brdf_verilate_block
+# target links it instead of compiling its own copy. Its switches are the
+# union of what the benches use: FST tracing and DPI, no SystemC, no
+# coverage; none of the runtime's headers depends on them.
+set(runtime_dir ${VERILATOR_ROOT}/include)
+add_library(brdf_verilator_runtime STATIC
+  ${runtime_dir}/verilated.cpp
+  ${runtime_dir}/verilated_dpi.cpp
+  ${runtime_dir}/verilated_fst_c.cpp
+  ${runtime_dir}/verilated_threads.cpp
+)
+# System headers: their warnings under -Wall -Wextra are not ours to fix.
+target_include_directories(brdf_verilator_runtime SYSTEM PUBLIC ${runtime_dir} ${runtime_dir}/vltstd)
+target_compile_definitions(brdf_verilator_runtime PRIVATE
+  VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0 VM_TRACE_FST=1)
+target_compile_options(brdf_verilator_runtime PRIVATE -Wno-unused-parameter)
+target_link_libraries(brdf_verilator_runtime PUBLIC Threads::Threads z)
+if(BRDF_SANITIZE)
+  # Verilator's FST tracing breaks UBSan's rules, and it is not ours to fix:
+  # verilated_fst_c.cpp includes gtkwave's fstapi.c (unaligned stores,
+  # shifts of negative values), and GCC 12's null check misfires there on
+  # the runtime's thread_local context. ASan still covers it.
+  set_source_files_properties(${runtime_dir}/verilated_fst_c.cpp PROPERTIES
+                              COMPILE_OPTIONS -fno-sanitize=undefined)
+endif()
+
 set(BRDF_RTL_MUTANTS "" CACHE PATH
     "Directory of Yosys mutant netlists (scripts/mutate); empty: the RTL as it is")
-set(BRDF_MUTANT_SELECT ${CMAKE_SOURCE_DIR}/tb/mutation/mutant_select.cpp)
+if(BRDF_RTL_MUTANTS)
+  add_library(brdf_mutant_select STATIC ${CMAKE_SOURCE_DIR}/tb/mutation/mutant_select.cpp)
+  target_link_libraries(brdf_mutant_select PRIVATE brdf_verilator_runtime)
+endif()
 
 # brdf_verilate_block(<target>
 #                     [PREFIX <class>]            default Vbrdf_block
@@ -78,19 +108,17 @@ function(brdf_verilate_block target)
     set(trace TRACE_FST)
   endif()
   get_property(sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
-  # The mutation run (scripts/mutate, docs/mutation.md) builds the benches
-  # with Yosys netlists of mutants in place of the RTL, for the k it has
-  # netlists of; BRDF_MUTANT selects a mutant at run time (0: none).
+  # The mutation run (scripts/mutate, docs/mutation.md) builds the shared
+  # blocks (brdf_rtl_k<K>) with Yosys netlists of mutants in place of the
+  # RTL, for the k it has netlists of; BRDF_MUTANT selects a mutant at run
+  # time (0: none).
   set(mutant_netlist ${BRDF_RTL_MUTANTS}/brdf_block_k${ARG_SQUARINGS}.v)
-  if(BRDF_RTL_MUTANTS AND EXISTS ${mutant_netlist})
+  if(BRDF_RTL_MUTANTS AND EXISTS ${mutant_netlist} AND target MATCHES "^brdf_rtl_k[0-3]$")
     set(sources ${mutant_netlist} ${BRDF_RTL_MUTANTS}/brdf_block_mutants_k${ARG_SQUARINGS}.v)
     set(ARG_SOURCES)  # the PROM backdoor's module is flattened away
     list(APPEND ARG_VERILATOR_ARGS -Wno-fatal -Wno-lint -Wno-style)
-    target_compile_definitions(${target} PRIVATE BRDF_RTL_MUTANTS)
-    get_target_property(target_sources ${target} SOURCES)
-    if(NOT "${BRDF_MUTANT_SELECT}" IN_LIST target_sources)
-      target_sources(${target} PRIVATE ${BRDF_MUTANT_SELECT})
-    endif()
+    target_compile_definitions(${target} PUBLIC BRDF_RTL_MUTANTS)
+    target_link_libraries(${target} PUBLIC brdf_mutant_select)
   endif()
   # Verilator's own -Os would override -O3 given any other way. The
   # sanitized build takes -O1, as for the rest of its code: the generated
@@ -108,14 +136,13 @@ function(brdf_verilate_block target)
     OPT_GLOBAL ${opt}
     VERILATOR_ARGS -I${BRDF_RTL_DIR} "-GPromFile=\"${prom}\"" ${squarings_arg} ${ARG_VERILATOR_ARGS}
   )
-  target_compile_definitions(${target} PRIVATE BRDF_VERILATED_PROM_FILE="${prom}")
-  # Verilator's runtime as system code: its warnings under the project's
-  # -Wall -Wextra are not ours to fix.
-  target_include_directories(${target} SYSTEM PRIVATE ${VERILATOR_ROOT}/include
-                             ${VERILATOR_ROOT}/include/vltstd)
-  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tb/common)
-  file(GLOB runtime ${VERILATOR_ROOT}/include/*.cpp)
-  set_source_files_properties(${runtime} PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
+  target_compile_definitions(${target} PUBLIC BRDF_VERILATED_PROM_FILE="${prom}")
+  # The one runtime of the build in place of the copy verilate() adds.
+  get_target_property(target_sources ${target} SOURCES)
+  list(FILTER target_sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/verilated[a-z_]*\\.cpp$")
+  set_property(TARGET ${target} PROPERTY SOURCES ${target_sources})
+  target_link_libraries(${target} PUBLIC brdf_verilator_runtime)
+  target_include_directories(${target} PUBLIC ${CMAKE_SOURCE_DIR}/tb/common)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     # Verilator 5.006 writes ~ on 1-bit values held in bools; clang warns.
     get_target_property(generated ${target} SOURCES)
@@ -126,13 +153,8 @@ function(brdf_verilate_block target)
     endforeach()
   endif()
   if(BRDF_SANITIZE)
-    # Verilator's FST tracing breaks UBSan's rules, and it is not ours to fix:
-    # verilated_fst_c.cpp includes gtkwave's fstapi.c (unaligned stores,
-    # shifts of negative values), and GCC 12's null check misfires there on
-    # the runtime's thread_local context; the generated trace code reads
-    # 64-bit values from 32-bit slots. ASan still covers them.
-    set_source_files_properties(${VERILATOR_ROOT}/include/verilated_fst_c.cpp PROPERTIES
-                                COMPILE_OPTIONS "-Wno-unused-parameter;-fno-sanitize=undefined")
+    # The generated trace code reads 64-bit values from 32-bit slots, which
+    # UBSan's alignment check rejects; ASan still covers it.
     get_target_property(generated ${target} SOURCES)
     foreach(src IN LISTS generated)
       if(src MATCHES "__Trace")
@@ -141,6 +163,22 @@ function(brdf_verilate_block target)
     endforeach()
   endif()
 endfunction()
+
+# The block of each Squarings k Verilated once, as a library, for every bench
+# that drives it with an image chosen at run time (lockstep, exhaustive,
+# stability, figures): class Vbrdf_block for k = 0, Vbrdf_block_k<K> else.
+# No PromFile (the benches write the image through the backdoor), FST
+# tracing, and public the registers brdf-stability plants values into.
+foreach(k 0 1 2 3)
+  set(prefix Vbrdf_block)
+  if(k GREATER 0)
+    set(prefix Vbrdf_block_k${k})
+  endif()
+  add_library(brdf_rtl_k${k} STATIC)
+  brdf_verilate_block(brdf_rtl_k${k} NO_PROM_FILE TRACE_FST PREFIX ${prefix} SQUARINGS ${k}
+    SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt
+            ${CMAKE_SOURCE_DIR}/tb/stability/range_plant.vlt)
+endforeach()
 
 # Lint: every Verilator -Wall warning is an error; no waivers. rtl_lint is
 # the paper's block, rtl_lint_k<K> the block with K squaring stages.

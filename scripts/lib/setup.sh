@@ -1,5 +1,6 @@
 # Sourced by scripts/run and scripts/test: installs the Debian packages the
-# project needs when any is missing, then configures and builds into build/.
+# project needs when any is missing, then configures and builds into build/
+# (not with BRDF_SETUP_INSTALL_ONLY=1: a script with a build tree of its own).
 set -euo pipefail
 
 BRDF_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -33,4 +34,4 @@ brdf_build() {
 }
 
 brdf_install_missing
-brdf_build
+[ "${BRDF_SETUP_INSTALL_ONLY:-0}" = 1 ] || brdf_build

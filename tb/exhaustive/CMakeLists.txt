@@ -3,17 +3,11 @@
 add_executable(brdf-exhaustive exhaustive.cpp)
 target_link_libraries(brdf-exhaustive PRIVATE brdf_golden brdf_wave CLI11::CLI11 Threads::Threads)
 target_compile_definitions(brdf-exhaustive PRIVATE BRDF_DEFAULT_PROM="${BRDF_ROM_DIR}/a_coeffs.hex")
-# The image is loaded through prom_backdoor.vlt at run time, not $readmemh.
-# TRACE_FST for --trace; untraced it costs nothing measurable (docs/waveforms.md).
-brdf_verilate_block(brdf-exhaustive NO_PROM_FILE TRACE_FST
-  SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt
-)
-# One Verilated class per Squarings: the image's manifest picks one.
-foreach(k 1 2 3)
-  brdf_verilate_block(brdf-exhaustive NO_PROM_FILE TRACE_FST PREFIX Vbrdf_block_k${k} SQUARINGS ${k}
-    SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt
-  )
-endforeach()
+# One Verilated class per Squarings (rtl/CMakeLists.txt: the image is
+# loaded through prom_backdoor.vlt at run time, not $readmemh; TRACE_FST for
+# --trace, which untraced costs nothing measurable): the image's manifest
+# picks one.
+target_link_libraries(brdf-exhaustive PRIVATE brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
 
 set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
 set(bad_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_images)

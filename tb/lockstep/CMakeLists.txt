@@ -4,13 +4,8 @@ add_executable(brdf-lockstep lockstep.cpp stimulus.cpp rtl_block.cpp)
 target_compile_definitions(brdf-lockstep PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
 target_link_libraries(brdf-lockstep PRIVATE brdf_sc brdf_golden brdf_wave CLI11::CLI11
                       PkgConfig::SYSTEMC)
-brdf_verilate_block(brdf-lockstep NO_PROM_FILE TRACE_FST
-  SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt)
 # One Verilated class per Squarings (--squarings K picks one).
-foreach(k 1 2 3)
-  brdf_verilate_block(brdf-lockstep NO_PROM_FILE TRACE_FST PREFIX Vbrdf_block_k${k} SQUARINGS ${k}
-    SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt)
-endforeach()
+target_link_libraries(brdf-lockstep PRIVATE brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
 
 # Each run elaborates SystemC once: one process per test.
 set(lockstep $<TARGET_FILE:brdf-lockstep>)

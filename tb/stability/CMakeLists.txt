@@ -16,12 +16,8 @@ catch_discover_tests(stability_tests TEST_PREFIX "stability.")
 add_executable(brdf-stability harness.cpp)
 target_compile_definitions(brdf-stability PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
 target_link_libraries(brdf-stability PRIVATE brdf_sc brdf_golden CLI11::CLI11 PkgConfig::SYSTEMC)
-brdf_verilate_block(brdf-stability NO_PROM_FILE
-  SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt ${CMAKE_CURRENT_SOURCE_DIR}/range_plant.vlt)
-foreach(k 1 2 3)
-  brdf_verilate_block(brdf-stability NO_PROM_FILE PREFIX Vbrdf_block_k${k} SQUARINGS ${k}
-    SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt ${CMAKE_CURRENT_SOURCE_DIR}/range_plant.vlt)
-endforeach()
+# The Verilated block of every Squarings, with range_plant.vlt's registers public.
+target_link_libraries(brdf-stability PRIVATE brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
 
 set(expect -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --)
 set(stability $<TARGET_FILE:brdf-stability>)

@@ -19,8 +19,7 @@ target_compile_definitions(brdf-figures PRIVATE
   BRDF_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
 # The image is loaded through prom_backdoor.vlt at run time (and a fault
 # planted in the RTL's copy alone), not by $readmemh.
-brdf_verilate_block(brdf-figures NO_PROM_FILE
-  SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt)
+target_link_libraries(brdf-figures PRIVATE brdf_rtl_k0)
 
 add_executable(brdf-methods methods_tool.cpp)
 target_link_libraries(brdf-methods PRIVATE brdf_sweep_plot brdf_golden CLI11::CLI11 Threads::Threads)
