@@ -4,6 +4,13 @@
 # machinery cannot rot: a mutant whose text no longer occurs in its file
 # stops the configure.
 
+# scripts/mutate edits the mutated files in its copy, where these would stop
+# the configure: it turns them off.
+option(BRDF_MUTATION_TESTS "The handful of mutants that ctest requires killed" ON)
+if(NOT BRDF_MUTATION_TESTS)
+  return()
+endif()
+
 set(mutants_tsv ${CMAKE_CURRENT_SOURCE_DIR}/cpp_mutants.tsv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${mutants_tsv})
 file(STRINGS ${mutants_tsv} mutant_lines REGEX "^[^#]")
