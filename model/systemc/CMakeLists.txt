@@ -4,7 +4,17 @@ add_library(brdf_sc
   brdf_sc/brdf_block.cpp
 )
 target_include_directories(brdf_sc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brdf_sc PUBLIC PkgConfig::SYSTEMC brdf_golden)
+# SystemC and its datatypes, for the model and for every build of it
+# (tb/mutation builds mutated copies).
+add_library(brdf_systemc INTERFACE)
+target_link_libraries(brdf_systemc INTERFACE PkgConfig::SYSTEMC)
+if(BRDF_SANITIZE)
+  # SystemC 2.3.4's sc_int sign-extends by shifting a negative value left
+  # (sc_int_base.h, extend_sign), undefined before C++20 and reported by
+  # UBSan in every file that computes with sc_int; the rest of UBSan stays.
+  target_compile_options(brdf_systemc INTERFACE -fno-sanitize=shift-base)
+endif()
+target_link_libraries(brdf_sc PUBLIC brdf_systemc brdf_golden)
 
 # Unit tests; each test case elaborates SystemC, so each runs in its own process.
 add_executable(brdf_sc_tests test/brdf_sc_test.cpp)

@@ -50,8 +50,10 @@ add_executable(brdf-sc-exhaustive sc_exhaustive.cpp)
 target_compile_definitions(brdf-sc-exhaustive PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
 target_link_libraries(brdf-sc-exhaustive PRIVATE brdf_sc brdf_golden CLI11::CLI11 Threads::Threads)
 if(BRDF_SANITIZE)
-  set(sc_n_args --n-lo 960)
-  set(sc_n_regex "16777216 vectors \\(n 960\\.\\.1023 x")
+  # SystemC's datatypes under ASan and UBSan run about 100 times slower:
+  # the n at the edge of the range, n = 1000 and three above it.
+  set(sc_n_args --n-lo 996 --n-hi 1003)
+  set(sc_n_regex "2097152 vectors \\(n 996\\.\\.1003 x")
 else()
   set(sc_n_args)
   set(sc_n_regex "268435456 vectors \\(n 0\\.\\.1023 x")

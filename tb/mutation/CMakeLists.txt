@@ -72,7 +72,7 @@ function(brdf_sc_mutant_library id)
   # A mutated header comes first; brdf_block.cpp's own headers after it.
   target_include_directories(brdf_sc_${id} BEFORE PUBLIC ${root}/model/systemc)
   target_include_directories(brdf_sc_${id} PUBLIC ${CMAKE_SOURCE_DIR}/model/systemc)
-  target_link_libraries(brdf_sc_${id} PUBLIC PkgConfig::SYSTEMC brdf_golden)
+  target_link_libraries(brdf_sc_${id} PUBLIC brdf_systemc brdf_golden)
 endfunction()
 
 # CLAMP without its clamp: the exhaustive SystemC check.
