@@ -16,11 +16,6 @@ if(BRDF_SANITIZE)
 endif()
 target_link_libraries(brdf_sc PUBLIC brdf_systemc brdf_golden)
 
-# Unit tests; each test case elaborates SystemC, so each runs in its own process.
-add_executable(brdf_sc_tests test/brdf_sc_test.cpp)
-target_compile_definitions(brdf_sc_tests PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(brdf_sc_tests PRIVATE brdf_sc Catch2::Catch2)
-catch_discover_tests(brdf_sc_tests TEST_PREFIX "sc_model.")
 
 # A second implementation: the model reaches only the golden formats and the
 # PROM image loader, and never its arithmetic; and the check bites on a

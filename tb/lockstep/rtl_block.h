@@ -2,7 +2,7 @@
 // SystemC model. One SC_METHOD per clock cycle copies the inputs, evaluates
 // the rising edge, copies the outputs and lowers the model's clock again: a
 // single activation per cycle. Verilator's --sc wrapper is slower
-// (conventions.md); a method on both clock edges, one eval() each, measured
+// (measured on this machine class); a method on both clock edges, one eval() each, measured
 // 3.8e6 against 4.0e6 lockstep cycles/s for this one. Only when it writes a
 // waveform does the model follow every clock edge and input change, so that
 // the waveform shows them when they happen.

@@ -89,7 +89,7 @@ add_test(NAME mutation.sc_clamp_removed
 # out_valid one cycle early: the model's unit test of the pipeline stages
 # fails both checks of out_valid (Catch2 exits with the failed assertions).
 brdf_sc_mutant_library(sc_valid_delay)
-add_executable(mutant-sc_valid_delay ${CMAKE_SOURCE_DIR}/model/systemc/test/brdf_sc_test.cpp)
+add_executable(mutant-sc_valid_delay ${CMAKE_SOURCE_DIR}/tb/systemc/brdf_sc_test.cpp)
 target_compile_definitions(mutant-sc_valid_delay PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
 target_link_libraries(mutant-sc_valid_delay PRIVATE brdf_sc_sc_valid_delay Catch2::Catch2)
 add_test(NAME mutation.sc_valid_delay

@@ -182,7 +182,7 @@ TEST_CASE("the fitted tables reproduce the paper's figures within 5 percent") {
   CHECK(w0.rel_n == 512);
   CHECK(w0.rel == Approx(0.0315).epsilon(0.005));
 
-  // ../shared/paper.md: per-n j <= k over n = 1..1000 (worst relative above
+  // The figures stated in docs/accuracy.md: per-n j <= k over n = 1..1000 (worst relative above
   // 0.56 / worst absolute), and the large-n limit (here n = 1000).
   struct Stated {
     int k;
