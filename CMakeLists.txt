@@ -53,6 +53,6 @@ set(BRDF_ROM_DIR ${CMAKE_SOURCE_DIR}/rom)
 set(BRDF_RTL_DIR ${CMAKE_SOURCE_DIR}/rtl)
 
 enable_testing()
-add_subdirectory(model)
 add_subdirectory(rtl)
+add_subdirectory(model)
 add_subdirectory(tb)

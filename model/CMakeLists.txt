@@ -1,20 +1,39 @@
-# The golden reference: a(n), the double model and the bit-exact datapath.
+# The specification and what is built on it. Each folder one library; the
+# user-facing programs are thin mains in tools/.
+
+# The specification: the formats, a(n), the double model, the bit-exact
+# fixed-point datapath and the squarings, with their error metrics. Pure
+# arithmetic: no I/O, no third-party library.
 add_library(brdf_golden
   golden/coeff.cpp
   golden/shading.cpp
   golden/prom.cpp
-  golden/prom_image.cpp
   golden/accuracy.cpp
   golden/error_sweep.cpp
   golden/squarings.cpp
-  golden/methods.cpp
-  golden/temp_files.cpp
 )
 target_include_directories(brdf_golden PUBLIC golden)
-target_link_libraries(brdf_golden PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json)
 
-add_executable(brdf-accuracy tools/accuracy.cpp)
-target_link_libraries(brdf-accuracy PRIVATE brdf_golden CLI11::CLI11)
+# Other approximations of cos^n, for the comparisons of docs/accuracy.md.
+add_library(brdf_methods methods/methods.cpp)
+target_include_directories(brdf_methods PUBLIC methods)
+target_link_libraries(brdf_methods PUBLIC brdf_golden)
 
-add_subdirectory(tools)
+# PROM image files: the image set in five formats, its JSON manifest with
+# SHA-256, the checked loader, and atomic writes of output files.
+add_library(brdf_io io/prom_image.cpp io/temp_files.cpp)
+target_include_directories(brdf_io PUBLIC io)
+target_link_libraries(brdf_io PUBLIC brdf_golden PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json)
+
+# What every tool shares: the command-line helper and parallel_for.
+add_library(brdf_common INTERFACE)
+target_include_directories(brdf_common INTERFACE common)
+target_link_libraries(brdf_common INTERFACE CLI11::CLI11 Threads::Threads)
+
 add_subdirectory(systemc)
+add_subdirectory(verilated)
+add_subdirectory(wave)
+add_subdirectory(render)
+add_subdirectory(figures)
+add_subdirectory(cost)
+add_subdirectory(tools)

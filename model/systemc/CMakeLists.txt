@@ -14,19 +14,5 @@ if(BRDF_SANITIZE)
   # UBSan in every file that computes with sc_int; the rest of UBSan stays.
   target_compile_options(brdf_systemc INTERFACE -fno-sanitize=shift-base)
 endif()
-target_link_libraries(brdf_sc PUBLIC brdf_systemc brdf_golden)
+target_link_libraries(brdf_sc PUBLIC brdf_systemc brdf_io)
 
-
-# A second implementation: the model reaches only the golden formats and the
-# PROM image loader, and never its arithmetic; and the check bites on a
-# planted include of the golden datapath.
-set(independent -DGOLDEN_DIR=${CMAKE_SOURCE_DIR}/model/golden
-    -P ${CMAKE_SOURCE_DIR}/tb/cmake/check_sc_independent.cmake)
-add_test(NAME sc_model.independent_of_golden_arithmetic
-  COMMAND ${CMAKE_COMMAND} -DSC_DIR=${CMAKE_CURRENT_SOURCE_DIR}/brdf_sc ${independent})
-set(planted ${CMAKE_CURRENT_BINARY_DIR}/planted_dependency)
-file(WRITE ${planted}/parts.h "#include \"brdf/format.h\"\n#include \"brdf/squarings.h\"\n")
-add_test(NAME sc_model.independence_check_bites
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=parts\\.h: includes brdf/squarings\\.h"
-          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-          ${CMAKE_COMMAND} -DSC_DIR=${planted} ${independent})

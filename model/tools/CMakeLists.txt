@@ -1,3 +1,38 @@
-# The PROM generator and the accuracy summary.
+# The user-facing programs, each a thin main over its library.
 add_executable(brdf-promgen promgen.cpp)
-target_link_libraries(brdf-promgen PRIVATE brdf_golden CLI11::CLI11)
+target_link_libraries(brdf-promgen PRIVATE brdf_io brdf_common)
+
+add_executable(brdf-accuracy accuracy.cpp)
+target_link_libraries(brdf-accuracy PRIVATE brdf_golden brdf_common)
+
+add_executable(brdf-render render.cpp)
+target_link_libraries(brdf-render PRIVATE brdf_render_engines brdf_common)
+
+add_executable(brdf-figures figures.cpp)
+target_link_libraries(brdf-figures PRIVATE brdf_figures brdf_common)
+target_compile_definitions(brdf-figures PRIVATE
+  BRDF_DEFAULT_PROM="${BRDF_ROM_DIR}/a_coeffs.hex"
+  BRDF_GNUPLOT="${BRDF_GNUPLOT}"
+  BRDF_PLOT_DIR="${BRDF_FIGURES_PLOT_DIR}")
+
+add_executable(brdf-methods methods.cpp)
+target_link_libraries(brdf-methods PRIVATE brdf_plot brdf_methods brdf_common)
+target_compile_definitions(brdf-methods PRIVATE
+  BRDF_GNUPLOT="${BRDF_GNUPLOT}"
+  BRDF_PLOT_DIR="${BRDF_FIGURES_PLOT_DIR}")
+
+add_executable(brdf-cost cost.cpp)
+target_link_libraries(brdf-cost PRIVATE brdf_cost brdf_common)
+target_compile_definitions(brdf-cost PRIVATE
+  BRDF_COST_CONFIGS="${BRDF_COST_CONFIGS}"
+  BRDF_COST_HARNESS="${BRDF_COST_HARNESS}"
+  BRDF_RTL_DIR_PATH="${BRDF_RTL_DIR}"
+  BRDF_COST_PLOT_DIR="${BRDF_COST_PLOT_DIR}"
+  BRDF_GNUPLOT="${BRDF_COST_GNUPLOT}")
+
+add_executable(brdf-vcddiff vcddiff.cpp)
+target_link_libraries(brdf-vcddiff PRIVATE brdf_wave brdf_common)
+
+# Deliberate edits of a waveform, for the waveform checks.
+add_executable(brdf-vcdedit vcdedit.cpp)
+target_link_libraries(brdf-vcdedit PRIVATE brdf_wave brdf_common)

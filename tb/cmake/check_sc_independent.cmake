@@ -1,4 +1,4 @@
-# cmake -DSC_DIR=<model/systemc/brdf_sc> -DGOLDEN_DIR=<model/golden> -P check_sc_independent.cmake
+# cmake -DSC_DIR=<model/systemc/brdf_sc> "-DHEADER_DIRS=<model/golden>;<model/io>" -P check_sc_independent.cmake
 #
 # The SystemC model is a second implementation: it may share with the golden
 # model its formats and the PROM image loader, never its arithmetic. Fails
@@ -23,7 +23,11 @@ while(queue)
     endif()
     if(NOT header IN_LIST seen)
       list(APPEND seen ${header})
-      list(APPEND queue ${GOLDEN_DIR}/${header})
+      foreach(dir IN LISTS HEADER_DIRS)
+        if(EXISTS ${dir}/${header})
+          list(APPEND queue ${dir}/${header})
+        endif()
+      endforeach()
     endif()
   endforeach()
 endwhile()

@@ -1,79 +1,8 @@
-# What accuracy costs in time: the configuration sweep (scripts/sweep).
-#   brdf-cost            configurations, golden accuracy, place and route, report
-#   brdf-cost-bench      software ns per evaluation of every method (Google Benchmark)
-#   brdf-cost-rtl-<id>   one Verilated build per line of configs.txt: latency,
-#                        accuracy from the RTL's output, Verilator cycles/s
-# ctest runs `scripts/sweep --quick` (the first configuration through the whole
-# pipeline) and the checks of each stage's failures.
-find_package(benchmark REQUIRED)
-find_program(BRDF_COST_GNUPLOT gnuplot)
-if(NOT BRDF_COST_GNUPLOT)
-  set(BRDF_COST_GNUPLOT gnuplot)  # the report then fails saying so
-endif()
-
-set(configs ${CMAKE_CURRENT_SOURCE_DIR}/configs.txt)
-set(harness ${CMAKE_CURRENT_SOURCE_DIR}/brdf_timing_harness.v)
-# A new configuration re-runs CMake.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${configs})
-
-add_library(brdf_cost STATIC
-  config.cpp code_accuracy.cpp flow.cpp precision.cpp report.cpp results.cpp software.cpp)
-target_include_directories(brdf_cost PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tb/sweep)
-target_link_libraries(brdf_cost PUBLIC brdf_golden brdf_sweep_plot nlohmann_json::nlohmann_json
-                      Threads::Threads)
-
-add_executable(brdf-cost cost_tool.cpp)
-target_link_libraries(brdf-cost PRIVATE brdf_cost CLI11::CLI11)
-target_compile_definitions(brdf-cost PRIVATE
-  BRDF_COST_CONFIGS="${configs}"
-  BRDF_COST_HARNESS="${harness}"
-  BRDF_RTL_DIR_PATH="${BRDF_RTL_DIR}"
-  BRDF_COST_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots"
-  BRDF_GNUPLOT="${BRDF_COST_GNUPLOT}")
-
-add_executable(brdf-cost-bench cost_bench.cpp)
-target_link_libraries(brdf-cost-bench PRIVATE brdf_cost benchmark::benchmark)
-
-# One Verilated block per configuration. Only the first is built by default
-# (ctest needs it); scripts/sweep builds the others (brdf-cost-rtl-all).
-file(STRINGS ${configs} config_lines REGEX "^[ \t]*[A-Za-z0-9_]+[ \t]")
-add_custom_target(brdf-cost-rtl-all)
-set(first_config "")
-foreach(line IN LISTS config_lines)
-  string(REGEX REPLACE "#.*" "" line "${line}")
-  string(REGEX MATCHALL "[^ \t]+" f "${line}")
-  list(LENGTH f nf)
-  if(NOT nf EQUAL 5)
-    message(FATAL_ERROR "${configs}: expected 'id squarings cos_frac a_word a_frac', got '${line}'")
-  endif()
-  list(GET f 0 id)
-  list(GET f 1 k)
-  list(GET f 2 cos_frac)
-  list(GET f 3 a_word)
-  list(GET f 4 a_frac)
-  if(first_config STREQUAL "")
-    set(first_config ${id})
-  endif()
-  math(EXPR cos_w "${cos_frac} + 2")
-  math(EXPR out_w "${cos_frac} + 1")
-  set(target brdf-cost-rtl-${id})
-  if(id STREQUAL first_config)
-    add_executable(${target} rtl_cost.cpp)
-  else()
-    add_executable(${target} EXCLUDE_FROM_ALL rtl_cost.cpp)
-  endif()
-  add_dependencies(brdf-cost-rtl-all ${target})
-  target_link_libraries(${target} PRIVATE brdf_cost CLI11::CLI11)
-  target_compile_definitions(${target} PRIVATE
-    BRDF_COST_ID="${id}" BRDF_COST_K=${k} BRDF_COST_COS_FRAC=${cos_frac}
-    BRDF_COST_A_WORD=${a_word} BRDF_COST_A_FRAC=${a_frac})
-  # The PROM is written through the backdoor: every configuration its own image.
-  brdf_verilate_block(${target} NO_PROM_FILE
-    SOURCES ${CMAKE_SOURCE_DIR}/tb/cmake/prom_backdoor.vlt
-    VERILATOR_ARGS -GCosW=${cos_w} -GAW=${a_word} -GAFrac=${a_frac} -GOutW=${out_w}
-                   -GSquarings=${k})
-endforeach()
-
+# The checks of the cost sweep (model/cost): its unit tests, the quick run
+# through the whole pipeline, and each stage's failures.
+set(configs ${BRDF_COST_CONFIGS})
+set(harness ${BRDF_COST_HARNESS})
+set(first_config ${BRDF_COST_FIRST_CONFIG})
 add_executable(cost_tests cost_test.cpp)
 target_link_libraries(cost_tests PRIVATE brdf_cost Catch2::Catch2WithMain)
 target_compile_definitions(cost_tests PRIVATE BRDF_COST_CONFIGS="${configs}"
@@ -90,7 +19,7 @@ set(cost $<TARGET_FILE:brdf-cost>)
 add_test(NAME cost.sweep_quick
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
           "-DEXPECT_REGEX=brdf-cost-rtl-${first_config}: the RTL equals the golden datapath at every code of 5 n;brdf-cost pnr: ${first_config} on up5k: fmax [0-9.]+ MHz;brdf-cost report: wrote .*report\\.md, sweep\\.csv, precision\\.csv and the plots;quick run done"
-          -P ${expect} -- ${CMAKE_SOURCE_DIR}/scripts/sweep --quick --no-build
+          -P ${expect} -- ${CMAKE_SOURCE_DIR}/scripts/cost --quick --no-build
           --build ${CMAKE_BINARY_DIR} --work ${work}/quick --out ${work}/quick/report)
 set_tests_properties(cost.sweep_quick PROPERTIES FIXTURES_SETUP brdf_cost_quick)
 

@@ -1,10 +1,10 @@
 # brdf-exhaustive: all 2^28 (n, cos) codes through the Verilated RTL against
 # the golden datapath, and the tests that show it catches faults.
 add_executable(brdf-exhaustive exhaustive.cpp)
-target_link_libraries(brdf-exhaustive PRIVATE brdf_golden brdf_wave CLI11::CLI11 Threads::Threads)
+target_link_libraries(brdf-exhaustive PRIVATE brdf_io brdf_wave CLI11::CLI11 Threads::Threads)
 target_compile_definitions(brdf-exhaustive PRIVATE BRDF_DEFAULT_PROM="${BRDF_ROM_DIR}/a_coeffs.hex")
 # One Verilated class per Squarings (rtl/CMakeLists.txt: the image is
-# loaded through prom_backdoor.vlt at run time, not $readmemh; TRACE_FST for
+# loaded through the PROM backdoor (model/verilated) at run time, not $readmemh; TRACE_FST for
 # --trace, which untraced costs nothing measurable): the image's manifest
 # picks one.
 target_link_libraries(brdf-exhaustive PRIVATE brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
@@ -48,7 +48,7 @@ endforeach()
 # every k (BrdfBlock::evaluate: the parts' own arithmetic, no kernel).
 add_executable(brdf-sc-exhaustive sc_exhaustive.cpp)
 target_compile_definitions(brdf-sc-exhaustive PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(brdf-sc-exhaustive PRIVATE brdf_sc brdf_golden CLI11::CLI11 Threads::Threads)
+target_link_libraries(brdf-sc-exhaustive PRIVATE brdf_sc brdf_io CLI11::CLI11 Threads::Threads)
 if(BRDF_SANITIZE)
   # SystemC's datatypes under ASan and UBSan run about 100 times slower:
   # the n at the edge of the range, n = 1000 and three above it.

@@ -7,7 +7,7 @@
 //
 // The PROM image is checked first (brdf::load_checked_prom, then equal to
 // prom_table()) and written into the model's memory through a backdoor
-// (tb/cmake/prom_backdoor.vlt), so that the image is chosen at run time and a fault
+// (model/verilated/prom_backdoor.vlt), so that the image is chosen at run time and a fault
 // can be injected into the RTL's copy alone (--fault-prom). The Verilog
 // $readmemh path is exercised by icarus_matches_verilator and the lockstep
 // testbench.

@@ -16,7 +16,7 @@ endif()
 
 add_library(brdf_cli_run STATIC cli_run.cpp)
 target_include_directories(brdf_cli_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brdf_cli_run PUBLIC brdf_golden)
+target_link_libraries(brdf_cli_run PUBLIC brdf_io)
 
 set(fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(fuzz_regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
@@ -110,7 +110,7 @@ if(robust_ok AND NOT BRDF_FUZZ)
   add_executable(cli_robust_tests cli_robust_test.cpp)
   target_link_libraries(cli_robust_tests PRIVATE brdf_cli_run Catch2::Catch2WithMain)
   set(defs BRDF_ROBUST_WORK="${CMAKE_CURRENT_BINARY_DIR}/robust"
-           BRDF_FUZZ_FIXTURES="${fuzz_fixtures}" BRDF_SCENES="${CMAKE_SOURCE_DIR}/tb/scenes"
+           BRDF_FUZZ_FIXTURES="${fuzz_fixtures}" BRDF_SCENES="${CMAKE_SOURCE_DIR}/model/render/scenes"
            BRDF_RENDER_TESTS="${CMAKE_SOURCE_DIR}/tb/render/tests" BRDF_FST2VCD="${BRDF_FST2VCD}")
   foreach(t IN LISTS robust_tools)
     string(TOUPPER ${t} T)

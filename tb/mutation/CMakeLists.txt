@@ -53,7 +53,7 @@ brdf_cpp_mutant(golden_add2_half root)
 add_executable(mutant-golden_add2_half ${CMAKE_SOURCE_DIR}/tb/exhaustive/sc_exhaustive.cpp)
 target_include_directories(mutant-golden_add2_half BEFORE PRIVATE ${root}/model/golden)
 target_compile_definitions(mutant-golden_add2_half PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(mutant-golden_add2_half PRIVATE brdf_sc brdf_golden CLI11::CLI11
+target_link_libraries(mutant-golden_add2_half PRIVATE brdf_sc brdf_io CLI11::CLI11
                       Threads::Threads)
 add_test(NAME mutation.golden_add2_half
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at k=0 n=[0-9]+ cos=0x"
@@ -72,7 +72,7 @@ function(brdf_sc_mutant_library id)
   # A mutated header comes first; brdf_block.cpp's own headers after it.
   target_include_directories(brdf_sc_${id} BEFORE PUBLIC ${root}/model/systemc)
   target_include_directories(brdf_sc_${id} PUBLIC ${CMAKE_SOURCE_DIR}/model/systemc)
-  target_link_libraries(brdf_sc_${id} PUBLIC brdf_systemc brdf_golden)
+  target_link_libraries(brdf_sc_${id} PUBLIC brdf_systemc brdf_io)
 endfunction()
 
 # CLAMP without its clamp: the exhaustive SystemC check.

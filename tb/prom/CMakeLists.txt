@@ -8,7 +8,7 @@ if(NOT SREC_CAT)
 endif()
 
 add_executable(prom_tests prom_image_test.cpp)
-target_link_libraries(prom_tests PRIVATE brdf_golden Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
+target_link_libraries(prom_tests PRIVATE brdf_io Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 target_compile_definitions(prom_tests PRIVATE
   BRDF_ROM_DIR="${BRDF_ROM_DIR}"
   BRDF_RTL_DIR="${BRDF_RTL_DIR}"

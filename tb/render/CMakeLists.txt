@@ -1,27 +1,5 @@
-# brdf-render: scenes rendered through the block (docs/render.md).
-find_package(PNG REQUIRED)
-
-# Scene parsing, ray casting, culling, the golden engine and PNG encoding:
-# everything but the simulators, so that unit tests need no SystemC kernel.
-add_library(brdf_render STATIC scene.cpp trace.cpp cull.cpp engines.cpp image.cpp)
-target_include_directories(brdf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brdf_render PUBLIC brdf_golden PRIVATE nlohmann_json::nlohmann_json
-                      PNG::PNG Threads::Threads)
-
-add_executable(brdf-render main.cpp render.cpp sc_engine.cpp rtl_engine.cpp)
-target_link_libraries(brdf-render PRIVATE brdf_render brdf_sc CLI11::CLI11 PkgConfig::SYSTEMC
-                      Threads::Threads)
-# The RTL reads the committed image through $readmemh; every engine is given
-# the same file (rtl_prom_file()).
-brdf_verilate_block(brdf-render PREFIX Vbrdf_render)
-# Verilator's generated sources and runtime: their warnings are not ours.
-get_target_property(render_sources brdf-render SOURCES)
-foreach(src IN LISTS render_sources)
-  if(IS_ABSOLUTE "${src}" AND NOT src MATCHES "^${CMAKE_CURRENT_SOURCE_DIR}/")
-    set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
-  endif()
-endforeach()
-
+# The renderer's checks: unit tests of its parts, its command line, the
+# engines against each other, culling, and bad scenes.
 # Unit tests of the parts without a simulator.
 add_executable(brdf_render_tests test/render_test.cpp)
 target_link_libraries(brdf_render_tests PRIVATE brdf_render Catch2::Catch2WithMain)
@@ -33,7 +11,7 @@ catch_discover_tests(brdf_render_tests TEST_PREFIX "render.")
 set(render_case ${CMAKE_CURRENT_SOURCE_DIR}/render_case.cmake)
 set(render_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(render_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-set(render_scenes ${CMAKE_SOURCE_DIR}/tb/scenes)
+set(render_scenes ${CMAKE_SOURCE_DIR}/model/render/scenes)
 function(render_test name)
   cmake_parse_arguments(T "" "RC;STDERR_LINES" "REGEX;FILES;ARGS" ${ARGN})
   set(dir ${render_work}/${name})

@@ -4,3 +4,18 @@ add_executable(brdf_sc_tests brdf_sc_test.cpp)
 target_compile_definitions(brdf_sc_tests PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
 target_link_libraries(brdf_sc_tests PRIVATE brdf_sc Catch2::Catch2)
 catch_discover_tests(brdf_sc_tests TEST_PREFIX "sc_model.")
+
+
+# A second implementation: the model reaches only the golden formats and the
+# PROM image loader, and never its arithmetic; and the check bites on a
+# planted include of the golden datapath.
+set(independent "-DHEADER_DIRS=${CMAKE_SOURCE_DIR}/model/golden;${CMAKE_SOURCE_DIR}/model/io"
+    -P ${CMAKE_SOURCE_DIR}/tb/cmake/check_sc_independent.cmake)
+add_test(NAME sc_model.independent_of_golden_arithmetic
+  COMMAND ${CMAKE_COMMAND} -DSC_DIR=${CMAKE_SOURCE_DIR}/model/systemc/brdf_sc ${independent})
+set(planted ${CMAKE_CURRENT_BINARY_DIR}/planted_dependency)
+file(WRITE ${planted}/parts.h "#include \"brdf/format.h\"\n#include \"brdf/squarings.h\"\n")
+add_test(NAME sc_model.independence_check_bites
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=parts\\.h: includes brdf/squarings\\.h"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+          ${CMAKE_COMMAND} -DSC_DIR=${planted} ${independent})

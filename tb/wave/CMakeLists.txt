@@ -1,23 +1,5 @@
-# Waveforms: the VCD reader/writer and comparator (brdf-vcddiff), the
-# helpers every harness uses to write VCD or FST, and the waveform regression
-# against the goldens in golden/ (docs/waveforms.md).
-find_program(BRDF_FST2VCD fst2vcd REQUIRED)
-find_program(BRDF_VCD2FST vcd2fst REQUIRED)
-
-add_library(brdf_wave vcd.cpp compare.cpp wave_io.cpp)
-target_include_directories(brdf_wave PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# brdf_golden: temp_files, the cleanup of temporaries on an interrupt.
-target_link_libraries(brdf_wave PUBLIC brdf_golden)
-target_compile_definitions(brdf_wave PRIVATE BRDF_FST2VCD="${BRDF_FST2VCD}"
-                                             BRDF_VCD2FST="${BRDF_VCD2FST}")
-
-add_executable(brdf-vcddiff vcddiff.cpp)
-target_link_libraries(brdf-vcddiff PRIVATE brdf_wave CLI11::CLI11)
-
-# Deliberate edits of a waveform, for the tests below.
-add_executable(brdf-vcdedit vcdedit.cpp)
-target_link_libraries(brdf-vcdedit PRIVATE brdf_wave brdf_golden CLI11::CLI11)
-
+# The waveform checks: the VCD library's tests and the regression against
+# the goldens in golden/ (docs/waveforms.md).
 add_executable(brdf_wave_tests test/vcd_test.cpp)
 target_link_libraries(brdf_wave_tests PRIVATE brdf_wave Catch2::Catch2WithMain)
 catch_discover_tests(brdf_wave_tests TEST_PREFIX "wave.")
@@ -26,7 +8,7 @@ catch_discover_tests(brdf_wave_tests TEST_PREFIX "wave.")
 # brdf-lockstep's short directed set ("wave": n = 1, 2, 1000, 1001 at the
 # hard cos codes, bubbles, two resets) writes both models' waveforms; each
 # must equal its golden, and the two models must agree on every signal they
-# share. scripts/update-golden rewrites the goldens from the same run.
+# share. scripts/update-waveforms rewrites the goldens from the same run.
 set(golden ${CMAKE_CURRENT_SOURCE_DIR}/golden)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(MAKE_DIRECTORY ${out})
@@ -114,7 +96,7 @@ set_tests_properties(wave_fault_run_waveforms PROPERTIES FIXTURES_REQUIRED wave_
 # What the regression catches, and what it ignores: edits of the RTL golden
 # by brdf-vcdedit (make_edits.cmake), and bad files. The edits fix the
 # signals and the cycles; the values and line numbers are the golden's, so
-# they are left open here (scripts/update-golden may change them).
+# they are left open here (scripts/update-waveforms may change them).
 set(edits ${CMAKE_CURRENT_BINARY_DIR}/edits)
 add_test(NAME wave_edits_setup
   COMMAND ${CMAKE_COMMAND} -DGOLDEN=${golden}/rtl.vcd -DVCDEDIT=$<TARGET_FILE:brdf-vcdedit>

@@ -1,6 +1,6 @@
 // The PROM backdoor of the Verilator benches: they write the checked image
 // (and, for a planted fault, a corrupted word) straight into the RTL's PROM
-// memory (tb/cmake/prom_backdoor.vlt), since $readmemh's PromFile is fixed
+// memory (model/verilated/prom_backdoor.vlt), since $readmemh's PromFile is fixed
 // when Verilating while the image is chosen per run.
 //
 // The netlists of the mutation run (docs/mutation.md) are flattened by

@@ -1,7 +1,7 @@
 // brdf-cost-bench: software nanoseconds per evaluation of every method of
 // the comparison (brdf::methods::comparison_methods), in fixed point and in
 // double, beside std::pow measured in the same run (reference/std_pow).
-// Google Benchmark; scripts/sweep runs it with --benchmark_format=json and
+// Google Benchmark; scripts/cost runs it with --benchmark_format=json and
 // brdf-cost report turns items_per_second into ns per evaluation.
 //
 // Each benchmark evaluates one method over the same 4096 random (n, cos)

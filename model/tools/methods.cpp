@@ -25,7 +25,7 @@
 #include "brdf/format.h"
 #include "brdf/methods.h"
 #include "brdf/squarings.h"
-#include "parallel.h"
+#include "brdf/parallel.h"
 #include "plot.h"
 
 namespace {

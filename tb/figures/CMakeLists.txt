@@ -1,34 +1,9 @@
-# The accuracy sweep: the paper's figures from the golden model and the
-# Verilated RTL (brdf-figures), the accuracy of every method and of k
-# squarings (brdf-methods), and the tests of both. scripts/figures
-# regenerates docs/figures/ with them.
-find_program(BRDF_GNUPLOT gnuplot)
-if(NOT BRDF_GNUPLOT)
-  set(BRDF_GNUPLOT gnuplot)  # the PNG tests then fail saying so
-endif()
+# The checks of brdf-figures and brdf-methods (model/figures, tools/): the
+# figures through the RTL, the committed fig3.csv, planted faults, bad CSV
+# files and usage errors.
 set(BRDF_FIGURES_DIR ${CMAKE_SOURCE_DIR}/docs/figures)
-
-add_library(brdf_sweep_plot STATIC plot.cpp)
-target_link_libraries(brdf_sweep_plot PUBLIC brdf_golden)
-
-add_executable(brdf-figures figures.cpp rtl_sweep.cpp)
-target_link_libraries(brdf-figures PRIVATE brdf_sweep_plot brdf_golden CLI11::CLI11)
-target_compile_definitions(brdf-figures PRIVATE
-  BRDF_DEFAULT_PROM="${BRDF_ROM_DIR}/a_coeffs.hex"
-  BRDF_GNUPLOT="${BRDF_GNUPLOT}"
-  BRDF_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
-# The image is loaded through prom_backdoor.vlt at run time (and a fault
-# planted in the RTL's copy alone), not by $readmemh.
-target_link_libraries(brdf-figures PRIVATE brdf_rtl_k0)
-
-add_executable(brdf-methods methods_tool.cpp)
-target_link_libraries(brdf-methods PRIVATE brdf_sweep_plot brdf_golden CLI11::CLI11 Threads::Threads)
-target_compile_definitions(brdf-methods PRIVATE
-  BRDF_GNUPLOT="${BRDF_GNUPLOT}"
-  BRDF_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
-
 add_executable(sweep_tests sweep_test.cpp)
-target_link_libraries(sweep_tests PRIVATE brdf_golden Catch2::Catch2WithMain)
+target_link_libraries(sweep_tests PRIVATE brdf_methods brdf_golden Catch2::Catch2WithMain)
 catch_discover_tests(sweep_tests TEST_PREFIX "sweep.")
 
 set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)

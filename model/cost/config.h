@@ -1,4 +1,4 @@
-// The hardware configurations of the cost sweep (tb/cost/configs.txt): the
+// The hardware configurations of the cost sweep (model/cost/configs.txt): the
 // block's width parameters and its number of squaring stages.
 #pragma once
 

@@ -1,5 +1,5 @@
 // brdf-cost: the stages of the cost sweep that need no Verilated model, and
-// the report. scripts/sweep runs them in order; each writes JSON into a
+// the report. scripts/cost runs them in order; each writes JSON into a
 // work folder that `brdf-cost report` joins.
 //
 //   brdf-cost configs                  the configurations of configs.txt

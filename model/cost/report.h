@@ -23,7 +23,7 @@ struct ReportOptions {
   std::string gnuplot = "gnuplot";
   std::string plot_dir;                   // the .gp scripts
   std::string machine;                    // one line describing the machine, for the report
-  std::string command = "scripts/sweep";  // how the report was made
+  std::string command = "scripts/cost";  // how the report was made
   double seconds = 0;                     // how long the sweep took, 0: unknown
   bool png = true;
 };

@@ -69,7 +69,7 @@ HwConfig compiled_config() {
 }
 
 // The Verilated block, its PROM written through the backdoor of
-// tb/cmake/prom_backdoor.vlt, reset once.
+// model/verilated/prom_backdoor.vlt, reset once.
 class Rtl {
  public:
   explicit Rtl(const std::vector<uint32_t>& words)

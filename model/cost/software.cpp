@@ -3,7 +3,7 @@
 #include <atomic>
 
 #include "brdf/methods.h"
-#include "parallel.h"
+#include "brdf/parallel.h"
 
 namespace brdf::cost {
 

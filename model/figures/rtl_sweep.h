@@ -15,7 +15,7 @@ namespace brdf::sweep {
 class RtlSweep {
  public:
   // prom_words: fmt::kPromDepth words, written into the RTL's PROM memory
-  // through the backdoor of tb/cmake/prom_backdoor.vlt.
+  // through the backdoor of model/verilated/prom_backdoor.vlt.
   explicit RtlSweep(const std::vector<uint32_t>& prom_words);
   ~RtlSweep();
   RtlSweep(const RtlSweep&) = delete;

@@ -1,0 +1,26 @@
+# brdf-render: scenes rendered through the block (docs/render.md).
+find_package(PNG REQUIRED)
+
+# Scene parsing, ray casting, culling, the golden engine and PNG encoding:
+# everything but the simulators, so that unit tests need no SystemC kernel.
+add_library(brdf_render STATIC scene.cpp trace.cpp cull.cpp engines.cpp image.cpp)
+target_include_directories(brdf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(brdf_render PUBLIC brdf_golden brdf_io PRIVATE nlohmann_json::nlohmann_json
+                      PNG::PNG Threads::Threads)
+
+# The frame through the engines: the golden datapath, the SystemC model and
+# the Verilated RTL (brdf-render in tools/ is its command line).
+add_library(brdf_render_engines STATIC render.cpp sc_engine.cpp rtl_engine.cpp)
+target_link_libraries(brdf_render_engines PUBLIC brdf_render brdf_sc brdf_io PkgConfig::SYSTEMC
+                      Threads::Threads)
+# The RTL reads the committed image through $readmemh; every engine is given
+# the same file (rtl_prom_file()).
+brdf_verilate_block(brdf_render_engines PREFIX Vbrdf_render)
+# Verilator's generated sources and runtime: their warnings are not ours.
+get_target_property(render_sources brdf_render_engines SOURCES)
+foreach(src IN LISTS render_sources)
+  if(IS_ABSOLUTE "${src}" AND NOT src MATCHES "^${CMAKE_CURRENT_SOURCE_DIR}/")
+    set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
+  endif()
+endforeach()
+

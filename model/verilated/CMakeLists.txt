@@ -1,0 +1,164 @@
+# The block through Verilator: one runtime for the whole build, the
+# function that Verilates a configuration, and the block of each Squarings k
+# Verilated once, as a library every harness and tool links.
+
+# One Verilator runtime for the whole build (verilated.cpp and the rest,
+# compiled once, not once per Verilated executable): every brdf_verilate_block
+# target links it instead of compiling its own copy. Its switches are the
+# union of what the benches use: FST tracing and DPI, no SystemC, no
+# coverage; none of the runtime's headers depends on them.
+set(runtime_dir ${VERILATOR_ROOT}/include)
+add_library(brdf_verilator_runtime STATIC
+  ${runtime_dir}/verilated.cpp
+  ${runtime_dir}/verilated_dpi.cpp
+  ${runtime_dir}/verilated_fst_c.cpp
+  ${runtime_dir}/verilated_threads.cpp
+)
+# System headers: their warnings under -Wall -Wextra are not ours to fix.
+target_include_directories(brdf_verilator_runtime SYSTEM PUBLIC ${runtime_dir} ${runtime_dir}/vltstd)
+target_compile_definitions(brdf_verilator_runtime PRIVATE
+  VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0 VM_TRACE_FST=1)
+target_compile_options(brdf_verilator_runtime PRIVATE -Wno-unused-parameter)
+target_link_libraries(brdf_verilator_runtime PUBLIC Threads::Threads z)
+if(BRDF_SANITIZE)
+  # Verilator's FST tracing breaks UBSan's rules, and it is not ours to fix:
+  # verilated_fst_c.cpp includes gtkwave's fstapi.c (unaligned stores,
+  # shifts of negative values), and GCC 12's null check misfires there on
+  # the runtime's thread_local context. ASan still covers it.
+  set_source_files_properties(${runtime_dir}/verilated_fst_c.cpp PROPERTIES
+                              COMPILE_OPTIONS -fno-sanitize=undefined)
+endif()
+
+set(BRDF_RTL_MUTANTS "" CACHE PATH
+    "Directory of Yosys mutant netlists (scripts/mutate); empty: the RTL as it is")
+if(BRDF_RTL_MUTANTS)
+  add_library(brdf_mutant_select STATIC ${CMAKE_SOURCE_DIR}/tb/mutation/mutant_select.cpp)
+  target_link_libraries(brdf_mutant_select PRIVATE brdf_verilator_runtime)
+endif()
+
+# brdf_verilate_block(<target>
+#                     [PREFIX <class>]            default Vbrdf_block
+#                     [SQUARINGS <k>]             the Squarings parameter, default 0
+#                     [PROM_FILE <path> | NO_PROM_FILE]
+#                     [TRACE_FST]
+#                     [SOURCES <file>...]         extra .v/.vlt files
+#                     [VERILATOR_ARGS <arg>...])
+#
+# Adds the Verilated brdf_block (--cc, C++ compiled with -O3) to <target>.
+# PROM_FILE (default: the committed rom/a_coeffs.hex, rom/a_coeffs_k<k>.hex
+# with SQUARINGS k > 0) becomes the PromFile
+# parameter, made absolute; NO_PROM_FILE leaves it "" (contents loaded by
+# the testbench). Verilator reads the image at run time and reads zeros,
+# with only a warning, when it is missing: the testbench should check it
+# first with brdf::load_checked_prom(BRDF_VERILATED_PROM_FILE), the path
+# baked in, which is defined for <target> ("" with NO_PROM_FILE).
+function(brdf_verilate_block target)
+  cmake_parse_arguments(ARG "NO_PROM_FILE;TRACE_FST" "PREFIX;PROM_FILE;SQUARINGS" "SOURCES;VERILATOR_ARGS"
+                        ${ARGN})
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "brdf_verilate_block: unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
+  endif()
+  if(NOT ARG_PREFIX)
+    set(ARG_PREFIX Vbrdf_block)
+  endif()
+  if(ARG_NO_PROM_FILE AND ARG_PROM_FILE)
+    message(FATAL_ERROR "brdf_verilate_block: PROM_FILE and NO_PROM_FILE exclude each other")
+  endif()
+  if(NOT ARG_SQUARINGS)
+    set(ARG_SQUARINGS 0)
+  endif()
+  if(NOT ARG_SQUARINGS MATCHES "^[0-3]$")
+    message(FATAL_ERROR "brdf_verilate_block: SQUARINGS: expected 0..3, got ${ARG_SQUARINGS}")
+  endif()
+  set(squarings_arg)
+  set(image a_coeffs.hex)
+  if(ARG_SQUARINGS GREATER 0)
+    # Only then: a block without squarings is Verilated exactly as before.
+    set(squarings_arg -GSquarings=${ARG_SQUARINGS})
+    set(image a_coeffs_k${ARG_SQUARINGS}.hex)
+  endif()
+  set(prom "")
+  if(NOT ARG_NO_PROM_FILE)
+    if(ARG_PROM_FILE)
+      get_filename_component(prom "${ARG_PROM_FILE}" ABSOLUTE)
+    else()
+      set(prom "${BRDF_ROM_DIR}/${image}")
+    endif()
+  endif()
+  set(trace)
+  if(ARG_TRACE_FST)
+    set(trace TRACE_FST)
+  endif()
+  get_property(sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
+  # The mutation run (scripts/mutate, docs/mutation.md) builds the shared
+  # blocks (brdf_rtl_k<K>) with Yosys netlists of mutants in place of the
+  # RTL, for the k it has netlists of; BRDF_MUTANT selects a mutant at run
+  # time (0: none).
+  set(mutant_netlist ${BRDF_RTL_MUTANTS}/brdf_block_k${ARG_SQUARINGS}.v)
+  if(BRDF_RTL_MUTANTS AND EXISTS ${mutant_netlist} AND target MATCHES "^brdf_rtl_k[0-3]$")
+    set(sources ${mutant_netlist} ${BRDF_RTL_MUTANTS}/brdf_block_mutants_k${ARG_SQUARINGS}.v)
+    set(ARG_SOURCES)  # the PROM backdoor's module is flattened away
+    list(APPEND ARG_VERILATOR_ARGS -Wno-fatal -Wno-lint -Wno-style)
+    target_compile_definitions(${target} PUBLIC BRDF_RTL_MUTANTS)
+    target_link_libraries(${target} PUBLIC brdf_mutant_select)
+  endif()
+  # Verilator's own -Os would override -O3 given any other way. The
+  # sanitized build takes -O1, as for the rest of its code: the generated
+  # code is large, and its compile time counts twice in CI.
+  set(opt -O3)
+  if(BRDF_SANITIZE)
+    set(opt -O1)
+  endif()
+  verilate(${target} ${trace}
+    PREFIX ${ARG_PREFIX}
+    TOP_MODULE brdf_block
+    SOURCES ${ARG_SOURCES} ${sources}
+    INCLUDE_DIRS ${BRDF_RTL_DIR}
+    OPT_FAST ${opt}
+    OPT_GLOBAL ${opt}
+    VERILATOR_ARGS -I${BRDF_RTL_DIR} "-GPromFile=\"${prom}\"" ${squarings_arg} ${ARG_VERILATOR_ARGS}
+  )
+  target_compile_definitions(${target} PUBLIC BRDF_VERILATED_PROM_FILE="${prom}")
+  # The one runtime of the build in place of the copy verilate() adds.
+  get_target_property(target_sources ${target} SOURCES)
+  list(FILTER target_sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/verilated[a-z_]*\\.cpp$")
+  set_property(TARGET ${target} PROPERTY SOURCES ${target_sources})
+  target_link_libraries(${target} PUBLIC brdf_verilator_runtime)
+  target_include_directories(${target} PUBLIC ${CMAKE_SOURCE_DIR}/model/verilated)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # Verilator 5.006 writes ~ on 1-bit values held in bools; clang warns.
+    get_target_property(generated ${target} SOURCES)
+    foreach(src IN LISTS generated)
+      if(src MATCHES "${ARG_PREFIX}\\.dir/")
+        set_property(SOURCE ${src} APPEND PROPERTY COMPILE_OPTIONS -Wno-bool-operation)
+      endif()
+    endforeach()
+  endif()
+  if(BRDF_SANITIZE)
+    # The generated trace code reads 64-bit values from 32-bit slots, which
+    # UBSan's alignment check rejects; ASan still covers it.
+    get_target_property(generated ${target} SOURCES)
+    foreach(src IN LISTS generated)
+      if(src MATCHES "__Trace")
+        set_property(SOURCE ${src} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=alignment)
+      endif()
+    endforeach()
+  endif()
+endfunction()
+
+# The block of each Squarings k Verilated once, as a library, for every bench
+# that drives it with an image chosen at run time (lockstep, exhaustive,
+# stability, figures): class Vbrdf_block for k = 0, Vbrdf_block_k<K> else.
+# No PromFile (the benches write the image through the backdoor), FST
+# tracing, and public the registers brdf-stability plants values into.
+foreach(k 0 1 2 3)
+  set(prefix Vbrdf_block)
+  if(k GREATER 0)
+    set(prefix Vbrdf_block_k${k})
+  endif()
+  add_library(brdf_rtl_k${k} STATIC)
+  brdf_verilate_block(brdf_rtl_k${k} NO_PROM_FILE TRACE_FST PREFIX ${prefix} SQUARINGS ${k}
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/prom_backdoor.vlt
+            ${CMAKE_SOURCE_DIR}/tb/stability/range_plant.vlt)
+endforeach()
+

@@ -1,0 +1,11 @@
+# Waveforms: the VCD reader, writer and comparator (brdf-vcddiff, brdf-vcdedit
+# in tools/), and the helpers every harness uses to write VCD or FST.
+find_program(BRDF_FST2VCD fst2vcd REQUIRED)
+find_program(BRDF_VCD2FST vcd2fst REQUIRED)
+
+add_library(brdf_wave vcd.cpp compare.cpp wave_io.cpp)
+target_include_directories(brdf_wave PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# brdf_io: temp_files, the cleanup of temporaries on an interrupt.
+target_link_libraries(brdf_wave PUBLIC brdf_io)
+target_compile_definitions(brdf_wave PRIVATE BRDF_FST2VCD="${BRDF_FST2VCD}"
+                                             BRDF_VCD2FST="${BRDF_VCD2FST}")
