@@ -12,11 +12,20 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Every executable of the project lands in build/bin.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# The block, both models and the core checks need only Verilator, SystemC and
+# Catch2 (with CLI11 and nlohmann_json, header-only). The parts that need
+# other tools are options, off by default; the scripts turn them all on
+# (scripts/lib/configure.sh).
+option(BRDF_ICARUS "The RTL under Icarus Verilog against Verilator (iverilog)" OFF)
+option(BRDF_SYNTH "Yosys synthesis checks and iCE40 resource targets (yosys)" OFF)
+option(BRDF_RENDER "The scene renderer (libpng)" OFF)
+option(BRDF_BENCH "The benchmarks (Google Benchmark)" OFF)
+option(BRDF_COST "The cost sweep: synthesis, place and route, benchmarks (yosys, nextpnr-ice40, Google Benchmark)" OFF)
+
 find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})
 find_package(Catch2 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)

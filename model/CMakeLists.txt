@@ -21,9 +21,9 @@ target_link_libraries(brdf_methods PUBLIC brdf_golden)
 
 # PROM image files: the image set in five formats, its JSON manifest with
 # SHA-256, the checked loader, and atomic writes of output files.
-add_library(brdf_io io/prom_image.cpp io/temp_files.cpp)
+add_library(brdf_io io/prom_image.cpp io/sha256.cpp io/temp_files.cpp)
 target_include_directories(brdf_io PUBLIC io)
-target_link_libraries(brdf_io PUBLIC brdf_golden PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json)
+target_link_libraries(brdf_io PUBLIC brdf_golden PRIVATE nlohmann_json::nlohmann_json)
 
 # What every tool shares: the command-line helper and parallel_for.
 add_library(brdf_common INTERFACE)

@@ -20,6 +20,9 @@ set_property(GLOBAL PROPERTY BRDF_RTL_SOURCES ${BRDF_RTL_SOURCES})
 
 set(BRDF_PROM_HEX ${BRDF_ROM_DIR}/a_coeffs.hex)
 
+if(NOT BRDF_SYNTH)
+  return()
+endif()
 find_program(BRDF_YOSYS yosys REQUIRED)
 
 # The resource figures for an iCE40 (not a test): cmake --build <dir> --target rtl_synth_ice40

@@ -3,7 +3,11 @@
 #                        (its main in tools/)
 #   brdf-cost-rtl-<id>   one Verilated build per line of configs.txt: latency,
 #                        accuracy from the RTL's output, Verilator cycles/s
-#   brdf-cost-bench      (tb/bench) software ns per evaluation of every method
+#   brdf-cost-bench      software ns per evaluation of every method (Google Benchmark)
+if(NOT BRDF_COST)
+  return()
+endif()
+find_package(benchmark REQUIRED)
 find_program(BRDF_COST_GNUPLOT gnuplot)
 if(NOT BRDF_COST_GNUPLOT)
   set(BRDF_COST_GNUPLOT gnuplot)  # the report then fails saying so
@@ -19,6 +23,9 @@ add_library(brdf_cost STATIC
 target_include_directories(brdf_cost PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/model/figures)
 target_link_libraries(brdf_cost PUBLIC brdf_golden brdf_methods brdf_io brdf_plot brdf_common nlohmann_json::nlohmann_json
                       Threads::Threads)
+
+add_executable(brdf-cost-bench cost_bench.cpp)
+target_link_libraries(brdf-cost-bench PRIVATE brdf_cost benchmark::benchmark)
 
 # One Verilated block per configuration. Only the first is built by default
 # (ctest needs it); scripts/cost builds the others (brdf-cost-rtl-all).

@@ -1,7 +1,6 @@
 #include "brdf/prom_image.h"
 
 #include <fcntl.h>
-#include <openssl/evp.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -373,15 +372,6 @@ std::string verilog_format_header() {
   for (const auto& [name, value] : macros)
     out += std::string("`define BRDF_") + name + " " + std::to_string(value) + "\n";
   out += "`endif\n";
-  return out;
-}
-
-std::string sha256_hex(const std::string& bytes) {
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  if (EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr) != 1) return {};
-  std::string out;
-  for (unsigned int i = 0; i < len; ++i) out += hex_word(md[i], 2);
   return out;
 }
 

@@ -1,4 +1,7 @@
 # brdf-render: scenes rendered through the block (docs/render.md).
+if(NOT BRDF_RENDER)
+  return()
+endif()
 find_package(PNG REQUIRED)
 
 # Scene parsing, ray casting, culling, the golden engine and PNG encoding:

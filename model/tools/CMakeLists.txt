@@ -5,8 +5,10 @@ target_link_libraries(brdf-promgen PRIVATE brdf_io brdf_common)
 add_executable(brdf-accuracy accuracy.cpp)
 target_link_libraries(brdf-accuracy PRIVATE brdf_golden brdf_common)
 
-add_executable(brdf-render render.cpp)
-target_link_libraries(brdf-render PRIVATE brdf_render_engines brdf_common)
+if(BRDF_RENDER)
+  add_executable(brdf-render render.cpp)
+  target_link_libraries(brdf-render PRIVATE brdf_render_engines brdf_common)
+endif()
 
 add_executable(brdf-figures figures.cpp)
 target_link_libraries(brdf-figures PRIVATE brdf_figures brdf_common)
@@ -21,14 +23,16 @@ target_compile_definitions(brdf-methods PRIVATE
   BRDF_GNUPLOT="${BRDF_GNUPLOT}"
   BRDF_PLOT_DIR="${BRDF_FIGURES_PLOT_DIR}")
 
-add_executable(brdf-cost cost.cpp)
-target_link_libraries(brdf-cost PRIVATE brdf_cost brdf_common)
-target_compile_definitions(brdf-cost PRIVATE
-  BRDF_COST_CONFIGS="${BRDF_COST_CONFIGS}"
-  BRDF_COST_HARNESS="${BRDF_COST_HARNESS}"
-  BRDF_RTL_DIR_PATH="${BRDF_RTL_DIR}"
-  BRDF_COST_PLOT_DIR="${BRDF_COST_PLOT_DIR}"
-  BRDF_GNUPLOT="${BRDF_COST_GNUPLOT}")
+if(BRDF_COST)
+  add_executable(brdf-cost cost.cpp)
+  target_link_libraries(brdf-cost PRIVATE brdf_cost brdf_common)
+  target_compile_definitions(brdf-cost PRIVATE
+    BRDF_COST_CONFIGS="${BRDF_COST_CONFIGS}"
+    BRDF_COST_HARNESS="${BRDF_COST_HARNESS}"
+    BRDF_RTL_DIR_PATH="${BRDF_RTL_DIR}"
+    BRDF_COST_PLOT_DIR="${BRDF_COST_PLOT_DIR}"
+    BRDF_GNUPLOT="${BRDF_COST_GNUPLOT}")
+endif()
 
 add_executable(brdf-vcddiff vcddiff.cpp)
 target_link_libraries(brdf-vcddiff PRIVATE brdf_wave brdf_common)

@@ -103,8 +103,8 @@ function(brdf_verilate_block target)
     target_link_libraries(${target} PUBLIC brdf_mutant_select)
   endif()
   # Verilator's own -Os would override -O3 given any other way. The
-  # sanitized build takes -O1, as for the rest of its code: the generated
-  # code is large, and its compile time counts twice in CI.
+  # sanitized build takes -O1: the generated code is large, and its compile
+  # time counts twice in CI, but every check runs it.
   set(opt -O3)
   if(BRDF_SANITIZE)
     set(opt -O1)

@@ -4,6 +4,12 @@
 # coverage of the libraries under test, not only of its targets) and the
 # libFuzzer targets of tb/fuzz. The same binaries serve the sanitized test
 # run and the fuzzing, so CI compiles the project twice, not three times.
+#
+# It holds the project's own C++: the block, both models, every harness and
+# tool but the cost sweep. Left out are the optional parts whose checks run
+# other programs (Icarus, Yosys, nextpnr) or only time things (benchmarks,
+# the cost sweep): the plain build runs them, and sanitizing them would
+# double CI's compile time for little of our code (docs/robustness.md).
 BRDF_SANITIZED_BUILD=${BRDF_ROOT:?}/build-fuzz
 
 brdf_configure_sanitized() {
@@ -11,7 +17,7 @@ brdf_configure_sanitized() {
   cmake -S "${BRDF_ROOT}" -B "${BRDF_SANITIZED_BUILD}" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_C_FLAGS=-fsanitize=fuzzer-no-link -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
-    -DBRDF_SANITIZE=ON -DBRDF_FUZZ=ON >/dev/null
+    -DBRDF_SANITIZE=ON -DBRDF_FUZZ=ON -DBRDF_RENDER=ON -DBRDF_MUTATION_TESTS=OFF >/dev/null
 }
 
 # Any sanitizer report ends the process with a failure.

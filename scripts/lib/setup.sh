@@ -8,7 +8,7 @@ BRDF_BUILD=${BRDF_ROOT}/build
 
 brdf_packages=(
   cmake ninja-build g++ clang libclang-rt-14-dev pkg-config
-  verilator libsystemc-dev catch2 nlohmann-json3-dev libcli11-dev libssl-dev
+  verilator libsystemc-dev catch2 nlohmann-json3-dev libcli11-dev
   libbenchmark-dev libpng-dev srecord yosys iverilog gtkwave
   nextpnr-ice40 fpga-icestorm gnuplot-nox
 )
@@ -26,10 +26,10 @@ brdf_install_missing() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
+source "${BRDF_ROOT}/scripts/lib/configure.sh"
+
 brdf_build() {
-  if [ ! -f "${BRDF_BUILD}/build.ninja" ]; then
-    cmake -S "${BRDF_ROOT}" -B "${BRDF_BUILD}" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-  fi
+  brdf_configure "${BRDF_BUILD}"
   cmake --build "${BRDF_BUILD}" --parallel "$(nproc)" "$@"
 }
 

@@ -1,5 +1,8 @@
 # The checks of the cost sweep (model/cost): its unit tests, the quick run
 # through the whole pipeline, and each stage's failures.
+if(NOT BRDF_COST)
+  return()
+endif()
 set(configs ${BRDF_COST_CONFIGS})
 set(harness ${BRDF_COST_HARNESS})
 set(first_config ${BRDF_COST_FIRST_CONFIG})

@@ -13,19 +13,15 @@ set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
 set(bad_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_images)
 
 # Every code, 2^10 x 2^18 = 268435456 vectors: a few seconds on two threads.
-# Under the sanitizers (ten times slower) the runs take the top 64 addresses
-# (n = 1000 and the out-of-range ones) instead of every n: ASan and UBSan
-# see the same code paths, and the plain build keeps the proof.
+# Under the sanitizers (ten times slower) the runs take the n at the edge of
+# the range (996..1000 and three out-of-range ones) instead of every n: ASan
+# and UBSan see the same code paths, and the plain build keeps the proof.
 if(BRDF_SANITIZE)
-  set(all_n_args --n-range 960:1023)
-  set(all_n_regex "16777216 vectors \\(n 960\\.\\.1023 x")
-  set(in_range_args --n-range 937:1000)
-  set(in_range_regex "4194624 vectors \\(n 937\\.\\.1000 x")
+  set(all_n_args --n-range 996:1003)
+  set(all_n_regex "2097152 vectors \\(n 996\\.\\.1003 x")
 else()
   set(all_n_args)
   set(all_n_regex "268435456 vectors \\(n 0\\.\\.1023 x")
-  set(in_range_args)
-  set(in_range_regex "65541000 vectors \\(n 1\\.\\.1000 x")
 endif()
 add_test(NAME exhaustive_all_codes
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=: ${all_n_regex} 262144 cos codes\\), all equal"

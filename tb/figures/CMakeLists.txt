@@ -2,84 +2,92 @@
 # figures through the RTL, the committed fig3.csv, planted faults, bad CSV
 # files and usage errors.
 set(BRDF_FIGURES_DIR ${CMAKE_SOURCE_DIR}/docs/figures)
-add_executable(sweep_tests sweep_test.cpp)
-target_link_libraries(sweep_tests PRIVATE brdf_methods brdf_golden Catch2::Catch2WithMain)
-catch_discover_tests(sweep_tests TEST_PREFIX "sweep.")
+add_executable(figures_tests figures_test.cpp)
+target_link_libraries(figures_tests PRIVATE brdf_methods brdf_golden Catch2::Catch2WithMain)
+catch_discover_tests(figures_tests TEST_PREFIX "figures.")
 
 set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
 set(work ${CMAKE_CURRENT_BINARY_DIR}/out)
 
-# Fig. 3 through the RTL into the build tree, then the CSV checked.
-add_test(NAME sweep.fig3_from_rtl
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-          "-DEXPECT_REGEX=fig3: 511 n, the RTL equals the golden model at every one;wrote .*fig3\\.png"
-          -P ${expect} -- $<TARGET_FILE:brdf-figures> --only fig3 --out ${work})
-set_tests_properties(sweep.fig3_from_rtl PROPERTIES FIXTURES_SETUP brdf_sweep_fig3)
-add_test(NAME sweep.fig3_csv_checked
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-          "-DEXPECT_REGEX=n 2\\.\\.512, columns n,max_rel_err_double,max_rel_err_rtl;claim .* holds: worst 3\\.151 % \\(double, n = 512\\), 3\\.151 % \\(RTL, n = 511\\)"
-          -P ${expect} -- $<TARGET_FILE:brdf-figures> --check-fig3 ${work}/fig3.csv)
-set_tests_properties(sweep.fig3_csv_checked PROPERTIES FIXTURES_REQUIRED brdf_sweep_fig3)
+# Fig. 3 through the RTL (511 n at every cos code) is a minute a run under
+# the sanitizers: that tree checks the committed figure and Fig. 2 instead,
+# through the same code.
+if(NOT BRDF_SANITIZE)
+  # Fig. 3 through the RTL into the build tree, then the CSV checked.
+  add_test(NAME figures.fig3_from_rtl
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+            "-DEXPECT_REGEX=fig3: 511 n, the RTL equals the golden model at every one;wrote .*fig3\\.png"
+            -P ${expect} -- $<TARGET_FILE:brdf-figures> --only fig3 --out ${work})
+  set_tests_properties(figures.fig3_from_rtl PROPERTIES FIXTURES_SETUP brdf_figures_fig3)
+  add_test(NAME figures.fig3_csv_checked
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+            "-DEXPECT_REGEX=n 2\\.\\.512, columns n,max_rel_err_double,max_rel_err_rtl;claim .* holds: worst 3\\.151 % \\(double, n = 512\\), 3\\.151 % \\(RTL, n = 511\\)"
+            -P ${expect} -- $<TARGET_FILE:brdf-figures> --check-fig3 ${work}/fig3.csv)
+  set_tests_properties(figures.fig3_csv_checked PROPERTIES FIXTURES_REQUIRED brdf_figures_fig3)
+endif()
+
 # The committed figure is the one the models give today.
-add_test(NAME sweep.committed_fig3_fresh
+add_test(NAME figures.committed_fig3_fresh
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=the RTL column equal to the golden datapath"
           -P ${expect} -- $<TARGET_FILE:brdf-figures> --check-fig3 ${BRDF_FIGURES_DIR}/fig3.csv)
 
 # Planted faults: one PROM bit of the RTL's copy (the LSB, which leaves the
 # figure as it is but not every output; bit 12, which moves the figure),
 # and doctored CSV files.
-add_test(NAME sweep.fig3_catches_prom_lsb_fault
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
-          "-DEXPECT_REGEX=fig3: at n=300 the RTL's worst relative error is .*; at cos code [0-9]+ the RTL gives"
-          -DEXPECT_STDERR_LINES=1
-          -P ${expect} -- $<TARGET_FILE:brdf-figures> --only fig3 --no-png --fault-prom 300:0
-          --out ${work}/fault)
-add_test(NAME sweep.fig3_catches_prom_fault
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
-          "-DEXPECT_REGEX=fig3: at n=300 the RTL's worst relative error is 0\\.0311[0-9]+, the golden datapath's 0\\.0314"
-          -DEXPECT_STDERR_LINES=1
-          -P ${expect} -- $<TARGET_FILE:brdf-figures> --only fig3 --no-png --fault-prom 300:12
-          --out ${work}/fault12)
-add_test(NAME sweep.fig3_bad_csv_setup
+if(NOT BRDF_SANITIZE)
+  add_test(NAME figures.fig3_catches_prom_lsb_fault
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=fig3: at n=300 the RTL's worst relative error is .*; at cos code [0-9]+ the RTL gives"
+            -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- $<TARGET_FILE:brdf-figures> --only fig3 --no-png --fault-prom 300:0
+            --out ${work}/fault)
+  add_test(NAME figures.fig3_catches_prom_fault
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=fig3: at n=300 the RTL's worst relative error is 0\\.0311[0-9]+, the golden datapath's 0\\.0314"
+            -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- $<TARGET_FILE:brdf-figures> --only fig3 --no-png --fault-prom 300:12
+            --out ${work}/fault12)
+endif()
+add_test(NAME figures.fig3_bad_csv_setup
   COMMAND ${CMAKE_COMMAND} -DSRC=${BRDF_FIGURES_DIR}/fig3.csv -DOUT_DIR=${work}/bad
           -P ${CMAKE_CURRENT_SOURCE_DIR}/make_bad_csv.cmake)
-set_tests_properties(sweep.fig3_bad_csv_setup PROPERTIES FIXTURES_SETUP brdf_sweep_bad_csv)
-add_test(NAME sweep.fig3_check_catches_wrong_value
+set_tests_properties(figures.fig3_bad_csv_setup PROPERTIES FIXTURES_SETUP brdf_figures_bad_csv)
+add_test(NAME figures.fig3_check_catches_wrong_value
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
           "-DEXPECT_REGEX=wrong_value\\.csv: line 101: max_rel_err_rtl is .*, the golden datapath gives"
           -DEXPECT_STDERR_LINES=1
           -P ${expect} -- $<TARGET_FILE:brdf-figures> --check-fig3 ${work}/bad/wrong_value.csv)
-add_test(NAME sweep.fig3_check_refuses_wrong_header
+add_test(NAME figures.fig3_check_refuses_wrong_header
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
           "-DEXPECT_REGEX=wrong_header\\.csv: header: expected 'n,max_rel_err_double,max_rel_err_rtl'"
           -DEXPECT_STDERR_LINES=1
           -P ${expect} -- $<TARGET_FILE:brdf-figures> --check-fig3 ${work}/bad/wrong_header.csv)
-add_test(NAME sweep.fig3_check_refuses_short_file
+add_test(NAME figures.fig3_check_refuses_short_file
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=short\\.csv: rows: expected n 2\\.\\.512"
           -DEXPECT_STDERR_LINES=1
           -P ${expect} -- $<TARGET_FILE:brdf-figures> --check-fig3 ${work}/bad/short.csv)
-set_tests_properties(sweep.fig3_check_catches_wrong_value sweep.fig3_check_refuses_wrong_header
-                     sweep.fig3_check_refuses_short_file PROPERTIES FIXTURES_REQUIRED brdf_sweep_bad_csv)
+set_tests_properties(figures.fig3_check_catches_wrong_value figures.fig3_check_refuses_wrong_header
+                     figures.fig3_check_refuses_short_file PROPERTIES FIXTURES_REQUIRED brdf_figures_bad_csv)
 
 # Fig. 2a and 2b through the RTL, CSV only.
-add_test(NAME sweep.fig2_from_rtl
+add_test(NAME figures.fig2_from_rtl
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=fig2: n=1000, [0-9]+ cos codes through the RTL;wrote .*fig2b\\.csv"
           -P ${expect} -- $<TARGET_FILE:brdf-figures> --only fig2 --no-png --out ${work}/fig2)
 
 # Usage errors: one line, exit 2.
-add_test(NAME sweep.figures_help
+add_test(NAME figures.figures_help
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=--check-fig3"
           -P ${expect} -- $<TARGET_FILE:brdf-figures> --help)
-add_test(NAME sweep.figures_refuses_bad_fault
+add_test(NAME figures.figures_refuses_bad_fault
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--fault-prom: expected ADDR:BIT" -DEXPECT_STDERR_LINES=1
           -P ${expect} -- $<TARGET_FILE:brdf-figures> --out ${work}/x --fault-prom 1024:0)
-add_test(NAME sweep.methods_refuses_bad_n
+add_test(NAME figures.methods_refuses_bad_n
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--n-list: expected n in 1\\.\\.1000" -DEXPECT_STDERR_LINES=1
           -P ${expect} -- $<TARGET_FILE:brdf-methods> --n-list 1,1001)
 
 # The method table on a few n (every cos code each): every fixed-point
 # version within its bound and monotonic, else exit 1.
-add_test(NAME sweep.methods_some_n
+add_test(NAME figures.methods_some_n
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
           "-DEXPECT_REGEX=\\| quadratic \\+ 3 squarings \\| [0-9.]+ % \\([0-9]+\\) .* yes \\|;\\| 256-entry table"
           -P ${expect} -- $<TARGET_FILE:brdf-methods> --n-list 1,2,3,7,16,100,333,512,777,1000

@@ -23,11 +23,14 @@ set(fuzz_regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 set(fuzz_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 set(fuzz_open ${CMAKE_CURRENT_SOURCE_DIR}/open)
 
-# brdf_fuzz_target(NAME SOURCES ... [LIBS ...] [DEFINES ...] [DEPENDS ...]):
-# the executable fuzz_NAME, fed from corpus/NAME, the ctest fuzz.NAME.replay
-# over that corpus and regressions/NAME, and fuzz.NAME.open over open/NAME.
+# brdf_fuzz_target(NAME SOURCES ... [LIBS ...] [DEFINES ...] [DEPENDS ...]
+#                   [SEEDS dir...]):
+# the executable fuzz_NAME, fed from corpus/NAME and the SEEDS folders (inputs
+# the project keeps elsewhere, not copied here), the ctest fuzz.NAME.replay
+# over those and regressions/NAME, and fuzz.NAME.open over open/NAME.
+# scripts/fuzz reads the seed folders from fuzz_seeds/NAME in the build tree.
 function(brdf_fuzz_target name)
-  cmake_parse_arguments(F "" "" "SOURCES;LIBS;DEFINES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS;DEFINES;DEPENDS;SEEDS" ${ARGN})
   set(target fuzz_${name})
   if(BRDF_FUZZ)
     add_executable(${target} ${F_SOURCES})
@@ -41,7 +44,9 @@ function(brdf_fuzz_target name)
   if(F_DEPENDS)
     add_dependencies(${target} ${F_DEPENDS})
   endif()
-  set(inputs ${fuzz_corpus}/${name})
+  set(inputs ${fuzz_corpus}/${name} ${F_SEEDS})
+  list(JOIN F_SEEDS "\n" seeds)
+  file(WRITE ${CMAKE_BINARY_DIR}/fuzz_seeds/${name} "${seeds}")
   if(EXISTS ${fuzz_regressions}/${name})
     list(APPEND inputs ${fuzz_regressions}/${name})
   endif()
@@ -62,7 +67,11 @@ endfunction()
 
 # ---------------------------------------------------------------- readers
 brdf_fuzz_target(prom SOURCES fuzz_prom.cpp LIBS nlohmann_json::nlohmann_json)
-brdf_fuzz_target(scene SOURCES fuzz_scene.cpp LIBS brdf_render)
+if(TARGET brdf_render)
+  set(render_tests ${CMAKE_SOURCE_DIR}/tb/render/tests)
+  brdf_fuzz_target(scene SOURCES fuzz_scene.cpp LIBS brdf_render
+    SEEDS ${CMAKE_SOURCE_DIR}/model/render/scenes ${render_tests} ${render_tests}/bad)
+endif()
 brdf_fuzz_target(wave SOURCES fuzz_wave.cpp LIBS brdf_wave)
 
 # ---------------------------------------------------------------- command lines
@@ -72,7 +81,7 @@ set(rom_set ${BRDF_ROM_DIR}/a_coeffs.hex ${BRDF_ROM_DIR}/a_coeffs.json)
 function(brdf_cli_fuzz tool)
   cmake_parse_arguments(F "" "" "FIXTURES" ${ARGN})
   if(NOT TARGET ${tool})
-    message(WARNING "tb/fuzz: no target ${tool}; its fuzz target and tests are left out")
+    message(STATUS "tb/fuzz: no target ${tool} (an option is off): its fuzz target is left out")
     return()
   endif()
   string(REPLACE "brdf-" "" short ${tool})

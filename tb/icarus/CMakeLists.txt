@@ -12,6 +12,10 @@ foreach(k 1 2 3)
   brdf_verilate_block(brdf-vectors-k${k} TRACE_FST SQUARINGS ${k})
 endforeach()
 
+# brdf-vectors itself needs no Icarus (the fuzzing runs it); the checks do.
+if(NOT BRDF_ICARUS)
+  return()
+endif()
 find_program(BRDF_IVERILOG iverilog REQUIRED)
 find_program(BRDF_VVP vvp REQUIRED)
 

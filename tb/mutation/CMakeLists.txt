@@ -97,6 +97,11 @@ add_test(NAME mutation.sc_valid_delay
           "-DEXPECT_REGEX=CHECK_FALSE\\( h.out_valid.read\\(\\) \\);test cases: +1 \\| +0 passed \\| +1 failed"
           -P ${expect} -- $<TARGET_FILE:mutant-sc_valid_delay> "one sample moves one stage per rising edge")
 
+# The RTL mutants need Yosys (for the netlists) and Icarus.
+if(NOT (BRDF_SYNTH AND BRDF_ICARUS))
+  return()
+endif()
+
 # Three RTL mutants of Yosys's mutate pass (the paper's block, seed 1), in
 # three parts, run under Icarus against the Verilated RTL on the stimulus of
 # icarus_matches_verilator: each must differ. Mutant 0, the netlist without

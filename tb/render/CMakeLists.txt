@@ -1,6 +1,9 @@
 # The renderer's checks: unit tests of its parts, its command line, the
 # engines against each other, culling, and bad scenes.
 # Unit tests of the parts without a simulator.
+if(NOT BRDF_RENDER)
+  return()
+endif()
 add_executable(brdf_render_tests test/render_test.cpp)
 target_link_libraries(brdf_render_tests PRIVATE brdf_render Catch2::Catch2WithMain)
 catch_discover_tests(brdf_render_tests TEST_PREFIX "render.")

@@ -1,43 +1,18 @@
 # cmake -DDIR=<dir> -DEXPECT_RC=<code> [-DEXPECT_REGEX=<regex;...>]
 #       [-DEXPECT_STDERR_LINES=<k>] [-DEXPECT_FILES=<name;...>]
 #       -P render_case.cmake -- <command> [args...]
-# Empties DIR (the command writes its outputs there), runs the command and
-# fails unless it exits with EXPECT_RC, stdout + stderr match every regex,
-# stderr has EXPECT_STDERR_LINES lines (when not empty) and DIR holds exactly
-# the files EXPECT_FILES afterwards: nothing more (no temporary left behind,
-# no waveform not asked for), nothing less (none at all for bad input).
-set(cmd)
-set(take OFF)
-math(EXPR last "${CMAKE_ARGC} - 1")
-foreach(i RANGE ${last})
-  if(take)
-    list(APPEND cmd "${CMAKE_ARGV${i}}")
-  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
-    set(take ON)
-  endif()
-endforeach()
-if(NOT cmd)
-  message(FATAL_ERROR "render_case.cmake: no command given after --")
-endif()
+# Empties DIR (the command writes its outputs there), runs the command with
+# the checks of tb/cmake/expect.cmake (exit code, regexes, stderr lines when
+# not empty), then fails unless DIR holds exactly the files EXPECT_FILES:
+# nothing more (no temporary left behind, no waveform not asked for),
+# nothing less (none at all for bad input).
 file(REMOVE_RECURSE "${DIR}")
 file(MAKE_DIRECTORY "${DIR}")
-execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-message("${out}${err}")
-if(NOT rc STREQUAL "${EXPECT_RC}")
-  message(FATAL_ERROR "expected exit code ${EXPECT_RC}, got ${rc}")
+if("${EXPECT_STDERR_LINES}" STREQUAL "")
+  unset(EXPECT_STDERR_LINES)
+  unset(EXPECT_STDERR_LINES CACHE)
 endif()
-foreach(regex IN LISTS EXPECT_REGEX)
-  if(NOT "${out}${err}" MATCHES "${regex}")
-    message(FATAL_ERROR "expected the output to match '${regex}'")
-  endif()
-endforeach()
-if(NOT "${EXPECT_STDERR_LINES}" STREQUAL "")
-  string(REGEX MATCHALL "\n" newlines "${err}")
-  list(LENGTH newlines lines)
-  if(NOT lines EQUAL EXPECT_STDERR_LINES)
-    message(FATAL_ERROR "expected ${EXPECT_STDERR_LINES} line(s) on stderr, got ${lines}")
-  endif()
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/expect.cmake)
 file(GLOB left RELATIVE "${DIR}" LIST_DIRECTORIES true "${DIR}/*" "${DIR}/.*")
 list(SORT left)
 set(want ${EXPECT_FILES})

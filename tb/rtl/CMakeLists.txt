@@ -17,6 +17,17 @@ foreach(k 0 1 2 3)
   )
 endforeach()
 
+# A Squarings the block does not have leaves the outputs undriven: refused.
+add_test(NAME rtl_lint_refuses_k4
+  COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_block -GSquarings=4
+          ${BRDF_RTL_SOURCES}
+)
+set_tests_properties(rtl_lint_refuses_k4 PROPERTIES WILL_FAIL TRUE)
+
+
+if(NOT BRDF_SYNTH)
+  return()
+endif()
 # Generic synthesis with the committed image: the RTL must elaborate and
 # pass Yosys' design checks (no combinational loops, no multiple drivers,
 # no undriven wires), for every Squarings (rtl_synth_yosys_k<K>).
@@ -32,10 +43,3 @@ foreach(k 0 1 2 3)
             ${BRDF_YOSYS} -q -c ${BRDF_RTL_DIR}/synth.tcl
   )
 endforeach()
-# A Squarings the block does not have leaves the outputs undriven: refused.
-add_test(NAME rtl_lint_refuses_k4
-  COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_block -GSquarings=4
-          ${BRDF_RTL_SOURCES}
-)
-set_tests_properties(rtl_lint_refuses_k4 PROPERTIES WILL_FAIL TRUE)
-
