@@ -332,6 +332,30 @@ TEST_CASE("compare maps scopes and finds the clock below them") {
   CHECK(bad.error_file == 2);
 }
 
+TEST_CASE("compare reads the RTL's generate blocks under the SystemC model's names") {
+  // kSmall's blk as the second stage of a loop g_st, flag in a conditional
+  // block inside it: st2.data and st2.flag, as in a file that names them so.
+  std::string rtl = kSmall;
+  rtl.replace(rtl.find("module blk"), 10, "module g_st[2]");
+  rtl.replace(rtl.find("$var reg 1 # flag $end"), 22,
+              "$scope module g_first $end\n$var reg 1 # flag $end\n$upscope $end");
+  std::string sc = kSmall;
+  sc.replace(sc.find("module blk"), 10, "module st2");
+  const CompareResult r = compare(parsed(rtl), parsed(sc), {});
+  CHECK(r.same());
+  CHECK(r.compared == 4);
+  // Names are reported in that form; a signal's own name, a block without
+  // the g_ prefix or with a non-numeric index keep theirs.
+  std::string other = kSmall;
+  other.replace(other.find("module blk"), 10, "module g_st[x]");
+  other.replace(other.find("flag"), 4, "g_flag");
+  const CompareResult d = compare(parsed(rtl), parsed(other), {});
+  REQUIRE(d.differences.size() == 6);
+  CHECK(d.only_a == std::vector<std::string>{"top.st2.clk_i", "top.st2.data", "top.st2.flag"});
+  CHECK(d.only_b ==
+        std::vector<std::string>{"top.g_st[x].clk_i", "top.g_st[x].data", "top.g_st[x].g_flag"});
+}
+
 TEST_CASE("compare refuses files without a clock, and differing widths differ") {
   const Waveform a = parsed("$var wire 1 a v $end $enddefinitions $end\n#0\n1a\n");
   const CompareResult r = compare(a, a, {});
