@@ -5,7 +5,7 @@
 //   stage 2  prom_a: a = PROM[n]          mul1: c^2            c copy
 //   stage 3  add1: c^2 - c (comb.)        mul2: a * (c^2 - c)  c copy
 //   stage 4  add2: + c + 1/2 LSB (comb.)  spec: round, clamp at 0
-//   stage 4+i (i = 1 .. Squarings)  sq<i>: y^2 rounded when j >= i, else y
+//   stage 4+i (i = 1 .. Squarings)  g_sq[i]: y^2 rounded when j >= i, else y
 //
 // The squarings (docs/accuracy.md) are the accuracy knob: Squarings = 0 is
 // the paper's block, signal for signal; with Squarings = k the PROM word
@@ -219,67 +219,52 @@ module brdf_block #(
   end
 `endif
 
-  // Stages 5 .. 4 + Squarings: one block per squaring stage, each with its
-  // part and its registers (none for Squarings = 0). sq1 also holds the j
-  // field's copies beside stages 3 and 4.
-  if (Squarings >= 1) begin : sq1
-    reg  [J_W-1:0]  j_q3;
-    reg  [J_W-1:0]  j_q;  // beside this stage's input, spec_q
+  // Stages 5 .. 4 + Squarings: one block g_sq[i] per squaring stage, each
+  // with its part and its registers (none for Squarings = 0). Stage i reads
+  // stage i - 1's registers; stage 1 reads stage 4's and holds the j field's
+  // copy beside stage 3 (g_first.j_q3). The genvar is declared apart and
+  // counted with i + 1: the RTL is Verilog-2005, which Yosys reads without -sv.
+  genvar i;
+  for (i = 1; i <= Squarings; i = i + 1) begin : g_sq
+    reg  [J_W-1:0]  j_q;  // beside this stage's input
     wire [OutW-1:0] y_d;
     reg  [OutW-1:0] y_q;
     reg             valid_q;
     reg             range_err_q;
+    // The previous stage's registers: names only, the waveforms show them
+    // where they are held.
+    /* verilator tracing_off */
+    wire [J_W-1:0]  j_prev;
+    wire [OutW-1:0] y_prev;
+    wire            valid_prev;
+    wire            range_err_prev;
+    /* verilator tracing_on */
 
-    brdf_square #(
-      .CW    (OutW),
-      .JW    (J_W),
-      .Stage (1)
-    ) square (
-      .y_i (spec_q),
-      .j_i (j_q),
-      .y_o (y_d)
-    );
+    if (i == 1) begin : g_first
+      reg [J_W-1:0] j_q3;
 
-    always @(posedge clk_i or negedge rst_ni) begin
-      if (!rst_ni) begin
-        j_q3        <= {J_W{1'b0}};
-        j_q         <= {J_W{1'b0}};
-        y_q         <= {OutW{1'b0}};
-        valid_q     <= 1'b0;
-        range_err_q <= 1'b0;
-      end else begin
-        j_q3        <= a_q[AW +: J_W];
-        j_q         <= j_q3;
-        y_q         <= y_d;
-        valid_q     <= valid_q4;
-        range_err_q <= range_err_q4;
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) j_q3 <= {J_W{1'b0}};
+        else         j_q3 <= a_q[AW +: J_W];
       end
-    end
 
-`ifndef SYNTHESIS
-    // The squarer (docs/stability.md): y^2 + 1/2 LSB below 2^(2f+1), its
-    // top bit 0, and the stage's register within 0 .. 1.0.
-    always @(posedge clk_i) begin
-      if (square.sq_half[2 * OutW - 1])
-        $error("sq1 square.sq_half = 0x%h, top bit set", square.sq_half);
-      if (y_q > {1'b1, {(OutW - 1){1'b0}}}) $error("sq1 y_q = 0x%h above 1.0", y_q);
+      assign j_prev         = j_q3;
+      assign y_prev         = spec_q;
+      assign valid_prev     = valid_q4;
+      assign range_err_prev = range_err_q4;
+    end else begin : g_next
+      assign j_prev         = g_sq[i-1].j_q;
+      assign y_prev         = g_sq[i-1].y_q;
+      assign valid_prev     = g_sq[i-1].valid_q;
+      assign range_err_prev = g_sq[i-1].range_err_q;
     end
-`endif
-  end
-
-  if (Squarings >= 2) begin : sq2
-    reg  [J_W-1:0]  j_q;  // beside this stage's input, sq1.y_q
-    wire [OutW-1:0] y_d;
-    reg  [OutW-1:0] y_q;
-    reg             valid_q;
-    reg             range_err_q;
 
     brdf_square #(
       .CW    (OutW),
       .JW    (J_W),
-      .Stage (2)
+      .Stage (i)
     ) square (
-      .y_i (sq1.y_q),
+      .y_i (y_prev),
       .j_i (j_q),
       .y_o (y_d)
     );
@@ -291,10 +276,10 @@ module brdf_block #(
         valid_q     <= 1'b0;
         range_err_q <= 1'b0;
       end else begin
-        j_q         <= sq1.j_q;
+        j_q         <= j_prev;
         y_q         <= y_d;
-        valid_q     <= sq1.valid_q;
-        range_err_q <= sq1.range_err_q;
+        valid_q     <= valid_prev;
+        range_err_q <= range_err_prev;
       end
     end
 
@@ -303,72 +288,22 @@ module brdf_block #(
     // top bit 0, and the stage's register within 0 .. 1.0.
     always @(posedge clk_i) begin
       if (square.sq_half[2 * OutW - 1])
-        $error("sq2 square.sq_half = 0x%h, top bit set", square.sq_half);
-      if (y_q > {1'b1, {(OutW - 1){1'b0}}}) $error("sq2 y_q = 0x%h above 1.0", y_q);
+        $error("sq%0d square.sq_half = 0x%h, top bit set", i, square.sq_half);
+      if (y_q > {1'b1, {(OutW - 1){1'b0}}}) $error("sq%0d y_q = 0x%h above 1.0", i, y_q);
     end
 `endif
   end
 
-  if (Squarings >= 3) begin : sq3
-    reg  [J_W-1:0]  j_q;  // beside this stage's input, sq2.y_q
-    wire [OutW-1:0] y_d;
-    reg  [OutW-1:0] y_q;
-    reg             valid_q;
-    reg             range_err_q;
-
-    brdf_square #(
-      .CW    (OutW),
-      .JW    (J_W),
-      .Stage (3)
-    ) square (
-      .y_i (sq2.y_q),
-      .j_i (j_q),
-      .y_o (y_d)
-    );
-
-    always @(posedge clk_i or negedge rst_ni) begin
-      if (!rst_ni) begin
-        j_q         <= {J_W{1'b0}};
-        y_q         <= {OutW{1'b0}};
-        valid_q     <= 1'b0;
-        range_err_q <= 1'b0;
-      end else begin
-        j_q         <= sq2.j_q;
-        y_q         <= y_d;
-        valid_q     <= sq2.valid_q;
-        range_err_q <= sq2.range_err_q;
-      end
-    end
-
-`ifndef SYNTHESIS
-    // The squarer (docs/stability.md): y^2 + 1/2 LSB below 2^(2f+1), its
-    // top bit 0, and the stage's register within 0 .. 1.0.
-    always @(posedge clk_i) begin
-      if (square.sq_half[2 * OutW - 1])
-        $error("sq3 square.sq_half = 0x%h, top bit set", square.sq_half);
-      if (y_q > {1'b1, {(OutW - 1){1'b0}}}) $error("sq3 y_q = 0x%h above 1.0", y_q);
-    end
-`endif
-  end
-
-  // The outputs: the last stage's registers. A Squarings above 3 leaves
-  // them undriven, which lint and synthesis refuse.
-  if (Squarings == 0) begin : out0
+  // The outputs: the last stage's registers. A Squarings above 3, beyond
+  // the models, leaves them undriven, which lint and synthesis refuse.
+  if (Squarings == 0) begin : g_out_paper
     assign out_valid_o = valid_q4;
     assign spec_o      = spec_q;
     assign range_err_o = range_err_q4;
-  end else if (Squarings == 1) begin : out1
-    assign out_valid_o = sq1.valid_q;
-    assign spec_o      = sq1.y_q;
-    assign range_err_o = sq1.range_err_q;
-  end else if (Squarings == 2) begin : out2
-    assign out_valid_o = sq2.valid_q;
-    assign spec_o      = sq2.y_q;
-    assign range_err_o = sq2.range_err_q;
-  end else if (Squarings == 3) begin : out3
-    assign out_valid_o = sq3.valid_q;
-    assign spec_o      = sq3.y_q;
-    assign range_err_o = sq3.range_err_q;
+  end else if (Squarings <= 3) begin : g_out_sq
+    assign out_valid_o = g_sq[Squarings].valid_q;
+    assign spec_o      = g_sq[Squarings].y_q;
+    assign range_err_o = g_sq[Squarings].range_err_q;
   end
 
 endmodule

@@ -99,7 +99,7 @@ add_test(NAME icarus_compare_bites_k2
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake
 )
 
-# Waveforms of the 3-stage block: the paper's signals and those of sq1..sq3.
+# Waveforms of the 3-stage block: the paper's signals and those of g_sq[1..3].
 add_test(NAME icarus_waveform_setup_k3
   COMMAND ${CMAKE_COMMAND} -DVECTORS=$<TARGET_FILE:brdf-vectors-k3> -DSQUARINGS=3 ${run_icarus_common}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/waveform_k3 -DRANDOM=100

@@ -57,7 +57,7 @@ add_test(NAME stability.rtl_range_check_bites_prod_q_k3
 # The output register above 1.0 feeds the first squarer of a k = 1 block.
 add_test(NAME stability.rtl_range_check_bites_squarer_k1
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
-          "-DEXPECT_REGEX=Assertion failed in TOP\\.brdf_block: CLAMP spec_q = 0x1ffff above 1\\.0;Assertion failed in TOP\\.brdf_block\\.sq1: sq1 square\\.sq_half = 0x[0-9a-f]+, top bit set;rtl, k=1: a range check of the RTL failed"
+          "-DEXPECT_REGEX=Assertion failed in TOP\\.brdf_block: CLAMP spec_q = 0x1ffff above 1\\.0;Assertion failed in TOP\\.brdf_block\\.g_sq\\[1\\]: sq1 square\\.sq_half = 0x[0-9a-f]+, top bit set;rtl, k=1: a range check of the RTL failed"
           ${expect} ${stability} --plant-range spec_q --plant-k 1)
 # The same checks under Icarus: forced registers raise their $error by name;
 # the clean cycles before raise none.
