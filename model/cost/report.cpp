@@ -241,134 +241,464 @@ std::string config_label(const HwConfig& c) {
          std::to_string(c.a_frac) + " / " + std::to_string(c.out_bits());
 }
 
+// The configurations file, parsed.
+std::vector<HwConfig> read_configs(const ReportOptions& o) {
+  std::ifstream cin(o.configs);
+  if (!cin) throw InputError(o.configs + ": cannot read the configurations");
+  std::ostringstream ctext;
+  ctext << cin.rdbuf();
+  std::string why;
+  std::vector<HwConfig> configs = parse_configs(ctext.str(), o.configs, why);
+  if (!why.empty()) throw InputError(why);
+  return configs;
+}
+
+// The golden methods, from software.json.
+std::vector<Row> read_methods(const ReportOptions& o) {
+  const std::string sw_file = o.work + "/software.json";
+  const json sw = read_json_file(sw_file);
+  std::vector<Row> methods;
+  for (const json& m : array_at(sw, "rows", sw_file)) {
+    Row r;
+    const std::string where = sw_file + ": rows[" + std::to_string(methods.size()) + "]";
+    r.id = r.method_id = string_at(m, "id", where);
+    r.name = string_at(m, "name", where);
+    r.hardware = string_at(m, "hardware", where);
+    r.k = integer_at(m, "k", where);
+    r.acc = range_from_json(object_at(m, "accuracy", where), where + ".accuracy");
+    r.acc_source = "golden";
+    if (r.k >= 0) {
+      r.cfg.k = r.k;
+      r.latency = r.cfg.latency();
+    }
+    methods.push_back(std::move(r));
+  }
+  if (methods.empty()) throw InputError(sw_file + ": rows: expected the methods");
+  return methods;
+}
+
+// The software timings of bench.json, if it exists: each method's, and
+// std::pow's for reference.
+struct Bench {
+  std::string note;
+  std::optional<double> ref_pow;
+};
+
+Bench read_bench(const ReportOptions& o, std::vector<Row>& methods) {
+  std::map<std::string, double> ns;
+  Bench out;
+  const std::string bench_file = o.work + "/bench.json";
+  if (fs::exists(bench_file)) {
+    const json b = read_json_file(bench_file);
+    ns = bench_ns(b, bench_file);
+    if (b.contains("context") && b["context"].is_object()) {
+      const json& c = b["context"];
+      out.note = "Google Benchmark on " + std::to_string(c.value("num_cpus", 0)) + " CPUs at " +
+                 std::to_string(c.value("mhz_per_cpu", 0)) + " MHz";
+    }
+  }
+  const auto bench = [&](const std::string& name) -> std::optional<double> {
+    const auto it = ns.find(name);
+    if (it == ns.end()) return std::nullopt;
+    return it->second;
+  };
+  out.ref_pow = bench("reference/std_pow");
+  for (Row& m : methods) m.fixed_ns = bench("fixed/" + m.id), m.double_ns = bench("double/" + m.id);
+  return out;
+}
+
+// A hardware configuration's row, merged with the method it is (marked in
+// `merged`).
+Row config_row(const HwConfig& c, const std::vector<Row>& methods, std::vector<bool>& merged) {
+  Row r;
+  r.id = c.id;
+  r.cfg = c;
+  r.k = c.k;
+  r.is_config = true;
+  r.latency = c.latency();
+  r.name = c.k == 0 ? "quadratic"
+                    : "quadratic + " + std::to_string(c.k) + " squaring" + (c.k > 1 ? "s" : "");
+  if (c.default_widths())
+    for (size_t m = 0; m < methods.size(); ++m)
+      if (methods[m].id == quadratic_method_id(c.k)) {
+        merged[m] = true;
+        r.method_id = methods[m].id;
+        r.name = methods[m].name;
+        r.hardware = methods[m].hardware;
+        r.acc = methods[m].acc;
+        r.acc_source = "golden";
+        r.fixed_ns = methods[m].fixed_ns;
+        r.double_ns = methods[m].double_ns;
+      }
+  return r;
+}
+
+// The RTL stage's figures of a configuration, if it ran; an error message
+// if they differ from the golden model's, else "".
+std::string add_rtl_figures(Row& r, const HwConfig& c, const ReportOptions& o) {
+  const std::string rtl_file = o.work + "/rtl/" + c.id + ".json";
+  if (!fs::exists(rtl_file)) return "";
+  const json j = read_json_file(rtl_file);
+  const HwConfig got = config_from_json(object_at(j, "config", rtl_file), rtl_file + ": config");
+  if (got.k != c.k || got.cos_frac != c.cos_frac || got.a_word != c.a_word ||
+      got.a_frac != c.a_frac)
+    throw InputError(rtl_file + ": config: expected " + c.id + " as " + o.configs +
+                     " defines it; rebuild brdf-cost-rtl-" + c.id);
+  const int lat = integer_at(j, "latency_cycles", rtl_file);
+  if (lat != c.latency())
+    throw InputError(rtl_file + ": latency_cycles: expected " + std::to_string(c.latency()) +
+                     ", got " + std::to_string(lat));
+  const RangeAccuracy rtl =
+      range_from_json(object_at(j, "accuracy", rtl_file), rtl_file + ": accuracy");
+  if (r.acc && r.acc->ns == rtl.ns) {
+    std::string what;
+    if (!same_figures(rtl, *r.acc, what))
+      return rtl_file + ": " + c.id + " differs from the golden model: " + what;
+    r.acc_source = "RTL = golden";
+  } else {
+    r.acc = rtl;
+    // The RTL stage compared every output with the golden datapath.
+    r.acc_source = bool_at(j, "golden_checked", rtl_file) ? "RTL = golden" : "RTL";
+  }
+  if (j.contains("speed") && j["speed"].is_object()) {
+    r.vl_cycles = number_at(j["speed"], "verilator_cycles_per_s", rtl_file + ": speed");
+    r.vl_golden = number_at(j["speed"], "golden_samples_per_s", rtl_file + ": speed");
+  }
+  return "";
+}
+
+// The place-and-route figures of a configuration, per device that ran.
+void add_pnr_figures(Row& r, const HwConfig& c, const ReportOptions& o) {
+  for (size_t d = 0; d < devices().size(); ++d) {
+    const std::string pnr_file = o.work + "/pnr/" + c.id + "-" + devices()[d].id + ".json";
+    if (!fs::exists(pnr_file)) continue;
+    const json j = read_json_file(pnr_file);
+    const HwConfig got = config_from_json(object_at(j, "config", pnr_file), pnr_file + ": config");
+    if (got.k != c.k || got.cos_frac != c.cos_frac || got.a_word != c.a_word ||
+        got.a_frac != c.a_frac)
+      throw InputError(pnr_file + ": config: expected " + c.id + " as " + o.configs +
+                       " defines it");
+    if (string_at(j, "device", pnr_file) != devices()[d].id)
+      throw InputError(pnr_file + ": device: expected " + devices()[d].id);
+    r.no_fit[d] = string_at(j, "does_not_fit", pnr_file);
+    if (r.no_fit[d].empty())
+      r.pnr[d] = pnr_from_json(object_at(j, "figures", pnr_file), pnr_file + ": figures");
+    r.pnr_seconds[d] =
+        number_at(j, "synth_seconds", pnr_file) + number_at(j, "pnr_seconds", pnr_file);
+  }
+}
+
+// sweep.csv: every row, every column.
+std::string sweep_csv(const std::vector<Row>& rows, const std::optional<double>& ref_pow) {
+  std::ostringstream csv;
+  csv << "id,kind,method,k,cos_frac,a_word,a_frac,out_bits,accuracy_source,n_count,rel_n512,"
+         "rel_n512_at,rel_n1000,rel_n1000_at,abs,abs_at,monotonic,rel_rounded_n512,"
+         "rel_rounded_n1000,latency_cycles";
+  for (const Device& d : devices())
+    csv << "," << d.id << "_fmax_mhz," << d.id << "_latency_ns," << d.id << "_lc," << d.id
+        << "_dsp," << d.id << "_ram," << d.id << "_does_not_fit";
+  csv << ",sw_fixed_ns,sw_double_ns,sw_ref_pow_ns,verilator_cycles_per_s,golden_samples_per_s,"
+         "pareto_rel_ns,pareto_rel_lc,pareto_abs_ns,pareto_abs_lc\n";
+  for (const Row& r : rows) {
+    const bool quad = r.k >= 0;
+    csv << r.id << "," << (r.is_config ? "hardware" : "method") << "," << r.method_id << ","
+        << (quad ? std::to_string(r.k) : "") << "," << r.cfg.cos_frac << ","
+        << (quad ? std::to_string(r.cfg.a_word) : "") << ","
+        << (quad ? std::to_string(r.cfg.a_frac) : "") << "," << r.cfg.out_bits() << ","
+        << r.acc_source << ",";
+    if (r.acc)
+      csv << r.acc->ns.size() << "," << sweep::csv_number(r.acc->rel_512.value) << ","
+          << r.acc->rel_512.n << "," << sweep::csv_number(r.acc->rel_1000.value) << ","
+          << r.acc->rel_1000.n << "," << sweep::csv_number(r.acc->abs.value) << "," << r.acc->abs.n
+          << "," << (r.acc->monotonic ? 1 : 0) << ","
+          << sweep::csv_number(r.acc->rel_rounded_512.value) << ","
+          << sweep::csv_number(r.acc->rel_rounded_1000.value);
+    else
+      csv << ",,,,,,,,,";
+    csv << "," << csv_int(r.latency);
+    for (size_t d = 0; d < devices().size(); ++d) {
+      const auto& p = r.pnr[d];
+      csv << "," << (p ? sweep::csv_number(p->fmax_mhz) : "") << "," << csv_opt(r.latency_ns(d))
+          << "," << (p ? std::to_string(p->lc) : "") << "," << (p ? std::to_string(p->dsp) : "")
+          << "," << (p ? std::to_string(p->ram) : "") << "," << r.no_fit[d];
+    }
+    csv << "," << csv_opt(r.fixed_ns) << "," << csv_opt(r.double_ns) << ","
+        << csv_opt(r.fixed_ns || r.double_ns ? ref_pow : std::nullopt) << ","
+        << csv_opt(r.vl_cycles) << "," << csv_opt(r.vl_golden);
+    for (int e = 0; e < 2; ++e)
+      for (int c = 0; c < 2; ++c) csv << "," << r.fronts[e][c];
+    csv << "\n";
+  }
+  return csv.str();
+}
+
+// report.md's title, provenance and file list.
+void md_header(std::ostringstream& md, const ReportOptions& o, const std::string& bench_note,
+               const std::vector<Row>& rows) {
+  bool partial_n = false;
+  std::vector<int> some_ns;
+  for (const Row& r : rows)
+    if (r.acc && !every_n(*r.acc)) partial_n = true, some_ns = r.acc->ns;
+  md << "# What accuracy costs in time: the configuration sweep\n\n"
+     << "Generated by `" << o.command << "`"
+     << (o.seconds > 0 ? " in " + num(o.seconds / 60, "%.1f") + " min" : std::string()) << "; "
+     << (o.machine.empty() ? std::string() : o.machine + "; ") << bench_note
+     << ". Do not edit: `docs/cost.md` explains the method and the columns.\n\n";
+  if (partial_n)
+    md << "**Quick run: the accuracy figures cover n = " << n_set(some_ns)
+       << " only, not every n.**\n\n";
+  md << "Files: `sweep.csv` (every row and column below, and more), `precision.csv`, "
+        "`pareto_latency.png`, `pareto_area.png`, `precision.png`.\n\n";
+}
+
+// One configuration's line of the hardware table.
+void md_config_line(std::ostringstream& md, const Row& r) {
+  const auto& hx = r.pnr[0];
+  const auto& up = r.pnr[1];
+  const auto mark = [&](size_t d) { return on_front(r, 0, 0, d) ? " ◆" : ""; };
+  const auto fmax = [&](size_t d) {
+    if (!r.no_fit[d].empty()) return "does not fit: " + short_resource(r.no_fit[d]);
+    return opt(r.pnr[d], [](const PnrFigures& p) { return num(p.fmax_mhz, "%.1f"); });
+  };
+  md << "| " << r.id << " | " << r.k << " | " << config_label(r.cfg) << " | "
+     << opt(r.acc, [](const RangeAccuracy& a) { return at_n(a.rel_512); }) << " | "
+     << opt(r.acc, [](const RangeAccuracy& a) { return at_n(a.rel_1000); }) << " | "
+     << opt(r.acc, [](const RangeAccuracy& a) { return num(a.abs.value); }) << " | "
+     << opt(r.acc, [](const RangeAccuracy& a) { return std::string(a.monotonic ? "yes" : "NO"); })
+     << " | " << opt(r.acc, [](const RangeAccuracy& a) { return pct(a.rel_rounded_1000.value); })
+     << " | " << *r.latency << " | " << fmax(0) << " | "
+     << opt(r.latency_ns(0), [](double v) { return num(v, "%.1f"); }) << mark(0) << " | "
+     << opt(hx, [](const PnrFigures& p) { return std::to_string(p.lc); }) << " | " << fmax(1)
+     << " | " << opt(r.latency_ns(1), [](double v) { return num(v, "%.1f"); }) << mark(1) << " | "
+     << opt(up,
+            [](const PnrFigures& p) {
+              return std::to_string(p.lc) + " + " + std::to_string(p.dsp);
+            })
+     << " | " << opt(up ? up : hx, [](const PnrFigures& p) { return std::to_string(p.ram); })
+     << " | " << r.acc_source << " | ";
+  if (r.vl_cycles)
+    md << num(*r.vl_cycles / 1e6, "%.1f") << " (" << num(*r.vl_cycles / *r.vl_golden, "%.3f")
+       << ")";
+  else
+    md << "—";
+  md << " |\n";
+}
+
+// The hardware table: the first n_configs rows.
+void md_configs(std::ostringstream& md, const std::vector<Row>& rows, size_t n_configs) {
+  md << "## Hardware configurations\n\n"
+     << "Accuracy over every cos code of every n (fixed point, the block's own output); "
+        "**rel**: worst relative error where cos^n ≥ 0.56, (n) where; **abs**: worst absolute "
+        "error over cos in [0, 1]; **rounded**: rel when the real cos is rounded to the "
+        "input's code (the input's precision counted). Time: Fmax from nextpnr-ice40 (block "
+        "in its timing harness, seed 1), latency in ns = cycles / Fmax. Area: logic cells "
+        "(LUT4 + flip-flop; the harness adds CosW + 12 flip-flops and a few LUTs), DSPs (UP5K), "
+        "4-kbit RAMs.\n\n"
+     << "| config | k | cos / a / out bits | rel, n ≤ 512 | rel, n ≤ 1000 | abs | mono | "
+        "rounded, n ≤ 1000 | cycles | HX8K MHz | HX8K ns | HX8K LC | UP5K MHz | UP5K ns | "
+        "UP5K LC + DSP | RAM | figures from | Verilator Mcycles/s (÷ golden) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (size_t i = 0; i < n_configs; ++i) md_config_line(md, rows[i]);
+  md << "\n◆: on the Pareto front of rel (n ≤ 1000) against latency in ns for that device. "
+        "\"figures from\": RTL = golden means the Verilated RTL and the golden model gave the "
+        "same figures bit for bit; RTL alone where the golden functions do not model the "
+        "widths (cos other than SQ1.16).\n";
+}
+
+// The configurations on one front (error e, cost c, device d), cheapest
+// first, as "id (error, cost)".
+std::string front_list(const std::vector<Row>& rows, int e, int c, size_t d) {
+  std::vector<const Row*> on;
+  for (const Row& r : rows)
+    if (r.is_config && on_front(r, e, c, d)) on.push_back(&r);
+  std::sort(on.begin(), on.end(),
+            [&](const Row* a, const Row* b) { return *a->cost(c, d) < *b->cost(c, d); });
+  std::string list;
+  for (const Row* r : on)
+    list +=
+        (list.empty() ? "" : ", ") + r->id + " (" +
+        (e == 0 ? pct(*r->error(e)) : num(*r->error(e))) + ", " +
+        (c == 0 ? num(*r->cost(c, d), "%.1f") + " ns"
+                : std::to_string(static_cast<int>(*r->cost(c, d))) + " LC" +
+                      (devices()[d].dsp ? " + " + std::to_string(r->pnr[d]->dsp) + " DSP" : "")) +
+        ")";
+  return list;
+}
+
+void md_fronts(std::ostringstream& md, const std::vector<Row>& rows) {
+  md << "\n## Pareto fronts\n\n"
+     << "Per device, against latency in ns and against logic cells (the UP5K's DSPs in "
+        "brackets). The fronts use the code-only errors, where fewer cos bits cost nothing; "
+        "the \"rounded\" column counts the input's precision. Worst errors within 1 % of each "
+        "other count as equal.\n\n"
+     << "![error against latency](pareto_latency.png)\n\n"
+     << "![error against area](pareto_area.png)\n\n";
+  for (int e = 0; e < 2; ++e)
+    for (int c = 0; c < 2; ++c)
+      for (size_t d = 0; d < devices().size(); ++d) {
+        const std::string list = front_list(rows, e, c, d);
+        md << "- " << (e == 0 ? "rel" : "abs") << " against " << (c == 0 ? "latency" : "area")
+           << ", " << devices()[d].id << ": " << (list.empty() ? "—" : list) << "\n";
+      }
+}
+
+// The goals against the paper's block (k = 0 at the default widths).
+void md_goals(std::ostringstream& md, const std::vector<Row>& rows) {
+  md << "\n## The goals\n\n";
+  const Row* paper = nullptr;
+  for (const Row& r : rows)
+    if (r.k == 0 && r.cfg.default_widths() && r.acc) {
+      paper = &r;
+      break;
+    }
+  if (!paper) {
+    md << "No row of the paper's block (k = 0 at the default widths) has figures.\n";
+    return;
+  }
+  md << "The paper's block (" << paper->id << "): rel " << pct(paper->acc->rel_1000.value)
+     << " (n ≤ 1000), " << pct(paper->acc->rel_512.value) << " (n ≤ 512), abs "
+     << num(paper->acc->abs.value) << ", " << *paper->latency << " cycles.\n\n";
+  std::string g1, g2, g3;
+  for (const Row& r : rows) {
+    if (!r.acc || !r.latency || &r == paper) continue;
+    const RangeAccuracy& a = *r.acc;
+    std::string hw;
+    for (size_t d = 0; d < devices().size(); ++d)
+      if (r.latency_ns(d))
+        hw += ", " + devices()[d].id + " " + num(*r.latency_ns(d), "%.1f") + " ns";
+    const std::string line =
+        "  - " + r.id + ": rel " + pct(a.rel_1000.value) + " (n ≤ 1000), " + pct(a.rel_512.value) +
+        " (n ≤ 512), abs " + num(a.abs.value) + ", " + std::to_string(*r.latency) + " cycles" + hw +
+        "; with the input rounded " + pct(a.rel_rounded_1000.value) + " [" + r.acc_source + "]\n";
+    if (*r.latency <= *paper->latency + kGoalExtraCycles &&
+        a.rel_1000.value < paper->acc->rel_1000.value &&
+        a.rel_512.value < paper->acc->rel_512.value && a.abs.value < paper->acc->abs.value)
+      g1 += line;
+    if (a.rel_1000.value <= kGoalRel) g2 += line;
+    if (a.rel_rounded_1000.value <= kGoalRel) g3 += line;
+  }
+  md << "- **Better than the paper on both worst relative and worst absolute error at no "
+        "more than one extra cycle:** "
+     << (g1.empty() ? "none.\n" : "\n" + g1)
+     << "- **≤ 0.5 % worst relative error above 0.56 for every n ≤ 1000:** "
+     << (g2.empty() ? "none.\n" : "\n" + g2)
+     << "- **The same, counting the input's precision** (the real cos rounded to the "
+        "block's input code): "
+     << (g3.empty() ? "none.\n" : "\n" + g3)
+     << "\nThe first two goals are stated at the block's inputs, its cos codes. Counting the "
+        "input's own precision, no SQ1.16 input can meet 0.5 % at n = 1000: rounding a real "
+        "cos to 16 fraction bits alone moves cos^1000 by up to "
+     << pct(rounding_error(1000, 16)) << " (next section).\n";
+}
+
+// The input-precision section: the analytic table, then the RTL's steps.
+void md_precision(std::ostringstream& md, const std::vector<Row>& rows, size_t n_configs) {
+  md << "\n## The input-precision hard case\n\n"
+     << "Near the highlight d(t^n)/dt = n t^(n−1): one input LSB 2^−f moves t^n by about n "
+        "2^−f relative, whatever computes it — "
+     << pct(analytic_step(1000, 16)) << " at n = 1000, f = 16 (exactly "
+     << pct(exact_step(1000, 16))
+     << " from the lowest code above 0.56 to the next). The fraction bits of cos a largest n "
+        "needs, from the first-order figure ⌈log2(n / x)⌉ and checked exactly at the codes "
+        "((1 + 1/c₀)^n − 1, c₀ the lowest code with (c₀/2^f)^n ≥ 0.56), and for an exact pow "
+        "fed with the real cos rounded to f bits (error (c₀/(c₀ − ½))^n − 1, half a step):\n\n"
+     << "| largest n | step per LSB at f = 16 | f for step ≤ 1 % (analytic / exact) | "
+        "≤ 0.5 % | ≤ 0.1 % | f for rounding error ≤ 1 % | ≤ 0.5 % | ≤ 0.1 % |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  for (const int n : step_ns()) {
+    md << "| " << n << " | " << pct(exact_step(n, 16));
+    for (const double x : kStepLimits)
+      md << " | " << analytic_bits(n, x) << " / " << bits_needed(n, x, exact_step);
+    for (const double x : kStepLimits) md << " | " << bits_needed(n, x, rounding_error);
+    md << " |\n";
+  }
+  md << "\n![input precision](precision.png)\n\n"
+     << "Checked on the RTL's own output: the largest relative step of spec_o from one cos "
+        "code to the next where spec_o ≥ 0.56, k = 0. The quadratic is almost a straight line "
+        "near cos = 1, of slope 1 + a(n), so its relative step (1 + a) 2^−f / y grows as y falls "
+        "to 0.56: about 1.4 times that of t^n at n = 1000 (a = 786):\n\n"
+     << "| config | cos bits |";
+  for (const int n : step_ns()) md << " n = " << n << " |";
+  md << "\n|---|---|";
+  for (size_t i = 0; i < step_ns().size(); ++i) md << "---|";
+  md << "\n";
+  for (size_t i = 0; i < n_configs; ++i) {
+    const Row& r = rows[i];
+    if (r.k != 0 || !r.acc || r.acc->max_step.empty() || r.cfg.a_frac != fmt::kAFracDefault)
+      continue;
+    md << "| " << r.id << " | SQ1." << r.cfg.cos_frac << " |";
+    for (const int n : step_ns()) {
+      const auto it = r.acc->max_step.find(n);
+      md << " " << (it == r.acc->max_step.end() ? "—" : pct(it->second)) << " ("
+         << pct(exact_step(n, r.cfg.cos_frac)) << ") |";
+    }
+    md << "\n";
+  }
+  md << "\n(in brackets: the exact figure of t^n itself at those bits)\n";
+}
+
+// The software table: every golden method.
+void md_methods(std::ostringstream& md, const std::vector<Row>& methods,
+                const std::optional<double>& ref_pow) {
+  md << "\n## Every method in software\n\n"
+     << "Fixed point at UQ1.16 in and out, every cos code of every n (the golden functions of "
+        "`model/golden/brdf/methods.h`); ns per evaluation over 4096 random (n, cos) pairs, "
+        "one core, and in brackets its ratio to `std::pow` in the same run"
+     << (ref_pow ? " (" + num(*ref_pow, "%.2f") + " ns)" : std::string()) << ".\n\n"
+     << "| method | rel, n ≤ 512 | rel, n ≤ 1000 | abs | mono | rounded, n ≤ 1000 | fixed ns "
+        "(÷ pow) | double ns (÷ pow) | what it needs |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& m : methods) {
+    const auto time = [&](const std::optional<double>& t) {
+      if (!t) return std::string("—");
+      return num(*t, "%.2f") + (ref_pow ? " (" + num(*t / *ref_pow, "%.2f") + ")" : "");
+    };
+    md << "| " << m.name << " | " << at_n(m.acc->rel_512) << " | " << at_n(m.acc->rel_1000) << " | "
+       << num(m.acc->abs.value) << " | " << (m.acc->monotonic ? "yes" : "NO") << " | "
+       << pct(m.acc->rel_rounded_1000.value) << " | " << time(m.fixed_ns) << " | "
+       << time(m.double_ns) << " | " << m.hardware << " |\n";
+  }
+}
+
+// The plots, drawn in the work folder, appended to outputs.
+void add_plots(const ReportOptions& o, const std::vector<Row>& rows,
+               std::vector<std::pair<std::string, std::string>>& outputs) {
+  const std::string plot_work = o.work + "/plot";
+  if (const std::string w = sweep::write_outputs(plot_work, plot_data(rows, outputs[2].second));
+      !w.empty())
+    throw InputError(w);
+  for (const char* name : {"pareto_latency", "pareto_area", "precision"}) {
+    const std::string png = std::string(name) + ".png";
+    if (const std::string w =
+            sweep::plot_png(o.gnuplot, o.plot_dir + "/" + name + ".gp", plot_work, png);
+        !w.empty())
+      throw InputError(w);
+    std::ifstream in(plot_work + "/" + png, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    if (!in || bytes.str().empty()) throw InputError(plot_work + "/" + png + ": cannot read");
+    outputs.emplace_back(png, bytes.str());
+  }
+}
+
 }  // namespace
 
 int write_report(const ReportOptions& o, std::string& error) {
   try {
-    std::ifstream cin(o.configs);
-    if (!cin) throw InputError(o.configs + ": cannot read the configurations");
-    std::ostringstream ctext;
-    ctext << cin.rdbuf();
-    std::string why;
-    const std::vector<HwConfig> configs = parse_configs(ctext.str(), o.configs, why);
-    if (!why.empty()) throw InputError(why);
+    const std::vector<HwConfig> configs = read_configs(o);
+    std::vector<Row> methods = read_methods(o);
+    const Bench bench = read_bench(o, methods);
 
-    // The golden methods.
-    const std::string sw_file = o.work + "/software.json";
-    const json sw = read_json_file(sw_file);
-    std::vector<Row> methods;
-    for (const json& m : array_at(sw, "rows", sw_file)) {
-      Row r;
-      const std::string where = sw_file + ": rows[" + std::to_string(methods.size()) + "]";
-      r.id = r.method_id = string_at(m, "id", where);
-      r.name = string_at(m, "name", where);
-      r.hardware = string_at(m, "hardware", where);
-      r.k = integer_at(m, "k", where);
-      r.acc = range_from_json(object_at(m, "accuracy", where), where + ".accuracy");
-      r.acc_source = "golden";
-      if (r.k >= 0) {
-        r.cfg.k = r.k;
-        r.latency = r.cfg.latency();
-      }
-      methods.push_back(std::move(r));
-    }
-    if (methods.empty()) throw InputError(sw_file + ": rows: expected the methods");
-
-    std::map<std::string, double> ns;
-    std::string bench_note;
-    const std::string bench_file = o.work + "/bench.json";
-    if (fs::exists(bench_file)) {
-      const json b = read_json_file(bench_file);
-      ns = bench_ns(b, bench_file);
-      if (b.contains("context") && b["context"].is_object()) {
-        const json& c = b["context"];
-        bench_note = "Google Benchmark on " + std::to_string(c.value("num_cpus", 0)) + " CPUs at " +
-                     std::to_string(c.value("mhz_per_cpu", 0)) + " MHz";
-      }
-    }
-    const auto bench = [&](const std::string& name) -> std::optional<double> {
-      const auto it = ns.find(name);
-      if (it == ns.end()) return std::nullopt;
-      return it->second;
-    };
-    const std::optional<double> ref_pow = bench("reference/std_pow");
-    for (Row& m : methods)
-      m.fixed_ns = bench("fixed/" + m.id), m.double_ns = bench("double/" + m.id);
-
-    // The hardware configurations, merged with the method they are.
+    // The hardware configurations first, then the methods none of them is.
     std::vector<Row> rows;
     std::vector<bool> merged(methods.size(), false);
     for (const HwConfig& c : configs) {
-      Row r;
-      r.id = c.id;
-      r.cfg = c;
-      r.k = c.k;
-      r.is_config = true;
-      r.latency = c.latency();
-      r.name = c.k == 0 ? "quadratic"
-                        : "quadratic + " + std::to_string(c.k) + " squaring" + (c.k > 1 ? "s" : "");
-      if (c.default_widths())
-        for (size_t m = 0; m < methods.size(); ++m)
-          if (methods[m].id == quadratic_method_id(c.k)) {
-            merged[m] = true;
-            r.method_id = methods[m].id;
-            r.name = methods[m].name;
-            r.hardware = methods[m].hardware;
-            r.acc = methods[m].acc;
-            r.acc_source = "golden";
-            r.fixed_ns = methods[m].fixed_ns;
-            r.double_ns = methods[m].double_ns;
-          }
-      const std::string rtl_file = o.work + "/rtl/" + c.id + ".json";
-      if (fs::exists(rtl_file)) {
-        const json j = read_json_file(rtl_file);
-        const HwConfig got =
-            config_from_json(object_at(j, "config", rtl_file), rtl_file + ": config");
-        if (got.k != c.k || got.cos_frac != c.cos_frac || got.a_word != c.a_word ||
-            got.a_frac != c.a_frac)
-          throw InputError(rtl_file + ": config: expected " + c.id + " as " + o.configs +
-                           " defines it; rebuild brdf-cost-rtl-" + c.id);
-        const int lat = integer_at(j, "latency_cycles", rtl_file);
-        if (lat != c.latency())
-          throw InputError(rtl_file + ": latency_cycles: expected " + std::to_string(c.latency()) +
-                           ", got " + std::to_string(lat));
-        const RangeAccuracy rtl =
-            range_from_json(object_at(j, "accuracy", rtl_file), rtl_file + ": accuracy");
-        if (r.acc && r.acc->ns == rtl.ns) {
-          std::string what;
-          if (!same_figures(rtl, *r.acc, what)) {
-            error = rtl_file + ": " + c.id + " differs from the golden model: " + what;
-            return 1;
-          }
-          r.acc_source = "RTL = golden";
-        } else {
-          r.acc = rtl;
-          // The RTL stage compared every output with the golden datapath.
-          r.acc_source = bool_at(j, "golden_checked", rtl_file) ? "RTL = golden" : "RTL";
-        }
-        if (j.contains("speed") && j["speed"].is_object()) {
-          r.vl_cycles = number_at(j["speed"], "verilator_cycles_per_s", rtl_file + ": speed");
-          r.vl_golden = number_at(j["speed"], "golden_samples_per_s", rtl_file + ": speed");
-        }
+      Row r = config_row(c, methods, merged);
+      if (std::string differs = add_rtl_figures(r, c, o); !differs.empty()) {
+        error = differs;
+        return 1;
       }
-      for (size_t d = 0; d < devices().size(); ++d) {
-        const std::string pnr_file = o.work + "/pnr/" + c.id + "-" + devices()[d].id + ".json";
-        if (!fs::exists(pnr_file)) continue;
-        const json j = read_json_file(pnr_file);
-        const HwConfig got =
-            config_from_json(object_at(j, "config", pnr_file), pnr_file + ": config");
-        if (got.k != c.k || got.cos_frac != c.cos_frac || got.a_word != c.a_word ||
-            got.a_frac != c.a_frac)
-          throw InputError(pnr_file + ": config: expected " + c.id + " as " + o.configs +
-                           " defines it");
-        if (string_at(j, "device", pnr_file) != devices()[d].id)
-          throw InputError(pnr_file + ": device: expected " + devices()[d].id);
-        r.no_fit[d] = string_at(j, "does_not_fit", pnr_file);
-        if (r.no_fit[d].empty())
-          r.pnr[d] = pnr_from_json(object_at(j, "figures", pnr_file), pnr_file + ": figures");
-        r.pnr_seconds[d] =
-            number_at(j, "synth_seconds", pnr_file) + number_at(j, "pnr_seconds", pnr_file);
-      }
+      add_pnr_figures(r, c, o);
       rows.push_back(std::move(r));
     }
     const size_t n_configs = rows.size();
@@ -376,279 +706,21 @@ int write_report(const ReportOptions& o, std::string& error) {
       if (!merged[m]) rows.push_back(methods[m]);
     mark_fronts(rows);
 
-    // The paper's row, for the goals.
-    const Row* paper = nullptr;
-    for (const Row& r : rows)
-      if (r.k == 0 && r.cfg.default_widths() && r.acc) {
-        paper = &r;
-        break;
-      }
-
-    bool partial_n = false;
-    std::vector<int> some_ns;
-    for (const Row& r : rows)
-      if (r.acc && !every_n(*r.acc)) partial_n = true, some_ns = r.acc->ns;
-
-    // sweep.csv
-    std::ostringstream csv;
-    csv << "id,kind,method,k,cos_frac,a_word,a_frac,out_bits,accuracy_source,n_count,rel_n512,"
-           "rel_n512_at,rel_n1000,rel_n1000_at,abs,abs_at,monotonic,rel_rounded_n512,"
-           "rel_rounded_n1000,latency_cycles";
-    for (const Device& d : devices())
-      csv << "," << d.id << "_fmax_mhz," << d.id << "_latency_ns," << d.id << "_lc," << d.id
-          << "_dsp," << d.id << "_ram," << d.id << "_does_not_fit";
-    csv << ",sw_fixed_ns,sw_double_ns,sw_ref_pow_ns,verilator_cycles_per_s,golden_samples_per_s,"
-           "pareto_rel_ns,pareto_rel_lc,pareto_abs_ns,pareto_abs_lc\n";
-    for (const Row& r : rows) {
-      const bool quad = r.k >= 0;
-      csv << r.id << "," << (r.is_config ? "hardware" : "method") << "," << r.method_id << ","
-          << (quad ? std::to_string(r.k) : "") << "," << r.cfg.cos_frac << ","
-          << (quad ? std::to_string(r.cfg.a_word) : "") << ","
-          << (quad ? std::to_string(r.cfg.a_frac) : "") << "," << r.cfg.out_bits() << ","
-          << r.acc_source << ",";
-      if (r.acc)
-        csv << r.acc->ns.size() << "," << sweep::csv_number(r.acc->rel_512.value) << ","
-            << r.acc->rel_512.n << "," << sweep::csv_number(r.acc->rel_1000.value) << ","
-            << r.acc->rel_1000.n << "," << sweep::csv_number(r.acc->abs.value) << ","
-            << r.acc->abs.n << "," << (r.acc->monotonic ? 1 : 0) << ","
-            << sweep::csv_number(r.acc->rel_rounded_512.value) << ","
-            << sweep::csv_number(r.acc->rel_rounded_1000.value);
-      else
-        csv << ",,,,,,,,,";
-      csv << "," << csv_int(r.latency);
-      for (size_t d = 0; d < devices().size(); ++d) {
-        const auto& p = r.pnr[d];
-        csv << "," << (p ? sweep::csv_number(p->fmax_mhz) : "") << "," << csv_opt(r.latency_ns(d))
-            << "," << (p ? std::to_string(p->lc) : "") << "," << (p ? std::to_string(p->dsp) : "")
-            << "," << (p ? std::to_string(p->ram) : "") << "," << r.no_fit[d];
-      }
-      csv << "," << csv_opt(r.fixed_ns) << "," << csv_opt(r.double_ns) << ","
-          << csv_opt(r.fixed_ns || r.double_ns ? ref_pow : std::nullopt) << ","
-          << csv_opt(r.vl_cycles) << "," << csv_opt(r.vl_golden);
-      for (int e = 0; e < 2; ++e)
-        for (int c = 0; c < 2; ++c) csv << "," << r.fronts[e][c];
-      csv << "\n";
-    }
-
-    // report.md
     std::ostringstream md;
-    md << "# What accuracy costs in time: the configuration sweep\n\n"
-       << "Generated by `" << o.command << "`"
-       << (o.seconds > 0 ? " in " + num(o.seconds / 60, "%.1f") + " min" : std::string()) << "; "
-       << (o.machine.empty() ? std::string() : o.machine + "; ") << bench_note
-       << ". Do not edit: `docs/cost.md` explains the method and the columns.\n\n";
-    if (partial_n)
-      md << "**Quick run: the accuracy figures cover n = " << n_set(some_ns)
-         << " only, not every n.**\n\n";
-    md << "Files: `sweep.csv` (every row and column below, and more), `precision.csv`, "
-          "`pareto_latency.png`, `pareto_area.png`, `precision.png`.\n\n";
-
-    md << "## Hardware configurations\n\n"
-       << "Accuracy over every cos code of every n (fixed point, the block's own output); "
-          "**rel**: worst relative error where cos^n ≥ 0.56, (n) where; **abs**: worst absolute "
-          "error over cos in [0, 1]; **rounded**: rel when the real cos is rounded to the "
-          "input's code (the input's precision counted). Time: Fmax from nextpnr-ice40 (block "
-          "in its timing harness, seed 1), latency in ns = cycles / Fmax. Area: logic cells "
-          "(LUT4 + flip-flop; the harness adds CosW + 12 flip-flops and a few LUTs), DSPs (UP5K), "
-          "4-kbit RAMs.\n\n"
-       << "| config | k | cos / a / out bits | rel, n ≤ 512 | rel, n ≤ 1000 | abs | mono | "
-          "rounded, n ≤ 1000 | cycles | HX8K MHz | HX8K ns | HX8K LC | UP5K MHz | UP5K ns | "
-          "UP5K LC + DSP | RAM | figures from | Verilator Mcycles/s (÷ golden) |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (size_t i = 0; i < n_configs; ++i) {
-      const Row& r = rows[i];
-      const auto& hx = r.pnr[0];
-      const auto& up = r.pnr[1];
-      const auto mark = [&](size_t d) { return on_front(r, 0, 0, d) ? " ◆" : ""; };
-      const auto fmax = [&](size_t d) {
-        if (!r.no_fit[d].empty()) return "does not fit: " + short_resource(r.no_fit[d]);
-        return opt(r.pnr[d], [](const PnrFigures& p) { return num(p.fmax_mhz, "%.1f"); });
-      };
-      md << "| " << r.id << " | " << r.k << " | " << config_label(r.cfg) << " | "
-         << opt(r.acc, [](const RangeAccuracy& a) { return at_n(a.rel_512); }) << " | "
-         << opt(r.acc, [](const RangeAccuracy& a) { return at_n(a.rel_1000); }) << " | "
-         << opt(r.acc, [](const RangeAccuracy& a) { return num(a.abs.value); }) << " | "
-         << opt(r.acc,
-                [](const RangeAccuracy& a) { return std::string(a.monotonic ? "yes" : "NO"); })
-         << " | "
-         << opt(r.acc, [](const RangeAccuracy& a) { return pct(a.rel_rounded_1000.value); })
-         << " | " << *r.latency << " | " << fmax(0) << " | "
-         << opt(r.latency_ns(0), [](double v) { return num(v, "%.1f"); }) << mark(0) << " | "
-         << opt(hx, [](const PnrFigures& p) { return std::to_string(p.lc); }) << " | " << fmax(1)
-         << " | " << opt(r.latency_ns(1), [](double v) { return num(v, "%.1f"); }) << mark(1)
-         << " | "
-         << opt(up,
-                [](const PnrFigures& p) {
-                  return std::to_string(p.lc) + " + " + std::to_string(p.dsp);
-                })
-         << " | " << opt(up ? up : hx, [](const PnrFigures& p) { return std::to_string(p.ram); })
-         << " | " << r.acc_source << " | ";
-      if (r.vl_cycles)
-        md << num(*r.vl_cycles / 1e6, "%.1f") << " (" << num(*r.vl_cycles / *r.vl_golden, "%.3f")
-           << ")";
-      else
-        md << "—";
-      md << " |\n";
-    }
-    md << "\n◆: on the Pareto front of rel (n ≤ 1000) against latency in ns for that device. "
-          "\"figures from\": RTL = golden means the Verilated RTL and the golden model gave the "
-          "same figures bit for bit; RTL alone where the golden functions do not model the "
-          "widths (cos other than SQ1.16).\n";
-
-    md << "\n## Pareto fronts\n\n"
-       << "Per device, against latency in ns and against logic cells (the UP5K's DSPs in "
-          "brackets). The fronts use the code-only errors, where fewer cos bits cost nothing; "
-          "the \"rounded\" column counts the input's precision. Worst errors within 1 % of each "
-          "other count as equal.\n\n"
-       << "![error against latency](pareto_latency.png)\n\n"
-       << "![error against area](pareto_area.png)\n\n";
-    for (int e = 0; e < 2; ++e)
-      for (int c = 0; c < 2; ++c)
-        for (size_t d = 0; d < devices().size(); ++d) {
-          std::vector<const Row*> on;
-          for (const Row& r : rows)
-            if (r.is_config && on_front(r, e, c, d)) on.push_back(&r);
-          std::sort(on.begin(), on.end(),
-                    [&](const Row* a, const Row* b) { return *a->cost(c, d) < *b->cost(c, d); });
-          std::string list;
-          for (const Row* r : on)
-            list +=
-                (list.empty() ? "" : ", ") + r->id + " (" +
-                (e == 0 ? pct(*r->error(e)) : num(*r->error(e))) + ", " +
-                (c == 0 ? num(*r->cost(c, d), "%.1f") + " ns"
-                        : std::to_string(static_cast<int>(*r->cost(c, d))) + " LC" +
-                              (devices()[d].dsp ? " + " + std::to_string(r->pnr[d]->dsp) + " DSP"
-                                                : "")) +
-                ")";
-          md << "- " << (e == 0 ? "rel" : "abs") << " against " << (c == 0 ? "latency" : "area")
-             << ", " << devices()[d].id << ": " << (list.empty() ? "—" : list) << "\n";
-        }
-
-    md << "\n## The goals\n\n";
-    if (!paper) {
-      md << "No row of the paper's block (k = 0 at the default widths) has figures.\n";
-    } else {
-      md << "The paper's block (" << paper->id << "): rel " << pct(paper->acc->rel_1000.value)
-         << " (n ≤ 1000), " << pct(paper->acc->rel_512.value) << " (n ≤ 512), abs "
-         << num(paper->acc->abs.value) << ", " << *paper->latency << " cycles.\n\n";
-      std::string g1, g2, g3;
-      for (const Row& r : rows) {
-        if (!r.acc || !r.latency || &r == paper) continue;
-        const RangeAccuracy& a = *r.acc;
-        std::string hw;
-        for (size_t d = 0; d < devices().size(); ++d)
-          if (r.latency_ns(d))
-            hw += ", " + devices()[d].id + " " + num(*r.latency_ns(d), "%.1f") + " ns";
-        const std::string line = "  - " + r.id + ": rel " + pct(a.rel_1000.value) +
-                                 " (n ≤ 1000), " + pct(a.rel_512.value) + " (n ≤ 512), abs " +
-                                 num(a.abs.value) + ", " + std::to_string(*r.latency) + " cycles" +
-                                 hw + "; with the input rounded " + pct(a.rel_rounded_1000.value) +
-                                 " [" + r.acc_source + "]\n";
-        if (*r.latency <= *paper->latency + kGoalExtraCycles &&
-            a.rel_1000.value < paper->acc->rel_1000.value &&
-            a.rel_512.value < paper->acc->rel_512.value && a.abs.value < paper->acc->abs.value)
-          g1 += line;
-        if (a.rel_1000.value <= kGoalRel) g2 += line;
-        if (a.rel_rounded_1000.value <= kGoalRel) g3 += line;
-      }
-      md << "- **Better than the paper on both worst relative and worst absolute error at no "
-            "more than one extra cycle:** "
-         << (g1.empty() ? "none.\n" : "\n" + g1)
-         << "- **≤ 0.5 % worst relative error above 0.56 for every n ≤ 1000:** "
-         << (g2.empty() ? "none.\n" : "\n" + g2)
-         << "- **The same, counting the input's precision** (the real cos rounded to the "
-            "block's input code): "
-         << (g3.empty() ? "none.\n" : "\n" + g3)
-         << "\nThe first two goals are stated at the block's inputs, its cos codes. Counting the "
-            "input's own precision, no SQ1.16 input can meet 0.5 % at n = 1000: rounding a real "
-            "cos to 16 fraction bits alone moves cos^1000 by up to "
-         << pct(rounding_error(1000, 16)) << " (next section).\n";
-    }
-
-    md << "\n## The input-precision hard case\n\n"
-       << "Near the highlight d(t^n)/dt = n t^(n−1): one input LSB 2^−f moves t^n by about n "
-          "2^−f relative, whatever computes it — "
-       << pct(analytic_step(1000, 16)) << " at n = 1000, f = 16 (exactly "
-       << pct(exact_step(1000, 16))
-       << " from the lowest code above 0.56 to the next). The fraction bits of cos a largest n "
-          "needs, from the first-order figure ⌈log2(n / x)⌉ and checked exactly at the codes "
-          "((1 + 1/c₀)^n − 1, c₀ the lowest code with (c₀/2^f)^n ≥ 0.56), and for an exact pow "
-          "fed with the real cos rounded to f bits (error (c₀/(c₀ − ½))^n − 1, half a step):\n\n"
-       << "| largest n | step per LSB at f = 16 | f for step ≤ 1 % (analytic / exact) | "
-          "≤ 0.5 % | ≤ 0.1 % | f for rounding error ≤ 1 % | ≤ 0.5 % | ≤ 0.1 % |\n"
-       << "|---|---|---|---|---|---|---|---|\n";
-    for (const int n : step_ns()) {
-      md << "| " << n << " | " << pct(exact_step(n, 16));
-      for (const double x : kStepLimits)
-        md << " | " << analytic_bits(n, x) << " / " << bits_needed(n, x, exact_step);
-      for (const double x : kStepLimits) md << " | " << bits_needed(n, x, rounding_error);
-      md << " |\n";
-    }
-    md << "\n![input precision](precision.png)\n\n"
-       << "Checked on the RTL's own output: the largest relative step of spec_o from one cos "
-          "code to the next where spec_o ≥ 0.56, k = 0. The quadratic is almost a straight line "
-          "near cos = 1, of slope 1 + a(n), so its relative step (1 + a) 2^−f / y grows as y falls "
-          "to 0.56: about 1.4 times that of t^n at n = 1000 (a = 786):\n\n"
-       << "| config | cos bits |";
-    for (const int n : step_ns()) md << " n = " << n << " |";
-    md << "\n|---|---|";
-    for (size_t i = 0; i < step_ns().size(); ++i) md << "---|";
-    md << "\n";
-    for (size_t i = 0; i < n_configs; ++i) {
-      const Row& r = rows[i];
-      if (r.k != 0 || !r.acc || r.acc->max_step.empty() || r.cfg.a_frac != fmt::kAFracDefault)
-        continue;
-      md << "| " << r.id << " | SQ1." << r.cfg.cos_frac << " |";
-      for (const int n : step_ns()) {
-        const auto it = r.acc->max_step.find(n);
-        md << " " << (it == r.acc->max_step.end() ? "—" : pct(it->second)) << " ("
-           << pct(exact_step(n, r.cfg.cos_frac)) << ") |";
-      }
-      md << "\n";
-    }
-    md << "\n(in brackets: the exact figure of t^n itself at those bits)\n";
-
-    md << "\n## Every method in software\n\n"
-       << "Fixed point at UQ1.16 in and out, every cos code of every n (the golden functions of "
-          "`model/golden/brdf/methods.h`); ns per evaluation over 4096 random (n, cos) pairs, "
-          "one core, and in brackets its ratio to `std::pow` in the same run"
-       << (ref_pow ? " (" + num(*ref_pow, "%.2f") + " ns)" : std::string()) << ".\n\n"
-       << "| method | rel, n ≤ 512 | rel, n ≤ 1000 | abs | mono | rounded, n ≤ 1000 | fixed ns "
-          "(÷ pow) | double ns (÷ pow) | what it needs |\n"
-       << "|---|---|---|---|---|---|---|---|---|\n";
-    for (const Row& m : methods) {
-      const auto time = [&](const std::optional<double>& t) {
-        if (!t) return std::string("—");
-        return num(*t, "%.2f") + (ref_pow ? " (" + num(*t / *ref_pow, "%.2f") + ")" : "");
-      };
-      md << "| " << m.name << " | " << at_n(m.acc->rel_512) << " | " << at_n(m.acc->rel_1000)
-         << " | " << num(m.acc->abs.value) << " | " << (m.acc->monotonic ? "yes" : "NO") << " | "
-         << pct(m.acc->rel_rounded_1000.value) << " | " << time(m.fixed_ns) << " | "
-         << time(m.double_ns) << " | " << m.hardware << " |\n";
-    }
+    md_header(md, o, bench.note, rows);
+    md_configs(md, rows, n_configs);
+    md_fronts(md, rows);
+    md_goals(md, rows);
+    md_precision(md, rows, n_configs);
+    md_methods(md, methods, bench.ref_pow);
 
     // The plots first, in the work folder; then every file into out at once,
     // so that a failed plot leaves out as it was.
     std::vector<std::pair<std::string, std::string>> outputs = {
-        {"sweep.csv", csv.str()}, {"report.md", md.str()}, {"precision.csv", precision_csv()}};
-    if (o.png) {
-      const std::string plot_work = o.work + "/plot";
-      if (const std::string w = sweep::write_outputs(plot_work, plot_data(rows, outputs[2].second));
-          !w.empty())
-        throw InputError(w);
-      for (const char* name : {"pareto_latency", "pareto_area", "precision"}) {
-        const std::string png = std::string(name) + ".png";
-        if (const std::string w =
-                sweep::plot_png(o.gnuplot, o.plot_dir + "/" + name + ".gp", plot_work, png);
-            !w.empty())
-          throw InputError(w);
-        std::ifstream in(plot_work + "/" + png, std::ios::binary);
-        std::ostringstream bytes;
-        bytes << in.rdbuf();
-        if (!in || bytes.str().empty()) throw InputError(plot_work + "/" + png + ": cannot read");
-        outputs.emplace_back(png, bytes.str());
-      }
-    }
+        {"sweep.csv", sweep_csv(rows, bench.ref_pow)},
+        {"report.md", md.str()},
+        {"precision.csv", precision_csv()}};
+    if (o.png) add_plots(o, rows, outputs);
     if (const std::string w = sweep::write_outputs(o.out, outputs); !w.empty()) throw InputError(w);
   } catch (const InputError& e) {
     error = e.what();
