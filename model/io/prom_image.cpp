@@ -441,59 +441,55 @@ std::string write_files_atomically(const std::vector<std::pair<std::string, std:
   return {};
 }
 
-LoadedProm load_checked_prom(const std::string& hex_path, const std::string& manifest_path) {
-  LoadedProm r;
-  std::string mpath = manifest_path;
-  if (mpath.empty()) {
-    const size_t slash = hex_path.rfind('/');
-    const size_t dot = hex_path.rfind('.');
-    const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
-    mpath = (has_ext ? hex_path.substr(0, dot) : hex_path) + ".json";
-  }
+namespace {
 
-  const std::optional<std::string> text = read_file(hex_path);
-  if (!text) {
-    r.error = hex_path + ": cannot read (" + errno_text() + "); expected a $readmemh PROM image";
-    return r;
-  }
-  // The manifest before the words: it says how wide a word may be.
+// The manifest beside a hex image: its name with .json for the extension.
+std::string manifest_beside(const std::string& hex_path) {
+  const size_t slash = hex_path.rfind('/');
+  const size_t dot = hex_path.rfind('.');
+  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  return (has_ext ? hex_path.substr(0, dot) : hex_path) + ".json";
+}
+
+// The manifest as a JSON object; "" or what is wrong.
+std::string read_manifest(const std::string& mpath, const std::string& hex_path, ordered_json& m) {
   const std::optional<std::string> mtext = read_file(mpath);
-  if (!mtext) {
-    r.error =
-        mpath + ": cannot read (" + errno_text() + "); expected the JSON manifest of " + hex_path;
-    return r;
-  }
-  ordered_json m;
+  if (!mtext)
+    return mpath + ": cannot read (" + errno_text() + "); expected the JSON manifest of " +
+           hex_path;
   try {
     m = ordered_json::parse(*mtext);
   } catch (const nlohmann::json::exception& e) {
-    r.error = mpath + ": not valid JSON: " + e.what();
-    return r;
+    return mpath + ": not valid JSON: " + e.what();
   }
-  if (!m.is_object()) {
-    r.error = mpath + ": expected a JSON object";
-    return r;
-  }
+  if (!m.is_object()) return mpath + ": expected a JSON object";
+  return "";
+}
+
+// The manifest's word_bits, frac_bits, depth and squarings into r.format
+// and r.squarings; the whole word's width, or nullopt with r.error set.
+std::optional<int> read_word_format(const ordered_json& m, const std::string& mpath,
+                                    LoadedProm& r) {
   const std::optional<int> word_bits = int_field(m, "word_bits", mpath, r.error);
-  if (!word_bits) return r;
+  if (!word_bits) return std::nullopt;
   const std::optional<int> frac_bits = int_field(m, "frac_bits", mpath, r.error);
-  if (!frac_bits) return r;
+  if (!frac_bits) return std::nullopt;
   const std::optional<int> depth = int_field(m, "depth", mpath, r.error);
-  if (!depth) return r;
+  if (!depth) return std::nullopt;
   if (*depth != fmt::kPromDepth) {
     r.error = mpath + ": field depth: expected " + std::to_string(fmt::kPromDepth) + ", got " +
               std::to_string(*depth);
-    return r;
+    return std::nullopt;
   }
   // "squarings" absent: the paper's image, word_bits all of a.
   int squarings = 0;
   if (m.contains("squarings")) {
     const std::optional<int> k = int_field(m, "squarings", mpath, r.error);
-    if (!k) return r;
+    if (!k) return std::nullopt;
     if (*k < 1 || *k > fmt::kMaxSquarings) {
       r.error = mpath + ": field squarings: expected 1.." + std::to_string(fmt::kMaxSquarings) +
                 " (absent for none), got " + std::to_string(*k);
-      return r;
+      return std::nullopt;
     }
     squarings = *k;
   }
@@ -501,76 +497,101 @@ LoadedProm load_checked_prom(const std::string& hex_path, const std::string& man
   r.squarings = squarings;
   if (const std::string bad = check_squarings_format(squarings, r.format); !bad.empty()) {
     r.error = mpath + ": field " + bad;
-    return r;
+    return std::nullopt;
   }
-  const char* kShaField = "files.hex.sha256";
-  std::string want_sha;
+  return word_bits;
+}
+
+constexpr const char* kShaField = "files.hex.sha256";
+
+// The image's SHA-256 as the manifest gives it; "" if it gives none.
+std::string manifest_sha(const ordered_json& m) {
   if (m.contains("files") && m["files"].is_object() && m["files"].contains("hex") &&
       m["files"]["hex"].is_object() && m["files"]["hex"].contains("sha256") &&
       m["files"]["hex"]["sha256"].is_string())
-    want_sha = m["files"]["hex"]["sha256"].get<std::string>();
+    return m["files"]["hex"]["sha256"].get<std::string>();
+  return "";
+}
+
+// One line of the image, a word of at most word_bits; "" or what is wrong
+// (`where` names the file and the line).
+std::string parse_word(const std::string& text, size_t pos, size_t end, int word_bits,
+                       const std::string& where, const std::string& mpath, uint32_t& word) {
+  const int max_digits = hex_digits(word_bits);
+  if (end == pos) return where + "empty; expected a word in hex";
+  uint64_t value = 0;
+  for (size_t i = pos; i < end; ++i) {
+    const int d = hex_value(text[i]);
+    if (d < 0) return where + "expected only hex digits, got " + printable(text[i]);
+    if (static_cast<int>(i - pos) >= max_digits)
+      return where + "expected at most " + std::to_string(max_digits) + " hex digits (word_bits " +
+             std::to_string(word_bits) + " in " + mpath + ")";
+    value = value * 16 + static_cast<uint64_t>(d);
+  }
+  if (value >> word_bits != 0)
+    return where + "word 0x" + text.substr(pos, end - pos) + " does not fit word_bits " +
+           std::to_string(word_bits) + " of " + mpath;
+  word = static_cast<uint32_t>(value);
+  return "";
+}
+
+// Every word of the image, one a line, exactly the PROM's depth; "" or
+// what is wrong.
+std::string parse_words(const std::string& text, const std::string& hex_path,
+                        const std::string& mpath, int word_bits, std::vector<uint32_t>& words) {
+  size_t pos = 0;
+  int line = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    ++line;
+    const std::string where = hex_path + ": line " + std::to_string(line) + ": ";
+    if (line > fmt::kPromDepth)
+      return where + "expected exactly " + std::to_string(fmt::kPromDepth) +
+             " lines, one word per address";
+    uint32_t word = 0;
+    if (std::string bad = parse_word(text, pos, end, word_bits, where, mpath, word); !bad.empty())
+      return bad;
+    words.push_back(word);
+    pos = end + 1;
+  }
+  if (line != fmt::kPromDepth)
+    return hex_path + ": " + std::to_string(line) + " lines; expected exactly " +
+           std::to_string(fmt::kPromDepth) + ", one word per address";
+  return "";
+}
+
+}  // namespace
+
+LoadedProm load_checked_prom(const std::string& hex_path, const std::string& manifest_path) {
+  LoadedProm r;
+  const std::string mpath = manifest_path.empty() ? manifest_beside(hex_path) : manifest_path;
+
+  const std::optional<std::string> text = read_file(hex_path);
+  if (!text) {
+    r.error = hex_path + ": cannot read (" + errno_text() + "); expected a $readmemh PROM image";
+    return r;
+  }
+  // The manifest before the words: it says how wide a word may be.
+  ordered_json m;
+  r.error = read_manifest(mpath, hex_path, m);
+  if (!r.error.empty()) return r;
+  const std::optional<int> word_bits = read_word_format(m, mpath, r);
+  if (!word_bits) return r;
+  const std::string want_sha = manifest_sha(m);
   if (want_sha.size() != 64) {
     r.error = mpath + ": field " + kShaField + ": expected the 64-digit SHA-256 of " + hex_path;
     return r;
   }
 
-  const int max_digits = hex_digits(*word_bits);
-  size_t pos = 0;
-  int line = 0;
-  while (pos < text->size()) {
-    size_t end = text->find('\n', pos);
-    if (end == std::string::npos) end = text->size();
-    ++line;
-    const std::string where = hex_path + ": line " + std::to_string(line) + ": ";
-    if (line > fmt::kPromDepth) {
-      r.error = where + "expected exactly " + std::to_string(fmt::kPromDepth) +
-                " lines, one word per address";
-      r.words.clear();
-      return r;
-    }
-    if (end == pos) {
-      r.error = where + "empty; expected a word in hex";
-      r.words.clear();
-      return r;
-    }
-    uint64_t value = 0;
-    for (size_t i = pos; i < end; ++i) {
-      const int d = hex_value((*text)[i]);
-      if (d < 0) {
-        r.error = where + "expected only hex digits, got " + printable((*text)[i]);
-        r.words.clear();
-        return r;
-      }
-      if (static_cast<int>(i - pos) >= max_digits) {
-        r.error = where + "expected at most " + std::to_string(max_digits) +
-                  " hex digits (word_bits " + std::to_string(*word_bits) + " in " + mpath + ")";
-        r.words.clear();
-        return r;
-      }
-      value = value * 16 + static_cast<uint64_t>(d);
-    }
-    if (value >> *word_bits != 0) {
-      r.error = where + "word 0x" + text->substr(pos, end - pos) + " does not fit word_bits " +
-                std::to_string(*word_bits) + " of " + mpath;
-      r.words.clear();
-      return r;
-    }
-    r.words.push_back(static_cast<uint32_t>(value));
-    pos = end + 1;
+  r.error = parse_words(*text, hex_path, mpath, *word_bits, r.words);
+  if (r.error.empty()) {
+    const std::string got_sha = sha256_hex(*text);
+    if (got_sha != want_sha)
+      r.error = hex_path + ": SHA-256 " + got_sha + " differs from " + kShaField + " " + want_sha +
+                " in " + mpath;
   }
-  if (line != fmt::kPromDepth) {
-    r.error = hex_path + ": " + std::to_string(line) + " lines; expected exactly " +
-              std::to_string(fmt::kPromDepth) + ", one word per address";
-    r.words.clear();
-    return r;
-  }
-  const std::string got_sha = sha256_hex(*text);
-  if (got_sha != want_sha) {
-    r.error = hex_path + ": SHA-256 " + got_sha + " differs from " + kShaField + " " + want_sha +
-              " in " + mpath;
-    r.words.clear();
-    return r;
-  }
+  if (!r.error.empty()) r.words.clear();
   return r;
 }
 
