@@ -58,6 +58,115 @@ bool file_appeared(const std::string& dir, const std::string& marker) {
   return false;
 }
 
+// In the forked child: its limits, its pipes, then the program. Only
+// async-signal-safe calls, as the parent may have threads.
+[[noreturn]] void exec_child(const ChildSpec& spec, char* const argv[], char* const envp[],
+                             const int out_pipe[2], const int err_pipe[2]) {
+  // Its own process group, so that a timeout also stops what it started.
+  setpgid(0, 0);
+  sigset_t none;
+  sigemptyset(&none);
+  sigprocmask(SIG_SETMASK, &none, nullptr);
+  for (int s : {SIGINT, SIGTERM, SIGPIPE}) ::signal(s, SIG_DFL);
+  const int null_fd = open("/dev/null", O_RDONLY);
+  dup2(null_fd, 0);
+  dup2(out_pipe[1], 1);
+  dup2(err_pipe[1], 2);
+  rlimit core{0, 0};
+  setrlimit(RLIMIT_CORE, &core);
+  if (spec.file_size_limit) {
+    ::signal(SIGXFSZ, SIG_IGN);  // stays ignored across exec
+    rlimit fsize{spec.file_size_limit, spec.file_size_limit};
+    setrlimit(RLIMIT_FSIZE, &fsize);
+  }
+  if (spec.address_space_limit) {
+    rlimit as{spec.address_space_limit, spec.address_space_limit};
+    setrlimit(RLIMIT_AS, &as);
+  }
+  if (!spec.cwd.empty() && chdir(spec.cwd.c_str()) != 0) _exit(126);
+  execve(argv[0], argv, envp);
+  const char* why = std::strerror(errno);
+  if (write(2, "exec failed: ", 13) < 0 || write(2, why, std::strlen(why)) < 0) _exit(127);
+  _exit(127);
+}
+
+void kill_all(pid_t pid) {
+  kill(-pid, SIGKILL);
+  kill(pid, SIGKILL);
+}
+
+// Whether the interrupt's marker is there: in the output, or as a file in
+// the watched directory (always, without a marker).
+bool marker_seen(const ChildSpec& spec, const ChildResult& r) {
+  if (spec.interrupt_marker.empty()) return true;
+  if (spec.interrupt_watch_dir.empty())
+    return (r.out + r.err).find(spec.interrupt_marker) != std::string::npos;
+  return file_appeared(spec.interrupt_watch_dir, spec.interrupt_marker);
+}
+
+// Collects both pipes until they close, interrupting or killing on time.
+void collect_output(const ChildSpec& spec, pid_t pid, Clock::time_point t0, int out_fd, int err_fd,
+                    ChildResult& r) {
+  pollfd fds[2] = {{out_fd, POLLIN, 0}, {err_fd, POLLIN, 0}};
+  std::string* sinks[2] = {&r.out, &r.err};
+  int open_fds = 2;
+  double marker_at = -1;  // when the interrupt marker appeared
+  while (open_fds > 0) {
+    const double now = since(t0);
+    if (now > spec.timeout_s) {
+      r.timed_out = true;
+      kill_all(pid);
+      break;
+    }
+    if (spec.interrupt_signal && !r.interrupted) {
+      if (marker_at < 0 && marker_seen(spec, r)) marker_at = now;
+      if (marker_at >= 0 && now - marker_at >= spec.interrupt_after_s) {
+        kill(spec.interrupt_group ? -pid : pid, spec.interrupt_signal);
+        r.interrupted = true;
+      }
+    }
+    const int ready = poll(fds, 2, 5);
+    if (ready < 0 && errno != EINTR) break;
+    for (int i = 0; i < 2; ++i) {
+      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      char buf[1 << 15];
+      const ssize_t got = read(fds[i].fd, buf, sizeof buf);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) {
+        close(fds[i].fd);
+        fds[i].fd = -1;
+        --open_fds;
+      } else if (sinks[i]->size() < spec.output_limit) {  // bounded, whatever it prints
+        sinks[i]->append(buf, static_cast<size_t>(got));
+      }
+    }
+  }
+  for (pollfd& p : fds)
+    if (p.fd >= 0) close(p.fd);
+}
+
+// Waits for the child (killing it on time) and records how it ended.
+void reap_child(const ChildSpec& spec, pid_t pid, Clock::time_point t0, ChildResult& r) {
+  int status = 0;
+  while (true) {
+    const pid_t w = waitpid(pid, &status, r.timed_out ? 0 : WNOHANG);
+    if (w == pid) break;
+    if (w < 0 && errno != EINTR) break;
+    if (!r.timed_out && since(t0) > spec.timeout_s) {
+      r.timed_out = true;
+      kill_all(pid);
+    } else if (w == 0) {
+      usleep(1000);
+    }
+  }
+  if (r.timed_out) kill(-pid, SIGKILL);  // anything left of the group
+  r.seconds = since(t0);
+  if (!r.timed_out) {
+    if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  }
+}
+
 }  // namespace
 
 std::string ChildResult::describe() const {
@@ -84,103 +193,13 @@ ChildResult run_child(const ChildSpec& spec) {
   const auto t0 = Clock::now();
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  if (pid == 0) {
-    // Its own process group, so that a timeout also stops what it started.
-    setpgid(0, 0);
-    sigset_t none;
-    sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);
-    for (int s : {SIGINT, SIGTERM, SIGPIPE}) ::signal(s, SIG_DFL);
-    const int null_fd = open("/dev/null", O_RDONLY);
-    dup2(null_fd, 0);
-    dup2(out_pipe[1], 1);
-    dup2(err_pipe[1], 2);
-    rlimit core{0, 0};
-    setrlimit(RLIMIT_CORE, &core);
-    if (spec.file_size_limit) {
-      ::signal(SIGXFSZ, SIG_IGN);  // stays ignored across exec
-      rlimit fsize{spec.file_size_limit, spec.file_size_limit};
-      setrlimit(RLIMIT_FSIZE, &fsize);
-    }
-    if (spec.address_space_limit) {
-      rlimit as{spec.address_space_limit, spec.address_space_limit};
-      setrlimit(RLIMIT_AS, &as);
-    }
-    if (!spec.cwd.empty() && chdir(spec.cwd.c_str()) != 0) _exit(126);
-    execve(argv[0], argv.data(), envp.data());
-    const char* why = std::strerror(errno);
-    if (write(2, "exec failed: ", 13) < 0 || write(2, why, std::strlen(why)) < 0) _exit(127);
-    _exit(127);
-  }
+  if (pid == 0) exec_child(spec, argv.data(), envp.data(), out_pipe, err_pipe);
   setpgid(pid, pid);  // as the child does: whichever runs first
   r.started = true;
   close(out_pipe[1]);
   close(err_pipe[1]);
-
-  // Collect both pipes until they close, interrupting or killing on time.
-  pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
-  std::string* sinks[2] = {&r.out, &r.err};
-  int open_fds = 2;
-  double marker_at = -1;  // when the interrupt marker appeared
-  auto kill_all = [&] {
-    kill(-pid, SIGKILL);
-    kill(pid, SIGKILL);
-  };
-  while (open_fds > 0) {
-    const double now = since(t0);
-    if (now > spec.timeout_s) {
-      r.timed_out = true;
-      kill_all();
-      break;
-    }
-    if (spec.interrupt_signal && !r.interrupted) {
-      if (marker_at < 0 && (spec.interrupt_marker.empty() ||
-                            (spec.interrupt_watch_dir.empty()
-                                 ? (r.out + r.err).find(spec.interrupt_marker) != std::string::npos
-                                 : file_appeared(spec.interrupt_watch_dir, spec.interrupt_marker))))
-        marker_at = now;
-      if (marker_at >= 0 && now - marker_at >= spec.interrupt_after_s) {
-        kill(spec.interrupt_group ? -pid : pid, spec.interrupt_signal);
-        r.interrupted = true;
-      }
-    }
-    const int ready = poll(fds, 2, 5);
-    if (ready < 0 && errno != EINTR) break;
-    for (int i = 0; i < 2; ++i) {
-      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      char buf[1 << 15];
-      const ssize_t got = read(fds[i].fd, buf, sizeof buf);
-      if (got < 0 && errno == EINTR) continue;
-      if (got <= 0) {
-        close(fds[i].fd);
-        fds[i].fd = -1;
-        --open_fds;
-      } else if (sinks[i]->size() < spec.output_limit) {  // bounded, whatever it prints
-        sinks[i]->append(buf, static_cast<size_t>(got));
-      }
-    }
-  }
-  for (pollfd& p : fds)
-    if (p.fd >= 0) close(p.fd);
-
-  int status = 0;
-  while (true) {
-    const pid_t w = waitpid(pid, &status, r.timed_out ? 0 : WNOHANG);
-    if (w == pid) break;
-    if (w < 0 && errno != EINTR) break;
-    if (!r.timed_out && since(t0) > spec.timeout_s) {
-      r.timed_out = true;
-      kill_all();
-    } else if (w == 0) {
-      usleep(1000);
-    }
-  }
-  if (r.timed_out) kill(-pid, SIGKILL);  // anything left of the group
-  r.seconds = since(t0);
-  if (!r.timed_out) {
-    if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  }
+  collect_output(spec, pid, t0, out_pipe[0], err_pipe[0], r);
+  reap_child(spec, pid, t0, r);
   return r;
 }
 
