@@ -167,36 +167,39 @@ double table_double(double t, double n) {
   return lo + f * (hi - lo);
 }
 
-std::vector<Method> comparison_methods(const std::vector<SquaringsPlan>& plans,
-                                       const PromFormat& f) {
-  std::vector<Method> m;
-  for (const SquaringsPlan& plan : plans) {
-    const int k = plan.k;
-    auto fits = std::make_shared<const std::vector<SquaringsFit>>(plan.per_n);
-    const std::string stages =
-        k == 0 ? "" : " + " + std::to_string(k) + " squaring" + (k > 1 ? "s" : "");
-    m.push_back({k == 0 ? "paper" : "squarings_k" + std::to_string(k),
-                 k == 0 ? "quadratic (the paper)" : "quadratic" + stages,
-                 k == 0 ? "PROM 1024x" + std::to_string(f.word_bits) +
-                              ", 2 multipliers, 2 adders; latency " + std::to_string(fmt::kLatency)
-                        : "PROM 1024x" + std::to_string(squarings_word_bits(k, f)) + ", " +
-                              std::to_string(2 + k) + " multipliers (" + std::to_string(k) +
-                              " squarer" + (k > 1 ? "s" : "") + " 17x17), 2 adders; latency " +
-                              std::to_string(fmt::kLatency + k),
-                 [k, fits, f](int n) {
-                   const SquaringsFit& fit = fits->at(n);
-                   if (fit.n != n)
-                     throw std::invalid_argument("comparison_methods: n = " + std::to_string(n) +
-                                                 " not planned");
-                   const uint32_t word = squarings_word(k, fit, f);
-                   return MethodAtN{
-                       [a = fit.a, j = fit.j](double t) { return squared_quadratic(t, a, j); },
-                       [k, word, f](uint32_t c) {
-                         return fixed::spec_squarings(k, word, c, f.word_bits, f.frac_bits);
-                       },
-                       fixed::squarings_error_bound_lsb(fit.j, f.frac_bits)};
-                 }});
-  }
+namespace {
+
+// The block with k squarings at the plan's a(n) and j(n); k = 0 is the paper's.
+Method quadratic_method(const SquaringsPlan& plan, const PromFormat& f) {
+  const int k = plan.k;
+  auto fits = std::make_shared<const std::vector<SquaringsFit>>(plan.per_n);
+  const std::string stages =
+      k == 0 ? "" : " + " + std::to_string(k) + " squaring" + (k > 1 ? "s" : "");
+  return {k == 0 ? "paper" : "squarings_k" + std::to_string(k),
+          k == 0 ? "quadratic (the paper)" : "quadratic" + stages,
+          k == 0 ? "PROM 1024x" + std::to_string(f.word_bits) +
+                       ", 2 multipliers, 2 adders; latency " + std::to_string(fmt::kLatency)
+                 : "PROM 1024x" + std::to_string(squarings_word_bits(k, f)) + ", " +
+                       std::to_string(2 + k) + " multipliers (" + std::to_string(k) + " squarer" +
+                       (k > 1 ? "s" : "") + " 17x17), 2 adders; latency " +
+                       std::to_string(fmt::kLatency + k),
+          [k, fits, f](int n) {
+            const SquaringsFit& fit = fits->at(n);
+            if (fit.n != n)
+              throw std::invalid_argument("comparison_methods: n = " + std::to_string(n) +
+                                          " not planned");
+            const uint32_t word = squarings_word(k, fit, f);
+            return MethodAtN{
+                [a = fit.a, j = fit.j](double t) { return squared_quadratic(t, a, j); },
+                [k, word, f](uint32_t c) {
+                  return fixed::spec_squarings(k, word, c, f.word_bits, f.frac_bits);
+                },
+                fixed::squarings_error_bound_lsb(fit.j, f.frac_bits)};
+          }};
+}
+
+// The general units: pow, exp2 of a log2, Schlick's division.
+void add_general_methods(std::vector<Method>& m) {
   m.push_back({"pow", "exact pow", "a general power unit (reference)", [](int n) {
                  return MethodAtN{[n](double t) { return pow_double(t, n); },
                                   [n](uint32_t c) { return pow_fixed(c, n); }, kPowBoundLsb};
@@ -217,6 +220,10 @@ std::vector<Method> comparison_methods(const std::vector<SquaringsPlan>& plans,
                                   [n](uint32_t c) { return schlick_fixed(c, n); },
                                   kSchlickBoundLsb};
                }});
+}
+
+// Lyon's approximation with k = 1 .. 3 squarers, and with k chosen per n.
+void add_lyon_methods(std::vector<Method>& m) {
   for (int k = 1; k <= kMaxSquarings; ++k) {
     m.push_back(
         {"lyon_k" + std::to_string(k),
@@ -234,6 +241,10 @@ std::vector<Method> comparison_methods(const std::vector<SquaringsPlan>& plans,
                                   [n, k](uint32_t c) { return lyon_fixed(c, n, k); },
                                   lyon_bound_lsb(k)};
                }});
+}
+
+// Reference [4]'s angle scaling with k = 2, 4, 8, and with k chosen per n.
+void add_ref4_methods(std::vector<Method>& m) {
   auto angles = std::make_shared<std::vector<uint32_t>>(kOne + 1);
   for (uint32_t c = 0; c <= kOne; ++c) (*angles)[c] = acos_unit(c);
   for (int k : {2, 4, 8}) {
@@ -261,6 +272,17 @@ std::vector<Method> comparison_methods(const std::vector<SquaringsPlan>& plans,
                      [k, s, angles](uint32_t c) { return ref4_from_angle((*angles)[c], s, k); },
                      ref4_bound_lsb(n, k)};
                }});
+}
+
+}  // namespace
+
+std::vector<Method> comparison_methods(const std::vector<SquaringsPlan>& plans,
+                                       const PromFormat& f) {
+  std::vector<Method> m;
+  for (const SquaringsPlan& plan : plans) m.push_back(quadratic_method(plan, f));
+  add_general_methods(m);
+  add_lyon_methods(m);
+  add_ref4_methods(m);
   m.push_back({"table256", "256-entry table + linear interpolation",
                "table 256x16 per n (rebuilt when n changes), multiplier 16x8, adder", [](int n) {
                  auto table = std::make_shared<const std::vector<uint32_t>>(shine_table(n));
