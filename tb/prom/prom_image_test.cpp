@@ -414,114 +414,136 @@ TEST_CASE("brdf-promgen --help", "[prom]") {
     CHECK(r.out.find(opt) != std::string::npos);
 }
 
-TEST_CASE("load_checked_prom rejects bad images, naming the file", "[prom]") {
-  const fs::path d = fresh_dir("loader");
+namespace {
+
+// A copy of the committed image and its manifest in a fresh directory of
+// the test's own, to break one way or another.
+struct LoaderFiles {
+  explicit LoaderFiles(const std::string& dir) : d(fresh_dir(dir)) {}
+
+  const fs::path d;
   const std::string hex = (d / "a_coeffs.hex").string();
   const std::string json = (d / "a_coeffs.json").string();
   const std::string good_hex = slurp(kRom + "/a_coeffs.hex");
   const std::string good_json = slurp(kRom + "/a_coeffs.json");
   const std::vector<std::string> good_lines = lines_of(good_hex);
-  auto reset = [&] {
+
+  void reset() const {
     spit(hex, good_hex);
     spit(json, good_json);
-  };
-  auto expect_error = [&](const std::string& file, std::vector<std::string> mentions) {
+  }
+  // The load fails with one line that starts with `file` and names each
+  // of `mentions`, and no words.
+  void expect_error(const std::string& file, const std::vector<std::string>& mentions) const {
     const brdf::LoadedProm p = brdf::load_checked_prom(hex);
     INFO("error: " << p.error);
     CHECK(p.words.empty());
     CHECK(p.error.rfind(file + ": ", 0) == 0);
     CHECK(p.error.find('\n') == std::string::npos);
     for (const std::string& m : mentions) CHECK(p.error.find(m) != std::string::npos);
-  };
-
-  SECTION("accepts a copy of the committed image") {
-    reset();
-    const brdf::LoadedProm p = brdf::load_checked_prom(hex, json);
-    INFO(p.error);
-    CHECK(p.error.empty());
-    CHECK(p.words == brdf::prom_table());
   }
+  // The committed image with line i (from 0) replaced.
+  void spit_with_line(size_t i, const std::string& line) const {
+    std::vector<std::string> l = good_lines;
+    l[i] = line;
+    spit(hex, join_lines(l));
+  }
+};
+
+}  // namespace
+
+TEST_CASE("load_checked_prom accepts a copy of the committed image", "[prom]") {
+  const LoaderFiles t("loader");
+  t.reset();
+  const brdf::LoadedProm p = brdf::load_checked_prom(t.hex, t.json);
+  INFO(p.error);
+  CHECK(p.error.empty());
+  CHECK(p.words == brdf::prom_table());
+}
+
+TEST_CASE("load_checked_prom rejects a hex file of the wrong shape, naming it", "[prom]") {
+  const LoaderFiles t("loader_shape");
   SECTION("missing file") {
-    reset();
-    fs::remove(hex);
-    expect_error(hex, {"cannot read"});
+    t.reset();
+    fs::remove(t.hex);
+    t.expect_error(t.hex, {"cannot read"});
   }
   SECTION("short file: 1023 lines") {
-    reset();
-    std::vector<std::string> l = good_lines;
+    t.reset();
+    std::vector<std::string> l = t.good_lines;
     l.pop_back();
-    spit(hex, join_lines(l));
-    expect_error(hex, {"1023 lines", "1024"});
+    spit(t.hex, join_lines(l));
+    t.expect_error(t.hex, {"1023 lines", "1024"});
   }
   SECTION("long file: 1025 lines") {
-    reset();
-    std::vector<std::string> l = good_lines;
+    t.reset();
+    std::vector<std::string> l = t.good_lines;
     l.push_back(l.back());
-    spit(hex, join_lines(l));
-    expect_error(hex, {"line 1025", "1024"});
+    spit(t.hex, join_lines(l));
+    t.expect_error(t.hex, {"line 1025", "1024"});
   }
   SECTION("empty line") {
-    reset();
-    std::vector<std::string> l = good_lines;
-    l[9] = "";
-    spit(hex, join_lines(l));
-    expect_error(hex, {"line 10", "empty"});
+    t.reset();
+    t.spit_with_line(9, "");
+    t.expect_error(t.hex, {"line 10", "empty"});
   }
+}
+
+TEST_CASE("load_checked_prom rejects bad words in a hex file, naming it", "[prom]") {
+  const LoaderFiles t("loader_words");
   SECTION("a non-hex line") {
-    reset();
-    std::vector<std::string> l = good_lines;
-    l[16] = "00g000";
-    spit(hex, join_lines(l));
-    expect_error(hex, {"line 17", "hex digits", "'g'"});
+    t.reset();
+    t.spit_with_line(16, "00g000");
+    t.expect_error(t.hex, {"line 17", "hex digits", "'g'"});
   }
   SECTION("a word with too many digits") {
-    reset();
-    std::vector<std::string> l = good_lines;
-    l[4] = "1000000";
-    spit(hex, join_lines(l));
-    expect_error(hex, {"line 5", "at most 6 hex digits"});
+    t.reset();
+    t.spit_with_line(4, "1000000");
+    t.expect_error(t.hex, {"line 5", "at most 6 hex digits"});
   }
   SECTION("a word too wide for a width that is no multiple of 4") {
     const PromFormat f{22, 12};
     for (const brdf::ImageFile& img :
          brdf::prom_image_set(f, "a_coeffs", {ImageFormat::kHex, ImageFormat::kJson}))
-      spit(d / img.name, img.contents);
-    REQUIRE(brdf::load_checked_prom(hex).error.empty());
-    std::vector<std::string> l = lines_of(slurp(hex));
+      spit(t.d / img.name, img.contents);
+    REQUIRE(brdf::load_checked_prom(t.hex).error.empty());
+    std::vector<std::string> l = lines_of(slurp(t.hex));
     l[7] = "400000";  // 2^22
-    spit(hex, join_lines(l));
-    expect_error(hex, {"line 8", "does not fit word_bits 22"});
+    spit(t.hex, join_lines(l));
+    t.expect_error(t.hex, {"line 8", "does not fit word_bits 22"});
   }
   SECTION("a checksum mismatch") {
-    reset();
-    std::vector<std::string> l = good_lines;
-    REQUIRE(l[2] == "004000");
-    l[2] = "004001";
-    spit(hex, join_lines(l));
-    expect_error(hex, {"SHA-256", "files.hex.sha256", json});
+    t.reset();
+    REQUIRE(t.good_lines[2] == "004000");
+    t.spit_with_line(2, "004001");
+    t.expect_error(t.hex, {"SHA-256", "files.hex.sha256", t.json});
   }
+}
+
+TEST_CASE("load_checked_prom rejects a bad manifest, naming it", "[prom]") {
+  const LoaderFiles t("loader_manifest");
   SECTION("missing manifest") {
-    reset();
-    fs::remove(json);
-    expect_error(json, {"cannot read", "manifest", hex});
+    t.reset();
+    fs::remove(t.json);
+    t.expect_error(t.json, {"cannot read", "manifest", t.hex});
   }
   SECTION("manifest that is not JSON") {
-    reset();
-    spit(json, "{ \"word_bits\": 24,");
-    expect_error(json, {"not valid JSON"});
+    t.reset();
+    spit(t.json, "{ \"word_bits\": 24,");
+    t.expect_error(t.json, {"not valid JSON"});
   }
   SECTION("manifest without the hex file's checksum") {
-    reset();
-    auto m = nlohmann::ordered_json::parse(good_json);
+    t.reset();
+    auto m = nlohmann::ordered_json::parse(t.good_json);
     m["files"].erase("hex");
-    spit(json, m.dump(2));
-    expect_error(json, {"files.hex.sha256"});
+    spit(t.json, m.dump(2));
+    t.expect_error(t.json, {"files.hex.sha256"});
   }
   SECTION("manifest with a word too narrow for a(1000)") {
-    reset();
-    auto m = nlohmann::ordered_json::parse(good_json);
+    t.reset();
+    auto m = nlohmann::ordered_json::parse(t.good_json);
     m["word_bits"] = 20;
-    spit(json, m.dump(2));
-    expect_error(json, {"word_bits", "a(1000)"});
+    spit(t.json, m.dump(2));
+    t.expect_error(t.json, {"word_bits", "a(1000)"});
   }
 }
