@@ -26,9 +26,9 @@ target_include_directories(brdf_io PUBLIC io)
 target_link_libraries(brdf_io PUBLIC brdf_golden PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json)
 
 # What every tool shares: the command-line helper and parallel_for.
-add_library(brdf_common INTERFACE)
-target_include_directories(brdf_common INTERFACE common)
-target_link_libraries(brdf_common INTERFACE CLI11::CLI11 Threads::Threads)
+add_library(brdf_common common/cli.cpp)
+target_include_directories(brdf_common PUBLIC common)
+target_link_libraries(brdf_common PUBLIC brdf_golden CLI11::CLI11 Threads::Threads)
 
 add_subdirectory(systemc)
 add_subdirectory(verilated)

@@ -49,7 +49,7 @@ foreach(line IN LISTS config_lines)
     add_executable(${target} EXCLUDE_FROM_ALL rtl_cost.cpp)
   endif()
   add_dependencies(brdf-cost-rtl-all ${target})
-  target_link_libraries(${target} PRIVATE brdf_cost CLI11::CLI11)
+  target_link_libraries(${target} PRIVATE brdf_cost brdf_common)
   target_compile_definitions(${target} PRIVATE
     BRDF_COST_ID="${id}" BRDF_COST_K=${k} BRDF_COST_COS_FRAC=${cos_frac}
     BRDF_COST_A_WORD=${a_word} BRDF_COST_A_FRAC=${a_frac})

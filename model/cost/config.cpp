@@ -73,32 +73,6 @@ const HwConfig* find_config(const std::vector<HwConfig>& configs, const std::str
   return nullptr;
 }
 
-std::vector<int> parse_n_list(const std::string& text, std::string& error) {
-  std::vector<int> ns;
-  // Every item between commas, the empty ones (as in "1,,2" or "1,") too.
-  for (size_t start = 0;;) {
-    const size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma - start);
-    size_t used = 0;
-    int n = 0;
-    try {
-      n = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || n < fmt::kNMin || n > fmt::kNMax ||
-        (!ns.empty() && n <= ns.back())) {
-      error = "--n-list: expected increasing n in " + std::to_string(fmt::kNMin) + ".." +
-              std::to_string(fmt::kNMax) + " separated by commas, got '" + item + "'";
-      return {};
-    }
-    ns.push_back(n);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return ns;
-}
-
 std::string quadratic_method_id(int k) {
   return k == 0 ? "paper" : "squarings_k" + std::to_string(k);
 }

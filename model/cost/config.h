@@ -44,10 +44,6 @@ std::vector<HwConfig> parse_configs(const std::string& text, const std::string& 
 // The configuration named id, or nullptr.
 const HwConfig* find_config(const std::vector<HwConfig>& configs, const std::string& id);
 
-// The n of a run from "1,2,100": increasing, in kNMin..kNMax. error:
-// "--n-list: expected ..." when not.
-std::vector<int> parse_n_list(const std::string& text, std::string& error);
-
 // The golden method of brdf::methods::comparison_methods() that is the
 // quadratic with k squarings ("paper", "squarings_k1", ...).
 std::string quadratic_method_id(int k);

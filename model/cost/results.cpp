@@ -1,9 +1,19 @@
 #include "results.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "brdf/prom_image.h"
+
 namespace brdf::cost {
+
+std::string write_json(const std::string& path, const nlohmann::json& j) {
+  std::error_code ec;
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  return write_files_atomically({{path, j.dump(1) + "\n"}});
+}
 
 using nlohmann::json;
 

@@ -19,6 +19,9 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Writes j to path atomically, creating its folder: empty, or why not.
+std::string write_json(const std::string& path, const nlohmann::json& j);
+
 nlohmann::json to_json(const HwConfig& c);
 nlohmann::json to_json(const RangeAccuracy& r);
 nlohmann::json to_json(const PnrFigures& f);

@@ -17,14 +17,13 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 // clang-format off
@@ -33,7 +32,9 @@
 #include "verilated.h"
 // clang-format on
 
+#include "brdf/cli.h"
 #include "brdf/fixed.h"
+#include "brdf/parallel.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
 #include "code_accuracy.h"
@@ -49,10 +50,7 @@ const std::string kTool = std::string("brdf-cost-rtl-") + BRDF_COST_ID;
 // A constant, so that the golden reference is compiled for this k alone.
 constexpr int kK = BRDF_COST_K;
 
-int fail(int rc, const std::string& what) {
-  std::fprintf(stderr, "%s: %s\n", kTool.c_str(), what.c_str());
-  return rc;
-}
+int fail(int rc, const std::string& what) { return brdf::cli::fail(kTool, rc, what); }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -183,61 +181,19 @@ double rate(double seconds, Batch batch) {
   return static_cast<double>(steps) / seconds_since(t0);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // Progress and results in order when stdout is a pipe.
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  const HwConfig cfg = compiled_config();
-  CLI::App app{"The cost sweep's configuration " + cfg.id + " in the Verilated RTL (k = " +
-               std::to_string(cfg.k) + ", cos SQ1." + std::to_string(cfg.cos_frac) + ", a UQ" +
-               std::to_string(cfg.a_word - cfg.a_frac) + "." + std::to_string(cfg.a_frac) +
-               "): latency, accuracy over every cos code of every n, Verilator cycles/s."};
-  std::string out_path, n_list, fault;
+struct Options {
+  std::string out_path, fault;
+  std::vector<int> ns;
   unsigned threads = 2;
   double bench_seconds = 1.0;
-  app.add_option("--out", out_path, "write the figures to this JSON file");
-  app.add_option("--n-list", n_list, "only these n, increasing, e.g. 1,2,100 (default 1..1000)");
-  app.add_option("--threads", threads, "threads for the accuracy run")->capture_default_str();
-  app.add_option("--bench-seconds", bench_seconds,
-                 "time each speed loop this long (0: no speed figures)")
-      ->capture_default_str();
-  app.add_option("--fault-prom", fault, "flip bit BIT of the RTL's PROM word ADDR (ADDR:BIT)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::printf("%s", app.help().c_str());
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    return fail(2, e.what());
-  }
-  if (threads < 1 || threads > 64)
-    return fail(2, "--threads: expected 1..64, got " + std::to_string(threads));
-  if (!(bench_seconds >= 0 && bench_seconds <= 60))
-    return fail(2, "--bench-seconds: expected 0..60, got " + std::to_string(bench_seconds));
-  std::vector<int> ns;
-  if (n_list.empty()) {
-    for (int n = fmt::kNMin; n <= fmt::kNMax; ++n) ns.push_back(n);
-  } else {
-    std::string error;
-    ns = brdf::cost::parse_n_list(n_list, error);
-    if (!error.empty()) return fail(2, error);
-  }
   int fault_addr = -1, fault_bit = -1;
-  if (!fault.empty()) {
-    char tail = 0;
-    const int word_bits = brdf::squarings_word_bits(cfg.k, cfg.prom_format());
-    if (std::sscanf(fault.c_str(), "%d:%d%c", &fault_addr, &fault_bit, &tail) != 2 ||
-        fault_addr < 0 || fault_addr >= fmt::kPromDepth || fault_bit < 0 || fault_bit >= word_bits)
-      return fail(2, "--fault-prom: expected ADDR:BIT, ADDR 0..1023, BIT 0.." +
-                         std::to_string(word_bits - 1) + ", got '" + fault + "'");
-  }
-  if (const std::string why = brdf::cost::check_config(cfg); !why.empty()) return fail(2, why);
+};
 
-  // The PROM of this configuration and of the default widths (the speed
-  // loop's golden reference), from one plan.
+// The PROM of this configuration and of the default widths (the speed
+// loop's golden reference), from one plan.
+void build_proms(const HwConfig& cfg, std::vector<uint32_t>& words,
+                 std::vector<uint32_t>& golden_words) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<uint32_t> words, golden_words;
   if (cfg.k == 0) {
     words = brdf::prom_table(cfg.prom_format());
     golden_words = brdf::prom_table();
@@ -248,7 +204,126 @@ int main(int argc, char** argv) {
   }
   std::fprintf(stderr, "%s: PROM of k = %d, %d-bit a, in %.1f s\n", kTool.c_str(), cfg.k,
                cfg.a_word, seconds_since(t0));
+}
 
+// At UQ1.16, the first code where the RTL's output differs from the golden
+// datapath, described; else "".
+std::string golden_mismatch(const HwConfig& cfg, const std::vector<uint32_t>& words, int n,
+                            const std::vector<uint32_t>& out) {
+  if (!cfg.golden_widths()) return {};
+  const uint32_t word = words[static_cast<size_t>(n)];
+  for (uint32_t c = 0; c < out.size(); ++c) {
+    const uint32_t g = brdf::fixed::spec_squarings(cfg.k, word, c, cfg.a_word, cfg.a_frac);
+    if (out[c] != g)
+      return "at n=" + std::to_string(n) + ", cos code " + std::to_string(c) + " the RTL gives " +
+             std::to_string(out[c]) + ", the golden datapath " + std::to_string(g);
+  }
+  return {};
+}
+
+// Accuracy: every code of every n, on `threads` models. Returns 0, or the
+// exit status after saying why.
+int measure_accuracy(const HwConfig& cfg, const Options& o, const std::vector<uint32_t>& words,
+                     int latency, brdf::cost::RangeAccuracy& acc) {
+  std::vector<brdf::cost::CodeAccuracy> per_n(fmt::kNMax + 1);
+  std::atomic<int> done{0};
+  std::mutex error_mutex;
+  std::string mismatch, run_error;
+  const auto t1 = std::chrono::steady_clock::now();
+  brdf::parallel_workers(o.ns.size(), o.threads, [&](brdf::WorkQueue& queue) {
+    try {
+      Rtl rtl(words);
+      if (o.fault_addr >= 0) rtl.flip_prom_bit(o.fault_addr, o.fault_bit);
+      while (const std::optional<size_t> i = queue.next()) {
+        const int n = o.ns[*i];
+        const std::vector<uint32_t> out =
+            rtl.every_code(static_cast<uint32_t>(n), cfg.cos_frac, latency);
+        if (std::string why = golden_mismatch(cfg, words, n, out); !why.empty()) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (mismatch.empty()) mismatch = std::move(why);
+        }
+        per_n[static_cast<size_t>(n)] = brdf::cost::code_accuracy(
+            out, brdf::cost::ideal_at(cfg.cos_frac, n), cfg.cos_frac, cfg.out_frac(), n);
+        const int d = ++done;
+        if (d % 100 == 0 || d == static_cast<int>(o.ns.size()))
+          std::fprintf(stderr, "%s: %d of %zu n, %zu cos codes each, %.1f s\n", kTool.c_str(), d,
+                       o.ns.size(), out.size(), seconds_since(t1));
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (run_error.empty()) run_error = e.what();
+    }
+  });
+  if (!run_error.empty()) return fail(1, "RTL: " + run_error);
+  if (!mismatch.empty()) return fail(1, mismatch);
+  for (const int n : o.ns) brdf::cost::accumulate(acc, n, per_n[static_cast<size_t>(n)]);
+  if (cfg.golden_widths())
+    std::printf("%s: the RTL equals the golden datapath at every code of %zu n\n", kTool.c_str(),
+                o.ns.size());
+  std::printf(
+      "%s: latency %d; worst rel %.4g %% (n <= 512), %.4g %% (n <= 1000, at n = %d), abs %.4g, "
+      "%s; with the input rounded %.4g %%\n",
+      kTool.c_str(), latency, 100 * acc.rel_512.value, 100 * acc.rel_1000.value, acc.rel_1000.n,
+      acc.abs.value, acc.monotonic ? "monotonic" : "NOT monotonic",
+      100 * acc.rel_rounded_1000.value);
+  return 0;
+}
+
+// Speed: the Verilated block alone, then the golden function, same inputs.
+nlohmann::json measure_speed(const HwConfig& cfg, double bench_seconds,
+                             const std::vector<uint32_t>& words,
+                             const std::vector<uint32_t>& golden_words) {
+  const Stimulus st(cfg.cos_bits());
+  Rtl rtl(words);
+  Vbrdf_block& top = rtl.top();
+  uint64_t sink = 0;
+  const double cycles = rate(bench_seconds, [&] {
+    top.in_valid_i = 1;
+    for (size_t i = 0; i < Stimulus::kSize; ++i) {
+      top.n_i = st.n[i];
+      top.cos_i = st.cos[i];
+      rtl.tick();
+      sink += top.spec_o;
+    }
+  });
+  volatile uint64_t keep = sink;
+  // Into an array, as golden_bench does: the loop then vectorises.
+  std::vector<uint32_t> out(Stimulus::kSize);
+  const double golden = rate(bench_seconds, [&] {
+    const uint32_t* words_p = golden_words.data();
+    for (size_t i = 0; i < Stimulus::kSize; ++i)
+      out[i] = brdf::fixed::spec_squarings(kK, words_p[st.n[i]], st.cos_golden[i]);
+    keep = keep + out[st.n[0]];
+  });
+  std::printf(
+      "%s: Verilator %.3g cycles/s; golden spec_squarings(k = %d) %.3g samples/s, same run "
+      "(ratio %.3g)\n",
+      kTool.c_str(), cycles, cfg.k, golden, cycles / golden);
+  return {{"verilator_cycles_per_s", cycles},
+          {"golden_samples_per_s", golden},
+          {"seconds_each", bench_seconds}};
+}
+
+// The checks of the options that CLI11 does not make: 0, or 2 after saying why.
+int check_options(const HwConfig& cfg, Options& o) {
+  if (!(o.bench_seconds >= 0 && o.bench_seconds <= 60))
+    return fail(2, "--bench-seconds: expected 0..60, got " + std::to_string(o.bench_seconds));
+  if (!o.fault.empty()) {
+    char tail = 0;
+    const int word_bits = brdf::squarings_word_bits(cfg.k, cfg.prom_format());
+    if (std::sscanf(o.fault.c_str(), "%d:%d%c", &o.fault_addr, &o.fault_bit, &tail) != 2 ||
+        o.fault_addr < 0 || o.fault_addr >= fmt::kPromDepth || o.fault_bit < 0 ||
+        o.fault_bit >= word_bits)
+      return fail(2, "--fault-prom: expected ADDR:BIT, ADDR 0..1023, BIT 0.." +
+                         std::to_string(word_bits - 1) + ", got '" + o.fault + "'");
+  }
+  if (const std::string why = brdf::cost::check_config(cfg); !why.empty()) return fail(2, why);
+  return 0;
+}
+
+int run(const HwConfig& cfg, const Options& o) {
+  std::vector<uint32_t> words, golden_words;
+  build_proms(cfg, words, golden_words);
   int latency = 0;
   {
     Rtl rtl(words);
@@ -258,113 +333,42 @@ int main(int argc, char** argv) {
     return fail(1,
                 "latency: the RTL gives out_valid_o " + std::to_string(latency) +
                     " edges after in_valid_i; expected 4 + k = " + std::to_string(cfg.latency()));
-
-  // Accuracy: every code of every n, on `threads` models.
-  std::vector<brdf::cost::CodeAccuracy> per_n(fmt::kNMax + 1);
-  std::atomic<size_t> next{0};
-  std::atomic<int> done{0};
-  std::mutex error_mutex;
-  std::string mismatch, run_error;
-  const auto t1 = std::chrono::steady_clock::now();
-  const auto worker = [&] {
-    try {
-      Rtl rtl(words);
-      if (fault_addr >= 0) rtl.flip_prom_bit(fault_addr, fault_bit);
-      for (size_t i; (i = next.fetch_add(1)) < ns.size();) {
-        const int n = ns[i];
-        const std::vector<uint32_t> out =
-            rtl.every_code(static_cast<uint32_t>(n), cfg.cos_frac, latency);
-        if (cfg.golden_widths()) {
-          const uint32_t word = words[static_cast<size_t>(n)];
-          for (uint32_t c = 0; c < out.size(); ++c) {
-            const uint32_t g = brdf::fixed::spec_squarings(cfg.k, word, c, cfg.a_word, cfg.a_frac);
-            if (out[c] != g) {
-              std::lock_guard<std::mutex> lock(error_mutex);
-              if (mismatch.empty())
-                mismatch = "at n=" + std::to_string(n) + ", cos code " + std::to_string(c) +
-                           " the RTL gives " + std::to_string(out[c]) + ", the golden datapath " +
-                           std::to_string(g);
-              break;
-            }
-          }
-        }
-        per_n[static_cast<size_t>(n)] = brdf::cost::code_accuracy(
-            out, brdf::cost::ideal_at(cfg.cos_frac, n), cfg.cos_frac, cfg.out_frac(), n);
-        const int d = ++done;
-        if (d % 100 == 0 || d == static_cast<int>(ns.size()))
-          std::fprintf(stderr, "%s: %d of %zu n, %zu cos codes each, %.1f s\n", kTool.c_str(), d,
-                       ns.size(), out.size(), seconds_since(t1));
-      }
-    } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (run_error.empty()) run_error = e.what();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned i = 0; i < std::min<size_t>(threads, ns.size()); ++i) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  if (!run_error.empty()) return fail(1, "RTL: " + run_error);
-  if (!mismatch.empty()) return fail(1, mismatch);
   brdf::cost::RangeAccuracy acc;
-  for (const int n : ns) brdf::cost::accumulate(acc, n, per_n[static_cast<size_t>(n)]);
-  if (cfg.golden_widths())
-    std::printf("%s: the RTL equals the golden datapath at every code of %zu n\n", kTool.c_str(),
-                ns.size());
-  std::printf(
-      "%s: latency %d; worst rel %.4g %% (n <= 512), %.4g %% (n <= 1000, at n = %d), abs %.4g, "
-      "%s; with the input rounded %.4g %%\n",
-      kTool.c_str(), latency, 100 * acc.rel_512.value, 100 * acc.rel_1000.value, acc.rel_1000.n,
-      acc.abs.value, acc.monotonic ? "monotonic" : "NOT monotonic",
-      100 * acc.rel_rounded_1000.value);
-
-  // Speed: the Verilated block alone, then the golden function, same inputs.
-  nlohmann::json speed = nullptr;
-  if (bench_seconds > 0) {
-    const Stimulus st(cfg.cos_bits());
-    Rtl rtl(words);
-    Vbrdf_block& top = rtl.top();
-    uint64_t sink = 0;
-    const double cycles = rate(bench_seconds, [&] {
-      top.in_valid_i = 1;
-      for (size_t i = 0; i < Stimulus::kSize; ++i) {
-        top.n_i = st.n[i];
-        top.cos_i = st.cos[i];
-        rtl.tick();
-        sink += top.spec_o;
-      }
-    });
-    volatile uint64_t keep = sink;
-    // Into an array, as golden_bench does: the loop then vectorises.
-    std::vector<uint32_t> out(Stimulus::kSize);
-    const double golden = rate(bench_seconds, [&] {
-      const uint32_t* words_p = golden_words.data();
-      for (size_t i = 0; i < Stimulus::kSize; ++i)
-        out[i] = brdf::fixed::spec_squarings(kK, words_p[st.n[i]], st.cos_golden[i]);
-      keep = keep + out[st.n[0]];
-    });
-    std::printf(
-        "%s: Verilator %.3g cycles/s; golden spec_squarings(k = %d) %.3g samples/s, same run "
-        "(ratio %.3g)\n",
-        kTool.c_str(), cycles, cfg.k, golden, cycles / golden);
-    speed = {{"verilator_cycles_per_s", cycles},
-             {"golden_samples_per_s", golden},
-             {"seconds_each", bench_seconds}};
-  }
-
-  if (!out_path.empty()) {
-    std::error_code ec;
-    const std::filesystem::path parent = std::filesystem::path(out_path).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-    const nlohmann::json j = {{"tool", "brdf-cost-rtl"},
-                              {"config", brdf::cost::to_json(cfg)},
-                              {"latency_cycles", latency},
-                              {"golden_checked", cfg.golden_widths()},
-                              {"accuracy", brdf::cost::to_json(acc)},
-                              {"speed", speed}};
-    if (const std::string why = brdf::write_files_atomically({{out_path, j.dump(1) + "\n"}});
-        !why.empty())
-      return fail(2, why);
-    std::fprintf(stderr, "%s: wrote %s\n", kTool.c_str(), out_path.c_str());
-  }
+  if (const int rc = measure_accuracy(cfg, o, words, latency, acc); rc != 0) return rc;
+  const nlohmann::json speed =
+      o.bench_seconds > 0 ? measure_speed(cfg, o.bench_seconds, words, golden_words) : nullptr;
+  if (o.out_path.empty()) return 0;
+  const nlohmann::json j = {{"tool", "brdf-cost-rtl"},
+                            {"config", brdf::cost::to_json(cfg)},
+                            {"latency_cycles", latency},
+                            {"golden_checked", cfg.golden_widths()},
+                            {"accuracy", brdf::cost::to_json(acc)},
+                            {"speed", speed}};
+  if (const std::string why = brdf::cost::write_json(o.out_path, j); !why.empty())
+    return fail(2, why);
+  std::fprintf(stderr, "%s: wrote %s\n", kTool.c_str(), o.out_path.c_str());
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Progress and results in order when stdout is a pipe.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  const HwConfig cfg = compiled_config();
+  CLI::App app{"The cost sweep's configuration " + cfg.id + " in the Verilated RTL (k = " +
+               std::to_string(cfg.k) + ", cos SQ1." + std::to_string(cfg.cos_frac) + ", a UQ" +
+               std::to_string(cfg.a_word - cfg.a_frac) + "." + std::to_string(cfg.a_frac) +
+               "): latency, accuracy over every cos code of every n, Verilator cycles/s."};
+  Options o;
+  app.add_option("--out", o.out_path, "write the figures to this JSON file");
+  brdf::cli::add_n_list(app, o.ns);
+  brdf::cli::add_threads(app, o.threads, "threads for the accuracy run");
+  app.add_option("--bench-seconds", o.bench_seconds,
+                 "time each speed loop this long (0: no speed figures)")
+      ->capture_default_str();
+  app.add_option("--fault-prom", o.fault, "flip bit BIT of the RTL's PROM word ADDR (ADDR:BIT)");
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
+  if (const int rc = check_options(cfg, o); rc != 0) return rc;
+  return run(cfg, o);
 }

@@ -7,8 +7,6 @@
 
 namespace brdf::cost {
 
-using sweep::parallel_for;
-
 SquaringsFits fit_squarings_parallel(const std::vector<int>& ns, unsigned threads) {
   SquaringsFits fits(fmt::kNMax + 1);
   parallel_for(ns, threads, [&](int n) {

@@ -11,6 +11,9 @@ endif()
 add_library(brdf_plot STATIC plot.cpp)
 target_include_directories(brdf_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(brdf_plot PUBLIC brdf_golden brdf_io)
+# The comparison of the methods of computing cos^n (brdf-methods).
+add_library(brdf_methods_sweep STATIC methods_sweep.cpp)
+target_link_libraries(brdf_methods_sweep PUBLIC brdf_plot brdf_methods brdf_common)
 set(BRDF_FIGURES_PLOT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plots PARENT_SCOPE)
 # The RTL's sweep over cos codes. The image is loaded through the backdoor
 # at run time (and a fault planted in the RTL's copy alone), not by $readmemh.

@@ -101,4 +101,18 @@ std::string plot_png(const std::string& gnuplot, const std::string& script, cons
   return {};
 }
 
+std::string write_outputs_and_plots(const std::string& tool, std::FILE* log, const std::string& dir,
+                                    const std::vector<std::pair<std::string, std::string>>& files,
+                                    const std::string& gnuplot,
+                                    const std::vector<std::pair<std::string, std::string>>& plots) {
+  if (const std::string why = write_outputs(dir, files); !why.empty()) return why;
+  for (const auto& f : files)
+    std::fprintf(log, "%s: wrote %s/%s\n", tool.c_str(), dir.c_str(), f.first.c_str());
+  for (const auto& [script, png] : plots) {
+    if (const std::string why = plot_png(gnuplot, script, dir, png); !why.empty()) return why;
+    std::fprintf(log, "%s: wrote %s/%s\n", tool.c_str(), dir.c_str(), png.c_str());
+  }
+  return {};
+}
+
 }  // namespace brdf::sweep

@@ -1,6 +1,7 @@
 // What the figure tools share: numbers for CSV, the output files, gnuplot.
 #pragma once
 
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,5 +32,13 @@ std::string write_outputs(const std::string& dir,
 // on success, else one line.
 std::string plot_png(const std::string& gnuplot, const std::string& script, const std::string& dir,
                      const std::string& png_name);
+
+// A tool's outputs: write_outputs() of files, then plot_png() of every
+// (script path, PNG name) of plots, each file named on log as
+// "<tool>: wrote <dir>/<name>". Empty on success, else one line.
+std::string write_outputs_and_plots(const std::string& tool, std::FILE* log, const std::string& dir,
+                                    const std::vector<std::pair<std::string, std::string>>& files,
+                                    const std::string& gnuplot,
+                                    const std::vector<std::pair<std::string, std::string>>& plots);
 
 }  // namespace brdf::sweep

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
+
+#include "brdf/parallel.h"
 
 namespace brdf::render {
 namespace {
@@ -150,17 +151,13 @@ Casting cast(const Scene& scene, bool cos_for_all, int threads) {
   // Each thread casts a band of rows into its own Casting; the bands are
   // joined in row order, so the result does not depend on the thread count.
   std::vector<Casting> parts(threads);
-  std::vector<std::thread> workers;
-  for (int i = 0; i < threads; ++i) {
+  parallel_for(parts.size(), static_cast<unsigned>(threads), [&](size_t i) {
     parts[i].pixel_material.assign(pixels, -1);
     parts[i].fragments.reserve(pixels * scene.lights.size() / threads);
-    const int y0 = scene.height * i / threads, y1 = scene.height * (i + 1) / threads;
-    if (i + 1 == threads)
-      cast_rows(p, cos_for_all, y0, y1, parts[i]);
-    else
-      workers.emplace_back(cast_rows, std::cref(p), cos_for_all, y0, y1, std::ref(parts[i]));
-  }
-  for (std::thread& w : workers) w.join();
+    const int y0 = scene.height * static_cast<int>(i) / threads;
+    const int y1 = scene.height * (static_cast<int>(i) + 1) / threads;
+    cast_rows(p, cos_for_all, y0, y1, parts[i]);
+  });
 
   Casting out = std::move(parts[0]);
   for (int i = 1; i < threads; ++i) {

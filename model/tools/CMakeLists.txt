@@ -16,7 +16,7 @@ target_compile_definitions(brdf-figures PRIVATE
   BRDF_PLOT_DIR="${BRDF_FIGURES_PLOT_DIR}")
 
 add_executable(brdf-methods methods.cpp)
-target_link_libraries(brdf-methods PRIVATE brdf_plot brdf_methods brdf_common)
+target_link_libraries(brdf-methods PRIVATE brdf_methods_sweep brdf_common)
 target_compile_definitions(brdf-methods PRIVATE
   BRDF_GNUPLOT="${BRDF_GNUPLOT}"
   BRDF_PLOT_DIR="${BRDF_FIGURES_PLOT_DIR}")

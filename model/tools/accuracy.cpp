@@ -8,8 +8,11 @@
 #include <vector>
 
 #include "brdf/accuracy.h"
+#include "brdf/cli.h"
 #include "brdf/format.h"
 #include "brdf/prom.h"
+
+constexpr const char* kTool = "brdf-accuracy";
 
 int main(int argc, char** argv) {
   CLI::App app{"Accuracy summary of the quadratic BRDF approximation"};
@@ -19,20 +22,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-6, 1.0));
   app.add_option("--word-bits", format.word_bits, "PROM word width");
   app.add_option("--frac-bits", format.frac_bits, "PROM fraction bits");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::fputs(app.help().c_str(), stdout);
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    // Exit 2 and one line, as every tool (CLI11_PARSE would exit 105, 109, ...).
-    std::fprintf(stderr, "brdf-accuracy: %s\n", e.what());
-    return 2;
-  }
-  if (const std::string why = brdf::check_prom_format(format); !why.empty()) {
-    std::fprintf(stderr, "brdf-accuracy: %s\n", why.c_str());
-    return 2;
-  }
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
+  if (const std::string why = brdf::check_prom_format(format); !why.empty())
+    return brdf::cli::fail(kTool, 2, why);
   const std::vector<uint32_t> prom = brdf::prom_table(format);
 
   const std::vector<std::pair<int, int>> ranges = {{1, 1},     {2, 2},     {3, 8},

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "brdf/accuracy.h"
+#include "brdf/cli.h"
 #include "brdf/coeff.h"
 #include "brdf/error_sweep.h"
 #include "brdf/fixed.h"
@@ -51,10 +52,7 @@ constexpr int kFig2Points = 600;
 
 constexpr double kPi = 3.14159265358979323846;
 
-int fail(int rc, const std::string& what) {
-  std::fprintf(stderr, "%s: %s\n", kTool, what.c_str());
-  return rc;
-}
+int fail(int rc, const std::string& what) { return brdf::cli::fail(kTool, rc, what); }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -230,104 +228,112 @@ int check_fig3(const std::string& path) {
   return claim.holds() ? 0 : fail(1, path + ": " + claim.line());
 }
 
+struct FiguresOptions {
+  std::string out_dir, fault_text;
+  std::string prom_path = BRDF_DEFAULT_PROM;
+  std::string gnuplot = BRDF_GNUPLOT;
+  std::vector<std::string> only;
+  bool png = true;
+};
+
+// The image, checked against the golden table, into rtl's PROM, with the
+// fault of --fault-prom planted. Returns 0, or the exit status after saying why.
+int load_rtl(const FiguresOptions& o, std::vector<uint32_t>& prom,
+             std::optional<brdf::sweep::RtlSweep>& rtl) {
+  const brdf::LoadedProm img = brdf::load_checked_prom(o.prom_path);
+  if (!img.error.empty()) return fail(2, img.error);
+  const brdf::PromFormat rtl_format{};
+  if (img.format.word_bits != rtl_format.word_bits || img.format.frac_bits != rtl_format.frac_bits)
+    return fail(2, o.prom_path + ": format: expected UQ10.14 words as the Verilated RTL");
+  prom = brdf::prom_table(rtl_format);
+  for (int a = 0; a < fmt::kPromDepth; ++a)
+    if (img.words[a] != prom[a])
+      return fail(
+          1, o.prom_path + ": word at address " + std::to_string(a) + " differs from prom_table()");
+
+  rtl.emplace(img.words);
+  if (o.fault_text.empty()) return 0;
+  int addr = -1, bit = -1;
+  char tail = 0;
+  if (std::sscanf(o.fault_text.c_str(), "%d:%d%c", &addr, &bit, &tail) != 2 || addr < 0 ||
+      addr >= fmt::kPromDepth || bit < 0 || bit >= rtl_format.word_bits)
+    return fail(2, "--fault-prom: expected ADDR:BIT with ADDR 0.." +
+                       std::to_string(fmt::kPromDepth - 1) + " and BIT 0.." +
+                       std::to_string(rtl_format.word_bits - 1) + ", got '" + o.fault_text + "'");
+  rtl->flip_prom_bit(addr, bit);
+  std::printf("%s: fault planted: bit %d of the RTL's PROM word %d flipped\n", kTool, bit, addr);
+  return 0;
+}
+
+int make_figures(const FiguresOptions& o) {
+  const auto wanted = [&](const char* fig) {
+    return o.only.empty() || std::find(o.only.begin(), o.only.end(), fig) != o.only.end();
+  };
+  std::vector<uint32_t> prom;
+  std::optional<brdf::sweep::RtlSweep> rtl;
+  if (const int rc = load_rtl(o, prom, rtl); rc != 0) return rc;
+
+  // Every input checked: now gnuplot and the output directory, before the sweeps.
+  if (o.png)
+    if (const std::string why = brdf::sweep::check_gnuplot(o.gnuplot); !why.empty())
+      return fail(2, why);
+  if (const std::string why = brdf::sweep::check_output_dir(o.out_dir); !why.empty())
+    return fail(2, why);
+
+  std::vector<std::pair<std::string, std::string>> files;
+  std::vector<std::pair<std::string, std::string>> plots;  // script, png
+  const std::string plot_dir = BRDF_PLOT_DIR;
+  std::string error;
+  try {
+    if (wanted("fig2")) {
+      const auto f = fig2(*rtl, prom, error);
+      if (!f) return fail(1, error);
+      files.emplace_back("fig2a.csv", f->first);
+      files.emplace_back("fig2b.csv", f->second);
+      plots.emplace_back(plot_dir + "/fig2a.gp", "fig2a.png");
+      plots.emplace_back(plot_dir + "/fig2b.gp", "fig2b.png");
+    }
+    if (wanted("fig3")) {
+      const auto f = fig3(*rtl, prom, error);
+      if (!f) return fail(1, error);
+      files.emplace_back("fig3.csv", *f);
+      plots.emplace_back(plot_dir + "/fig3.gp", "fig3.png");
+    }
+  } catch (const std::runtime_error& e) {
+    return fail(1, e.what());
+  }
+  if (!o.png) plots.clear();
+  if (const std::string why =
+          brdf::sweep::write_outputs_and_plots(kTool, stdout, o.out_dir, files, o.gnuplot, plots);
+      !why.empty())
+    return fail(2, why);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
       "The paper's Fig. 2a, 2b and 3 from the golden model and the Verilated RTL, as CSV "
       "and PNG (gnuplot)."};
-  std::string out_dir, check, fault_text;
-  std::string prom_path = BRDF_DEFAULT_PROM;
-  std::string gnuplot = BRDF_GNUPLOT;
-  std::vector<std::string> only;
+  FiguresOptions o;
+  std::string check;
   bool no_png = false;
-  app.add_option("--out", out_dir, "directory for the CSV and PNG files");
-  app.add_option("--only", only, "figures to make: fig2 (2a and 2b), fig3 (default both)")
+  app.add_option("--out", o.out_dir, "directory for the CSV and PNG files");
+  app.add_option("--only", o.only, "figures to make: fig2 (2a and 2b), fig3 (default both)")
       ->check(CLI::IsMember({"fig2", "fig3"}))
       ->delimiter(',');
   app.add_flag("--no-png", no_png, "write the CSV files only");
-  app.add_option("--prom", prom_path, "PROM image ($readmemh hex) loaded into the RTL")
+  app.add_option("--prom", o.prom_path, "PROM image ($readmemh hex) loaded into the RTL")
       ->capture_default_str();
-  app.add_option("--fault-prom", fault_text,
+  app.add_option("--fault-prom", o.fault_text,
                  "ADDR:BIT: flip that bit of the RTL's PROM word (shows that the check fires)");
-  app.add_option("--gnuplot", gnuplot, "gnuplot executable")->capture_default_str();
+  app.add_option("--gnuplot", o.gnuplot, "gnuplot executable")->capture_default_str();
   app.add_option("--check-fig3", check,
                  "check this fig3.csv against the golden model instead of making figures");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::printf("%s", app.help().c_str());
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    return fail(2, e.what());
-  }
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
+  o.png = !no_png;
   if (!check.empty()) return check_fig3(check);
-  if (out_dir.empty()) return fail(2, "--out: expected a directory (or --check-fig3 FILE)");
-  const bool want2 = only.empty() || std::find(only.begin(), only.end(), "fig2") != only.end();
-  const bool want3 = only.empty() || std::find(only.begin(), only.end(), "fig3") != only.end();
-
-  const brdf::LoadedProm img = brdf::load_checked_prom(prom_path);
-  if (!img.error.empty()) return fail(2, img.error);
-  const brdf::PromFormat rtl_format{};
-  if (img.format.word_bits != rtl_format.word_bits || img.format.frac_bits != rtl_format.frac_bits)
-    return fail(2, prom_path + ": format: expected UQ10.14 words as the Verilated RTL");
-  const std::vector<uint32_t> prom = brdf::prom_table(rtl_format);
-  for (int a = 0; a < fmt::kPromDepth; ++a)
-    if (img.words[a] != prom[a])
-      return fail(
-          1, prom_path + ": word at address " + std::to_string(a) + " differs from prom_table()");
-
-  brdf::sweep::RtlSweep rtl(img.words);
-  if (!fault_text.empty()) {
-    int addr = -1, bit = -1;
-    char tail = 0;
-    if (std::sscanf(fault_text.c_str(), "%d:%d%c", &addr, &bit, &tail) != 2 || addr < 0 ||
-        addr >= fmt::kPromDepth || bit < 0 || bit >= rtl_format.word_bits)
-      return fail(2, "--fault-prom: expected ADDR:BIT with ADDR 0.." +
-                         std::to_string(fmt::kPromDepth - 1) + " and BIT 0.." +
-                         std::to_string(rtl_format.word_bits - 1) + ", got '" + fault_text + "'");
-    rtl.flip_prom_bit(addr, bit);
-    std::printf("%s: fault planted: bit %d of the RTL's PROM word %d flipped\n", kTool, bit, addr);
-  }
-
-  // Every input checked: now gnuplot and the output directory, before the sweeps.
-  if (!no_png)
-    if (const std::string why = brdf::sweep::check_gnuplot(gnuplot); !why.empty())
-      return fail(2, why);
-  if (const std::string why = brdf::sweep::check_output_dir(out_dir); !why.empty())
-    return fail(2, why);
-
-  std::vector<std::pair<std::string, std::string>> files;
-  std::vector<std::pair<std::string, std::string>> plots;  // script, png
-  std::string error;
-  try {
-    if (want2) {
-      const auto f = fig2(rtl, prom, error);
-      if (!f) return fail(1, error);
-      files.emplace_back("fig2a.csv", f->first);
-      files.emplace_back("fig2b.csv", f->second);
-      plots.emplace_back("fig2a.gp", "fig2a.png");
-      plots.emplace_back("fig2b.gp", "fig2b.png");
-    }
-    if (want3) {
-      const auto f = fig3(rtl, prom, error);
-      if (!f) return fail(1, error);
-      files.emplace_back("fig3.csv", *f);
-      plots.emplace_back("fig3.gp", "fig3.png");
-    }
-  } catch (const std::runtime_error& e) {
-    return fail(1, e.what());
-  }
-  if (const std::string why = brdf::sweep::write_outputs(out_dir, files); !why.empty())
-    return fail(2, why);
-  for (const auto& [name, contents] : files)
-    std::printf("%s: wrote %s/%s\n", kTool, out_dir.c_str(), name.c_str());
-  if (no_png) return 0;
-  for (const auto& [script, png] : plots) {
-    const std::string why =
-        brdf::sweep::plot_png(gnuplot, std::string(BRDF_PLOT_DIR) + "/" + script, out_dir, png);
-    if (!why.empty()) return fail(2, why);
-    std::printf("%s: wrote %s/%s\n", kTool, out_dir.c_str(), png.c_str());
-  }
-  return 0;
+  if (o.out_dir.empty()) return fail(2, "--out: expected a directory (or --check-fig3 FILE)");
+  return make_figures(o);
 }

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "brdf/cli.h"
 #include "brdf/format.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
@@ -23,17 +24,40 @@ namespace {
 
 constexpr int kExitUsage = 2;
 
-int fail(const std::string& message) {
-  std::string line = message;
-  for (char& c : line)
-    if (c == '\n') c = ' ';  // one line, whatever the parser said
-  std::cerr << "brdf-promgen: " << line << "\n";
-  return kExitUsage;
-}
+constexpr const char* kTool = "brdf-promgen";
+
+int fail(const std::string& message) { return brdf::cli::fail(kTool, kExitUsage, message); }
 
 bool is_directory(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+// "hex,mif": each format once. Empty, or why not.
+std::string parse_formats(const std::string& text, std::vector<brdf::ImageFormat>& formats) {
+  for (size_t start = 0;;) {
+    const size_t comma = text.find(',', start);
+    const std::string name = text.substr(start, comma - start);
+    const std::optional<brdf::ImageFormat> f = brdf::parse_image_format(name);
+    if (!f) return "--formats: unknown format '" + name + "'; expected hex, mif, coe, bin or json";
+    for (brdf::ImageFormat seen : formats)
+      if (seen == *f) return "--formats: " + name + " given twice";
+    formats.push_back(*f);
+    if (comma == std::string::npos) return {};
+    start = comma + 1;
+  }
+}
+
+// The portable file-name characters only: the name goes into the JSON
+// manifest, which holds UTF-8 text, and into every flow's scripts.
+std::string check_basename(const std::string& basename) {
+  const bool portable = basename.find_first_not_of(
+                            "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                            "0123456789._-") == std::string::npos;
+  if (basename.empty() || basename == "." || basename == ".." || !portable)
+    return "--basename: expected a file name of letters, digits, '.', '_' and '-', got '" +
+           basename + "'";
+  return {};
 }
 
 }  // namespace
@@ -74,12 +98,7 @@ int main(int argc, char** argv) {
                  "(rtl/brdf_format.vh; its widths are format.h's, not --word-bits/--frac-bits)");
   app.add_flag("--quiet", quiet, "Print nothing on success");
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    return fail(e.what());
-  }
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
 
   if (const std::string bad = brdf::check_squarings_format(squarings, format); !bad.empty()) {
     // The check names the field ("frac_bits: ..."); say the option.
@@ -92,28 +111,9 @@ int main(int argc, char** argv) {
   if (basename.empty()) basename = brdf::prom_basename(squarings);
 
   std::vector<brdf::ImageFormat> formats;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = formats_text.find(',', start);
-    const std::string name = formats_text.substr(start, comma - start);
-    const std::optional<brdf::ImageFormat> f = brdf::parse_image_format(name);
-    if (!f)
-      return fail("--formats: unknown format '" + name + "'; expected hex, mif, coe, bin or json");
-    for (brdf::ImageFormat seen : formats)
-      if (seen == *f) return fail("--formats: " + name + " given twice");
-    formats.push_back(*f);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  if (const std::string why = parse_formats(formats_text, formats); !why.empty()) return fail(why);
 
-  // The portable file-name characters only: the name goes into the JSON
-  // manifest, which holds UTF-8 text, and into every flow's scripts.
-  const bool portable =
-      basename.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                                 "0123456789._-") == std::string::npos;
-  if (basename.empty() || basename == "." || basename == ".." || !portable)
-    return fail("--basename: expected a file name of letters, digits, '.', '_' and '-', got '" +
-                basename + "'");
+  if (const std::string why = check_basename(basename); !why.empty()) return fail(why);
   if (!is_directory(out_dir))
     return fail("--out-dir: " + out_dir + " is not an existing directory");
 

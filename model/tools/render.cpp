@@ -9,6 +9,7 @@
 #include <systemc>
 #include <thread>
 
+#include "brdf/cli.h"
 #include "render.h"
 
 namespace {
@@ -38,24 +39,14 @@ int run(int argc, char** argv) {
   app.add_option("--size", size, "WxH: override the scene's image size");
   app.add_option("--wave", opt.wave,
                  "write a VCD of the SystemC engine's ports (name ending .vcd)");
-  app.add_option("--threads", opt.threads, "threads for ray casting")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
+  brdf::cli::add_threads(app, opt.threads, "threads for ray casting");
   app.add_option("--test-cull-offset", opt.test_cull_offset,
                  "test only: add CODES to every zero threshold c0 (culls too much)")
       ->check(CLI::Range(0, 1 << 17));
   app.add_option("--fault", faults,
                  "test only: ENGINE:X:Y:LIGHT flips bit 0 of that engine's result (golden, "
                  "systemc or rtl) for that fragment");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::fputs(app.help().c_str(), stdout);
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: %s\n", kProg, e.what());
-    return 2;
-  }
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kProg)) return *rc;
   opt.engine = *brdf::render::parse_engine(engine);
   if (!size.empty()) {
     const size_t x = size.find('x');

@@ -7,21 +7,19 @@
 // stdout); 2: bad usage or an unreadable file (one line on stderr naming the
 // file and, where it applies, the line).
 #include <CLI/CLI.hpp>
-#include <cinttypes>
 #include <cstdio>
 #include <string>
 
+#include "brdf/cli.h"
 #include "compare.h"
+#include "diff_report.h"
 #include "wave_io.h"
 
 namespace {
 
 constexpr const char* kTool = "brdf-vcddiff";
 
-int bad_input(const std::string& what) {
-  std::fprintf(stderr, "%s: %s\n", kTool, what.c_str());
-  return 2;
-}
+int bad_input(const std::string& what) { return brdf::cli::fail(kTool, 2, what); }
 
 // "file:line: " or "file: ".
 std::string where(const std::string& file, const brdf::wave::ParseResult& r) {
@@ -56,14 +54,7 @@ int main(int argc, char** argv) {
       ->excludes(clock);
   app.add_option("--max-diffs", max_diffs, "differences printed (one line per signal)")
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::fputs(app.help().c_str(), stdout);
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    return bad_input(e.what());
-  }
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
 
   const brdf::wave::ParseResult a = brdf::wave::read_waveform(file_a);
   if (!a.ok()) return bad_input(where(file_a, a) + a.error);
@@ -79,56 +70,7 @@ int main(int argc, char** argv) {
     return bad_input(file_a + ", " + file_b +
                      ": no signal names in common (check --scope-a and --scope-b)");
 
-  std::string scopes;
-  if (!opt.scope_a.empty() || !opt.scope_b.empty())
-    scopes = " (A below '" + opt.scope_a + "', B below '" + opt.scope_b + "')";
-  std::printf("%s: %s vs %s%s: %zu signals over %" PRIu64 " cycles, sampled %s\n", kTool,
-              file_a.c_str(), file_b.c_str(), scopes.c_str(), r.compared, r.cycles,
-              r.sampling.c_str());
-
-  size_t printed = 0;
-  for (const brdf::wave::Difference& d : r.differences) {
-    if (printed++ == max_diffs) {
-      std::printf("  ... %zu more\n", r.differences.size() - max_diffs);
-      break;
-    }
-    if (d.note == "only in A" || d.note == "only in B") {
-      const bool in_a = d.note == "only in A";
-      std::printf("  %s: cycle 0: only in %s, missing from %s\n", d.name.c_str(),
-                  (in_a ? file_a : file_b).c_str(), (in_a ? file_b : file_a).c_str());
-    } else if (!d.note.empty()) {
-      std::printf("  %s: cycle 0: %s\n", d.name.c_str(), d.note.c_str());
-    } else {
-      std::string at = brdf::wave::format_time(d.time_a, a.wave);
-      const std::string at_b = brdf::wave::format_time(d.time_b, b.wave);
-      if (at_b != at) at += " in A, " + at_b + " in B";
-      std::printf("  %s: cycle %" PRIu64 ", time %s: expected %s, got %s (differs in %" PRIu64
-                  " cycle%s)\n",
-                  d.name.c_str(), d.cycle, at.c_str(), d.expected.c_str(), d.got.c_str(),
-                  d.cycles_differ, d.cycles_differ == 1 ? "" : "s");
-    }
-  }
-  if (r.cycles_a != r.cycles_b)
-    std::printf("  cycles: %" PRIu64 " in %s, %" PRIu64 " in %s\n", r.cycles_a, file_a.c_str(),
-                r.cycles_b, file_b.c_str());
-
-  size_t differing = 0;
-  for (const brdf::wave::Difference& d : r.differences) differing += d.note.rfind("only", 0) != 0;
-  const std::string missing = std::to_string(r.only_a.size()) + " only in A, " +
-                              std::to_string(r.only_b.size()) + " only in B" +
-                              (opt.ignore_missing ? " (ignored)" : "");
-  if (r.same()) {
-    std::printf("%s: same: %zu signals equal over %" PRIu64 " cycles; %s\n", kTool, r.compared,
-                r.cycles, missing.c_str());
-    return 0;
-  }
-  std::string first;
-  for (const brdf::wave::Difference& d : r.differences)
-    if (d.note.empty()) {
-      first = " (first at cycle " + std::to_string(d.cycle) + ")";
-      break;
-    }
-  std::printf("%s: different: %zu of %zu signals differ%s; %s\n", kTool, differing, r.compared,
-              first.c_str(), missing.c_str());
-  return 1;
+  return brdf::wave::print_comparison(kTool, {file_a, file_b, a.wave, b.wave}, opt, r, max_diffs)
+             ? 0
+             : 1;
 }

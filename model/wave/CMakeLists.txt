@@ -3,7 +3,7 @@
 find_program(BRDF_FST2VCD fst2vcd REQUIRED)
 find_program(BRDF_VCD2FST vcd2fst REQUIRED)
 
-add_library(brdf_wave vcd.cpp compare.cpp wave_io.cpp)
+add_library(brdf_wave vcd.cpp compare.cpp diff_report.cpp edit.cpp wave_io.cpp)
 target_include_directories(brdf_wave PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # brdf_io: temp_files, the cleanup of temporaries on an interrupt.
 target_link_libraries(brdf_wave PUBLIC brdf_io)

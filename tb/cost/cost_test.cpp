@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "brdf/cli.h"
 #include "brdf/error_sweep.h"
 #include "brdf/fixed.h"
 #include "brdf/methods.h"
@@ -20,6 +21,7 @@ namespace {
 
 namespace fmt = brdf::fmt;
 using namespace brdf::cost;
+using brdf::cli::parse_n_list;
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
