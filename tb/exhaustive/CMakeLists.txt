@@ -1,7 +1,7 @@
 # brdf-exhaustive: all 2^28 (n, cos) codes through the Verilated RTL against
 # the golden datapath, and the tests that show it catches faults.
 add_executable(brdf-exhaustive exhaustive.cpp)
-target_link_libraries(brdf-exhaustive PRIVATE brdf_io brdf_wave CLI11::CLI11 Threads::Threads)
+target_link_libraries(brdf-exhaustive PRIVATE brdf_io brdf_wave brdf_common)
 target_compile_definitions(brdf-exhaustive PRIVATE BRDF_DEFAULT_PROM="${BRDF_ROM_DIR}/a_coeffs.hex")
 # One Verilated class per Squarings (rtl/CMakeLists.txt: the image is
 # loaded through the PROM backdoor (model/verilated) at run time, not $readmemh; TRACE_FST for
@@ -48,7 +48,7 @@ endforeach()
 # every k (BrdfBlock::evaluate: the parts' own arithmetic, no kernel).
 add_executable(brdf-sc-exhaustive sc_exhaustive.cpp)
 target_compile_definitions(brdf-sc-exhaustive PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(brdf-sc-exhaustive PRIVATE brdf_sc brdf_io CLI11::CLI11 Threads::Threads)
+target_link_libraries(brdf-sc-exhaustive PRIVATE brdf_sc brdf_io brdf_common)
 if(BRDF_SANITIZE)
   # SystemC's datatypes under ASan and UBSan run about 100 times slower:
   # the n at the edge of the range, n = 1000 and three above it.

@@ -27,7 +27,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "Vbrdf_block.h"
@@ -38,8 +37,10 @@
 #include "Vbrdf_block_k2___024root.h"
 #include "Vbrdf_block_k3.h"
 #include "Vbrdf_block_k3___024root.h"
+#include "brdf/cli.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
+#include "brdf/parallel.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
@@ -218,6 +219,8 @@ uint32_t run_golden(const Shared& sh, uint32_t n_lo, uint32_t n_hi) {
   return sum;
 }
 
+const char* table_name(int k) { return k == 0 ? "prom_table()" : "prom_table_squarings()"; }
+
 std::string describe(uint32_t p) {
   char buf[80];
   std::snprintf(buf, sizeof buf, "spec=0x%05x range_err=%d out_valid=%d", packed_spec(p),
@@ -270,116 +273,113 @@ void run_block(Shared& sh, Job& job) {
   }
 }
 
-int usage_error(const std::string& what) {
-  std::fprintf(stderr, "%s: %s\n", kTool, what.c_str());
-  return 2;
-}
+int usage_error(const std::string& what) { return brdf::cli::fail(kTool, 2, what); }
 
-}  // namespace
+struct Options {
+  std::string prom = BRDF_DEFAULT_PROM;
+  std::string manifest;
+  std::string n_range;
+  unsigned threads = 2;
+  bool threads_given = false;
+  bool in_range_only = false;
+  std::string fault_text;
+  std::string trace, trace_format;
+  bool trace_given = false;
+};
 
-int main(int argc, char** argv) {
+std::optional<int> parse_options(int argc, char** argv, Options& o) {
   CLI::App app{
       "Drives every (n, cos) code through the Verilated brdf_block and compares each "
       "output with the golden datapath at latency " +
       std::to_string(fmt::kLatency) + " (" + std::to_string(fmt::kLatency) +
       " + k for an image of k squaring stages)."};
-  std::string prom = BRDF_DEFAULT_PROM;
-  std::string manifest;
-  std::string n_range;
-  unsigned threads = 2;
-  bool in_range_only = false;
-  std::string fault_text;
-  std::string trace, trace_format;
-  app.add_option("--prom", prom, "PROM image ($readmemh hex) checked and loaded into the RTL")
+  app.add_option("--prom", o.prom, "PROM image ($readmemh hex) checked and loaded into the RTL")
       ->capture_default_str();
-  app.add_option("--manifest", manifest, "its JSON manifest (default: the image's .json)");
+  app.add_option("--manifest", o.manifest, "its JSON manifest (default: the image's .json)");
   app.add_option(
-      "--n-range", n_range,
+      "--n-range", o.n_range,
       "n codes LO:HI, inclusive (default 0:" + std::to_string(fmt::kPromDepth - 1) + ")");
-  app.add_option("--threads", threads, "worker threads, each with its own model")
-      ->capture_default_str();
-  app.add_flag("--in-range-only", in_range_only,
+  CLI::Option* threads =
+      brdf::cli::add_threads(app, o.threads, "worker threads, each with its own model");
+  app.add_flag("--in-range-only", o.in_range_only,
                "only n in " + std::to_string(fmt::kNMin) + ".." + std::to_string(fmt::kNMax) +
                    " and cos codes 0..1.0 plus a few outside");
-  app.add_option("--fault-prom", fault_text,
+  app.add_option("--fault-prom", o.fault_text,
                  "ADDR:BIT: flip that bit of the RTL's PROM word after the image check "
                  "(shows that a corrupted word is caught)");
-  auto* trace_opt = app.add_option(
-      "--trace", trace,
+  CLI::Option* trace = app.add_option(
+      "--trace", o.trace,
       "write the RTL's waveform to this file (off by default; one thread; use --n-range)");
-  app.add_option("--trace-format", trace_format, brdf::wave::kTraceFormatHelp)
+  app.add_option("--trace-format", o.trace_format, brdf::wave::kTraceFormatHelp)
       ->check(CLI::IsMember({"vcd", "fst"}));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::printf("%s", app.help().c_str());
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    return usage_error(e.what());
-  }
-  if (threads < 1 || threads > 64)
-    return usage_error("--threads: expected 1..64, got " + std::to_string(threads));
-  std::optional<brdf::wave::Format> trace_as;
-  if (*trace_opt) {
-    std::string why;
-    trace_as = brdf::wave::format_for(trace, trace_format, why);
-    if (!trace_as) return usage_error("--trace " + why);
-    if (app.count("--threads") && threads != 1)
-      return usage_error("--trace: one waveform, one thread; expected --threads 1");
-    threads = 1;
-  }
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return rc;
+  o.threads_given = threads->count() > 0;
+  o.trace_given = trace->count() > 0;
+  return std::nullopt;
+}
 
-  uint32_t n_lo = 0, n_hi = fmt::kPromDepth - 1;
-  if (!n_range.empty()) {
-    const auto r = parse_pair(n_range);
+// The n codes of the run, from --n-range and --in-range-only: 0, or 2 after saying why.
+int n_bounds(const Options& o, uint32_t& n_lo, uint32_t& n_hi) {
+  n_lo = 0, n_hi = fmt::kPromDepth - 1;
+  if (!o.n_range.empty()) {
+    const auto r = parse_pair(o.n_range);
     if (!r || r->first < 0 || r->first > r->second || r->second >= fmt::kPromDepth)
       return usage_error("--n-range: expected LO:HI with 0 <= LO <= HI <= " +
-                         std::to_string(fmt::kPromDepth - 1) + ", got '" + n_range + "'");
+                         std::to_string(fmt::kPromDepth - 1) + ", got '" + o.n_range + "'");
     n_lo = static_cast<uint32_t>(r->first);
     n_hi = static_cast<uint32_t>(r->second);
   }
-  if (in_range_only) {
+  if (o.in_range_only) {
     n_lo = std::max<uint32_t>(n_lo, fmt::kNMin);
     n_hi = std::min<uint32_t>(n_hi, fmt::kNMax);
     if (n_lo > n_hi)
-      return usage_error("--n-range: '" + n_range + "' holds no n in " +
+      return usage_error("--n-range: '" + o.n_range + "' holds no n in " +
                          std::to_string(fmt::kNMin) + ".." + std::to_string(fmt::kNMax) +
                          " for --in-range-only");
   }
+  return 0;
+}
 
-  const brdf::LoadedProm img = brdf::load_checked_prom(prom, manifest);
+// The image, checked and equal to the golden table of its k: 0, else the
+// exit status after saying why.
+int check_image(const Options& o, brdf::LoadedProm& img, std::vector<uint32_t>& table) {
+  img = brdf::load_checked_prom(o.prom, o.manifest);
   if (!img.error.empty()) return usage_error(img.error);
   const brdf::PromFormat rtl_format{};  // the RTL is Verilated with its default widths
   if (img.format.word_bits != rtl_format.word_bits || img.format.frac_bits != rtl_format.frac_bits)
-    return usage_error(prom + ": format " + std::to_string(img.format.word_bits) + " bits, " +
+    return usage_error(o.prom + ": format " + std::to_string(img.format.word_bits) + " bits, " +
                        std::to_string(img.format.frac_bits) + " fraction bits; expected " +
                        std::to_string(rtl_format.word_bits) + ", " +
                        std::to_string(rtl_format.frac_bits) + " as the Verilated RTL");
   const int k = img.squarings;
-  const std::vector<uint32_t> table = brdf::prom_table_squarings(k, rtl_format);
-  const char* table_name = k == 0 ? "prom_table()" : "prom_table_squarings()";
+  table = brdf::prom_table_squarings(k, rtl_format);
   const int word_bits = brdf::squarings_word_bits(k, img.format);
   for (int a = 0; a < fmt::kPromDepth; ++a) {
     if (img.words[a] != table[a]) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "word at address %d is 0x%0*x, %s gives 0x%0*x", a,
-                    (word_bits + 3) / 4, img.words[a], table_name, (word_bits + 3) / 4, table[a]);
-      std::fprintf(stderr, "%s: %s: %s\n", kTool, prom.c_str(), buf);
+                    (word_bits + 3) / 4, img.words[a], table_name(k), (word_bits + 3) / 4,
+                    table[a]);
+      std::fprintf(stderr, "%s: %s: %s\n", kTool, o.prom.c_str(), buf);
       return 1;
     }
   }
+  return 0;
+}
 
-  std::optional<Fault> fault;
-  if (!fault_text.empty()) {
-    const auto f = parse_pair(fault_text);
-    if (!f || f->first < 0 || f->first >= fmt::kPromDepth || f->second < 0 ||
-        f->second >= word_bits)
-      return usage_error("--fault-prom: expected ADDR:BIT with ADDR 0.." +
-                         std::to_string(fmt::kPromDepth - 1) + " and BIT 0.." +
-                         std::to_string(word_bits - 1) + ", got '" + fault_text + "'");
-    fault = Fault{f->first, f->second};
-  }
+// --fault-prom: 0, or 2 after saying why.
+int parse_fault(const std::string& text, int word_bits, std::optional<Fault>& fault) {
+  if (text.empty()) return 0;
+  const auto f = parse_pair(text);
+  if (!f || f->first < 0 || f->first >= fmt::kPromDepth || f->second < 0 || f->second >= word_bits)
+    return usage_error("--fault-prom: expected ADDR:BIT with ADDR 0.." +
+                       std::to_string(fmt::kPromDepth - 1) + " and BIT 0.." +
+                       std::to_string(word_bits - 1) + ", got '" + text + "'");
+  fault = Fault{f->first, f->second};
+  return 0;
+}
 
+std::vector<uint32_t> cos_codes_for(bool in_range_only) {
   std::vector<uint32_t> cos_codes;
   if (in_range_only) {
     for (uint32_t c = 0; c <= static_cast<uint32_t>(fmt::kCosOne); ++c) cos_codes.push_back(c);
@@ -389,27 +389,15 @@ int main(int argc, char** argv) {
   } else {
     for (uint32_t c = 0; c < kCosCodes; ++c) cos_codes.push_back(c);
   }
+  return cos_codes;
+}
 
-  // Verilator writes FST; a .vcd is converted when the run ends.
-  std::optional<brdf::wave::TraceOutput> trace_out;
-  if (trace_as) trace_out.emplace(trace, *trace_as, brdf::wave::Format::kFst);
-  Shared sh{k, &table, &img.words, &cos_codes, fault, trace_out ? trace_out->writer_path() : "",
-            {}};
-  const auto parts = split(n_lo, n_hi, threads);
-  std::vector<Job> jobs(parts.size());
-  for (size_t i = 0; i < parts.size(); ++i) jobs[i] = Job{parts[i].first, parts[i].second, 0, {}, {}};
-
-  std::printf("%s: image %s: %d words, UQ%d.%d, %d squarings, equal to %s%s\n", kTool, prom.c_str(),
-              fmt::kPromDepth, img.format.word_bits - img.format.frac_bits, img.format.frac_bits, k,
-              table_name, fault ? " (fault injected into the RTL's copy)" : "");
-  std::fflush(stdout);
-
+// The RTL's run, one job (its own model) per thread, then the golden
+// function alone over the same shares: the exit status.
+int run_jobs(Shared& sh, std::vector<Job>& jobs, std::optional<brdf::wave::TraceOutput>& trace_out,
+             const std::string& trace) {
   const auto t0 = std::chrono::steady_clock::now();
-  {
-    std::vector<std::thread> pool;
-    for (Job& j : jobs) pool.emplace_back([&sh, &j] { run_block(sh, j); });
-    for (std::thread& t : pool) t.join();
-  }
+  brdf::parallel_for(jobs.size(), jobs.size(), [&](size_t i) { run_block(sh, jobs[i]); });
   const double rtl_s = seconds_since(t0);
   if (trace_out) {
     if (const std::string err = trace_out->finish(); !err.empty()) return usage_error(err);
@@ -432,25 +420,60 @@ int main(int argc, char** argv) {
 
   uint64_t vectors = 0;
   for (const Job& j : jobs) vectors += j.vectors;
-
-  // The reference: the golden function alone over the same codes and threads.
   const auto t1 = std::chrono::steady_clock::now();
-  std::vector<uint32_t> sums(parts.size());
-  {
-    std::vector<std::thread> pool;
-    for (size_t i = 0; i < parts.size(); ++i)
-      pool.emplace_back([&, i] { sums[i] = run_golden(sh, parts[i].first, parts[i].second); });
-    for (std::thread& t : pool) t.join();
-  }
+  std::vector<uint32_t> sums(jobs.size());
+  brdf::parallel_for(jobs.size(), jobs.size(),
+                     [&](size_t i) { sums[i] = run_golden(sh, jobs[i].n_lo, jobs[i].n_hi); });
   const double golden_s = seconds_since(t1);
   uint32_t checksum = 0;
   for (uint32_t s : sums) checksum += s;
 
   std::printf("%s: %llu vectors (n %u..%u x %zu cos codes), all equal, %u thread(s)\n", kTool,
-              static_cast<unsigned long long>(vectors), n_lo, n_hi, cos_codes.size(),
-              static_cast<unsigned>(parts.size()));
+              static_cast<unsigned long long>(vectors), jobs.front().n_lo, jobs.back().n_hi,
+              sh.cos_codes->size(), static_cast<unsigned>(jobs.size()));
   std::printf("%s: RTL + golden: %.2f s, %.3g vectors/s\n", kTool, rtl_s, vectors / rtl_s);
   std::printf("%s: golden alone: %.2f s, %.3g vectors/s (checksum %08x); RTL run / golden = %.1f\n",
               kTool, golden_s, vectors / golden_s, checksum, rtl_s / golden_s);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const auto rc = parse_options(argc, argv, o)) return *rc;
+  std::optional<brdf::wave::Format> trace_as;
+  if (o.trace_given) {
+    std::string why;
+    trace_as = brdf::wave::format_for(o.trace, o.trace_format, why);
+    if (!trace_as) return usage_error("--trace " + why);
+    if (o.threads_given && o.threads != 1)
+      return usage_error("--trace: one waveform, one thread; expected --threads 1");
+    o.threads = 1;
+  }
+  uint32_t n_lo = 0, n_hi = 0;
+  if (const int rc = n_bounds(o, n_lo, n_hi); rc != 0) return rc;
+  brdf::LoadedProm img;
+  std::vector<uint32_t> table;
+  if (const int rc = check_image(o, img, table); rc != 0) return rc;
+  const int k = img.squarings;
+  std::optional<Fault> fault;
+  if (const int rc = parse_fault(o.fault_text, brdf::squarings_word_bits(k, img.format), fault);
+      rc != 0)
+    return rc;
+  const std::vector<uint32_t> cos_codes = cos_codes_for(o.in_range_only);
+
+  // Verilator writes FST; a .vcd is converted when the run ends.
+  std::optional<brdf::wave::TraceOutput> trace_out;
+  if (trace_as) trace_out.emplace(o.trace, *trace_as, brdf::wave::Format::kFst);
+  Shared sh{k, &table, &img.words, &cos_codes, fault, trace_out ? trace_out->writer_path() : "",
+            {}};
+  std::vector<Job> jobs;
+  for (const auto& [lo, hi] : split(n_lo, n_hi, o.threads)) jobs.push_back(Job{lo, hi, 0, {}, {}});
+  std::printf("%s: image %s: %d words, UQ%d.%d, %d squarings, equal to %s%s\n", kTool,
+              o.prom.c_str(), fmt::kPromDepth, img.format.word_bits - img.format.frac_bits,
+              img.format.frac_bits, k, table_name(k),
+              fault ? " (fault injected into the RTL's copy)" : "");
+  std::fflush(stdout);
+  return run_jobs(sh, jobs, trace_out, o.trace);
 }

@@ -18,11 +18,12 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "brdf/cli.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
+#include "brdf/parallel.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
 #include "brdf_sc/brdf_block.h"
@@ -35,6 +36,7 @@ namespace {
 
 namespace fmt = brdf::fmt;
 namespace fixed = brdf::fixed;
+using brdf::parallel_for;
 
 constexpr const char* kTool = "brdf-sc-exhaustive";
 constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
@@ -46,21 +48,6 @@ struct Mismatch {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Runs body(n) for n in [lo, hi] on `threads` threads, each taking the next
-// n; stops early when body returns false.
-template <typename Body>
-void for_each_n(uint32_t lo, uint32_t hi, unsigned threads, Body body) {
-  std::atomic<uint32_t> next{lo};
-  std::atomic<bool> stop{false};
-  std::vector<std::thread> pool;
-  for (unsigned i = 0; i < threads; ++i)
-    pool.emplace_back([&] {
-      for (uint32_t n; !stop && (n = next.fetch_add(1)) <= hi;)
-        if (!body(n)) stop = true;
-    });
-  for (std::thread& t : pool) t.join();
 }
 
 brdf::sc::BrdfBlock::Result golden(const brdf::LoadedProm& img, uint32_t n, uint32_t cos) {
@@ -85,7 +72,8 @@ int check_image(const std::string& path, uint32_t lo, uint32_t hi, unsigned thre
 
   std::vector<std::optional<Mismatch>> found(hi - lo + 1);
   const auto t0 = std::chrono::steady_clock::now();
-  for_each_n(lo, hi, threads, [&](uint32_t n) {
+  parallel_for(hi - lo + 1, threads, [&](size_t i) {
+    const uint32_t n = lo + static_cast<uint32_t>(i);
     for (uint32_t cos = 0; cos < kCosCodes; ++cos) {
       const auto sc = model->evaluate(n, cos);
       const auto want = golden(img, n, cos);
@@ -110,11 +98,11 @@ int check_image(const std::string& path, uint32_t lo, uint32_t hi, unsigned thre
   // The reference: the golden datapath alone over the same codes.
   std::atomic<uint32_t> checksum{0};
   const auto t1 = std::chrono::steady_clock::now();
-  for_each_n(lo, hi, threads, [&](uint32_t n) {
+  parallel_for(hi - lo + 1, threads, [&](size_t i) {
+    const uint32_t n = lo + static_cast<uint32_t>(i);
     uint32_t sum = 0;
     for (uint32_t cos = 0; cos < kCosCodes; ++cos) sum += golden(img, n, cos).spec;
     checksum += sum;
-    return true;
   });
   const double golden_s = seconds_since(t1);
   const uint64_t vectors = uint64_t{hi - lo + 1} * kCosCodes;
@@ -136,19 +124,10 @@ int sc_main(int argc, char** argv) {
   unsigned threads = 2;
   uint32_t n_lo = 0, n_hi = fmt::kPromDepth - 1;
   app.add_option("images", images, "PROM images (default: the committed ones, k = 0..3)");
-  app.add_option("--threads", threads, "worker threads")->capture_default_str()->check(
-      CLI::Range(1, 64));
+  brdf::cli::add_threads(app, threads, "worker threads");
   app.add_option("--n-lo", n_lo, "first n code")->check(CLI::Range(0, fmt::kPromDepth - 1));
   app.add_option("--n-hi", n_hi, "last n code")->check(CLI::Range(0, fmt::kPromDepth - 1));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::printf("%s", app.help().c_str());
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: %s\n", kTool, e.what());
-    return 2;
-  }
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
   if (n_lo > n_hi) {
     std::fprintf(stderr, "%s: --n-lo %u above --n-hi %u\n", kTool, n_lo, n_hi);
     return 2;

@@ -2,11 +2,11 @@
 # brdf-vectors is the paper's block (Squarings = 0); brdf-vectors-k<K> the
 # same tool with K squaring stages and the image rom/a_coeffs_k<K>.hex.
 add_executable(brdf-vectors vectors.cpp)
-target_link_libraries(brdf-vectors PRIVATE brdf_io brdf_wave CLI11::CLI11)
+target_link_libraries(brdf-vectors PRIVATE brdf_io brdf_wave brdf_common)
 brdf_verilate_block(brdf-vectors TRACE_FST)
 foreach(k 1 2 3)
   add_executable(brdf-vectors-k${k} vectors.cpp)
-  target_link_libraries(brdf-vectors-k${k} PRIVATE brdf_io brdf_wave CLI11::CLI11)
+  target_link_libraries(brdf-vectors-k${k} PRIVATE brdf_io brdf_wave brdf_common)
   target_compile_definitions(brdf-vectors-k${k} PRIVATE BRDF_VECTORS_SQUARINGS=${k}
                              BRDF_VECTORS_TOOL="brdf-vectors-k${k}")
   brdf_verilate_block(brdf-vectors-k${k} TRACE_FST SQUARINGS ${k})

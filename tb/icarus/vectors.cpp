@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "Vbrdf_block.h"
+#include "brdf/cli.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/prom.h"
@@ -97,10 +98,7 @@ std::string format_outputs(const Outputs& o) {
   return buf;
 }
 
-int fail(int code, const std::string& what) {
-  std::fprintf(stderr, "%s: %s\n", kTool, what.c_str());
-  return code;
-}
+int fail(int code, const std::string& what) { return brdf::cli::fail(kTool, code, what); }
 
 // ---------------------------------------------------------------- gen
 
@@ -347,14 +345,7 @@ int main(int argc, char** argv) {
   r->add_option("--trace-format", trace_format, brdf::wave::kTraceFormatHelp)
       ->check(CLI::IsMember({"vcd", "fst"}));
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::printf("%s", app.help().c_str());
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    return fail(2, e.what());
-  }
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
   if (g->parsed()) return gen(gen_out, seed, random_count);
   return run(stim, run_out, trace, trace_format);
 }

@@ -2,7 +2,7 @@
 # on one clock, compared every cycle.
 add_executable(brdf-lockstep lockstep.cpp stimulus.cpp rtl_block.cpp)
 target_compile_definitions(brdf-lockstep PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(brdf-lockstep PRIVATE brdf_sc brdf_io brdf_wave CLI11::CLI11
+target_link_libraries(brdf-lockstep PRIVATE brdf_sc brdf_io brdf_wave brdf_common
                       PkgConfig::SYSTEMC)
 # One Verilated class per Squarings (--squarings K picks one).
 target_link_libraries(brdf-lockstep PRIVATE brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)

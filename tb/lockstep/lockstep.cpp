@@ -27,6 +27,7 @@
 #include <systemc>
 #include <vector>
 
+#include "brdf/cli.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/prom.h"
@@ -297,6 +298,8 @@ struct Options {
   bool bench = false;
   std::vector<std::string> faults;
   std::string trace_rtl, trace_sc, trace_format;
+  bool with_sc() const { return models == "both" || models == "sc"; }
+  bool with_rtl() const { return models == "both" || models == "rtl"; }
 };
 
 struct RunResult {
@@ -388,12 +391,7 @@ void print_run(const char* what, const RunResult& r) {
               r.seconds > 0 ? static_cast<double>(r.cycles) / r.seconds : 0.0);
 }
 
-int run(int argc, char** argv) {
-  Options opt;
-  CLI::App app{
-      "Three-way lockstep of the block: the SystemC model, the Verilated RTL and the golden "
-      "reference, compared on every clock cycle. Exit 0: all agree; 1: a mismatch (printed); "
-      "2: bad input."};
+void add_options(CLI::App& app, Options& opt) {
   app.add_option("--stimulus", opt.stimulus,
                  "directed (hard cases, bubbles, resets), wave (a shorter directed set, the "
                  "waveform regression's), random (--cycles of them), resets (random with a "
@@ -427,23 +425,18 @@ int run(int argc, char** argv) {
                  "write the SystemC model's waveform to this file (off by default)");
   app.add_option("--trace-format", opt.trace_format, wave::kTraceFormatHelp)
       ->check(CLI::IsMember({"vcd", "fst"}));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::fputs(app.help().c_str(), stdout);
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: %s\n", kProg, e.what());
-    return 2;
-  }
+}
 
+// The image of --prom, checked against --squarings and, with the RTL, its
+// widths: 0, or 2 after saying why.
+int load_image(Options& opt, LoadedProm& image) {
   if (opt.squarings < 0 || opt.squarings > fmt::kMaxSquarings) {
     std::fprintf(stderr, "%s: --squarings: expected 0..%d, got %d\n", kProg, fmt::kMaxSquarings,
                  opt.squarings);
     return 2;
   }
   if (opt.prom.empty()) opt.prom = BRDF_ROM_DIR "/" + prom_basename(opt.squarings) + ".hex";
-  const LoadedProm image = load_checked_prom(opt.prom, opt.manifest);
+  image = load_checked_prom(opt.prom, opt.manifest);
   if (!image.error.empty()) {
     std::fprintf(stderr, "%s: %s\n", kProg, image.error.c_str());
     return 2;
@@ -458,11 +451,9 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "%s: %s: %s\n", kProg, opt.prom.c_str(), why.c_str());
     return 2;
   }
-  const bool with_sc = opt.models == "both" || opt.models == "sc";
-  const bool with_rtl = opt.models == "both" || opt.models == "rtl";
   // The RTL's widths are fixed when it is Verilated, from format.h.
-  if (with_rtl && (image.format.word_bits != fmt::kAWordDefault ||
-                   image.format.frac_bits != fmt::kAFracDefault)) {
+  if (opt.with_rtl() && (image.format.word_bits != fmt::kAWordDefault ||
+                         image.format.frac_bits != fmt::kAFracDefault)) {
     std::fprintf(stderr,
                  "%s: %s: word_bits %d, frac_bits %d; the RTL is built for %d and %d "
                  "(use --models sc for another format)\n",
@@ -470,7 +461,11 @@ int run(int argc, char** argv) {
                  fmt::kAWordDefault, fmt::kAFracDefault);
     return 2;
   }
-  std::vector<Fault> faults;
+  return 0;
+}
+
+// The faults of --fault: 0, or 2 after saying why.
+int parse_faults(const Options& opt, const LoadedProm& image, std::vector<Fault>& faults) {
   for (const std::string& text : opt.faults) {
     Fault f{};
     // A planted PROM fault may flip any bit of the word, j included.
@@ -480,19 +475,25 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "%s: %s\n", kProg, why.c_str());
       return 2;
     }
-    if ((f.model == Model::kSc && !with_sc) || (f.model == Model::kRtl && !with_rtl)) {
+    if ((f.model == Model::kSc && !opt.with_sc()) || (f.model == Model::kRtl && !opt.with_rtl())) {
       std::fprintf(stderr, "%s: --fault %s: model %s is not in --models %s\n", kProg, text.c_str(),
                    model_name(f.model), opt.models.c_str());
       return 2;
     }
     faults.push_back(f);
   }
-  std::optional<TraceRequest> traces[2];  // rtl, sc
+  return 0;
+}
+
+// The waveforms of --trace-rtl and --trace-sc (traces[0], traces[1]),
+// each checked to be creatable now rather than after the simulation: 0, or 2
+// after saying why.
+int check_traces(const Options& opt, std::optional<TraceRequest> (&traces)[2]) {
   for (int i = 0; i < 2; ++i) {
     const std::string& path = i == 0 ? opt.trace_rtl : opt.trace_sc;
     if (path.empty()) continue;
     const char* option = i == 0 ? "--trace-rtl" : "--trace-sc";
-    if (!(i == 0 ? with_rtl : with_sc)) {
+    if (!(i == 0 ? opt.with_rtl() : opt.with_sc())) {
       std::fprintf(stderr, "%s: %s: model %s is not in --models %s\n", kProg, option,
                    i == 0 ? "rtl" : "sc", opt.models.c_str());
       return 2;
@@ -514,6 +515,61 @@ int run(int argc, char** argv) {
     }
     traces[i] = TraceRequest{path, *format};
   }
+  return 0;
+}
+
+// The floor (clock, stimulus and checker, no models) in a process of its
+// own, since SystemC elaborates only once; nullopt after saying why it failed.
+std::optional<RunResult> run_floor(const Options& opt, const LoadedProm& image,
+                                   const std::vector<uint32_t>& table,
+                                   const std::vector<Inputs>& directed, uint64_t random_cycles) {
+  // The floor in a process of its own, since SystemC elaborates only once.
+  int fds[2];
+  if (pipe(fds) != 0) {
+    std::fprintf(stderr, "%s: --bench: cannot create a pipe\n", kProg);
+    return std::nullopt;
+  }
+  const pid_t pid = fork();
+  if (pid < 0) {
+    std::fprintf(stderr, "%s: --bench: cannot fork\n", kProg);
+    return std::nullopt;
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    std::string ignored;
+    const RunResult r =
+        simulate(opt, image, table, {}, false, false, directed, random_cycles, {}, {}, ignored);
+    const bool sent = write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
+    _exit(sent ? 0 : 2);
+  }
+  close(fds[1]);
+  RunResult r;
+  const bool got = read(fds[0], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
+  close(fds[0]);
+  int wstatus = 0;
+  waitpid(pid, &wstatus, 0);
+  if (!got || !WIFEXITED(wstatus) || WEXITSTATUS(wstatus) != 0) {
+    std::fprintf(stderr, "%s: --bench: the floor run failed\n", kProg);
+    return std::nullopt;
+  }
+  return r;
+}
+
+int run(int argc, char** argv) {
+  Options opt;
+  CLI::App app{
+      "Three-way lockstep of the block: the SystemC model, the Verilated RTL and the golden "
+      "reference, compared on every clock cycle. Exit 0: all agree; 1: a mismatch (printed); "
+      "2: bad input."};
+  add_options(app, opt);
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kProg)) return *rc;
+  LoadedProm image;
+  if (const int rc = load_image(opt, image); rc != 0) return rc;
+  std::vector<Fault> faults;
+  if (const int rc = parse_faults(opt, image, faults); rc != 0) return rc;
+  std::optional<TraceRequest> traces[2];  // rtl, sc
+  if (const int rc = check_traces(opt, traces); rc != 0) return rc;
+  const bool with_sc = opt.with_sc(), with_rtl = opt.with_rtl();
   if (!opt.seed_given) opt.seed = std::random_device{}();
 
   std::vector<Inputs> directed;
@@ -533,38 +589,7 @@ int run(int argc, char** argv) {
   std::fflush(stdout);
 
   std::optional<RunResult> floor;
-  if (opt.bench) {
-    // The floor in a process of its own, since SystemC elaborates only once.
-    int fds[2];
-    if (pipe(fds) != 0) {
-      std::fprintf(stderr, "%s: --bench: cannot create a pipe\n", kProg);
-      return 2;
-    }
-    const pid_t pid = fork();
-    if (pid < 0) {
-      std::fprintf(stderr, "%s: --bench: cannot fork\n", kProg);
-      return 2;
-    }
-    if (pid == 0) {
-      close(fds[0]);
-      std::string ignored;
-      const RunResult r =
-          simulate(opt, image, table, {}, false, false, directed, random_cycles, {}, {}, ignored);
-      const bool sent = write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
-      _exit(sent ? 0 : 2);
-    }
-    close(fds[1]);
-    RunResult r;
-    const bool got = read(fds[0], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
-    close(fds[0]);
-    int wstatus = 0;
-    waitpid(pid, &wstatus, 0);
-    if (!got || !WIFEXITED(wstatus) || WEXITSTATUS(wstatus) != 0) {
-      std::fprintf(stderr, "%s: --bench: the floor run failed\n", kProg);
-      return 2;
-    }
-    floor = r;
-  }
+  if (opt.bench && !(floor = run_floor(opt, image, table, directed, random_cycles))) return 2;
 
   std::string trace_error;
   const RunResult r = simulate(opt, image, table, faults, with_sc, with_rtl, directed,

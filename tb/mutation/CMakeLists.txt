@@ -53,8 +53,7 @@ brdf_cpp_mutant(golden_add2_half root)
 add_executable(mutant-golden_add2_half ${CMAKE_SOURCE_DIR}/tb/exhaustive/sc_exhaustive.cpp)
 target_include_directories(mutant-golden_add2_half BEFORE PRIVATE ${root}/model/golden)
 target_compile_definitions(mutant-golden_add2_half PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(mutant-golden_add2_half PRIVATE brdf_sc brdf_io CLI11::CLI11
-                      Threads::Threads)
+target_link_libraries(mutant-golden_add2_half PRIVATE brdf_sc brdf_io brdf_common)
 add_test(NAME mutation.golden_add2_half
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at k=0 n=[0-9]+ cos=0x"
           -P ${expect} -- $<TARGET_FILE:mutant-golden_add2_half> --n-lo 1 --n-hi 64
@@ -79,8 +78,7 @@ endfunction()
 brdf_sc_mutant_library(sc_clamp_removed)
 add_executable(mutant-sc_clamp_removed ${CMAKE_SOURCE_DIR}/tb/exhaustive/sc_exhaustive.cpp)
 target_compile_definitions(mutant-sc_clamp_removed PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(mutant-sc_clamp_removed PRIVATE brdf_sc_sc_clamp_removed CLI11::CLI11
-                      Threads::Threads)
+target_link_libraries(mutant-sc_clamp_removed PRIVATE brdf_sc_sc_clamp_removed brdf_common)
 add_test(NAME mutation.sc_clamp_removed
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at k=0 n=[0-9]+ cos=0x"
           -P ${expect} -- $<TARGET_FILE:mutant-sc_clamp_removed> --n-lo 1000 --n-hi 1000

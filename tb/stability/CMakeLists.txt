@@ -15,7 +15,7 @@ catch_discover_tests(stability_tests TEST_PREFIX "stability.")
 # SystemC model and the RTL (one Verilated class per k) against the golden.
 add_executable(brdf-stability harness.cpp)
 target_compile_definitions(brdf-stability PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(brdf-stability PRIVATE brdf_sc brdf_io CLI11::CLI11 PkgConfig::SYSTEMC)
+target_link_libraries(brdf-stability PRIVATE brdf_sc brdf_io brdf_common PkgConfig::SYSTEMC)
 # The Verilated block of every Squarings, with range_plant.vlt's registers public.
 target_link_libraries(brdf-stability PRIVATE brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
 

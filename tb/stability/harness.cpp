@@ -43,6 +43,7 @@
 #include <systemc>
 #include <vector>
 
+#include "brdf/cli.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/prom_image.h"
@@ -249,13 +250,7 @@ int sc_main(int argc, char** argv) {
   app.add_option("--plant-range", plant, "sq_q, prod_q or spec_q: an out-of-range value in that RTL register")
       ->check(CLI::IsMember({"sq_q", "prod_q", "spec_q"}));
   app.add_option("--plant-k", plant_k, "the block --plant-range acts on")->check(CLI::Range(0, 3));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "%s: %s\n", kTool, e.what());
-    return 2;
-  }
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
   std::optional<Fault> fault;
   if (!fault_arg.empty()) {
     std::string error;
