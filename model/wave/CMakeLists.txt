@@ -11,7 +11,7 @@ foreach(tool FST2VCD VCD2FST)
   endif()
 endforeach()
 
-add_library(brdf_wave vcd.cpp compare.cpp wave_io.cpp)
+add_library(brdf_wave vcd.cpp compare.cpp diff_report.cpp edit.cpp wave_io.cpp)
 target_include_directories(brdf_wave PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # brdf_io: temp_files, the cleanup of temporaries on an interrupt.
 target_link_libraries(brdf_wave PUBLIC brdf_io)
