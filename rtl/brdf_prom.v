@@ -2,7 +2,8 @@
 // (a $readmemh image, one word per address) and a synchronous read. Address
 // 0 holds a(1) and addresses above 1000 hold a(1000), so RG1 addresses it
 // directly. With MemInitFile = "" the contents are undefined until a
-// testbench writes them (the Verilator benches do, through a backdoor).
+// testbench loads them: under Verilator, the image its driver names at run
+// time (model/verilated/brdf/verilated_block.h).
 `default_nettype none
 `include "brdf_format.vh"
 
@@ -25,6 +26,23 @@ module brdf_prom #(
       $readmemh(MemInitFile, mem);
     end
   end
+
+`ifdef VERILATOR
+  // The Verilator benches choose the image per run, while MemInitFile is
+  // fixed when Verilating: their driver names the file through this DPI
+  // import ("" for none). An import, not an export: the several Verilated
+  // configurations of one executable then share a single C function.
+  import "DPI-C" function string brdf_prom_image_file();
+  initial begin : load_run_time_image
+    string image_file;
+    if (MemInitFile == "") begin
+      image_file = brdf_prom_image_file();
+      if (image_file != "") begin
+        $readmemh(image_file, mem);
+      end
+    end
+  end
+`endif
 
   wire [DataW-1:0] data_d = mem[addr_i];
   reg  [DataW-1:0] data_q;

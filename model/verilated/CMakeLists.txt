@@ -29,6 +29,13 @@ if(BRDF_SANITIZE)
                               COMPILE_OPTIONS -fno-sanitize=undefined)
 endif()
 
+# The driver of every Verilated block (brdf/verilated_block.h): its own
+# context, the PROM image named at run time through the RTL's DPI import,
+# reset, clock, waveform and planted faults.
+add_library(brdf_verilated_block STATIC brdf/verilated_block.cpp)
+target_include_directories(brdf_verilated_block PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(brdf_verilated_block PUBLIC brdf_verilator_runtime PRIVATE brdf_io)
+
 set(BRDF_RTL_MUTANTS "" CACHE PATH
     "Directory of Yosys mutant netlists (scripts/mutate); empty: the RTL as it is")
 if(BRDF_RTL_MUTANTS)
@@ -123,7 +130,7 @@ function(brdf_verilate_block target)
   get_target_property(target_sources ${target} SOURCES)
   list(FILTER target_sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/verilated[a-z_]*\\.cpp$")
   set_property(TARGET ${target} PROPERTY SOURCES ${target_sources})
-  target_link_libraries(${target} PUBLIC brdf_verilator_runtime)
+  target_link_libraries(${target} PUBLIC brdf_verilated_block brdf_verilator_runtime)
   target_include_directories(${target} PUBLIC ${CMAKE_SOURCE_DIR}/model/verilated)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     # Verilator 5.006 writes ~ on 1-bit values held in bools; clang warns.
