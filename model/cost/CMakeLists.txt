@@ -53,9 +53,8 @@ foreach(line IN LISTS config_lines)
   target_compile_definitions(${target} PRIVATE
     BRDF_COST_ID="${id}" BRDF_COST_K=${k} BRDF_COST_COS_FRAC=${cos_frac}
     BRDF_COST_A_WORD=${a_word} BRDF_COST_A_FRAC=${a_frac})
-  # The PROM is written through the backdoor: every configuration its own image.
+  # The driver loads the PROM at run time: every configuration its own image.
   brdf_verilate_block(${target} NO_PROM_FILE
-    SOURCES ${CMAKE_SOURCE_DIR}/model/verilated/prom_backdoor.vlt
     VERILATOR_ARGS -GCosW=${cos_w} -GAW=${a_word} -GAFrac=${a_frac} -GOutW=${out_w}
                    -GSquarings=${k})
 endforeach()

@@ -27,15 +27,11 @@
 #include <thread>
 #include <vector>
 
-// clang-format off
 #include "Vbrdf_block.h"
-#include "Vbrdf_block___024root.h"
-#include "verilated.h"
-// clang-format on
-
 #include "brdf/fixed.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
+#include "brdf/verilated_block.h"
 #include "code_accuracy.h"
 #include "config.h"
 #include "results.h"
@@ -68,41 +64,22 @@ HwConfig compiled_config() {
   return c;
 }
 
-// The Verilated block, its PROM written through the backdoor of
-// model/verilated/prom_backdoor.vlt, reset once.
+// The Verilated block of this configuration, through the driver of
+// model/verilated, reset once.
 class Rtl {
  public:
-  explicit Rtl(const std::vector<uint32_t>& words)
-      : context_(std::make_unique<VerilatedContext>()) {
-    top_ = std::make_unique<Vbrdf_block>(context_.get(), "brdf_block");
-    auto& mem = top_->rootp->brdf_block__DOT__prom_a__DOT__mem;
-    for (int a = 0; a < fmt::kPromDepth; ++a) mem[a] = words[static_cast<size_t>(a)];
-    top_->clk_i = 0;
-    top_->rst_ni = 1;
-    top_->in_valid_i = 0;
-    top_->n_i = 0;
-    top_->cos_i = 0;
-    top_->eval();
-    top_->rst_ni = 0;
-    top_->eval();
-    tick();
-    top_->rst_ni = 1;
-    top_->eval();
-  }
-  ~Rtl() { top_->final(); }
+  explicit Rtl(const std::vector<uint32_t>& words) : words_(words) { build(); }
   Rtl(const Rtl&) = delete;
   Rtl& operator=(const Rtl&) = delete;
 
+  // The PROM reads its image when the model is built: the block is built and
+  // reset anew with the flipped copy.
   void flip_prom_bit(int address, int bit) {
-    top_->rootp->brdf_block__DOT__prom_a__DOT__mem[address] ^= 1u << bit;
+    words_.at(static_cast<size_t>(address)) ^= 1u << bit;
+    build();
   }
 
-  void tick() {
-    top_->clk_i = 1;
-    top_->eval();
-    top_->clk_i = 0;
-    top_->eval();
-  }
+  void tick() { block_->tick(); }
 
   // Clock edges from one valid sample to its out_valid_o, the pipeline
   // empty before; 0 when it never comes within `limit`.
@@ -145,11 +122,20 @@ class Rtl {
     return out;
   }
 
-  Vbrdf_block& top() { return *top_; }
+  Vbrdf_block& top() { return block_->top(); }
 
  private:
-  std::unique_ptr<VerilatedContext> context_;
-  std::unique_ptr<Vbrdf_block> top_;
+  void build() {
+    block_.reset();  // one model at a time
+    block_ = std::make_unique<brdf::verilated::VerilatedBlock<Vbrdf_block>>(
+        brdf::verilated::PromImage::of_words(words_), "brdf_block");
+    block_->reset();
+    top_ = &block_->top();
+  }
+
+  std::vector<uint32_t> words_;
+  std::unique_ptr<brdf::verilated::VerilatedBlock<Vbrdf_block>> block_;
+  Vbrdf_block* top_ = nullptr;  // block_'s ports, for the loops below
 };
 
 // Random inputs for the speed loops: raw n_i (10 bits, out-of-range values

@@ -12,7 +12,7 @@ add_library(brdf_plot STATIC plot.cpp)
 target_include_directories(brdf_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(brdf_plot PUBLIC brdf_golden brdf_io)
 set(BRDF_FIGURES_PLOT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plots PARENT_SCOPE)
-# The RTL's sweep over cos codes. The image is loaded through the backdoor
-# at run time (and a fault planted in the RTL's copy alone), not by $readmemh.
+# The RTL's sweep over cos codes. The image is chosen at run time (and a
+# fault planted in the RTL's copy alone): the driver of model/verilated.
 add_library(brdf_figures STATIC rtl_sweep.cpp)
 target_link_libraries(brdf_figures PUBLIC brdf_plot brdf_rtl_k0)

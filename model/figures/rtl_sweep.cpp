@@ -4,45 +4,30 @@
 #include <string>
 
 #include "Vbrdf_block.h"
-#include "Vbrdf_block___024root.h"
 #include "brdf/format.h"
-#include "verilated.h"
+#include "brdf/verilated_block.h"
 
 namespace brdf::sweep {
 
-RtlSweep::RtlSweep(const std::vector<uint32_t>& prom_words)
-    : context_(std::make_unique<VerilatedContext>()) {
+RtlSweep::RtlSweep(const std::vector<uint32_t>& prom_words) : prom_words_(prom_words) {
   if (prom_words.size() != static_cast<size_t>(fmt::kPromDepth))
     throw std::invalid_argument("RTL PROM: expected " + std::to_string(fmt::kPromDepth) +
                                 " words, got " + std::to_string(prom_words.size()));
-  top_ = std::make_unique<Vbrdf_block>(context_.get(), "brdf_block");
-  auto& mem = top_->rootp->brdf_block__DOT__prom_a__DOT__mem;
-  for (int a = 0; a < fmt::kPromDepth; ++a) mem[a] = prom_words[a];
-  // A true negative edge of rst_ni, one clock in reset, then released.
-  top_->clk_i = 0;
-  top_->rst_ni = 1;
-  top_->in_valid_i = 0;
-  top_->n_i = 0;
-  top_->cos_i = 0;
-  top_->eval();
-  top_->rst_ni = 0;
-  top_->eval();
-  tick();
-  top_->rst_ni = 1;
-  top_->eval();
+  build();
 }
 
-RtlSweep::~RtlSweep() { top_->final(); }
+RtlSweep::~RtlSweep() = default;
+
+void RtlSweep::build() {
+  block_.reset();  // one model at a time
+  block_ = std::make_unique<verilated::VerilatedBlock<Vbrdf_block>>(
+      verilated::PromImage::of_words(prom_words_), "brdf_block");
+  block_->reset();
+}
 
 void RtlSweep::flip_prom_bit(int address, int bit) {
-  top_->rootp->brdf_block__DOT__prom_a__DOT__mem[address] ^= 1u << bit;
-}
-
-void RtlSweep::tick() {
-  top_->clk_i = 1;
-  top_->eval();
-  top_->clk_i = 0;
-  top_->eval();
+  prom_words_.at(static_cast<size_t>(address)) ^= 1u << bit;
+  build();
 }
 
 std::vector<uint32_t> RtlSweep::run(uint32_t n, const std::vector<uint32_t>& cos_codes) {
@@ -51,19 +36,17 @@ std::vector<uint32_t> RtlSweep::run(uint32_t n, const std::vector<uint32_t>& cos
   const size_t total = cos_codes.size() + fmt::kLatency;
   for (size_t i = 0; i < total; ++i) {
     const bool valid = i < cos_codes.size();
-    top_->in_valid_i = valid;
-    top_->n_i = n;
-    top_->cos_i = valid ? cos_codes[i] : 0;
-    tick();
+    block_->tick({true, valid, n, valid ? cos_codes[i] : 0});
     // After this edge the outputs hold the sample driven kLatency - 1
     // edges earlier.
     const bool due =
         i + 1 >= static_cast<size_t>(fmt::kLatency) && i + 1 - fmt::kLatency < cos_codes.size();
-    if (static_cast<bool>(top_->out_valid_o) != due)
-      throw std::runtime_error("RTL: out_valid_o is " + std::to_string(top_->out_valid_o) +
+    const verilated::BlockOutputs got = block_->outputs();
+    if (got.out_valid != due)
+      throw std::runtime_error("RTL: out_valid_o is " + std::to_string(got.out_valid) +
                                " at cycle " + std::to_string(i) + " of n=" + std::to_string(n) +
                                "; expected " + std::to_string(due));
-    if (due) out.push_back(top_->spec_o);
+    if (due) out.push_back(got.spec);
   }
   return out;
 }

@@ -7,21 +7,26 @@
 #include <memory>
 #include <vector>
 
-class VerilatedContext;
 class Vbrdf_block;
+
+namespace brdf::verilated {
+template <typename Model>
+class VerilatedBlock;
+}  // namespace brdf::verilated
 
 namespace brdf::sweep {
 
 class RtlSweep {
  public:
-  // prom_words: fmt::kPromDepth words, written into the RTL's PROM memory
-  // through the backdoor of model/verilated/prom_backdoor.vlt.
+  // prom_words: fmt::kPromDepth words, the image the RTL's PROM reads.
   explicit RtlSweep(const std::vector<uint32_t>& prom_words);
   ~RtlSweep();
   RtlSweep(const RtlSweep&) = delete;
   RtlSweep& operator=(const RtlSweep&) = delete;
 
-  // Flips one bit of the RTL's copy of the PROM: a planted fault.
+  // Flips one bit of the RTL's copy of the PROM: a planted fault. The PROM
+  // reads its image when the model is built, so the block is built and reset
+  // anew with the flipped copy: call it between runs.
   void flip_prom_bit(int address, int bit);
 
   // spec_o for n and each of cos_codes (raw 18-bit cos_i values), in order,
@@ -30,10 +35,10 @@ class RtlSweep {
   std::vector<uint32_t> run(uint32_t n, const std::vector<uint32_t>& cos_codes);
 
  private:
-  void tick();
+  void build();
 
-  std::unique_ptr<VerilatedContext> context_;
-  std::unique_ptr<Vbrdf_block> top_;
+  std::vector<uint32_t> prom_words_;
+  std::unique_ptr<verilated::VerilatedBlock<Vbrdf_block>> block_;
 };
 
 }  // namespace brdf::sweep

@@ -104,7 +104,7 @@ function(brdf_verilate_block target)
   set(mutant_netlist ${BRDF_RTL_MUTANTS}/brdf_block_k${ARG_SQUARINGS}.v)
   if(BRDF_RTL_MUTANTS AND EXISTS ${mutant_netlist} AND target MATCHES "^brdf_rtl_k[0-3]$")
     set(sources ${mutant_netlist} ${BRDF_RTL_MUTANTS}/brdf_block_mutants_k${ARG_SQUARINGS}.v)
-    set(ARG_SOURCES)  # the PROM backdoor's module is flattened away
+    set(ARG_SOURCES)  # the registers range_plant.vlt names are flattened away
     list(APPEND ARG_VERILATOR_ARGS -Wno-fatal -Wno-lint -Wno-style)
     target_compile_definitions(${target} PUBLIC BRDF_RTL_MUTANTS)
     target_link_libraries(${target} PUBLIC brdf_mutant_select)
@@ -131,7 +131,6 @@ function(brdf_verilate_block target)
   list(FILTER target_sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/verilated[a-z_]*\\.cpp$")
   set_property(TARGET ${target} PROPERTY SOURCES ${target_sources})
   target_link_libraries(${target} PUBLIC brdf_verilated_block brdf_verilator_runtime)
-  target_include_directories(${target} PUBLIC ${CMAKE_SOURCE_DIR}/model/verilated)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     # Verilator 5.006 writes ~ on 1-bit values held in bools; clang warns.
     get_target_property(generated ${target} SOURCES)
@@ -156,8 +155,8 @@ endfunction()
 # The block of each Squarings k Verilated once, as a library, for every bench
 # that drives it with an image chosen at run time (lockstep, exhaustive,
 # stability, figures): class Vbrdf_block for k = 0, Vbrdf_block_k<K> else.
-# No PromFile (the benches write the image through the backdoor), FST
-# tracing, and public the registers brdf-stability plants values into.
+# No PromFile (the driver names the image at run time), FST tracing, and
+# public the registers brdf-stability plants values into.
 foreach(k 0 1 2 3)
   set(prefix Vbrdf_block)
   if(k GREATER 0)
@@ -165,7 +164,6 @@ foreach(k 0 1 2 3)
   endif()
   add_library(brdf_rtl_k${k} STATIC)
   brdf_verilate_block(brdf_rtl_k${k} NO_PROM_FILE TRACE_FST PREFIX ${prefix} SQUARINGS ${k}
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/prom_backdoor.vlt
-            ${CMAKE_SOURCE_DIR}/tb/stability/range_plant.vlt)
+    SOURCES ${CMAKE_SOURCE_DIR}/tb/stability/range_plant.vlt)
 endforeach()
 

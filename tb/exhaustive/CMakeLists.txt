@@ -3,10 +3,9 @@
 add_executable(brdf-exhaustive exhaustive.cpp)
 target_link_libraries(brdf-exhaustive PRIVATE brdf_io brdf_wave CLI11::CLI11 Threads::Threads)
 target_compile_definitions(brdf-exhaustive PRIVATE BRDF_DEFAULT_PROM="${BRDF_ROM_DIR}/a_coeffs.hex")
-# One Verilated class per Squarings (rtl/CMakeLists.txt: the image is
-# loaded through the PROM backdoor (model/verilated) at run time, not $readmemh; TRACE_FST for
-# --trace, which untraced costs nothing measurable): the image's manifest
-# picks one.
+# One Verilated class per Squarings (model/verilated: the driver names the
+# image at run time; TRACE_FST for --trace, which untraced costs nothing
+# measurable): the image's manifest picks one.
 target_link_libraries(brdf-exhaustive PRIVATE brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
 
 set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)

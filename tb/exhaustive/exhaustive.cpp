@@ -6,11 +6,9 @@
 // prom_table_squarings(k), at latency 4 + k: one Verilated class per k.
 //
 // The PROM image is checked first (brdf::load_checked_prom, then equal to
-// prom_table()) and written into the model's memory through a backdoor
-// (model/verilated/prom_backdoor.vlt), so that the image is chosen at run time and a fault
-// can be injected into the RTL's copy alone (--fault-prom). The Verilog
-// $readmemh path is exercised by icarus_matches_verilator and the lockstep
-// testbench.
+// prom_table()) and handed to the model's driver (model/verilated/brdf), whose
+// RTL reads it at run time, so that a fault can be injected into the RTL's
+// copy alone (--fault-prom).
 //
 // --trace FILE writes the RTL's waveform (FST or VCD, docs/waveforms.md; one
 // thread; meant for a few n with --n-range: about 50 bytes of FST a cycle,
@@ -31,21 +29,15 @@
 #include <vector>
 
 #include "Vbrdf_block.h"
-#include "Vbrdf_block___024root.h"
 #include "Vbrdf_block_k1.h"
-#include "Vbrdf_block_k1___024root.h"
 #include "Vbrdf_block_k2.h"
-#include "Vbrdf_block_k2___024root.h"
 #include "Vbrdf_block_k3.h"
-#include "Vbrdf_block_k3___024root.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
-#include "prom_backdoor.h"
-#include "verilated.h"
-#include "verilated_fst_c.h"
+#include "brdf/verilated_block.h"
 #include "wave_io.h"
 
 namespace {
@@ -104,7 +96,7 @@ struct Shared {
 };
 
 // The waveform's time base, ps: a clock of 10 ns, as in brdf-lockstep's.
-constexpr uint64_t kPeriodPs = 10000;
+using brdf::verilated::kPeriodPs;
 
 // The golden datapath of the block under test.
 uint32_t golden_spec(const Shared& sh, uint32_t word, uint32_t cos) {
@@ -114,44 +106,21 @@ uint32_t golden_spec(const Shared& sh, uint32_t word, uint32_t cos) {
 // Model: the Verilated class of the block's Squarings, kLatency its latency.
 template <typename Model, int kLatency>
 void run_rtl(Shared& sh, Job& job) {
-  VerilatedContext ctx;
-  ctx.traceEverOn(!sh.fst_path.empty());
-  Model m{&ctx, "TOP"};
-  std::vector<uint32_t> words = *sh.image;
-  if (sh.fault) words[sh.fault->address] ^= 1u << sh.fault->bit;
-  if (!brdf::harness::write_prom(m, words, fmt::kPromDepth) && sh.fault) {
-    job.refused = "--fault-prom: this netlist has no PROM backdoor";
+  namespace vl = brdf::verilated;
+  std::optional<vl::PromFault> fault;
+  if (sh.fault) fault = vl::PromFault{sh.fault->address, sh.fault->bit};
+  vl::VerilatedBlock<Model> block(vl::PromImage::of_words(*sh.image, fault));
+  if (!block.prom_loaded() && sh.fault) {
+    job.refused = "--fault-prom: this netlist has its image built in";
     return;
   }
   // Closed on every way out, a mismatch's included.
-  std::unique_ptr<VerilatedFstC> fst;
-  if (!sh.fst_path.empty()) {
-    fst = std::make_unique<VerilatedFstC>();
-    m.trace(fst.get(), 99);
-    fst->open(sh.fst_path.c_str());
-  }
-  auto eval = [&](uint64_t at_ps) {
-    m.eval();
-    if (fst) fst->dump(at_ps);
-  };
+  if (!sh.fst_path.empty()) block.open_trace(sh.fst_path);
+  Model& m = block.top();
 
-  // A true negative edge of rst_ni, then one clock in reset (rising at
-  // 5 ns); cycle k >= 1 then drives its inputs at k * 10 ns + 5 ns and
+  // Cycle k >= 1 after the reset drives its inputs at k * 10 ns + 5 ns and
   // clocks them in 5 ns later.
-  m.clk_i = 0;
-  m.rst_ni = 1;
-  m.in_valid_i = 0;
-  m.n_i = 0;
-  m.cos_i = 0;
-  eval(0);
-  m.rst_ni = 0;
-  eval(kPeriodPs / 4);
-  m.clk_i = 1;
-  eval(kPeriodPs / 2);
-  m.clk_i = 0;
-  eval(kPeriodPs);
-  m.rst_ni = 1;
-  eval(kPeriodPs * 5 / 4);
+  block.reset();
 
   // expected[k]: the outputs due kLatency cycles after the input stored at
   // k; until then the reset values (0, not valid, no range error).
@@ -177,9 +146,9 @@ void run_rtl(Shared& sh, Job& job) {
     m.n_i = n;
     m.cos_i = cos;
     m.clk_i = 0;
-    eval(cycle * kPeriodPs + kPeriodPs / 2);
+    block.eval_at(cycle * kPeriodPs + kPeriodPs / 2);
     m.clk_i = 1;
-    eval((cycle + 1) * kPeriodPs);
+    block.eval_at((cycle + 1) * kPeriodPs);
     return true;
   };
 
@@ -203,7 +172,6 @@ void run_rtl(Shared& sh, Job& job) {
       return;
     }
   }
-  m.final();
 }
 
 // The golden function alone over the same codes: the reference speed.

@@ -20,13 +20,11 @@
 
 #include "brdf/format.h"
 
-class VerilatedContext;
-class VerilatedFstC;
-
 namespace brdf::lockstep {
 
-// One Verilated brdf_block, whatever its Squarings: the ports, eval, the
-// PROM backdoor and tracing (rtl_block.cpp has one per Verilated class).
+// One Verilated brdf_block, whatever its Squarings: the ports, eval and
+// tracing of its driver (model/verilated/brdf/verilated_block.h; rtl_block.cpp
+// has one per Verilated class).
 class VerilatedBlock {
  public:
   virtual ~VerilatedBlock() = default;
@@ -36,10 +34,10 @@ class VerilatedBlock {
   virtual bool out_valid() const = 0;
   virtual uint32_t spec() const = 0;
   virtual bool range_err() const = 0;
-  // false: a mutation netlist, whose PROM holds the committed image.
-  virtual bool write_prom(const std::vector<uint32_t>& words) = 0;
-  virtual void trace(VerilatedFstC* fst) = 0;
-  virtual void final() = 0;
+  // false: the waveform cannot be created.
+  virtual bool open_trace(const std::string& fst_path) = 0;
+  virtual void dump(uint64_t at_ps) = 0;
+  virtual void close_trace() = 0;
 };
 
 class RtlBlock : public sc_core::sc_module {
@@ -55,9 +53,10 @@ class RtlBlock : public sc_core::sc_module {
 
   SC_HAS_PROCESS(RtlBlock);
   // prom_words: kPromDepth words of the format the RTL was Verilated with
-  // (format.h's defaults), written into its PROM memory: the RTL is
-  // Verilated without a PromFile, since that is fixed at Verilation and the
-  // image here is chosen per run.
+  // (format.h's defaults), which its PROM reads when the model is built: the
+  // RTL is Verilated without a PromFile, since that is fixed at Verilation
+  // and the image here is chosen per run. (A mutation netlist keeps the
+  // committed image it is built with.)
   //
   // fst_path: "" for no waveform; else the RTL's FST waveform goes there,
   // and the model is evaluated on both clock edges and on every input change
@@ -77,9 +76,8 @@ class RtlBlock : public sc_core::sc_module {
   void step();
   void step_traced();
 
-  std::unique_ptr<VerilatedContext> context_;
   std::unique_ptr<VerilatedBlock> top_;
-  std::unique_ptr<VerilatedFstC> fst_;
+  bool tracing_ = false;
   // The state of a time step is dumped when the next one begins: only then
   // are all its delta cycles done.
   uint64_t pending_ps_ = 0;

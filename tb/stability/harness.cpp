@@ -22,6 +22,7 @@
 
 // The Verilated headers first: included after SystemC's they would
 // expect sc_time_stamp() in the global namespace (the --sc build).
+// clang-format off
 #include "Vbrdf_block.h"
 #include "Vbrdf_block___024root.h"
 #include "Vbrdf_block_k1.h"
@@ -30,7 +31,8 @@
 #include "Vbrdf_block_k2___024root.h"
 #include "Vbrdf_block_k3.h"
 #include "Vbrdf_block_k3___024root.h"
-#include "verilated.h"
+#include "brdf/verilated_block.h"
+// clang-format on
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -120,43 +122,35 @@ bool check(const char* model, int k, const Vector* in, const Outputs& got,
 template <typename Model>
 int run_rtl(int k, const std::vector<uint32_t>& rtl_words, const std::vector<uint32_t>& golden_words,
             const std::vector<Vector>& vectors, const std::string& plant) {
-  VerilatedContext ctx;
-  ctx.fatalOnError(false);  // a failed $error check ends the run here, reported below
-  Model m{&ctx, "TOP"};
-  auto& mem = m.rootp->brdf_block__DOT__prom_a__DOT__mem;
-  for (int a = 0; a < fmt::kPromDepth; ++a) mem[a] = rtl_words[a];
-  m.clk_i = 0;
-  m.rst_ni = 0;
-  m.in_valid_i = 0;
-  m.eval();
-  m.rst_ni = 1;
-  m.eval();
+  namespace vl = brdf::verilated;
+  vl::VerilatedBlock<Model> block(vl::PromImage::of_words(rtl_words));
+  // A failed $error check ends the run here, reported below.
+  block.context().fatalOnError(false);
+  block.reset();
+  std::optional<vl::RangePlant> planted;
+  if (plant == "sq_q") planted = vl::RangePlant::kSqAboveOne;
+  if (plant == "prod_q") planted = vl::RangePlant::kProdPositive;
+  if (plant == "spec_q") planted = vl::RangePlant::kSpecAboveOne;
   const int latency = fmt::latency(k);
   const size_t cycles = vectors.size() + latency - 1;
   for (size_t e = 0; e < cycles; ++e) {
     const bool driving = e < vectors.size();
-    m.in_valid_i = driving;
-    m.n_i = driving ? vectors[e].n : 0;
-    m.cos_i = driving ? vectors[e].cos : 0;
-    m.clk_i = 0;
-    m.eval();
-    m.clk_i = 1;
-    m.eval();
-    if (ctx.gotError()) {
+    block.drive({true, driving, driving ? vectors[e].n : 0, driving ? vectors[e].cos : 0}, false);
+    block.eval();
+    block.set_clk(true);
+    block.eval();
+    if (block.context().gotError()) {
       std::printf("%s: rtl, k=%d: a range check of the RTL failed at cycle %zu (message above)\n",
                   kTool, k, e);
       return 1;
     }
     // A fault planted in the register loaded on this edge, seen by the
     // range check on the next one.
-    if (e == 100 && plant == "sq_q") m.rootp->brdf_block__DOT__sq_q = (uint64_t{1} << 33) | 1;
-    if (e == 100 && plant == "prod_q") m.rootp->brdf_block__DOT__prod_q = 1;
-    if (e == 100 && plant == "spec_q") m.rootp->brdf_block__DOT__spec_q = 0x1ffff;
+    if (e == 100 && planted) block.plant(*planted);
     const Vector* in = e + 1 >= static_cast<size_t>(latency) ? &vectors[e + 1 - latency] : nullptr;
-    if (!check("rtl", k, in, {m.spec_o, m.range_err_o != 0, m.out_valid_o != 0}, golden_words))
-      return 1;
+    const vl::BlockOutputs out = block.outputs();
+    if (!check("rtl", k, in, {out.spec, out.range_err, out.out_valid}, golden_words)) return 1;
   }
-  m.final();
   return 0;
 }
 
