@@ -1,13 +1,10 @@
 #include "brdf/verilated_block.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <stdexcept>
-
-#include "brdf/temp_files.h"
 
 namespace brdf::verilated {
 namespace {
@@ -42,37 +39,39 @@ bool ImageOffer::asked() const { return t_image_asked; }
 
 }  // namespace detail
 
-// A $readmemh file of the words, removed with the last PromImage that holds
-// it (and on an interrupt, through brdf::temp_files).
-class PromImage::TempFile {
+// The words as a $readmemh image in a pipe, read through /proc/self/fd:
+// nothing on disk, so nothing to clean up and no write to fail on a full
+// disk. Written whole and closed before the model reads it, so the pipe must
+// hold it all: one word is at most 9 bytes, 1024 words fit the default
+// 64 KiB, and a larger image asks for a larger pipe.
+class PromImage::Pipe {
  public:
-  explicit TempFile(const std::vector<uint32_t>& words) {
-    std::string name = (std::filesystem::temp_directory_path() / "brdf-prom-XXXXXX.hex").string();
-    const int fd = mkstemps(name.data(), 4);
-    if (fd < 0) throw std::runtime_error(name + ": cannot create the PROM image");
-    path_ = name;
-    temp_files::add(path_);
-    FILE* out = fdopen(fd, "w");
-    if (out == nullptr) close(fd);
-    bool ok = out != nullptr;
-    for (size_t a = 0; ok && a < words.size(); ++a) ok = std::fprintf(out, "%x\n", words[a]) > 0;
-    if (out != nullptr) ok = std::fclose(out) == 0 && ok;
-    if (!ok) {
-      remove_file();
-      throw std::runtime_error(name + ": cannot write the PROM image");
+  explicit Pipe(const std::vector<uint32_t>& words) {
+    std::string text;
+    char line[16];
+    for (const uint32_t w : words) text.append(line, std::snprintf(line, sizeof line, "%x\n", w));
+    int fds[2];
+    if (pipe2(fds, O_CLOEXEC | O_NONBLOCK) != 0)
+      throw std::runtime_error("PROM image: cannot create a pipe");
+    read_fd_ = fds[0];
+    if (fcntl(fds[1], F_GETPIPE_SZ) < static_cast<int>(text.size()))
+      fcntl(fds[1], F_SETPIPE_SZ, static_cast<int>(text.size()));
+    const ssize_t written = write(fds[1], text.data(), text.size());
+    close(fds[1]);
+    if (written != static_cast<ssize_t>(text.size())) {
+      close(read_fd_);
+      throw std::runtime_error("PROM image: " + std::to_string(text.size()) +
+                               " bytes do not fit a pipe");
     }
+    path_ = "/proc/self/fd/" + std::to_string(read_fd_);
   }
-  ~TempFile() { remove_file(); }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
+  ~Pipe() { close(read_fd_); }
+  Pipe(const Pipe&) = delete;
+  Pipe& operator=(const Pipe&) = delete;
   const std::string& path() const { return path_; }
 
  private:
-  void remove_file() {
-    std::error_code ec;
-    std::filesystem::remove(path_, ec);
-    temp_files::remove(path_);
-  }
+  int read_fd_ = -1;
   std::string path_;
 };
 
@@ -85,8 +84,8 @@ PromImage PromImage::of_file(std::string checked_path) {
 PromImage PromImage::of_words(std::vector<uint32_t> words, std::optional<PromFault> fault) {
   if (fault) words.at(static_cast<size_t>(fault->address)) ^= 1u << fault->bit;
   PromImage image;
-  image.temp_ = std::make_shared<TempFile>(words);
-  image.path_ = image.temp_->path();
+  image.pipe_ = std::make_shared<Pipe>(words);
+  image.path_ = image.pipe_->path();
   return image;
 }
 

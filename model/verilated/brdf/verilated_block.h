@@ -51,8 +51,8 @@ struct PromFault {
 
 // The $readmemh file a block reads when it is built: an image already
 // checked (brdf::load_checked_prom; Verilator reads a missing file as zeros
-// with only a warning), or words written to a temporary file that lives as
-// long as this object.
+// with only a warning), or words handed over in a pipe, which one block
+// reads once.
 class PromImage {
  public:
   static PromImage of_file(std::string checked_path);
@@ -61,9 +61,9 @@ class PromImage {
   const std::string& path() const { return path_; }
 
  private:
-  class TempFile;
+  class Pipe;
   std::string path_;
-  std::shared_ptr<TempFile> temp_;
+  std::shared_ptr<Pipe> pipe_;
 };
 
 namespace detail {
