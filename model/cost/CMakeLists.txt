@@ -54,7 +54,7 @@ foreach(line IN LISTS config_lines)
     BRDF_COST_ID="${id}" BRDF_COST_K=${k} BRDF_COST_COS_FRAC=${cos_frac}
     BRDF_COST_A_WORD=${a_word} BRDF_COST_A_FRAC=${a_frac})
   # The driver loads the PROM at run time: every configuration its own image.
-  brdf_verilate_block(${target} NO_PROM_FILE
+  brdf_verilate_block(${target}
     VERILATOR_ARGS -GCosW=${cos_w} -GAW=${a_word} -GAFrac=${a_frac} -GOutW=${out_w}
                    -GSquarings=${k})
 endforeach()

@@ -13,14 +13,8 @@ target_link_libraries(brdf_render PUBLIC brdf_golden brdf_io PRIVATE nlohmann_js
 add_library(brdf_render_engines STATIC render.cpp sc_engine.cpp rtl_engine.cpp)
 target_link_libraries(brdf_render_engines PUBLIC brdf_render brdf_sc brdf_io PkgConfig::SYSTEMC
                       Threads::Threads)
-# The RTL reads the committed image through $readmemh; every engine is given
-# the same file (rtl_prom_file()).
-brdf_verilate_block(brdf_render_engines PREFIX Vbrdf_render)
-# Verilator's generated sources and runtime: their warnings are not ours.
-get_target_property(render_sources brdf_render_engines SOURCES)
-foreach(src IN LISTS render_sources)
-  if(IS_ABSOLUTE "${src}" AND NOT src MATCHES "^${CMAKE_CURRENT_SOURCE_DIR}/")
-    set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
-  endif()
-endforeach()
+# The RTL (brdf_rtl_k0) reads the committed image, loaded at run time; every
+# engine is given the same file (rtl_prom_file()).
+target_compile_definitions(brdf_render_engines PRIVATE BRDF_RENDER_PROM_FILE="${BRDF_ROM_DIR}/a_coeffs.hex")
+target_link_libraries(brdf_render_engines PUBLIC brdf_rtl_k0)
 

@@ -2,41 +2,24 @@
 // eval() per clock (Verilator sees a rising edge only after a falling one).
 #include <chrono>
 
-#include "Vbrdf_render.h"
+#include "Vbrdf_block.h"
+#include "brdf/verilated_block.h"
 #include "engines.h"
-#include "verilated.h"
-
-#ifndef BRDF_VERILATED_PROM_FILE
-#error "BRDF_VERILATED_PROM_FILE: set by brdf_verilate_block()"
-#endif
 
 namespace brdf::render {
 
-std::string rtl_prom_file() { return BRDF_VERILATED_PROM_FILE; }
+std::string rtl_prom_file() { return BRDF_RENDER_PROM_FILE; }
 
 EngineRun run_rtl(const std::vector<Sample>& samples) {
   EngineRun r;
   if (samples.empty()) return r;
   const auto t0 = std::chrono::steady_clock::now();
-  VerilatedContext context;
-  Vbrdf_render m{&context, "rtl"};
+  // The image render.cpp checked (brdf::load_checked_prom) for every engine.
+  verilated::VerilatedBlock<Vbrdf_block> block(verilated::PromImage::of_file(rtl_prom_file()),
+                                               "rtl");
+  Vbrdf_block& m = block.top();
   r.spec.resize(samples.size());
-
-  // A true falling edge of rst_ni, then one clock in reset.
-  m.clk_i = 0;
-  m.rst_ni = 1;
-  m.in_valid_i = 0;
-  m.n_i = 0;
-  m.cos_i = 0;
-  m.eval();
-  m.rst_ni = 0;
-  m.eval();
-  m.clk_i = 1;
-  m.eval();
-  m.clk_i = 0;
-  m.eval();
-  m.rst_ni = 1;
-  m.eval();
+  block.reset();
   r.cycles = 1;
 
   // The sample driven before rising edge k is on the outputs after edge
@@ -64,7 +47,6 @@ EngineRun run_rtl(const std::vector<Sample>& samples) {
     m.clk_i = 0;
     m.eval();
   }
-  m.final();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -34,7 +34,7 @@ endif()
 # reset, clock, waveform and planted faults.
 add_library(brdf_verilated_block STATIC brdf/verilated_block.cpp)
 target_include_directories(brdf_verilated_block PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brdf_verilated_block PUBLIC brdf_verilator_runtime PRIVATE brdf_io)
+target_link_libraries(brdf_verilated_block PUBLIC brdf_verilator_runtime)
 
 set(BRDF_RTL_MUTANTS "" CACHE PATH
     "Directory of Yosys mutant netlists (scripts/mutate); empty: the RTL as it is")
@@ -46,30 +46,21 @@ endif()
 # brdf_verilate_block(<target>
 #                     [PREFIX <class>]            default Vbrdf_block
 #                     [SQUARINGS <k>]             the Squarings parameter, default 0
-#                     [PROM_FILE <path> | NO_PROM_FILE]
 #                     [TRACE_FST]
 #                     [SOURCES <file>...]         extra .v/.vlt files
 #                     [VERILATOR_ARGS <arg>...])
 #
-# Adds the Verilated brdf_block (--cc, C++ compiled with -O3) to <target>.
-# PROM_FILE (default: the committed rom/a_coeffs.hex, rom/a_coeffs_k<k>.hex
-# with SQUARINGS k > 0) becomes the PromFile
-# parameter, made absolute; NO_PROM_FILE leaves it "" (contents loaded by
-# the testbench). Verilator reads the image at run time and reads zeros,
-# with only a warning, when it is missing: the testbench should check it
-# first with brdf::load_checked_prom(BRDF_VERILATED_PROM_FILE), the path
-# baked in, which is defined for <target> ("" with NO_PROM_FILE).
+# Adds the Verilated brdf_block (--cc, C++ compiled with -O3) to <target>,
+# with no PromFile: the driver (brdf_verilated_block, linked here) names the
+# image at run time, and the RTL reads it at its first evaluation.
 function(brdf_verilate_block target)
-  cmake_parse_arguments(ARG "NO_PROM_FILE;TRACE_FST" "PREFIX;PROM_FILE;SQUARINGS" "SOURCES;VERILATOR_ARGS"
+  cmake_parse_arguments(ARG "TRACE_FST" "PREFIX;SQUARINGS" "SOURCES;VERILATOR_ARGS"
                         ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "brdf_verilate_block: unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
   if(NOT ARG_PREFIX)
     set(ARG_PREFIX Vbrdf_block)
-  endif()
-  if(ARG_NO_PROM_FILE AND ARG_PROM_FILE)
-    message(FATAL_ERROR "brdf_verilate_block: PROM_FILE and NO_PROM_FILE exclude each other")
   endif()
   if(NOT ARG_SQUARINGS)
     set(ARG_SQUARINGS 0)
@@ -78,19 +69,9 @@ function(brdf_verilate_block target)
     message(FATAL_ERROR "brdf_verilate_block: SQUARINGS: expected 0..3, got ${ARG_SQUARINGS}")
   endif()
   set(squarings_arg)
-  set(image a_coeffs.hex)
   if(ARG_SQUARINGS GREATER 0)
     # Only then: a block without squarings is Verilated exactly as before.
     set(squarings_arg -GSquarings=${ARG_SQUARINGS})
-    set(image a_coeffs_k${ARG_SQUARINGS}.hex)
-  endif()
-  set(prom "")
-  if(NOT ARG_NO_PROM_FILE)
-    if(ARG_PROM_FILE)
-      get_filename_component(prom "${ARG_PROM_FILE}" ABSOLUTE)
-    else()
-      set(prom "${BRDF_ROM_DIR}/${image}")
-    endif()
   endif()
   set(trace)
   if(ARG_TRACE_FST)
@@ -123,9 +104,8 @@ function(brdf_verilate_block target)
     INCLUDE_DIRS ${BRDF_RTL_DIR}
     OPT_FAST ${opt}
     OPT_GLOBAL ${opt}
-    VERILATOR_ARGS -I${BRDF_RTL_DIR} "-GPromFile=\"${prom}\"" ${squarings_arg} ${ARG_VERILATOR_ARGS}
+    VERILATOR_ARGS -I${BRDF_RTL_DIR} ${squarings_arg} ${ARG_VERILATOR_ARGS}
   )
-  target_compile_definitions(${target} PUBLIC BRDF_VERILATED_PROM_FILE="${prom}")
   # The one runtime of the build in place of the copy verilate() adds.
   get_target_property(target_sources ${target} SOURCES)
   list(FILTER target_sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/verilated[a-z_]*\\.cpp$")
@@ -153,17 +133,16 @@ function(brdf_verilate_block target)
 endfunction()
 
 # The block of each Squarings k Verilated once, as a library, for every bench
-# that drives it with an image chosen at run time (lockstep, exhaustive,
-# stability, figures): class Vbrdf_block for k = 0, Vbrdf_block_k<K> else.
-# No PromFile (the driver names the image at run time), FST tracing, and
-# public the registers brdf-stability plants values into.
+# and tool that drives it (lockstep, exhaustive, stability, vectors, figures,
+# render): class Vbrdf_block for k = 0, Vbrdf_block_k<K> else. FST tracing,
+# and public the registers brdf-stability plants values into.
 foreach(k 0 1 2 3)
   set(prefix Vbrdf_block)
   if(k GREATER 0)
     set(prefix Vbrdf_block_k${k})
   endif()
   add_library(brdf_rtl_k${k} STATIC)
-  brdf_verilate_block(brdf_rtl_k${k} NO_PROM_FILE TRACE_FST PREFIX ${prefix} SQUARINGS ${k}
+  brdf_verilate_block(brdf_rtl_k${k} TRACE_FST PREFIX ${prefix} SQUARINGS ${k}
     SOURCES ${CMAKE_SOURCE_DIR}/tb/stability/range_plant.vlt)
 endforeach()
 

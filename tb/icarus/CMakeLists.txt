@@ -1,15 +1,17 @@
 # The RTL under Icarus Verilog against the Verilated RTL, on one stimulus.
 # brdf-vectors is the paper's block (Squarings = 0); brdf-vectors-k<K> the
 # same tool with K squaring stages and the image rom/a_coeffs_k<K>.hex.
+# Each links the block of its Squarings Verilated once (model/verilated) and
+# loads the committed image of that k at run time.
 add_executable(brdf-vectors vectors.cpp)
-target_link_libraries(brdf-vectors PRIVATE brdf_io brdf_wave CLI11::CLI11)
-brdf_verilate_block(brdf-vectors TRACE_FST)
+target_link_libraries(brdf-vectors PRIVATE brdf_io brdf_wave CLI11::CLI11 brdf_rtl_k0)
+target_compile_definitions(brdf-vectors PRIVATE BRDF_VECTORS_PROM="${BRDF_ROM_DIR}/a_coeffs.hex")
 foreach(k 1 2 3)
   add_executable(brdf-vectors-k${k} vectors.cpp)
-  target_link_libraries(brdf-vectors-k${k} PRIVATE brdf_io brdf_wave CLI11::CLI11)
+  target_link_libraries(brdf-vectors-k${k} PRIVATE brdf_io brdf_wave CLI11::CLI11 brdf_rtl_k${k})
   target_compile_definitions(brdf-vectors-k${k} PRIVATE BRDF_VECTORS_SQUARINGS=${k}
-                             BRDF_VECTORS_TOOL="brdf-vectors-k${k}")
-  brdf_verilate_block(brdf-vectors-k${k} TRACE_FST SQUARINGS ${k})
+                             BRDF_VECTORS_TOOL="brdf-vectors-k${k}"
+                             BRDF_VECTORS_PROM="${BRDF_ROM_DIR}/a_coeffs_k${k}.hex")
 endforeach()
 
 find_program(BRDF_IVERILOG iverilog REQUIRED)

@@ -5,7 +5,7 @@
 //       directed hard cases, seeded random cases with bubbles, and resets
 //       mid-stream, one line per cycle: "rst_n in_valid n cos" in hex.
 //   brdf-vectors run --stim stim.txt --out out.txt [--trace wave.fst|wave.vcd]
-//       drives them into the Verilated block (PromFile: the committed image)
+//       drives them into the Verilated block (loaded with the committed image)
 //       and writes, per cycle, "out_valid spec range_err" in hex, sampled
 //       as brdf_block_tb.v does; every line is also checked against the
 //       golden datapath with a reset-aware delay line. --trace writes a
@@ -30,15 +30,28 @@
 #include <string>
 #include <vector>
 
-#include "Vbrdf_block.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
-#include "verilated.h"
-#include "verilated_fst_c.h"
+#include "brdf/verilated_block.h"
 #include "wave_io.h"
+
+// The block of the build's Squarings (CMake links its library, brdf_rtl_k<K>).
+#if !defined(BRDF_VECTORS_SQUARINGS) || BRDF_VECTORS_SQUARINGS == 0
+#include "Vbrdf_block.h"
+using VerilatedRtl = Vbrdf_block;
+#elif BRDF_VECTORS_SQUARINGS == 1
+#include "Vbrdf_block_k1.h"
+using VerilatedRtl = Vbrdf_block_k1;
+#elif BRDF_VECTORS_SQUARINGS == 2
+#include "Vbrdf_block_k2.h"
+using VerilatedRtl = Vbrdf_block_k2;
+#else
+#include "Vbrdf_block_k3.h"
+using VerilatedRtl = Vbrdf_block_k3;
+#endif
 
 namespace {
 
@@ -231,7 +244,7 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
     trace_as = brdf::wave::format_for(trace_path, trace_format, why);
     if (!trace_as) return fail(2, "--trace " + why);
   }
-  const std::string prom = BRDF_VERILATED_PROM_FILE;
+  const std::string prom = BRDF_VECTORS_PROM;
   // Verilator reads a missing image as zeros with only a warning: check it.
   const brdf::LoadedProm img = brdf::load_checked_prom(prom);
   if (!img.error.empty()) return fail(2, img.error);
@@ -246,37 +259,24 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
   std::string error;
   if (!read_stim(stim_path, cycles, error)) return fail(2, error);
 
-  VerilatedContext ctx;
-  ctx.traceEverOn(!trace_path.empty());
-  Vbrdf_block m{&ctx, "TOP"};
+  brdf::verilated::VerilatedBlock<VerilatedRtl> block(brdf::verilated::PromImage::of_file(prom));
   // The waveform goes to a temporary name (FST, Verilator's format), then is
   // converted if need be and renamed: on success and on a mismatch alike.
   std::optional<brdf::wave::TraceOutput> trace_out;
-  std::unique_ptr<VerilatedFstC> fst;
   if (trace_as) {
     trace_out.emplace(trace_path, *trace_as, brdf::wave::Format::kFst);
-    fst = std::make_unique<VerilatedFstC>();
-    m.trace(fst.get(), 99);
-    fst->open(trace_out->writer_path().c_str());
-    if (!fst->isOpen()) return fail(2, trace_path + ": cannot create");
+    if (!block.open_trace(trace_out->writer_path())) return fail(2, trace_path + ": cannot create");
   }
   auto close_trace = [&]() -> std::string {
-    if (!fst) return {};
-    fst->close();
-    fst.reset();
+    if (!block.tracing()) return {};
+    block.close_trace();
     return trace_out->finish();
   };
   // 10 ns a cycle, as brdf-lockstep's: inputs at 0, rising edge at 5 ns.
-  constexpr uint64_t kPeriodPs = 10000;
+  using brdf::verilated::kPeriodPs;
   uint64_t time = 0;
-  auto eval = [&](uint64_t t) {
-    m.eval();
-    if (fst) fst->dump(t);
-  };
-  // rst_ni high first, so that a first rst_n = 0 is an edge, as in Icarus.
-  m.clk_i = 0;
-  m.rst_ni = 1;
-  m.eval();
+  // The driver's first evaluation had rst_ni high, so that a first rst_n = 0
+  // is an edge, as in Icarus.
 
   // Golden: the expected outputs of the last kLatency cycles' inputs, the
   // oldest first; a reset clears them to the reset values.
@@ -284,14 +284,11 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
   std::string text;
   for (size_t i = 0; i < cycles.size(); ++i) {
     const Cycle& c = cycles[i];
-    m.rst_ni = c.rst_n;
-    m.in_valid_i = c.in_valid;
-    m.n_i = c.n;
-    m.cos_i = c.cos;
-    m.clk_i = 0;
+    block.drive({c.rst_n, c.in_valid, c.n, c.cos}, false);
     time += kPeriodPs;
-    eval(time);
-    const Outputs got{m.out_valid_o != 0, m.spec_o, m.range_err_o != 0};
+    block.eval_at(time);
+    const brdf::verilated::BlockOutputs out = block.outputs();
+    const Outputs got{out.out_valid, out.spec, out.range_err};
     text += format_outputs(got);
 
     if (!c.rst_n) pipe.assign(kLatency, Outputs{});
@@ -309,10 +306,9 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
       pipe.push_back(Outputs{c.in_valid, fixed::spec_squarings(kSquarings, table[c.n], c.cos),
                              fixed::range_error(c.n)});
     }
-    m.clk_i = 1;
-    eval(time + kPeriodPs / 2);
+    block.set_clk(true);
+    block.eval_at(time + kPeriodPs / 2);
   }
-  m.final();
   if (const std::string err = close_trace(); !err.empty()) return fail(2, err);
   if (const std::string err = brdf::write_files_atomically({{out_path, text}}); !err.empty())
     return fail(2, err);
@@ -339,8 +335,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000000));
 
   std::string stim, run_out, trace, trace_format;
-  CLI::App* r = app.add_subcommand("run", "run stimuli through the Verilated block (" +
-                                              std::string(BRDF_VERILATED_PROM_FILE) + ")");
+  CLI::App* r = app.add_subcommand(
+      "run", "run stimuli through the Verilated block (" + std::string(BRDF_VECTORS_PROM) + ")");
   r->add_option("--stim", stim, "stimulus file")->required();
   r->add_option("--out", run_out, "output file")->required();
   r->add_option("--trace", trace, "waveform file, .fst or .vcd (off by default)");
