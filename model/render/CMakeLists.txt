@@ -14,7 +14,7 @@ target_link_libraries(brdf_render PUBLIC brdf_golden brdf_io PRIVATE brdf_common
 # The frame through the engines: the golden datapath, the SystemC model and
 # the Verilated RTL (brdf-render in tools/ is its command line).
 add_library(brdf_render_engines STATIC render.cpp sc_engine.cpp rtl_engine.cpp)
-target_link_libraries(brdf_render_engines PUBLIC brdf_render brdf_sc brdf_io PkgConfig::SYSTEMC
+target_link_libraries(brdf_render_engines PRIVATE brdf_common PUBLIC brdf_render brdf_sc brdf_io PkgConfig::SYSTEMC
                       Threads::Threads)
 # The RTL (brdf_rtl_k0) reads the committed image, loaded at run time; every
 # engine is given the same file (rtl_prom_file()).

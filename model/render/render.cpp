@@ -12,6 +12,7 @@
 #include <thread>
 #include <utility>
 
+#include "brdf/fields.h"
 #include "brdf/fixed.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
@@ -482,13 +483,7 @@ std::optional<Engine> parse_engine(const std::string& name) {
 }
 
 std::string parse_fault(const std::string& text, Fault& out) {
-  std::vector<std::string> parts;
-  for (size_t start = 0;;) {
-    const size_t colon = text.find(':', start);
-    parts.push_back(text.substr(start, colon - start));
-    if (colon == std::string::npos) break;
-    start = colon + 1;
-  }
+  const std::vector<std::string> parts = brdf::cli::split_fields(text, ':');
   const std::string where = "--fault " + text + ": ";
   if (parts.size() != 4) return where + "expected ENGINE:X:Y:LIGHT";
   const auto e = parse_engine(parts[0]);

@@ -78,21 +78,22 @@ add_test(NAME cost.report_bad_work_setup
           -P ${CMAKE_CURRENT_SOURCE_DIR}/make_bad_work.cmake)
 set_tests_properties(cost.report_bad_work_setup PROPERTIES FIXTURES_REQUIRED brdf_cost_quick
                      FIXTURES_SETUP brdf_cost_bad)
-add_test(NAME cost.report_catches_rtl_golden_difference
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
-          "-DEXPECT_REGEX=rtl/${first_config}\\.json: ${first_config} differs from the golden model: rel_1000: RTL 0\\.5 "
-          -DEXPECT_STDERR_LINES=1
-          -P ${expect} -- ${cost} report --work ${work}/bad/differs --out ${work}/bad/out1 --no-png)
-add_test(NAME cost.report_refuses_stale_config
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
-          "-DEXPECT_REGEX=pnr/${first_config}-up5k\\.json: config: expected ${first_config} as .*configs\\.txt defines it"
-          -DEXPECT_STDERR_LINES=1
-          -P ${expect} -- ${cost} report --work ${work}/bad/stale --out ${work}/bad/out2 --no-png)
-add_test(NAME cost.report_refuses_malformed_rtl
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
-          "-DEXPECT_REGEX=rtl/${first_config}\\.json: accuracy\\.rel_1000: expected an object, missing"
-          -DEXPECT_STDERR_LINES=1
-          -P ${expect} -- ${cost} report --work ${work}/bad/malformed --out ${work}/bad/out3 --no-png)
+# cost_report_test(<name> <rc> <regex> <work> <out>): brdf-cost report on a
+# doctored work folder, one line on stderr.
+function(cost_report_test name rc regex work_dir out_dir)
+  add_test(NAME cost.${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=${rc} "-DEXPECT_REGEX=${regex}" -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- ${cost} report --work ${work_dir} --out ${out_dir} --no-png)
+endfunction()
+cost_report_test(report_catches_rtl_golden_difference 1
+  "rtl/${first_config}\\.json: ${first_config} differs from the golden model: rel_1000: RTL 0\\.5 "
+  ${work}/bad/differs ${work}/bad/out1)
+cost_report_test(report_refuses_stale_config 2
+  "pnr/${first_config}-up5k\\.json: config: expected ${first_config} as .*configs\\.txt defines it"
+  ${work}/bad/stale ${work}/bad/out2)
+cost_report_test(report_refuses_malformed_rtl 2
+  "rtl/${first_config}\\.json: accuracy\\.rel_1000: expected an object, missing"
+  ${work}/bad/malformed ${work}/bad/out3)
 # A failed plot writes nothing: not the report, not the CSV.
 add_test(NAME cost.report_failed_plot_writes_nothing
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=gnuplot failed \\(exit 1\\), no pareto_latency\\.png"

@@ -34,19 +34,16 @@ add_test(NAME figures.committed_fig3_fresh
 # Planted faults: one PROM bit of the RTL's copy (the LSB, which leaves the
 # figure as it is but not every output; bit 12, which moves the figure),
 # and doctored CSV files.
+function(fig3_fault_test name bit regex)
+  add_test(NAME figures.fig3_catches_prom_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=fig3: at n=300 the RTL's worst relative error is ${regex}"
+            -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- $<TARGET_FILE:brdf-figures> --only fig3 --no-png --fault-prom 300:${bit}
+            --out ${work}/${name})
+endfunction()
 if(NOT BRDF_SANITIZE)
-  add_test(NAME figures.fig3_catches_prom_lsb_fault
-    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
-            "-DEXPECT_REGEX=fig3: at n=300 the RTL's worst relative error is .*; at cos code [0-9]+ the RTL gives"
-            -DEXPECT_STDERR_LINES=1
-            -P ${expect} -- $<TARGET_FILE:brdf-figures> --only fig3 --no-png --fault-prom 300:0
-            --out ${work}/fault)
-  add_test(NAME figures.fig3_catches_prom_fault
-    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
-            "-DEXPECT_REGEX=fig3: at n=300 the RTL's worst relative error is 0\\.0311[0-9]+, the golden datapath's 0\\.0314"
-            -DEXPECT_STDERR_LINES=1
-            -P ${expect} -- $<TARGET_FILE:brdf-figures> --only fig3 --no-png --fault-prom 300:12
-            --out ${work}/fault12)
+  fig3_fault_test(lsb_fault 0 ".*; at cos code [0-9]+ the RTL gives")
+  fig3_fault_test(fault 12 "0\\.0311[0-9]+, the golden datapath's 0\\.0314")
 endif()
 add_test(NAME figures.fig3_bad_csv_setup
   COMMAND ${CMAKE_COMMAND} -DSRC=${BRDF_FIGURES_DIR}/fig3.csv -DOUT_DIR=${work}/bad

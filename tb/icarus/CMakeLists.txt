@@ -57,22 +57,24 @@ set_tests_properties(icarus_compare_bites PROPERTIES FIXTURES_REQUIRED brdf_bad_
 # Waveforms on request (TRACE): Icarus' VCD and the Verilated block's FST of
 # the same stimulus show the same values on every signal the two share,
 # under brdf_block_tb.brdf_block and TOP.brdf_block.
-add_test(NAME icarus_waveform_setup
-  COMMAND ${CMAKE_COMMAND} ${run_icarus} -DPROM=${BRDF_ROM_DIR}/a_coeffs.hex
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/waveform -DRANDOM=100
-          -DTRACE=${CMAKE_CURRENT_BINARY_DIR}/waveform/w
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake
-)
-set_tests_properties(icarus_waveform_setup PROPERTIES FIXTURES_SETUP icarus_waveform)
-add_test(NAME icarus_waveform_matches_verilator
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-          "-DEXPECT_REGEX=same: 73 signals equal over 296 cycles"
-          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-          $<TARGET_FILE:brdf-vcddiff> ${CMAKE_CURRENT_BINARY_DIR}/waveform/w.verilator.fst
-          ${CMAKE_CURRENT_BINARY_DIR}/waveform/w.icarus.vcd
-          --scope-a TOP.brdf_block --scope-b brdf_block_tb.brdf_block --only-shared
-)
-set_tests_properties(icarus_waveform_matches_verilator PROPERTIES FIXTURES_REQUIRED icarus_waveform)
+# icarus_waveform_test(<suffix> <regex> <run_icarus args>...): the traced
+# run, then the two waveforms compared.
+function(icarus_waveform_test suffix regex)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/waveform${suffix})
+  add_test(NAME icarus_waveform_setup${suffix}
+    COMMAND ${CMAKE_COMMAND} ${ARGN} -DWORK_DIR=${dir} -DRANDOM=100 -DTRACE=${dir}/w
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake)
+  set_tests_properties(icarus_waveform_setup${suffix} PROPERTIES FIXTURES_SETUP icarus_waveform${suffix})
+  add_test(NAME icarus_waveform_matches_verilator${suffix}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=${regex}"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            $<TARGET_FILE:brdf-vcddiff> ${dir}/w.verilator.fst ${dir}/w.icarus.vcd
+            --scope-a TOP.brdf_block --scope-b brdf_block_tb.brdf_block --only-shared)
+  set_tests_properties(icarus_waveform_matches_verilator${suffix} PROPERTIES
+                       FIXTURES_REQUIRED icarus_waveform${suffix})
+endfunction()
+icarus_waveform_test("" "same: 73 signals equal over 296 cycles"
+  ${run_icarus} -DPROM=${BRDF_ROM_DIR}/a_coeffs.hex)
 
 # The blocks with K squaring stages (Squarings = K in both simulators, the
 # image rom/a_coeffs_k<K>.hex, latency 4 + K), each against brdf-vectors-k<K>.
@@ -106,19 +108,5 @@ add_test(NAME icarus_compare_bites_k2
 )
 
 # Waveforms of the 3-stage block: the paper's signals and those of g_sq[1..3].
-add_test(NAME icarus_waveform_setup_k3
-  COMMAND ${CMAKE_COMMAND} -DVECTORS=$<TARGET_FILE:brdf-vectors-k3> -DSQUARINGS=3 ${run_icarus_common}
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/waveform_k3 -DRANDOM=100
-          -DTRACE=${CMAKE_CURRENT_BINARY_DIR}/waveform_k3/w
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake
-)
-set_tests_properties(icarus_waveform_setup_k3 PROPERTIES FIXTURES_SETUP icarus_waveform_k3)
-add_test(NAME icarus_waveform_matches_verilator_k3
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-          "-DEXPECT_REGEX=same: 116 signals equal over 297 cycles"
-          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-          $<TARGET_FILE:brdf-vcddiff> ${CMAKE_CURRENT_BINARY_DIR}/waveform_k3/w.verilator.fst
-          ${CMAKE_CURRENT_BINARY_DIR}/waveform_k3/w.icarus.vcd
-          --scope-a TOP.brdf_block --scope-b brdf_block_tb.brdf_block --only-shared
-)
-set_tests_properties(icarus_waveform_matches_verilator_k3 PROPERTIES FIXTURES_REQUIRED icarus_waveform_k3)
+icarus_waveform_test(_k3 "same: 116 signals equal over 297 cycles"
+  -DVECTORS=$<TARGET_FILE:brdf-vectors-k3> -DSQUARINGS=3 ${run_icarus_common})

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "brdf/cli.h"
+#include "brdf/fields.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/prom.h"
@@ -75,13 +76,7 @@ std::optional<uint64_t> parse_uint(const std::string& s) {
 
 // An empty string on success, else what was expected.
 std::string parse_fault(const std::string& text, const PromFormat& f, Fault& out) {
-  std::vector<std::string> parts;
-  for (size_t start = 0;;) {
-    const size_t colon = text.find(':', start);
-    parts.push_back(text.substr(start, colon - start));
-    if (colon == std::string::npos) break;
-    start = colon + 1;
-  }
+  const std::vector<std::string> parts = cli::split_fields(text, ':');
   const std::string where = "--fault " + text + ": ";
   if (parts.size() < 3) return where + "expected " + kFaultHelp;
   if (parts[0] == "sc")

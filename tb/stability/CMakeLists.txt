@@ -29,18 +29,16 @@ add_test(NAME stability.rtl_sc_hard_cases
 # one model's copy (n = 1000: the largest a; n = 1: a = 0; n = 700 at k = 1:
 # j 1 -> 0). The a field's lowest bits move the output by less than the
 # rounding at these few codes: the exhaustive tests cover those.
-add_test(NAME stability.rtl_sc_catches_rtl_fault
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch in rtl, k=2: n=1000 "
-          ${expect} ${stability} --fault rtl:2:1000:10)
-add_test(NAME stability.rtl_sc_catches_rtl_j_fault
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch in rtl, k=1: n=700 "
-          ${expect} ${stability} --fault rtl:1:700:24)
-add_test(NAME stability.rtl_sc_catches_sc_fault
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch in sc, k=0: n=1 "
-          ${expect} ${stability} --fault sc:0:1:13)
-add_test(NAME stability.rtl_sc_catches_sc_fault_k3
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch in sc, k=3: n=700 "
-          ${expect} ${stability} --fault sc:3:700:5)
+foreach(plant "rtl_fault|rtl, k=2: n=1000|rtl:2:1000:10" "rtl_j_fault|rtl, k=1: n=700|rtl:1:700:24"
+              "sc_fault|sc, k=0: n=1|sc:0:1:13" "sc_fault_k3|sc, k=3: n=700|sc:3:700:5")
+  string(REPLACE "|" ";" plant "${plant}")
+  list(GET plant 0 name)
+  list(GET plant 1 where)
+  list(GET plant 2 fault)
+  add_test(NAME stability.rtl_sc_catches_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch in ${where} "
+            ${expect} ${stability} --fault ${fault})
+endforeach()
 add_test(NAME stability.rtl_sc_bad_fault
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--fault rtl:4:1:0: K: expected 0\\.\\.3"
           -DEXPECT_STDERR_LINES=1 ${expect} ${stability} --fault rtl:4:1:0)
