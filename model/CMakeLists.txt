@@ -24,6 +24,12 @@ target_link_libraries(brdf_methods PUBLIC brdf_golden)
 add_library(brdf_io io/prom_image.cpp io/sha256.cpp io/temp_files.cpp)
 target_include_directories(brdf_io PUBLIC io)
 target_link_libraries(brdf_io PUBLIC brdf_golden PRIVATE nlohmann_json::nlohmann_json)
+if(BRDF_SANITIZE)
+  # The fuzzed tools hash every output they write: instrumented, SHA-256 of a
+  # long waveform outlasts the fuzzer's timeout. Its vectors are tested in
+  # the plain build.
+  set_source_files_properties(io/sha256.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-sanitize=all")
+endif()
 
 # What every tool shares: the command-line helper and parallel_for.
 add_library(brdf_common common/cli.cpp)
