@@ -56,15 +56,18 @@ void compress(std::array<uint32_t, 8>& h, const unsigned char* block) {
 std::string sha256_hex(const std::string& bytes) {
   std::array<uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
                                0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  // The message, a 1 bit, zeros, and the bit length in 64 bits: a whole
-  // number of blocks.
-  std::string padded = bytes;
-  padded += static_cast<char>(0x80);
-  while (padded.size() % 64 != 56) padded += '\0';
+  // The whole blocks of the message as they are; then its tail, a 1 bit,
+  // zeros and the bit length in 64 bits, one or two blocks.
+  const size_t whole = bytes.size() / 64 * 64;
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  for (size_t at = 0; at < whole; at += 64) compress(h, data + at);
+  std::string tail = bytes.substr(whole);
+  tail += static_cast<char>(0x80);
+  while (tail.size() % 64 != 56) tail += '\0';
   const uint64_t bits = uint64_t{bytes.size()} * 8;
-  for (int i = 7; i >= 0; --i) padded += static_cast<char>((bits >> (8 * i)) & 0xff);
-  for (size_t at = 0; at < padded.size(); at += 64)
-    compress(h, reinterpret_cast<const unsigned char*>(padded.data() + at));
+  for (int i = 7; i >= 0; --i) tail += static_cast<char>((bits >> (8 * i)) & 0xff);
+  for (size_t at = 0; at < tail.size(); at += 64)
+    compress(h, reinterpret_cast<const unsigned char*>(tail.data() + at));
   static const char kHex[] = "0123456789abcdef";
   std::string out;
   for (uint32_t word : h)
