@@ -13,6 +13,14 @@ add_library(brdf_golden
   golden/squarings.cpp
 )
 target_include_directories(brdf_golden PUBLIC golden)
+if(BRDF_SANITIZE)
+  # The squarings fit: double loops over fixed grids whose only inputs are
+  # n <= 1000 and j <= 3, run at start-up by every check of a k > 0 model.
+  # Instrumented, it took 6 of every such process's 7 s. Uninstrumented, with
+  # libstdc++'s bounds checks; the plain build checks its results bit for bit.
+  set_source_files_properties(golden/squarings.cpp golden/error_sweep.cpp PROPERTIES
+    COMPILE_OPTIONS "-O3;-fno-sanitize=all;-D_GLIBCXX_ASSERTIONS")
+endif()
 
 # Other approximations of cos^n, for the comparisons of docs/accuracy.md.
 add_library(brdf_methods methods/methods.cpp)

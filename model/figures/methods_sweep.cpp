@@ -92,10 +92,11 @@ void measure(const MethodsOptions& o, Sweep& s) {
   const auto t1 = std::chrono::steady_clock::now();
   parallel_for(o.ns, o.threads, [&](int n) {
     const std::vector<double> ideal = ideal_at_codes(n);
+    const ErrorSweep sweep(n);
     for (size_t m = 0; m < s.methods.size(); ++m) {
       const methods::MethodAtN at = s.methods[m].at(n);
       PerN& r = s.res[m][n];
-      r.dbl = approximation_errors(at.value, n);
+      r.dbl = sweep.errors(at.value);
       r.fx = code_errors(ideal, at.fixed, at.value);
       r.bound_lsb = at.bound_lsb;
     }

@@ -14,12 +14,6 @@ double ideal_spec(double t, double n) {
 
 double quadratic(double t, double a) { return a * t * t + (1.0 - a) * t; }
 
-double quadratic_clamped(double t, double a) {
-  const double ts = std::clamp(t, 0.0, 1.0);
-  // t + a*t*(t - 1) keeps t = 1 exact and avoids a large cancellation.
-  return std::clamp(ts + a * ts * (ts - 1.0), 0.0, 1.0);
-}
-
 namespace {
 
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }

@@ -21,61 +21,112 @@ namespace {
 constexpr int kFitGrid = 1024;
 constexpr int kFitIterations = 64;
 
-struct FitGrid {
-  std::vector<double> t, x;  // x = t^n
-};
-
-FitGrid fit_grid(int n) {
-  FitGrid g;
-  const double ln_o = std::log(kPaperOrdinate);
-  for (int i = 0; i <= kFitGrid; ++i) {
-    const double t = std::exp(ln_o * i / kFitGrid / n);
-    g.t.push_back(t);
-    g.x.push_back(ideal_spec(t, n));
-  }
-  return g;
-}
-
-// The largest relative error of the model above t^n, and below it.
-std::pair<double, double> above_below(const FitGrid& g, double a, int j) {
-  double above = 0.0, below = 0.0;
-  for (size_t i = 0; i < g.t.size(); ++i) {
-    const double d = (squared_quadratic(g.t[i], a, j) - g.x[i]) / g.x[i];
-    above = std::max(above, d);
-    below = std::max(below, -d);
-  }
-  return {above, below};
-}
-
-SquaringsFit fit_on(const FitGrid& g, int n, int j) {
-  // above(a) falls and below(a) rises with a (the curve drops at every t as
-  // a grows): bisect for where they meet. When the model is already below
-  // t^n everywhere at a = 0 (2^j > n), a = 0 is best.
-  double a = 0.0;
-  if (const auto [above0, below0] = above_below(g, 0.0, j); above0 > below0) {
-    double lo = 0.0, hi = n + 1.0;
-    for (int it = 0; it < kFitIterations && hi - lo > 1e-13 * hi; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      const auto [above, below] = above_below(g, mid, j);
-      (above > below ? lo : hi) = mid;
+// The fits of one n after another. Its storage is reused from one n to the
+// next: allocated per n, the heap shrank and grew back a thousand times,
+// which cost more than the arithmetic.
+class Fitter {
+ public:
+  void set_n(int n) {
+    n_ = n;
+    t_.clear(), x_.clear();
+    const double ln_o = std::log(kPaperOrdinate);
+    for (int i = 0; i <= kFitGrid; ++i) {
+      const double t = std::exp(ln_o * i / kFitGrid / n);
+      t_.push_back(t);
+      x_.push_back(ideal_spec(t, n));
     }
-    a = 0.5 * (lo + hi);
+    sweep_.set_n(n);
   }
-  SquaringsFit f;
-  f.n = n, f.j = j, f.a = a;
-  f.errors = approximation_errors([&](double t) { return squared_quadratic(t, a, j); }, n);
-  return f;
-}
+
+  SquaringsFit fit(int j) {
+    // above(a) falls and below(a) rises with a (the curve drops at every t
+    // as a grows): bisect for where they meet. When the model is already
+    // below t^n everywhere at a = 0 (2^j > n), a = 0 is best.
+    j_ = j;
+    double a = 0.0, lo = 0.0, hi = n_ + 1.0;
+    errors_at(lo, at_lo_), errors_at(hi, at_hi_);
+    if (const auto [above0, below0] = maxima(at_lo_); above0 > below0) {
+      for (int it = 0; it < kFitIterations && hi - lo > 1e-13 * hi; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (step(mid) ? lo : hi) = mid;
+      }
+      a = 0.5 * (lo + hi);
+    }
+    SquaringsFit f;
+    f.n = n_, f.j = j, f.a = a;
+    f.errors = sweep_.errors([&](double t) { return squared_quadratic(t, a, j); });
+    return f;
+  }
+
+ private:
+  double error(size_t i, double a) const {
+    return (squared_quadratic(t_[i], a, j_) - x_[i]) / x_[i];
+  }
+
+  void errors_at(double a, std::vector<double>& d) const {
+    d.resize(t_.size());
+    for (size_t i = 0; i < d.size(); ++i) d[i] = error(i, a);
+  }
+
+  // The largest error above t^n, and the largest below.
+  static std::pair<double, double> maxima(const std::vector<double>& d) {
+    double above = 0.0, below = 0.0;
+    for (const double e : d) above = std::max(above, e), below = std::max(below, -e);
+    return {above, below};
+  }
+
+  // One bisection step at mid: true when the error above t^n still exceeds
+  // the one below (mid becomes the low end), false otherwise (the high end).
+  //
+  // The error d_i(a) at each point falls with a, and so does its rounded
+  // value (every operation of squared_quadratic and of the error is monotone
+  // in its one operand that depends on a). So d_i at the bracket's low end
+  // bounds d_i(mid) from above, and at the high end from below: a point
+  // whose bounds can reach neither running maximum is skipped. The maxima,
+  // hence every step and the fitted a, are those of evaluating all points,
+  // bit for bit; most points drop out once the bracket is narrow.
+  bool step(double mid) {
+    double above = 0.0, below = 0.0;
+    d_.resize(t_.size());
+    evaluated_.clear();
+    const auto take = [&](size_t i) {
+      const double d = d_[i] = error(i, mid);
+      evaluated_.push_back(i);
+      if (d > above) above = d, worst_above_ = i;
+      if (-d > below) below = -d, worst_below_ = i;
+    };
+    // The extremes of the last step first: the running maxima then prune.
+    for (const size_t i : {worst_above_, worst_below_}) take(i);
+    for (size_t i = 0; i < t_.size(); ++i)
+      if (at_lo_[i] >= above || -at_hi_[i] >= below) take(i);
+    const bool low = above > below;
+    for (const size_t i : evaluated_) (low ? at_lo_ : at_hi_)[i] = d_[i];
+    return low;
+  }
+
+  int n_ = 0, j_ = 0;
+  std::vector<double> t_, x_;  // x = t^n
+  ErrorSweep sweep_{1.0};      // the figures of every j's fit at this n
+  std::vector<double> at_lo_, at_hi_;  // d_i at the bracket's ends
+  std::vector<double> d_;              // d_i(mid) where evaluated this step
+  std::vector<size_t> evaluated_;
+  size_t worst_above_ = 0, worst_below_ = 0;
+};
 
 }  // namespace
 
-SquaringsFit fit_squarings(int n, int j) { return fit_on(fit_grid(n), n, j); }
+SquaringsFit fit_squarings(int n, int j) {
+  Fitter f;
+  f.set_n(n);
+  return f.fit(j);
+}
 
 SquaringsFits fit_all_squarings(int k_max) {
   SquaringsFits fits(fmt::kNMax + 1);
+  Fitter fitter;
   for (int n = fmt::kNMin; n <= fmt::kNMax; ++n) {
-    const FitGrid g = fit_grid(n);
-    for (int j = 0; j <= k_max; ++j) fits[n][j] = fit_on(g, n, j);
+    fitter.set_n(n);
+    for (int j = 0; j <= k_max; ++j) fits[n][j] = fitter.fit(j);
   }
   return fits;
 }

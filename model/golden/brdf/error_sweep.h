@@ -24,6 +24,26 @@ namespace brdf {
 ErrorFigures approximation_errors(const std::function<double(double)>& y, double n,
                                   double ordinate = kPaperOrdinate, int grid = 2048);
 
+// The same figures for many y at one n: the grid's t and t^n are computed
+// once, so each further y costs its own evaluations only. errors(y) equals
+// approximation_errors(y, n, ordinate, grid) bit for bit.
+class ErrorSweep {
+ public:
+  explicit ErrorSweep(double n, double ordinate = kPaperOrdinate, int grid = 2048);
+  // The same grids at another n, in the same storage.
+  void set_n(double n);
+  ErrorFigures errors(const std::function<double(double)>& y) const;
+
+ private:
+  struct Point {
+    double t, x;  // x = t^n
+  };
+  double n_, ln_o_;
+  int grid_;
+  // Point i of each grid: p = i / grid as s (relative), t and u = t^n.
+  std::vector<Point> rel_, abs_t_, abs_u_;
+};
+
 // The number of UQ1.16 cos codes from 0 to 1.0 inclusive.
 inline constexpr int kCosCodes = fmt::kCosOne + 1;
 

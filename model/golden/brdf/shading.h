@@ -2,6 +2,7 @@
 // cos(gamma) from the Phong and Blinn formulas.
 #pragma once
 
+#include <algorithm>
 #include <array>
 
 namespace brdf {
@@ -16,8 +17,12 @@ double quadratic(double t, double a);
 
 // What the block computes, in real arithmetic: t saturated to [0, 1], the
 // quadratic with a, and the result clamped to [0, 1] (negative for a > 1 and
-// 0 < t < 1 - 1/a).
-double quadratic_clamped(double t, double a);
+// 0 < t < 1 - 1/a). Inline: the squarings fit evaluates it some 10^8 times.
+inline double quadratic_clamped(double t, double a) {
+  const double ts = std::clamp(t, 0.0, 1.0);
+  // t + a*t*(t - 1) keeps t = 1 exact and avoids a large cancellation.
+  return std::clamp(ts + a * ts * (ts - 1.0), 0.0, 1.0);
+}
 
 // cos(gamma) by Phong: 2 (L.N)(N.V) - V.L, and by Blinn: N.(L+V)/|L+V|.
 // N, L, V need not be unit length: each is normalised first (scaled by its

@@ -57,7 +57,7 @@ struct SquaringsFit {
 SquaringsFit fit_squarings(int n, int j);
 
 // fits[n][j] for n in [kNMin, kNMax] and j in 0..k_max (row 0 and j above
-// k_max are left empty). About two seconds for k_max = 3: compute once, plan
+// k_max are left empty). About half a second for k_max = 3: compute once, plan
 // every k from it.
 using SquaringsFits = std::vector<std::array<SquaringsFit, kMaxSquarings + 1>>;
 SquaringsFits fit_all_squarings(int k_max = kMaxSquarings);
