@@ -1,17 +1,25 @@
 # The RTL under Icarus Verilog against the Verilated RTL, on one stimulus.
 # brdf-vectors is the paper's block (Squarings = 0); brdf-vectors-k<K> the
 # same tool with K squaring stages and the image rom/a_coeffs_k<K>.hex.
-# Each links the block of its Squarings Verilated once (model/verilated) and
-# loads the committed image of that k at run time.
-add_executable(brdf-vectors vectors.cpp)
-target_link_libraries(brdf-vectors PRIVATE brdf_io brdf_wave brdf_common brdf_rtl_k0)
-target_compile_definitions(brdf-vectors PRIVATE BRDF_VECTORS_PROM="${BRDF_ROM_DIR}/a_coeffs.hex")
-foreach(k 1 2 3)
-  add_executable(brdf-vectors-k${k} vectors.cpp)
-  target_link_libraries(brdf-vectors-k${k} PRIVATE brdf_io brdf_wave brdf_common brdf_rtl_k${k})
-  target_compile_definitions(brdf-vectors-k${k} PRIVATE BRDF_VECTORS_SQUARINGS=${k}
-                             BRDF_VECTORS_TOOL="brdf-vectors-k${k}"
-                             BRDF_VECTORS_PROM="${BRDF_ROM_DIR}/a_coeffs_k${k}.hex")
+# vectors.cpp is compiled once and links the block of every Squarings
+# (Verilated once each, model/verilated); each executable's main names its
+# k, and the committed image of that k is loaded at run time.
+add_library(brdf_vectors STATIC vectors.cpp)
+target_include_directories(brdf_vectors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(brdf_vectors PUBLIC brdf_io brdf_wave brdf_common
+                      brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
+foreach(k 0 1 2 3)
+  if(k EQUAL 0)
+    set(tool brdf-vectors)
+    set(image a_coeffs.hex)
+  else()
+    set(tool brdf-vectors-k${k})
+    set(image a_coeffs_k${k}.hex)
+  endif()
+  add_executable(${tool} vectors_main.cpp)
+  target_link_libraries(${tool} PRIVATE brdf_vectors)
+  target_compile_definitions(${tool} PRIVATE BRDF_VECTORS_SQUARINGS=${k} BRDF_VECTORS_TOOL="${tool}"
+                             BRDF_VECTORS_PROM="${BRDF_ROM_DIR}/${image}")
 endforeach()
 
 # brdf-vectors itself needs no Icarus (the fuzzing runs it); the checks do.

@@ -12,9 +12,10 @@
 //       waveform (off by default; FST or VCD by the name or --trace-format),
 //       that of a failing run too.
 //
-// brdf-vectors-k<K> (K = 1..3) is the same tool built with K squaring
-// stages (Squarings = K, the image rom/a_coeffs_k<K>.hex, latency 4 + K):
-// its stimulus drains 4 + K cycles and its golden is spec_squarings.
+// brdf-vectors-k<K> (K = 1..3) is the same tool for K squaring stages
+// (Squarings = K, the image rom/a_coeffs_k<K>.hex, latency 4 + K): its
+// stimulus drains 4 + K cycles and its golden is spec_squarings. This file
+// is compiled once; vectors_main.cpp gives each executable its k.
 //
 // Exit: 0 done, 1 the Verilated output differs from the golden (or the
 // image from prom_table() / prom_table_squarings(K)), 2 bad usage or input
@@ -28,6 +29,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "brdf/cli.h"
@@ -40,46 +42,29 @@
 #include "wave_io.h"
 
 // The block of the build's Squarings (CMake links its library, brdf_rtl_k<K>).
-#if !defined(BRDF_VECTORS_SQUARINGS) || BRDF_VECTORS_SQUARINGS == 0
 #include "Vbrdf_block.h"
-using VerilatedRtl = Vbrdf_block;
-#elif BRDF_VECTORS_SQUARINGS == 1
 #include "Vbrdf_block_k1.h"
-using VerilatedRtl = Vbrdf_block_k1;
-#elif BRDF_VECTORS_SQUARINGS == 2
 #include "Vbrdf_block_k2.h"
-using VerilatedRtl = Vbrdf_block_k2;
-#else
 #include "Vbrdf_block_k3.h"
-using VerilatedRtl = Vbrdf_block_k3;
-#endif
+#include "vectors.h"
 
 namespace {
 
 namespace fmt = brdf::fmt;
 namespace fixed = brdf::fixed;
 
-// The build's squaring stages (CMake defines both for brdf-vectors-k<K>).
-#ifndef BRDF_VECTORS_SQUARINGS
-#define BRDF_VECTORS_SQUARINGS 0
-#endif
-#ifndef BRDF_VECTORS_TOOL
-#define BRDF_VECTORS_TOOL "brdf-vectors"
-#endif
-constexpr int kSquarings = BRDF_VECTORS_SQUARINGS;
-static_assert(kSquarings >= 0 && kSquarings <= fmt::kMaxSquarings, "Squarings: 0..3");
-constexpr int kLatency = fmt::latency(kSquarings);
-
-constexpr const char* kTool = BRDF_VECTORS_TOOL;
+// What the executable was built for (vectors_main.cpp): its squaring
+// stages, its name and its image.
+using Build = brdf::vectors::Build;
 constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
 
 // The PROM words the golden expects: the paper's table for k = 0, else the
-// k-stage one (j above a; fitted, about two seconds for k = 3).
-std::vector<uint32_t> golden_table() {
-  return kSquarings == 0 ? brdf::prom_table() : brdf::prom_table_squarings(kSquarings);
+// k-stage one (j above a, fitted).
+std::vector<uint32_t> golden_table(const Build& b) {
+  return b.squarings == 0 ? brdf::prom_table() : brdf::prom_table_squarings(b.squarings);
 }
-const char* golden_table_name() {
-  return kSquarings == 0 ? "prom_table()" : "prom_table_squarings()";
+const char* golden_table_name(const Build& b) {
+  return b.squarings == 0 ? "prom_table()" : "prom_table_squarings()";
 }
 
 struct Cycle {
@@ -111,7 +96,9 @@ std::string format_outputs(const Outputs& o) {
   return buf;
 }
 
-int fail(int code, const std::string& what) { return brdf::cli::fail(kTool, code, what); }
+int fail(const Build& b, int code, const std::string& what) {
+  return brdf::cli::fail(b.tool, code, what);
+}
 
 // ---------------------------------------------------------------- gen
 
@@ -120,7 +107,7 @@ int64_t sum_of(uint32_t a, uint32_t c) {
   return fixed::add2(fixed::mul2(a, fixed::add1(fixed::mul1(c), c)), c, fmt::kAFracDefault);
 }
 
-std::vector<Cycle> directed(const std::vector<uint32_t>& table) {
+std::vector<Cycle> directed(const Build& b, const std::vector<uint32_t>& table) {
   const uint32_t one = fmt::kCosOne;
   const uint32_t neg = kCosCodes / 2;  // the most negative code
   // 0, 1 LSB, 1/2 (where c^2 - c is most negative), just below, at and
@@ -140,8 +127,8 @@ std::vector<Cycle> directed(const std::vector<uint32_t>& table) {
     for (uint32_t c = 0; c < one; ++c) {
       const int64_t s0 = sum_of(a, c), s1 = sum_of(a, c + 1);
       if (s0 < 0 && s1 >= 0) codes.insert(codes.end(), {c, c + 1});
-      if (fixed::spec_squarings(kSquarings, table[n], c) == 0 &&
-          fixed::spec_squarings(kSquarings, table[n], c + 1) != 0)
+      if (fixed::spec_squarings(b.squarings, table[n], c) == 0 &&
+          fixed::spec_squarings(b.squarings, table[n], c + 1) != 0)
         codes.insert(codes.end(), {c, c + 1});
       const int shift = fmt::kAFracDefault + fmt::kCosFrac;
       if (!seen_tie && s0 >= 0 && (s0 & ((int64_t{1} << shift) - 1)) == 0) {
@@ -172,12 +159,12 @@ std::vector<Cycle> random_cycles(uint64_t seed, int count) {
   return out;
 }
 
-int gen(const std::string& out_path, uint64_t seed, int random_count) {
-  const std::vector<uint32_t> table = golden_table();
+int gen(const Build& b, const std::string& out_path, uint64_t seed, int random_count) {
+  const std::vector<uint32_t> table = golden_table(b);
   std::vector<Cycle> cycles;
   // Reset with busy inputs: the reset must win over them.
   for (int i = 0; i < 3; ++i) cycles.push_back(Cycle{false, true, 1000, fmt::kCosOne});
-  const std::vector<Cycle> dir = directed(table);
+  const std::vector<Cycle> dir = directed(b, table);
   cycles.insert(cycles.end(), dir.begin(), dir.end());
   std::vector<Cycle> rnd = random_cycles(seed, random_count);
   // Resets mid-stream, one of one cycle and one of three, inputs still busy.
@@ -188,15 +175,15 @@ int gen(const std::string& out_path, uint64_t seed, int random_count) {
   }
   cycles.insert(cycles.end(), rnd.begin(), rnd.end());
   // Drain the pipeline.
-  for (int i = 0; i < kLatency; ++i) cycles.push_back(Cycle{true, false, 0, 0});
+  for (int i = 0; i < fmt::latency(b.squarings); ++i) cycles.push_back(Cycle{true, false, 0, 0});
 
-  std::string text = "# " + std::string(kTool) + " gen --seed " + std::to_string(seed) +
+  std::string text = "# " + std::string(b.tool) + " gen --seed " + std::to_string(seed) +
                      " --random " + std::to_string(random_count) + "\n" +
                      "# one cycle per line: rst_n in_valid n cos (hex; cos: 18-bit SQ1.16 code)\n";
   for (const Cycle& c : cycles) text += format_cycle(c);
   if (const std::string err = brdf::write_files_atomically({{out_path, text}}); !err.empty())
-    return fail(2, err);
-  std::printf("%s: %zu cycles (%zu directed, %d random) to %s\n", kTool, cycles.size(), dir.size(),
+    return fail(b, 2, err);
+  std::printf("%s: %zu cycles (%zu directed, %d random) to %s\n", b.tool, cycles.size(), dir.size(),
               random_count, out_path.c_str());
   return 0;
 }
@@ -234,36 +221,21 @@ bool read_stim(const std::string& path, std::vector<Cycle>& out, std::string& er
   return true;
 }
 
-int run(const std::string& stim_path, const std::string& out_path, const std::string& trace_path,
-        const std::string& trace_format) {
-  std::optional<brdf::wave::Format> trace_as;
-  if (!trace_path.empty()) {
-    std::string why;
-    trace_as = brdf::wave::format_for(trace_path, trace_format, why);
-    if (!trace_as) return fail(2, "--trace " + why);
-  }
-  const std::string prom = BRDF_VECTORS_PROM;
-  // Verilator reads a missing image as zeros with only a warning: check it.
-  const brdf::LoadedProm img = brdf::load_checked_prom(prom);
-  if (!img.error.empty()) return fail(2, img.error);
-  if (img.squarings != kSquarings)
-    return fail(2, prom + ": an image for " + std::to_string(img.squarings) +
-                       " squarings (its manifest); expected " + std::to_string(kSquarings) +
-                       " (the build's Squarings)");
-  const std::vector<uint32_t> table = golden_table();
-  if (img.words != table) return fail(1, prom + ": differs from " + golden_table_name());
-
-  std::vector<Cycle> cycles;
-  std::string error;
-  if (!read_stim(stim_path, cycles, error)) return fail(2, error);
-
-  brdf::verilated::VerilatedBlock<VerilatedRtl> block(brdf::verilated::PromImage::of_file(prom));
+// The cycles through the Verilated block of the build's Squarings, checked
+// against the golden, the outputs to out_path.
+template <typename VerilatedRtl>
+int simulate(const Build& b, const std::vector<Cycle>& cycles, const std::vector<uint32_t>& table,
+             const std::string& stim_path, const std::string& out_path,
+             const std::string& trace_path, std::optional<brdf::wave::Format> trace_as) {
+  const int latency = fmt::latency(b.squarings);
+  brdf::verilated::VerilatedBlock<VerilatedRtl> block(brdf::verilated::PromImage::of_file(b.prom));
   // The waveform goes to a temporary name (FST, Verilator's format), then is
   // converted if need be and renamed: on success and on a mismatch alike.
   std::optional<brdf::wave::TraceOutput> trace_out;
   if (trace_as) {
     trace_out.emplace(trace_path, *trace_as, brdf::wave::Format::kFst);
-    if (!block.open_trace(trace_out->writer_path())) return fail(2, trace_path + ": cannot create");
+    if (!block.open_trace(trace_out->writer_path()))
+      return fail(b, 2, trace_path + ": cannot create");
   }
   auto close_trace = [&]() -> std::string {
     if (!block.tracing()) return {};
@@ -276,9 +248,9 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
   // The driver's first evaluation had rst_ni high, so that a first rst_n = 0
   // is an edge, as in Icarus.
 
-  // Golden: the expected outputs of the last kLatency cycles' inputs, the
+  // Golden: the expected outputs of the last `latency` cycles' inputs, the
   // oldest first; a reset clears them to the reset values.
-  std::vector<Outputs> pipe(kLatency);
+  std::vector<Outputs> pipe(latency);
   std::string text;
   for (size_t i = 0; i < cycles.size(); ++i) {
     const Cycle& c = cycles[i];
@@ -289,35 +261,74 @@ int run(const std::string& stim_path, const std::string& out_path, const std::st
     const Outputs got{out.out_valid, out.spec, out.range_err};
     text += format_outputs(got);
 
-    if (!c.rst_n) pipe.assign(kLatency, Outputs{});
+    if (!c.rst_n) pipe.assign(latency, Outputs{});
     const Outputs want = pipe.front();
     if (!(got == want)) {
       std::string w = format_outputs(want), g = format_outputs(got);
       w.pop_back();
       g.pop_back();
-      if (const std::string err = close_trace(); !err.empty()) return fail(2, err);
-      return fail(1, stim_path + ": cycle " + std::to_string(i) + " (n=" + std::to_string(c.n) +
+      if (const std::string err = close_trace(); !err.empty()) return fail(b, 2, err);
+      return fail(b, 1, stim_path + ": cycle " + std::to_string(i) + " (n=" + std::to_string(c.n) +
                          "): Verilated outputs '" + g + "', golden '" + w + "'");
     }
     if (c.rst_n) {
       pipe.erase(pipe.begin());
-      pipe.push_back(Outputs{c.in_valid, fixed::spec_squarings(kSquarings, table[c.n], c.cos),
+      pipe.push_back(Outputs{c.in_valid, fixed::spec_squarings(b.squarings, table[c.n], c.cos),
                              fixed::range_error(c.n)});
     }
     block.set_clk(true);
     block.eval_at(time + kPeriodPs / 2);
   }
-  if (const std::string err = close_trace(); !err.empty()) return fail(2, err);
+  if (const std::string err = close_trace(); !err.empty()) return fail(b, 2, err);
   if (const std::string err = brdf::write_files_atomically({{out_path, text}}); !err.empty())
-    return fail(2, err);
-  std::printf("%s: %zu cycles through the Verilated block, equal to the golden, to %s\n", kTool,
+    return fail(b, 2, err);
+  std::printf("%s: %zu cycles through the Verilated block, equal to the golden, to %s\n", b.tool,
               cycles.size(), out_path.c_str());
   return 0;
 }
 
+int run(const Build& b, const std::string& stim_path, const std::string& out_path,
+        const std::string& trace_path, const std::string& trace_format) {
+  std::optional<brdf::wave::Format> trace_as;
+  if (!trace_path.empty()) {
+    std::string why;
+    trace_as = brdf::wave::format_for(trace_path, trace_format, why);
+    if (!trace_as) return fail(b, 2, "--trace " + why);
+  }
+  // Verilator reads a missing image as zeros with only a warning: check it.
+  const brdf::LoadedProm img = brdf::load_checked_prom(b.prom);
+  if (!img.error.empty()) return fail(b, 2, img.error);
+  if (img.squarings != b.squarings)
+    return fail(b, 2, b.prom + ": an image for " + std::to_string(img.squarings) +
+                          " squarings (its manifest); expected " + std::to_string(b.squarings) +
+                          " (the build's Squarings)");
+  const std::vector<uint32_t> table = golden_table(b);
+  if (img.words != table) return fail(b, 1, b.prom + ": differs from " + golden_table_name(b));
+
+  std::vector<Cycle> cycles;
+  std::string error;
+  if (!read_stim(stim_path, cycles, error)) return fail(b, 2, error);
+
+  const auto with = [&](auto model) {
+    using Model = typename decltype(model)::type;
+    return simulate<Model>(b, cycles, table, stim_path, out_path, trace_path, trace_as);
+  };
+  switch (b.squarings) {
+    case 0:
+      return with(std::common_type<Vbrdf_block>{});
+    case 1:
+      return with(std::common_type<Vbrdf_block_k1>{});
+    case 2:
+      return with(std::common_type<Vbrdf_block_k2>{});
+    default:
+      return with(std::common_type<Vbrdf_block_k3>{});
+  }
+}
+
 }  // namespace
 
-int main(int argc, char** argv) {
+int brdf::vectors::main(int argc, char** argv, const Build& b) {
+  if (b.squarings < 0 || b.squarings > fmt::kMaxSquarings) return fail(b, 2, "Squarings: 0..3");
   CLI::App app{"Stimulus for brdf_block_tb.v (Icarus) and its run through the Verilated block."};
   app.require_subcommand(1);
 
@@ -334,14 +345,14 @@ int main(int argc, char** argv) {
 
   std::string stim, run_out, trace, trace_format;
   CLI::App* r = app.add_subcommand(
-      "run", "run stimuli through the Verilated block (" + std::string(BRDF_VECTORS_PROM) + ")");
+      "run", "run stimuli through the Verilated block (" + b.prom + ")");
   r->add_option("--stim", stim, "stimulus file")->required();
   r->add_option("--out", run_out, "output file")->required();
   r->add_option("--trace", trace, "waveform file, .fst or .vcd (off by default)");
   r->add_option("--trace-format", trace_format, brdf::wave::kTraceFormatHelp)
       ->check(CLI::IsMember({"vcd", "fst"}));
 
-  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
-  if (g->parsed()) return gen(gen_out, seed, random_count);
-  return run(stim, run_out, trace, trace_format);
+  if (const auto rc = brdf::cli::parse(app, argc, argv, b.tool)) return *rc;
+  if (g->parsed()) return gen(b, gen_out, seed, random_count);
+  return run(b, stim, run_out, trace, trace_format);
 }

@@ -86,9 +86,10 @@ add_test(NAME mutation.sc_clamp_removed
 
 # out_valid one cycle early: the model's unit test of the pipeline stages
 # fails both checks of out_valid (Catch2 exits with the failed assertions).
+# The mutation is in brdf_block.cpp, which the test does not include: the
+# test's objects are those of brdf_sc_tests.
 brdf_sc_mutant_library(sc_valid_delay)
-add_executable(mutant-sc_valid_delay ${CMAKE_SOURCE_DIR}/tb/systemc/brdf_sc_test.cpp)
-target_compile_definitions(mutant-sc_valid_delay PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
+add_executable(mutant-sc_valid_delay $<TARGET_OBJECTS:brdf_sc_test_objects>)
 target_link_libraries(mutant-sc_valid_delay PRIVATE brdf_sc_sc_valid_delay Catch2::Catch2)
 add_test(NAME mutation.sc_valid_delay
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
