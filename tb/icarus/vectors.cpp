@@ -67,21 +67,13 @@ const char* golden_table_name(const Build& b) {
   return b.squarings == 0 ? "prom_table()" : "prom_table_squarings()";
 }
 
-struct Cycle {
-  bool rst_n = true;
-  bool in_valid = false;
-  uint32_t n = 0;
-  uint32_t cos = 0;
-};
+// A cycle of the stimulus is the driver's inputs; a line of the output its outputs.
+using Cycle = brdf::verilated::BlockInputs;
+using Outputs = brdf::verilated::BlockOutputs;
 
-struct Outputs {
-  bool out_valid = false;
-  uint32_t spec = 0;
-  bool range_err = false;
-  bool operator==(const Outputs& o) const {
-    return out_valid == o.out_valid && spec == o.spec && range_err == o.range_err;
-  }
-};
+bool same(const Outputs& a, const Outputs& b) {
+  return a.out_valid == b.out_valid && a.spec == b.spec && a.range_err == b.range_err;
+}
 
 std::string format_cycle(const Cycle& c) {
   char buf[48];
@@ -254,16 +246,15 @@ int simulate(const Build& b, const std::vector<Cycle>& cycles, const std::vector
   std::string text;
   for (size_t i = 0; i < cycles.size(); ++i) {
     const Cycle& c = cycles[i];
-    block.drive({c.rst_n, c.in_valid, c.n, c.cos}, false);
+    block.drive(c, false);
     time += kPeriodPs;
     block.eval_at(time);
-    const brdf::verilated::BlockOutputs out = block.outputs();
-    const Outputs got{out.out_valid, out.spec, out.range_err};
+    const Outputs got = block.outputs();
     text += format_outputs(got);
 
     if (!c.rst_n) pipe.assign(latency, Outputs{});
     const Outputs want = pipe.front();
-    if (!(got == want)) {
+    if (!same(got, want)) {
       std::string w = format_outputs(want), g = format_outputs(got);
       w.pop_back();
       g.pop_back();

@@ -45,24 +45,22 @@ double plain_fit_a(int n, int j, int iterations = 64) {
   return 0.5 * (lo + hi);
 }
 
-// error_sweep.h's maximisation with f evaluated at every grid point.
+// error_sweep.h's maximisation with f evaluated at every grid point: the
+// first best of grid + 1 points, then 60 golden-section steps around it.
 std::pair<double, double> plain_maximise(const std::function<double(double)>& f, int grid) {
-  double best_p = 0.0, best = f(0.0);
-  for (int i = 1; i <= grid; ++i) {
-    const double p = static_cast<double>(i) / grid, v = f(p);
-    if (v > best) best = v, best_p = p;
-  }
+  std::vector<double> v;
+  for (int i = 0; i <= grid; ++i) v.push_back(f(static_cast<double>(i) / grid));
+  const auto best_i = std::max_element(v.begin(), v.end()) - v.begin();
+  const double best_p = static_cast<double>(best_i) / grid, best = v[best_i];
   double lo = std::max(0.0, best_p - 1.0 / grid), hi = std::min(1.0, best_p + 1.0 / grid);
   const double g = (std::sqrt(5.0) - 1.0) / 2.0;
   for (int it = 0; it < 60; ++it) {
     const double p1 = hi - g * (hi - lo), p2 = lo + g * (hi - lo);
-    if (f(p1) > f(p2))
-      hi = p2;
-    else
-      lo = p1;
+    const bool left = f(p1) > f(p2);
+    (left ? hi : lo) = left ? p2 : p1;
   }
-  const double p = 0.5 * (lo + hi), v = f(p);
-  return v > best ? std::pair{p, v} : std::pair{best_p, best};
+  const double p = 0.5 * (lo + hi), at_p = f(p);
+  return at_p > best ? std::pair{p, at_p} : std::pair{best_p, best};
 }
 
 brdf::ErrorFigures plain_errors(const std::function<double(double)>& y, double n) {
