@@ -1,9 +1,9 @@
 # Sourced by scripts/test-sanitized and scripts/fuzz: the one sanitized build
 # tree, build-fuzz/. clang with AddressSanitizer and UndefinedBehaviorSanitizer
-# everywhere, -fsanitize=fuzzer-no-link everywhere (libFuzzer then sees the
-# coverage of the libraries under test, not only of its targets) and the
-# libFuzzer targets of tb/fuzz. The same binaries serve the sanitized test
-# run and the fuzzing, so CI compiles the project twice, not three times.
+# everywhere, and the libFuzzer targets of tb/fuzz, whose readers' libraries
+# carry libFuzzer's coverage (tb/fuzz/CMakeLists.txt). The same binaries
+# serve the sanitized test run and the fuzzing, so CI compiles the project
+# twice, not three times.
 #
 # It holds the project's own C++: the block, both models, every harness and
 # tool but the cost sweep. Left out are the optional parts whose checks run
@@ -16,7 +16,6 @@ brdf_configure_sanitized() {
   [ -f "${BRDF_SANITIZED_BUILD}/build.ninja" ] && return 0
   cmake -S "${BRDF_ROOT}" -B "${BRDF_SANITIZED_BUILD}" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_C_FLAGS=-fsanitize=fuzzer-no-link -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
     -DBRDF_SANITIZE=ON -DBRDF_FUZZ=ON -DBRDF_RENDER=ON -DBRDF_MUTATION_TESTS=OFF >/dev/null
 }
 

@@ -9,9 +9,19 @@ if(BRDF_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "BRDF_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++ "
                       "-DCMAKE_C_COMPILER=clang")
 endif()
-if(BRDF_FUZZ AND NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
-  message(WARNING "BRDF_FUZZ without -fsanitize=fuzzer-no-link in CMAKE_CXX_FLAGS: the libraries "
-                  "under test are not instrumented, so libFuzzer sees only the targets' own code")
+# libFuzzer's coverage in the libraries that the in-process targets read
+# with, so that it sees their branches, not only the targets' own. Nowhere
+# else: a command-line target runs its tool as a child process, whose
+# coverage libFuzzer cannot see, and the instrumentation made every compile
+# a third slower and every sanitized test slower still.
+set(fuzzed_libraries brdf_golden brdf_io brdf_wave)
+if(TARGET brdf_render)
+  list(APPEND fuzzed_libraries brdf_render)
+endif()
+if(BRDF_FUZZ)
+  foreach(lib IN LISTS fuzzed_libraries)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
 endif()
 
 add_library(brdf_cli_run STATIC cli_run.cpp)
