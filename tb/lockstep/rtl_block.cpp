@@ -57,15 +57,7 @@ std::unique_ptr<VerilatedBlock> make_block(const verilated::PromImage& image, in
 
 RtlBlock::RtlBlock(const sc_core::sc_module_name& name, const std::vector<uint32_t>& prom_words,
                    const std::string& fst_path, int squarings)
-    : sc_core::sc_module(name),
-      clk("clk"),
-      rst_n("rst_n"),
-      in_valid("in_valid"),
-      n("n"),
-      cos("cos"),
-      out_valid("out_valid"),
-      spec("spec"),
-      range_err("range_err") {
+    : sc_core::sc_module(name) {
   if (prom_words.size() != static_cast<size_t>(fmt::kPromDepth))
     throw std::invalid_argument("RTL PROM: expected " + std::to_string(fmt::kPromDepth) +
                                 " words, got " + std::to_string(prom_words.size()));

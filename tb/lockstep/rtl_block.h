@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "brdf/format.h"
+#include "brdf_sc/block_ports.h"
 
 namespace brdf::lockstep {
 
@@ -40,17 +41,8 @@ class VerilatedBlock {
   virtual void close_trace() = 0;
 };
 
-class RtlBlock : public sc_core::sc_module {
+class RtlBlock : public sc_core::sc_module, public sc::BlockPorts {
  public:
-  sc_core::sc_in<bool> clk;
-  sc_core::sc_in<bool> rst_n;
-  sc_core::sc_in<bool> in_valid;
-  sc_core::sc_in<sc_dt::sc_uint<fmt::kNBits>> n;
-  sc_core::sc_in<sc_dt::sc_uint<fmt::kCosBits>> cos;
-  sc_core::sc_out<bool> out_valid;
-  sc_core::sc_out<sc_dt::sc_uint<fmt::kOutBits>> spec;
-  sc_core::sc_out<bool> range_err;
-
   SC_HAS_PROCESS(RtlBlock);
   // prom_words: kPromDepth words of the format the RTL was Verilated with
   // (format.h's defaults), which its PROM reads when the model is built: the

@@ -32,14 +32,6 @@ Prom::Prom(const sc_core::sc_module_name& name, const LoadedProm& image)
 
 BrdfBlock::BrdfBlock(const sc_core::sc_module_name& name, const LoadedProm& image)
     : sc_core::sc_module(name),
-      clk("clk"),
-      rst_n("rst_n"),
-      in_valid("in_valid"),
-      n("n"),
-      cos("cos"),
-      out_valid("out_valid"),
-      spec("spec"),
-      range_err("range_err"),
       rg1_("rg1"),
       rg2_("rg2"),
       prom_("prom", image),

@@ -11,6 +11,7 @@
 
 #include "brdf/format.h"
 #include "brdf/prom_image.h"
+#include "brdf_sc/block_ports.h"
 #include "brdf_sc/parts.h"
 
 namespace brdf::sc {
@@ -33,17 +34,8 @@ struct StageValues {
   uint32_t spec;
 };
 
-class BrdfBlock : public sc_core::sc_module {
+class BrdfBlock : public sc_core::sc_module, public BlockPorts {
  public:
-  sc_core::sc_in<bool> clk;
-  sc_core::sc_in<bool> rst_n;
-  sc_core::sc_in<bool> in_valid;
-  sc_core::sc_in<sc_dt::sc_uint<fmt::kNBits>> n;
-  sc_core::sc_in<sc_dt::sc_uint<fmt::kCosBits>> cos;
-  sc_core::sc_out<bool> out_valid;
-  sc_core::sc_out<sc_dt::sc_uint<fmt::kOutBits>> spec;
-  sc_core::sc_out<bool> range_err;
-
   SC_HAS_PROCESS(BrdfBlock);
   // image: as load_checked_prom returns it; its squarings k (0 .. 3, from
   // the manifest) sets the squaring stages the block is built with, as the
