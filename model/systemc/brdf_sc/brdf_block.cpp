@@ -6,7 +6,7 @@
 namespace brdf::sc {
 
 Prom::Prom(const sc_core::sc_module_name& name, const LoadedProm& image)
-    : sc_core::sc_module(name), squarings_(image.squarings) {
+    : RegisterPart(name), squarings_(image.squarings) {
   if (!image.error.empty()) throw std::invalid_argument(image.error);
   if (image.format.word_bits != kAWordBits || image.format.frac_bits != kAFracBits)
     throw std::invalid_argument(

@@ -21,6 +21,8 @@
 // tick(), which loads it (every cycle, valid or not, as the RTL); and
 // reset(), which clears it to 0. Combinational parts (Add1, Add2) have only
 // eval(). The exhaustive check calls the same eval()s without the kernel.
+// Parts with one register of type T take its tick(), reset() and q() from
+// RegisterPart<T>.
 #pragma once
 
 #include <array>
@@ -60,6 +62,23 @@ using Prod = sc_dt::sc_int<kProdBits>;           // MUL2, ADD2: SQ23.46
 using Spec = sc_dt::sc_uint<fmt::kOutBits>;      // CLAMP, squarers: UQ1.16
 using Square = sc_dt::sc_uint<kSquareBits>;      // a squarer's y^2, UQ2.32
 
+// A part with one output register: comb() stores the next value with
+// set_next(), tick() loads it, reset() clears both to 0.
+template <typename T>
+class RegisterPart : public sc_core::sc_module {
+ public:
+  explicit RegisterPart(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
+  void tick() { q_ = d_; }
+  void reset() { d_ = q_ = 0; }
+  T q() const { return q_; }
+
+ protected:
+  void set_next(T d) { d_ = d; }
+
+ private:
+  T d_ = 0, q_ = 0;
+};
+
 // RG1: the exponent n (addresses the PROM directly) and the range flag.
 class Rg1 : public sc_core::sc_module {
  public:
@@ -86,7 +105,9 @@ class Rg1 : public sc_core::sc_module {
 };
 
 // RG2: cos_i saturated to [0, 1.0]: negative gives 0, 1.0 and above give
-// 1.0, else the code fits UQ1.16 as it is.
+// 1.0, else the code fits UQ1.16 as it is. Its register is written out, not
+// a RegisterPart: the source mutant of RG2's reset value (docs/mutation.md)
+// changes this reset alone.
 class Rg2 : public sc_core::sc_module {
  public:
   explicit Rg2(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
@@ -109,36 +130,26 @@ class Rg2 : public sc_core::sc_module {
 // that check, is not of the model's a format, or does not have exactly
 // kPromDepth words of the declared width. Its fields: a in the low
 // kAWordBits bits, j (0 .. k) above it.
-class Prom : public sc_core::sc_module {
+class Prom : public RegisterPart<PromWord> {
  public:
   Prom(const sc_core::sc_module_name& name, const LoadedProm& image);
   PromWord eval(NCode address) const { return words_[address]; }
   static AWord a_field(PromWord word) { return AWord(word); }  // the low bits
   static JField j_field(PromWord word) { return JField(word >> kAWordBits); }
-  void comb(NCode address) { word_d_ = eval(address); }
-  void tick() { word_q_ = word_d_; }
-  void reset() { word_d_ = word_q_ = 0; }
-  PromWord q() const { return word_q_; }
+  void comb(NCode address) { set_next(eval(address)); }
   int squarings() const { return squarings_; }
 
  private:
   std::array<PromWord, fmt::kPromDepth> words_{};
   int squarings_ = 0;
-  PromWord word_d_ = 0, word_q_ = 0;
 };
 
 // Multiplier 1 and its register: c^2, exact.
-class Mul1 : public sc_core::sc_module {
+class Mul1 : public RegisterPart<Sq> {
  public:
-  explicit Mul1(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
+  using RegisterPart::RegisterPart;
   static Sq eval(C c) { return Sq(c * c); }
-  void comb(C c) { sq_d_ = eval(c); }
-  void tick() { sq_q_ = sq_d_; }
-  void reset() { sq_d_ = sq_q_ = 0; }
-  Sq q() const { return sq_q_; }
-
- private:
-  Sq sq_d_ = 0, sq_q_ = 0;
+  void comb(C c) { set_next(eval(c)); }
 };
 
 // Adder 1 (combinational): c^2 - c, c aligned to c^2's 32 fraction bits.
@@ -155,20 +166,14 @@ class Add1 : public sc_core::sc_module {
 };
 
 // Multiplier 2 and its register: a * (c^2 - c), a zero-extended to signed.
-class Mul2 : public sc_core::sc_module {
+class Mul2 : public RegisterPart<Prod> {
  public:
-  explicit Mul2(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
+  using RegisterPart::RegisterPart;
   static Prod eval(AWord a, Diff diff) {
     using ASigned = sc_dt::sc_int<kAWordBits + 1>;  // a, zero-extended
     return Prod(ASigned(a) * diff);
   }
-  void comb(AWord a, Diff diff) { prod_d_ = eval(a, diff); }
-  void tick() { prod_q_ = prod_d_; }
-  void reset() { prod_d_ = prod_q_ = 0; }
-  Prod q() const { return prod_q_; }
-
- private:
-  Prod prod_d_ = 0, prod_q_ = 0;
+  void comb(AWord a, Diff diff) { set_next(eval(a, diff)); }
 };
 
 // Adder 2 (combinational): prod + c and the rounding half in one operand.
@@ -186,29 +191,23 @@ class Add2 : public sc_core::sc_module {
 
 // The output register spec: the sum's 17 bits from the output's LSB up, or
 // 0 when the sum is negative (the clamp).
-class Clamp : public sc_core::sc_module {
+class Clamp : public RegisterPart<Spec> {
  public:
-  explicit Clamp(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
+  using RegisterPart::RegisterPart;
   static Spec eval(Prod sum) {
     if (sum < 0) return 0;
     return Spec(sum >> kAlignShift);
   }
-  void comb(Prod sum) { spec_d_ = eval(sum); }
-  void tick() { spec_q_ = spec_d_; }
-  void reset() { spec_d_ = spec_q_ = 0; }
-  Spec q() const { return spec_q_; }
-
- private:
-  Spec spec_d_ = 0, spec_q_ = 0;
+  void comb(Prod sum) { set_next(eval(sum)); }
 };
 
 // One squaring stage (rtl/brdf_square.v in a block sq<stage> of
 // brdf_block.v) and its output register: y^2 + 1/2 LSB, its bits from the
 // LSB up, when j >= stage; else y. y <= 1.0 keeps y^2 + 1/2 below 2^33.
-class Squarer : public sc_core::sc_module {
+class Squarer : public RegisterPart<Spec> {
  public:
   Squarer(const sc_core::sc_module_name& name, int stage)
-      : sc_core::sc_module(name), stage_(static_cast<unsigned>(stage)) {}
+      : RegisterPart(name), stage_(static_cast<unsigned>(stage)) {}
   static Square squared(Spec y) { return Square(y * y); }
   static Square plus_half(Square sq) {
     return Square(sq + (Square(1) << (fmt::kOutFrac - 1)));
@@ -217,14 +216,10 @@ class Squarer : public sc_core::sc_module {
   Spec eval(Spec y, JField j) const {
     return j >= stage_ ? rounded(plus_half(squared(y))) : y;
   }
-  void comb(Spec y, JField j) { y_d_ = eval(y, j); }
-  void tick() { y_q_ = y_d_; }
-  void reset() { y_d_ = y_q_ = 0; }
-  Spec q() const { return y_q_; }
+  void comb(Spec y, JField j) { set_next(eval(y, j)); }
 
  private:
   unsigned stage_;
-  Spec y_d_ = 0, y_q_ = 0;
 };
 
 // The pipeline copies that travel beside the datapath (valid, range flag,
