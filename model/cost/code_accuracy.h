@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "brdf/accuracy.h"
+#include "brdf/worst.h"
 
 namespace brdf::cost {
 
@@ -40,16 +41,6 @@ inline const std::vector<int>& step_ns() {
   static const std::vector<int> ns{64, 128, 256, 512, 1000};
   return ns;
 }
-
-// The worst of a figure over n, and the n where it lies (ties: the larger n,
-// as brdf-methods reports them).
-struct Worst {
-  double value = 0.0;
-  int n = 0;
-  void take(double v, int at) {
-    if (v >= value) value = v, n = at;
-  }
-};
 
 // The figures of one configuration over a set of n (1..1000 in the sweep).
 struct RangeAccuracy {

@@ -11,6 +11,7 @@
 #include "brdf/methods.h"
 #include "brdf/parallel.h"
 #include "brdf/squarings.h"
+#include "brdf/worst.h"
 #include "plot.h"
 
 namespace brdf::sweep {
@@ -28,14 +29,6 @@ struct PerN {
   ErrorFigures dbl;
   CodeFigures fx;
   double bound_lsb = 0.0;
-};
-
-struct Worst {
-  double value = 0.0;
-  int n = 0;
-  void take(double v, int at) {
-    if (v >= value) value = v, n = at;
-  }
 };
 
 struct Summary {
