@@ -26,6 +26,16 @@ const json& field(const json& j, const std::string& key, const std::string& wher
   return j[key];
 }
 
+// j[key] when it is of the type is_type() checks for; else an InputError
+// that names what was expected and what stands there.
+const json& typed_field(const json& j, const std::string& key, const std::string& where,
+                        const char* expected, bool (json::*is_type)() const noexcept) {
+  const json& v = field(j, key, where, expected);
+  if (!(v.*is_type)())
+    throw InputError(where + "." + key + ": expected " + expected + ", got " + v.dump());
+  return v;
+}
+
 json worst_json(const Worst& w) { return {{"value", w.value}, {"n", w.n}}; }
 
 Worst worst_from(const json& j, const std::string& key, const std::string& where) {
@@ -40,29 +50,19 @@ Worst worst_from(const json& j, const std::string& key, const std::string& where
 }  // namespace
 
 double number_at(const json& j, const std::string& key, const std::string& where) {
-  const json& v = field(j, key, where, "a number");
-  if (!v.is_number()) throw InputError(where + "." + key + ": expected a number, got " + v.dump());
-  return v.get<double>();
+  return typed_field(j, key, where, "a number", &json::is_number).get<double>();
 }
 
 int integer_at(const json& j, const std::string& key, const std::string& where) {
-  const json& v = field(j, key, where, "an integer");
-  if (!v.is_number_integer())
-    throw InputError(where + "." + key + ": expected an integer, got " + v.dump());
-  return v.get<int>();
+  return typed_field(j, key, where, "an integer", &json::is_number_integer).get<int>();
 }
 
 std::string string_at(const json& j, const std::string& key, const std::string& where) {
-  const json& v = field(j, key, where, "a string");
-  if (!v.is_string()) throw InputError(where + "." + key + ": expected a string, got " + v.dump());
-  return v.get<std::string>();
+  return typed_field(j, key, where, "a string", &json::is_string).get<std::string>();
 }
 
 bool bool_at(const json& j, const std::string& key, const std::string& where) {
-  const json& v = field(j, key, where, "true or false");
-  if (!v.is_boolean())
-    throw InputError(where + "." + key + ": expected true or false, got " + v.dump());
-  return v.get<bool>();
+  return typed_field(j, key, where, "true or false", &json::is_boolean).get<bool>();
 }
 
 const json& object_at(const json& j, const std::string& key, const std::string& where) {
@@ -94,12 +94,10 @@ json to_json(const HwConfig& c) {
 }
 
 HwConfig config_from_json(const json& j, const std::string& where) {
-  HwConfig c;
-  c.id = string_at(j, "id", where);
-  c.k = integer_at(j, "k", where);
-  c.cos_frac = integer_at(j, "cos_frac", where);
-  c.a_word = integer_at(j, "a_word", where);
-  c.a_frac = integer_at(j, "a_frac", where);
+  // HwConfig's members in order, read in that order.
+  const HwConfig c{string_at(j, "id", where), integer_at(j, "k", where),
+                   integer_at(j, "cos_frac", where), integer_at(j, "a_word", where),
+                   integer_at(j, "a_frac", where)};
   if (const std::string why = check_config(c); !why.empty()) throw InputError(where + ": " + why);
   return c;
 }
@@ -150,13 +148,10 @@ json to_json(const PnrFigures& f) {
 }
 
 PnrFigures pnr_from_json(const json& j, const std::string& where) {
-  PnrFigures f;
-  f.clock = string_at(j, "clock", where);
-  f.fmax_mhz = number_at(j, "fmax_mhz", where);
-  f.lc = integer_at(j, "lc", where);
-  f.lc_available = integer_at(j, "lc_available", where);
-  f.dsp = integer_at(j, "dsp", where);
-  f.ram = integer_at(j, "ram", where);
+  // PnrFigures's members in order, read in that order.
+  const PnrFigures f{string_at(j, "clock", where), number_at(j, "fmax_mhz", where),
+                     integer_at(j, "lc", where),   integer_at(j, "lc_available", where),
+                     integer_at(j, "dsp", where),  integer_at(j, "ram", where)};
   if (!(f.fmax_mhz > 0)) throw InputError(where + ".fmax_mhz: expected a frequency above 0");
   if (f.lc <= 0) throw InputError(where + ".lc: expected a count above 0");
   return f;
