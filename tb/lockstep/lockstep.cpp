@@ -151,6 +151,15 @@ struct Probe {
   }
 };
 
+// What one simulation found (status 1: a mismatch) and the seconds it took.
+struct RunResult {
+  int status = 0;
+  int64_t cycles = 0;
+  uint64_t vectors = 0;
+  uint64_t reset_cycles = 0;
+  double seconds = 0;
+};
+
 class Bench : public sc_core::sc_module {
  public:
   sc_core::sc_clock clk{"clk", 10, sc_core::SC_NS};
@@ -193,10 +202,8 @@ class Bench : public sc_core::sc_module {
     signals_.push_back(std::move(sig));
   }
 
-  int status() const { return status_; }
-  int64_t cycles() const { return cycle_; }
-  uint64_t vectors() const { return vectors_; }
-  uint64_t reset_cycles() const { return reset_cycles_; }
+  // What the run found so far; its seconds are the caller's to measure.
+  const RunResult& result() const { return result_; }
 
  private:
   void drive() {
@@ -214,9 +221,9 @@ class Bench : public sc_core::sc_module {
     // writes of this edge take effect only after this evaluation phase.
     const Inputs in{rst_n.read(), in_valid.read(), static_cast<uint32_t>(n.read()),
                     static_cast<uint32_t>(cos.read())};
-    const Prediction& p = golden_.step(in, cycle_);
-    vectors_ += in.rst_n && in.valid;
-    reset_cycles_ += !in.rst_n;
+    const Prediction& p = golden_.step(in, result_.cycles);
+    result_.vectors += in.rst_n && in.valid;
+    result_.reset_cycles += !in.rst_n;
     bool ok = true;
     Outputs got[2];
     for (size_t i = 0; i < probes_.size(); ++i) {
@@ -225,11 +232,11 @@ class Bench : public sc_core::sc_module {
     }
     if (!ok) {
       report(p, got);
-      status_ = 1;
+      result_.status = 1;
       stop_event_.notify(sc_core::sc_time(1, sc_core::SC_PS));
       return;
     }
-    if (cycle_++ == last_cycle_) stop_event_.notify(sc_core::sc_time(1, sc_core::SC_PS));
+    if (result_.cycles++ == last_cycle_) stop_event_.notify(sc_core::sc_time(1, sc_core::SC_PS));
   }
 
   // A moment after the last check, so that its time step (the falling edge,
@@ -241,7 +248,7 @@ class Bench : public sc_core::sc_module {
     Outputs o{probe.sig->out_valid.read(), static_cast<uint32_t>(probe.sig->spec.read()),
               probe.sig->range_err.read()};
     for (const Fault& f : probe.faults) {
-      if (f.cycle != cycle_) continue;
+      if (f.cycle != result_.cycles) continue;
       if (f.kind == Fault::Kind::kLsb) o.spec ^= 1u;
       if (f.kind == Fault::Kind::kValid) o.valid = !o.valid;
       if (f.kind == Fault::Kind::kRange) o.range_err = !o.range_err;
@@ -254,7 +261,8 @@ class Bench : public sc_core::sc_module {
     for (size_t i = 0; i < probes_.size(); ++i)
       if (got[i] != p.out)
         bad += std::string(bad.empty() ? "" : " and ") + model_name(probes_[i].model);
-    std::fprintf(stderr, "%s: mismatch at cycle %" PRId64 " in %s\n", kProg, cycle_, bad.c_str());
+    std::fprintf(stderr, "%s: mismatch at cycle %" PRId64 " in %s\n", kProg, result_.cycles,
+                 bad.c_str());
     if (p.from_reset)
       std::fprintf(stderr, "  stimulus: none since the reset sampled at cycle %" PRId64 "\n",
                    p.source_cycle);
@@ -275,10 +283,7 @@ class Bench : public sc_core::sc_module {
   std::vector<std::unique_ptr<ModelSignals>> signals_;
   std::vector<Probe> probes_;
   int64_t drive_cycle_ = 0;
-  int64_t cycle_ = 0;
-  uint64_t vectors_ = 0;
-  uint64_t reset_cycles_ = 0;
-  int status_ = 0;
+  RunResult result_;  // cycles: the cycle check() sees next
 };
 
 struct Options {
@@ -295,14 +300,6 @@ struct Options {
   std::string trace_rtl, trace_sc, trace_format;
   bool with_sc() const { return models == "both" || models == "sc"; }
   bool with_rtl() const { return models == "both" || models == "rtl"; }
-};
-
-struct RunResult {
-  int status = 0;
-  int64_t cycles = 0;
-  uint64_t vectors = 0;
-  uint64_t reset_cycles = 0;
-  double seconds = 0;
 };
 
 // A waveform to write: where, and in which format.
@@ -375,8 +372,9 @@ RunResult simulate(const Options& opt, const LoadedProm& image, const std::vecto
   if (rtl_out) trace_error = rtl_out->finish();
   if (sc_file) sc_core::sc_close_vcd_trace_file(sc_file);
   if (sc_out && trace_error.empty()) trace_error = sc_out->finish();
-  return RunResult{bench.status(), bench.cycles(), bench.vectors(), bench.reset_cycles(),
-                   std::chrono::duration<double>(t1 - t0).count()};
+  RunResult r = bench.result();
+  r.seconds = std::chrono::duration<double>(t1 - t0).count();
+  return r;
 }
 
 void print_run(const char* what, const RunResult& r) {
