@@ -105,30 +105,30 @@ add_test(NAME wave_edits_setup
 set_tests_properties(wave_edits_setup PROPERTIES FIXTURES_SETUP wave_edits)
 set(g ${golden}/rtl.vcd)
 set(top "TOP\\.brdf_block")
-wave_test(wave_bites_latency 1
-  "${top}\\.out_valid_o: cycle [0-9]+, time [0-9]+ ns: expected 1, got 0;${top}\\.spec_o: cycle [0-9]+, time [0-9]+ ns: expected 0x[0-9a-f]+, got 0x[0-9a-f]+;different: 6 of [0-9]+ signals"
-  ${run} ${vcddiff} ${g} ${edits}/latency.vcd)
-wave_test(wave_bites_one_lsb 1
-  "${top}\\.spec_o: cycle 25, time 250 ns: expected 0x[0-9a-f]+, got 0x[0-9a-f]+ \\(differs in [0-9]+ cycles?\\);different: 2 of [0-9]+ signals"
-  ${run} ${vcddiff} ${g} ${edits}/lsb.vcd)
-wave_test(wave_bites_renamed 1
-  "${top}\\.mul1\\.sq_o: cycle 0: only in [^ ]*rtl\\.vcd, missing from [^ ]*renamed\\.vcd;${top}\\.mul1\\.square_o: cycle 0: only in [^ ]*renamed\\.vcd"
-  ${run} ${vcddiff} ${g} ${edits}/renamed.vcd)
-wave_test(wave_bites_missing 1
-  "${top}\\.valid_q3: cycle 0: only in [^ ]*rtl\\.vcd, missing from [^ ]*missing\\.vcd"
-  ${run} ${vcddiff} ${g} ${edits}/missing.vcd)
+# vcddiff of the RTL golden against ${edits}/<edit>, once the edits are made.
+function(wave_edit_test name rc edit regex)
+  wave_test(${name} ${rc} "${regex}" ${run} ${vcddiff} ${g} ${edits}/${edit} ${ARGN})
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED wave_edits)
+endfunction()
+wave_edit_test(wave_bites_latency 1 latency.vcd
+  "${top}\\.out_valid_o: cycle [0-9]+, time [0-9]+ ns: expected 1, got 0;${top}\\.spec_o: cycle [0-9]+, time [0-9]+ ns: expected 0x[0-9a-f]+, got 0x[0-9a-f]+;different: 6 of [0-9]+ signals")
+wave_edit_test(wave_bites_one_lsb 1 lsb.vcd
+  "${top}\\.spec_o: cycle 25, time 250 ns: expected 0x[0-9a-f]+, got 0x[0-9a-f]+ \\(differs in [0-9]+ cycles?\\);different: 2 of [0-9]+ signals")
+wave_edit_test(wave_bites_renamed 1 renamed.vcd
+  "${top}\\.mul1\\.sq_o: cycle 0: only in [^ ]*rtl\\.vcd, missing from [^ ]*renamed\\.vcd;${top}\\.mul1\\.square_o: cycle 0: only in [^ ]*renamed\\.vcd")
+wave_edit_test(wave_bites_missing 1 missing.vcd
+  "${top}\\.valid_q3: cycle 0: only in [^ ]*rtl\\.vcd, missing from [^ ]*missing\\.vcd")
 # --only-shared is what lets a missing signal pass: never in the goldens' tests.
-wave_test(wave_only_shared_ignores_missing 0 "same: [0-9]+ signals .* 1 only in A, 0 only in B \\(ignored\\)"
-  ${run} ${vcddiff} ${g} ${edits}/missing.vcd --only-shared)
+wave_edit_test(wave_only_shared_ignores_missing 0 missing.vcd
+  "same: [0-9]+ signals .* 1 only in A, 0 only in B \\(ignored\\)" --only-shared)
 foreach(same dated reordered recoded)
-  wave_test(wave_ignores_${same} 0 "same: [0-9]+ signals equal over 100 cycles; 0 only in A, 0 only in B"
-    ${run} ${vcddiff} ${g} ${edits}/${same}.vcd)
+  wave_edit_test(wave_ignores_${same} 0 ${same}.vcd
+    "same: [0-9]+ signals equal over 100 cycles; 0 only in A, 0 only in B")
 endforeach()
-wave_test(wave_reads_fst 0 "same: [0-9]+ signals equal over 100 cycles"
-  ${run} ${vcddiff} ${g} ${edits}/golden.fst)
+wave_edit_test(wave_reads_fst 0 golden.fst "same: [0-9]+ signals equal over 100 cycles")
 # By period instead of a clock: the same 100 rising edges, at 0, 10, ... ns.
-wave_test(wave_by_period 1 "sampled every 10ns;${top}\\.spec_o: cycle 25, time 250 ns"
-  ${run} ${vcddiff} ${g} ${edits}/lsb.vcd --period 10ns)
+wave_edit_test(wave_by_period 1 lsb.vcd "sampled every 10ns;${top}\\.spec_o: cycle 25, time 250 ns"
+  --period 10ns)
 
 # Bad input: exit 2, one line on stderr naming the file (and the line).
 function(wave_bad name regex)
@@ -152,10 +152,7 @@ wave_bad(wave_bad_fst_truncated "truncated\\.fst: truncated FST file \\(block at
 wave_bad(wave_bad_no_clock "rtl\\.vcd: no clock signal 'nope'" ${g} ${g} --clock nope)
 wave_bad(wave_bad_scope "rtl\\.vcd: no signals under scope 'TOP\\.nowhere'" ${g} ${g} --scope-b TOP.nowhere)
 wave_bad(wave_bad_usage "brdf-vcddiff: .*--period" ${g} ${g} --period)
-set_tests_properties(wave_bites_latency wave_bites_one_lsb wave_bites_renamed wave_bites_missing
-                     wave_only_shared_ignores_missing wave_ignores_dated wave_ignores_reordered
-                     wave_ignores_recoded wave_reads_fst wave_by_period wave_bad_empty
-                     wave_bad_truncated wave_bad_truncated_header wave_bad_malformed
+set_tests_properties(wave_bad_empty wave_bad_truncated wave_bad_truncated_header wave_bad_malformed
                      wave_bad_unknown_type wave_bad_missing_file wave_bad_fst_garbage
                      wave_bad_fst_truncated
                      PROPERTIES FIXTURES_REQUIRED wave_edits)
