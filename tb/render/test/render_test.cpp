@@ -74,29 +74,39 @@ TEST_CASE("the tiny scene parses to what it says") {
 }
 
 TEST_CASE("parse errors name the file and the field") {
-  CHECK(error_of(replaced(kTiny, "\"n\": 1", "\"n\": 1001")) ==
-        "s.json: materials.matte.n: expected an integer 1..1000, got 1001");
-  CHECK(error_of(replaced(kTiny, "\"n\": 1", "\"n\": 1.5")) ==
-        "s.json: materials.matte.n: expected an integer, got a number 1.5");
-  CHECK(error_of(replaced(kTiny, "\"radius\": 0.8", "\"radius\": -1")) ==
-        "s.json: objects[1].radius: expected a length in (0, 1e6], got -1");
-  CHECK(error_of(replaced(kTiny, "\"fov_deg\": 90", "\"fov_deg\": 90, \"zoom\": 2")) ==
-        "s.json: camera.zoom: unknown key (expected position, look_at, up, fov_deg)");
-  CHECK(error_of(replaced(kTiny, "\"fov_deg\": 90", "\"fov_deg\": 90, \"fov_deg\": 80")) ==
-        "s.json: camera.fov_deg: duplicate key");
-  CHECK(error_of(replaced(kTiny, ", \"fov_deg\": 90", "")) ==
-        "s.json: camera.fov_deg: missing (required)");
-  CHECK(error_of(replaced(kTiny, "\"material\": \"matte\"}\n", "\"material\": \"glass\"}\n")) ==
-        "s.json: objects[1].material: unknown material \"glass\"");
-  CHECK(error_of(replaced(kTiny, "\"model\": \"phong\"", "\"model\": \"ward\"")) ==
-        "s.json: materials.matte.model: expected \"phong\" or \"blinn\", got \"ward\"");
-  CHECK(error_of(replaced(kTiny, "\"normal\": [0, 1, 0]", "\"normal\": [0, 0, 0]")) ==
-        "s.json: objects[0].normal: expected a non-zero vector");
-  CHECK(error_of(replaced(kTiny, "\"width\": 2", "\"width\": 0")) ==
-        "s.json: image.width: expected a width of 1..4096 pixels, got 0");
-  CHECK(error_of(replaced(kTiny, "[0, 4, 2]", "[0, 4, 1e999]")) ==
-        "s.json: lights[2].position[2]: malformed JSON: number overflow parsing '1e999' (NaN and "
-        "Inf are not numbers)");
+  // kTiny with `from` replaced by `to`, and the error it gives.
+  const struct {
+    const char* from;
+    const char* to;
+    const char* error;
+  } cases[] = {
+      {"\"n\": 1", "\"n\": 1001",
+       "s.json: materials.matte.n: expected an integer 1..1000, got 1001"},
+      {"\"n\": 1", "\"n\": 1.5",
+       "s.json: materials.matte.n: expected an integer, got a number 1.5"},
+      {"\"radius\": 0.8", "\"radius\": -1",
+       "s.json: objects[1].radius: expected a length in (0, 1e6], got -1"},
+      {"\"fov_deg\": 90", "\"fov_deg\": 90, \"zoom\": 2",
+       "s.json: camera.zoom: unknown key (expected position, look_at, up, fov_deg)"},
+      {"\"fov_deg\": 90", "\"fov_deg\": 90, \"fov_deg\": 80",
+       "s.json: camera.fov_deg: duplicate key"},
+      {", \"fov_deg\": 90", "", "s.json: camera.fov_deg: missing (required)"},
+      {"\"material\": \"matte\"}\n", "\"material\": \"glass\"}\n",
+       "s.json: objects[1].material: unknown material \"glass\""},
+      {"\"model\": \"phong\"", "\"model\": \"ward\"",
+       "s.json: materials.matte.model: expected \"phong\" or \"blinn\", got \"ward\""},
+      {"\"normal\": [0, 1, 0]", "\"normal\": [0, 0, 0]",
+       "s.json: objects[0].normal: expected a non-zero vector"},
+      {"\"width\": 2", "\"width\": 0",
+       "s.json: image.width: expected a width of 1..4096 pixels, got 0"},
+      {"[0, 4, 2]", "[0, 4, 1e999]",
+       "s.json: lights[2].position[2]: malformed JSON: number overflow parsing '1e999' (NaN and "
+       "Inf are not numbers)"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.from << " -> " << c.to);
+    CHECK(error_of(replaced(kTiny, c.from, c.to)) == c.error);
+  }
   // A syntax error is placed by the path the parser had reached.
   const std::string nan = error_of(replaced(kTiny, "\"radius\": 0.8", "\"radius\": NaN"));
   CHECK(nan.rfind("s.json: objects[1].radius: malformed JSON: parse error at line 15, column ",
