@@ -176,11 +176,30 @@ ordered_json file_list(const std::vector<ImageFile>& images) {
   return files;
 }
 
+// The address fields of a manifest: the PROM's depth, the range of n, and
+// which word each address reads; `word` names the word ("a" for the paper's
+// image), first is the word at address 0.
+void add_address_fields(ordered_json& j, const std::string& word, uint32_t first) {
+  const std::string n_min = std::to_string(fmt::kNMin);
+  const std::string n_max = std::to_string(fmt::kNMax);
+  j["depth"] = fmt::kPromDepth;
+  j["address_bits"] = fmt::kNBits;
+  j["n_min"] = fmt::kNMin;
+  j["n_max"] = fmt::kNMax;
+  j["address_map"] = {
+      {"0", word + "(" + n_min + ") = " + std::to_string(first)},
+      {n_min + ".." + n_max, word + "(n), n = address"},
+      {std::to_string(fmt::kNMax + 1) + ".." + std::to_string(fmt::kPromDepth - 1),
+       word + "(" + n_max + ")"},
+      {"why", "RG1 addresses the PROM with the raw n: out-of-range n read the " + word +
+                  " of the nearest valid n, so the datapath needs no clamp on n (range_err_o "
+                  "flags them)"},
+  };
+}
+
 // The paper's manifest (k = 0), unchanged since the first image set.
 std::string paper_manifest(const PromFormat& f, const std::vector<ImageFile>& images) {
   const std::vector<uint32_t> words = prom_table(f);
-  const std::string n_min = std::to_string(fmt::kNMin);
-  const std::string n_max = std::to_string(fmt::kNMax);
   const double worst = prom_worst_quantization_error(f);
 
   ordered_json j;
@@ -193,19 +212,7 @@ std::string paper_manifest(const PromFormat& f, const std::vector<ImageFile>& im
   j["int_bits"] = f.word_bits - f.frac_bits;
   j["signed"] = false;
   j["q_notation"] = q_notation(f);
-  j["depth"] = fmt::kPromDepth;
-  j["address_bits"] = fmt::kNBits;
-  j["n_min"] = fmt::kNMin;
-  j["n_max"] = fmt::kNMax;
-  j["address_map"] = {
-      {"0", "a(" + n_min + ") = " + std::to_string(words[0])},
-      {n_min + ".." + n_max, "a(n), n = address"},
-      {std::to_string(fmt::kNMax + 1) + ".." + std::to_string(fmt::kPromDepth - 1),
-       "a(" + n_max + ")"},
-      {"why",
-       "RG1 addresses the PROM with the raw n: out-of-range n read the a of the "
-       "nearest valid n, so the datapath needs no clamp on n (range_err_o flags them)"},
-  };
+  add_address_fields(j, "a", words[0]);
   j["formula"] = "(7) a = ( cos^(n-1)(arctg(1/sqrt(n-1))) - 1 ) / ( cos(arctg(1/sqrt(n-1))) - 1 )";
   j["evaluation"] =
       "a = -expm1((n - 1) * ln t) * n * (1 + t), t = sqrt((n - 1) / n) = "
@@ -227,8 +234,6 @@ std::string squarings_manifest(const PromFormat& f, const std::vector<ImageFile>
                                const SquaringsPlan& plan, const std::vector<uint32_t>& words) {
   const int k = plan.k;
   const int j_bits = squarings_j_bits(k);
-  const std::string n_min = std::to_string(fmt::kNMin);
-  const std::string n_max = std::to_string(fmt::kNMax);
 
   ordered_json j;
   j["description"] =
@@ -257,19 +262,7 @@ std::string squarings_manifest(const PromFormat& f, const std::vector<ImageFile>
         {"range", "0.." + std::to_string(k)},
         {"meaning", "the squaring stages n uses: stage i squares when j >= i"}}},
   };
-  j["depth"] = fmt::kPromDepth;
-  j["address_bits"] = fmt::kNBits;
-  j["n_min"] = fmt::kNMin;
-  j["n_max"] = fmt::kNMax;
-  j["address_map"] = {
-      {"0", "word(" + n_min + ") = " + std::to_string(words[0])},
-      {n_min + ".." + n_max, "word(n), n = address"},
-      {std::to_string(fmt::kNMax + 1) + ".." + std::to_string(fmt::kPromDepth - 1),
-       "word(" + n_max + ")"},
-      {"why",
-       "RG1 addresses the PROM with the raw n: out-of-range n read the word of the "
-       "nearest valid n, so the datapath needs no clamp on n (range_err_o flags them)"},
-  };
+  add_address_fields(j, "word", words[0]);
   // The plan as ranges of n per j, and the largest a.
   ordered_json plan_j = ordered_json::object();
   int largest = fmt::kNMin;
