@@ -27,8 +27,11 @@ target_link_libraries(brdf_cost PUBLIC brdf_golden brdf_methods brdf_io brdf_plo
 add_executable(brdf-cost-bench cost_bench.cpp)
 target_link_libraries(brdf-cost-bench PRIVATE brdf_cost benchmark::benchmark)
 
-# One Verilated block per configuration. Only the first is built by default
-# (ctest needs it); scripts/cost builds the others (brdf-cost-rtl-all).
+# One Verilated block per configuration. ctest needs only the first; the
+# others exist with BRDF_COST_ALL_CONFIGS, which scripts/cost turns on for a
+# full sweep (brdf-cost-rtl-all builds them). Off, their verilations, which
+# CMake runs even for targets excluded from the build, are not run at all.
+option(BRDF_COST_ALL_CONFIGS "A Verilated block for every cost configuration, not only the first" OFF)
 file(STRINGS ${configs} config_lines REGEX "^[ \t]*[A-Za-z0-9_]+[ \t]")
 add_custom_target(brdf-cost-rtl-all)
 set(first_config "")
@@ -52,8 +55,10 @@ foreach(line IN LISTS config_lines)
   set(target brdf-cost-rtl-${id})
   if(id STREQUAL first_config)
     add_executable(${target} rtl_cost.cpp)
-  else()
+  elseif(BRDF_COST_ALL_CONFIGS)
     add_executable(${target} EXCLUDE_FROM_ALL rtl_cost.cpp)
+  else()
+    continue()
   endif()
   add_dependencies(brdf-cost-rtl-all ${target})
   target_link_libraries(${target} PRIVATE brdf_cost brdf_common)
