@@ -13,3 +13,9 @@ add_subdirectory(cost)
 add_subdirectory(fuzz)
 add_subdirectory(systemc)
 add_subdirectory(mutation)
+
+
+# The longest tests carry a COST, in the folder that defines them: ctest
+# orders a run by the times of the last one in the same tree, and a fresh
+# tree (CI's) has none, so it ran the tests in the order above and left the
+# long fuzz replays to the end, on one core.

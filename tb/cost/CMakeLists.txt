@@ -24,7 +24,7 @@ add_test(NAME cost.sweep_quick
           "-DEXPECT_REGEX=brdf-cost-rtl-${first_config}: the RTL equals the golden datapath at every code of 5 n;brdf-cost pnr: ${first_config} on up5k: fmax [0-9.]+ MHz;brdf-cost report: wrote .*report\\.md, sweep\\.csv, precision\\.csv and the plots;quick run done"
           -P ${expect} -- ${CMAKE_SOURCE_DIR}/scripts/cost --quick --no-build
           --build ${CMAKE_BINARY_DIR} --work ${work}/quick --out ${work}/quick/report)
-set_tests_properties(cost.sweep_quick PROPERTIES FIXTURES_SETUP brdf_cost_quick)
+set_tests_properties(cost.sweep_quick PROPERTIES FIXTURES_SETUP brdf_cost_quick COST 8)
 
 # A failed tool, a missing report, a malformed report: one line, exit 2.
 add_test(NAME cost.pnr_reports_failed_yosys

@@ -18,7 +18,7 @@ if(NOT BRDF_SANITIZE)
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
             "-DEXPECT_REGEX=fig3: 511 n, the RTL equals the golden model at every one;wrote .*fig3\\.png"
             -P ${expect} -- $<TARGET_FILE:brdf-figures> --only fig3 --out ${work})
-  set_tests_properties(figures.fig3_from_rtl PROPERTIES FIXTURES_SETUP brdf_figures_fig3)
+  set_tests_properties(figures.fig3_from_rtl PROPERTIES FIXTURES_SETUP brdf_figures_fig3 COST 4)
   add_test(NAME figures.fig3_csv_checked
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
             "-DEXPECT_REGEX=n 2\\.\\.512, columns n,max_rel_err_double,max_rel_err_rtl;claim .* holds: worst 3\\.151 % \\(double, n = 512\\), 3\\.151 % \\(RTL, n = 511\\)"

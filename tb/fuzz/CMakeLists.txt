@@ -67,6 +67,10 @@ function(brdf_fuzz_target name)
     add_test(NAME fuzz.${name}.replay COMMAND ${target} ${inputs})
   endif()
   set_tests_properties(fuzz.${name}.replay PROPERTIES LABELS fuzz)
+  if(name MATCHES "^cli_")
+    # A tool run per input: 2 to 9 s, sanitized (the order, tb/CMakeLists.txt).
+    set_tests_properties(fuzz.${name}.replay PROPERTIES COST 5)
+  endif()
   # Open findings (docs/robustness.md): passes while each input still fails.
   if(EXISTS ${fuzz_open}/${name} AND NOT BRDF_FUZZ)
     add_test(NAME fuzz.${name}.open COMMAND ${target} --open ${fuzz_open}/${name})

@@ -90,7 +90,7 @@ add_test(NAME mutation.sc_clamp_removed
 # test's objects are those of brdf_sc_tests.
 brdf_sc_mutant_library(sc_valid_delay)
 add_executable(mutant-sc_valid_delay $<TARGET_OBJECTS:brdf_sc_test_objects>)
-target_link_libraries(mutant-sc_valid_delay PRIVATE brdf_sc_sc_valid_delay Catch2::Catch2)
+target_link_libraries(mutant-sc_valid_delay PRIVATE brdf_sc_sc_valid_delay Catch2::Catch2WithMain)
 add_test(NAME mutation.sc_valid_delay
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
           "-DEXPECT_REGEX=CHECK_FALSE\\( h.out_valid.read\\(\\) \\);test cases: +1 \\| +0 passed \\| +1 failed"

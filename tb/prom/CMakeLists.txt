@@ -27,6 +27,7 @@ add_test(NAME prom.check_generated
     -DRTL_DIR=${BRDF_RTL_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/check_generated
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
+set_tests_properties(prom.check_generated PROPERTIES COST 3)  # seconds (tb/CMakeLists.txt)
 add_test(NAME prom.srec_cat_mif_to_bin
   COMMAND ${CMAKE_COMMAND}
     -DSREC_CAT=${SREC_CAT}

@@ -42,4 +42,5 @@ foreach(k 0 1 2 3)
     COMMAND ${CMAKE_COMMAND} -E env BRDF_SYNTH=generic BRDF_SQUARINGS=${k} BRDF_PROM_FILE=${image}
             ${BRDF_YOSYS} -q -c ${BRDF_RTL_DIR}/synth.tcl
   )
+  set_tests_properties(${name} PROPERTIES COST 4)  # seconds, for the order (tb/CMakeLists.txt)
 endforeach()

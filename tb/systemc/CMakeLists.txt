@@ -1,12 +1,12 @@
 # Unit tests of the SystemC model against the golden model; each test case
 # elaborates SystemC, so each runs in its own process.
-# Compiled once (its heaviest file): tb/mutation links the same objects to a
+# Compiled once: tb/mutation links the same objects to a
 # model built from mutated sources.
 add_library(brdf_sc_test_objects OBJECT brdf_sc_test.cpp)
 target_compile_definitions(brdf_sc_test_objects PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
 target_link_libraries(brdf_sc_test_objects PRIVATE brdf_sc Catch2::Catch2)
 add_executable(brdf_sc_tests $<TARGET_OBJECTS:brdf_sc_test_objects>)
-target_link_libraries(brdf_sc_tests PRIVATE brdf_sc Catch2::Catch2)
+target_link_libraries(brdf_sc_tests PRIVATE brdf_sc Catch2::Catch2WithMain)
 catch_discover_tests(brdf_sc_tests TEST_PREFIX "sc_model.")
 
 

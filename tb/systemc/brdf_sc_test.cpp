@@ -1,8 +1,9 @@
 // Unit tests of the SystemC model: the PROM refuses bad images, one sample
 // moves one stage per rising edge (as StageValues shows), reset clears every
 // stage at once. SystemC elaborates once per process, so ctest runs each
-// test case in a process of its own (catch_discover_tests).
-#define CATCH_CONFIG_RUNNER
+// test case in a process of its own (catch_discover_tests). Catch2's own
+// main runs them: sc_start needs no sc_main, and Catch2's prebuilt library
+// spares this file the compile of Catch2 itself.
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <memory>
@@ -218,10 +219,10 @@ TEST_CASE("reset clears every stage at once, without a clock edge") {
 
 }  // namespace
 
-int sc_main(int argc, char** argv) { return Catch::Session().run(argc, argv); }
+// No SystemC banner in the test output: set before main, as SystemC prints
+// it when the first module is built.
+[[maybe_unused]] const bool kNoBanner = setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0) == 0;
 
-// No SystemC banner in the test output.
-int main(int argc, char** argv) {
-  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
-  return sc_core::sc_elab_and_sim(argc, argv);
-}
+// libsystemc refers to sc_main, which its own main would call; Catch2's main
+// runs instead, so this is never called.
+int sc_main(int /*argc*/, char* /*argv*/[]) { return 1; }
