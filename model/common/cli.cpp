@@ -1,13 +1,91 @@
 #include "brdf/cli.h"
 
+#include <CLI/CLI.hpp>
+#include <cstdint>
 #include <cstdio>
 
 #include "brdf/format.h"
 
 namespace brdf::cli {
 
-std::optional<int> parse(CLI::App& app, int argc, const char* const* argv,
+Validator Range(int lo, int hi) { return Validator(std::make_shared<CLI::Range>(lo, hi)); }
+Validator Range(double lo, double hi) { return Validator(std::make_shared<CLI::Range>(lo, hi)); }
+Validator IsMember(std::vector<std::string> names) {
+  return Validator(std::make_shared<CLI::IsMember>(std::move(names)));
+}
+
+Option* Option::required() {
+  o_->required();
+  return this;
+}
+Option* Option::capture_default_str() {
+  o_->capture_default_str();
+  return this;
+}
+Option* Option::check(const Validator& v) {
+  o_->check(v.get());
+  return this;
+}
+Option* Option::excludes(Option* other) {
+  o_->excludes(other->o_);
+  return this;
+}
+Option* Option::each(const std::function<void(std::string)>& f) {
+  o_->each(f);
+  return this;
+}
+Option* Option::delimiter(char separator) {
+  o_->delimiter(separator);
+  return this;
+}
+std::size_t Option::count() const { return o_->count(); }
+
+App::App(const std::string& description, const std::string& name)
+    : owned_(std::make_unique<CLI::App>(description, name)), app_(owned_.get()) {}
+App::App(CLI::App* subcommand) : app_(subcommand) {}
+App::~App() = default;
+
+Option* App::adopt(CLI::Option* o) {
+  options_.push_back(std::make_unique<Option>(o));
+  return options_.back().get();
+}
+
+template <typename T>
+Option* App::add_option(const std::string& name, T& value, const std::string& help) {
+  return adopt(app_->add_option(name, value, help));
+}
+template Option* App::add_option(const std::string&, std::string&, const std::string&);
+template Option* App::add_option(const std::string&, int&, const std::string&);
+template Option* App::add_option(const std::string&, unsigned&, const std::string&);
+template Option* App::add_option(const std::string&, uint64_t&, const std::string&);
+template Option* App::add_option(const std::string&, double&, const std::string&);
+template Option* App::add_option(const std::string&, std::vector<std::string>&,
+                                 const std::string&);
+template Option* App::add_option(const std::string&, std::vector<int>&, const std::string&);
+
+Option* App::add_flag(const std::string& name, bool& value, const std::string& help) {
+  return adopt(app_->add_flag(name, value, help));
+}
+Option* App::add_flag(const std::string& name, const std::function<void(std::int64_t)>& f,
+                      const std::string& help) {
+  return adopt(app_->add_flag_function(name, f, help));
+}
+
+App* App::add_subcommand(const std::string& name, const std::string& help) {
+  subcommands_.push_back(std::unique_ptr<App>(new App(app_->add_subcommand(name, help))));
+  return subcommands_.back().get();
+}
+
+App* App::require_subcommand(int count) {
+  app_->require_subcommand(count);
+  return this;
+}
+
+bool App::parsed() const { return app_->parsed(); }
+
+std::optional<int> parse(App& command, int argc, const char* const* argv,
                          const std::string& tool) {
+  CLI::App& app = command.cli();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -52,17 +130,19 @@ CLI::Validator threads_range() {
 }
 
 template <typename Count>
-CLI::Option* add_threads_option(CLI::App& app, Count& threads, const std::string& help) {
-  return app.add_option("--threads", threads, help)->check(threads_range())->capture_default_str();
+Option* add_threads_option(App& app, Count& threads, const std::string& help) {
+  return app.add_option("--threads", threads, help)
+      ->check(Validator(std::make_shared<CLI::Validator>(threads_range())))
+      ->capture_default_str();
 }
 
 }  // namespace
 
-CLI::Option* add_threads(CLI::App& app, unsigned& threads, const std::string& help) {
+Option* add_threads(App& app, unsigned& threads, const std::string& help) {
   return add_threads_option(app, threads, help);
 }
 
-CLI::Option* add_threads(CLI::App& app, int& threads, const std::string& help) {
+Option* add_threads(App& app, int& threads, const std::string& help) {
   return add_threads_option(app, threads, help);
 }
 
@@ -94,9 +174,9 @@ std::vector<int> every_n() {
   return ns;
 }
 
-CLI::Option* add_n_list(CLI::App& app, std::vector<int>& ns, NListWording wording) {
+Option* add_n_list(App& command, std::vector<int>& ns, NListWording wording) {
   ns = every_n();
-  return app.add_option_function<std::string>(
+  return command.adopt(command.cli().add_option_function<std::string>(
       "--n-list",
       [&ns, wording](const std::string& text) {
         std::string error;
@@ -104,7 +184,7 @@ CLI::Option* add_n_list(CLI::App& app, std::vector<int>& ns, NListWording wordin
         if (!error.empty()) throw CLI::ValidationError(error);
       },
       "only these n, increasing, e.g. 1,2,100 (default every n " + std::to_string(fmt::kNMin) +
-          ".." + std::to_string(fmt::kNMax) + ")");
+          ".." + std::to_string(fmt::kNMax) + ")"));
 }
 
 }  // namespace brdf::cli

@@ -13,7 +13,6 @@
 //
 // The configuration is compiled in: BRDF_COST_ID, BRDF_COST_K,
 // BRDF_COST_COS_FRAC, BRDF_COST_A_WORD, BRDF_COST_A_FRAC.
-#include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -342,7 +341,7 @@ int main(int argc, char** argv) {
   // Progress and results in order when stdout is a pipe.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const HwConfig cfg = compiled_config();
-  CLI::App app{"The cost sweep's configuration " + cfg.id + " in the Verilated RTL (k = " +
+  brdf::cli::App app{"The cost sweep's configuration " + cfg.id + " in the Verilated RTL (k = " +
                std::to_string(cfg.k) + ", cos SQ1." + std::to_string(cfg.cos_frac) + ", a UQ" +
                std::to_string(cfg.a_word - cfg.a_frac) + "." + std::to_string(cfg.a_frac) +
                "): latency, accuracy over every cos code of every n, Verilator cycles/s."};

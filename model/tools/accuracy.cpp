@@ -2,7 +2,6 @@
 // worst relative error where cos^n >= the ordinate (the paper's Fig. 3
 // figure) and the worst absolute error over cos in [0, 1], for the double
 // model with the exact a(n) and for the bit-exact datapath with its PROM.
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <utility>
 #include <vector>
@@ -15,11 +14,11 @@
 constexpr const char* kTool = "brdf-accuracy";
 
 int main(int argc, char** argv) {
-  CLI::App app{"Accuracy summary of the quadratic BRDF approximation"};
+  brdf::cli::App app{"Accuracy summary of the quadratic BRDF approximation"};
   brdf::PromFormat format;
   double ordinate = brdf::kPaperOrdinate;
   app.add_option("--ordinate", ordinate, "relative error counted where cos^n >= this")
-      ->check(CLI::Range(1e-6, 1.0));
+      ->check(brdf::cli::Range(1e-6, 1.0));
   app.add_option("--word-bits", format.word_bits, "PROM word width");
   app.add_option("--frac-bits", format.frac_bits, "PROM fraction bits");
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;

@@ -11,7 +11,6 @@
 //
 // Exit 0; 1 when the RTL and the golden model disagree (report); 2 bad
 // input, a failed tool or a malformed log, with one line on stderr.
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -154,24 +153,24 @@ int run_report(Options& o) {
   return 0;
 }
 
-CLI::App* add_configs(CLI::App& app, Options& o) {
-  CLI::App* cmd = app.add_subcommand("configs",
+brdf::cli::App* add_configs(brdf::cli::App& app, Options& o) {
+  brdf::cli::App* cmd = app.add_subcommand("configs",
                                      "list the configurations: id k cos_frac "
                                      "a_word a_frac, and 'yes' when the RTL can build it");
   cmd->add_option("--configs", o.configs_file, "configurations file")->capture_default_str();
   return cmd;
 }
 
-CLI::App* add_software(CLI::App& app, Options& o) {
-  CLI::App* cmd = app.add_subcommand("software", "accuracy of every golden method");
+brdf::cli::App* add_software(brdf::cli::App& app, Options& o) {
+  brdf::cli::App* cmd = app.add_subcommand("software", "accuracy of every golden method");
   cmd->add_option("--out", o.sw_out, "JSON file to write")->required();
   brdf::cli::add_n_list(*cmd, o.ns);
   brdf::cli::add_threads(*cmd, o.threads, "worker threads");
   return cmd;
 }
 
-CLI::App* add_pnr(CLI::App& app, Options& o) {
-  CLI::App* cmd = app.add_subcommand("pnr", "Yosys and nextpnr-ice40 of one configuration");
+brdf::cli::App* add_pnr(brdf::cli::App& app, Options& o) {
+  brdf::cli::App* cmd = app.add_subcommand("pnr", "Yosys and nextpnr-ice40 of one configuration");
   o.flow.rtl_dir = BRDF_RTL_DIR_PATH;
   o.flow.harness = BRDF_COST_HARNESS;
   cmd->add_option("--configs", o.configs_file, "configurations file")->capture_default_str();
@@ -188,14 +187,14 @@ CLI::App* add_pnr(CLI::App& app, Options& o) {
   return cmd;
 }
 
-CLI::App* add_parse_report(CLI::App& app, Options& o) {
-  CLI::App* cmd = app.add_subcommand("parse-report", "the figures of a nextpnr report");
+brdf::cli::App* add_parse_report(brdf::cli::App& app, Options& o) {
+  brdf::cli::App* cmd = app.add_subcommand("parse-report", "the figures of a nextpnr report");
   cmd->add_option("file", o.report_file, "nextpnr-ice40 --report JSON")->required();
   return cmd;
 }
 
-CLI::App* add_report(CLI::App& app, Options& o) {
-  CLI::App* cmd = app.add_subcommand("report", "join the stages into the report");
+brdf::cli::App* add_report(brdf::cli::App& app, Options& o) {
+  brdf::cli::App* cmd = app.add_subcommand("report", "join the stages into the report");
   o.ro.configs = BRDF_COST_CONFIGS;
   o.ro.plot_dir = BRDF_COST_PLOT_DIR;
   o.ro.gnuplot = BRDF_GNUPLOT;
@@ -215,19 +214,19 @@ CLI::App* add_report(CLI::App& app, Options& o) {
 int main(int argc, char** argv) {
   // Progress and results in order when stdout is a pipe.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  CLI::App app{"The cost sweep: configurations, golden accuracy, place and route, report."};
+  brdf::cli::App app{"The cost sweep: configurations, golden accuracy, place and route, report."};
   app.require_subcommand(1);
   Options o;
-  CLI::App* configs = add_configs(app, o);
-  CLI::App* software = add_software(app, o);
-  CLI::App* pnr = add_pnr(app, o);
-  CLI::App* parse_report = add_parse_report(app, o);
-  CLI::App* report = add_report(app, o);
+  brdf::cli::App* configs = add_configs(app, o);
+  brdf::cli::App* software = add_software(app, o);
+  brdf::cli::App* pnr = add_pnr(app, o);
+  brdf::cli::App* parse_report = add_parse_report(app, o);
+  brdf::cli::App* report = add_report(app, o);
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
-  if (*configs) return run_configs(o);
-  if (*software) return run_software(o);
-  if (*pnr) return run_pnr(o);
-  if (*parse_report) return run_parse_report(o);
-  if (*report) return run_report(o);
+  if (configs->parsed()) return run_configs(o);
+  if (software->parsed()) return run_software(o);
+  if (pnr->parsed()) return run_pnr(o);
+  if (parse_report->parsed()) return run_parse_report(o);
+  if (report->parsed()) return run_report(o);
   return 2;
 }

@@ -15,7 +15,6 @@
 // rows, the double column recomputed, the RTL column equal to the golden.
 //
 // Exit: 0 done, 1 a check failed, 2 bad usage, input or environment.
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -313,7 +312,7 @@ int make_figures(const FiguresOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{
+  brdf::cli::App app{
       "The paper's Fig. 2a, 2b and 3 from the golden model and the Verilated RTL, as CSV "
       "and PNG (gnuplot)."};
   FiguresOptions o;
@@ -321,7 +320,7 @@ int main(int argc, char** argv) {
   bool no_png = false;
   app.add_option("--out", o.out_dir, "directory for the CSV and PNG files");
   app.add_option("--only", o.only, "figures to make: fig2 (2a and 2b), fig3 (default both)")
-      ->check(CLI::IsMember({"fig2", "fig3"}))
+      ->check(brdf::cli::IsMember({"fig2", "fig3"}))
       ->delimiter(',');
   app.add_flag("--no-png", no_png, "write the CSV files only");
   app.add_option("--prom", o.prom_path, "PROM image ($readmemh hex) loaded into the RTL")

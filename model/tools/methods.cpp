@@ -5,7 +5,6 @@
 //
 // Exit 1 when a fixed-point version strays beyond its documented bound
 // from its double version, or is not monotonic in cos; 2 bad usage.
-#include <CLI/CLI.hpp>
 #include <string>
 
 #include "brdf/cli.h"
@@ -13,7 +12,7 @@
 #include "plot.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{
+  brdf::cli::App app{
       "Accuracy of every method of computing cos^n and of the quadratic with k squarings, "
       "double and fixed point, for every n."};
   brdf::sweep::MethodsOptions o;

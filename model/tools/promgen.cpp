@@ -7,7 +7,6 @@
 // renamed together, so a failed run leaves existing files as they were.
 #include <sys/stat.h>
 
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -71,7 +70,7 @@ int main(int argc, char** argv) {
   std::string header_path;
   bool quiet = false;
 
-  CLI::App app{
+  brdf::cli::App app{
       "Writes the PROM image set of a(n), the coefficient of the specular term\n"
       "a*t^2 + (1 - a)*t ~ cos^n(gamma), n = 1..1000: BASENAME.hex ($readmemh), .mif (Intel),\n"
       ".coe (Xilinx), .bin (raw, little-endian) and .json (manifest with SHA-256 of each).\n"

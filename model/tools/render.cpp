@@ -2,7 +2,6 @@
 //
 // An sc_main program, since the systemc engine elaborates SystemC; the
 // kernel starts only when that engine runs, and at most once.
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -21,7 +20,7 @@ int run(int argc, char** argv) {
   std::string engine = "golden", size;
   std::vector<std::string> faults;
   opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  CLI::App app{
+  brdf::cli::App app{
       "Renders a JSON scene (docs/render.md) to a PNG image: ray casting in double, the specular "
       "term of each lit fragment through the chosen engine. Exit 0: done; 1: the engines differ "
       "(printed); 2: bad input."};
@@ -29,7 +28,7 @@ int run(int argc, char** argv) {
   app.add_option("--engine", engine,
                  "exact (pow in double), golden (the bit-exact model), systemc, rtl (Verilated) or "
                  "all (golden, systemc and rtl, compared at every fragment)")
-      ->check(CLI::IsMember({"exact", "golden", "systemc", "rtl", "all"}))
+      ->check(brdf::cli::IsMember({"exact", "golden", "systemc", "rtl", "all"}))
       ->capture_default_str();
   app.add_option("-o,--output", opt.output, "PNG image (default: the scene's name with .png)");
   app.add_option("--heatmap", opt.heatmap, "also write a PNG of |spec - cos^n| per pixel");
@@ -42,7 +41,7 @@ int run(int argc, char** argv) {
   brdf::cli::add_threads(app, opt.threads, "threads for ray casting");
   app.add_option("--test-cull-offset", opt.test_cull_offset,
                  "test only: add CODES to every zero threshold c0 (culls too much)")
-      ->check(CLI::Range(0, 1 << 17));
+      ->check(brdf::cli::Range(0, 1 << 17));
   app.add_option("--fault", faults,
                  "test only: ENGINE:X:Y:LIGHT flips bit 0 of that engine's result (golden, "
                  "systemc or rtl) for that fragment");

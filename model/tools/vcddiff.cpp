@@ -6,7 +6,6 @@
 // Exit 0: the same; 1: different (the first differences and a summary on
 // stdout); 2: bad usage or an unreadable file (one line on stderr naming the
 // file and, where it applies, the line).
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <string>
 
@@ -29,7 +28,7 @@ std::string where(const std::string& file, const brdf::wave::ParseResult& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{
+  brdf::cli::App app{
       "Compares two waveforms (.vcd, or .fst through fst2vcd) cycle by cycle: signals matched "
       "by hierarchical name, values as bit vectors of their width, sampled at every rising "
       "edge of a clock (or every --period). Ignores $date, $version, comments, identifier "

@@ -10,7 +10,6 @@
 // Aliases (names sharing one identifier code) change together.
 //
 // Exit 0: written; 2: bad usage or input (one line on stderr).
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -30,7 +29,7 @@ int bad_input(const std::string& what) { return brdf::cli::fail(kTool, 2, what);
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{
+  brdf::cli::App app{
       "Rewrites a VCD file with deliberate changes (for the waveform regression's tests)."};
   std::string in_path, out_path, date;
   bool reverse = false, minimal = false;
@@ -41,7 +40,7 @@ int main(int argc, char** argv) {
   app.add_option("--date", date, "replace $date");
   app.add_flag("--reverse", reverse, "declare scopes and signals in reverse order");
   app.add_option("--code-offset", code_offset, "start the identifier codes N codes later")
-      ->check(CLI::Range(0, 1000000));
+      ->check(brdf::cli::Range(0, 1000000));
   app.add_flag("--minimal-values", minimal, "write vectors without leading zeros");
   app.add_option("--rename", edits.renames, "OLD=NEW: rename a signal (full hierarchical names)");
   app.add_option("--drop", edits.drops, "NAME: remove a signal");

@@ -16,7 +16,6 @@
 //
 // Exit: 0 all equal, 1 a mismatch (or an image that differs from
 // prom_table()), 2 bad usage or an unreadable/malformed image.
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -256,7 +255,7 @@ struct Options {
 };
 
 std::optional<int> parse_options(int argc, char** argv, Options& o) {
-  CLI::App app{
+  brdf::cli::App app{
       "Drives every (n, cos) code through the Verilated brdf_block and compares each "
       "output with the golden datapath at latency " +
       std::to_string(fmt::kLatency) + " (" + std::to_string(fmt::kLatency) +
@@ -267,7 +266,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_option(
       "--n-range", o.n_range,
       "n codes LO:HI, inclusive (default 0:" + std::to_string(fmt::kPromDepth - 1) + ")");
-  CLI::Option* threads =
+  brdf::cli::Option* threads =
       brdf::cli::add_threads(app, o.threads, "worker threads, each with its own model");
   app.add_flag("--in-range-only", o.in_range_only,
                "only n in " + std::to_string(fmt::kNMin) + ".." + std::to_string(fmt::kNMax) +
@@ -275,11 +274,11 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_option("--fault-prom", o.fault_text,
                  "ADDR:BIT: flip that bit of the RTL's PROM word after the image check "
                  "(shows that a corrupted word is caught)");
-  CLI::Option* trace = app.add_option(
+  brdf::cli::Option* trace = app.add_option(
       "--trace", o.trace,
       "write the RTL's waveform to this file (off by default; one thread; use --n-range)");
   app.add_option("--trace-format", o.trace_format, brdf::wave::kTraceFormatHelp)
-      ->check(CLI::IsMember({"vcd", "fst"}));
+      ->check(brdf::cli::IsMember({"vcd", "fst"}));
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return rc;
   o.threads_given = threads->count() > 0;
   o.trace_given = trace->count() > 0;

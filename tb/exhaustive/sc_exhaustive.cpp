@@ -10,7 +10,6 @@
 // gives is the PROM tests' job.
 //
 // Exit: 0 all equal, 1 a mismatch, 2 bad usage or an unreadable image.
-#include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -117,7 +116,7 @@ int check_image(const std::string& path, uint32_t lo, uint32_t hi, unsigned thre
 }  // namespace
 
 int sc_main(int argc, char** argv) {
-  CLI::App app{"Compares the SystemC model's datapath with the golden one at every (n, cos) code."};
+  brdf::cli::App app{"Compares the SystemC model's datapath with the golden one at every (n, cos) code."};
   std::vector<std::string> images;
   for (int k = 0; k <= fmt::kMaxSquarings; ++k)
     images.push_back(std::string(BRDF_ROM_DIR) + "/" + brdf::prom_basename(k) + ".hex");
@@ -125,8 +124,8 @@ int sc_main(int argc, char** argv) {
   uint32_t n_lo = 0, n_hi = fmt::kPromDepth - 1;
   app.add_option("images", images, "PROM images (default: the committed ones, k = 0..3)");
   brdf::cli::add_threads(app, threads, "worker threads");
-  app.add_option("--n-lo", n_lo, "first n code")->check(CLI::Range(0, fmt::kPromDepth - 1));
-  app.add_option("--n-hi", n_hi, "last n code")->check(CLI::Range(0, fmt::kPromDepth - 1));
+  app.add_option("--n-lo", n_lo, "first n code")->check(brdf::cli::Range(0, fmt::kPromDepth - 1));
+  app.add_option("--n-hi", n_hi, "last n code")->check(brdf::cli::Range(0, fmt::kPromDepth - 1));
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
   if (n_lo > n_hi) {
     std::fprintf(stderr, "%s: --n-lo %u above --n-hi %u\n", kTool, n_lo, n_hi);

@@ -20,7 +20,6 @@
 // Exit: 0 done, 1 the Verilated output differs from the golden (or the
 // image from prom_table() / prom_table_squarings(K)), 2 bad usage or input
 // (an image for another number of squarings included).
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -320,28 +319,28 @@ int run(const Build& b, const std::string& stim_path, const std::string& out_pat
 
 int brdf::vectors::main(int argc, char** argv, const Build& b) {
   if (b.squarings < 0 || b.squarings > fmt::kMaxSquarings) return fail(b, 2, "Squarings: 0..3");
-  CLI::App app{"Stimulus for brdf_block_tb.v (Icarus) and its run through the Verilated block."};
+  brdf::cli::App app{"Stimulus for brdf_block_tb.v (Icarus) and its run through the Verilated block."};
   app.require_subcommand(1);
 
   std::string gen_out;
   uint64_t seed = 1;
   int random_count = 50000;
-  CLI::App* g =
+  brdf::cli::App* g =
       app.add_subcommand("gen", "write directed + random stimuli with bubbles and resets");
   g->add_option("--out", gen_out, "stimulus file")->required();
   g->add_option("--seed", seed, "random seed")->capture_default_str();
   g->add_option("--random", random_count, "random cycles")
       ->capture_default_str()
-      ->check(CLI::Range(1, 100000000));
+      ->check(brdf::cli::Range(1, 100000000));
 
   std::string stim, run_out, trace, trace_format;
-  CLI::App* r = app.add_subcommand(
+  brdf::cli::App* r = app.add_subcommand(
       "run", "run stimuli through the Verilated block (" + b.prom + ")");
   r->add_option("--stim", stim, "stimulus file")->required();
   r->add_option("--out", run_out, "output file")->required();
   r->add_option("--trace", trace, "waveform file, .fst or .vcd (off by default)");
   r->add_option("--trace-format", trace_format, brdf::wave::kTraceFormatHelp)
-      ->check(CLI::IsMember({"vcd", "fst"}));
+      ->check(brdf::cli::IsMember({"vcd", "fst"}));
 
   if (const auto rc = brdf::cli::parse(app, argc, argv, b.tool)) return *rc;
   if (g->parsed()) return gen(b, gen_out, seed, random_count);

@@ -15,7 +15,6 @@
 #include <sysc/tracing/sc_tracing_ids.h>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
@@ -384,12 +383,12 @@ void print_run(const char* what, const RunResult& r) {
               r.seconds > 0 ? static_cast<double>(r.cycles) / r.seconds : 0.0);
 }
 
-void add_options(CLI::App& app, Options& opt) {
+void add_options(brdf::cli::App& app, Options& opt) {
   app.add_option("--stimulus", opt.stimulus,
                  "directed (hard cases, bubbles, resets), wave (a shorter directed set, the "
                  "waveform regression's), random (--cycles of them), resets (random with a "
                  "reset about every 16 cycles) or all (directed, then random)")
-      ->check(CLI::IsMember({"directed", "wave", "random", "resets", "all"}))
+      ->check(brdf::cli::IsMember({"directed", "wave", "random", "resets", "all"}))
       ->capture_default_str();
   app.add_option("--seed", opt.seed, "seed of the random stimulus (default: drawn and printed)")
       ->each([&](const std::string&) { opt.seed_given = true; });
@@ -406,7 +405,7 @@ void add_options(CLI::App& app, Options& opt) {
   app.add_option("--models", opt.models,
                  "models checked against the golden reference: both (sc and rtl), sc, rtl or "
                  "none (the floor)")
-      ->check(CLI::IsMember({"both", "sc", "rtl", "none"}))
+      ->check(brdf::cli::IsMember({"both", "sc", "rtl", "none"}))
       ->capture_default_str();
   app.add_flag("--bench", opt.bench,
                "also run the floor (clock, stimulus and checker, no models) in a child process "
@@ -417,7 +416,7 @@ void add_options(CLI::App& app, Options& opt) {
   app.add_option("--trace-sc", opt.trace_sc,
                  "write the SystemC model's waveform to this file (off by default)");
   app.add_option("--trace-format", opt.trace_format, wave::kTraceFormatHelp)
-      ->check(CLI::IsMember({"vcd", "fst"}));
+      ->check(brdf::cli::IsMember({"vcd", "fst"}));
 }
 
 // The image of --prom, checked against --squarings and, with the RTL, its
@@ -550,7 +549,7 @@ std::optional<RunResult> run_floor(const Options& opt, const LoadedProm& image,
 
 int run(int argc, char** argv) {
   Options opt;
-  CLI::App app{
+  brdf::cli::App app{
       "Three-way lockstep of the block: the SystemC model, the Verilated RTL and the golden "
       "reference, compared on every clock cycle. Exit 0: all agree; 1: a mismatch (printed); "
       "2: bad input."};

@@ -34,7 +34,6 @@
 #include "brdf/verilated_block.h"
 // clang-format on
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -237,13 +236,13 @@ std::optional<Fault> parse_fault(const std::string& s, std::string& error) {
 }  // namespace
 
 int sc_main(int argc, char** argv) {
-  CLI::App app{"The hard-case codes through the SystemC model and the RTL, every k, against the golden"};
+  brdf::cli::App app{"The hard-case codes through the SystemC model and the RTL, every k, against the golden"};
   std::string fault_arg, plant;
   int plant_k = 0;
   app.add_option("--fault", fault_arg, "MODEL:K:N:BIT: flip a bit of PROM word N in one model's copy");
   app.add_option("--plant-range", plant, "sq_q, prod_q or spec_q: an out-of-range value in that RTL register")
-      ->check(CLI::IsMember({"sq_q", "prod_q", "spec_q"}));
-  app.add_option("--plant-k", plant_k, "the block --plant-range acts on")->check(CLI::Range(0, 3));
+      ->check(brdf::cli::IsMember({"sq_q", "prod_q", "spec_q"}));
+  app.add_option("--plant-k", plant_k, "the block --plant-range acts on")->check(brdf::cli::Range(0, 3));
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
   std::optional<Fault> fault;
   if (!fault_arg.empty()) {

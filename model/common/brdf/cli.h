@@ -7,17 +7,91 @@
 //   --n-list L    the n of a run: increasing n in 1..1000 separated by commas,
 //                 no blanks and no empty items ("1,2,100,1000"); without the
 //                 option every n 1..1000
-#include <CLI/CLI.hpp>
+//
+// App and Option are CLI11's, behind a thin layer with the same calls, so
+// that CLI11 (header-only) is compiled once, in cli.cpp, and not in every
+// tool: it cost each tool's main 6 to 10 s of compile.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+namespace CLI {
+class App;
+class Option;
+class Validator;
+}  // namespace CLI
+
 namespace brdf::cli {
+
+// A check of an option's value: CLI::Range or CLI::IsMember.
+class Validator {
+ public:
+  explicit Validator(std::shared_ptr<const CLI::Validator> v) : v_(std::move(v)) {}
+  const CLI::Validator& get() const { return *v_; }
+
+ private:
+  std::shared_ptr<const CLI::Validator> v_;
+};
+Validator Range(int lo, int hi);
+Validator Range(double lo, double hi);
+Validator IsMember(std::vector<std::string> names);
+
+// One option or flag; its modifiers are CLI11's and chain as they do.
+class Option {
+ public:
+  explicit Option(CLI::Option* o) : o_(o) {}
+  Option* required();
+  Option* capture_default_str();
+  Option* check(const Validator& v);
+  Option* excludes(Option* other);
+  Option* each(const std::function<void(std::string)>& f);
+  Option* delimiter(char separator);
+  std::size_t count() const;
+
+ private:
+  CLI::Option* o_;
+};
+
+// A command line, or one of its subcommands.
+class App {
+ public:
+  explicit App(const std::string& description = "", const std::string& name = "");
+  ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+
+  // T: std::string, int, unsigned, uint64_t, double, or a std::vector of
+  // std::string or int (cli.cpp instantiates these).
+  template <typename T>
+  Option* add_option(const std::string& name, T& value, const std::string& help = "");
+  Option* add_flag(const std::string& name, bool& value, const std::string& help = "");
+  // A flag that calls f with how often it was given.
+  Option* add_flag(const std::string& name, const std::function<void(std::int64_t)>& f,
+                   const std::string& help = "");
+  App* add_subcommand(const std::string& name, const std::string& help);
+  App* require_subcommand(int count);
+  bool parsed() const;
+  // CLI11 itself, for cli.cpp: an option added there is handed to adopt().
+  CLI::App& cli() { return *app_; }
+  Option* adopt(CLI::Option* o);
+
+ private:
+  explicit App(CLI::App* subcommand);
+  std::unique_ptr<CLI::App> owned_;
+  CLI::App* app_;
+  std::vector<std::unique_ptr<Option>> options_;
+  std::vector<std::unique_ptr<App>> subcommands_;
+};
 
 // Parses argc/argv into app. Returns the exit status when the run ends here
 // (0 after printing the help asked for, 2 after "<tool>: <why>" on stderr),
 // or nullopt to go on. CLI11_PARSE would exit 105, 109, ... instead.
-std::optional<int> parse(CLI::App& app, int argc, const char* const* argv, const std::string& tool);
+std::optional<int> parse(App& app, int argc, const char* const* argv, const std::string& tool);
 
 // Prints "<tool>: <what>" as one line on stderr (line breaks become blanks)
 // and returns rc, for `return fail(...)`.
@@ -27,8 +101,8 @@ constexpr int kThreadsMax = 64;
 
 // --threads into threads (its value the default), checked at parse time:
 // "--threads: expected 1..64, got <value>".
-CLI::Option* add_threads(CLI::App& app, unsigned& threads, const std::string& help);
-CLI::Option* add_threads(CLI::App& app, int& threads, const std::string& help);
+Option* add_threads(App& app, unsigned& threads, const std::string& help);
+Option* add_threads(App& app, int& threads, const std::string& help);
 
 // The same words in another order: the tools' tests pin both.
 enum class NListWording {
@@ -46,7 +120,7 @@ std::vector<int> every_n();
 
 // --n-list into ns, which holds every n unless the option is given; a value
 // that breaks the syntax is a parse error.
-CLI::Option* add_n_list(CLI::App& app, std::vector<int>& ns,
+Option* add_n_list(App& app, std::vector<int>& ns,
                         NListWording wording = NListWording::kOrderFirst);
 
 }  // namespace brdf::cli
