@@ -1,19 +1,15 @@
 # The RTL: its sources, for the Verilated libraries (model/verilated), the
 # checks (tb/rtl) and the synthesis targets below.
 
-# One module per file; brdf_block.v is the top.
-set(BRDF_RTL_SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/brdf_block.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/brdf_rg1.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/brdf_rg2.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/brdf_prom.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/brdf_mul1.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/brdf_add1.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/brdf_mul2.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/brdf_add2.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/brdf_clamp.v
-  ${CMAKE_CURRENT_SOURCE_DIR}/brdf_square.v
-)
+# One module per file, brdf_block.v the top. The sources are those of the
+# file list brdf_block.f, which other flows and simulators read too.
+set(file_list ${CMAKE_CURRENT_SOURCE_DIR}/brdf_block.f)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file_list})
+file(STRINGS ${file_list} listed REGEX "^rtl/[A-Za-z0-9_]+\\.v$")
+set(BRDF_RTL_SOURCES)
+foreach(f IN LISTS listed)
+  list(APPEND BRDF_RTL_SOURCES ${CMAKE_SOURCE_DIR}/${f})
+endforeach()
 # Global, so that brdf_verilate_block() sees them from any directory
 # (Verilator itself tracks the included brdf_format.vh).
 set_property(GLOBAL PROPERTY BRDF_RTL_SOURCES ${BRDF_RTL_SOURCES})

@@ -1,0 +1,16 @@
+// The block's RTL for any simulator or flow, paths from the repository root:
+//   verilator --lint-only -Wall -f rtl/brdf_block.f --top-module brdf_block
+//   iverilog -g2012 -c rtl/brdf_block.f your_tb.v
+// One module per file: this list names every .v of rtl/ (ctest checks it),
+// and the CMake build reads its sources from it (rtl/CMakeLists.txt).
++incdir+rtl
+rtl/brdf_block.v
+rtl/brdf_rg1.v
+rtl/brdf_rg2.v
+rtl/brdf_prom.v
+rtl/brdf_mul1.v
+rtl/brdf_add1.v
+rtl/brdf_mul2.v
+rtl/brdf_add2.v
+rtl/brdf_clamp.v
+rtl/brdf_square.v
