@@ -156,3 +156,24 @@ set_tests_properties(wave_bad_empty wave_bad_truncated wave_bad_truncated_header
                      wave_bad_unknown_type wave_bad_missing_file wave_bad_fst_garbage
                      wave_bad_fst_truncated
                      PROPERTIES FIXTURES_REQUIRED wave_edits)
+
+# ---------------------------------------------------------------- GTKWave layouts
+# Every signal of each model's save file (model/wave/gtkw/, scripts/waves)
+# is in a fresh waveform of that model; the check bites on the SystemC
+# layout against the RTL's waveform, whose top scope is TOP.
+find_program(BRDF_PYTHON3 python3)
+if(BRDF_PYTHON3)
+  set(check_gtkw ${BRDF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_gtkw.py)
+  set(gtkw ${CMAKE_SOURCE_DIR}/model/wave/gtkw)
+  foreach(model rtl sc)
+    wave_test(wave_gtkw_${model} 0 "brdf_block_${model}\\.gtkw: 29 signals, every one in"
+      ${run} ${check_gtkw} ${gtkw}/brdf_block_${model}.gtkw ${out}/${model}.vcd)
+  endforeach()
+  wave_test(wave_gtkw_check_bites 1 "brdf_block_sc\\.gtkw: SystemC\\.brdf_block\\.clk_i: not in .*rtl\\.vcd"
+    -DEXPECT_STDERR_LINES=1 ${run} ${check_gtkw} ${gtkw}/brdf_block_sc.gtkw ${out}/rtl.vcd)
+  set_tests_properties(wave_gtkw_rtl wave_gtkw_sc wave_gtkw_check_bites
+                       PROPERTIES FIXTURES_REQUIRED wave_out)
+endif()
+# scripts/waves refuses a bad argument before it builds anything.
+wave_test(wave_script_bad_model 2 "^waves: --model: expected rtl or sc, got 'x'"
+  -DEXPECT_STDERR_LINES=1 ${run} ${CMAKE_SOURCE_DIR}/scripts/waves --model x)
