@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(brdf_block LANGUAGES C CXX)
+project(brdf_block VERSION 1.0.0 LANGUAGES C CXX)
 
 # Debian's SystemC 2.3.4 is built as C++17: C++20 fails to link.
 set(CMAKE_CXX_STANDARD 17)
@@ -65,3 +65,4 @@ enable_testing()
 add_subdirectory(rtl)
 add_subdirectory(model)
 add_subdirectory(tb)
+include(model/install.cmake)  # cmake --install: the models, the RTL, the images

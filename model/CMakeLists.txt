@@ -12,7 +12,8 @@ add_library(brdf_golden
   golden/error_sweep.cpp
   golden/squarings.cpp
 )
-target_include_directories(brdf_golden PUBLIC golden)
+target_include_directories(brdf_golden PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/golden>
+                                                $<INSTALL_INTERFACE:include>)
 if(BRDF_SANITIZE)
   # The squarings fit: double loops over fixed grids whose only inputs are
   # n <= 1000 and j <= 3, run at start-up by every check of a k > 0 model.
@@ -30,7 +31,8 @@ target_link_libraries(brdf_methods PUBLIC brdf_golden)
 # PROM image files: the image set in five formats, its JSON manifest with
 # SHA-256, the checked loader, and atomic writes of output files.
 add_library(brdf_io io/prom_image.cpp io/sha256.cpp io/temp_files.cpp)
-target_include_directories(brdf_io PUBLIC io)
+target_include_directories(brdf_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io>
+                                            $<INSTALL_INTERFACE:include>)
 target_link_libraries(brdf_io PUBLIC brdf_golden PRIVATE nlohmann_json::nlohmann_json)
 if(BRDF_SANITIZE)
   # The fuzzed tools hash every output they write: instrumented, SHA-256 of a

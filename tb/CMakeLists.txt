@@ -13,6 +13,7 @@ add_subdirectory(cost)
 add_subdirectory(fuzz)
 add_subdirectory(systemc)
 add_subdirectory(mutation)
+add_subdirectory(install)
 
 
 # The longest tests carry a COST, in the folder that defines them: ctest

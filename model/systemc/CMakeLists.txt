@@ -3,7 +3,8 @@
 add_library(brdf_sc
   brdf_sc/brdf_block.cpp
 )
-target_include_directories(brdf_sc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(brdf_sc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:include>)
 # SystemC and its datatypes, for the model and for every build of it
 # (tb/mutation builds mutated copies).
 add_library(brdf_systemc INTERFACE)
