@@ -1,6 +1,8 @@
 // Google Benchmark of the golden models on one core: the bit-exact datapath
 // (samples per second) against the double pow() of the ideal term, measured
-// on the same inputs in the same run.
+// on the same inputs in the same run; and the squarings fit of every n for
+// k <= 3, which every check of a k > 0 model runs at start-up, against the
+// plain bisection it replaces (tb/unit/plain_squarings.h).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -11,6 +13,8 @@
 #include "brdf/fixed.h"
 #include "brdf/prom.h"
 #include "brdf/shading.h"
+#include "brdf/squarings.h"
+#include "plain_squarings.h"
 
 namespace {
 
@@ -59,6 +63,16 @@ void BM_ReferencePow(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kBatch);
 }
 BENCHMARK(BM_ReferencePow);
+
+void BM_SquaringsFit(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(brdf::fit_all_squarings(brdf::kMaxSquarings));
+}
+BENCHMARK(BM_SquaringsFit)->Unit(benchmark::kMillisecond);
+
+void BM_SquaringsFitPlain(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(brdf::plain::fit_all(brdf::kMaxSquarings));
+}
+BENCHMARK(BM_SquaringsFitPlain)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
