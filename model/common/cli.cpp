@@ -61,7 +61,6 @@ template Option* App::add_option(const std::string&, uint64_t&, const std::strin
 template Option* App::add_option(const std::string&, double&, const std::string&);
 template Option* App::add_option(const std::string&, std::vector<std::string>&,
                                  const std::string&);
-template Option* App::add_option(const std::string&, std::vector<int>&, const std::string&);
 
 Option* App::add_flag(const std::string& name, bool& value, const std::string& help) {
   return adopt(app_->add_flag(name, value, help));

@@ -65,8 +65,8 @@ class App {
   App(const App&) = delete;
   App& operator=(const App&) = delete;
 
-  // T: std::string, int, unsigned, uint64_t, double, or a std::vector of
-  // std::string or int (cli.cpp instantiates these).
+  // T: std::string, int, unsigned, uint64_t, double or
+  // std::vector<std::string> (cli.cpp instantiates these).
   template <typename T>
   Option* add_option(const std::string& name, T& value, const std::string& help = "");
   Option* add_flag(const std::string& name, bool& value, const std::string& help = "");
