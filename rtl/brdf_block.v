@@ -27,10 +27,13 @@ module brdf_block #(
   parameter integer AFrac    = `BRDF_A_FRAC,
   parameter integer OutW     = `BRDF_OUT_BITS,  // spec: UQ1.f
   parameter         PromFile = "",              // $readmemh image: a(n), j above it
-  // Out of the waveforms, like the localparams it sets, so that a block
-  // without squarings traces exactly the paper's signals.
+  // Out of the waveforms, like the localparams they set, so that a block
+  // without squarings traces exactly the paper's signals, in either style.
   /* verilator tracing_off */
-  parameter integer Squarings = 0               // squaring stages, 0 .. 3
+  parameter integer Squarings = 0,              // squaring stages, 0 .. 3
+  // "file": the PROM reads PromFile; "case": the PROM is the module
+  // brdf_prom_case of rom/a_coeffs*.v (that of this Squarings), no file.
+  parameter         PromStyle = "file"
   /* verilator tracing_on */
 ) (
   input  wire            clk_i,
@@ -89,7 +92,8 @@ module brdf_block #(
   brdf_prom #(
     .AddrW       (NW),
     .DataW       (WORD_W),
-    .MemInitFile (PromFile)
+    .MemInitFile (PromFile),
+    .Style       (PromStyle)
   ) prom_a (
     .clk_i  (clk_i),
     .rst_ni (rst_ni),

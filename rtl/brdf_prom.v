@@ -1,9 +1,14 @@
-// The PROM of a(n), after OpenTitan's prim_rom: contents from MemInitFile
-// (a $readmemh image, one word per address) and a synchronous read. Address
-// 0 holds a(1) and addresses above 1000 hold a(1000), so RG1 addresses it
-// directly. With MemInitFile = "" the contents are undefined until a
-// testbench loads them: under Verilator, the image its driver names at run
-// time (model/verilated/brdf/verilated_block.h).
+// The PROM of a(n), after OpenTitan's prim_rom: the words and a synchronous
+// read. Address 0 holds a(1) and addresses above 1000 hold a(1000), so RG1
+// addresses it directly. The words come, by Style, from
+//   "file"  MemInitFile, a $readmemh image (one word per address). With
+//           MemInitFile = "" they are undefined until a testbench loads them:
+//           under Verilator, the image its driver names at run time
+//           (model/verilated/brdf/verilated_block.h);
+//   "case"  the module brdf_prom_case, a case statement that brdf-promgen
+//           writes from the same table (rom/a_coeffs*.v), for flows that
+//           read no image files, such as ASIC synthesis.
+// Both share the one registered read below.
 `default_nettype none
 `include "brdf_format.vh"
 
@@ -11,6 +16,10 @@ module brdf_prom #(
   parameter  integer AddrW       = `BRDF_N_BITS,
   parameter  integer DataW       = `BRDF_A_WORD,
   parameter          MemInitFile = "",
+  // Out of the waveforms, so that both styles trace the same signals.
+  /* verilator tracing_off */
+  parameter          Style       = "file",
+  /* verilator tracing_on */
   localparam integer DEPTH       = 1 << AddrW
 ) (
   input  wire             clk_i,
@@ -19,32 +28,50 @@ module brdf_prom #(
   output wire [DataW-1:0] data_o
 );
 
-  reg [DataW-1:0] mem [0:DEPTH-1];
+  wire [DataW-1:0] data_d;
 
-  initial begin
-    if (MemInitFile != "") begin
-      $readmemh(MemInitFile, mem);
-    end
-  end
+  /* verilator tracing_off */
+  if (Style == "case") begin : g_case
+    brdf_prom_case words (
+      .addr_i (addr_i),
+      .data_o (data_d)
+    );
+  end else begin : g_file
+    reg [DataW-1:0] mem [0:DEPTH-1];
 
-`ifdef VERILATOR
-  // The Verilator benches choose the image per run, while MemInitFile is
-  // fixed when Verilating: their driver names the file through this DPI
-  // import ("" for none). An import, not an export: the several Verilated
-  // configurations of one executable then share a single C function.
-  import "DPI-C" function string brdf_prom_image_file();
-  initial begin : load_run_time_image
-    string image_file;
-    if (MemInitFile == "") begin
-      image_file = brdf_prom_image_file();
-      if (image_file != "") begin
-        $readmemh(image_file, mem);
+    initial begin
+      if (MemInitFile != "") begin
+        $readmemh(MemInitFile, mem);
       end
     end
-  end
+
+`ifdef VERILATOR
+    // The Verilator benches choose the image per run, while MemInitFile is
+    // fixed when Verilating: their driver names the file through this DPI
+    // import ("" for none). An import, not an export: the several Verilated
+    // configurations of one executable then share a single C function.
+    import "DPI-C" function string brdf_prom_image_file();
+    initial begin : load_run_time_image
+      string image_file;
+      if (MemInitFile == "") begin
+        image_file = brdf_prom_image_file();
+        if (image_file != "") begin
+          $readmemh(image_file, mem);
+        end
+      end
+    end
 `endif
 
-  wire [DataW-1:0] data_d = mem[addr_i];
+    assign data_d = mem[addr_i];
+  end
+
+  if (Style != "file" && Style != "case") begin : g_bad_style
+    // Elaboration stops here, naming the fault, in every tool (Icarus 11
+    // has no elaboration-time $error).
+    brdf_prom_style_must_be_file_or_case bad_style ();
+  end
+  /* verilator tracing_on */
+
   reg  [DataW-1:0] data_q;
 
   // Reset like every other register of the block, so that no undefined

@@ -1,5 +1,5 @@
 // brdf-promgen: writes the PROM image set of a(n) (hex, MIF, COE, binary,
-// JSON manifest), or with --squarings K that of a block with K squaring
+// Verilog case ROM, JSON manifest), or with --squarings K that of a block with K squaring
 // stages (j and a per n), and, on request, rtl/brdf_format.vh.
 //
 // Exit status: 0 written; 2 bad input or usage (one line on stderr, nothing
@@ -38,7 +38,7 @@ std::string parse_formats(const std::string& text, std::vector<brdf::ImageFormat
     const size_t comma = text.find(',', start);
     const std::string name = text.substr(start, comma - start);
     const std::optional<brdf::ImageFormat> f = brdf::parse_image_format(name);
-    if (!f) return "--formats: unknown format '" + name + "'; expected hex, mif, coe, bin or json";
+    if (!f) return "--formats: unknown format '" + name + "'; expected hex, mif, coe, bin, v or json";
     for (brdf::ImageFormat seen : formats)
       if (seen == *f) return "--formats: " + name + " given twice";
     formats.push_back(*f);
@@ -66,14 +66,15 @@ int main(int argc, char** argv) {
   std::string basename;
   int squarings = 0;
   brdf::PromFormat format;
-  std::string formats_text = "hex,mif,coe,bin,json";
+  std::string formats_text = "hex,mif,coe,bin,v,json";
   std::string header_path;
   bool quiet = false;
 
   brdf::cli::App app{
       "Writes the PROM image set of a(n), the coefficient of the specular term\n"
       "a*t^2 + (1 - a)*t ~ cos^n(gamma), n = 1..1000: BASENAME.hex ($readmemh), .mif (Intel),\n"
-      ".coe (Xilinx), .bin (raw, little-endian) and .json (manifest with SHA-256 of each).\n"
+      ".coe (Xilinx), .bin (raw, little-endian), .v (a synthesizable case ROM, module\n"
+      "brdf_prom_case) and .json (manifest with SHA-256 of each).\n"
       "--squarings K writes the image of a block with K squaring stages instead: j above a\n"
       "in each word (docs/accuracy.md).\n"
       "Exit: 0 written, 2 bad input or usage (nothing written).",
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--frac-bits", format.frac_bits, "Fraction bits of a PROM word")
       ->capture_default_str();
-  app.add_option("--formats", formats_text, "Comma-separated subset of hex,mif,coe,bin,json")
+  app.add_option("--formats", formats_text, "Comma-separated subset of hex,mif,coe,bin,v,json")
       ->capture_default_str();
   app.add_option("--verilog-header", header_path,
                  "Also write the Verilog `define header of model/golden/brdf/format.h "

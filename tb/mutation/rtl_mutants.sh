@@ -197,7 +197,7 @@ net=$tmp/brdf_block_mutants_k$k.v
 # The PROM image must be in the netlist word for word (not zeros, not x).
 awk '
   FILENAME == ARGV[1] { w = tolower($1); sub(/^0+/, "", w); img[n++] = w; next }
-  /prom_a\.mem \[[0-9]+\] = / {
+  /prom_a\.(g_file\.)?mem \[[0-9]+\] = / {
     a = $0; sub(/.*mem \[/, "", a); sub(/\].*/, "", a)
     v = $0; sub(/.*'"'"'h/, "", v); sub(/;.*/, "", v); v = tolower(v); sub(/^0+/, "", v)
     got[a] = v; m++

@@ -19,7 +19,7 @@ foreach(k 1 2 3)
 endforeach()
 set(stale "")
 foreach(base a_coeffs a_coeffs_k1 a_coeffs_k2 a_coeffs_k3)
-  foreach(ext hex mif coe bin json)
+  foreach(ext hex mif coe bin v json)
     set(name ${base}.${ext})
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/${name} ${ROM_DIR}/${name}
       RESULT_VARIABLE diff)

@@ -142,6 +142,24 @@ std::vector<uint32_t> words_of_coe(const std::string& text) {
   return w;
 }
 
+// The words of the case ROM: one "10'hAAA: data_o = W'hDDDD;" line per
+// address, in address order, in module brdf_prom_case with W-bit data.
+std::vector<uint32_t> words_of_verilog(const std::string& text, int word_bits) {
+  REQUIRE(text.find("\nmodule brdf_prom_case (\n") != std::string::npos);
+  REQUIRE(text.find("output reg  [" + std::to_string(word_bits - 1) + ":0] data_o") !=
+          std::string::npos);
+  const std::string data = ": data_o = " + std::to_string(word_bits) + "'h";
+  std::vector<uint32_t> w;
+  for (const std::string& l : lines_of(text)) {
+    const size_t at = l.find(data);
+    if (at == std::string::npos) continue;
+    REQUIRE(l.substr(0, 10) == "      10'h");
+    CHECK(std::stoul(l.substr(10, at - 10), nullptr, 16) == w.size());
+    w.push_back(std::stoul(l.substr(at + data.size()), nullptr, 16));
+  }
+  return w;
+}
+
 std::vector<uint32_t> words_of_bin(const std::string& bytes, int word_bits) {
   const size_t n = static_cast<size_t>((word_bits + 7) / 8);
   REQUIRE(bytes.size() % n == 0);
@@ -155,8 +173,8 @@ std::vector<uint32_t> words_of_bin(const std::string& bytes, int word_bits) {
   return w;
 }
 
-const char* const kImageNames[] = {"a_coeffs.hex", "a_coeffs.mif", "a_coeffs.coe", "a_coeffs.bin",
-                                   "a_coeffs.json"};
+const char* const kImageNames[] = {"a_coeffs.hex", "a_coeffs.mif", "a_coeffs.coe",
+                                   "a_coeffs.bin", "a_coeffs.v",   "a_coeffs.json"};
 
 // Checks that one image set in dir, of format f, is complete and agrees with
 // prom_table(f) and with itself.
@@ -167,6 +185,7 @@ void check_consistent_set(const fs::path& dir, const PromFormat& f) {
   const std::string mif = slurp(dir / "a_coeffs.mif");
   const std::string coe = slurp(dir / "a_coeffs.coe");
   const std::string bin = slurp(dir / "a_coeffs.bin");
+  const std::string rom = slurp(dir / "a_coeffs.v");
 
   for (const std::string& l : lines_of(hex))
     REQUIRE(l.size() == static_cast<size_t>((f.word_bits + 3) / 4));
@@ -177,6 +196,7 @@ void check_consistent_set(const fs::path& dir, const PromFormat& f) {
   CHECK(words_of_coe(coe) == table);
   CHECK(bin.size() == 1024u * static_cast<size_t>((f.word_bits + 7) / 8));
   CHECK(words_of_bin(bin, f.word_bits) == table);
+  CHECK(words_of_verilog(rom, f.word_bits) == table);
 
   const brdf::LoadedProm p = brdf::load_checked_prom((dir / "a_coeffs.hex").string());
   INFO(p.error);
@@ -197,8 +217,8 @@ void check_consistent_set(const fs::path& dir, const PromFormat& f) {
   CHECK(m["n_max"] == 1000);
   CHECK(m["a_n_max"]["word"] == table[1000]);
   CHECK(m["worst_quantization_error"].get<double>() == brdf::prom_worst_quantization_error(f));
-  REQUIRE(m["files"].size() == 4);
-  for (const char* ext : {"hex", "mif", "coe", "bin"}) {
+  REQUIRE(m["files"].size() == 5);
+  for (const char* ext : {"hex", "mif", "coe", "bin", "v"}) {
     const auto& e = m["files"][ext];
     const std::string name = std::string("a_coeffs.") + ext;
     const std::string bytes = slurp(dir / name);
@@ -310,7 +330,7 @@ TEST_CASE("other formats give a consistent set", "[prom]") {
     REQUIRE(r.status == 0);
     CHECK(r.out.empty());
     CHECK(r.err.empty());
-    CHECK(snapshot(d).size() == 5);
+    CHECK(snapshot(d).size() == 6);
     check_consistent_set(d, f);
   }
 }
@@ -325,14 +345,14 @@ TEST_CASE("brdf-promgen writes each file once, prints one line each, is determin
   REQUIRE(ra.status == 0);
   CHECK(ra.err.empty());
   const std::vector<std::string> out = lines_of(ra.out);
-  REQUIRE(out.size() == 6);
+  REQUIRE(out.size() == 7);
   CHECK(out[0] == "wrote " + (a / "a_coeffs.hex").string() + " (7168 bytes)");
-  CHECK(out[5].rfind("wrote " + (a / "fmt.vh").string() + " (", 0) == 0);
+  CHECK(out[6].rfind("wrote " + (a / "fmt.vh").string() + " (", 0) == 0);
   const Run rb =
       promgen({"--out-dir", b.string(), "--verilog-header", (b / "fmt.vh").string()}, cap);
   REQUIRE(rb.status == 0);
   const auto sa = snapshot(a);
-  CHECK(sa.size() == 6);  // no temporaries left
+  CHECK(sa.size() == 7);  // no temporaries left
   CHECK(sa == snapshot(b));
   CHECK(sa.at("fmt.vh") == slurp(kRtl + "/brdf_format.vh"));
   for (const char* name : kImageNames) CHECK(sa.at(name) == slurp(kRom + "/" + name));

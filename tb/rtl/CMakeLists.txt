@@ -20,6 +20,23 @@ endforeach()
 add_test(NAME rtl_lint_refuses_k4 COMMAND ${lint} -GSquarings=4 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(rtl_lint_refuses_k4 PROPERTIES WILL_FAIL TRUE)
 
+# The "case" PROM (rom/a_coeffs*.v, brdf_prom_case) lints clean with the
+# block of its Squarings; any other PromStyle than "file" or "case" is
+# refused, naming the fault.
+foreach(k 0 1 2 3)
+  set(rom rom/a_coeffs_k${k}.v)
+  if(k EQUAL 0)
+    set(rom rom/a_coeffs.v)
+  endif()
+  add_test(NAME rtl_lint_case_rom_k${k}
+    COMMAND ${lint} ${rom} -GSquarings=${k} -GPromStyle=\"case\"
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+add_test(NAME rtl_lint_refuses_other_prom_style
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=brdf_prom_style_must_be_file_or_case"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${lint} -GPromStyle=\"rom\"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
 # The file list names every source once, and the check bites on a list
 # without brdf_clamp.v.
 set(check_list -DRTL_DIR=${BRDF_RTL_DIR} -DROOT=${CMAKE_SOURCE_DIR}
@@ -90,3 +107,24 @@ foreach(k 0 1 2 3)
   )
   set_tests_properties(${name} PROPERTIES COST 4)  # seconds, for the order (tb/CMakeLists.txt)
 endforeach()
+
+# The two PROM styles are one circuit, proven by SAT for every Squarings
+# (prom_style_equiv.tcl), and the proof fails on a case ROM with one word
+# changed: a(1000) of the paper's set, zeroed.
+set(equiv ${BRDF_YOSYS} -q -c ${CMAKE_CURRENT_SOURCE_DIR}/prom_style_equiv.tcl)
+foreach(k 0 1 2 3)
+  add_test(NAME rtl_prom_style_equiv_k${k}
+    COMMAND ${CMAKE_COMMAND} -E env BRDF_SQUARINGS=${k} ${equiv})
+  set_tests_properties(rtl_prom_style_equiv_k${k} PROPERTIES COST 5)
+endforeach()
+file(READ ${BRDF_ROM_DIR}/a_coeffs.v rom_text)
+string(REGEX REPLACE "(10'h3e8: data_o = 24'h)[0-9a-f]+;" "\\1000000;" bad_rom "${rom_text}")
+if(bad_rom STREQUAL rom_text)
+  message(FATAL_ERROR "rom/a_coeffs.v: no word at address 10'h3e8 to plant a fault in")
+endif()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/a_coeffs_bad_word.v "${bad_rom}")
+add_test(NAME rtl_prom_style_equiv_bites
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=proof did fail"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+          ${CMAKE_COMMAND} -E env BRDF_ROM_V=${CMAKE_CURRENT_BINARY_DIR}/a_coeffs_bad_word.v ${equiv})
+set_tests_properties(rtl_prom_style_equiv_bites PROPERTIES COST 5)

@@ -1,10 +1,11 @@
 // PROM images on disk: writing the image set, reading one back checked.
 //
-// One table (brdf::prom_table) in five files that tools read: a $readmemh hex
+// One table (brdf::prom_table) in six files that tools read: a $readmemh hex
 // image (Verilog, Verilator, Yosys), an Intel MIF (Quartus, srec_cat), a Xilinx
 // COE (Vivado), a raw little-endian binary (what `srec_cat X.mif -mif -o X.bin
-// -binary` makes of the MIF) and a JSON manifest that states the format and
-// the SHA-256 of each image. Every file is a pure function of the format: no
+// -binary` makes of the MIF), a synthesizable Verilog ROM (module
+// brdf_prom_case, for flows that read no image) and a JSON manifest that
+// states the format and the SHA-256 of each image. Every file is a pure function of the format: no
 // dates, no paths, so regenerating gives the same bytes.
 #pragma once
 
@@ -37,7 +38,7 @@ struct LoadedProm {
 // manifest_path empty: the hex path with its extension replaced by ".json".
 LoadedProm load_checked_prom(const std::string& hex_path, const std::string& manifest_path = "");
 
-enum class ImageFormat { kHex, kMif, kCoe, kBin, kJson };
+enum class ImageFormat { kHex, kMif, kCoe, kBin, kVerilog, kJson };
 
 // The name used on the command line and as the file extension: "hex" ...
 const char* image_format_name(ImageFormat f);
@@ -52,6 +53,10 @@ std::string prom_hex(const std::vector<uint32_t>& words, const PromFormat& f, in
 std::string prom_mif(const std::vector<uint32_t>& words, const PromFormat& f, int squarings = 0);
 std::string prom_coe(const std::vector<uint32_t>& words, const PromFormat& f, int squarings = 0);
 std::string prom_bin(const std::vector<uint32_t>& words, const PromFormat& f, int squarings = 0);
+// module brdf_prom_case (addr_i, data_o): data_o = words[addr_i], a case
+// statement with every address; brdf_prom's Style "case" instantiates it.
+std::string prom_verilog(const std::vector<uint32_t>& words, const PromFormat& f,
+                         int squarings = 0);
 
 struct ImageFile {
   ImageFormat format;
