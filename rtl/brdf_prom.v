@@ -49,8 +49,10 @@ module brdf_prom #(
     // The Verilator benches choose the image per run, while MemInitFile is
     // fixed when Verilating: their driver names the file through this DPI
     // import ("" for none). An import, not an export: the several Verilated
-    // configurations of one executable then share a single C function.
-    import "DPI-C" function string brdf_prom_image_file();
+    // configurations of one executable then share a single C function. A
+    // context import, so that the driver can tell PROMs apart by their
+    // scope and give one lane of the exhaustive run its own image.
+    import "DPI-C" context function string brdf_prom_image_file();
     initial begin : load_run_time_image
       string image_file;
       if (MemInitFile == "") begin

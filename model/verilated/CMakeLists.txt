@@ -45,6 +45,8 @@ endif()
 
 # brdf_verilate_block(<target>
 #                     [PREFIX <class>]            default Vbrdf_block
+#                     [TOP <module>]              default brdf_block; another
+#                                                 top instantiates it (SOURCES)
 #                     [SQUARINGS <k>]             the Squarings parameter, default 0
 #                     [TRACE_FST]
 #                     [SOURCES <file>...]         extra .v/.vlt files
@@ -54,13 +56,16 @@ endif()
 # with no PromFile: the driver (brdf_verilated_block, linked here) names the
 # image at run time, and the RTL reads it at its first evaluation.
 function(brdf_verilate_block target)
-  cmake_parse_arguments(ARG "TRACE_FST" "PREFIX;SQUARINGS" "SOURCES;VERILATOR_ARGS"
+  cmake_parse_arguments(ARG "TRACE_FST" "PREFIX;TOP;SQUARINGS" "SOURCES;VERILATOR_ARGS"
                         ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "brdf_verilate_block: unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
   if(NOT ARG_PREFIX)
     set(ARG_PREFIX Vbrdf_block)
+  endif()
+  if(NOT ARG_TOP)
+    set(ARG_TOP brdf_block)
   endif()
   if(NOT ARG_SQUARINGS)
     set(ARG_SQUARINGS 0)
@@ -79,13 +84,15 @@ function(brdf_verilate_block target)
   endif()
   get_property(sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
   # The mutation run (scripts/mutate, docs/mutation.md) builds the shared
-  # blocks (brdf_rtl_k<K>) with Yosys netlists of mutants in place of the
+  # blocks (brdf_rtl_k<K>) and the exhaustive run's lanes of the "file"
+  # PROM (brdf_lanes_k<K>) with Yosys netlists of mutants in place of the
   # RTL, for the k it has netlists of; BRDF_MUTANT selects a mutant at run
   # time (0: none).
   set(mutant_netlist ${BRDF_RTL_MUTANTS}/brdf_block_k${ARG_SQUARINGS}.v)
-  if(BRDF_RTL_MUTANTS AND EXISTS ${mutant_netlist} AND target MATCHES "^brdf_rtl_k[0-3]$")
+  if(BRDF_RTL_MUTANTS AND EXISTS ${mutant_netlist} AND target MATCHES "^brdf_(rtl|lanes)_k[0-3]$")
     set(sources ${mutant_netlist} ${BRDF_RTL_MUTANTS}/brdf_block_mutants_k${ARG_SQUARINGS}.v)
-    set(ARG_SOURCES)  # the registers range_plant.vlt names are flattened away
+    # The registers range_plant.vlt names are flattened away.
+    list(FILTER ARG_SOURCES EXCLUDE REGEX "\\.vlt$")
     list(APPEND ARG_VERILATOR_ARGS -Wno-fatal -Wno-lint -Wno-style)
     target_compile_definitions(${target} PUBLIC BRDF_RTL_MUTANTS)
     target_link_libraries(${target} PUBLIC brdf_mutant_select)
@@ -99,7 +106,7 @@ function(brdf_verilate_block target)
   endif()
   verilate(${target} ${trace}
     PREFIX ${ARG_PREFIX}
-    TOP_MODULE brdf_block
+    TOP_MODULE ${ARG_TOP}
     SOURCES ${ARG_SOURCES} ${sources}
     INCLUDE_DIRS ${BRDF_RTL_DIR}
     OPT_FAST ${opt}

@@ -2,19 +2,62 @@
 # the golden datapath, and the tests that show it catches faults.
 add_executable(brdf-exhaustive exhaustive.cpp)
 target_link_libraries(brdf-exhaustive PRIVATE brdf_io brdf_wave brdf_common)
-target_compile_definitions(brdf-exhaustive PRIVATE BRDF_DEFAULT_PROM="${BRDF_ROM_DIR}/a_coeffs.hex")
-# One Verilated class per Squarings (model/verilated: the driver names the
-# image at run time; TRACE_FST for --trace, which untraced costs nothing
-# measurable): the image's manifest picks one.
+# The lanes: brdf_lanes.v holds BRDF_EXHAUSTIVE_LANES copies of brdf_block,
+# so that one eval() clocks that many vectors (docs/exhaustive.md has the
+# measurements that chose 16). The sanitized build, which runs a few n only,
+# takes 2 lanes and no case ROM: its compile time counts twice in CI, and
+# the C++ it checks is the same.
+if(BRDF_SANITIZE)
+  set(lanes_default 2)
+  set(case_default OFF)
+else()
+  set(lanes_default 16)
+  set(case_default ON)
+endif()
+set(BRDF_EXHAUSTIVE_LANES ${lanes_default} CACHE STRING "Blocks side by side in brdf-exhaustive's model")
+option(BRDF_EXHAUSTIVE_CASE "brdf-exhaustive --prom-style case: lanes of the case-ROM block" ${case_default})
+target_compile_definitions(brdf-exhaustive PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}"
+                           BRDF_LANES=${BRDF_EXHAUSTIVE_LANES}
+                           BRDF_CASE_LANES=$<BOOL:${BRDF_EXHAUSTIVE_CASE}>)
+# One Verilated class per Squarings and PROM style, for this tool alone; the
+# image's manifest picks the k. --single-block and --trace drive the shared
+# single block instead (brdf_rtl_k<K>, with TRACE_FST).
 target_link_libraries(brdf-exhaustive PRIVATE brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
+set(styles file)
+if(BRDF_EXHAUSTIVE_CASE)
+  list(APPEND styles case)
+endif()
+foreach(k 0 1 2 3)
+  set(rom ${BRDF_ROM_DIR}/a_coeffs_k${k}.v)
+  if(k EQUAL 0)
+    set(rom ${BRDF_ROM_DIR}/a_coeffs.v)
+  endif()
+  foreach(style IN LISTS styles)
+    set(lib brdf_lanes_k${k})
+    set(extra)
+    if(style STREQUAL "case")
+      set(lib brdf_lanes_case_k${k})
+      set(extra ${rom})
+    endif()
+    add_library(${lib} STATIC)
+    brdf_verilate_block(${lib} PREFIX V${lib} TOP brdf_lanes SQUARINGS ${k}
+      SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/brdf_lanes.v ${extra}
+      VERILATOR_ARGS -GLanes=${BRDF_EXHAUSTIVE_LANES} -GPromStyle=\"${style}\"
+                     --x-assign fast --x-initial fast)
+    target_link_libraries(brdf-exhaustive PRIVATE ${lib})
+  endforeach()
+endforeach()
 
 set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
 set(bad_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_images)
 
-# Every code, 2^10 x 2^18 = 268435456 vectors: a few seconds on two threads.
-# Under the sanitizers (ten times slower) the runs take the n at the edge of
-# the range (996..1000 and three out-of-range ones) instead of every n: ASan
-# and UBSan see the same code paths, and the plain build keeps the proof.
+# Every code, 2^10 x 2^18 = 268435456 vectors, of every k: a second or two
+# each on two threads, on the lanes (exhaustive_all_codes is k = 0,
+# exhaustive_all_codes_k<K> the block with K squaring stages; scripts/mutate
+# runs them by name). Under the sanitizers (ten times slower) the runs take
+# the n at the edge of the range (996..1000 and three out-of-range ones)
+# instead of every n: ASan and UBSan see the same code paths, and the plain
+# build keeps the proof.
 if(BRDF_SANITIZE)
   set(all_n_args --n-range 996:1003)
   set(all_n_regex "2097152 vectors \\(n 996\\.\\.1003 x")
@@ -22,22 +65,72 @@ else()
   set(all_n_args)
   set(all_n_regex "268435456 vectors \\(n 0\\.\\.1023 x")
 endif()
-add_test(NAME exhaustive_all_codes
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=: ${all_n_regex} 262144 cos codes\\), all equal"
-          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 ${all_n_args}
-)
-set_tests_properties(exhaustive_all_codes PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
-# The blocks with squaring stages, with their images: every code too, 4-7 s
-# each on two threads. The sanitized build keeps its subset (above).
-foreach(k 1 2 3)
-  add_test(NAME exhaustive_all_codes_k${k}
+foreach(k 0 1 2 3)
+  set(name exhaustive_all_codes_k${k})
+  set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
+  set(table "prom_table_squarings\\(\\)")
+  if(k EQUAL 0)
+    set(name exhaustive_all_codes)
+    set(image ${BRDF_ROM_DIR}/a_coeffs.hex)
+    set(table "prom_table\\(\\)")
+  endif()
+  add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-            "-DEXPECT_REGEX=${k} squarings, equal to prom_table_squarings\\(\\);: ${all_n_regex} 262144 cos codes\\), all equal"
-            -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 ${all_n_args}
-            --prom ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex
+            "-DEXPECT_REGEX=${k} squarings, equal to ${table};RTL: ${BRDF_EXHAUSTIVE_LANES} lanes of brdf_block, file PROM;: ${all_n_regex} 262144 cos codes\\), all equal"
+            -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 ${all_n_args} --prom ${image}
   )
-  set_tests_properties(exhaustive_all_codes_k${k} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE COST 3)
+  # The same proof of the block with the case ROM (rom/a_coeffs*.v).
+  if(BRDF_EXHAUSTIVE_CASE)
+    add_test(NAME exhaustive_case_rom_k${k}
+      COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+              "-DEXPECT_REGEX=${k} squarings, equal to ${table};RTL: ${BRDF_EXHAUSTIVE_LANES} lanes of brdf_block, case PROM;: ${all_n_regex} 262144 cos codes\\), all equal"
+              -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 ${all_n_args}
+              --prom ${image} --prom-style case
+    )
+    set_tests_properties(exhaustive_case_rom_k${k} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE COST 3)
+  endif()
 endforeach()
+# --all-k: the four committed images in one run, each k's figures and the
+# sums (here over four n, for the format; scripts/bench runs every code).
+add_test(NAME exhaustive_all_k
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=0 squarings(.|\n)*1 squarings(.|\n)*2 squarings(.|\n)*3 squarings(.|\n)*: all k = 0\\.\\.3: RTL \\+ golden [0-9.]+ s, golden alone [0-9.]+ s; RTL run / golden = [0-9.]+"
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --all-k --n-range 1000:1003
+)
+add_test(NAME exhaustive_all_k_refuses_prom
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--all-k runs the committed images; drop --prom"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --all-k --prom ${BRDF_ROM_DIR}/a_coeffs.hex
+)
+
+# A fault planted in one lane's PROM copy alone is caught in that lane: the
+# first, a middle and the last. Every lane reads every n, and takes every
+# kLanes-th cos code, so a bit that moves the result enough (bit 6 of
+# a(517): about 1/4 LSB of spec over most codes above 0.99) shows in each.
+math(EXPR last_lane "${BRDF_EXHAUSTIVE_LANES} - 1")
+math(EXPR mid_lane "${BRDF_EXHAUSTIVE_LANES} / 2 - 1")
+foreach(lane 0 ${mid_lane} ${last_lane})
+  add_test(NAME exhaustive_catches_prom_fault_lane_${lane}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at n=517 cos=0x[0-9a-f]+ in lane ${lane} "
+            -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --n-range 500:540 --fault-prom 517:6
+            --fault-lane ${lane}
+  )
+endforeach()
+if(BRDF_EXHAUSTIVE_CASE)
+  # The case ROM has its words built in: no copy to corrupt.
+  add_test(NAME exhaustive_case_rom_refuses_fault
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--fault-prom: this model's PROMs have their words built in"
+            -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --n-range 0:0 --fault-prom 1:0
+            --prom-style case
+  )
+endif()
+add_test(NAME exhaustive_single_block_refuses_case
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--prom-style case: runs on the lanes"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --single-block --prom-style case
+)
 
 # The SystemC model's datapath against the golden one at every code of
 # every k (BrdfBlock::evaluate: the parts' own arithmetic, no kernel).
@@ -80,10 +173,13 @@ add_test(NAME exhaustive_k2_catches_prom_j_fault
 )
 
 # One flipped bit, even the LSB, in one PROM word of the RTL is caught and
-# the message names that n.
+# the message names that n: on the single block, which sees every code of
+# n = 517 (a lane sees every kLanes-th, too few for this LSB of a(517),
+# which moves spec by 1/100 LSB at the codes where it is not 0).
 add_test(NAME exhaustive_catches_prom_fault
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at n=517 "
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=RTL: one brdf_block, file PROM;mismatch at n=517 "
           -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --n-range 500:540 --fault-prom 517:0
+          --single-block
 )
 # Address 1023 stands for n = 1023 (out of range, reads a(1000)).
 add_test(NAME exhaustive_catches_prom_fault_out_of_range

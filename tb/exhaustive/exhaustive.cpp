@@ -21,6 +21,8 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,6 +32,16 @@
 #include "Vbrdf_block_k1.h"
 #include "Vbrdf_block_k2.h"
 #include "Vbrdf_block_k3.h"
+#if BRDF_CASE_LANES
+#include "Vbrdf_lanes_case_k0.h"
+#include "Vbrdf_lanes_case_k1.h"
+#include "Vbrdf_lanes_case_k2.h"
+#include "Vbrdf_lanes_case_k3.h"
+#endif
+#include "Vbrdf_lanes_k0.h"
+#include "Vbrdf_lanes_k1.h"
+#include "Vbrdf_lanes_k2.h"
+#include "Vbrdf_lanes_k3.h"
 #include "brdf/cli.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
@@ -63,9 +75,13 @@ constexpr bool in_valid_of(uint32_t n, uint32_t cos) {
   return (((cos * 2654435761u) >> 31) ^ (n & 1u)) == 0;
 }
 
+// The lanes of tb/exhaustive/brdf_lanes.v: blocks clocked by one eval().
+constexpr int kLanes = BRDF_LANES;
+
 struct Fault {
   int address = 0;
   int bit = 0;
+  int lane = 0;  // with the lanes: the one lane whose PROM copy has it
 };
 
 struct Mismatch {
@@ -74,6 +90,7 @@ struct Mismatch {
   uint32_t expected = 0;
   uint32_t got = 0;
   uint64_t cycle = 0;  // cycle of the output, counted from the end of reset
+  int lane = -1;       // -1: the single block
 };
 
 // One thread's share: n in [n_lo, n_hi] times every code of cos_codes.
@@ -85,8 +102,11 @@ struct Job {
   std::string refused;  // why the job could not run
 };
 
+enum class Driven { kLanesFile, kLanesCase, kSingleBlock };
+
 struct Shared {
   int squarings;                           // of the block and the image
+  Driven driven;                           // which Verilated model
   const std::vector<uint32_t>* table;      // golden words, prom_table_squarings()
   const std::vector<uint32_t>* image;      // the checked image, for the RTL
   const std::vector<uint32_t>* cos_codes;  // the cos_i codes driven per n
@@ -174,6 +194,124 @@ void run_rtl(Shared& sh, Job& job) {
   }
 }
 
+// The lanes model (brdf_lanes.v, kLanes blocks): for every n of the job,
+// lane l takes the cos codes l, l + kLanes, l + 2 kLanes, ..., so that every
+// lane reads every PROM word and sees cos codes across the whole range.
+// Same clocking and checks as run_rtl, per lane.
+template <typename Model, int kLatency>
+void run_lanes(Shared& sh, Job& job) {
+  namespace vl = brdf::verilated;
+  // A pipe is read once: one image per lane, the fault in its lane's.
+  std::vector<vl::PromImage> images;
+  for (int l = 0; l < kLanes; ++l) {
+    std::optional<vl::PromFault> fault;
+    if (sh.fault && sh.fault->lane == l) fault = vl::PromFault{sh.fault->address, sh.fault->bit};
+    images.push_back(vl::PromImage::of_words(*sh.image, fault));
+  }
+  VerilatedContext context;
+  Model m(&context, "TOP");
+  // The first evaluation (clock low, out of reset, inputs 0) runs the
+  // initial blocks: each "file" PROM reads its lane's image.
+  m.clk_i = 0;
+  m.rst_ni = 1;
+  bool loaded = false;
+  {
+    const vl::detail::ImageOffer offer([&images](const char* scope) {
+      const char* at = std::strstr(scope, "g_lane[");
+      const int lane = at != nullptr ? std::atoi(at + 7) : -1;
+      return lane >= 0 && lane < kLanes ? images[lane].path() : std::string();
+    });
+    m.eval();
+    loaded = offer.asked();
+  }
+  if (!loaded && sh.fault) {
+    job.refused = "--fault-prom: this model's PROMs have their words built in";
+    m.final();
+    return;
+  }
+  m.rst_ni = 0;
+  m.eval();
+  m.clk_i = 1;
+  m.eval();
+  m.clk_i = 0;
+  m.eval();
+  m.rst_ni = 1;
+  m.eval();
+
+  uint32_t expected[kLatency][kLanes] = {};
+  uint32_t input[kLatency][kLanes] = {};  // n << kCosBits | cos, for the message
+  int k = 0;
+  uint64_t cycle = 0;
+
+  // One clock: compare what every lane shows now with what is due, then
+  // drive the next vectors (n is already on n_i) and clock them in.
+  auto step = [&](uint32_t n, const uint32_t* cos, const uint32_t* want) -> bool {
+    uint32_t diff = 0;
+    for (int l = 0; l < kLanes; ++l)
+      diff |= pack(m.spec_o[l], m.range_err_o[l], m.out_valid_o[l]) ^ expected[k][l];
+    if (diff != 0) {
+      for (int l = 0; l < kLanes; ++l) {
+        const uint32_t got = pack(m.spec_o[l], m.range_err_o[l], m.out_valid_o[l]);
+        if (got == expected[k][l]) continue;
+        job.mismatch = Mismatch{input[k][l] >> fmt::kCosBits, input[k][l] & kCosMask,
+                                expected[k][l], got, cycle, l};
+        break;
+      }
+      return false;
+    }
+    for (int l = 0; l < kLanes; ++l) {
+      expected[k][l] = want[l];
+      input[k][l] = n << fmt::kCosBits | cos[l];
+      m.in_valid_i[l] = packed_valid(want[l]);
+      m.cos_i[l] = cos[l];
+    }
+    k = k + 1 == kLatency ? 0 : k + 1;
+    ++cycle;
+    m.clk_i = 0;
+    m.eval();
+    m.clk_i = 1;
+    m.eval();
+    return true;
+  };
+
+  // Lane l's vectors of one n: cos codes l, l + kLanes, ...; past the last
+  // code (a count that kLanes does not divide) a lane repeats the last one,
+  // checked again but not counted. The golden outputs of a chunk of steps
+  // are computed first, in one tight loop.
+  const std::vector<uint32_t>& codes = *sh.cos_codes;
+  const size_t steps = (codes.size() + kLanes - 1) / kLanes;
+  constexpr size_t kChunkSteps = 256;
+  std::vector<uint32_t> chunk_cos(kChunkSteps * kLanes), chunk_want(kChunkSteps * kLanes);
+  bool ok = true;
+  for (uint32_t n = job.n_lo; ok && n <= job.n_hi; ++n) {
+    if (sh.stop.load(std::memory_order_relaxed)) break;
+    const uint32_t a = (*sh.table)[n];
+    const bool range_err = fixed::range_error(n);
+    for (int l = 0; l < kLanes; ++l) m.n_i[l] = n;
+    for (size_t s0 = 0; ok && s0 < steps; s0 += kChunkSteps) {
+      const size_t chunk = std::min(kChunkSteps, steps - s0);
+      for (size_t i = 0; i < chunk * kLanes; ++i) {
+        const uint32_t cos = codes[std::min(s0 * kLanes + i, codes.size() - 1)];
+        chunk_cos[i] = cos;
+        chunk_want[i] = pack(golden_spec(sh, a, cos), range_err, in_valid_of(n, cos));
+      }
+      for (size_t s = 0; ok && s < chunk; ++s)
+        ok = step(n, &chunk_cos[s * kLanes], &chunk_want[s * kLanes]);
+    }
+    if (ok) job.vectors += codes.size();
+  }
+  // Drain the pipeline: the last kLatency results.
+  const uint32_t idle_cos[kLanes] = {};
+  uint32_t idle[kLanes];
+  std::fill(idle, idle + kLanes,
+            pack(golden_spec(sh, (*sh.table)[0], 0), fixed::range_error(0), false));
+  for (int l = 0; l < kLanes; ++l) m.n_i[l] = 0;
+  for (int i = 0; ok && i < kLatency && !sh.stop.load(std::memory_order_relaxed); ++i)
+    ok = step(0, idle_cos, idle);
+  if (!ok) sh.stop = true;
+  m.final();
+}
+
 // The golden function alone over the same codes: the reference speed.
 uint32_t run_golden(const Shared& sh, uint32_t n_lo, uint32_t n_hi) {
   uint32_t sum = 0;
@@ -228,28 +366,64 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 void run_block(Shared& sh, Job& job) {
-  switch (sh.squarings) {
-    case 0:
-      return run_rtl<Vbrdf_block, fmt::latency(0)>(sh, job);
-    case 1:
-      return run_rtl<Vbrdf_block_k1, fmt::latency(1)>(sh, job);
-    case 2:
-      return run_rtl<Vbrdf_block_k2, fmt::latency(2)>(sh, job);
-    default:
-      return run_rtl<Vbrdf_block_k3, fmt::latency(3)>(sh, job);
+  switch (sh.driven) {
+    case Driven::kSingleBlock:
+      switch (sh.squarings) {
+        case 0:
+          return run_rtl<Vbrdf_block, fmt::latency(0)>(sh, job);
+        case 1:
+          return run_rtl<Vbrdf_block_k1, fmt::latency(1)>(sh, job);
+        case 2:
+          return run_rtl<Vbrdf_block_k2, fmt::latency(2)>(sh, job);
+        default:
+          return run_rtl<Vbrdf_block_k3, fmt::latency(3)>(sh, job);
+      }
+    case Driven::kLanesFile:
+      switch (sh.squarings) {
+        case 0:
+          return run_lanes<Vbrdf_lanes_k0, fmt::latency(0)>(sh, job);
+        case 1:
+          return run_lanes<Vbrdf_lanes_k1, fmt::latency(1)>(sh, job);
+        case 2:
+          return run_lanes<Vbrdf_lanes_k2, fmt::latency(2)>(sh, job);
+        default:
+          return run_lanes<Vbrdf_lanes_k3, fmt::latency(3)>(sh, job);
+      }
+    case Driven::kLanesCase:
+#if BRDF_CASE_LANES
+      switch (sh.squarings) {
+        case 0:
+          return run_lanes<Vbrdf_lanes_case_k0, fmt::latency(0)>(sh, job);
+        case 1:
+          return run_lanes<Vbrdf_lanes_case_k1, fmt::latency(1)>(sh, job);
+        case 2:
+          return run_lanes<Vbrdf_lanes_case_k2, fmt::latency(2)>(sh, job);
+        default:
+          return run_lanes<Vbrdf_lanes_case_k3, fmt::latency(3)>(sh, job);
+      }
+#else
+      job.refused = "--prom-style case: this build has no case-ROM lanes (BRDF_EXHAUSTIVE_CASE=OFF)";
+      return;
+#endif
   }
 }
 
 int usage_error(const std::string& what) { return brdf::cli::fail(kTool, 2, what); }
 
 struct Options {
-  std::string prom = BRDF_DEFAULT_PROM;
+  std::string prom = std::string(BRDF_ROM_DIR) + "/a_coeffs.hex";
+  bool prom_given = false;
+  bool all_k = false;
   std::string manifest;
   std::string n_range;
   unsigned threads = 2;
   bool threads_given = false;
   bool in_range_only = false;
+  std::string prom_style = "file";
+  bool single_block = false;
   std::string fault_text;
+  int fault_lane = 0;
+  bool fault_lane_given = false;
   std::string trace, trace_format;
   bool trace_given = false;
 };
@@ -260,8 +434,12 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
       "output with the golden datapath at latency " +
       std::to_string(fmt::kLatency) + " (" + std::to_string(fmt::kLatency) +
       " + k for an image of k squaring stages)."};
-  app.add_option("--prom", o.prom, "PROM image ($readmemh hex) checked and loaded into the RTL")
-      ->capture_default_str();
+  brdf::cli::Option* prom =
+      app.add_option("--prom", o.prom, "PROM image ($readmemh hex) checked and loaded into the RTL")
+          ->capture_default_str();
+  app.add_flag("--all-k", o.all_k,
+               "every configuration in one run: the committed images of k = 0..3 (rom/), each "
+               "over all codes, with each k's times and their sum");
   app.add_option("--manifest", o.manifest, "its JSON manifest (default: the image's .json)");
   app.add_option(
       "--n-range", o.n_range,
@@ -271,9 +449,22 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_flag("--in-range-only", o.in_range_only,
                "only n in " + std::to_string(fmt::kNMin) + ".." + std::to_string(fmt::kNMax) +
                    " and cos codes 0..1.0 plus a few outside");
+  app.add_option("--prom-style", o.prom_style,
+                 "the RTL's PROM: file ($readmemh of the image) or case (the generated "
+                 "rom/a_coeffs*.v, its words built in)")
+      ->capture_default_str()
+      ->check(brdf::cli::IsMember({"file", "case"}));
+  app.add_flag("--single-block", o.single_block,
+               "drive one Verilated brdf_block (the model of the other benches) instead of " +
+                   std::to_string(kLanes) + " lanes of it in one model");
   app.add_option("--fault-prom", o.fault_text,
                  "ADDR:BIT: flip that bit of the RTL's PROM word after the image check "
                  "(shows that a corrupted word is caught)");
+  brdf::cli::Option* fault_lane =
+      app.add_option("--fault-lane", o.fault_lane,
+                     "the lane whose PROM copy --fault-prom corrupts (the others keep the image)")
+          ->capture_default_str()
+          ->check(brdf::cli::Range(0, kLanes - 1));
   brdf::cli::Option* trace = app.add_option(
       "--trace", o.trace,
       "write the RTL's waveform to this file (off by default; one thread; use --n-range)");
@@ -282,7 +473,28 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return rc;
   o.threads_given = threads->count() > 0;
   o.trace_given = trace->count() > 0;
+  o.prom_given = prom->count() > 0;
+  o.fault_lane_given = fault_lane->count() > 0;
   return std::nullopt;
+}
+
+// The model the options ask for: 0, or 2 after saying why they conflict.
+int choose_model(const Options& o, Driven& driven) {
+  const bool single = o.single_block || o.trace_given;
+  if (o.all_k && o.prom_given) return usage_error("--all-k runs the committed images; drop --prom");
+  if (o.all_k && !o.manifest.empty())
+    return usage_error("--all-k runs the committed images; drop --manifest");
+  if (o.fault_lane_given && o.fault_text.empty())
+    return usage_error("--fault-lane: names the lane of --fault-prom; expected --fault-prom too");
+  if (single && o.fault_lane_given)
+    return usage_error("--fault-lane: the single block has no lanes");
+  if (single && o.prom_style == "case")
+    return usage_error("--prom-style case: runs on the lanes; the single block (--single-block, "
+                       "--trace) has the file PROM");
+  driven = single                   ? Driven::kSingleBlock
+           : o.prom_style == "case" ? Driven::kLanesCase
+                                    : Driven::kLanesFile;
+  return 0;
 }
 
 // The n codes of the run, from --n-range and --in-range-only: 0, or 2 after saying why.
@@ -309,12 +521,13 @@ int n_bounds(const Options& o, uint32_t& n_lo, uint32_t& n_hi) {
 
 // The image, checked and equal to the golden table of its k: 0, else the
 // exit status after saying why.
-int check_image(const Options& o, brdf::LoadedProm& img, std::vector<uint32_t>& table) {
-  img = brdf::load_checked_prom(o.prom, o.manifest);
+int check_image(const std::string& prom, const std::string& manifest, brdf::LoadedProm& img,
+                std::vector<uint32_t>& table) {
+  img = brdf::load_checked_prom(prom, manifest);
   if (!img.error.empty()) return usage_error(img.error);
   const brdf::PromFormat rtl_format{};  // the RTL is Verilated with its default widths
   if (img.format.word_bits != rtl_format.word_bits || img.format.frac_bits != rtl_format.frac_bits)
-    return usage_error(o.prom + ": format " + std::to_string(img.format.word_bits) + " bits, " +
+    return usage_error(prom + ": format " + std::to_string(img.format.word_bits) + " bits, " +
                        std::to_string(img.format.frac_bits) + " fraction bits; expected " +
                        std::to_string(rtl_format.word_bits) + ", " +
                        std::to_string(rtl_format.frac_bits) + " as the Verilated RTL");
@@ -327,7 +540,7 @@ int check_image(const Options& o, brdf::LoadedProm& img, std::vector<uint32_t>& 
       std::snprintf(buf, sizeof buf, "word at address %d is 0x%0*x, %s gives 0x%0*x", a,
                     (word_bits + 3) / 4, img.words[a], table_name(k), (word_bits + 3) / 4,
                     table[a]);
-      std::fprintf(stderr, "%s: %s: %s\n", kTool, o.prom.c_str(), buf);
+      std::fprintf(stderr, "%s: %s: %s\n", kTool, prom.c_str(), buf);
       return 1;
     }
   }
@@ -335,14 +548,14 @@ int check_image(const Options& o, brdf::LoadedProm& img, std::vector<uint32_t>& 
 }
 
 // --fault-prom: 0, or 2 after saying why.
-int parse_fault(const std::string& text, int word_bits, std::optional<Fault>& fault) {
+int parse_fault(const std::string& text, int lane, int word_bits, std::optional<Fault>& fault) {
   if (text.empty()) return 0;
   const auto f = parse_pair(text);
   if (!f || f->first < 0 || f->first >= fmt::kPromDepth || f->second < 0 || f->second >= word_bits)
     return usage_error("--fault-prom: expected ADDR:BIT with ADDR 0.." +
                        std::to_string(fmt::kPromDepth - 1) + " and BIT 0.." +
                        std::to_string(word_bits - 1) + ", got '" + text + "'");
-  fault = Fault{f->first, f->second};
+  fault = Fault{f->first, f->second, lane};
   return 0;
 }
 
@@ -361,8 +574,13 @@ std::vector<uint32_t> cos_codes_for(bool in_range_only) {
 
 // The RTL's run, one job (its own model) per thread, then the golden
 // function alone over the same shares: the exit status.
+struct Timing {
+  double rtl_s = 0;
+  double golden_s = 0;
+};
+
 int run_jobs(Shared& sh, std::vector<Job>& jobs, std::optional<brdf::wave::TraceOutput>& trace_out,
-             const std::string& trace) {
+             const std::string& trace, Timing& timing) {
   const auto t0 = std::chrono::steady_clock::now();
   brdf::parallel_for(jobs.size(), jobs.size(), [&](size_t i) { run_block(sh, jobs[i]); });
   const double rtl_s = seconds_since(t0);
@@ -377,11 +595,12 @@ int run_jobs(Shared& sh, std::vector<Job>& jobs, std::optional<brdf::wave::Trace
   for (const Job& j : jobs) {
     if (!j.mismatch) continue;
     const Mismatch& mm = *j.mismatch;
+    const std::string lane = mm.lane < 0 ? "" : " in lane " + std::to_string(mm.lane);
     std::fprintf(stderr,
-                 "%s: mismatch at n=%u cos=0x%05x (output cycle %llu of n %u..%u): "
+                 "%s: mismatch at n=%u cos=0x%05x%s (output cycle %llu of n %u..%u): "
                  "expected %s, got %s\n",
-                 kTool, mm.n, mm.cos, static_cast<unsigned long long>(mm.cycle), j.n_lo, j.n_hi,
-                 describe(mm.expected).c_str(), describe(mm.got).c_str());
+                 kTool, mm.n, mm.cos, lane.c_str(), static_cast<unsigned long long>(mm.cycle),
+                 j.n_lo, j.n_hi, describe(mm.expected).c_str(), describe(mm.got).c_str());
     return 1;
   }
 
@@ -401,7 +620,58 @@ int run_jobs(Shared& sh, std::vector<Job>& jobs, std::optional<brdf::wave::Trace
   std::printf("%s: RTL + golden: %.2f s, %.3g vectors/s\n", kTool, rtl_s, vectors / rtl_s);
   std::printf("%s: golden alone: %.2f s, %.3g vectors/s (checksum %08x); RTL run / golden = %.1f\n",
               kTool, golden_s, vectors / golden_s, checksum, rtl_s / golden_s);
+  timing.rtl_s += rtl_s;
+  timing.golden_s += golden_s;
   return 0;
+}
+
+const char* model_name(Driven d) {
+  switch (d) {
+    case Driven::kSingleBlock:
+      return "one brdf_block, file PROM";
+    case Driven::kLanesFile:
+      return "lanes of brdf_block, file PROM";
+    case Driven::kLanesCase:
+      return "lanes of brdf_block, case PROM";
+  }
+  return "?";
+}
+
+// One image through the model: the exit status.
+int run_image(const Options& o, const std::string& prom, const std::string& manifest,
+              Driven driven, uint32_t n_lo, uint32_t n_hi, Timing& timing) {
+  brdf::LoadedProm img;
+  std::vector<uint32_t> table;
+  if (const int rc = check_image(prom, manifest, img, table); rc != 0) return rc;
+  const int k = img.squarings;
+  std::optional<Fault> fault;
+  if (const int rc = parse_fault(o.fault_text, o.fault_lane,
+                                 brdf::squarings_word_bits(k, img.format), fault);
+      rc != 0)
+    return rc;
+  const std::vector<uint32_t> cos_codes = cos_codes_for(o.in_range_only);
+
+  // Verilator writes FST; a .vcd is converted when the run ends.
+  std::optional<brdf::wave::TraceOutput> trace_out;
+  if (o.trace_given) {
+    std::string why;
+    const auto as = brdf::wave::format_for(o.trace, o.trace_format, why);
+    trace_out.emplace(o.trace, *as, brdf::wave::Format::kFst);
+  }
+  Shared sh{k,     driven, &table, &img.words, &cos_codes, fault,
+            trace_out ? trace_out->writer_path() : "", {}};
+  std::vector<Job> jobs;
+  for (const auto& [lo, hi] : split(n_lo, n_hi, o.threads)) jobs.push_back(Job{lo, hi, 0, {}, {}});
+  std::printf("%s: image %s: %d words, UQ%d.%d, %d squarings, equal to %s%s\n", kTool,
+              prom.c_str(), fmt::kPromDepth, img.format.word_bits - img.format.frac_bits,
+              img.format.frac_bits, k, table_name(k),
+              fault ? " (fault injected into the RTL's copy)" : "");
+  if (driven == Driven::kSingleBlock)
+    std::printf("%s: RTL: %s\n", kTool, model_name(driven));
+  else
+    std::printf("%s: RTL: %d %s\n", kTool, kLanes, model_name(driven));
+  std::fflush(stdout);
+  return run_jobs(sh, jobs, trace_out, o.trace, timing);
 }
 
 }  // namespace
@@ -409,38 +679,29 @@ int run_jobs(Shared& sh, std::vector<Job>& jobs, std::optional<brdf::wave::Trace
 int main(int argc, char** argv) {
   Options o;
   if (const auto rc = parse_options(argc, argv, o)) return *rc;
-  std::optional<brdf::wave::Format> trace_as;
   if (o.trace_given) {
     std::string why;
-    trace_as = brdf::wave::format_for(o.trace, o.trace_format, why);
-    if (!trace_as) return usage_error("--trace " + why);
+    if (!brdf::wave::format_for(o.trace, o.trace_format, why)) return usage_error("--trace " + why);
     if (o.threads_given && o.threads != 1)
       return usage_error("--trace: one waveform, one thread; expected --threads 1");
     o.threads = 1;
   }
+  Driven driven = Driven::kLanesFile;
+  if (const int rc = choose_model(o, driven); rc != 0) return rc;
   uint32_t n_lo = 0, n_hi = 0;
   if (const int rc = n_bounds(o, n_lo, n_hi); rc != 0) return rc;
-  brdf::LoadedProm img;
-  std::vector<uint32_t> table;
-  if (const int rc = check_image(o, img, table); rc != 0) return rc;
-  const int k = img.squarings;
-  std::optional<Fault> fault;
-  if (const int rc = parse_fault(o.fault_text, brdf::squarings_word_bits(k, img.format), fault);
-      rc != 0)
-    return rc;
-  const std::vector<uint32_t> cos_codes = cos_codes_for(o.in_range_only);
 
-  // Verilator writes FST; a .vcd is converted when the run ends.
-  std::optional<brdf::wave::TraceOutput> trace_out;
-  if (trace_as) trace_out.emplace(o.trace, *trace_as, brdf::wave::Format::kFst);
-  Shared sh{k, &table, &img.words, &cos_codes, fault, trace_out ? trace_out->writer_path() : "",
-            {}};
-  std::vector<Job> jobs;
-  for (const auto& [lo, hi] : split(n_lo, n_hi, o.threads)) jobs.push_back(Job{lo, hi, 0, {}, {}});
-  std::printf("%s: image %s: %d words, UQ%d.%d, %d squarings, equal to %s%s\n", kTool,
-              o.prom.c_str(), fmt::kPromDepth, img.format.word_bits - img.format.frac_bits,
-              img.format.frac_bits, k, table_name(k),
-              fault ? " (fault injected into the RTL's copy)" : "");
-  std::fflush(stdout);
-  return run_jobs(sh, jobs, trace_out, o.trace);
+  if (!o.all_k) {
+    Timing timing;
+    return run_image(o, o.prom, o.manifest, driven, n_lo, n_hi, timing);
+  }
+  // Every configuration: each k's own lines, then the sums.
+  Timing total;
+  for (int k = 0; k <= 3; ++k) {
+    const std::string prom = std::string(BRDF_ROM_DIR) + "/" + brdf::prom_basename(k) + ".hex";
+    if (const int rc = run_image(o, prom, "", driven, n_lo, n_hi, total); rc != 0) return rc;
+  }
+  std::printf("%s: all k = 0..3: RTL + golden %.2f s, golden alone %.2f s; RTL run / golden = %.2f\n",
+              kTool, total.rtl_s, total.golden_s, total.rtl_s / total.golden_s);
+  return 0;
 }

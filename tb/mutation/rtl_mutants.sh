@@ -221,9 +221,11 @@ cat >"$tmp/brdf_block_k$k.v" <<EOF
 
 /* verilator lint_off DECLFILENAME */
 module brdf_block #(
-  // The image $image is in the netlist; a PromFile given here is ignored.
+  // The image $image is in the netlist; a PromFile given here is ignored,
+  // and so is PromStyle (the netlist's PROM is that of the "file" style).
   /* verilator lint_off UNUSEDPARAM */
   parameter         PromFile  = "",
+  parameter         PromStyle = "file",
   /* verilator lint_on UNUSEDPARAM */
   parameter integer Squarings = $k
 ) (

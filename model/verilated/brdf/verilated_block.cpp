@@ -5,6 +5,9 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
+
+#include "svdpi.h"
 
 namespace brdf::verilated {
 namespace {
@@ -12,6 +15,8 @@ namespace {
 // What the model being built on this thread is to read. Thread-local: the
 // benches build models on several threads at once, each with its own image.
 thread_local const std::string* t_offered_image = nullptr;
+thread_local std::function<std::string(const char*)> t_choose;  // empty: t_offered_image
+thread_local std::string t_chosen;
 thread_local bool t_image_asked = false;
 
 }  // namespace
@@ -20,6 +25,11 @@ thread_local bool t_image_asked = false;
 // every Verilated class of the executable.
 extern "C" const char* brdf_prom_image_file() {
   t_image_asked = true;
+  if (t_choose) {
+    const char* scope = svGetNameFromScope(svGetScope());
+    t_chosen = t_choose(scope != nullptr ? scope : "");
+    return t_chosen.c_str();
+  }
   return t_offered_image != nullptr ? t_offered_image->c_str() : "";
 }
 
@@ -30,8 +40,14 @@ ImageOffer::ImageOffer(const std::string& image) {
   t_image_asked = false;
 }
 
+ImageOffer::ImageOffer(std::function<std::string(const char* scope)> choose) {
+  t_choose = std::move(choose);
+  t_image_asked = false;
+}
+
 ImageOffer::~ImageOffer() {
   t_offered_image = nullptr;
+  t_choose = nullptr;
   t_image_asked = false;
 }
 

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -70,9 +71,12 @@ namespace detail {
 
 // Names `image` to brdf_prom_image_file() on this thread while it lives: the
 // RTL asks during the model's first evaluation, on the thread that runs it.
+// A model of several blocks (tb/exhaustive/brdf_lanes.v) gives each PROM its
+// own: `choose` maps the asking PROM's DPI scope name to its file.
 class ImageOffer {
  public:
   explicit ImageOffer(const std::string& image);
+  explicit ImageOffer(std::function<std::string(const char* scope)> choose);
   ~ImageOffer();
   ImageOffer(const ImageOffer&) = delete;
   ImageOffer& operator=(const ImageOffer&) = delete;
