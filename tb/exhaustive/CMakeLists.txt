@@ -110,7 +110,9 @@ add_test(NAME exhaustive_all_k_refuses_prom
 # a(517): about 1/4 LSB of spec over most codes above 0.99) shows in each.
 math(EXPR last_lane "${BRDF_EXHAUSTIVE_LANES} - 1")
 math(EXPR mid_lane "${BRDF_EXHAUSTIVE_LANES} / 2 - 1")
-foreach(lane 0 ${mid_lane} ${last_lane})
+set(fault_lanes 0 ${mid_lane} ${last_lane})
+list(REMOVE_DUPLICATES fault_lanes)  # the sanitized build's 2 lanes
+foreach(lane IN LISTS fault_lanes)
   add_test(NAME exhaustive_catches_prom_fault_lane_${lane}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at n=517 cos=0x[0-9a-f]+ in lane ${lane} "
             -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --n-range 500:540 --fault-prom 517:6
