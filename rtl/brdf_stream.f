@@ -1,0 +1,19 @@
+// brdf_stream (docs/stream.md), paths from the repository root:
+//   verilator --lint-only -Wall -f rtl/brdf_stream.f --top-module brdf_stream
+//   iverilog -g2012 -c rtl/brdf_stream.f your_tb.v
+// brdf_block.f's files and brdf_stream.v, written out: Icarus reads a nested
+// -f/-c relative to the including list, Verilator relative to the working
+// directory, so no one nested line serves both. ctest checks that this list
+// is brdf_block.f's plus brdf_stream.v (tb/rtl/check_file_list.cmake).
++incdir+rtl
+rtl/brdf_block.v
+rtl/brdf_rg1.v
+rtl/brdf_rg2.v
+rtl/brdf_prom.v
+rtl/brdf_mul1.v
+rtl/brdf_add1.v
+rtl/brdf_mul2.v
+rtl/brdf_add2.v
+rtl/brdf_clamp.v
+rtl/brdf_square.v
+rtl/brdf_stream.v
