@@ -16,16 +16,30 @@ foreach(k 0 1 2 3)
   add_test(NAME ${name} COMMAND ${lint} ${gen} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
+# The stream wrapper (docs/stream.md) through its own list, every k.
+set(stream_lint verilator --lint-only -Wall -f rtl/brdf_stream.f --top-module brdf_stream)
+foreach(k 0 1 2 3)
+  add_test(NAME rtl_stream_lint_k${k} COMMAND ${stream_lint} -GSquarings=${k}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+
 # A Squarings the block does not have leaves the outputs undriven: refused.
 add_test(NAME rtl_lint_refuses_k4 COMMAND ${lint} -GSquarings=4 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(rtl_lint_refuses_k4 PROPERTIES WILL_FAIL TRUE)
 
-# The file list names every source once, and the check bites on a list
-# without brdf_clamp.v.
+# The file lists name every source once: brdf_block.f every .v but the
+# stream wrapper's, brdf_stream.f every one. The check bites on a block list
+# without brdf_clamp.v, on one with brdf_stream.v and on a stream list
+# without brdf_stream.v.
 set(check_list -DRTL_DIR=${BRDF_RTL_DIR} -DROOT=${CMAKE_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_file_list.cmake)
+set(block_only -DEXCLUDE=brdf_stream.v)
 add_test(NAME rtl_file_list_complete
-  COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_block.f ${check_list})
+  COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_block.f ${block_only} ${check_list})
+add_test(NAME rtl_file_list_stream_complete
+  COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_stream.f ${check_list})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${BRDF_RTL_DIR}/brdf_block.f ${BRDF_RTL_DIR}/brdf_stream.f)
 file(STRINGS ${BRDF_RTL_DIR}/brdf_block.f list_lines)
 list(FILTER list_lines EXCLUDE REGEX "brdf_clamp\\.v")
 list(JOIN list_lines "\n" short_list)
@@ -33,7 +47,23 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/short_list.f "${short_list}\n")
 add_test(NAME rtl_file_list_check_bites
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=short_list\\.f: does not list .*brdf_clamp\\.v"
           -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-          ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/short_list.f ${check_list})
+          ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/short_list.f ${block_only} ${check_list})
+file(READ ${BRDF_RTL_DIR}/brdf_block.f block_list)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/block_with_stream.f "${block_list}rtl/brdf_stream.v\n")
+add_test(NAME rtl_file_list_check_bites_block_with_stream
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=block_with_stream\\.f: lists .*brdf_stream\\.v, which it must leave out"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+          ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/block_with_stream.f ${block_only}
+          ${check_list})
+file(STRINGS ${BRDF_RTL_DIR}/brdf_stream.f list_lines)
+list(FILTER list_lines EXCLUDE REGEX "brdf_stream\\.v")
+list(JOIN list_lines "\n" short_list)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stream_short.f "${short_list}\n")
+add_test(NAME rtl_file_list_check_bites_stream
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=stream_short\\.f: does not list .*brdf_stream\\.v"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+          ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/stream_short.f ${check_list})
 
 # The FuseSoC core names existing files, the RTL of the file list, and
 # parameters of brdf_block; the check bites on a core without brdf_clamp.v.
@@ -68,6 +98,23 @@ if(BRDF_ICARUS)
     COMMAND ${BRDF_IVERILOG} -g2012 -o ${CMAKE_CURRENT_BINARY_DIR}/file_list.vvp
             -c rtl/brdf_block.f tb/icarus/brdf_block_tb.v
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # The stream wrapper's list compiles with a small bench, which runs a
+  # random source and sink against a bare brdf_block, every k
+  # (rtl_stream_icarus_k<K>).
+  find_program(BRDF_VVP vvp REQUIRED)
+  foreach(k 0 1 2 3)
+    set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
+    if(k EQUAL 0)
+      set(image ${BRDF_PROM_HEX})
+    endif()
+    set(vvp ${CMAKE_CURRENT_BINARY_DIR}/stream_tb_k${k}.vvp)
+    add_test(NAME rtl_stream_icarus_k${k}
+      COMMAND sh -c "\"$0\" -g2012 -Pbrdf_stream_tb.Squarings=${k} '-Pbrdf_stream_tb.PromFile=\"${image}\"' -o \"$1\" -c rtl/brdf_stream.f tb/rtl/brdf_stream_tb.v && \"$2\" -n \"$1\""
+              ${BRDF_IVERILOG} ${vvp} ${BRDF_VVP}
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(rtl_stream_icarus_k${k} PROPERTIES
+      PASS_REGULAR_EXPRESSION "^PASS " FAIL_REGULAR_EXPRESSION "FAIL")
+  endforeach()
 endif()
 
 
@@ -90,3 +137,13 @@ foreach(k 0 1 2 3)
   )
   set_tests_properties(${name} PROPERTIES COST 4)  # seconds, for the order (tb/CMakeLists.txt)
 endforeach()
+
+# The stream wrapper through synth_ice40 (k = 0; the wrapper's logic is the
+# same for every k, only its depth follows the latency).
+file(STRINGS ${BRDF_RTL_DIR}/brdf_stream.f stream_listed REGEX "^rtl/[A-Za-z0-9_]+\\.v$")
+list(JOIN stream_listed " " stream_sources)
+add_test(NAME rtl_stream_synth_ice40
+  COMMAND ${BRDF_YOSYS} -q -p "read_verilog -I rtl ${stream_sources}; chparam -set PromFile \"${BRDF_PROM_HEX}\" brdf_stream; synth_ice40 -top brdf_stream; check -assert"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(rtl_stream_synth_ice40 PROPERTIES COST 12)
+

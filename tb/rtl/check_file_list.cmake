@@ -1,8 +1,10 @@
 # cmake -DFILE_LIST=<rtl/brdf_block.f> -DRTL_DIR=<rtl/> -DROOT=<repository>
-#       -P check_file_list.cmake
-# The file list names every .v of RTL_DIR and nothing else (one module per
-# file: every .v there is part of the design, as synth.tcl and the Icarus
-# run take it), each once and each an existing file; +incdir+ names RTL_DIR.
+#       [-DEXCLUDE=<name.v;...>] -P check_file_list.cmake
+# The file list names every .v of RTL_DIR but those of EXCLUDE, and nothing
+# else (one module per file: every .v there is part of the design, as
+# synth.tcl and the Icarus run take it), each once and each an existing file;
+# +incdir+ names RTL_DIR. brdf_block.f is checked with EXCLUDE=brdf_stream.v
+# (the wrapper is not part of the block), brdf_stream.f without.
 # Exit 1 with one line naming the first difference.
 cmake_minimum_required(VERSION 3.20)
 foreach(v FILE_LIST RTL_DIR ROOT)
@@ -40,7 +42,12 @@ endif()
 file(GLOB sources ${RTL_DIR}/*.v)
 foreach(s IN LISTS sources)
   get_filename_component(path ${s} REALPATH)
-  if(NOT path IN_LIST listed)
+  get_filename_component(name ${s} NAME)
+  if(name IN_LIST EXCLUDE)
+    if(path IN_LIST listed)
+      message(FATAL_ERROR "${FILE_LIST}: lists ${s}, which it must leave out")
+    endif()
+  elseif(NOT path IN_LIST listed)
     message(FATAL_ERROR "${FILE_LIST}: does not list ${s}")
   endif()
 endforeach()
@@ -52,4 +59,8 @@ foreach(path IN LISTS listed)
   endif()
 endforeach()
 list(LENGTH listed count)
-message(STATUS "${FILE_LIST}: ${count} files, every .v of ${RTL_DIR}")
+if(EXCLUDE)
+  message(STATUS "${FILE_LIST}: ${count} files, every .v of ${RTL_DIR} but ${EXCLUDE}")
+else()
+  message(STATUS "${FILE_LIST}: ${count} files, every .v of ${RTL_DIR}")
+endif()
