@@ -1,0 +1,95 @@
+// The properties of brdf_block for yosys-smtbmc (tb/formal/prove.sh
+// --proof block; docs/stream.md, "Proofs"). The inputs, the reset included,
+// are free on every cycle; the PROM is left without an image, so its words
+// are any constants and the properties hold for every PROM content.
+//
+//   - with no reset in the last Latency + 1 cycles, out_valid_o and
+//     range_err_o are in_valid_i and the range test of n_i (n < 1 or
+//     n > 1000) of Latency cycles earlier, and spec_o is 0 when that cos
+//     was <= 0 and exactly 1.0 when it was >= 1.0;
+//   - otherwise (a reset among them) every output is 0;
+//   - spec_o never exceeds 1.0.
+//
+// The block is a pipeline without feedback: after Latency cycles its state
+// is a function of the inputs, so k-induction of depth Latency + 2 closes
+// without any invariant of its registers.
+`default_nettype none
+`include "brdf_format.vh"
+
+module brdf_block_formal #(
+  parameter integer Squarings = 0
+) (
+  input wire                       clk_i,
+  input wire                       rst_ni,
+  input wire                       in_valid_i,
+  input wire [`BRDF_N_BITS-1:0]    n_i,
+  input wire [`BRDF_COS_BITS-1:0]  cos_i
+);
+
+  localparam integer Latency = `BRDF_LATENCY + Squarings;
+  localparam integer OutW    = `BRDF_OUT_BITS;
+  localparam [OutW-1:0] ONE  = 1 << `BRDF_COS_FRAC;
+  localparam [`BRDF_N_BITS-1:0] N_MIN = `BRDF_N_MIN;
+  localparam [`BRDF_N_BITS-1:0] N_MAX = `BRDF_N_MAX;
+
+  wire            out_valid;
+  wire [OutW-1:0] spec;
+  wire            range_err;
+
+  brdf_block #(
+    .Squarings (Squarings)
+  ) dut (
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .in_valid_i  (in_valid_i),
+    .n_i         (n_i),
+    .cos_i       (cos_i),
+    .out_valid_o (out_valid),
+    .spec_o      (spec),
+    .range_err_o (range_err)
+  );
+
+  // What each cycle's inputs should give, written from the interface
+  // (README, "The block"), not from the RTL: SQ1.16 cos, <= 0 when the sign
+  // bit is set or the code is 0, >= 1.0 when not negative and the integer
+  // bit is set.
+  wire range_d = (n_i < N_MIN) || (n_i > N_MAX);
+  wire le0_d   = cos_i[`BRDF_COS_BITS-1] || (cos_i == 0);
+  wire ge1_d   = !cos_i[`BRDF_COS_BITS-1] && cos_i[`BRDF_COS_BITS-2];
+
+  // Histories, bit i = i + 1 cycles ago.
+  reg [Latency-1:0] h_rst_n, h_valid, h_range, h_le0, h_ge1;
+  always @(posedge clk_i) begin
+    h_rst_n <= {h_rst_n[Latency-2:0], rst_ni};
+    h_valid <= {h_valid[Latency-2:0], in_valid_i};
+    h_range <= {h_range[Latency-2:0], range_d};
+    h_le0   <= {h_le0[Latency-2:0], le0_d};
+    h_ge1   <= {h_ge1[Latency-2:0], ge1_d};
+  end
+
+  // The first cycle is in reset; afterwards the reset is free.
+  reg first = 1'b1;
+  always @(posedge clk_i) first <= 1'b0;
+  always @(*) if (first) assume (!rst_ni);
+
+  // The sample of Latency cycles ago is through: no reset in the cycles
+  // from its own to this one.
+  wire through = rst_ni && &h_rst_n;
+
+  always @(*) begin
+    if (!first) begin
+      assert (spec <= ONE);
+      if (through) begin
+        assert (out_valid == h_valid[Latency-1]);
+        assert (range_err == h_range[Latency-1]);
+        if (h_le0[Latency-1]) assert (spec == 0);
+        if (h_ge1[Latency-1]) assert (spec == ONE);
+      end else begin
+        assert (!out_valid && !range_err && spec == 0);
+      end
+    end
+  end
+
+endmodule
+
+`default_nettype wire

@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# One formal proof with Yosys and yosys-smtbmc (z3), from the repository root:
+#
+#   tb/formal/prove.sh --proof NAME --squarings K --mode bmc|prove --depth D
+#                      --out DIR [--mutate FILE --from TEXT --to TEXT]
+#                      [--interface-only]
+#
+# NAME is one of:
+#   block   brdf_block under tb/formal/brdf_block_formal.sv (any PROM word)
+#   stream  brdf_stream with tb/formal/brdf_stream_props.vh included into a
+#           copy of it made in DIR (the properties read its registers)
+# bmc: a bounded check of D cycles from reset. prove: the same base case and
+# then the k-induction step of depth D (yosys-smtbmc -i). --mutate replaces
+# TEXT of --from (a fixed string that occurs exactly once in rtl/FILE) by
+# that of --to in DIR's copy: a planted fault, never a switch of the RTL. Exit 0 when the
+# properties hold, 1 when they fail (DIR/trace.vcd holds the counterexample),
+# 2 on a bad command line or a tool failure. --interface-only (stream)
+# leaves out the invariants that only the induction needs, so that a planted
+# fault shows which interface property it breaks.
+set -euo pipefail
+prog=prove.sh
+die() { echo "$prog: $*" >&2; exit 2; }
+
+proof='' k='' mode='' depth='' out='' mutate='' mfrom='' mto=''
+iface=''
+while [ $# -gt 0 ]; do
+  if [ "$1" = --interface-only ]; then iface=-DBRDF_FORMAL_INTERFACE_ONLY; shift; continue; fi
+  [ $# -ge 2 ] || die "$1: expected a value"
+  case $1 in
+    --proof) proof=$2 ;; --squarings) k=$2 ;; --mode) mode=$2 ;; --depth) depth=$2 ;;
+    --out) out=$2 ;; --mutate) mutate=$2 ;; --from) mfrom=$2 ;; --to) mto=$2 ;;
+    *) die "unknown argument '$1'" ;;
+  esac
+  shift 2
+done
+case $proof in block|stream) ;; *) die "--proof: expected block or stream" ;; esac
+[[ $k =~ ^[0-3]$ ]] || die "--squarings: expected 0..3"
+case $mode in bmc|prove) ;; *) die "--mode: expected bmc or prove" ;; esac
+[[ $depth =~ ^[1-9][0-9]?$ ]] || die "--depth: expected 1..99"
+[ -n "$out" ] || die "--out: required"
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+mkdir -p -- "$out" && out=$(cd -- "$out" && pwd)
+[[ $root$out =~ ^[A-Za-z0-9_./+-]+$ ]] || die "paths with characters Yosys commands cannot take"
+rm -f "$out/trace.vcd" "$out/model.smt2"
+
+image=$root/rom/a_coeffs.hex
+[ "$k" -eq 0 ] || image=$root/rom/a_coeffs_k$k.hex
+
+# The RTL, copied so that a planted fault and the included properties touch
+# only the copy.
+mkdir -p "$out/rtl"
+cp "$root"/rtl/*.v "$root"/rtl/brdf_format.vh "$out/rtl/"
+if [ -n "$mutate" ]; then
+  mfile=$mutate
+  [ -f "$out/rtl/$mfile" ] || die "--mutate: no rtl/$mfile"
+  [ -n "$mfrom" ] || die "--mutate: --from is required"
+  hits=$(grep -cF -- "$mfrom" "$out/rtl/$mfile" || true)
+  [ "$hits" = 1 ] || die "--mutate: '$mfrom' occurs $hits times in rtl/$mfile, expected once"
+  MFROM=$mfrom MTO=$mto perl -pi -e 's/\Q$ENV{MFROM}\E/$ENV{MTO}/' "$out/rtl/$mfile"
+fi
+sources=$(cd "$out" && ls rtl/brdf_*.v | grep -v brdf_stream.v | tr '\n' ' ')
+case $proof in
+  block)
+    top=brdf_block_formal
+    reads="read_verilog -formal -DSYNTHESIS -I $out/rtl $(for s in $sources; do echo -n "$out/$s "; done)
+read_verilog -formal -sv -DSYNTHESIS -I $out/rtl $root/tb/formal/brdf_block_formal.sv"
+    params="chparam -set Squarings $k $top" ;;
+  stream)
+    top=brdf_stream
+    # The properties go in before the copy's endmodule.
+    perl -0pi -e 's/\nendmodule\n/\n`include "brdf_stream_props.vh"\nendmodule\n/' "$out/rtl/brdf_stream.v"
+    grep -q 'brdf_stream_props.vh' "$out/rtl/brdf_stream.v" || die "cannot include the properties"
+    reads="read_verilog -formal -DSYNTHESIS -I $out/rtl $(for s in $sources; do echo -n "$out/$s "; done)
+read_verilog -formal -sv -DSYNTHESIS $iface -I $out/rtl -I $root/tb/formal $out/rtl/brdf_stream.v"
+    params="chparam -set Squarings $k $top" ;;
+esac
+
+cat >"$out/model.ys" <<YS
+$reads
+$params
+prep -top $top
+async2sync
+dffunmap
+write_smt2 -wires $out/model.smt2
+YS
+yosys -q -l "$out/yosys.log" "$out/model.ys" >/dev/null 2>&1 || die "yosys failed: $out/yosys.log"
+
+smtbmc() { yosys-smtbmc -s z3 --unroll "$@" "$out/model.smt2"; }
+set +e
+smtbmc -t "$depth" --dump-vcd "$out/trace.vcd" >"$out/bmc.log" 2>&1
+rc=$?
+set -e
+tail -n 3 "$out/bmc.log"
+if [ $rc -ne 0 ]; then
+  grep -q 'Assert failed\|FAILED' "$out/bmc.log" || die "yosys-smtbmc failed: $out/bmc.log"
+  echo "$prog: $proof k=$k: base case FAILED within $depth cycles, counterexample $out/trace.vcd"
+  exit 1
+fi
+echo "$prog: $proof k=$k: bounded check of $depth cycles PASSED"
+[ "$mode" = prove ] || exit 0
+set +e
+smtbmc -i -t "$depth" --dump-vcd "$out/induction.vcd" >"$out/induction.log" 2>&1
+rc=$?
+set -e
+tail -n 3 "$out/induction.log"
+if [ $rc -ne 0 ]; then
+  grep -q 'Assert failed\|FAILED' "$out/induction.log" || die "yosys-smtbmc failed: $out/induction.log"
+  echo "$prog: $proof k=$k: induction step of depth $depth FAILED (unproven, not a counterexample): $out/induction.vcd"
+  exit 1
+fi
+echo "$prog: $proof k=$k: k-induction of depth $depth PASSED: proven"
