@@ -1,5 +1,6 @@
 add_subdirectory(unit)
 add_subdirectory(rtl)
+add_subdirectory(formal)
 add_subdirectory(wave)
 add_subdirectory(prom)
 add_subdirectory(exhaustive)

@@ -78,14 +78,14 @@ module brdf_block_formal #(
 
   always @(*) begin
     if (!first) begin
-      assert (spec <= ONE);
+      at_most_one: assert (spec <= ONE);
       if (through) begin
-        assert (out_valid == h_valid[Latency-1]);
-        assert (range_err == h_range[Latency-1]);
-        if (h_le0[Latency-1]) assert (spec == 0);
-        if (h_ge1[Latency-1]) assert (spec == ONE);
+        valid_delay: assert (out_valid == h_valid[Latency-1]);
+        range_delay: assert (range_err == h_range[Latency-1]);
+        if (h_le0[Latency-1]) zero_at_or_below_0: assert (spec == 0);
+        if (h_ge1[Latency-1]) one_at_or_above_1: assert (spec == ONE);
       end else begin
-        assert (!out_valid && !range_err && spec == 0);
+        reset_zero: assert (!out_valid && !range_err && spec == 0);
       end
     end
   end

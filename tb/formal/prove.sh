@@ -43,8 +43,6 @@ mkdir -p -- "$out" && out=$(cd -- "$out" && pwd)
 [[ $root$out =~ ^[A-Za-z0-9_./+-]+$ ]] || die "paths with characters Yosys commands cannot take"
 rm -f "$out/trace.vcd" "$out/model.smt2"
 
-image=$root/rom/a_coeffs.hex
-[ "$k" -eq 0 ] || image=$root/rom/a_coeffs_k$k.hex
 
 # The RTL, copied so that a planted fault and the included properties touch
 # only the copy.
@@ -90,10 +88,12 @@ set +e
 smtbmc -t "$depth" --dump-vcd "$out/trace.vcd" >"$out/bmc.log" 2>&1
 rc=$?
 set -e
-tail -n 3 "$out/bmc.log"
+grep -a 'Status' "$out/bmc.log" | sed 's/^##  *[0-9:]*  */bmc: /'
 if [ $rc -ne 0 ]; then
   grep -q 'Assert failed\|FAILED' "$out/bmc.log" || die "yosys-smtbmc failed: $out/bmc.log"
-  echo "$prog: $proof k=$k: base case FAILED within $depth cycles, counterexample $out/trace.vcd"
+  grep -a 'Assert failed' "$out/bmc.log" | sed 's/^.*Assert failed in /failed: /'
+  [ -s "$out/trace.vcd" ] || die "no counterexample written to $out/trace.vcd"
+  echo "$prog: $proof k=$k: base case FAILED within $depth cycles, counterexample $out/trace.vcd ($(wc -c <"$out/trace.vcd") bytes)"
   exit 1
 fi
 echo "$prog: $proof k=$k: bounded check of $depth cycles PASSED"
@@ -102,7 +102,7 @@ set +e
 smtbmc -i -t "$depth" --dump-vcd "$out/induction.vcd" >"$out/induction.log" 2>&1
 rc=$?
 set -e
-tail -n 3 "$out/induction.log"
+grep -a 'Status' "$out/induction.log" | sed 's/^##  *[0-9:]*  */induction: /'
 if [ $rc -ne 0 ]; then
   grep -q 'Assert failed\|FAILED' "$out/induction.log" || die "yosys-smtbmc failed: $out/induction.log"
   echo "$prog: $proof k=$k: induction step of depth $depth FAILED (unproven, not a counterexample): $out/induction.vcd"

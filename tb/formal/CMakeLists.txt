@@ -1,0 +1,83 @@
+# Formal proofs with Yosys and yosys-smtbmc (z3): docs/stream.md, "Proofs".
+# Label formal; each a k-induction (base case and induction step of the
+# same depth) or, for the planted faults, a bounded check that must FAIL
+# with a counterexample waveform. Yosys comes with BRDF_SYNTH, like the
+# other Yosys checks; the sanitized tree has neither.
+if(NOT BRDF_SYNTH OR BRDF_SANITIZE)
+  return()
+endif()
+find_program(BRDF_YOSYS_SMTBMC yosys-smtbmc)
+find_program(BRDF_Z3 z3)
+if(NOT BRDF_YOSYS_SMTBMC OR NOT BRDF_Z3)
+  message(STATUS "tb/formal: no yosys-smtbmc or no z3 (apt-get install z3): the formal proofs are left out")
+  return()
+endif()
+
+# scripts/test runs these; the proofs of the other k take longer (about 7,
+# 10, 38 and 56 s of CPU for block k=1, 2 and stream k=2, 3) and are behind
+# this option.
+option(BRDF_FORMAL_ALL_CONFIGS "The formal proofs for every Squarings, not only k = 0 and 3 (block), 0 and 1 (stream)" OFF)
+
+set(prove ${CMAKE_CURRENT_SOURCE_DIR}/prove.sh)
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BRDF_RTL_DIR}/brdf_stream.v)
+
+# The proofs: formal_<proof>_k<K>, k-induction of depth Latency + 1 (block)
+# and Latency + 2 (stream), Latency = 4 + K.
+set(configs block:0 block:3 stream:0 stream:1)
+if(BRDF_FORMAL_ALL_CONFIGS)
+  list(APPEND configs block:1 block:2 stream:2 stream:3)
+endif()
+foreach(config IN LISTS configs)
+  string(REPLACE ":" ";" config ${config})
+  list(GET config 0 proof)
+  list(GET config 1 k)
+  if(proof STREQUAL block)
+    math(EXPR depth "5 + ${k}")
+  else()
+    math(EXPR depth "6 + ${k}")
+  endif()
+  set(name formal_${proof}_k${k})
+  add_test(NAME ${name}
+    COMMAND ${prove} --proof ${proof} --squarings ${k} --mode prove --depth ${depth} --out ${work}/${name}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS formal TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "k-induction of depth ${depth} PASSED: proven")
+endforeach()
+
+# Planted faults (no ';' in the texts: CMake lists), each in a copy of the RTL that prove.sh makes: the
+# bounded check must fail on the named property and write the waveform.
+# The stream's are checked against the interface properties alone (not the
+# invariants that the induction needs), so each shows which rule it breaks.
+#   name | file | text | replacement | proof | depth | failing property
+set(faults
+  "stream_valid_drops|brdf_stream.v|blk_valid & ~(fifo_empty & m_ready_i)|blk_valid & ~fifo_empty|stream|12|valid_holds"
+  "stream_skipped_slot|brdf_stream.v|(wr_slot_q == LAST_SLOT)|(wr_slot_q == LAST_SLOT - 1'b1)|stream|14|data_holds"
+  "stream_latency_off_by_one|brdf_stream.v|integer Latency = `BRDF_LATENCY + Squarings|integer Latency = `BRDF_LATENCY + Squarings - 1|stream|12|ready_follows"
+  "block_latency_off_by_one|brdf_block.v|valid_q4     <= valid_q3|valid_q4     <= valid_q2|block|6|reset_zero"
+  "block_range_off_by_one|brdf_rg1.v|(n_i > N_MAX)|(n_i > N_MAX + 1'b1)|block|6|range_delay"
+  "block_no_clamp|brdf_clamp.v|is_neg ? {OutW{1'b0}} : sum_i[SHIFT +: OutW]|sum_i[SHIFT +: OutW]|block|6|at_most_one"
+)
+foreach(fault IN LISTS faults)
+  string(REPLACE "|" ";" f "${fault}")
+  list(GET f 0 name)
+  list(GET f 1 file)
+  list(GET f 2 from)
+  list(GET f 3 to)
+  list(GET f 4 proof)
+  list(GET f 5 depth)
+  list(GET f 6 property)
+  set(iface)
+  if(proof STREQUAL stream)
+    set(iface --interface-only)
+  endif()
+  set(test formal_fault_${name})
+  add_test(NAME ${test}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=failed: [a-z_]+: ${property}\n;base case FAILED within ${depth} cycles, counterexample [^ ]+/trace\\.vcd \\([1-9][0-9]* bytes\\)"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${prove} --proof ${proof} --squarings 0 --mode bmc --depth ${depth} ${iface}
+            --mutate ${file} --from ${from} --to ${to} --out ${work}/${test}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${test} PROPERTIES LABELS formal TIMEOUT 120)
+endforeach()
