@@ -24,11 +24,13 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/brdfConfigVersion.cmake
 install(FILES ${CMAKE_BINARY_DIR}/brdfConfig.cmake ${CMAKE_BINARY_DIR}/brdfConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/brdf)
 
-# The RTL with its file list and FuseSoC core, which name it from share/brdf
+# The RTL (the block and its stream wrapper) with their file lists and the
+# FuseSoC core, which name it from share/brdf
 # as from the repository root; the PROM images of every k beside it.
 get_property(rtl_sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
 install(FILES ${rtl_sources} ${BRDF_RTL_DIR}/brdf_format.vh ${BRDF_RTL_DIR}/brdf_block.f
-              ${BRDF_RTL_DIR}/brdf_block.core
+              ${BRDF_RTL_DIR}/brdf_block.core ${BRDF_RTL_DIR}/brdf_stream.v
+              ${BRDF_RTL_DIR}/brdf_stream.f
         DESTINATION ${CMAKE_INSTALL_DATADIR}/brdf/rtl)
 install(DIRECTORY ${BRDF_ROM_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/brdf/rom
         PATTERN ".gitattributes" EXCLUDE)

@@ -1,8 +1,10 @@
 // The block's RTL for any simulator or flow, paths from the repository root:
 //   verilator --lint-only -Wall -f rtl/brdf_block.f --top-module brdf_block
 //   iverilog -g2012 -c rtl/brdf_block.f your_tb.v
-// One module per file: this list names every .v of rtl/ (ctest checks it),
-// and the CMake build reads its sources from it (rtl/CMakeLists.txt).
+// One module per file: this list names every .v of rtl/ but the stream
+// wrapper's (brdf_stream.f adds it, and ctest checks both), and the CMake build
+// reads its sources from it (rtl/CMakeLists.txt). With PromStyle = "case",
+// add the case ROM of the block's Squarings, rom/a_coeffs*.v.
 +incdir+rtl
 rtl/brdf_block.v
 rtl/brdf_rg1.v
