@@ -89,3 +89,57 @@ add_test(NAME figures.methods_some_n
           "-DEXPECT_REGEX=\\| quadratic \\+ 3 squarings \\| [0-9.]+ % \\([0-9]+\\) .* yes \\|;\\| 256-entry table"
           -P ${expect} -- $<TARGET_FILE:brdf-methods> --n-list 1,2,3,7,16,100,333,512,777,1000
           --out ${work}/methods)
+
+# The timing diagram of brdf_stream's backpressure episode
+# (docs/figures/stream_backpressure.svg, scripts/stream-figure): the
+# committed figure is a fresh drawing of a fresh Icarus run, byte for byte,
+# and the check bites on a figure with one value changed. The drawing
+# refuses, in one line and exit 2, a VCD that is cut short, one with a
+# change of an undeclared signal and one without the wrapper's signals.
+find_program(BRDF_PYTHON3 python3)
+if(BRDF_PYTHON3)
+  set(stream_svg ${BRDF_FIGURES_DIR}/stream_backpressure.svg)
+  set(draw ${BRDF_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/lib/stream_figure.py)
+  if(BRDF_ICARUS)
+    find_program(BRDF_IVERILOG iverilog REQUIRED)
+    find_program(BRDF_VVP vvp REQUIRED)
+    set(check_stream ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_SOURCE_DIR}/scripts/stream-figure
+        -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP} -DPYTHON3=${BRDF_PYTHON3})
+    add_test(NAME figures.committed_stream_backpressure_fresh
+      COMMAND ${check_stream} -DFRESH=${work}/stream/stream_backpressure.svg -DCOMMITTED=${stream_svg}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/check_stream_figure.cmake)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${stream_svg})
+    file(READ ${stream_svg} svg_text)
+    string(REPLACE ">08b50<" ">08b51<" bad_svg "${svg_text}")
+    if(bad_svg STREQUAL svg_text)
+      message(FATAL_ERROR "${stream_svg}: no box '08b50' to plant a fault in")
+    endif()
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stream_backpressure_bad.svg "${bad_svg}")
+    add_test(NAME figures.committed_stream_backpressure_check_bites
+      COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+              "-DEXPECT_REGEX=stream_backpressure_bad\\.svg differs from a fresh drawing"
+              -P ${expect} -- ${check_stream} -DFRESH=${work}/stream_bites/stream_backpressure.svg
+              -DCOMMITTED=${CMAKE_CURRENT_BINARY_DIR}/stream_backpressure_bad.svg
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/check_stream_figure.cmake)
+  endif()
+  set(vcd_head "$timescale 1s $end\n$scope module stream_episode_tb $end\n$scope module dut $end\n")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_cut.vcd "${vcd_head}$var wire 1 ! clk_i\n")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_undeclared.vcd
+       "${vcd_head}$var wire 1 ! clk_i $end\n$upscope $end\n$upscope $end\n$enddefinitions $end\n#0\n0!\n1%\n")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_signals.vcd
+       "${vcd_head}$var wire 1 ! clk_i $end\n$upscope $end\n$upscope $end\n$enddefinitions $end\n#0\n0!\n#5\n1!\n")
+  add_test(NAME figures.stream_figure_refuses_cut_vcd
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=^stream_figure: .*bad_cut\\.vcd: line 4: \\$var without its \\$end"
+            -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- ${draw} ${CMAKE_CURRENT_BINARY_DIR}/bad_cut.vcd ${work}/bad_cut.svg)
+  add_test(NAME figures.stream_figure_refuses_undeclared_signal
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+            "-DEXPECT_REGEX=^stream_figure: .*bad_undeclared\\.vcd: line 10: value change for undeclared id code '%'"
+            -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- ${draw} ${CMAKE_CURRENT_BINARY_DIR}/bad_undeclared.vcd ${work}/bad_undeclared.svg)
+  add_test(NAME figures.stream_figure_refuses_missing_signals
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+            "-DEXPECT_REGEX=^stream_figure: .*bad_signals\\.vcd: scope 'stream_episode_tb\\.dut' lacks rst_ni, s_valid_i"
+            -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- ${draw} ${CMAKE_CURRENT_BINARY_DIR}/bad_signals.vcd ${work}/bad_signals.svg)
+endif()
