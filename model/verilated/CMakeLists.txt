@@ -153,3 +153,16 @@ foreach(k 0 1 2 3)
     SOURCES ${CMAKE_SOURCE_DIR}/tb/stability/range_plant.vlt)
 endforeach()
 
+
+# The stream wrapper (rtl/brdf_stream.v) around the block, for each k:
+# class Vbrdf_stream for k = 0, Vbrdf_stream_k<K> else, without tracing
+# (brdf-lockstep --stream drives them).
+foreach(k 0 1 2 3)
+  set(prefix Vbrdf_stream)
+  if(k GREATER 0)
+    set(prefix Vbrdf_stream_k${k})
+  endif()
+  add_library(brdf_stream_rtl_k${k} STATIC)
+  brdf_verilate_block(brdf_stream_rtl_k${k} PREFIX ${prefix} TOP brdf_stream SQUARINGS ${k}
+    SOURCES ${BRDF_RTL_DIR}/brdf_stream.v)
+endforeach()

@@ -1,11 +1,14 @@
 # brdf-lockstep: the SystemC model, the Verilated RTL and the golden reference
 # on one clock, compared every cycle.
-add_executable(brdf-lockstep lockstep.cpp stimulus.cpp rtl_block.cpp)
+add_executable(brdf-lockstep lockstep.cpp stimulus.cpp rtl_block.cpp rtl_stream.cpp stream_bench.cpp)
 target_compile_definitions(brdf-lockstep PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
 target_link_libraries(brdf-lockstep PRIVATE brdf_sc brdf_io brdf_wave brdf_common
                       PkgConfig::SYSTEMC)
 # One Verilated class per Squarings (--squarings K picks one).
 target_link_libraries(brdf-lockstep PRIVATE brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
+# And one of the stream wrapper per Squarings (--stream).
+target_link_libraries(brdf-lockstep PRIVATE brdf_stream_rtl_k0 brdf_stream_rtl_k1
+                      brdf_stream_rtl_k2 brdf_stream_rtl_k3)
 
 # Each run elaborates SystemC once: one process per test.
 set(lockstep $<TARGET_FILE:brdf-lockstep>)

@@ -38,6 +38,7 @@
 #include "golden_model.h"
 #include "rtl_block.h"
 #include "stimulus.h"
+#include "stream_bench.h"
 #include "wave_io.h"
 
 #ifndef BRDF_ROM_DIR
@@ -295,6 +296,7 @@ struct Options {
   std::string manifest;
   std::string models = "both";
   bool bench = false;
+  bool stream = false;
   std::vector<std::string> faults;
   std::string trace_rtl, trace_sc, trace_format;
   bool with_sc() const { return models == "both" || models == "sc"; }
@@ -410,7 +412,11 @@ void add_options(brdf::cli::App& app, Options& opt) {
   app.add_flag("--bench", opt.bench,
                "also run the floor (clock, stimulus and checker, no models) in a child process "
                "first and print the ratio");
-  app.add_option("--fault", opt.faults, kFaultHelp);
+  app.add_flag("--stream", opt.stream,
+               "the stream wrapper instead of the block: the Verilated brdf_stream, the SystemC "
+               "BrdfStream and a golden queue model, under a seeded random source and sink for "
+               "--cycles cycles, then drained (docs/stream.md); --stimulus does not apply");
+  app.add_option("--fault", opt.faults, std::string(kFaultHelp) + "; " + kStreamFaultHelp);
   app.add_option("--trace-rtl", opt.trace_rtl,
                  "write the RTL's waveform to this file (off by default)");
   app.add_option("--trace-sc", opt.trace_sc,
@@ -557,6 +563,21 @@ int run(int argc, char** argv) {
   if (const auto rc = brdf::cli::parse(app, argc, argv, kProg)) return *rc;
   LoadedProm image;
   if (const int rc = load_image(opt, image); rc != 0) return rc;
+  if (opt.stream) {
+    if (opt.bench || !opt.trace_rtl.empty() || !opt.trace_sc.empty()) {
+      std::fprintf(stderr, "%s: --stream: no --bench, --trace-rtl or --trace-sc\n", kProg);
+      return 2;
+    }
+    if (!opt.seed_given) opt.seed = std::random_device{}();
+    StreamConfig config;
+    config.seed = opt.seed;
+    config.cycles = opt.cycles;
+    config.with_sc = opt.with_sc();
+    config.with_rtl = opt.with_rtl();
+    config.faults = opt.faults;
+    config.prom_path = opt.prom;
+    return run_stream(config, image, prom_table_squarings(image.squarings, image.format));
+  }
   std::vector<Fault> faults;
   if (const int rc = parse_faults(opt, image, faults); rc != 0) return rc;
   std::optional<TraceRequest> traces[2];  // rtl, sc
