@@ -165,7 +165,9 @@ struct StreamResult {
   uint64_t full_rate = 0;   // edges with a sample in and a result out
   uint64_t sink_stall = 0;  // edges with m_valid high and m_ready low
   uint64_t backpressure = 0;  // edges with s_valid high and s_ready low
-  uint64_t accepted = 0, delivered = 0;
+  uint64_t accepted = 0, delivered = 0, lost = 0;
+  uint64_t longest_full_rate = 0;  // consecutive edges at full rate
+  uint64_t distinct = 0;  // deliveries whose result differs from the one before
   double seconds = 0;
 };
 
@@ -188,7 +190,8 @@ class StreamBench : public sc_core::sc_module {
         // 2^24: practically no resets from the data generator; the bench
         // draws its own.
         data_(config.seed ^ 0x2545f4914f6cdd1du, 24),
-        resets_(config.seed ^ 0x5851f42d4c957f2du) {
+        resets_(config.seed ^ 0x5851f42d4c957f2du),
+        mix_(config.seed ^ 0x14057b7ef767814fu) {
     SC_METHOD(tick);
     sensitive << clk.negedge_event();
     dont_initialize();
@@ -238,14 +241,23 @@ class StreamBench : public sc_core::sc_module {
   bool check() {
     const StreamInputs in = driven_;
     const StreamOutputs before = golden_.outputs();
+    if (before.m_valid && in.rst_n && in.m_ready) {
+      const uint32_t word = before.m_spec | (before.m_range_err ? 1u << fmt::kOutBits : 0u);
+      result_.distinct += word != last_word_;
+      last_word_ = word;
+    }
     const StreamOutputs exp = golden_.step(in, cycle_);
     result_.cycles = cycle_ + 1;
     result_.reset_cycles += !in.rst_n;
-    result_.full_rate += golden_.took() && golden_.gave();
+    const bool full = golden_.took() && golden_.gave();
+    result_.full_rate += full;
+    run_ = full ? run_ + 1 : 0;
+    if (run_ > result_.longest_full_rate) result_.longest_full_rate = run_;
     result_.sink_stall += in.rst_n && before.m_valid && !in.m_ready;
     result_.backpressure += in.rst_n && in.s_valid && !before.s_ready;
     result_.accepted = golden_.accepted();
     result_.delivered = golden_.delivered();
+    result_.lost = golden_.lost_in_reset();
 
     // The sink port's rule, for the bench's own source: an offered sample
     // stays, unchanged, until it is taken (or a reset ends it).
@@ -343,6 +355,15 @@ class StreamBench : public sc_core::sc_module {
       ++offered_index_;
       pending_n_ = data.n;
       pending_cos_ = data.cos;
+      // Half the samples with n in 1 .. 32 and cos in [7/8, 1]: results
+      // well above 0 that differ from one sample to the next, so that a
+      // lost, doubled or reordered one shows in the data too, not only in
+      // the handshake.
+      const uint64_t r = mix_();
+      if (r & 1) {
+        pending_n_ = 1 + static_cast<uint32_t>((r >> 1) % 32);
+        pending_cos_ = static_cast<uint32_t>(fmt::kCosOne - static_cast<int32_t>((r >> 8) % (fmt::kCosOne / 8 + 1)));
+      }
     }
     next.s_valid = pending_;
     // Between samples the data lines carry anything (the next draw).
@@ -380,7 +401,7 @@ class StreamBench : public sc_core::sc_module {
   int64_t random_cycles_;
   Phases source_, sink_;
   RandomStimulus data_;
-  std::mt19937_64 resets_;
+  std::mt19937_64 resets_, mix_;
   sc_core::sc_event stop_event_;
   std::vector<std::unique_ptr<ModelSignals>> signals_;
   std::vector<Probe> probes_;
@@ -396,6 +417,8 @@ class StreamBench : public sc_core::sc_module {
   bool offered_untaken_ = false;  // the last edge saw a sample offered and not taken
   StreamInputs offered_;
   int64_t offered_cycle_ = 0;
+  uint64_t run_ = 0;
+  uint32_t last_word_ = ~0u;
   StreamResult result_;
 };
 
@@ -447,11 +470,19 @@ int run_stream(const StreamConfig& config, const LoadedProm& image,
   const auto t1 = std::chrono::steady_clock::now();
   StreamResult r = bench.result();
   r.seconds = std::chrono::duration<double>(t1 - t0).count();
+  // Drained: every sample taken came out, unless a reset cleared it.
+  if (r.status == 0 && r.accepted != r.delivered + r.lost) {
+    std::fprintf(stderr, "%s: not drained: %" PRIu64 " taken, %" PRIu64 " delivered, %" PRIu64
+                 " cleared by resets\n", kProg, r.accepted, r.delivered, r.lost);
+    r.status = 1;
+  }
   std::printf("lockstep stream: cycles %" PRId64 " (%" PRIu64 " in reset), samples taken %" PRIu64
-              ", delivered %" PRIu64 "; edges at full rate %" PRIu64 ", sink stalling %" PRIu64
-              ", source held back %" PRIu64 "; mismatches %d, %.3f s, %.3g cycles/s\n",
-              r.cycles, r.reset_cycles, r.accepted, r.delivered, r.full_rate, r.sink_stall,
-              r.backpressure, r.status, r.seconds,
+              ", delivered %" PRIu64 " (%" PRIu64 " unlike the one before), cleared by resets %" PRIu64
+              "; edges at full rate %" PRIu64
+              " (longest run %" PRIu64 "), sink stalling %" PRIu64 ", source held back %" PRIu64
+              "; mismatches %d, %.3f s, %.3g cycles/s\n",
+              r.cycles, r.reset_cycles, r.accepted, r.delivered, r.distinct, r.lost, r.full_rate,
+              r.longest_full_rate, r.sink_stall, r.backpressure, r.status, r.seconds,
               r.seconds > 0 ? static_cast<double>(r.cycles) / r.seconds : 0.0);
   return r.status;
 }

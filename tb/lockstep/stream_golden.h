@@ -69,6 +69,7 @@ class StreamGolden {
   StreamOutputs step(const StreamInputs& in, int64_t edge) {
     took_ = gave_ = false;
     if (!in.rst_n) {
+      lost_ += queue_.size();
       queue_.clear();
       out_ = StreamOutputs{};
       return out_;
@@ -106,6 +107,8 @@ class StreamGolden {
   size_t outstanding() const { return queue_.size(); }
   uint64_t accepted() const { return accepted_; }
   uint64_t delivered() const { return delivered_; }
+  // Taken and then cleared by a reset before their delivery.
+  uint64_t lost_in_reset() const { return lost_; }
   int latency() const { return latency_; }
   int depth() const { return depth_; }
 
@@ -115,7 +118,7 @@ class StreamGolden {
   std::deque<Pending> queue_;
   StreamOutputs out_;
   bool took_ = false, gave_ = false;
-  uint64_t accepted_ = 0, delivered_ = 0;
+  uint64_t accepted_ = 0, delivered_ = 0, lost_ = 0;
 };
 
 }  // namespace brdf::lockstep
