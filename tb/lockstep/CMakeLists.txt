@@ -1,14 +1,19 @@
 # brdf-lockstep: the SystemC model, the Verilated RTL and the golden reference
 # on one clock, compared every cycle.
-add_executable(brdf-lockstep lockstep.cpp stimulus.cpp rtl_block.cpp rtl_stream.cpp stream_bench.cpp)
-target_compile_definitions(brdf-lockstep PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(brdf-lockstep PRIVATE brdf_sc brdf_io brdf_wave brdf_common
+# Compiled once: the planted faults of the SystemC stream model below link
+# the same objects to a mutated copy of the model.
+add_library(brdf_lockstep_objects OBJECT lockstep.cpp stimulus.cpp rtl_block.cpp rtl_stream.cpp
+            stream_bench.cpp)
+target_compile_definitions(brdf_lockstep_objects PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
+target_link_libraries(brdf_lockstep_objects PUBLIC brdf_sc brdf_io brdf_wave brdf_common
                       PkgConfig::SYSTEMC)
 # One Verilated class per Squarings (--squarings K picks one).
-target_link_libraries(brdf-lockstep PRIVATE brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
+target_link_libraries(brdf_lockstep_objects PUBLIC brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
 # And one of the stream wrapper per Squarings (--stream).
-target_link_libraries(brdf-lockstep PRIVATE brdf_stream_rtl_k0 brdf_stream_rtl_k1
+target_link_libraries(brdf_lockstep_objects PUBLIC brdf_stream_rtl_k0 brdf_stream_rtl_k1
                       brdf_stream_rtl_k2 brdf_stream_rtl_k3)
+add_executable(brdf-lockstep $<TARGET_OBJECTS:brdf_lockstep_objects>)
+target_link_libraries(brdf-lockstep PRIVATE brdf_lockstep_objects)
 
 # Each run elaborates SystemC once: one process per test.
 set(lockstep $<TARGET_FILE:brdf-lockstep>)
@@ -113,3 +118,96 @@ lockstep_test(lockstep_bad_squarings_image 2
   -DEXPECT_STDERR_LINES=1 ${script} --prom ${BRDF_ROM_DIR}/a_coeffs_k2.hex)
 lockstep_test(lockstep_bad_squarings 2 "--squarings: expected 0\\.\\.3, got 4"
   -DEXPECT_STDERR_LINES=1 ${script} --squarings 4)
+
+# The stream wrapper (--stream, docs/stream.md): the Verilated brdf_stream,
+# the SystemC BrdfStream and the golden queue model under a random source and
+# sink, half a million cycles for each k, then drained.
+foreach(k 0 1 2 3)
+  lockstep_test(lockstep_stream_k${k} 0
+    "latency [4-7], depth [5-8], models both;cycles 500[0-9][0-9][0-9] .*delivered [0-9]+ .*mismatches 0"
+    ${script} --stream --squarings ${k} --seed 11 --cycles 500000)
+endforeach()
+lockstep_test(lockstep_stream_sc_only 0 "models sc,;mismatches 0"
+  ${script} --stream --models sc --seed 5 --cycles 100000)
+
+# The stream checker bites (seed 20261216 unless said). A sample the SystemC
+# model never sees (its s_valid hidden on the edge that takes sample 20000,
+# at cycle 107636, the sink ready): its result is missing Latency - 1 = 3
+# cycles later.
+set(seed --seed 20261216 --cycles 500000)
+lockstep_test(lockstep_stream_fault_sc_drop 1
+  "mismatch at cycle 107639 in sc[^ ];on the source port: sample 20000, taken at cycle 107636;rtl: .*  ok;sc: +s_ready=1 m_valid=0 .*MISMATCH"
+  ${script} --stream ${seed} --fault sc:drop:20000)
+# The same while the sink stalls (seed 1, k = 2): sample 20000 is taken
+# behind a queue of results, so the SystemC model's missing credit shows
+# first, as an s_ready high where it must be low.
+lockstep_test(lockstep_stream_k2_fault_sc_drop_in_stall 1
+  "mismatch at cycle 98161 in sc[^ ];samples taken 20000, delivered 19972;expected: s_ready=0 m_valid=1;sc: +s_ready=1 m_valid=1 .*MISMATCH"
+  ${script} --stream --squarings 2 --seed 1 --cycles 500000 --fault sc:drop:20000)
+# The RTL's m_ready forced high on the first edge from cycle 100000 on where
+# the sink stalls a valid result (k = 1): the RTL hands over a result the
+# sink did not take, and shows the next one (here: none) at once.
+lockstep_test(lockstep_stream_k1_fault_rtl_ready 1
+  "mismatch at cycle 102110 in rtl[^ ];rtl: +s_ready=1 m_valid=0 .*MISMATCH;sc: .*  ok"
+  ${script} --stream --squarings 1 ${seed} --fault rtl:ready:100000)
+# Bit 0 of the SystemC model's result of sample 50000, as the checker sees
+# it (k = 3): the transfer-level data compare.
+lockstep_test(lockstep_stream_k3_fault_sc_lsb 1
+  "mismatch at cycle 237018 in sc[^ ];on the source port: sample 50000;sc: +s_ready=1 m_valid=1 m_spec=0x08e46 .*MISMATCH"
+  ${script} --stream --squarings 3 ${seed} --fault sc:lsb:50000)
+# The source withdraws a sample before its transfer (k = 2): the bench's
+# check of the sink port's rule stops the run.
+lockstep_test(lockstep_stream_k2_fault_source_hold 1
+  "the source broke the AXI rule at cycle 46053: dropped s_valid before the transfer of the sample offered at cycle 46052"
+  ${script} --stream --squarings 2 ${seed} --fault source:hold:7000)
+lockstep_test(lockstep_stream_bad_fault 2 "--fault sink:ready:3: MODEL: expected sc, rtl or source"
+  -DEXPECT_STDERR_LINES=1 ${script} --stream --fault sink:ready:3)
+lockstep_test(lockstep_stream_bad_trace 2 "--stream: no --bench, --trace-rtl or --trace-sc"
+  -DEXPECT_STDERR_LINES=1 ${script} --stream --trace-sc w.vcd)
+
+# Planted faults in the SystemC BrdfStream itself: a copy of brdf_stream.cpp
+# with one text changed (it must occur exactly once), linked with the
+# bench's objects into a brdf-lockstep of its own; the stream lockstep must
+# fail on it at the stated cycle.
+function(stream_sc_mutant name from to)
+  set(source ${CMAKE_SOURCE_DIR}/model/systemc/brdf_sc/brdf_stream.cpp)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+  file(READ ${source} code)
+  string(FIND "${code}" "${from}" at)
+  string(FIND "${code}" "${from}" last REVERSE)
+  if(at EQUAL -1 OR NOT at EQUAL last)
+    message(FATAL_ERROR "stream_sc_mutant ${name}: '${from}' must occur exactly once in ${source}")
+  endif()
+  string(REPLACE "${from}" "${to}" code "${code}")
+  set(mutated ${CMAKE_CURRENT_BINARY_DIR}/stream_mutants/${name}/brdf_stream.cpp)
+  file(WRITE ${mutated}.new "${code}")
+  configure_file(${mutated}.new ${mutated} COPYONLY)
+  # The mutated object comes first: the library's own brdf_stream.cpp.o,
+  # defining nothing else, is then never pulled from libbrdf_sc.a.
+  add_executable(lockstep-stream-${name} ${mutated} $<TARGET_OBJECTS:brdf_lockstep_objects>)
+  target_link_libraries(lockstep-stream-${name} PRIVATE brdf_lockstep_objects)
+  set(${name}_exe $<TARGET_FILE:lockstep-stream-${name}> PARENT_SCOPE)
+endfunction()
+
+# The model takes Latency credits, not Latency + 1: s_ready low with
+# Latency samples outstanding (at cycle 44, 12 taken, 8 delivered).
+stream_sc_mutant(depth_off_by_one "depth_(block_.latency() + 1)" "depth_(block_.latency())")
+lockstep_test(lockstep_stream_sc_mutant_depth_off_by_one 1
+  "mismatch at cycle 44 in sc[^ ];samples taken 12, delivered 8;expected: s_ready=1;sc: +s_ready=0 .*MISMATCH"
+  -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake ${depth_off_by_one_exe} --stream ${seed})
+# A result that the sink does not take as it comes is not kept in the empty
+# ring: it is lost, and the next result, if any, takes its place (here
+# sample 5's, equal to it; at cycle 26 m_valid is low with sample 4 still
+# undelivered).
+stream_sc_mutant(result_not_held "from_block && !(ring_empty && taken_out)"
+                 "from_block && !ring_empty")
+lockstep_test(lockstep_stream_sc_mutant_result_not_held 1
+  "mismatch at cycle 26 in sc[^ ];on the source port: sample 4, taken at cycle 21;sc: +s_ready=1 m_valid=0 .*MISMATCH"
+  -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake ${result_not_held_exe} --stream ${seed})
+# The ring's write slot wraps one early (a slot skipped, another overwritten):
+# sample 10 comes out with another's result (0 for 0x06e6e).
+stream_sc_mutant(skipped_slot "ring_[(oldest_ + held_) % depth_]"
+                 "ring_[(oldest_ + held_) % (depth_ - 1)]")
+lockstep_test(lockstep_stream_sc_mutant_skipped_slot 1
+  "mismatch at cycle 48 in sc[^ ];on the source port: sample 10;sc: +s_ready=1 m_valid=1 m_spec=0x00000 .*MISMATCH"
+  -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake ${skipped_slot_exe} --stream ${seed})

@@ -342,13 +342,15 @@ class StreamBench : public sc_core::sc_module {
 
     // The source: a sample stays offered until taken; none in reset.
     if (golden_.took() || !next.rst_n || !driven_.rst_n) pending_ = false;
+    bool withdrawn = false;
     if (pending_ && !golden_.took())
       for (StreamFault& f : faults_)
         if (f.kind == StreamFault::Kind::kHold && !f.done && offered_index_ >= f.arg) {
-          pending_ = false;  // withdrawn: the planted violation
+          withdrawn = true;  // the planted violation: s_valid low before the transfer
+          pending_ = false;
           f.done = true;
         }
-    const bool wants = source_.next();
+    const bool wants = source_.next() && !withdrawn;
     const Inputs data = data_.next();
     if (!pending_ && wants && !draining_ && next.rst_n) {
       pending_ = true;
