@@ -162,12 +162,12 @@ struct StreamResult {
   int status = 0;
   int64_t cycles = 0;
   uint64_t reset_cycles = 0;
-  uint64_t full_rate = 0;   // edges with a sample in and a result out
-  uint64_t sink_stall = 0;  // edges with m_valid high and m_ready low
+  uint64_t full_rate = 0;     // edges with a sample in and a result out
+  uint64_t sink_stall = 0;    // edges with m_valid high and m_ready low
   uint64_t backpressure = 0;  // edges with s_valid high and s_ready low
   uint64_t accepted = 0, delivered = 0, lost = 0;
   uint64_t longest_full_rate = 0;  // consecutive edges at full rate
-  uint64_t distinct = 0;  // deliveries whose result differs from the one before
+  uint64_t distinct = 0;           // deliveries whose result differs from the one before
   double seconds = 0;
 };
 
@@ -285,9 +285,9 @@ class StreamBench : public sc_core::sc_module {
     bool any = false;
     for (size_t i = 0; i < probes_.size(); ++i) {
       got[i] = see(probes_[i], exp);
-      bad[i] = got[i].s_ready != exp.s_ready || got[i].m_valid != exp.m_valid ||
-               (exp.m_valid &&
-                (got[i].m_spec != exp.m_spec || got[i].m_range_err != exp.m_range_err));
+      bad[i] =
+          got[i].s_ready != exp.s_ready || got[i].m_valid != exp.m_valid ||
+          (exp.m_valid && (got[i].m_spec != exp.m_spec || got[i].m_range_err != exp.m_range_err));
       any |= bad[i];
     }
     // The two implementations also show the same data while m_valid is low
@@ -311,13 +311,13 @@ class StreamBench : public sc_core::sc_module {
     } else {
       std::fprintf(stderr, "  on the source port: none (%zu outstanding)\n", golden_.outstanding());
     }
-    std::fprintf(stderr, "  samples taken %" PRIu64 ", delivered %" PRIu64 "\n",
-                 golden_.accepted(), golden_.delivered());
+    std::fprintf(stderr, "  samples taken %" PRIu64 ", delivered %" PRIu64 "\n", golden_.accepted(),
+                 golden_.delivered());
     std::fprintf(stderr, "  expected: %s\n", describe(exp).c_str());
     for (size_t i = 0; i < probes_.size(); ++i)
       std::fprintf(stderr, "  %-8s  %s  %s\n",
-                   (std::string(who_name(probes_[i].who)) + ":").c_str(),
-                   describe(got[i]).c_str(), bad[i] ? "MISMATCH" : "ok");
+                   (std::string(who_name(probes_[i].who)) + ":").c_str(), describe(got[i]).c_str(),
+                   bad[i] ? "MISMATCH" : "ok");
     return false;
   }
 
@@ -364,7 +364,8 @@ class StreamBench : public sc_core::sc_module {
       const uint64_t r = mix_();
       if (r & 1) {
         pending_n_ = 1 + static_cast<uint32_t>((r >> 1) % 32);
-        pending_cos_ = static_cast<uint32_t>(fmt::kCosOne - static_cast<int32_t>((r >> 8) % (fmt::kCosOne / 8 + 1)));
+        pending_cos_ = static_cast<uint32_t>(
+            fmt::kCosOne - static_cast<int32_t>((r >> 8) % (fmt::kCosOne / 8 + 1)));
       }
     }
     next.s_valid = pending_;
@@ -386,8 +387,8 @@ class StreamBench : public sc_core::sc_module {
         if (f.kind == StreamFault::Kind::kDrop && next.rst_n && next.s_valid && shown.s_ready &&
             golden_.accepted() + 1 == f.arg)
           s_valid = false;
-        if (f.kind == StreamFault::Kind::kReady && !f.done && cycle_ >= static_cast<int64_t>(f.arg) &&
-            next.rst_n && shown.m_valid && !next.m_ready) {
+        if (f.kind == StreamFault::Kind::kReady && !f.done &&
+            cycle_ >= static_cast<int64_t>(f.arg) && next.rst_n && shown.m_valid && !next.m_ready) {
           m_ready = true;
           f.done = true;
         }
@@ -408,7 +409,7 @@ class StreamBench : public sc_core::sc_module {
   std::vector<std::unique_ptr<ModelSignals>> signals_;
   std::vector<Probe> probes_;
 
-  int64_t cycle_ = 0;   // the edge check() looks at next; 0 samples the initial reset
+  int64_t cycle_ = 0;    // the edge check() looks at next; 0 samples the initial reset
   StreamInputs driven_;  // what that edge samples
   int reset_left_ = 0;
   bool draining_ = false;
@@ -453,10 +454,10 @@ int run_stream(const StreamConfig& config, const LoadedProm& image,
               config.prom_path.c_str());
   std::fflush(stdout);
 
-  StreamBench bench("bench", config,
-                    StreamGolden(table, image.format.frac_bits, image.squarings,
-                                 image.format.word_bits),
-                    std::move(faults));
+  StreamBench bench(
+      "bench", config,
+      StreamGolden(table, image.format.frac_bits, image.squarings, image.format.word_bits),
+      std::move(faults));
   std::unique_ptr<RtlStream> rtl;
   std::unique_ptr<sc::BrdfStream> sc_model;
   if (config.with_rtl) {
@@ -474,13 +475,15 @@ int run_stream(const StreamConfig& config, const LoadedProm& image,
   r.seconds = std::chrono::duration<double>(t1 - t0).count();
   // Drained: every sample taken came out, unless a reset cleared it.
   if (r.status == 0 && r.accepted != r.delivered + r.lost) {
-    std::fprintf(stderr, "%s: not drained: %" PRIu64 " taken, %" PRIu64 " delivered, %" PRIu64
-                 " cleared by resets\n", kProg, r.accepted, r.delivered, r.lost);
+    std::fprintf(stderr,
+                 "%s: not drained: %" PRIu64 " taken, %" PRIu64 " delivered, %" PRIu64
+                 " cleared by resets\n",
+                 kProg, r.accepted, r.delivered, r.lost);
     r.status = 1;
   }
   std::printf("lockstep stream: cycles %" PRId64 " (%" PRIu64 " in reset), samples taken %" PRIu64
-              ", delivered %" PRIu64 " (%" PRIu64 " unlike the one before), cleared by resets %" PRIu64
-              "; edges at full rate %" PRIu64
+              ", delivered %" PRIu64 " (%" PRIu64
+              " unlike the one before), cleared by resets %" PRIu64 "; edges at full rate %" PRIu64
               " (longest run %" PRIu64 "), sink stalling %" PRIu64 ", source held back %" PRIu64
               "; mismatches %d, %.3f s, %.3g cycles/s\n",
               r.cycles, r.reset_cycles, r.accepted, r.delivered, r.distinct, r.lost, r.full_rate,

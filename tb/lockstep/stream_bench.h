@@ -16,7 +16,7 @@ struct StreamConfig {
   uint64_t cycles = 0;  // random cycles, then the drain
   bool with_sc = true, with_rtl = true;
   std::vector<std::string> faults;  // --fault texts, parsed here
-  std::string prom_path;             // for the first line
+  std::string prom_path;            // for the first line
 };
 
 extern const char* kStreamFaultHelp;
