@@ -168,7 +168,11 @@ lockstep_test(lockstep_stream_bad_trace 2 "--stream: no --bench, --trace-rtl or 
 # Planted faults in the SystemC BrdfStream itself: a copy of brdf_stream.cpp
 # with one text changed (it must occur exactly once), linked with the
 # bench's objects into a brdf-lockstep of its own; the stream lockstep must
-# fail on it at the stated cycle.
+# fail on it at the stated cycle. Not in a mutation run (scripts/mutate),
+# which edits the sources and turns BRDF_MUTATION_TESTS off.
+if(DEFINED BRDF_MUTATION_TESTS AND NOT BRDF_MUTATION_TESTS)
+  return()
+endif()
 function(stream_sc_mutant name from to)
   set(source ${CMAKE_SOURCE_DIR}/model/systemc/brdf_sc/brdf_stream.cpp)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
