@@ -155,6 +155,12 @@ lockstep_test(lockstep_stream_k1_fault_rtl_ready 1
 lockstep_test(lockstep_stream_k3_fault_sc_lsb 1
   "mismatch at cycle 237018 in sc[^ ];on the source port: sample 50000;sc: +s_ready=1 m_valid=1 m_spec=0x08e46 .*MISMATCH"
   ${script} --stream --squarings 3 ${seed} --fault sc:lsb:50000)
+# The RTL's data while m_valid is low (a bubble's, the block's output), bit 0
+# flipped as the checker sees it at cycle 300000: no golden prediction
+# there, the two implementations disagree.
+lockstep_test(lockstep_stream_fault_rtl_idle 1
+  "mismatch at cycle 300000 between rtl and sc \\(data while m_valid is low\\)"
+  ${script} --stream ${seed} --fault rtl:idle:300000)
 # The source withdraws a sample before its transfer (k = 2): the bench's
 # check of the sink port's rule stops the run.
 lockstep_test(lockstep_stream_k2_fault_source_hold 1

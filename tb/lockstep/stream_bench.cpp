@@ -30,7 +30,9 @@ const char* kStreamFaultHelp =
     "with --stream: sc|rtl:drop:K hides s_valid from that model on the edge that takes the K-th "
     "sample; sc|rtl:ready:CYCLE forces that model's m_ready high on the first edge from CYCLE on "
     "where the sink stalls a valid result; sc|rtl:lsb:K flips spec bit 0 of that model's K-th "
-    "result as the checker sees it; source:hold:K makes the source withdraw the first sample from "
+    "result as the checker sees it; sc|rtl:idle:CYCLE flips spec bit 0 as the checker sees it on "
+    "the first cycle from CYCLE on where that model's m_valid is low; source:hold:K makes the "
+    "source withdraw the first sample from "
     "the K-th on that is not taken at once (an AXI violation)";
 
 namespace {
@@ -41,7 +43,7 @@ enum class Who { kSc, kRtl, kSource };
 const char* who_name(Who w) { return w == Who::kSc ? "sc" : w == Who::kRtl ? "rtl" : "source"; }
 
 struct StreamFault {
-  enum class Kind { kDrop, kReady, kLsb, kHold } kind;
+  enum class Kind { kDrop, kReady, kLsb, kIdle, kHold } kind;
   Who who;
   uint64_t arg = 0;  // drop, lsb, hold: a sample's index (1, 2, ...); ready: a cycle
   bool done = false;
@@ -70,15 +72,18 @@ std::string parse_stream_fault(const std::string& text, StreamFault& out) {
     out.kind = StreamFault::Kind::kReady;
   } else if (kind == "lsb") {
     out.kind = StreamFault::Kind::kLsb;
+  } else if (kind == "idle") {
+    out.kind = StreamFault::Kind::kIdle;
   } else {
-    return where + "KIND: expected drop, ready or lsb, got '" + kind + "'";
+    return where + "KIND: expected drop, ready, lsb or idle, got '" + kind + "'";
   }
   const std::string& num = parts[2];
   if (num.empty() || num.size() > 18 || num.find_first_not_of("0123456789") != std::string::npos)
     return where + "expected " + parts[0] + ":" + kind + ":" +
-           (out.kind == StreamFault::Kind::kReady ? "CYCLE" : "K");
+           (out.kind == StreamFault::Kind::kReady || out.kind == StreamFault::Kind::kIdle ? "CYCLE"
+                                                                                          : "K");
   out.arg = std::stoull(num);
-  if (out.kind != StreamFault::Kind::kReady && out.arg == 0)
+  if (out.kind != StreamFault::Kind::kReady && out.kind != StreamFault::Kind::kIdle && out.arg == 0)
     return where + "K: expected 1 or more (the first sample is 1)";
   return {};
 }
@@ -324,10 +329,16 @@ class StreamBench : public sc_core::sc_module {
   StreamOutputs see(const Probe& probe, const StreamOutputs& exp) {
     StreamOutputs o{probe.sig->s_ready.read(), probe.sig->m_valid.read(),
                     static_cast<uint32_t>(probe.sig->m_spec.read()), probe.sig->m_range_err.read()};
-    for (const StreamFault& f : faults_)
-      if (f.kind == StreamFault::Kind::kLsb && f.who == probe.who && exp.m_valid &&
-          golden_.front().index == f.arg)
+    for (StreamFault& f : faults_) {
+      if (f.who != probe.who) continue;
+      if (f.kind == StreamFault::Kind::kLsb && exp.m_valid && golden_.front().index == f.arg)
         o.m_spec ^= 1u;
+      if (f.kind == StreamFault::Kind::kIdle && !f.done && !o.m_valid &&
+          cycle_ >= static_cast<int64_t>(f.arg)) {
+        o.m_spec ^= 1u;
+        f.done = true;
+      }
+    }
     return o;
   }
 
