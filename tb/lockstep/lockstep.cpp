@@ -11,6 +11,10 @@
 //
 // --trace-rtl / --trace-sc write each model's waveform (docs/waveforms.md);
 // a failing run writes them too, complete up to the cycle that failed.
+//
+// --stream runs the stream wrapper instead: the Verilated brdf_stream, the
+// SystemC BrdfStream and a golden queue model of the handshake
+// (stream_bench.h, docs/stream.md).
 #include <sys/wait.h>
 #include <sysc/tracing/sc_tracing_ids.h>
 #include <unistd.h>
