@@ -194,24 +194,19 @@ void run_rtl(Shared& sh, Job& job) {
   }
 }
 
-// The lanes model (brdf_lanes.v, kLanes blocks): for every n of the job,
-// lane l takes the cos codes l, l + kLanes, l + 2 kLanes, ..., so that every
-// lane reads every PROM word and sees cos codes across the whole range.
-// Same clocking and checks as run_rtl, per lane.
-template <typename Model, int kLatency>
-void run_lanes(Shared& sh, Job& job) {
+// The lanes' first evaluation (clock low, out of reset, inputs 0), which
+// runs the initial blocks: each "file" PROM reads its lane's own copy of the
+// image (a pipe is read once), the fault in its lane's. Then the reset.
+// False: no PROM asked for an image (the case ROM, a mutant netlist).
+template <typename Model>
+bool start_lanes(const Shared& sh, Model& m) {
   namespace vl = brdf::verilated;
-  // A pipe is read once: one image per lane, the fault in its lane's.
   std::vector<vl::PromImage> images;
   for (int l = 0; l < kLanes; ++l) {
     std::optional<vl::PromFault> fault;
     if (sh.fault && sh.fault->lane == l) fault = vl::PromFault{sh.fault->address, sh.fault->bit};
     images.push_back(vl::PromImage::of_words(*sh.image, fault));
   }
-  VerilatedContext context;
-  Model m(&context, "TOP");
-  // The first evaluation (clock low, out of reset, inputs 0) runs the
-  // initial blocks: each "file" PROM reads its lane's image.
   m.clk_i = 0;
   m.rst_ni = 1;
   bool loaded = false;
@@ -224,11 +219,6 @@ void run_lanes(Shared& sh, Job& job) {
     m.eval();
     loaded = offer.asked();
   }
-  if (!loaded && sh.fault) {
-    job.refused = "--fault-prom: this model's PROMs have their words built in";
-    m.final();
-    return;
-  }
   m.rst_ni = 0;
   m.eval();
   m.clk_i = 1;
@@ -237,6 +227,22 @@ void run_lanes(Shared& sh, Job& job) {
   m.eval();
   m.rst_ni = 1;
   m.eval();
+  return loaded;
+}
+
+// The lanes model (brdf_lanes.v, kLanes blocks): for every n of the job,
+// lane l takes the cos codes l, l + kLanes, l + 2 kLanes, ..., so that every
+// lane reads every PROM word and sees cos codes across the whole range.
+// Same clocking and checks as run_rtl, per lane.
+template <typename Model, int kLatency>
+void run_lanes(Shared& sh, Job& job) {
+  VerilatedContext context;
+  Model m(&context, "TOP");
+  if (!start_lanes(sh, m) && sh.fault) {
+    job.refused = "--fault-prom: this model's PROMs have their words built in";
+    m.final();
+    return;
+  }
 
   uint32_t expected[kLatency][kLanes] = {};
   uint32_t input[kLatency][kLanes] = {};  // n << kCosBits | cos, for the message
@@ -365,42 +371,41 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The Verilated class of each k, with its latency, for a generic lambda.
+template <typename M, int L>
+struct ModelOf {
+  using Model = M;
+  static constexpr int kLatency = L;
+};
+
+template <typename M0, typename M1, typename M2, typename M3, typename F>
+void with_model_of_k(int k, F&& run) {
+  switch (k) {
+    case 0:
+      return run(ModelOf<M0, fmt::latency(0)>{});
+    case 1:
+      return run(ModelOf<M1, fmt::latency(1)>{});
+    case 2:
+      return run(ModelOf<M2, fmt::latency(2)>{});
+    default:
+      return run(ModelOf<M3, fmt::latency(3)>{});
+  }
+}
+
 void run_block(Shared& sh, Job& job) {
+  auto single = [&](auto m) { run_rtl<typename decltype(m)::Model, decltype(m)::kLatency>(sh, job); };
+  auto lanes = [&](auto m) { run_lanes<typename decltype(m)::Model, decltype(m)::kLatency>(sh, job); };
   switch (sh.driven) {
     case Driven::kSingleBlock:
-      switch (sh.squarings) {
-        case 0:
-          return run_rtl<Vbrdf_block, fmt::latency(0)>(sh, job);
-        case 1:
-          return run_rtl<Vbrdf_block_k1, fmt::latency(1)>(sh, job);
-        case 2:
-          return run_rtl<Vbrdf_block_k2, fmt::latency(2)>(sh, job);
-        default:
-          return run_rtl<Vbrdf_block_k3, fmt::latency(3)>(sh, job);
-      }
+      return with_model_of_k<Vbrdf_block, Vbrdf_block_k1, Vbrdf_block_k2, Vbrdf_block_k3>(
+          sh.squarings, single);
     case Driven::kLanesFile:
-      switch (sh.squarings) {
-        case 0:
-          return run_lanes<Vbrdf_lanes_k0, fmt::latency(0)>(sh, job);
-        case 1:
-          return run_lanes<Vbrdf_lanes_k1, fmt::latency(1)>(sh, job);
-        case 2:
-          return run_lanes<Vbrdf_lanes_k2, fmt::latency(2)>(sh, job);
-        default:
-          return run_lanes<Vbrdf_lanes_k3, fmt::latency(3)>(sh, job);
-      }
+      return with_model_of_k<Vbrdf_lanes_k0, Vbrdf_lanes_k1, Vbrdf_lanes_k2, Vbrdf_lanes_k3>(
+          sh.squarings, lanes);
     case Driven::kLanesCase:
 #if BRDF_CASE_LANES
-      switch (sh.squarings) {
-        case 0:
-          return run_lanes<Vbrdf_lanes_case_k0, fmt::latency(0)>(sh, job);
-        case 1:
-          return run_lanes<Vbrdf_lanes_case_k1, fmt::latency(1)>(sh, job);
-        case 2:
-          return run_lanes<Vbrdf_lanes_case_k2, fmt::latency(2)>(sh, job);
-        default:
-          return run_lanes<Vbrdf_lanes_case_k3, fmt::latency(3)>(sh, job);
-      }
+      return with_model_of_k<Vbrdf_lanes_case_k0, Vbrdf_lanes_case_k1, Vbrdf_lanes_case_k2,
+                             Vbrdf_lanes_case_k3>(sh.squarings, lanes);
 #else
       job.refused = "--prom-style case: this build has no case-ROM lanes (BRDF_EXHAUSTIVE_CASE=OFF)";
       return;
@@ -625,16 +630,11 @@ int run_jobs(Shared& sh, std::vector<Job>& jobs, std::optional<brdf::wave::Trace
   return 0;
 }
 
+// In the order of Driven.
 const char* model_name(Driven d) {
-  switch (d) {
-    case Driven::kSingleBlock:
-      return "one brdf_block, file PROM";
-    case Driven::kLanesFile:
-      return "lanes of brdf_block, file PROM";
-    case Driven::kLanesCase:
-      return "lanes of brdf_block, case PROM";
-  }
-  return "?";
+  constexpr const char* kNames[] = {"lanes of brdf_block, file PROM",
+                                    "lanes of brdf_block, case PROM", "one brdf_block, file PROM"};
+  return kNames[static_cast<int>(d)];
 }
 
 // One image through the model: the exit status.
