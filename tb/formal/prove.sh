@@ -48,6 +48,8 @@ rm -f "$out/trace.vcd" "$out/model.smt2"
 # only the copy.
 mkdir -p "$out/rtl"
 cp "$root"/rtl/*.v "$root"/rtl/brdf_format.vh "$out/rtl/"
+mkdir -p "$out/formal"
+cp "$root"/tb/formal/*.sv "$root"/tb/formal/*.vh "$out/formal/"
 if [ -n "$mutate" ]; then
   mfile=$mutate
   [ -f "$out/rtl/$mfile" ] || die "--mutate: no rtl/$mfile"
@@ -60,16 +62,16 @@ sources=$(cd "$out" && ls rtl/brdf_*.v | grep -v brdf_stream.v | tr '\n' ' ')
 case $proof in
   block)
     top=brdf_block_formal
-    reads="read_verilog -formal -DSYNTHESIS -I $out/rtl $(for s in $sources; do echo -n "$out/$s "; done)
-read_verilog -formal -sv -DSYNTHESIS -I $out/rtl $root/tb/formal/brdf_block_formal.sv"
+    reads="read_verilog -formal -DSYNTHESIS -I rtl $sources
+read_verilog -formal -sv -DSYNTHESIS -I rtl formal/brdf_block_formal.sv"
     params="chparam -set Squarings $k $top" ;;
   stream)
     top=brdf_stream
     # The properties go in before the copy's endmodule.
     perl -0pi -e 's/\nendmodule\n/\n`include "brdf_stream_props.vh"\nendmodule\n/' "$out/rtl/brdf_stream.v"
     grep -q 'brdf_stream_props.vh' "$out/rtl/brdf_stream.v" || die "cannot include the properties"
-    reads="read_verilog -formal -DSYNTHESIS -I $out/rtl $(for s in $sources; do echo -n "$out/$s "; done)
-read_verilog -formal -sv -DSYNTHESIS $iface -I $out/rtl -I $root/tb/formal $out/rtl/brdf_stream.v"
+    reads="read_verilog -formal -DSYNTHESIS -I rtl $sources
+read_verilog -formal -sv -DSYNTHESIS $iface -I rtl -I formal rtl/brdf_stream.v"
     params="chparam -set Squarings $k $top" ;;
 esac
 
@@ -79,9 +81,12 @@ $params
 prep -top $top
 async2sync
 dffunmap
-write_smt2 -wires $out/model.smt2
+write_smt2 -wires model.smt2
 YS
-yosys -q -l "$out/yosys.log" "$out/model.ys" >/dev/null 2>&1 || die "yosys failed: $out/yosys.log"
+# Read from DIR by relative paths: the source locations in the model, and so
+# the solver's search and its first counterexample, are then the same in
+# every work tree.
+(cd "$out" && yosys -q -l yosys.log model.ys >/dev/null 2>&1) || die "yosys failed: $out/yosys.log"
 
 smtbmc() { yosys-smtbmc -s z3 --unroll "$@" "$out/model.smt2"; }
 set +e
