@@ -4,27 +4,30 @@ add_executable(brdf-exhaustive exhaustive.cpp)
 target_link_libraries(brdf-exhaustive PRIVATE brdf_io brdf_wave brdf_common)
 # The lanes: brdf_lanes.v holds BRDF_EXHAUSTIVE_LANES copies of brdf_block,
 # so that one eval() clocks that many vectors (docs/exhaustive.md has the
-# measurements that chose 16). The sanitized build, which runs a few n only,
+# measurements that chose 16); the case-ROM block, proven once more after
+# Yosys has proven its PROM equal, takes 4, which compile in a third of the
+# time at 15 % more run time. The sanitized build, which runs a few n only,
 # takes 2 lanes and no case ROM: its compile time counts twice in CI, and
 # the C++ it checks is the same.
 if(BRDF_SANITIZE)
   set(lanes_default 2)
-  set(case_default OFF)
+  set(case_lanes_default 0)
 else()
   set(lanes_default 16)
-  set(case_default ON)
+  set(case_lanes_default 4)
 endif()
 set(BRDF_EXHAUSTIVE_LANES ${lanes_default} CACHE STRING "Blocks side by side in brdf-exhaustive's model")
-option(BRDF_EXHAUSTIVE_CASE "brdf-exhaustive --prom-style case: lanes of the case-ROM block" ${case_default})
+set(BRDF_EXHAUSTIVE_CASE_LANES ${case_lanes_default} CACHE STRING
+    "The same for the case-ROM block (--prom-style case); 0: none built")
 target_compile_definitions(brdf-exhaustive PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}"
                            BRDF_LANES=${BRDF_EXHAUSTIVE_LANES}
-                           BRDF_CASE_LANES=$<BOOL:${BRDF_EXHAUSTIVE_CASE}>)
+                           BRDF_CASE_LANES=${BRDF_EXHAUSTIVE_CASE_LANES})
 # One Verilated class per Squarings and PROM style, for this tool alone; the
 # image's manifest picks the k. --single-block and --trace drive the shared
 # single block instead (brdf_rtl_k<K>, with TRACE_FST).
 target_link_libraries(brdf-exhaustive PRIVATE brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
 set(styles file)
-if(BRDF_EXHAUSTIVE_CASE)
+if(BRDF_EXHAUSTIVE_CASE_LANES GREATER 0)
   list(APPEND styles case)
 endif()
 foreach(k 0 1 2 3)
@@ -35,14 +38,16 @@ foreach(k 0 1 2 3)
   foreach(style IN LISTS styles)
     set(lib brdf_lanes_k${k})
     set(extra)
+    set(lanes ${BRDF_EXHAUSTIVE_LANES})
     if(style STREQUAL "case")
       set(lib brdf_lanes_case_k${k})
       set(extra ${rom})
+      set(lanes ${BRDF_EXHAUSTIVE_CASE_LANES})
     endif()
     add_library(${lib} STATIC)
     brdf_verilate_block(${lib} PREFIX V${lib} TOP brdf_lanes SQUARINGS ${k}
       SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/brdf_lanes.v ${extra}
-      VERILATOR_ARGS -GLanes=${BRDF_EXHAUSTIVE_LANES} -GPromStyle=\"${style}\"
+      VERILATOR_ARGS -GLanes=${lanes} -GPromStyle=\"${style}\"
                      --x-assign fast --x-initial fast)
     target_link_libraries(brdf-exhaustive PRIVATE ${lib})
   endforeach()
@@ -81,10 +86,10 @@ foreach(k 0 1 2 3)
   )
   set_tests_properties(${name} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE COST 3)
   # The same proof of the block with the case ROM (rom/a_coeffs*.v).
-  if(BRDF_EXHAUSTIVE_CASE)
+  if(BRDF_EXHAUSTIVE_CASE_LANES GREATER 0)
     add_test(NAME exhaustive_case_rom_k${k}
       COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-              "-DEXPECT_REGEX=${k} squarings, equal to ${table};RTL: ${BRDF_EXHAUSTIVE_LANES} lanes of brdf_block, case PROM;: ${all_n_regex} 262144 cos codes\\), all equal"
+              "-DEXPECT_REGEX=${k} squarings, equal to ${table};RTL: ${BRDF_EXHAUSTIVE_CASE_LANES} lanes of brdf_block, case PROM;: ${all_n_regex} 262144 cos codes\\), all equal"
               -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 ${all_n_args}
               --prom ${image} --prom-style case
     )
@@ -119,7 +124,7 @@ foreach(lane IN LISTS fault_lanes)
             --fault-lane ${lane}
   )
 endforeach()
-if(BRDF_EXHAUSTIVE_CASE)
+if(BRDF_EXHAUSTIVE_CASE_LANES GREATER 0)
   # The case ROM has its words built in: no copy to corrupt.
   add_test(NAME exhaustive_case_rom_refuses_fault
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--fault-prom: this model's PROMs have their words built in"

@@ -32,7 +32,7 @@
 #include "Vbrdf_block_k1.h"
 #include "Vbrdf_block_k2.h"
 #include "Vbrdf_block_k3.h"
-#if BRDF_CASE_LANES
+#if BRDF_CASE_LANES > 0
 #include "Vbrdf_lanes_case_k0.h"
 #include "Vbrdf_lanes_case_k1.h"
 #include "Vbrdf_lanes_case_k2.h"
@@ -75,8 +75,10 @@ constexpr bool in_valid_of(uint32_t n, uint32_t cos) {
   return (((cos * 2654435761u) >> 31) ^ (n & 1u)) == 0;
 }
 
-// The lanes of tb/exhaustive/brdf_lanes.v: blocks clocked by one eval().
+// The lanes of tb/exhaustive/brdf_lanes.v: blocks clocked by one eval(),
+// for the "file" PROM and the case ROM (0: not built).
 constexpr int kLanes = BRDF_LANES;
+constexpr int kCaseLanes = BRDF_CASE_LANES;
 
 struct Fault {
   int address = 0;
@@ -198,11 +200,11 @@ void run_rtl(Shared& sh, Job& job) {
 // runs the initial blocks: each "file" PROM reads its lane's own copy of the
 // image (a pipe is read once), the fault in its lane's. Then the reset.
 // False: no PROM asked for an image (the case ROM, a mutant netlist).
-template <typename Model>
+template <typename Model, int kLaneCount>
 bool start_lanes(const Shared& sh, Model& m) {
   namespace vl = brdf::verilated;
   std::vector<vl::PromImage> images;
-  for (int l = 0; l < kLanes; ++l) {
+  for (int l = 0; l < kLaneCount; ++l) {
     std::optional<vl::PromFault> fault;
     if (sh.fault && sh.fault->lane == l) fault = vl::PromFault{sh.fault->address, sh.fault->bit};
     images.push_back(vl::PromImage::of_words(*sh.image, fault));
@@ -214,7 +216,7 @@ bool start_lanes(const Shared& sh, Model& m) {
     const vl::detail::ImageOffer offer([&images](const char* scope) {
       const char* at = std::strstr(scope, "g_lane[");
       const int lane = at != nullptr ? std::atoi(at + 7) : -1;
-      return lane >= 0 && lane < kLanes ? images[lane].path() : std::string();
+      return lane >= 0 && lane < kLaneCount ? images[lane].path() : std::string();
     });
     m.eval();
     loaded = offer.asked();
@@ -230,22 +232,22 @@ bool start_lanes(const Shared& sh, Model& m) {
   return loaded;
 }
 
-// The lanes model (brdf_lanes.v, kLanes blocks): for every n of the job,
-// lane l takes the cos codes l, l + kLanes, l + 2 kLanes, ..., so that every
+// The lanes model (brdf_lanes.v, kLaneCount blocks): for every n of the job,
+// lane l takes the cos codes l, l + kLaneCount, l + 2 kLaneCount, ..., so that every
 // lane reads every PROM word and sees cos codes across the whole range.
 // Same clocking and checks as run_rtl, per lane.
-template <typename Model, int kLatency>
+template <typename Model, int kLatency, int kLaneCount>
 void run_lanes(Shared& sh, Job& job) {
   VerilatedContext context;
   Model m(&context, "TOP");
-  if (!start_lanes(sh, m) && sh.fault) {
+  if (!start_lanes<Model, kLaneCount>(sh, m) && sh.fault) {
     job.refused = "--fault-prom: this model's PROMs have their words built in";
     m.final();
     return;
   }
 
-  uint32_t expected[kLatency][kLanes] = {};
-  uint32_t input[kLatency][kLanes] = {};  // n << kCosBits | cos, for the message
+  uint32_t expected[kLatency][kLaneCount] = {};
+  uint32_t input[kLatency][kLaneCount] = {};  // n << kCosBits | cos, for the message
   int k = 0;
   uint64_t cycle = 0;
 
@@ -253,10 +255,10 @@ void run_lanes(Shared& sh, Job& job) {
   // drive the next vectors (n is already on n_i) and clock them in.
   auto step = [&](uint32_t n, const uint32_t* cos, const uint32_t* want) -> bool {
     uint32_t diff = 0;
-    for (int l = 0; l < kLanes; ++l)
+    for (int l = 0; l < kLaneCount; ++l)
       diff |= pack(m.spec_o[l], m.range_err_o[l], m.out_valid_o[l]) ^ expected[k][l];
     if (diff != 0) {
-      for (int l = 0; l < kLanes; ++l) {
+      for (int l = 0; l < kLaneCount; ++l) {
         const uint32_t got = pack(m.spec_o[l], m.range_err_o[l], m.out_valid_o[l]);
         if (got == expected[k][l]) continue;
         job.mismatch = Mismatch{input[k][l] >> fmt::kCosBits, input[k][l] & kCosMask,
@@ -265,7 +267,7 @@ void run_lanes(Shared& sh, Job& job) {
       }
       return false;
     }
-    for (int l = 0; l < kLanes; ++l) {
+    for (int l = 0; l < kLaneCount; ++l) {
       expected[k][l] = want[l];
       input[k][l] = n << fmt::kCosBits | cos[l];
       m.in_valid_i[l] = packed_valid(want[l]);
@@ -280,38 +282,38 @@ void run_lanes(Shared& sh, Job& job) {
     return true;
   };
 
-  // Lane l's vectors of one n: cos codes l, l + kLanes, ...; past the last
-  // code (a count that kLanes does not divide) a lane repeats the last one,
+  // Lane l's vectors of one n: cos codes l, l + kLaneCount, ...; past the last
+  // code (a count that kLaneCount does not divide) a lane repeats the last one,
   // checked again but not counted. The golden outputs of a chunk of steps
   // are computed first, in one tight loop.
   const std::vector<uint32_t>& codes = *sh.cos_codes;
-  const size_t steps = (codes.size() + kLanes - 1) / kLanes;
+  const size_t steps = (codes.size() + kLaneCount - 1) / kLaneCount;
   constexpr size_t kChunkSteps = 256;
-  std::vector<uint32_t> chunk_cos(kChunkSteps * kLanes), chunk_want(kChunkSteps * kLanes);
+  std::vector<uint32_t> chunk_cos(kChunkSteps * kLaneCount), chunk_want(kChunkSteps * kLaneCount);
   bool ok = true;
   for (uint32_t n = job.n_lo; ok && n <= job.n_hi; ++n) {
     if (sh.stop.load(std::memory_order_relaxed)) break;
     const uint32_t a = (*sh.table)[n];
     const bool range_err = fixed::range_error(n);
-    for (int l = 0; l < kLanes; ++l) m.n_i[l] = n;
+    for (int l = 0; l < kLaneCount; ++l) m.n_i[l] = n;
     for (size_t s0 = 0; ok && s0 < steps; s0 += kChunkSteps) {
       const size_t chunk = std::min(kChunkSteps, steps - s0);
-      for (size_t i = 0; i < chunk * kLanes; ++i) {
-        const uint32_t cos = codes[std::min(s0 * kLanes + i, codes.size() - 1)];
+      for (size_t i = 0; i < chunk * kLaneCount; ++i) {
+        const uint32_t cos = codes[std::min(s0 * kLaneCount + i, codes.size() - 1)];
         chunk_cos[i] = cos;
         chunk_want[i] = pack(golden_spec(sh, a, cos), range_err, in_valid_of(n, cos));
       }
       for (size_t s = 0; ok && s < chunk; ++s)
-        ok = step(n, &chunk_cos[s * kLanes], &chunk_want[s * kLanes]);
+        ok = step(n, &chunk_cos[s * kLaneCount], &chunk_want[s * kLaneCount]);
     }
     if (ok) job.vectors += codes.size();
   }
   // Drain the pipeline: the last kLatency results.
-  const uint32_t idle_cos[kLanes] = {};
-  uint32_t idle[kLanes];
-  std::fill(idle, idle + kLanes,
+  const uint32_t idle_cos[kLaneCount] = {};
+  uint32_t idle[kLaneCount];
+  std::fill(idle, idle + kLaneCount,
             pack(golden_spec(sh, (*sh.table)[0], 0), fixed::range_error(0), false));
-  for (int l = 0; l < kLanes; ++l) m.n_i[l] = 0;
+  for (int l = 0; l < kLaneCount; ++l) m.n_i[l] = 0;
   for (int i = 0; ok && i < kLatency && !sh.stop.load(std::memory_order_relaxed); ++i)
     ok = step(0, idle_cos, idle);
   if (!ok) sh.stop = true;
@@ -371,43 +373,48 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The Verilated class of each k, with its latency, for a generic lambda.
-template <typename M, int L>
+// The Verilated class of each k, with its latency and lanes, for a generic
+// lambda.
+template <typename M, int L, int N>
 struct ModelOf {
   using Model = M;
   static constexpr int kLatency = L;
+  static constexpr int kLaneCount = N;
 };
 
-template <typename M0, typename M1, typename M2, typename M3, typename F>
+template <typename M0, typename M1, typename M2, typename M3, int kLaneCount, typename F>
 void with_model_of_k(int k, F&& run) {
   switch (k) {
     case 0:
-      return run(ModelOf<M0, fmt::latency(0)>{});
+      return run(ModelOf<M0, fmt::latency(0), kLaneCount>{});
     case 1:
-      return run(ModelOf<M1, fmt::latency(1)>{});
+      return run(ModelOf<M1, fmt::latency(1), kLaneCount>{});
     case 2:
-      return run(ModelOf<M2, fmt::latency(2)>{});
+      return run(ModelOf<M2, fmt::latency(2), kLaneCount>{});
     default:
-      return run(ModelOf<M3, fmt::latency(3)>{});
+      return run(ModelOf<M3, fmt::latency(3), kLaneCount>{});
   }
 }
 
 void run_block(Shared& sh, Job& job) {
   auto single = [&](auto m) { run_rtl<typename decltype(m)::Model, decltype(m)::kLatency>(sh, job); };
-  auto lanes = [&](auto m) { run_lanes<typename decltype(m)::Model, decltype(m)::kLatency>(sh, job); };
+  auto lanes = [&](auto m) {
+    using M = decltype(m);
+    run_lanes<typename M::Model, M::kLatency, M::kLaneCount>(sh, job);
+  };
   switch (sh.driven) {
     case Driven::kSingleBlock:
-      return with_model_of_k<Vbrdf_block, Vbrdf_block_k1, Vbrdf_block_k2, Vbrdf_block_k3>(
+      return with_model_of_k<Vbrdf_block, Vbrdf_block_k1, Vbrdf_block_k2, Vbrdf_block_k3, 1>(
           sh.squarings, single);
     case Driven::kLanesFile:
-      return with_model_of_k<Vbrdf_lanes_k0, Vbrdf_lanes_k1, Vbrdf_lanes_k2, Vbrdf_lanes_k3>(
-          sh.squarings, lanes);
+      return with_model_of_k<Vbrdf_lanes_k0, Vbrdf_lanes_k1, Vbrdf_lanes_k2, Vbrdf_lanes_k3,
+                             kLanes>(sh.squarings, lanes);
     case Driven::kLanesCase:
-#if BRDF_CASE_LANES
+#if BRDF_CASE_LANES > 0
       return with_model_of_k<Vbrdf_lanes_case_k0, Vbrdf_lanes_case_k1, Vbrdf_lanes_case_k2,
-                             Vbrdf_lanes_case_k3>(sh.squarings, lanes);
+                             Vbrdf_lanes_case_k3, kCaseLanes>(sh.squarings, lanes);
 #else
-      job.refused = "--prom-style case: this build has no case-ROM lanes (BRDF_EXHAUSTIVE_CASE=OFF)";
+      job.refused = "--prom-style case: this build has no case-ROM lanes (BRDF_EXHAUSTIVE_CASE_LANES=0)";
       return;
 #endif
   }
@@ -669,7 +676,8 @@ int run_image(const Options& o, const std::string& prom, const std::string& mani
   if (driven == Driven::kSingleBlock)
     std::printf("%s: RTL: %s\n", kTool, model_name(driven));
   else
-    std::printf("%s: RTL: %d %s\n", kTool, kLanes, model_name(driven));
+    std::printf("%s: RTL: %d %s\n", kTool, driven == Driven::kLanesCase ? kCaseLanes : kLanes,
+                model_name(driven));
   std::fflush(stdout);
   return run_jobs(sh, jobs, trace_out, o.trace, timing);
 }
