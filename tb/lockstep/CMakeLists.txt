@@ -179,19 +179,11 @@ lockstep_test(lockstep_stream_bad_trace 2 "--stream: no --bench, --trace-rtl or 
 if(DEFINED BRDF_MUTATION_TESTS AND NOT BRDF_MUTATION_TESTS)
   return()
 endif()
+include(${CMAKE_SOURCE_DIR}/tb/cmake/mutated_copy.cmake)
 function(stream_sc_mutant name from to)
-  set(source ${CMAKE_SOURCE_DIR}/model/systemc/brdf_sc/brdf_stream.cpp)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
-  file(READ ${source} code)
-  string(FIND "${code}" "${from}" at)
-  string(FIND "${code}" "${from}" last REVERSE)
-  if(at EQUAL -1 OR NOT at EQUAL last)
-    message(FATAL_ERROR "stream_sc_mutant ${name}: '${from}' must occur exactly once in ${source}")
-  endif()
-  string(REPLACE "${from}" "${to}" code "${code}")
   set(mutated ${CMAKE_CURRENT_BINARY_DIR}/stream_mutants/${name}/brdf_stream.cpp)
-  file(WRITE ${mutated}.new "${code}")
-  configure_file(${mutated}.new ${mutated} COPYONLY)
+  brdf_mutated_copy(${CMAKE_SOURCE_DIR}/model/systemc/brdf_sc/brdf_stream.cpp "${from}" "${to}"
+                    ${mutated})
   # The mutated object comes first: the library's own brdf_stream.cpp.o,
   # defining nothing else, is then never pulled from libbrdf_sc.a.
   add_executable(lockstep-stream-${name} ${mutated} $<TARGET_OBJECTS:brdf_lockstep_objects>)
