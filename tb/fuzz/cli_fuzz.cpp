@@ -14,7 +14,7 @@
 // rest of the input becomes the file "in" (or NAME) in the run directory.
 // Arguments holding '/' or NUL are refused, so a run reads and writes only
 // its own directory and the one above it (the work root, wiped every run);
-// the fixture files of the tool (BRDF_FUZZ_FIXTURES, '|'-separated) are
+// the fixture files of the tool (kCliTarget.fixtures, '|'-separated) are
 // copied in first.
 //
 // Coverage of the child is not visible to libFuzzer; instead each distinct
@@ -32,17 +32,8 @@
 #include <string>
 #include <vector>
 
+#include "cli_fuzz_target.h"
 #include "cli_run.h"
-
-#ifndef BRDF_FUZZ_TOOL
-#error "BRDF_FUZZ_TOOL: the path of the tool's binary, set by CMake"
-#endif
-#ifndef BRDF_FUZZ_FIXTURES
-#define BRDF_FUZZ_FIXTURES ""
-#endif
-#ifndef BRDF_FUZZ_SANITIZED
-#define BRDF_FUZZ_SANITIZED 0
-#endif
 
 namespace {
 
@@ -67,7 +58,7 @@ Work& work() {
     p->run = p->root + "/run";
     // An empty PATH: no fuzzed --gnuplot NAME can start another program.
     p->nobin = brdf::fuzz::make_temp_dir("brdf-cli-fuzz-nobin-");
-    const std::string list = BRDF_FUZZ_FIXTURES;
+    const std::string list = brdf::fuzz::kCliTarget.fixtures;
     for (size_t start = 0; start < list.size();) {
       size_t semi = list.find('|', start);
       if (semi == std::string::npos) semi = list.size();
@@ -166,12 +157,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const brdf::fuzz::Snapshot before = brdf::fuzz::snapshot(w.root);
 
   brdf::fuzz::ChildSpec spec;
-  spec.argv.push_back(BRDF_FUZZ_TOOL);
+  spec.argv.push_back(brdf::fuzz::kCliTarget.tool);
   spec.argv.insert(spec.argv.end(), args.begin(), args.end());
   spec.cwd = w.run;
   spec.timeout_s = w.timeout_s;
   spec.file_size_limit = uint64_t{64} << 20;
-  if (!BRDF_FUZZ_SANITIZED) spec.address_space_limit = uint64_t{4} << 30;
+  if (!brdf::fuzz::kCliTarget.sanitized) spec.address_space_limit = uint64_t{4} << 30;
   spec.env = {{"PATH", w.nobin},
               {"HOME", w.root},
               {"TMPDIR", w.root},
@@ -192,7 +183,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::vector<std::string> temps = brdf::fuzz::temporaries(before, after);
   if (!temps.empty()) finding("a temporary file was left: " + temps.front(), args, r, changed);
   if (r.exit_code == 2) {
-    const std::string tool = fs::path(BRDF_FUZZ_TOOL).filename().string();
+    const std::string tool = fs::path(brdf::fuzz::kCliTarget.tool).filename().string();
     if (brdf::fuzz::count_lines(r.err) != 1)
       finding("exit 2 with " + std::to_string(brdf::fuzz::count_lines(r.err)) +
                   " lines on stderr, expected one",
