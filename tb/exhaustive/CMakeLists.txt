@@ -19,9 +19,15 @@ endif()
 set(BRDF_EXHAUSTIVE_LANES ${lanes_default} CACHE STRING "Blocks side by side in brdf-exhaustive's model")
 set(BRDF_EXHAUSTIVE_CASE_LANES ${case_lanes_default} CACHE STRING
     "The same for the case-ROM block (--prom-style case); 0: none built")
+# The case-ROM block of k = 0 only, by default: Yosys proves each k's case
+# ROM equal to its file PROM from any state (rtl_prom_style_equiv_k<K>), and
+# the exhaustive run of k = 0 witnesses that proof in simulation. Every k
+# costs three more Verilated models (scripts/bench turns them on).
+option(BRDF_EXHAUSTIVE_CASE_ALL_K "brdf-exhaustive: the case-ROM lanes of every k, not only k = 0" OFF)
 target_compile_definitions(brdf-exhaustive PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}"
                            BRDF_LANES=${BRDF_EXHAUSTIVE_LANES}
-                           BRDF_CASE_LANES=${BRDF_EXHAUSTIVE_CASE_LANES})
+                           BRDF_CASE_LANES=${BRDF_EXHAUSTIVE_CASE_LANES}
+                           BRDF_CASE_ALL_K=$<BOOL:${BRDF_EXHAUSTIVE_CASE_ALL_K}>)
 # One Verilated class per Squarings and PROM style, for this tool alone; the
 # image's manifest picks the k. --single-block and --trace drive the shared
 # single block instead (brdf_rtl_k<K>, with TRACE_FST).
@@ -36,6 +42,9 @@ foreach(k 0 1 2 3)
     set(rom ${BRDF_ROM_DIR}/a_coeffs.v)
   endif()
   foreach(style IN LISTS styles)
+    if(style STREQUAL "case" AND k GREATER 0 AND NOT BRDF_EXHAUSTIVE_CASE_ALL_K)
+      continue()
+    endif()
     set(lib brdf_lanes_k${k})
     set(extra)
     set(lanes ${BRDF_EXHAUSTIVE_LANES})
@@ -86,7 +95,7 @@ foreach(k 0 1 2 3)
   )
   set_tests_properties(${name} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE COST 3)
   # The same proof of the block with the case ROM (rom/a_coeffs*.v).
-  if(BRDF_EXHAUSTIVE_CASE_LANES GREATER 0)
+  if(BRDF_EXHAUSTIVE_CASE_LANES GREATER 0 AND (k EQUAL 0 OR BRDF_EXHAUSTIVE_CASE_ALL_K))
     add_test(NAME exhaustive_case_rom_k${k}
       COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
               "-DEXPECT_REGEX=${k} squarings, equal to ${table};RTL: ${BRDF_EXHAUSTIVE_CASE_LANES} lanes of brdf_block, case PROM;: ${all_n_regex} 262144 cos codes\\), all equal"
@@ -131,6 +140,14 @@ if(BRDF_EXHAUSTIVE_CASE_LANES GREATER 0)
             -DEXPECT_STDERR_LINES=1
             -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --n-range 0:0 --fault-prom 1:0
             --prom-style case
+  )
+endif()
+if(BRDF_EXHAUSTIVE_CASE_LANES GREATER 0 AND NOT BRDF_EXHAUSTIVE_CASE_ALL_K)
+  add_test(NAME exhaustive_case_rom_refuses_other_k
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--prom-style case: this build has the case-ROM lanes of k = 0 only"
+            -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --n-range 0:0 --prom-style case
+            --prom ${BRDF_ROM_DIR}/a_coeffs_k1.hex
   )
 endif()
 add_test(NAME exhaustive_single_block_refuses_case

@@ -34,9 +34,11 @@
 #include "Vbrdf_block_k3.h"
 #if BRDF_CASE_LANES > 0
 #include "Vbrdf_lanes_case_k0.h"
+#if BRDF_CASE_ALL_K
 #include "Vbrdf_lanes_case_k1.h"
 #include "Vbrdf_lanes_case_k2.h"
 #include "Vbrdf_lanes_case_k3.h"
+#endif
 #endif
 #include "Vbrdf_lanes_k0.h"
 #include "Vbrdf_lanes_k1.h"
@@ -410,9 +412,14 @@ void run_block(Shared& sh, Job& job) {
       return with_model_of_k<Vbrdf_lanes_k0, Vbrdf_lanes_k1, Vbrdf_lanes_k2, Vbrdf_lanes_k3,
                              kLanes>(sh.squarings, lanes);
     case Driven::kLanesCase:
-#if BRDF_CASE_LANES > 0
+#if BRDF_CASE_LANES > 0 && BRDF_CASE_ALL_K
       return with_model_of_k<Vbrdf_lanes_case_k0, Vbrdf_lanes_case_k1, Vbrdf_lanes_case_k2,
                              Vbrdf_lanes_case_k3, kCaseLanes>(sh.squarings, lanes);
+#elif BRDF_CASE_LANES > 0
+      if (sh.squarings == 0) return lanes(ModelOf<Vbrdf_lanes_case_k0, fmt::latency(0), kCaseLanes>{});
+      job.refused = "--prom-style case: this build has the case-ROM lanes of k = 0 only "
+                    "(BRDF_EXHAUSTIVE_CASE_ALL_K=ON builds every k)";
+      return;
 #else
       job.refused = "--prom-style case: this build has no case-ROM lanes (BRDF_EXHAUSTIVE_CASE_LANES=0)";
       return;
