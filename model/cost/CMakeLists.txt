@@ -15,6 +15,7 @@ endif()
 
 set(configs ${CMAKE_CURRENT_SOURCE_DIR}/configs.txt)
 set(harness ${CMAKE_CURRENT_SOURCE_DIR}/brdf_timing_harness.v)
+set(stream_harness ${CMAKE_CURRENT_SOURCE_DIR}/brdf_stream_timing_harness.v)
 # A new configuration re-runs CMake.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${configs})
 
@@ -39,8 +40,16 @@ foreach(line IN LISTS config_lines)
   string(REGEX REPLACE "#.*" "" line "${line}")
   string(REGEX MATCHALL "[^ \t]+" f "${line}")
   list(LENGTH f nf)
-  if(NOT nf EQUAL 5)
-    message(FATAL_ERROR "${configs}: expected 'id squarings cos_frac a_word a_frac', got '${line}'")
+  if(NOT nf EQUAL 5 AND NOT nf EQUAL 6)
+    message(FATAL_ERROR "${configs}: expected 'id squarings cos_frac a_word a_frac [design]', got '${line}'")
+  endif()
+  # A stream row places and routes brdf_stream; its figures of accuracy
+  # are its block's (config.h), so it has no Verilated build.
+  if(nf EQUAL 6)
+    list(GET f 5 design)
+    if(NOT design STREQUAL "block")
+      continue()
+    endif()
   endif()
   list(GET f 0 id)
   list(GET f 1 k)
@@ -75,5 +84,6 @@ endforeach()
 # For the tests (tb/cost) and the tool (tools/).
 set(BRDF_COST_CONFIGS ${configs} CACHE INTERNAL "")
 set(BRDF_COST_HARNESS ${harness} CACHE INTERNAL "")
+set(BRDF_COST_STREAM_HARNESS ${stream_harness} CACHE INTERNAL "")
 set(BRDF_COST_FIRST_CONFIG ${first_config} CACHE INTERNAL "")
 set(BRDF_COST_PLOT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plots CACHE INTERNAL "")

@@ -10,6 +10,8 @@
 // Both sides are shallow (a shift register; a tree of three LUT levels), so
 // the critical path is the block's own. The harness adds 1 + NW + CosW + 1
 // flip-flops and about (OutW + 2) / 3 LUTs.
+//
+// brdf_stream_timing_harness.v does the same for the stream wrapper.
 `default_nettype none
 `include "brdf_format.vh"
 

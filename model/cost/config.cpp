@@ -18,6 +18,8 @@ constexpr int kProductBitsMax = 64;
 
 }  // namespace
 
+const char* design_name(Design d) { return d == Design::kStream ? "stream" : "block"; }
+
 std::string check_config(const HwConfig& c) {
   if (c.id.empty()) return "id: expected a name";
   for (const char ch : c.id)
@@ -46,11 +48,17 @@ std::vector<HwConfig> parse_configs(const std::string& text, const std::string& 
     line = line.substr(0, line.find('#'));
     std::istringstream fields(line);
     HwConfig c;
-    std::string extra;
+    std::string design, extra;
     if (!(fields >> c.id)) continue;
     const std::string where = file + ": line " + std::to_string(number) + ": ";
-    if (!(fields >> c.k >> c.cos_frac >> c.a_word >> c.a_frac) || (fields >> extra)) {
-      error = where + "expected 'id squarings cos_frac a_word a_frac', got '" + line + "'";
+    if (!(fields >> c.k >> c.cos_frac >> c.a_word >> c.a_frac) || (fields >> design >> extra)) {
+      error = where + "expected 'id squarings cos_frac a_word a_frac [design]', got '" + line + "'";
+      return {};
+    }
+    if (design == "stream") {
+      c.design = Design::kStream;
+    } else if (!design.empty() && design != "block") {
+      error = where + "design: expected block or stream, got '" + design + "'";
       return {};
     }
     if (const std::string why = check_config(c); !why.empty()) {
@@ -59,6 +67,17 @@ std::vector<HwConfig> parse_configs(const std::string& text, const std::string& 
     }
     if (find_config(out, c.id)) {
       error = where + "id: '" + c.id + "' is defined twice";
+      return {};
+    }
+    if (c.design == Design::kStream && !c.default_widths()) {
+      error = where + "design: brdf_stream has the default widths only (16 24 14), got " +
+              std::to_string(c.cos_frac) + " " + std::to_string(c.a_word) + " " +
+              std::to_string(c.a_frac);
+      return {};
+    }
+    if (c.design != Design::kBlock && !block_of(out, c)) {
+      error = where + "design: a " + design_name(c.design) +
+              " row needs a block row of the same squarings and widths before it";
       return {};
     }
     out.push_back(c);
@@ -70,6 +89,13 @@ std::vector<HwConfig> parse_configs(const std::string& text, const std::string& 
 const HwConfig* find_config(const std::vector<HwConfig>& configs, const std::string& id) {
   for (const HwConfig& c : configs)
     if (c.id == id) return &c;
+  return nullptr;
+}
+
+const HwConfig* block_of(const std::vector<HwConfig>& configs, const HwConfig& c) {
+  if (c.design == Design::kBlock) return &c;
+  for (const HwConfig& b : configs)
+    if (b.design == Design::kBlock && b.same_block(c)) return &b;
   return nullptr;
 }
 

@@ -1,5 +1,6 @@
 // The hardware configurations of the cost sweep (model/cost/configs.txt): the
-// block's width parameters and its number of squaring stages.
+// block's width parameters, its number of squaring stages, and the design
+// placed and routed: the block alone, or the block in its stream wrapper.
 #pragma once
 
 #include <string>
@@ -10,12 +11,20 @@
 
 namespace brdf::cost {
 
+// What a configuration places and routes. A stream row has no RTL run of
+// its own: the wrapper passes the block's results bit for bit (the stream
+// lockstep and the formal scoreboard prove it), so its accuracy and latency
+// are those of the block row of the same widths.
+enum class Design { kBlock, kStream };
+const char* design_name(Design d);  // "block", "stream"
+
 struct HwConfig {
   std::string id;
   int k = 0;                        // squaring stages
   int cos_frac = fmt::kCosFrac;     // cos_i: SQ1.cos_frac
   int a_word = fmt::kAWordDefault;  // the a field of the PROM word
   int a_frac = fmt::kAFracDefault;
+  Design design = Design::kBlock;
 
   int cos_bits() const { return cos_frac + 2; }  // CosW: sign + 1 integer bit
   // The RTL rounds spec_o to the input's fraction bits: UQ1.cos_frac.
@@ -30,6 +39,9 @@ struct HwConfig {
     return cos_frac == fmt::kCosFrac && a_word == fmt::kAWordDefault &&
            a_frac == fmt::kAFracDefault;
   }
+  bool same_block(const HwConfig& o) const {
+    return k == o.k && cos_frac == o.cos_frac && a_word == o.a_word && a_frac == o.a_frac;
+  }
 };
 
 // Empty when the RTL and the golden PROM tables can build c; otherwise why
@@ -37,12 +49,18 @@ struct HwConfig {
 std::string check_config(const HwConfig& c);
 
 // The lines of a configs.txt ('#' starts a comment; blank lines are
-// skipped). error: "<file>: line <n>: <field>: expected ..., got ...".
+// skipped): "id squarings cos_frac a_word a_frac [design]", design block
+// (the default) or stream. The first must be a block, and every stream row
+// needs a block row of the same widths before it. error: "<file>: line <n>:
+// <field>: expected ..., got ...".
 std::vector<HwConfig> parse_configs(const std::string& text, const std::string& file,
                                     std::string& error);
 
 // The configuration named id, or nullptr.
 const HwConfig* find_config(const std::vector<HwConfig>& configs, const std::string& id);
+
+// The first block row with c's widths (c itself for a block), or nullptr.
+const HwConfig* block_of(const std::vector<HwConfig>& configs, const HwConfig& c);
 
 // The golden method of brdf::methods::comparison_methods() that is the
 // quadratic with k squarings ("paper", "squarings_k1", ...).

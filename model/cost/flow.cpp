@@ -26,6 +26,7 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kHarnessTop = "brdf_timing_harness";
+constexpr const char* kStreamHarnessTop = "brdf_stream_timing_harness";
 constexpr const char* kClockPort = "clk_i";
 
 std::string read_text(const std::string& path) {
@@ -183,7 +184,9 @@ FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o) {
   const std::string what = c.id + " on " + d.id;
   const std::string base = o.work + "/" + c.id + "-" + d.id;
   const std::string hex = o.work + "/" + c.id + ".hex";
-  for (const std::string& p : {o.rtl_dir, o.harness, o.work}) {
+  const bool stream = c.design == Design::kStream;
+  const std::string& harness = stream ? o.stream_harness : o.harness;
+  for (const std::string& p : {o.rtl_dir, harness, o.work}) {
     if (!plain_path(p)) {
       result.error = p + ": a path with white space, quotes or ';' cannot be passed to Yosys";
       return result;
@@ -205,14 +208,19 @@ FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o) {
   for (const auto& e : fs::directory_iterator(o.rtl_dir, ec))
     if (e.path().extension() == ".v") sources.push_back(e.path().string());
   std::sort(sources.begin(), sources.end());
-  sources.push_back(o.harness);
+  sources.push_back(harness);
   std::ostringstream ys;
   ys << "read_verilog -I" << o.rtl_dir;
   for (const std::string& s : sources) ys << " " << s;
-  ys << "; chparam -set CosW " << c.cos_bits() << " -set AW " << c.a_word << " -set AFrac "
-     << c.a_frac << " -set OutW " << c.out_bits() << " -set Squarings " << c.k
-     << " -set PromFile \"" << hex << "\" " << kHarnessTop << "; synth_ice40"
-     << (d.dsp ? " -dsp" : "") << " -top " << kHarnessTop << " -json " << base << ".json";
+  // The stream wrapper has the default widths only (parse_configs checks it).
+  const char* top = stream ? kStreamHarnessTop : kHarnessTop;
+  ys << "; chparam";
+  if (!stream)
+    ys << " -set CosW " << c.cos_bits() << " -set AW " << c.a_word << " -set AFrac " << c.a_frac
+       << " -set OutW " << c.out_bits();
+  ys << " -set Squarings " << c.k << " -set PromFile \"" << hex << "\" " << top << "; synth_ice40"
+     << (d.dsp ? " -dsp" : "") << " -top " << top << " -json " << base << ".json"
+     << "; check -assert";
   const std::string yosys_log = base + ".yosys.log";
   const auto t0 = std::chrono::steady_clock::now();
   std::string error;

@@ -41,7 +41,8 @@ struct FlowOptions {
   std::string yosys = "yosys";
   std::string nextpnr = "nextpnr-ice40";
   std::string rtl_dir;      // every *.v there is read
-  std::string harness;      // brdf_timing_harness.v
+  std::string harness;         // brdf_timing_harness.v
+  std::string stream_harness;  // brdf_stream_timing_harness.v, for the stream rows
   std::string work;         // the PROM image, netlist, logs and report go here
   double freq_mhz = 100.0;  // the target: above what any configuration reaches
   int seed = 1;

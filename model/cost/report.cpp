@@ -50,6 +50,9 @@ struct Row {
   // Pareto fronts the row is on: {rel, abs} x {ns, lc}, device ids.
   std::array<std::array<std::string, 2>, 2> fronts;
 
+  // A configuration that competes on accuracy and cost: the fronts, the
+  // plots and the goals take these; the stream rows have a table of their own.
+  bool is_block() const { return is_config && cfg.design == Design::kBlock; }
   std::optional<double> latency_ns(size_t d) const {
     if (!latency || !pnr[d]) return std::nullopt;
     return *latency * 1000.0 / pnr[d]->fmax_mhz;
@@ -135,7 +138,7 @@ void mark_fronts(std::vector<Row>& rows) {
         std::vector<Row*> taken;
         std::vector<std::pair<double, double>> points;
         for (Row& r : rows)
-          if (r.is_config && r.error(e) && r.cost(c, d))
+          if (r.is_block() && r.error(e) && r.cost(c, d))
             taken.push_back(&r), points.emplace_back(*r.cost(c, d), *r.error(e));
         const std::vector<bool> front = pareto_front(points, kFrontTolerance);
         for (size_t i = 0; i < taken.size(); ++i)
@@ -159,7 +162,7 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
     std::ostringstream pts;
     pts << "id,latency_ns,lc,dsp,rel,abs,label\n";
     for (const Row& r : rows) {
-      if (!r.is_config || !r.acc || !r.pnr[d] || !r.latency) continue;
+      if (!r.is_block() || !r.acc || !r.pnr[d] || !r.latency) continue;
       const std::string label =
           r.id + (devices()[d].dsp ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)" : "");
       pts << r.id << "," << sweep::csv_number(*r.latency_ns(d)) << "," << r.pnr[d]->lc << ","
@@ -172,7 +175,7 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
         // (cost, error) and the point's label, cheapest first.
         std::vector<std::pair<std::pair<double, double>, std::string>> front;
         for (const Row& r : rows)
-          if (r.is_config && on_front(r, e, c, d))
+          if (r.is_block() && on_front(r, e, c, d))
             front.push_back(
                 {{*r.cost(c, d), *r.error(e)},
                  r.id + (c == 1 && devices()[d].dsp ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)"
@@ -195,7 +198,7 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
   steps << "id,cos_frac,n,step\n";
   bool any = false;
   for (const Row& r : rows)
-    if (r.is_config && r.k == 0 && r.acc && r.cfg.a_frac == fmt::kAFracDefault)
+    if (r.is_block() && r.k == 0 && r.acc && r.cfg.a_frac == fmt::kAFracDefault)
       for (const auto& [n, s] : r.acc->max_step)
         steps << r.id << "," << r.cfg.cos_frac << "," << n << "," << sweep::csv_number(s) << "\n",
             any = true;
@@ -333,6 +336,25 @@ Row config_row(const HwConfig& c, const std::vector<Row>& methods, std::vector<b
   return r;
 }
 
+// A stream row: the figures of its block row (the wrapper passes the
+// block's results bit for bit, in the block's latency when it is empty),
+// and place and route of its own.
+Row stream_row(const HwConfig& c, const Row& block) {
+  Row r = block;
+  r.id = c.id;
+  r.cfg = c;
+  r.name = block.name + " in brdf_stream";
+  r.pnr = {};
+  r.no_fit = {};
+  r.pnr_seconds = {};
+  r.vl_cycles.reset();
+  r.vl_golden.reset();
+  r.fixed_ns.reset();
+  r.double_ns.reset();
+  if (r.acc) r.acc_source = block.acc_source + " (" + block.id + ")";
+  return r;
+}
+
 // The RTL stage's figures of a configuration, if it ran; an error message
 // if they differ from the golden model's, else "".
 std::string add_rtl_figures(Row& r, const HwConfig& c, const ReportOptions& o) {
@@ -340,8 +362,7 @@ std::string add_rtl_figures(Row& r, const HwConfig& c, const ReportOptions& o) {
   if (!fs::exists(rtl_file)) return "";
   const json j = read_json_file(rtl_file);
   const HwConfig got = config_from_json(object_at(j, "config", rtl_file), rtl_file + ": config");
-  if (got.k != c.k || got.cos_frac != c.cos_frac || got.a_word != c.a_word ||
-      got.a_frac != c.a_frac)
+  if (!got.same_block(c) || got.design != c.design)
     throw InputError(rtl_file + ": config: expected " + c.id + " as " + o.configs +
                      " defines it; rebuild brdf-cost-rtl-" + c.id);
   const int lat = integer_at(j, "latency_cycles", rtl_file);
@@ -374,8 +395,7 @@ void add_pnr_figures(Row& r, const HwConfig& c, const ReportOptions& o) {
     if (!fs::exists(pnr_file)) continue;
     const json j = read_json_file(pnr_file);
     const HwConfig got = config_from_json(object_at(j, "config", pnr_file), pnr_file + ": config");
-    if (got.k != c.k || got.cos_frac != c.cos_frac || got.a_word != c.a_word ||
-        got.a_frac != c.a_frac)
+    if (!got.same_block(c) || got.design != c.design)
       throw InputError(pnr_file + ": config: expected " + c.id + " as " + o.configs +
                        " defines it");
     if (string_at(j, "device", pnr_file) != devices()[d].id)
@@ -391,7 +411,7 @@ void add_pnr_figures(Row& r, const HwConfig& c, const ReportOptions& o) {
 // sweep.csv: every row, every column.
 std::string sweep_csv(const std::vector<Row>& rows, const std::optional<double>& ref_pow) {
   std::ostringstream csv;
-  csv << "id,kind,method,k,cos_frac,a_word,a_frac,out_bits,accuracy_source,n_count,rel_n512,"
+  csv << "id,kind,design,method,k,cos_frac,a_word,a_frac,out_bits,accuracy_source,n_count,rel_n512,"
          "rel_n512_at,rel_n1000,rel_n1000_at,abs,abs_at,monotonic,rel_rounded_n512,"
          "rel_rounded_n1000,latency_cycles";
   for (const Device& d : devices())
@@ -401,7 +421,8 @@ std::string sweep_csv(const std::vector<Row>& rows, const std::optional<double>&
          "pareto_rel_ns,pareto_rel_lc,pareto_abs_ns,pareto_abs_lc\n";
   for (const Row& r : rows) {
     const bool quad = r.k >= 0;
-    csv << r.id << "," << (r.is_config ? "hardware" : "method") << "," << r.method_id << ","
+    csv << r.id << "," << (r.is_config ? "hardware" : "method") << ","
+        << (r.is_config ? design_name(r.cfg.design) : "") << "," << r.method_id << ","
         << (quad ? std::to_string(r.k) : "") << "," << r.cfg.cos_frac << ","
         << (quad ? std::to_string(r.cfg.a_word) : "") << ","
         << (quad ? std::to_string(r.cfg.a_frac) : "") << "," << r.cfg.out_bits() << ","
@@ -498,11 +519,52 @@ void md_configs(std::ostringstream& md, const std::vector<Row>& rows, size_t n_c
         "rounded, n ≤ 1000 | cycles | HX8K MHz | HX8K ns | HX8K LC | UP5K MHz | UP5K ns | "
         "UP5K LC + DSP | RAM | figures from | Verilator Mcycles/s (÷ golden) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (size_t i = 0; i < n_configs; ++i) md_config_line(md, rows[i]);
+  for (size_t i = 0; i < n_configs; ++i)
+    if (rows[i].is_block()) md_config_line(md, rows[i]);
   md << "\n◆: on the Pareto front of rel (n ≤ 1000) against latency in ns for that device. "
         "\"figures from\": RTL = golden means the Verilated RTL and the golden model gave the "
         "same figures bit for bit; RTL alone where the golden functions do not model the "
         "widths (cos other than SQ1.16).\n";
+}
+
+// The stream wrapper beside its block: what the handshake costs.
+void md_streams(std::ostringstream& md, const std::vector<Row>& rows) {
+  std::string lines;
+  for (const Row& r : rows) {
+    if (!r.is_config || r.is_block()) continue;
+    const auto block = std::find_if(rows.begin(), rows.end(), [&](const Row& b) {
+      return b.is_block() && b.cfg.same_block(r.cfg);
+    });
+    lines += "| " + r.id + " | " + (block != rows.end() ? block->id : "—") + " | " +
+             std::to_string(r.k);
+    for (size_t d = 0; d < devices().size(); ++d) {
+      const auto& p = r.pnr[d];
+      const std::optional<PnrFigures> q =
+          block != rows.end() ? block->pnr[d] : std::optional<PnrFigures>();
+      if (!r.no_fit[d].empty()) {
+        lines += " | does not fit: " + short_resource(r.no_fit[d]) + " | —";
+        continue;
+      }
+      lines += " | " + opt(p, [](const PnrFigures& f) { return std::to_string(f.lc); });
+      if (p && q)
+        lines += " (" + std::string(p->lc >= q->lc ? "+" : "") + std::to_string(p->lc - q->lc) + ")";
+      if (p && devices()[d].dsp) lines += " + " + std::to_string(p->dsp);
+      lines += " | " + opt(p, [](const PnrFigures& f) { return num(f.fmax_mhz, "%.1f"); });
+      if (q) lines += " (" + num(q->fmax_mhz, "%.1f") + ")";
+    }
+    lines += " |\n";
+  }
+  if (lines.empty()) return;
+  md << "\n## The stream wrapper\n\n"
+     << "`brdf_stream` (valid/ready handshakes, `docs/stream.md`) around the block of the same "
+        "widths, in a timing harness of its own that also drives s_valid and m_ready from the "
+        "shift register and XORs s_ready and m_valid into the output. Its accuracy and its "
+        "latency from accept to m_valid (when empty) are the block's, at one transfer per "
+        "clock; what it adds is area. In brackets: the block alone, from the same run.\n\n"
+     << "| config | block | k | HX8K LC (+ over the block) | HX8K MHz (block) | "
+        "UP5K LC (+) + DSP | UP5K MHz (block) |\n"
+     << "|---|---|---|---|---|---|---|\n"
+     << lines;
 }
 
 // The configurations on one front (error e, cost c, device d), cheapest
@@ -510,7 +572,7 @@ void md_configs(std::ostringstream& md, const std::vector<Row>& rows, size_t n_c
 std::string front_list(const std::vector<Row>& rows, int e, int c, size_t d) {
   std::vector<const Row*> on;
   for (const Row& r : rows)
-    if (r.is_config && on_front(r, e, c, d)) on.push_back(&r);
+    if (r.is_block() && on_front(r, e, c, d)) on.push_back(&r);
   std::sort(on.begin(), on.end(),
             [&](const Row* a, const Row* b) { return *a->cost(c, d) < *b->cost(c, d); });
   std::string list;
@@ -560,7 +622,7 @@ void md_goals(std::ostringstream& md, const std::vector<Row>& rows) {
      << num(paper->acc->abs.value) << ", " << *paper->latency << " cycles.\n\n";
   std::string g1, g2, g3;
   for (const Row& r : rows) {
-    if (!r.acc || !r.latency || &r == paper) continue;
+    if (!r.acc || !r.latency || &r == paper || (r.is_config && !r.is_block())) continue;
     const RangeAccuracy& a = *r.acc;
     std::string hw;
     for (size_t d = 0; d < devices().size(); ++d)
@@ -624,7 +686,8 @@ void md_precision(std::ostringstream& md, const std::vector<Row>& rows, size_t n
   md << "\n";
   for (size_t i = 0; i < n_configs; ++i) {
     const Row& r = rows[i];
-    if (r.k != 0 || !r.acc || r.acc->max_step.empty() || r.cfg.a_frac != fmt::kAFracDefault)
+    if (!r.is_block() || r.k != 0 || !r.acc || r.acc->max_step.empty() ||
+        r.cfg.a_frac != fmt::kAFracDefault)
       continue;
     md << "| " << r.id << " | SQ1." << r.cfg.cos_frac << " |";
     for (const int n : step_ns()) {
@@ -693,6 +756,16 @@ int write_report(const ReportOptions& o, std::string& error) {
     std::vector<Row> rows;
     std::vector<bool> merged(methods.size(), false);
     for (const HwConfig& c : configs) {
+      if (c.design != Design::kBlock) {
+        // parse_configs put the block row of the same widths before it.
+        const HwConfig* b = block_of(configs, c);
+        const auto block = std::find_if(rows.begin(), rows.end(),
+                                        [&](const Row& x) { return x.is_config && x.id == b->id; });
+        Row r = stream_row(c, *block);
+        add_pnr_figures(r, c, o);
+        rows.push_back(std::move(r));
+        continue;
+      }
       Row r = config_row(c, methods, merged);
       if (std::string differs = add_rtl_figures(r, c, o); !differs.empty()) {
         error = differs;
@@ -709,6 +782,7 @@ int write_report(const ReportOptions& o, std::string& error) {
     std::ostringstream md;
     md_header(md, o, bench.note, rows);
     md_configs(md, rows, n_configs);
+    md_streams(md, rows);
     md_fronts(md, rows);
     md_goals(md, rows);
     md_precision(md, rows, n_configs);

@@ -90,14 +90,20 @@ json read_json_file(const std::string& path) {
 
 json to_json(const HwConfig& c) {
   return {{"id", c.id},         {"k", c.k},           {"cos_frac", c.cos_frac},
-          {"a_word", c.a_word}, {"a_frac", c.a_frac}, {"out_bits", c.out_bits()}};
+          {"a_word", c.a_word}, {"a_frac", c.a_frac}, {"out_bits", c.out_bits()},
+          {"design", design_name(c.design)}};
 }
 
 HwConfig config_from_json(const json& j, const std::string& where) {
   // HwConfig's members in order, read in that order.
-  const HwConfig c{string_at(j, "id", where), integer_at(j, "k", where),
-                   integer_at(j, "cos_frac", where), integer_at(j, "a_word", where),
-                   integer_at(j, "a_frac", where)};
+  HwConfig c{string_at(j, "id", where), integer_at(j, "k", where),
+             integer_at(j, "cos_frac", where), integer_at(j, "a_word", where),
+             integer_at(j, "a_frac", where)};
+  const std::string design = string_at(j, "design", where);
+  if (design == "stream")
+    c.design = Design::kStream;
+  else if (design != "block")
+    throw InputError(where + ".design: expected block or stream, got '" + design + "'");
   if (const std::string why = check_config(c); !why.empty()) throw InputError(where + ": " + why);
   return c;
 }

@@ -70,7 +70,8 @@ int run_configs(const Options& o) {
   std::vector<cost::HwConfig> configs;
   if (const std::string e = load_configs(o.configs_file, configs); !e.empty()) return fail(2, e);
   for (const cost::HwConfig& c : configs)
-    std::printf("%s %d %d %d %d\n", c.id.c_str(), c.k, c.cos_frac, c.a_word, c.a_frac);
+    std::printf("%s %d %d %d %d %s\n", c.id.c_str(), c.k, c.cos_frac, c.a_word, c.a_frac,
+                cost::design_name(c.design));
   return 0;
 }
 
@@ -156,7 +157,7 @@ int run_report(Options& o) {
 brdf::cli::App* add_configs(brdf::cli::App& app, Options& o) {
   brdf::cli::App* cmd = app.add_subcommand("configs",
                                      "list the configurations: id k cos_frac "
-                                     "a_word a_frac, and 'yes' when the RTL can build it");
+                                     "a_word a_frac design (block or stream)");
   cmd->add_option("--configs", o.configs_file, "configurations file")->capture_default_str();
   return cmd;
 }
@@ -173,6 +174,7 @@ brdf::cli::App* add_pnr(brdf::cli::App& app, Options& o) {
   brdf::cli::App* cmd = app.add_subcommand("pnr", "Yosys and nextpnr-ice40 of one configuration");
   o.flow.rtl_dir = BRDF_RTL_DIR_PATH;
   o.flow.harness = BRDF_COST_HARNESS;
+  o.flow.stream_harness = BRDF_COST_STREAM_HARNESS;
   cmd->add_option("--configs", o.configs_file, "configurations file")->capture_default_str();
   cmd->add_option("--config", o.config_id, "the configuration's id")->required();
   cmd->add_option("--device", o.device_id, "hx8k or up5k")->required();
@@ -180,6 +182,8 @@ brdf::cli::App* add_pnr(brdf::cli::App& app, Options& o) {
   cmd->add_option("--out", o.pnr_out, "JSON file to write");
   cmd->add_option("--rtl-dir", o.flow.rtl_dir, "the RTL")->capture_default_str();
   cmd->add_option("--harness", o.flow.harness, "the timing harness")->capture_default_str();
+  cmd->add_option("--stream-harness", o.flow.stream_harness, "the stream rows' timing harness")
+      ->capture_default_str();
   cmd->add_option("--yosys", o.flow.yosys, "Yosys executable")->capture_default_str();
   cmd->add_option("--nextpnr", o.flow.nextpnr, "nextpnr-ice40 executable")->capture_default_str();
   cmd->add_option("--freq", o.flow.freq_mhz, "target frequency, MHz")->capture_default_str();

@@ -26,6 +26,18 @@ add_test(NAME cost.sweep_quick
           --build ${CMAKE_BINARY_DIR} --work ${work}/quick --out ${work}/quick/report)
 set_tests_properties(cost.sweep_quick PROPERTIES FIXTURES_SETUP brdf_cost_quick COST 8)
 
+# The stream wrapper's row through the same flow (synth_ice40 -dsp, check
+# -assert, nextpnr): the first stream row of configs.txt on the UP5K.
+file(STRINGS ${configs} stream_lines REGEX "^[A-Za-z0-9_]+[ \t].*[ \t]stream[ \t]*$")
+list(GET stream_lines 0 first_stream)
+string(REGEX MATCH "^[A-Za-z0-9_]+" first_stream "${first_stream}")
+add_test(NAME cost.pnr_stream_up5k
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=brdf-cost pnr: ${first_stream} on up5k: fmax [0-9.]+ MHz"
+          -P ${expect} -- ${cost} pnr --config ${first_stream} --device up5k --work ${work}/stream
+          --out ${work}/stream/pnr.json)
+set_tests_properties(cost.pnr_stream_up5k PROPERTIES COST 20)
+
 # A failed tool, a missing report, a malformed report: one line, exit 2.
 add_test(NAME cost.pnr_reports_failed_yosys
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
@@ -115,6 +127,11 @@ foreach(k 0 3)
   add_test(NAME cost.harness_lint_k${k}
     COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_timing_harness
             -GSquarings=${k} ${harness} ${rtl_sources})
+  add_test(NAME cost.stream_harness_lint_k${k}
+    COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR}
+            --top-module brdf_stream_timing_harness -GSquarings=${k} ${BRDF_COST_STREAM_HARNESS}
+            ${rtl_sources}
+            ${BRDF_RTL_DIR}/brdf_stream.v)
 endforeach()
 add_test(NAME cost.help
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=parse-report" -P ${expect} -- ${cost} --help)

@@ -16,6 +16,7 @@
 #include "flow.h"
 #include "pareto.h"
 #include "precision.h"
+#include "results.h"
 
 namespace {
 
@@ -61,9 +62,20 @@ TEST_CASE("the committed configs.txt parses, the paper first") {
 TEST_CASE("configs.txt errors name the line and the field") {
   CHECK(parse_error("# only a comment\n") == "c.txt: expected at least one configuration");
   CHECK(parse_error("a 0 16 24\n") ==
-        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac', got 'a 0 16 24'");
+        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design]', got 'a 0 16 24'");
+  CHECK(parse_error("a 0 16 24 14 stream x\n") ==
+        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design]', got 'a 0 16 24 "
+        "14 stream x'");
   CHECK(parse_error("a 0 16 24 14 9\n") ==
-        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac', got 'a 0 16 24 14 9'");
+        "c.txt: line 1: design: expected block or stream, got '9'");
+  CHECK(parse_error("a 0 16 24 14\ns 1 16 24 14 stream\n") ==
+        "c.txt: line 2: design: a stream row needs a block row of the same squarings and widths "
+        "before it");
+  CHECK(parse_error("s 0 16 24 14 stream\na 0 16 24 14\n") ==
+        "c.txt: line 1: design: a stream row needs a block row of the same squarings and widths "
+        "before it");
+  CHECK(parse_error("a 0 18 24 14\ns 0 18 24 14 stream\n") ==
+        "c.txt: line 2: design: brdf_stream has the default widths only (16 24 14), got 18 24 14");
   CHECK(parse_error("a 0 16 24 14\n\nb 4 16 24 14\n") ==
         "c.txt: line 3: squarings: expected 0..3, got 4");
   CHECK(parse_error("a 0 7 24 14\n") == "c.txt: line 1: cos_frac: expected 8..20, got 7");
@@ -75,6 +87,38 @@ TEST_CASE("configs.txt errors name the line and the field") {
   // The PROM format's own check: a(1000) = 786.4 needs 10 integer bits.
   CHECK(parse_error("a 0 16 20 12\n").rfind("c.txt: line 1: ", 0) == 0);
   CHECK(parse_error("a 0 16 20 12\n").size() > std::string("c.txt: line 1: ").size());
+}
+
+TEST_CASE("a stream row is the block of the same widths, placed and routed in its wrapper") {
+  std::string error;
+  const std::vector<HwConfig> c =
+      parse_configs("a 0 16 24 14\nb 3 16 24 14 block\ns 3 16 24 14 stream\n", "c.txt", error);
+  REQUIRE(error.empty());
+  REQUIRE(c.size() == 3);
+  CHECK(c[1].design == Design::kBlock);
+  CHECK(c[2].design == Design::kStream);
+  CHECK(std::string(design_name(c[2].design)) == "stream");
+  CHECK(block_of(c, c[2]) == &c[1]);
+  CHECK(block_of(c, c[0]) == &c[0]);
+  // The committed file: each stream row has its block, and JSON keeps the design.
+  const std::vector<HwConfig> committed =
+      parse_configs(read_file(BRDF_COST_CONFIGS), "configs.txt", error);
+  REQUIRE(error.empty());
+  int streams = 0;
+  for (const HwConfig& s : committed) {
+    if (s.design != Design::kStream) continue;
+    ++streams;
+    REQUIRE(block_of(committed, s));
+    CHECK(block_of(committed, s)->design == Design::kBlock);
+    const HwConfig back = config_from_json(to_json(s), "x");
+    CHECK(back.design == Design::kStream);
+    CHECK(back.same_block(s));
+  }
+  CHECK(streams >= 1);
+  nlohmann::json j = to_json(c[0]);
+  j["design"] = "pipe";
+  CHECK_THROWS_WITH(config_from_json(j, "f.json: config"),
+                    "f.json: config.design: expected block or stream, got 'pipe'");
 }
 
 TEST_CASE("an n list is increasing, within 1..1000, and its errors say so") {

@@ -301,6 +301,7 @@ struct Options {
   std::string models = "both";
   bool bench = false;
   bool stream = false;
+  std::string vectors_out;
   std::vector<std::string> faults;
   std::string trace_rtl, trace_sc, trace_format;
   bool with_sc() const { return models == "both" || models == "sc"; }
@@ -420,6 +421,10 @@ void add_options(brdf::cli::App& app, Options& opt) {
                "the stream wrapper instead of the block: the Verilated brdf_stream, the SystemC "
                "BrdfStream and a golden queue model, under a seeded random source and sink for "
                "--cycles cycles, then drained (docs/stream.md); --stimulus does not apply");
+  app.add_option("--vectors-out", opt.vectors_out,
+                 "with --stream: write the inputs of every clock edge to PREFIX.stim and the "
+                 "Verilated brdf_stream's outputs after it to PREFIX.out, when all agree (for "
+                 "the Icarus replay, tb/rtl/brdf_stream_replay_tb.v)");
   app.add_option("--fault", opt.faults, std::string(kFaultHelp) + "; " + kStreamFaultHelp);
   app.add_option("--trace-rtl", opt.trace_rtl,
                  "write the RTL's waveform to this file (off by default)");
@@ -572,6 +577,11 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "%s: --stream: no --bench, --trace-rtl or --trace-sc\n", kProg);
       return 2;
     }
+    if (!opt.vectors_out.empty() && !opt.with_rtl()) {
+      std::fprintf(
+          stderr, "%s: --vectors-out: expected --models both or rtl (it records the RTL)\n", kProg);
+      return 2;
+    }
     if (!opt.seed_given) opt.seed = std::random_device{}();
     StreamConfig config;
     config.seed = opt.seed;
@@ -580,6 +590,7 @@ int run(int argc, char** argv) {
     config.with_rtl = opt.with_rtl();
     config.faults = opt.faults;
     config.prom_path = opt.prom;
+    config.vectors_out = opt.vectors_out;
     return run_stream(config, image, prom_table_squarings(image.squarings, image.format));
   }
   std::vector<Fault> faults;

@@ -223,6 +223,9 @@ class StreamBench : public sc_core::sc_module {
   }
 
   const StreamResult& result() const { return result_; }
+  void record_vectors() { record_ = true; }
+  const std::string& stim_text() const { return stim_; }
+  const std::string& out_text() const { return out_; }
 
  private:
   void tick() {
@@ -297,6 +300,7 @@ class StreamBench : public sc_core::sc_module {
     }
     // The two implementations also show the same data while m_valid is low
     // (the block's output, a bubble's or a reset's): every bit, every cycle.
+    if (record_) record(in, got);
     const bool split = probes_.size() == 2 &&
                        (got[0].m_spec != got[1].m_spec || got[0].m_range_err != got[1].m_range_err);
     if (!any && !split) return true;
@@ -324,6 +328,24 @@ class StreamBench : public sc_core::sc_module {
                    (std::string(who_name(probes_[i].who)) + ":").c_str(), describe(got[i]).c_str(),
                    bad[i] ? "MISMATCH" : "ok");
     return false;
+  }
+
+  // One line per edge of the RTL's inputs, as that model saw them, and one
+  // of its outputs after the edge (the formats brdf_stream_replay_tb.v reads
+  // and writes).
+  void record(const StreamInputs& in, const StreamOutputs* got) {
+    for (size_t i = 0; i < probes_.size(); ++i) {
+      const Probe& p = probes_[i];
+      if (p.who != Who::kRtl) continue;
+      char line[64];
+      std::snprintf(line, sizeof line, "%d %d %03x %05x %d\n", in.rst_n, p.sig->s_valid.read(),
+                    in.s_n, in.s_cos, p.sig->m_ready.read());
+      stim_ += line;
+      const StreamOutputs& o = got[i];
+      std::snprintf(line, sizeof line, "%d %d %d %05x\n", o.s_ready, o.m_valid, o.m_range_err,
+                    o.m_spec);
+      out_ += line;
+    }
   }
 
   StreamOutputs see(const Probe& probe, const StreamOutputs& exp) {
@@ -434,6 +456,8 @@ class StreamBench : public sc_core::sc_module {
   uint64_t run_ = 0;
   uint32_t last_word_ = ~0u;
   StreamResult result_;
+  bool record_ = false;
+  std::string stim_, out_;  // --vectors-out
 };
 
 }  // namespace
@@ -479,6 +503,7 @@ int run_stream(const StreamConfig& config, const LoadedProm& image,
     sc_model = std::make_unique<sc::BrdfStream>("sc", image);
     bench.attach(*sc_model, Who::kSc);
   }
+  if (!config.vectors_out.empty()) bench.record_vectors();
   const auto t0 = std::chrono::steady_clock::now();
   sc_core::sc_start();
   const auto t1 = std::chrono::steady_clock::now();
@@ -500,6 +525,15 @@ int run_stream(const StreamConfig& config, const LoadedProm& image,
               r.cycles, r.reset_cycles, r.accepted, r.delivered, r.distinct, r.lost, r.full_rate,
               r.longest_full_rate, r.sink_stall, r.backpressure, r.status, r.seconds,
               r.seconds > 0 ? static_cast<double>(r.cycles) / r.seconds : 0.0);
+  if (r.status == 0 && !config.vectors_out.empty()) {
+    const std::string why =
+        write_files_atomically({{config.vectors_out + ".stim", bench.stim_text()},
+                                {config.vectors_out + ".out", bench.out_text()}});
+    if (!why.empty()) {
+      std::fprintf(stderr, "%s: --vectors-out: %s\n", kProg, why.c_str());
+      return 2;
+    }
+  }
   return r.status;
 }
 

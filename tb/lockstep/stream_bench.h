@@ -17,6 +17,7 @@ struct StreamConfig {
   bool with_sc = true, with_rtl = true;
   std::vector<std::string> faults;  // --fault texts, parsed here
   std::string prom_path;            // for the first line
+  std::string vectors_out;          // PREFIX of .stim and .out, or none
 };
 
 extern const char* kStreamFaultHelp;

@@ -132,6 +132,30 @@ if(BRDF_ICARUS)
     set_tests_properties(rtl_stream_icarus_k${k} PROPERTIES
       PASS_REGULAR_EXPRESSION "^PASS " FAIL_REGULAR_EXPRESSION "FAIL")
   endforeach()
+
+  # Icarus and Verilator on the same stream stimulus: the lockstep's random
+  # source and sink recorded edge by edge, replayed through Icarus, every
+  # output bit of every edge compared (run_stream_icarus.cmake).
+  set(stream_replay -DLOCKSTEP=$<TARGET_FILE:brdf-lockstep> -DIVERILOG=${BRDF_IVERILOG}
+      -DVVP=${BRDF_VVP} -DSOURCE_DIR=${CMAKE_SOURCE_DIR})
+  foreach(k 0 1 2 3)
+    set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
+    if(k EQUAL 0)
+      set(image ${BRDF_PROM_HEX})
+    endif()
+    add_test(NAME rtl_stream_icarus_matches_verilator_k${k}
+      COMMAND ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=${k} -DPROM=${image} -DSEED=${k}
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_k${k}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/run_stream_icarus.cmake)
+  endforeach()
+  # The comparison bites: bit 13 of a(1) (a + 1/2) flipped in Icarus' image alone.
+  add_test(NAME rtl_stream_icarus_compare_bites
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=edge [0-9]+: Icarus '[01] [01] [01] [0-9a-f]+', Verilator '[01] [01] [01] [0-9a-f]+'"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=0 -DPROM=${BRDF_PROM_HEX}
+            -DPROM_FAULT=1:13 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_fault
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_stream_icarus.cmake)
 endif()
 
 
@@ -176,12 +200,6 @@ add_test(NAME rtl_prom_style_equiv_bites
           ${CMAKE_COMMAND} -E env BRDF_ROM_V=${CMAKE_CURRENT_BINARY_DIR}/a_coeffs_bad_word.v ${equiv})
 set_tests_properties(rtl_prom_style_equiv_bites PROPERTIES COST 5)
 
-# The stream wrapper through synth_ice40 (k = 0; the wrapper's logic is the
-# same for every k, only its depth follows the latency).
-file(STRINGS ${BRDF_RTL_DIR}/brdf_stream.f stream_listed REGEX "^rtl/[A-Za-z0-9_]+\\.v$")
-list(JOIN stream_listed " " stream_sources)
-add_test(NAME rtl_stream_synth_ice40
-  COMMAND ${BRDF_YOSYS} -q -p "read_verilog -I rtl ${stream_sources}; chparam -set PromFile \"${BRDF_PROM_HEX}\" brdf_stream; synth_ice40 -top brdf_stream; check -assert"
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(rtl_stream_synth_ice40 PROPERTIES COST 12)
+# The stream wrapper through synth_ice40 and nextpnr: cost.pnr_stream_up5k
+# (tb/cost), the cost sweep's own flow, with check -assert.
 
