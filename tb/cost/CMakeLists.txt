@@ -3,6 +3,7 @@
 if(NOT BRDF_COST)
   return()
 endif()
+set_property(DIRECTORY PROPERTY LABELS cost)
 set(configs ${BRDF_COST_CONFIGS})
 set(harness ${BRDF_COST_HARNESS})
 set(first_config ${BRDF_COST_FIRST_CONFIG})
