@@ -1,20 +1,73 @@
-# scripts/compare-sweep, the check that two runs of the cost sweep (a local
-# one and one under Slurm) give the same figures, on planted differences in
-# the local quick run's sweep.csv. Labels slurm and cost.
+# The cost sweep under Slurm (scripts/cost --slurm, docs/slurm.md): a
+# single-node cluster on localhost (cluster.sh) runs the quick sweep, whose
+# sweep.csv must hold the local quick run's figures (cost.sweep_quick), and a
+# sweep whose task fails, which must name the task and write no report. Then
+# the checker of that comparison, scripts/compare-sweep, on planted
+# differences. Label slurm; the checker's tests also cost.
+#
+# The cluster needs root and Debian's slurm-wlm and munge: without them every
+# test that needs it is skipped (exit 77) and says why.
 if(NOT BRDF_COST)
   return()
 endif()
 set(first_config ${BRDF_COST_FIRST_CONFIG})
 set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
+set(absent ${CMAKE_SOURCE_DIR}/tb/cost/expect_absent.cmake)
+set(cluster_sh ${CMAKE_CURRENT_SOURCE_DIR}/cluster.sh)
+set(cluster ${CMAKE_CURRENT_BINARY_DIR}/cluster)
 set(work ${CMAKE_CURRENT_BINARY_DIR}/out)
 set(local_csv ${CMAKE_BINARY_DIR}/tb/cost/out/quick/report/sweep.csv)
+set(sweep ${CMAKE_SOURCE_DIR}/scripts/cost --quick --no-build --build ${CMAKE_BINARY_DIR})
 set(compare ${CMAKE_SOURCE_DIR}/scripts/compare-sweep)
+# Every task gets five minutes: a hung one is ended by Slurm, not by ctest.
+set(sbatch --slurm --time=5)
+
+# The cluster: started once, stopped after the last test that needs it, also
+# when one fails or times out (ctest runs a fixture's cleanup regardless).
+add_test(NAME slurm.cluster_start COMMAND ${cluster_sh} start ${cluster})
+add_test(NAME slurm.cluster_stop COMMAND ${cluster_sh} stop ${cluster})
+set_tests_properties(slurm.cluster_start PROPERTIES FIXTURES_SETUP brdf_slurm_cluster)
+set_tests_properties(slurm.cluster_stop PROPERTIES FIXTURES_CLEANUP brdf_slurm_cluster)
+add_test(NAME slurm.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${work})
+set_tests_properties(slurm.clean PROPERTIES FIXTURES_SETUP brdf_slurm_clean)
+
+# in_cluster(<name> <command...>): the command with SLURM_CONF set, skipped
+# when the cluster could not start.
+function(in_cluster name)
+  add_test(NAME slurm.${name} COMMAND ${cluster_sh} exec ${cluster} -- ${ARGN})
+  set_tests_properties(slurm.${name} PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 180
+                       FIXTURES_REQUIRED "brdf_slurm_cluster;brdf_slurm_clean")
+endfunction()
+
+# The quick sweep as a one-task job array, then its figures against the
+# local quick run's.
+in_cluster(sweep_quick ${CMAKE_COMMAND} -DEXPECT_RC=0
+  "-DEXPECT_REGEX=submitted Slurm job [0-9]+: 1 array task;brdf-cost-rtl-${first_config}: the RTL equals the golden datapath at every code of 5 n, .*Slurm job;brdf-cost pnr: ${first_config} on up5k: fmax [0-9.]+ MHz;all 1 task\\(s\\) completed with their files;brdf-cost report: wrote .*report\\.md, sweep\\.csv;quick run done"
+  -P ${expect} -- ${sweep} --work ${work}/quick --out ${work}/quick/report ${sbatch})
+set_tests_properties(slurm.sweep_quick PROPERTIES FIXTURES_SETUP brdf_slurm_quick COST 10)
+in_cluster(sweep_matches_local ${CMAKE_COMMAND} -DEXPECT_RC=0
+  "-DEXPECT_REGEX=the same figures: [0-9]+ rows"
+  -P ${expect} -- ${compare} ${local_csv} ${work}/quick/report/sweep.csv)
+set_property(TEST slurm.sweep_matches_local APPEND PROPERTY FIXTURES_REQUIRED
+             brdf_cost_quick brdf_slurm_quick)
+
+# A task that fails for real: Yosys is not where --yosys says. The task is
+# named by its array index and configuration, the sweep exits 2 and writes
+# no report.
+in_cluster(failed_task_reported ${CMAKE_COMMAND} -DEXPECT_RC=2
+  "-DEXPECT_REGEX=array task 0 of job [0-9]+ \\(configuration ${first_config}\\): FAILED, exit 2:0;brdf-cost: /nonexistent/yosys: cannot run;1 of 1 array task\\(s\\) of job [0-9]+ failed; no report written"
+  -P ${expect} -- ${sweep} --yosys /nonexistent/yosys --work ${work}/fail
+  --out ${work}/fail/report ${sbatch})
+set_tests_properties(slurm.failed_task_reported PROPERTIES FIXTURES_SETUP brdf_slurm_failed COST 8)
+in_cluster(failed_task_left_no_report ${CMAKE_COMMAND} -DPATH=${work}/fail/report -P ${absent})
+set_property(TEST slurm.failed_task_left_no_report APPEND PROPERTY FIXTURES_REQUIRED
+             brdf_slurm_failed)
 
 # The checker: timing columns changed are still the same figures; one
 # figure changed is a difference; malformed input is one line and exit 2.
 add_test(NAME slurm.compare_plant
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plant_csv.sh ${local_csv} ${work}/planted)
-set_tests_properties(slurm.compare_plant PROPERTIES FIXTURES_REQUIRED brdf_cost_quick
+set_tests_properties(slurm.compare_plant PROPERTIES FIXTURES_REQUIRED "brdf_cost_quick;brdf_slurm_clean"
                      FIXTURES_SETUP brdf_slurm_planted)
 # compare_test(<name> <rc> <regex> <file>): the local quick run's sweep.csv
 # against a planted copy; bad input (exit 2) is one line on stderr.
@@ -41,3 +94,5 @@ compare_test(compare_refuses_missing_file 2 "nosuch\\.csv: cannot read the file"
 foreach(name plant ignores_timings catches_figure refuses_short_row refuses_other_csv refuses_missing_file)
   set_tests_properties(slurm.compare_${name} PROPERTIES LABELS "slurm;cost")
 endforeach()
+set_tests_properties(slurm.cluster_start slurm.cluster_stop slurm.clean PROPERTIES LABELS slurm
+                     SKIP_RETURN_CODE 77)
