@@ -31,35 +31,42 @@ set_tests_properties(slurm.cluster_stop PROPERTIES FIXTURES_CLEANUP brdf_slurm_c
 add_test(NAME slurm.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${work})
 set_tests_properties(slurm.clean PROPERTIES FIXTURES_SETUP brdf_slurm_clean)
 
-# in_cluster(<name> <command...>): the command with SLURM_CONF set, skipped
-# when the cluster could not start.
-function(in_cluster name)
-  add_test(NAME slurm.${name} COMMAND ${cluster_sh} exec ${cluster} -- ${ARGN})
+# A test in the cluster: its command runs with SLURM_CONF set, through
+# "${in_cluster}", which skips it when the cluster could not start.
+# (add_test itself, not a function: a function's arguments would split the
+# regex lists of expect.cmake at their ';'.)
+set(in_cluster ${cluster_sh} exec ${cluster} --)
+function(cluster_test name)
   set_tests_properties(slurm.${name} PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 180
                        FIXTURES_REQUIRED "brdf_slurm_cluster;brdf_slurm_clean")
 endfunction()
 
 # The quick sweep as a one-task job array, then its figures against the
 # local quick run's.
-in_cluster(sweep_quick ${CMAKE_COMMAND} -DEXPECT_RC=0
-  "-DEXPECT_REGEX=submitted Slurm job [0-9]+: 1 array task;brdf-cost-rtl-${first_config}: the RTL equals the golden datapath at every code of 5 n, .*Slurm job;brdf-cost pnr: ${first_config} on up5k: fmax [0-9.]+ MHz;all 1 task\\(s\\) completed with their files;brdf-cost report: wrote .*report\\.md, sweep\\.csv;quick run done"
+add_test(NAME slurm.sweep_quick COMMAND ${in_cluster} ${CMAKE_COMMAND} -DEXPECT_RC=0
+  "-DEXPECT_REGEX=submitted Slurm job [0-9]+: 1 array task;sweep task: ${first_config}: RTL, Slurm job [0-9]+ on ;brdf-cost-rtl-${first_config}: the RTL equals the golden datapath at every code of 5 n;brdf-cost pnr: ${first_config} on up5k: fmax [0-9.]+ MHz;all 1 task\\(s\\) completed with their files;brdf-cost report: wrote .*report\\.md, sweep\\.csv;quick run done"
   -P ${expect} -- ${sweep} --work ${work}/quick --out ${work}/quick/report ${sbatch})
+cluster_test(sweep_quick)
 set_tests_properties(slurm.sweep_quick PROPERTIES FIXTURES_SETUP brdf_slurm_quick COST 10)
-in_cluster(sweep_matches_local ${CMAKE_COMMAND} -DEXPECT_RC=0
+add_test(NAME slurm.sweep_matches_local COMMAND ${in_cluster} ${CMAKE_COMMAND} -DEXPECT_RC=0
   "-DEXPECT_REGEX=the same figures: [0-9]+ rows"
   -P ${expect} -- ${compare} ${local_csv} ${work}/quick/report/sweep.csv)
+cluster_test(sweep_matches_local)
 set_property(TEST slurm.sweep_matches_local APPEND PROPERTY FIXTURES_REQUIRED
              brdf_cost_quick brdf_slurm_quick)
 
 # A task that fails for real: Yosys is not where --yosys says. The task is
 # named by its array index and configuration, the sweep exits 2 and writes
 # no report.
-in_cluster(failed_task_reported ${CMAKE_COMMAND} -DEXPECT_RC=2
+add_test(NAME slurm.failed_task_reported COMMAND ${in_cluster} ${CMAKE_COMMAND} -DEXPECT_RC=2
   "-DEXPECT_REGEX=array task 0 of job [0-9]+ \\(configuration ${first_config}\\): FAILED, exit 2:0;brdf-cost: /nonexistent/yosys: cannot run;1 of 1 array task\\(s\\) of job [0-9]+ failed; no report written"
   -P ${expect} -- ${sweep} --yosys /nonexistent/yosys --work ${work}/fail
   --out ${work}/fail/report ${sbatch})
+cluster_test(failed_task_reported)
 set_tests_properties(slurm.failed_task_reported PROPERTIES FIXTURES_SETUP brdf_slurm_failed COST 8)
-in_cluster(failed_task_left_no_report ${CMAKE_COMMAND} -DPATH=${work}/fail/report -P ${absent})
+add_test(NAME slurm.failed_task_left_no_report
+  COMMAND ${in_cluster} ${CMAKE_COMMAND} -DPATH=${work}/fail/report -P ${absent})
+cluster_test(failed_task_left_no_report)
 set_property(TEST slurm.failed_task_left_no_report APPEND PROPERTY FIXTURES_REQUIRED
              brdf_slurm_failed)
 
