@@ -23,8 +23,11 @@ set(work ${CMAKE_CURRENT_BINARY_DIR})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BRDF_RTL_DIR}/brdf_stream.v)
 
 # The proofs: formal_<proof>_k<K>, k-induction of depth Latency + 1 (block)
-# and Latency + 2 (stream), Latency = 4 + K.
-set(configs block:0 block:3 stream:0 stream:1)
+# and Latency + 2 (stream, datapath), Latency = 4 + K. The datapath proof
+# runs at reduced widths (8-bit cos and a, prove.sh --widths 8,8,4: about
+# 10 s); at 10-bit cos and a, every a word of 10 bits, it takes about a
+# minute of CPU (formal_datapath_wide, with BRDF_FORMAL_ALL_CONFIGS).
+set(configs block:0 block:3 stream:0 stream:1 datapath:0)
 if(BRDF_FORMAL_ALL_CONFIGS)
   list(APPEND configs block:1 block:2 stream:2 stream:3)
 endif()
@@ -44,6 +47,14 @@ foreach(config IN LISTS configs)
   set_tests_properties(${name} PROPERTIES LABELS formal TIMEOUT 300
     PASS_REGULAR_EXPRESSION "k-induction of depth ${depth} PASSED: proven")
 endforeach()
+if(BRDF_FORMAL_ALL_CONFIGS)
+  add_test(NAME formal_datapath_wide
+    COMMAND ${prove} --proof datapath --squarings 0 --widths 10,10,6 --mode prove --depth 6
+            --out ${work}/formal_datapath_wide
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(formal_datapath_wide PROPERTIES LABELS formal TIMEOUT 900
+    PASS_REGULAR_EXPRESSION "k-induction of depth 6 PASSED: proven")
+endif()
 
 # Planted faults (no ';' in the texts: CMake lists), each in a copy of the RTL that prove.sh makes: the
 # bounded check must fail on the named property and write the waveform.
@@ -59,6 +70,8 @@ set(faults
   "block_latency_off_by_one|brdf_block.v|valid_q4     <= valid_q3|valid_q4     <= valid_q2|block|6|reset_zero"
   "block_range_off_by_one|brdf_rg1.v|(n_i > N_MAX)|(n_i > N_MAX + 1'b1)|block|6|range_delay"
   "block_no_clamp|brdf_clamp.v|is_neg ? {OutW{1'b0}} : sum_i[SHIFT +: OutW]|sum_i[SHIFT +: OutW]|block|6|at_most_one"
+  "datapath_no_rounding|brdf_add2.v|c_i, 1'b1,|c_i, 1'b0,|datapath|6|datapath"
+  "datapath_diff_unsigned|brdf_mul2.v|{(1 + AW){diff_i[DiffW-1]}}|{(1 + AW){1'b0}}|datapath|6|datapath"
 )
 foreach(fault IN LISTS faults)
   string(REPLACE "|" ";" f "${fault}")

@@ -3,12 +3,16 @@
 #
 #   tb/formal/prove.sh --proof NAME --squarings K --mode bmc|prove --depth D
 #                      --out DIR [--mutate FILE --from TEXT --to TEXT]
-#                      [--interface-only]
+#                      [--interface-only] [--widths COSW,AW,AFRAC]
 #
 # NAME is one of:
 #   block   brdf_block under tb/formal/brdf_block_formal.sv (any PROM word)
 #   stream  brdf_stream with tb/formal/brdf_stream_props.vh included into a
 #           copy of it made in DIR (the properties read its registers)
+#   datapath  brdf_block at the reduced --widths (default 8,8,4; k = 0) under
+#           tb/formal/brdf_datapath_formal.sv, its PROM a = the low AW bits
+#           of n (tb/formal/brdf_prom_case_formal.v): spec_o against a
+#           reference expression, every a word and cos code
 # bmc: a bounded check of D cycles from reset. prove: the same base case and
 # then the k-induction step of depth D (yosys-smtbmc -i). --mutate replaces
 # TEXT of --from (a fixed string that occurs exactly once in rtl/FILE) by
@@ -22,18 +26,23 @@ prog=prove.sh
 die() { echo "$prog: $*" >&2; exit 2; }
 
 proof='' k='' mode='' depth='' out='' mutate='' mfrom='' mto=''
-iface=''
+iface='' widths=8,8,4
 while [ $# -gt 0 ]; do
   if [ "$1" = --interface-only ]; then iface=-DBRDF_FORMAL_INTERFACE_ONLY; shift; continue; fi
   [ $# -ge 2 ] || die "$1: expected a value"
   case $1 in
     --proof) proof=$2 ;; --squarings) k=$2 ;; --mode) mode=$2 ;; --depth) depth=$2 ;;
     --out) out=$2 ;; --mutate) mutate=$2 ;; --from) mfrom=$2 ;; --to) mto=$2 ;;
+    --widths) widths=$2 ;;
     *) die "unknown argument '$1'" ;;
   esac
   shift 2
 done
-case $proof in block|stream) ;; *) die "--proof: expected block or stream" ;; esac
+case $proof in block|stream|datapath) ;; *) die "--proof: expected block, stream or datapath" ;; esac
+[[ $widths =~ ^([0-9]+),([0-9]+),([0-9]+)$ ]] || die "--widths: expected COSW,AW,AFRAC"
+cos_w=${BASH_REMATCH[1]} a_w=${BASH_REMATCH[2]} a_frac=${BASH_REMATCH[3]}
+[ "$proof" != datapath ] || [ "$a_w" -le 10 ] || die "--widths: AW must be at most 10 (n's bits)"
+[ "$proof" != datapath ] || [ "$k" = 0 ] || die "--proof datapath: expected --squarings 0" 
 [[ $k =~ ^[0-3]$ ]] || die "--squarings: expected 0..3"
 case $mode in bmc|prove) ;; *) die "--mode: expected bmc or prove" ;; esac
 [[ $depth =~ ^[1-9][0-9]?$ ]] || die "--depth: expected 1..99"
@@ -49,7 +58,7 @@ rm -f "$out/trace.vcd" "$out/model.smt2"
 mkdir -p "$out/rtl"
 cp "$root"/rtl/*.v "$root"/rtl/brdf_format.vh "$out/rtl/"
 mkdir -p "$out/formal"
-cp "$root"/tb/formal/*.sv "$root"/tb/formal/*.vh "$out/formal/"
+cp "$root"/tb/formal/*.sv "$root"/tb/formal/*.vh "$root"/tb/formal/*.v "$out/formal/"
 if [ -n "$mutate" ]; then
   mfile=$mutate
   [ -f "$out/rtl/$mfile" ] || die "--mutate: no rtl/$mfile"
@@ -65,6 +74,11 @@ case $proof in
     reads="read_verilog -formal -DSYNTHESIS -I rtl $sources
 read_verilog -formal -sv -DSYNTHESIS -I rtl formal/brdf_block_formal.sv"
     params="chparam -set Squarings $k $top" ;;
+  datapath)
+    top=brdf_datapath_formal
+    reads="read_verilog -formal -DSYNTHESIS -DBRDF_FORMAL_AW=$a_w -I rtl $sources formal/brdf_prom_case_formal.v
+read_verilog -formal -sv -DSYNTHESIS -I rtl formal/brdf_datapath_formal.sv"
+    params="chparam -set CosW $cos_w -set AW $a_w -set AFrac $a_frac $top" ;;
   stream)
     top=brdf_stream
     # The properties go in before the copy's endmodule.
