@@ -21,12 +21,11 @@ target_compile_definitions(brdf_verilator_runtime PRIVATE
 target_compile_options(brdf_verilator_runtime PRIVATE -Wno-unused-parameter)
 target_link_libraries(brdf_verilator_runtime PUBLIC Threads::Threads z)
 if(BRDF_SANITIZE)
-  # Verilator's FST tracing breaks UBSan's rules, and it is not ours to fix:
-  # verilated_fst_c.cpp includes gtkwave's fstapi.c (unaligned stores,
-  # shifts of negative values), and GCC 12's null check misfires there on
-  # the runtime's thread_local context. ASan still covers it.
-  set_source_files_properties(${runtime_dir}/verilated_fst_c.cpp PROPERTIES
-                              COMPILE_OPTIONS -fno-sanitize=undefined)
+  # The sanitizers check the project's own C++. Verilator's runtime is not
+  # ours (its FST tracing, gtkwave's fstapi.c, breaks UBSan's rules anyway),
+  # and instrumented it took a tenth of the sanitized tree's compile time:
+  # it is compiled plain, and our code that calls it stays instrumented.
+  target_compile_options(brdf_verilator_runtime PRIVATE -fno-sanitize=all)
 endif()
 
 # The driver of every Verilated block (brdf/verilated_block.h): its own
@@ -128,12 +127,14 @@ function(brdf_verilate_block target)
     endforeach()
   endif()
   if(BRDF_SANITIZE)
-    # The generated trace code reads 64-bit values from 32-bit slots, which
-    # UBSan's alignment check rejects; ASan still covers it.
+    # The C++ Verilator generates from the RTL is not the project's C++
+    # either (its trace code reads 64-bit values from 32-bit slots, which
+    # UBSan rejects): compiled plain, as the runtime. The driver and the
+    # harnesses around it stay instrumented.
     get_target_property(generated ${target} SOURCES)
     foreach(src IN LISTS generated)
-      if(src MATCHES "__Trace")
-        set_property(SOURCE ${src} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=alignment)
+      if(src MATCHES "${ARG_PREFIX}\\.dir/")
+        set_property(SOURCE ${src} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
       endif()
     endforeach()
   endif()
