@@ -2,16 +2,91 @@
 // worst relative error where cos^n >= the ordinate (the paper's Fig. 3
 // figure) and the worst absolute error over cos in [0, 1], for the double
 // model with the exact a(n) and for the bit-exact datapath with its PROM.
+// --pow ID (or all) prints the same figures for the log2/exp2 pow unit
+// (docs/pow.md) over every cos code of every n, with its error bound.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "brdf/accuracy.h"
 #include "brdf/cli.h"
+#include "brdf/error_sweep.h"
 #include "brdf/format.h"
+#include "brdf/parallel.h"
+#include "brdf/pow_unit.h"
 #include "brdf/prom.h"
 
 constexpr const char* kTool = "brdf-accuracy";
+
+namespace {
+
+// One n of a pow configuration: the accuracy figures over every cos code,
+// the largest |spec - t^n 2^16| in LSBs and the bound there.
+struct PowAtN {
+  brdf::CodeFigures fig;
+  double bound_lsb = 0;
+};
+
+// The figures of one pow configuration, per n, on `threads` threads.
+std::vector<PowAtN> pow_figures(const brdf::pow::PowConfig& cfg, double ordinate,
+                                unsigned threads) {
+  const brdf::pow::PowTables tables = brdf::pow::pow_tables(cfg);
+  std::vector<PowAtN> at(brdf::fmt::kNMax + 1);
+  brdf::parallel_for(brdf::fmt::kNMax, threads, [&](size_t i) {
+    const int n = static_cast<int>(i) + 1;
+    const std::vector<double> ideal = brdf::ideal_at_codes(n);
+    at[n].fig = brdf::code_errors(
+        ideal, [&](uint32_t c) { return brdf::pow::pow_spec(cfg, tables, c, n); },
+        [n](double t) { return std::pow(t, n); }, ordinate);
+    at[n].bound_lsb = brdf::pow::error_bound_lsb(cfg, n);
+  });
+  return at;
+}
+
+int print_pow(const std::string& which, double ordinate, unsigned threads) {
+  std::vector<brdf::pow::PowConfig> configs;
+  for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs())
+    if (which == "all" || which == c.id) configs.push_back(c);
+  if (configs.empty()) {
+    std::string ids;
+    for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs()) ids += std::string(" ") + c.id;
+    return brdf::cli::fail(kTool, 2, "--pow: no configuration '" + which + "'; expected all or" + ids);
+  }
+  std::printf("The log2/exp2 pow unit (docs/pow.md), every cos code 0..1.0 of every n 1..1000\n");
+  std::printf("rel: worst relative error where cos^n >= %.2f; abs: worst absolute error; "
+              "LSB: worst |spec - t^n 2^16| (bound)\n\n", ordinate);
+  std::printf("%-6s %-3s %-4s %-4s | %-22s %-22s %-20s %-10s %s\n", "config", "deg", "S_L",
+              "S_E", "rel, n <= 512 (at n)", "rel, n <= 1000 (at n)", "abs (at n)", "monotonic",
+              "LSB (bound)");
+  for (const brdf::pow::PowConfig& cfg : configs) {
+    const std::vector<PowAtN> at = pow_figures(cfg, ordinate, threads);
+    double rel512 = 0, rel = 0, abs = 0, lsb = 0, bound = 0;
+    int rel512_n = 0, rel_n = 0, abs_n = 0, lsb_n = 0;
+    bool monotonic = true, within = true;
+    for (int n = brdf::fmt::kNMin; n <= brdf::fmt::kNMax; ++n) {
+      const brdf::ErrorFigures& e = at[n].fig.errors;
+      if (n <= 512 && e.worst_rel > rel512) rel512 = e.worst_rel, rel512_n = n;
+      if (e.worst_rel > rel) rel = e.worst_rel, rel_n = n;
+      if (e.worst_abs > abs) abs = e.worst_abs, abs_n = n;
+      if (at[n].fig.max_dev_lsb > lsb) lsb = at[n].fig.max_dev_lsb, lsb_n = n;
+      bound = std::max(bound, at[n].bound_lsb);
+      monotonic = monotonic && at[n].fig.monotonic;
+      within = within && at[n].fig.max_dev_lsb <= at[n].bound_lsb;
+    }
+    std::printf("%-6s %-3d %-4d %-4d | %9.5f %% (%4d)       %9.5f %% (%4d)       %9.4g (%4d)      "
+                "%-10s %.2f (%.2f) at n = %d%s\n",
+                cfg.id, cfg.degree, cfg.log2_index, cfg.exp2_index, 100 * rel512, rel512_n,
+                100 * rel, rel_n, abs, abs_n, monotonic ? "yes" : "NO", lsb, bound, lsb_n,
+                within ? "" : "  ABOVE THE BOUND");
+    if (!monotonic || !within) return 1;
+  }
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   brdf::cli::App app{"Accuracy summary of the quadratic BRDF approximation"};
@@ -21,7 +96,14 @@ int main(int argc, char** argv) {
       ->check(brdf::cli::Range(1e-6, 1.0));
   app.add_option("--word-bits", format.word_bits, "PROM word width");
   app.add_option("--frac-bits", format.frac_bits, "PROM fraction bits");
+  std::string pow_id;
+  unsigned threads = 2;
+  app.add_option("--pow", pow_id,
+                 "instead: the log2/exp2 pow unit's figures, configuration ID or all (exit 1 "
+                 "if one is not monotonic or exceeds its bound)");
+  brdf::cli::add_threads(app, threads, "worker threads for --pow");
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
+  if (!pow_id.empty()) return print_pow(pow_id, ordinate, threads);
   if (const std::string why = brdf::check_prom_format(format); !why.empty())
     return brdf::cli::fail(kTool, 2, why);
   const std::vector<uint32_t> prom = brdf::prom_table(format);

@@ -1,6 +1,7 @@
 // brdf-promgen: writes the PROM image set of a(n) (hex, MIF, COE, binary,
 // Verilog case ROM, JSON manifest), or with --squarings K that of a block with K squaring
-// stages (j and a per n), and, on request, rtl/brdf_format.vh.
+// stages (j and a per n), and, on request, rtl/brdf_format.vh; or with
+// --pow ID|all the tables of the log2/exp2 pow unit (docs/pow.md).
 //
 // Exit status: 0 written; 2 bad input or usage (one line on stderr, nothing
 // written). All files of a run are written to temporary names first and
@@ -15,6 +16,8 @@
 
 #include "brdf/cli.h"
 #include "brdf/format.h"
+#include "brdf/pow_image.h"
+#include "brdf/pow_unit.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {
   std::string formats_text = "hex,mif,coe,bin,v,json";
   std::string header_path;
   bool quiet = false;
+  std::string pow_id;
 
   brdf::cli::App app{
       "Writes the PROM image set of a(n), the coefficient of the specular term\n"
@@ -97,8 +101,41 @@ int main(int argc, char** argv) {
                  "Also write the Verilog `define header of model/golden/brdf/format.h "
                  "(rtl/brdf_format.vh; its widths are format.h's, not --word-bits/--frac-bits)");
   app.add_flag("--quiet", quiet, "Print nothing on success");
+  app.add_option("--pow", pow_id,
+                 "Instead: the tables of the log2/exp2 pow unit's configuration ID "
+                 "(ID_log2.hex, ID_exp2.hex, ID.json), or of all and configs.txt (docs/pow.md)");
 
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
+
+  if (!pow_id.empty()) {
+    std::vector<brdf::pow::PowConfig> configs;
+    for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs())
+      if (pow_id == "all" || pow_id == c.id) configs.push_back(c);
+    if (configs.empty()) {
+      std::string ids;
+      for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs()) ids += std::string(" ") + c.id;
+      return fail("--pow: no configuration '" + pow_id + "'; expected all or" + ids);
+    }
+    if (!is_directory(out_dir))
+      return fail("--out-dir: " + out_dir + " is not an existing directory");
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const brdf::pow::PowConfig& c : configs) {
+      if (const std::string why = brdf::pow::check_pow_config(c); !why.empty()) return fail(why);
+      if (const std::string why = brdf::pow::check_pow_tables(c, brdf::pow::pow_tables(c));
+          !why.empty())
+        return fail(why);
+      for (auto& [name, contents] : brdf::pow::pow_image_set(c))
+        files.emplace_back(out_dir + "/" + name, std::move(contents));
+    }
+    if (pow_id == "all")
+      files.emplace_back(out_dir + "/configs.txt", brdf::pow::pow_config_index(configs));
+    if (const std::string error = brdf::write_files_atomically(files); !error.empty())
+      return fail(error);
+    if (!quiet)
+      for (const auto& [path, contents] : files)
+        std::cout << "wrote " << path << " (" << contents.size() << " bytes)\n";
+    return 0;
+  }
 
   if (const std::string bad = brdf::check_squarings_format(squarings, format); !bad.empty()) {
     // The check names the field ("frac_bits: ..."); say the option.
