@@ -16,6 +16,46 @@ set_property(GLOBAL PROPERTY BRDF_RTL_SOURCES ${BRDF_RTL_SOURCES})
 
 set(BRDF_PROM_HEX ${BRDF_ROM_DIR}/a_coeffs.hex)
 
+# The log2/exp2 pow unit (docs/pow.md): its sources from its own list,
+# brdf_pow.f, and its configurations from the committed manifests
+# rom/pow/<id>.json, which brdf-promgen writes from
+# model/golden/brdf/pow_unit.h (ctest checks them fresh): BRDF_POW_CONFIGS
+# lists the ids, brdf_pow_parameters(<id> <var>) gives the RTL's parameters.
+set(pow_list ${CMAKE_CURRENT_SOURCE_DIR}/brdf_pow.f)
+set(BRDF_POW_DIR ${BRDF_ROM_DIR}/pow)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${pow_list}
+             ${BRDF_POW_DIR}/configs.txt)
+file(STRINGS ${pow_list} listed REGEX "^rtl/[A-Za-z0-9_]+\\.v$")
+set(BRDF_POW_RTL_SOURCES)
+foreach(f IN LISTS listed)
+  list(APPEND BRDF_POW_RTL_SOURCES ${CMAKE_SOURCE_DIR}/${f})
+endforeach()
+set_property(GLOBAL PROPERTY BRDF_POW_RTL_SOURCES ${BRDF_POW_RTL_SOURCES})
+file(STRINGS ${BRDF_POW_DIR}/configs.txt BRDF_POW_CONFIGS REGEX "^[A-Za-z0-9_]+$")
+set_property(GLOBAL PROPERTY BRDF_POW_CONFIGS ${BRDF_POW_CONFIGS})
+foreach(id IN LISTS BRDF_POW_CONFIGS)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BRDF_POW_DIR}/${id}.json)
+endforeach()
+
+# brdf_pow_parameters(<id> <var>): <var> = the -G arguments of configuration
+# <id>, from rom/pow/<id>.json (Degree, Log2Index, ...), as a list.
+function(brdf_pow_parameters id var)
+  set(manifest ${BRDF_ROM_DIR}/pow/${id}.json)
+  if(NOT EXISTS ${manifest})
+    message(FATAL_ERROR "brdf_pow_parameters: ${manifest}: no such file (scripts/update-generated)")
+  endif()
+  file(READ ${manifest} text)
+  string(JSON count LENGTH "${text}" rtl_parameters)
+  math(EXPR last "${count} - 1")
+  set(args)
+  foreach(i RANGE ${last})
+    string(JSON name MEMBER "${text}" rtl_parameters ${i})
+    string(JSON value GET "${text}" rtl_parameters ${name})
+    list(APPEND args -G${name}=${value})
+  endforeach()
+  set(${var} ${args} PARENT_SCOPE)
+endfunction()
+
 if(NOT BRDF_SYNTH)
   return()
 endif()

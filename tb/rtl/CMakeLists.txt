@@ -23,6 +23,20 @@ foreach(k 0 1 2 3)
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
+# The log2/exp2 pow unit (docs/pow.md) through its own list, every
+# configuration of rom/pow/configs.txt (its parameters from rom/pow/<id>.json).
+get_property(pow_configs GLOBAL PROPERTY BRDF_POW_CONFIGS)
+set(pow_lint verilator --lint-only -Wall -f rtl/brdf_pow.f --top-module brdf_pow)
+foreach(id IN LISTS pow_configs)
+  brdf_pow_parameters(${id} params)
+  add_test(NAME rtl_pow_lint_${id} COMMAND ${pow_lint} ${params} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+# An interpolation degree the unit does not have is refused, naming the fault.
+add_test(NAME rtl_pow_lint_refuses_degree_3
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=brdf_pow_degree_must_be_1_or_2"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${pow_lint} -GDegree=3
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
 # A Squarings the block does not have leaves the outputs undriven: refused.
 add_test(NAME rtl_lint_refuses_k4 COMMAND ${lint} -GSquarings=4 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(rtl_lint_refuses_k4 PROPERTIES WILL_FAIL TRUE)
@@ -50,13 +64,28 @@ add_test(NAME rtl_lint_refuses_other_prom_style
 # without brdf_stream.v.
 set(check_list -DRTL_DIR=${BRDF_RTL_DIR} -DROOT=${CMAKE_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_file_list.cmake)
-set(block_only -DEXCLUDE=brdf_stream.v)
+# The pow unit's own files (brdf_pow*.v) are in neither of the block's lists;
+# brdf_pow.f names them and the parts it shares with the block.
+set(not_pow "-DEXCLUDE_REGEX=^brdf_pow.*\\.v$")
+set(block_only -DEXCLUDE=brdf_stream.v ${not_pow})
 add_test(NAME rtl_file_list_complete
   COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_block.f ${block_only} ${check_list})
 add_test(NAME rtl_file_list_stream_complete
-  COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_stream.f ${check_list})
+  COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_stream.f ${not_pow} ${check_list})
+set(pow_only "-DEXCLUDE=brdf_block.v,brdf_mul1.v,brdf_add1.v,brdf_mul2.v,brdf_add2.v,brdf_clamp.v,brdf_square.v,brdf_stream.v")
+add_test(NAME rtl_file_list_pow_complete
+  COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_pow.f ${pow_only} ${check_list})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${BRDF_RTL_DIR}/brdf_block.f ${BRDF_RTL_DIR}/brdf_stream.f)
+             ${BRDF_RTL_DIR}/brdf_block.f ${BRDF_RTL_DIR}/brdf_stream.f ${BRDF_RTL_DIR}/brdf_pow.f)
+# A pow list without its interpolator is refused.
+file(STRINGS ${BRDF_RTL_DIR}/brdf_pow.f list_lines)
+list(FILTER list_lines EXCLUDE REGEX "brdf_pow_interp\\.v")
+list(JOIN list_lines "\n" short_list)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/pow_short.f "${short_list}\n")
+add_test(NAME rtl_file_list_check_bites_pow
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=pow_short\\.f: does not list .*brdf_pow_interp\\.v"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+          ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/pow_short.f ${pow_only} ${check_list})
 file(STRINGS ${BRDF_RTL_DIR}/brdf_block.f list_lines)
 list(FILTER list_lines EXCLUDE REGEX "brdf_clamp\\.v")
 list(JOIN list_lines "\n" short_list)
@@ -80,7 +109,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stream_short.f "${short_list}\n")
 add_test(NAME rtl_file_list_check_bites_stream
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=stream_short\\.f: does not list .*brdf_stream\\.v"
           -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-          ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/stream_short.f ${check_list})
+          ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/stream_short.f ${not_pow} ${check_list})
 
 # The FuseSoC core names existing files, the RTL of the file list, and
 # parameters of brdf_block; the check bites on a core without brdf_clamp.v.
@@ -115,6 +144,18 @@ if(BRDF_ICARUS)
     COMMAND ${BRDF_IVERILOG} -g2012 -o ${CMAKE_CURRENT_BINARY_DIR}/file_list.vvp
             -c rtl/brdf_block.f tb/icarus/brdf_block_tb.v
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # The pow unit's list compiles and elaborates under Icarus with the tables
+  # of each configuration ($readmemh at time 0).
+  foreach(id IN LISTS pow_configs)
+    brdf_pow_parameters(${id} params)
+    list(TRANSFORM params REPLACE "^-G" "-Pbrdf_pow.")
+    set(vvp ${CMAKE_CURRENT_BINARY_DIR}/pow_${id}.vvp)
+    add_test(NAME rtl_pow_icarus_${id}
+      COMMAND sh -c "\"$0\" -g2012 -s brdf_pow \"$@\" '-Pbrdf_pow.Log2File=\"${BRDF_ROM_DIR}/pow/${id}_log2.hex\"' '-Pbrdf_pow.Exp2File=\"${BRDF_ROM_DIR}/pow/${id}_exp2.hex\"' -o ${vvp} -c rtl/brdf_pow.f && vvp -n ${vvp}"
+              ${BRDF_IVERILOG} ${params}
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(rtl_pow_icarus_${id} PROPERTIES FAIL_REGULAR_EXPRESSION "WARNING|[Ww]arning|ERROR|[Ee]rror")
+  endforeach()
   # The stream wrapper's list compiles with a small bench, which runs a
   # random source and sink against a bare brdf_block, every k
   # (rtl_stream_icarus_k<K>).
@@ -175,6 +216,19 @@ add_test(NAME rtl_prom_style_equiv_bites
           -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
           ${CMAKE_COMMAND} -E env BRDF_ROM_V=${CMAKE_CURRENT_BINARY_DIR}/a_coeffs_bad_word.v ${equiv})
 set_tests_properties(rtl_prom_style_equiv_bites PROPERTIES COST 5)
+
+# The pow unit of the first configuration through synth_ice40 (the RTL is
+# the same for every configuration, only its widths and tables differ).
+file(STRINGS ${BRDF_RTL_DIR}/brdf_pow.f pow_listed REGEX "^rtl/[A-Za-z0-9_]+\\.v$")
+list(JOIN pow_listed " " pow_sources)
+list(GET pow_configs 0 pow_first)
+brdf_pow_parameters(${pow_first} params)
+list(TRANSFORM params REPLACE "^-G([A-Za-z0-9]+)=(.*)$" "-set \\1 \\2")
+list(JOIN params " " params)
+add_test(NAME rtl_pow_synth_ice40
+  COMMAND ${BRDF_YOSYS} -q -p "read_verilog -I rtl ${pow_sources}; chparam ${params} -set Log2File \"${BRDF_ROM_DIR}/pow/${pow_first}_log2.hex\" -set Exp2File \"${BRDF_ROM_DIR}/pow/${pow_first}_exp2.hex\" brdf_pow; synth_ice40 -top brdf_pow; check -assert"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(rtl_pow_synth_ice40 PROPERTIES COST 6)
 
 # The stream wrapper through synth_ice40 (k = 0; the wrapper's logic is the
 # same for every k, only its depth follows the latency).

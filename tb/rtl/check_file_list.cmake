@@ -1,10 +1,13 @@
 # cmake -DFILE_LIST=<rtl/brdf_block.f> -DRTL_DIR=<rtl/> -DROOT=<repository>
-#       [-DEXCLUDE=<name.v;...>] -P check_file_list.cmake
-# The file list names every .v of RTL_DIR but those of EXCLUDE, and nothing
-# else (one module per file: every .v there is part of the design, as
-# synth.tcl and the Icarus run take it), each once and each an existing file;
-# +incdir+ names RTL_DIR. brdf_block.f is checked with EXCLUDE=brdf_stream.v
-# (the wrapper is not part of the block), brdf_stream.f without.
+#       [-DEXCLUDE=<name.v,...>] [-DEXCLUDE_REGEX=<regex>] -P check_file_list.cmake
+# The file list names every .v of RTL_DIR but those of EXCLUDE (a list,
+# items separated by ';' or ',') and those whose names match EXCLUDE_REGEX,
+# and nothing else (one module per file: every .v there is part of the
+# design, as synth.tcl and the Icarus run take it), each once and each an
+# existing file; +incdir+ names RTL_DIR. brdf_block.f is checked with
+# EXCLUDE=brdf_stream.v (the wrapper is not part of the block) and the pow
+# unit's files left out, brdf_stream.f with the pow unit's left out,
+# brdf_pow.f with the block's own parts and the wrapper left out.
 # Exit 1 with one line naming the first difference.
 cmake_minimum_required(VERSION 3.20)
 foreach(v FILE_LIST RTL_DIR ROOT)
@@ -12,6 +15,7 @@ foreach(v FILE_LIST RTL_DIR ROOT)
     message(FATAL_ERROR "check_file_list.cmake: -D${v}=... is required")
   endif()
 endforeach()
+string(REPLACE "," ";" EXCLUDE "${EXCLUDE}")
 file(STRINGS ${FILE_LIST} lines)
 set(listed)
 set(incdir OFF)
@@ -43,7 +47,11 @@ file(GLOB sources ${RTL_DIR}/*.v)
 foreach(s IN LISTS sources)
   get_filename_component(path ${s} REALPATH)
   get_filename_component(name ${s} NAME)
-  if(name IN_LIST EXCLUDE)
+  set(excluded OFF)
+  if(name IN_LIST EXCLUDE OR (DEFINED EXCLUDE_REGEX AND name MATCHES "${EXCLUDE_REGEX}"))
+    set(excluded ON)
+  endif()
+  if(excluded)
     if(path IN_LIST listed)
       message(FATAL_ERROR "${FILE_LIST}: lists ${s}, which it must leave out")
     endif()
@@ -59,8 +67,8 @@ foreach(path IN LISTS listed)
   endif()
 endforeach()
 list(LENGTH listed count)
-if(EXCLUDE)
-  message(STATUS "${FILE_LIST}: ${count} files, every .v of ${RTL_DIR} but ${EXCLUDE}")
+if(EXCLUDE OR DEFINED EXCLUDE_REGEX)
+  message(STATUS "${FILE_LIST}: ${count} files, every .v of ${RTL_DIR} but ${EXCLUDE} ${EXCLUDE_REGEX}")
 else()
   message(STATUS "${FILE_LIST}: ${count} files, every .v of ${RTL_DIR}")
 endif()
