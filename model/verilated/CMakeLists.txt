@@ -166,3 +166,62 @@ foreach(k 0 1 2 3)
   brdf_verilate_block(brdf_stream_rtl_k${k} PREFIX ${prefix} TOP brdf_stream SQUARINGS ${k}
     SOURCES ${BRDF_RTL_DIR}/brdf_stream.v)
 endforeach()
+
+# brdf_verilate_pow(<target> [CONFIG <id>]
+#                   [PREFIX <class>]            default Vbrdf_pow_<id>
+#                   [TOP <module>]              default brdf_pow; another top
+#                                               instantiates it (SOURCES)
+#                   [TRACE_FST]
+#                   [SOURCES <file>...]         extra .v files
+#                   [VERILATOR_ARGS <arg>...])
+#
+# Adds the Verilated log2/exp2 pow unit (rtl/brdf_pow.f, docs/pow.md) of
+# configuration <id> of model/golden/brdf/pow_unit.h to <target>, its
+# precision parameters from rom/pow/<id>.json (brdf_pow_parameters), with
+# no table files: the driver names them at run time through brdf_prom's
+# DPI import, one per ROM (brdf/verilated_pow.h). Without CONFIG, TOP and
+# PREFIX are required and the top sets the parameters of its units.
+function(brdf_verilate_pow target)
+  cmake_parse_arguments(ARG "TRACE_FST" "CONFIG;PREFIX;TOP" "SOURCES;VERILATOR_ARGS" ${ARGN})
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "brdf_verilate_pow: unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
+  endif()
+  set(params)
+  if(DEFINED ARG_CONFIG)
+    get_property(configs GLOBAL PROPERTY BRDF_POW_CONFIGS)
+    if(NOT ARG_CONFIG IN_LIST configs)
+      message(FATAL_ERROR "brdf_verilate_pow: CONFIG: expected one of ${configs}, got '${ARG_CONFIG}'")
+    endif()
+    brdf_pow_parameters(${ARG_CONFIG} params)
+  elseif(NOT ARG_PREFIX OR NOT ARG_TOP)
+    message(FATAL_ERROR "brdf_verilate_pow: without CONFIG, expected PREFIX and TOP")
+  endif()
+  if(NOT ARG_PREFIX)
+    set(ARG_PREFIX Vbrdf_pow_${ARG_CONFIG})
+  endif()
+  if(NOT ARG_TOP)
+    set(ARG_TOP brdf_pow)
+  endif()
+  set(trace)
+  if(ARG_TRACE_FST)
+    set(trace TRACE_FST)
+  endif()
+  get_property(sources GLOBAL PROPERTY BRDF_POW_RTL_SOURCES)
+  set(opt -O3)
+  if(BRDF_SANITIZE)
+    set(opt -O1)
+  endif()
+  verilate(${target} ${trace}
+    PREFIX ${ARG_PREFIX}
+    TOP_MODULE ${ARG_TOP}
+    SOURCES ${ARG_SOURCES} ${sources}
+    INCLUDE_DIRS ${BRDF_RTL_DIR}
+    OPT_FAST ${opt}
+    OPT_GLOBAL ${opt}
+    VERILATOR_ARGS -I${BRDF_RTL_DIR} ${params} ${ARG_VERILATOR_ARGS}
+  )
+  get_target_property(target_sources ${target} SOURCES)
+  list(FILTER target_sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/verilated[a-z_]*\\.cpp$")
+  set_property(TARGET ${target} PROPERTY SOURCES ${target_sources})
+  target_link_libraries(${target} PUBLIC brdf_verilated_block brdf_verilator_runtime)
+endfunction()

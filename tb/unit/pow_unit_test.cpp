@@ -22,6 +22,12 @@ const pw::PowConfig& config(const char* id) {
   return *c;
 }
 
+// REQUIRE at a cost only when it fails: the loops below test millions of codes.
+#define POW_REQUIRE(cond) \
+  do {                    \
+    if (!(cond)) REQUIRE(cond); \
+  } while (false)
+
 uint32_t cos_bits(int32_t code) {
   return static_cast<uint32_t>(code) & ((1u << fmt::kCosBits) - 1);
 }
@@ -111,9 +117,9 @@ TEST_CASE("pow: NORM writes c as 2^(16 - lz) (1 + f / 2^16)") {
   CHECK(pw::normalise(0xffff).f == 0xfffe);
   for (uint32_t c = 1; c <= 65536; ++c) {
     const pw::Normalised nm = pw::normalise(c);
-    REQUIRE_FALSE(nm.zero);
-    REQUIRE(((65536u + nm.f) >> nm.lz) == c);
-    REQUIRE(((65536u + nm.f) & ((1u << nm.lz) - 1)) == 0);
+    POW_REQUIRE(!nm.zero);
+    POW_REQUIRE(((65536u + nm.f) >> nm.lz) == c);
+    POW_REQUIRE(((65536u + nm.f) & ((1u << nm.lz) - 1)) == 0);
   }
 }
 
@@ -184,11 +190,11 @@ TEST_CASE("pow: 0 and 1.0 at the edges, for every n") {
     INFO(c.id);
     const pw::PowEvaluator ev(c, pw::pow_tables(c));
     for (uint32_t n = 0; n < 1024; ++n) {
-      REQUIRE(ev(n, cos_bits(0)).spec == 0);
-      REQUIRE(ev(n, cos_bits(-1)).spec == 0);
-      REQUIRE(ev(n, cos_bits(-131072)).spec == 0);
-      REQUIRE(ev(n, cos_bits(65536)).spec == 65536);
-      REQUIRE(ev(n, cos_bits(131071)).spec == 65536);
+      POW_REQUIRE(ev(n, cos_bits(0)).spec == 0);
+      POW_REQUIRE(ev(n, cos_bits(-1)).spec == 0);
+      POW_REQUIRE(ev(n, cos_bits(-131072)).spec == 0);
+      POW_REQUIRE(ev(n, cos_bits(65536)).spec == 65536);
+      POW_REQUIRE(ev(n, cos_bits(131071)).spec == 65536);
     }
   }
 }
@@ -218,14 +224,14 @@ TEST_CASE("pow: LOG2 within its bound at every c, monotonic") {
     for (uint32_t code = 1; code <= 65536; ++code) {
       const pw::Normalised nm = pw::normalise(code);
       const uint64_t l = pw::log2_stage(c, t.log2, nm);
-      REQUIRE(l <= prev);  // L = -log2 t falls as c rises
+      POW_REQUIRE(l <= prev);  // L = -log2 t falls as c rises
       prev = l;
       const long double exact = -std::log2(static_cast<long double>(code) / 65536.0L);
       const double err =
           static_cast<double>(std::fabs(std::ldexp(static_cast<long double>(l), -c.log2_frac) - exact));
       const double bound = pw::log2_error_bound(c, nm.f);
-      REQUIRE(err <= bound);
-      REQUIRE(bound <= pw::log2_error_bound(c));
+      POW_REQUIRE(err <= bound);
+      POW_REQUIRE(bound <= pw::log2_error_bound(c));
       worst = std::max(worst, err);
       worst_ratio = std::max(worst_ratio, err / bound);
     }
@@ -243,12 +249,12 @@ TEST_CASE("pow: EXP2 within its bound at every g, monotonic") {
     const double bound = pw::exp2_error_bound(c);
     for (uint64_t g = 0; g < (uint64_t{1} << c.exp2_in_frac); ++g) {
       const uint64_t m = pw::exp2_stage(c, t.exp2, g);
-      REQUIRE(m <= prev);
+      POW_REQUIRE(m <= prev);
       prev = m;
-      REQUIRE(m >= (uint64_t{1} << (c.exp2_frac - 1)));
+      POW_REQUIRE(m >= (uint64_t{1} << (c.exp2_frac - 1)));
       const long double exact =
           std::exp2(-std::ldexp(static_cast<long double>(g), -c.exp2_in_frac));
-      REQUIRE(static_cast<double>(
+      POW_REQUIRE(static_cast<double>(
                   std::fabs(std::ldexp(static_cast<long double>(m), -c.exp2_frac) - exact)) <= bound);
     }
   }
@@ -264,14 +270,14 @@ TEST_CASE("pow: the whole unit against t^n at every cos code, within the bound, 
       uint32_t prev = 0;
       for (uint32_t code = 0; code <= 65536; ++code) {
         const uint32_t spec = pw::pow_spec(c, t, code, static_cast<uint32_t>(n));
-        REQUIRE(spec == ev.spec(code, static_cast<uint32_t>(n)));  // the evaluator is the spec
-        REQUIRE(spec >= prev);
-        REQUIRE(spec <= 65536);
+        POW_REQUIRE(spec == ev.spec(code, static_cast<uint32_t>(n)));  // the evaluator is the spec
+        POW_REQUIRE(spec >= prev);
+        POW_REQUIRE(spec <= 65536);
         prev = spec;
         if (code == 0) continue;
         const long double z = std::pow(static_cast<long double>(code) / 65536.0L, n);
         const double err = static_cast<double>(std::fabs(spec - z * 65536.0L));
-        REQUIRE(err <= pw::error_bound_lsb(c, code, n));
+        POW_REQUIRE(err <= pw::error_bound_lsb(c, code, n));
         worst_lsb = std::max(worst_lsb, err);
       }
     }
@@ -289,8 +295,8 @@ TEST_CASE("pow: the evaluator equals pow_unit on the raw input bits") {
     for (uint32_t n : {0u, 1u, 17u, 500u, 1000u, 1001u, 1023u})
       for (uint32_t cos = 0; cos < (1u << fmt::kCosBits); cos += 7) {
         const pw::PowResult a = pw::pow_unit(c, t, n, cos), b = ev(n, cos);
-        REQUIRE(a.spec == b.spec);
-        REQUIRE(a.range_err == b.range_err);
+        POW_REQUIRE(a.spec == b.spec);
+        POW_REQUIRE(a.range_err == b.range_err);
       }
   }
 }

@@ -62,10 +62,7 @@ bool ImageOffer::asked() const { return t_image_asked; }
 // 64 KiB, and a larger image asks for a larger pipe.
 class PromImage::Pipe {
  public:
-  explicit Pipe(const std::vector<uint32_t>& words) {
-    std::string text;
-    char line[16];
-    for (const uint32_t w : words) text.append(line, std::snprintf(line, sizeof line, "%x\n", w));
+  explicit Pipe(const std::string& text) {
     int fds[2];
     if (pipe2(fds, O_CLOEXEC | O_NONBLOCK) != 0)
       throw std::runtime_error("PROM image: cannot create a pipe");
@@ -99,8 +96,15 @@ PromImage PromImage::of_file(std::string checked_path) {
 
 PromImage PromImage::of_words(std::vector<uint32_t> words, std::optional<PromFault> fault) {
   if (fault) words.at(static_cast<size_t>(fault->address)) ^= 1u << fault->bit;
+  std::string text;
+  char line[16];
+  for (const uint32_t w : words) text.append(line, std::snprintf(line, sizeof line, "%x\n", w));
+  return of_text(text);
+}
+
+PromImage PromImage::of_text(const std::string& hex_text) {
   PromImage image;
-  image.pipe_ = std::make_shared<Pipe>(words);
+  image.pipe_ = std::make_shared<Pipe>(hex_text);
   image.path_ = image.pipe_->path();
   return image;
 }

@@ -59,6 +59,9 @@ class PromImage {
   static PromImage of_file(std::string checked_path);
   // words: the checked image, one word per address; fault: flipped in the copy.
   static PromImage of_words(std::vector<uint32_t> words, std::optional<PromFault> fault = {});
+  // A whole $readmemh image as text (words of any width, e.g. the pow
+  // unit's tables), in a pipe.
+  static PromImage of_text(const std::string& hex_text);
   const std::string& path() const { return path_; }
 
  private:

@@ -1,0 +1,463 @@
+// brdf-pow-exhaustive: every (n, cos) input code, 2^10 x 2^18, through the
+// Verilated log2/exp2 pow unit (rtl/brdf_pow.v) of every configuration,
+// compared bit for bit with its golden model (brdf::pow::pow_unit, through
+// PowEvaluator) at the configuration's latency: spec_o, range_err_o and
+// out_valid_o at every cycle. docs/pow.md.
+//
+// The tables are checked first (brdf::pow::load_checked_pow_tables: the
+// manifest, the line count, the widths, the SHA-256; then every word equal
+// to pow_tables()) and handed to the RTL's ROMs, one copy per unit, so that
+// a fault can be planted in one unit's copy alone (--fault-table).
+//
+// The model is brdf_pow_lanes (written by tb/exhaustive/CMakeLists.txt):
+// BRDF_POW_LANES units of each configuration side by side, one eval()
+// clocking all of them; lane l of every configuration takes the cos codes
+// l, l + lanes, ... of every n, as brdf-exhaustive's lanes do.
+//
+// Exit: 0 all equal, 1 a mismatch (or a table that differs from
+// pow_tables()), 2 bad usage or an unreadable/malformed table.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "brdf/cli.h"
+#include "brdf/fixed.h"
+#include "brdf/format.h"
+#include "brdf/parallel.h"
+#include "brdf/pow_image.h"
+#include "brdf/pow_unit.h"
+#include "brdf/verilated_block.h"
+#include "brdf/verilated_pow.h"
+#include "Vbrdf_pow_lanes.h"
+#include "pow_models.h"  // BRDF_POW_MODELS(X): X(id, index), the model's configurations
+
+namespace {
+
+namespace fmt = brdf::fmt;
+namespace pw = brdf::pow;
+namespace vl = brdf::verilated;
+
+constexpr const char* kTool = "brdf-pow-exhaustive";
+constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
+constexpr uint32_t kCosMask = kCosCodes - 1;
+constexpr int kLanes = BRDF_POW_LANES;               // per configuration
+constexpr int kConfigs = BRDF_POW_CONFIG_COUNT;
+constexpr int kUnits = kConfigs * kLanes;             // unit k * kLanes + l
+
+constexpr uint32_t pack(uint32_t spec, bool range_err, bool valid) {
+  return spec | uint32_t{range_err} << fmt::kOutBits | uint32_t{valid} << (fmt::kOutBits + 1);
+}
+constexpr bool packed_valid(uint32_t p) { return (p >> (fmt::kOutBits + 1)) & 1u; }
+
+// in_valid_i: the pseudo-random pattern of brdf-exhaustive, so that bubbles
+// sit anywhere; the data path loads regardless.
+constexpr bool in_valid_of(uint32_t n, uint32_t cos) {
+  return (((cos * 2654435761u) >> 31) ^ (n & 1u)) == 0;
+}
+
+// The configurations of the model, in the order of its units.
+const char* const kModelIds[kConfigs] = {
+#define BRDF_POW_ID(cfg_id, index) #cfg_id,
+    BRDF_POW_MODELS(BRDF_POW_ID)
+#undef BRDF_POW_ID
+};
+
+struct Fault {
+  int config = 0;  // index in the model
+  vl::PowTable table = vl::PowTable::kNone;
+  int segment = 0;
+  int bit = 0;
+  int lane = 0;
+};
+
+struct Mismatch {
+  uint32_t n = 0, cos = 0, expected = 0, got = 0;
+  uint64_t cycle = 0;
+  int unit = 0;
+};
+
+struct Job {
+  uint32_t n_lo = 0, n_hi = 0;
+  uint64_t vectors = 0;  // per configuration
+  std::optional<Mismatch> mismatch;
+  std::string refused;
+};
+
+struct Shared {
+  std::vector<pw::PowEvaluator> golden;  // per configuration of the model
+  std::optional<Fault> fault;
+  std::atomic<bool> stop{false};
+};
+
+// The hex text of a table as one unit's copy of it: the fault flipped in.
+std::string table_text(const pw::TableFields& tf, std::vector<uint64_t> words,
+                       const std::optional<Fault>& fault, int config, vl::PowTable which,
+                       int lane) {
+  if (fault && fault->config == config && fault->table == which && fault->lane == lane)
+    words.at(static_cast<size_t>(fault->segment)) ^= uint64_t{1} << fault->bit;
+  return pw::table_hex(tf, words);
+}
+
+// The configuration of the unit whose ROM asks: "cfg_<id>." in its scope.
+int config_of_scope(const char* scope) {
+  for (int k = 0; k < kConfigs; ++k)
+    if (std::strstr(scope, (std::string(".cfg_") + kModelIds[k] + ".").c_str()) != nullptr)
+      return k;
+  return -1;
+}
+
+// The first evaluation (each ROM of each unit reads its own copy), then the
+// reset. False unless every ROM asked once.
+bool start_units(const Shared& sh, Vbrdf_pow_lanes& m) {
+  std::vector<vl::PromImage> log2, exp2;  // per unit
+  for (int k = 0; k < kConfigs; ++k) {
+    const pw::PowConfig& cfg = sh.golden[k].config();
+    const pw::PowTables& t = sh.golden[k].tables();
+    for (int l = 0; l < kLanes; ++l) {
+      log2.push_back(vl::PromImage::of_text(
+          table_text(pw::log2_fields(cfg), t.log2, sh.fault, k, vl::PowTable::kLog2, l)));
+      exp2.push_back(vl::PromImage::of_text(
+          table_text(pw::exp2_fields(cfg), t.exp2, sh.fault, k, vl::PowTable::kExp2, l)));
+    }
+  }
+  m.clk_i = 0;
+  m.rst_ni = 1;
+  int asked = 0;
+  {
+    const vl::detail::ImageOffer offer([&](const char* scope) {
+      const vl::PowRom rom = vl::pow_rom_of_scope(scope);
+      const int k = config_of_scope(scope);
+      if (k < 0 || rom.lane < 0 || rom.lane >= kLanes || rom.table == vl::PowTable::kNone)
+        return std::string();
+      ++asked;
+      const size_t u = static_cast<size_t>(k * kLanes + rom.lane);
+      return rom.table == vl::PowTable::kLog2 ? log2[u].path() : exp2[u].path();
+    });
+    m.eval();
+  }
+  m.rst_ni = 0;
+  m.eval();
+  m.clk_i = 1;
+  m.eval();
+  m.clk_i = 0;
+  m.eval();
+  m.rst_ni = 1;
+  m.eval();
+  return asked == 2 * kUnits;
+}
+
+void run_units(Shared& sh, Job& job) {
+  VerilatedContext context;
+  Vbrdf_pow_lanes m(&context, "TOP");
+  if (!start_units(sh, m)) {
+    job.refused = "the Verilated model's ROMs did not each ask for one table";
+    m.final();
+    return;
+  }
+  // Per unit, the outputs due and the input of each cycle in flight: a ring
+  // of the unit's configuration's latency.
+  int latency[kUnits];
+  for (int u = 0; u < kUnits; ++u) latency[u] = sh.golden[u / kLanes].config().latency;
+  constexpr int kMaxLatency = 64;
+  for (int u = 0; u < kUnits; ++u)
+    if (latency[u] > kMaxLatency) {
+      job.refused = "a latency above " + std::to_string(kMaxLatency);
+      m.final();
+      return;
+    }
+  static thread_local uint32_t expected[kUnits][kMaxLatency];
+  static thread_local uint32_t input[kUnits][kMaxLatency];
+  int at[kUnits] = {};
+  for (int u = 0; u < kUnits; ++u)
+    for (int i = 0; i < kMaxLatency; ++i) expected[u][i] = pack(0, false, false), input[u][i] = 0;
+  uint64_t cycle = 0;
+
+  // One clock: compare what every unit shows now with what is due, then
+  // drive the next vectors (n is already on n_i) and clock them in.
+  auto step = [&](uint32_t n, const uint32_t* cos, const uint32_t* want) -> bool {
+    uint32_t diff = 0;
+    for (int u = 0; u < kUnits; ++u)
+      diff |= pack(m.spec_o[u], m.range_err_o[u], m.out_valid_o[u]) ^ expected[u][at[u]];
+    if (diff != 0) {
+      for (int u = 0; u < kUnits; ++u) {
+        const uint32_t got = pack(m.spec_o[u], m.range_err_o[u], m.out_valid_o[u]);
+        if (got == expected[u][at[u]]) continue;
+        const uint32_t in = input[u][at[u]];
+        job.mismatch = Mismatch{in >> fmt::kCosBits, in & kCosMask, expected[u][at[u]], got, cycle, u};
+        break;
+      }
+      return false;
+    }
+    for (int u = 0; u < kUnits; ++u) {
+      const int l = u % kLanes;
+      expected[u][at[u]] = want[u];
+      input[u][at[u]] = n << fmt::kCosBits | cos[l];
+      at[u] = at[u] + 1 == latency[u] ? 0 : at[u] + 1;
+      m.in_valid_i[u] = packed_valid(want[u]);
+      m.cos_i[u] = cos[l];
+    }
+    ++cycle;
+    m.clk_i = 0;
+    m.eval();
+    m.clk_i = 1;
+    m.eval();
+    return true;
+  };
+
+  // Lane l's codes of one n: l, l + kLanes, ... (kLanes divides 2^18). The
+  // golden outputs of a chunk of steps first, in one loop per configuration.
+  constexpr size_t kSteps = kCosCodes / kLanes;
+  static_assert(kCosCodes % kLanes == 0, "the lanes share the cos codes evenly");
+  constexpr size_t kChunk = 256;
+  std::vector<uint32_t> chunk_cos(kChunk * kLanes), chunk_want(kChunk * kUnits);
+  bool ok = true;
+  for (uint32_t n = job.n_lo; ok && n <= job.n_hi; ++n) {
+    if (sh.stop.load(std::memory_order_relaxed)) break;
+    for (int u = 0; u < kUnits; ++u) m.n_i[u] = n;
+    const uint32_t n_mapped = pw::map_n(n);
+    const bool range_err = brdf::fixed::range_error(n);
+    for (size_t s0 = 0; ok && s0 < kSteps; s0 += kChunk) {
+      const size_t chunk = std::min(kChunk, kSteps - s0);
+      for (size_t i = 0; i < chunk * kLanes; ++i)
+        chunk_cos[i] = static_cast<uint32_t>(s0 * kLanes + i);
+      for (int k = 0; k < kConfigs; ++k) {
+        const pw::PowEvaluator& g = sh.golden[k];
+        for (size_t s = 0; s < chunk; ++s)
+          for (int l = 0; l < kLanes; ++l) {
+            const uint32_t cos = chunk_cos[s * kLanes + l];
+            const uint32_t c = brdf::fixed::rg2_saturate(brdf::fixed::decode_cos(cos));
+            chunk_want[s * kUnits + k * kLanes + l] =
+                pack(g.spec(c, n_mapped), range_err, in_valid_of(n, cos));
+          }
+      }
+      for (size_t s = 0; ok && s < chunk; ++s)
+        ok = step(n, &chunk_cos[s * kLanes], &chunk_want[s * kUnits]);
+    }
+    if (ok) job.vectors += kCosCodes;
+  }
+  // Drain the pipelines: the last results (n = 0, cos = 0, not valid).
+  const uint32_t idle_cos[kLanes] = {};
+  uint32_t idle[kUnits];
+  for (int u = 0; u < kUnits; ++u) {
+    const pw::PowResult r0 = sh.golden[u / kLanes](0, 0);
+    idle[u] = pack(r0.spec, r0.range_err, false);
+  }
+  for (int u = 0; u < kUnits; ++u) m.n_i[u] = 0;
+  for (int i = 0; ok && i < kMaxLatency && !sh.stop.load(std::memory_order_relaxed); ++i)
+    ok = step(0, idle_cos, idle);
+  if (!ok) sh.stop = true;
+  m.final();
+}
+
+// One configuration's golden model alone over the same codes: the reference speed.
+uint32_t run_golden(const pw::PowEvaluator& golden, uint32_t n_lo, uint32_t n_hi) {
+  uint32_t sum = 0;
+  for (uint32_t n = n_lo; n <= n_hi; ++n)
+    for (uint32_t cos = 0; cos < kCosCodes; ++cos) {
+      const pw::PowResult r = golden(n, cos);
+      sum += pack(r.spec, r.range_err, in_valid_of(n, cos));
+    }
+  return sum;
+}
+
+int usage_error(const std::string& what) { return brdf::cli::fail(kTool, 2, what); }
+
+std::optional<std::pair<int, int>> parse_pair(const std::string& s) {
+  const size_t colon = s.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  try {
+    size_t used1 = 0, used2 = 0;
+    const int lo = std::stoi(s.substr(0, colon), &used1, 0);
+    const int hi = std::stoi(s.substr(colon + 1), &used2, 0);
+    if (used1 != colon || used2 != s.size() - colon - 1) return std::nullopt;
+    return std::make_pair(lo, hi);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string describe(uint32_t p) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "spec=0x%05x range_err=%u out_valid=%u",
+                p & ((1u << fmt::kOutBits) - 1), (p >> fmt::kOutBits) & 1u,
+                (p >> (fmt::kOutBits + 1)) & 1u);
+  return buf;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Options {
+  std::string rom_dir = std::string(BRDF_ROM_DIR) + "/pow";
+  std::string n_range;
+  unsigned threads = 2;
+  std::string fault_text;
+  int fault_lane = 0;
+  bool time_golden = false;
+};
+
+// Every word of the loaded tables equal to pow_tables(): 0, or 1 after saying which differs.
+int compare_tables(const pw::PowConfig& cfg, const pw::LoadedPowTables& img,
+                   const pw::PowTables& golden) {
+  const struct {
+    const std::string& path;
+    const std::vector<uint64_t>& got;
+    const std::vector<uint64_t>& want;
+    int bits;
+  } tables[] = {{img.log2_path, img.tables.log2, golden.log2, pw::log2_fields(cfg).word_bits()},
+                {img.exp2_path, img.tables.exp2, golden.exp2, pw::exp2_fields(cfg).word_bits()}};
+  for (const auto& [path, got, want, bits] : tables)
+    for (size_t i = 0; i < want.size(); ++i)
+      if (got[i] != want[i]) {
+        std::fprintf(stderr, "%s: %s: word of segment %zu is 0x%0*llx, pow_tables() gives 0x%0*llx\n",
+                     kTool, path.c_str(), i, (bits + 3) / 4,
+                     static_cast<unsigned long long>(got[i]), (bits + 3) / 4,
+                     static_cast<unsigned long long>(want[i]));
+        return 1;
+      }
+  return 0;
+}
+
+// --fault-table ID:TABLE:SEGMENT:BIT: 0, or 2 after saying why.
+int parse_fault(const Options& o, const Shared& sh, std::optional<Fault>& fault) {
+  if (o.fault_text.empty()) return 0;
+  const std::string& t = o.fault_text;
+  const size_t c1 = t.find(':');
+  const size_t c2 = c1 == std::string::npos ? c1 : t.find(':', c1 + 1);
+  const std::string id = t.substr(0, c1);
+  const std::string table = c1 == std::string::npos ? "" : t.substr(c1 + 1, c2 - c1 - 1);
+  int k = -1;
+  for (int i = 0; i < kConfigs; ++i)
+    if (id == kModelIds[i]) k = i;
+  int segment = -1, bit = -1;
+  if (c2 != std::string::npos)
+    if (const auto pair = parse_pair(t.substr(c2 + 1))) {
+      segment = pair->first;
+      bit = pair->second;
+    }
+  const bool log2 = table == "log2";
+  const pw::TableFields tf = k < 0 ? pw::TableFields{}
+                             : log2 ? pw::log2_fields(sh.golden[k].config())
+                                    : pw::exp2_fields(sh.golden[k].config());
+  if (k < 0 || (!log2 && table != "exp2") || segment < 0 || segment >= tf.depth() || bit < 0 ||
+      bit >= tf.word_bits())
+    return usage_error("--fault-table: expected ID:log2|exp2:SEGMENT:BIT with ID a configuration, "
+                       "SEGMENT and BIT within its table, got '" + t + "'");
+  fault = Fault{k, log2 ? vl::PowTable::kLog2 : vl::PowTable::kExp2, segment, bit, o.fault_lane};
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  brdf::cli::App app{
+      "Drives every (n, cos) code through the Verilated log2/exp2 pow unit of every "
+      "configuration and compares each output with its golden model (docs/pow.md)."};
+  app.add_option("--rom-dir", o.rom_dir, "directory of the tables <id>_log2.hex, <id>_exp2.hex, <id>.json")
+      ->capture_default_str();
+  app.add_option("--n-range", o.n_range,
+                 "n codes LO:HI, inclusive (default 0:" + std::to_string(fmt::kPromDepth - 1) + ")");
+  brdf::cli::add_threads(app, o.threads, "worker threads, each with its own model");
+  app.add_option("--fault-table", o.fault_text,
+                 "ID:TABLE:SEGMENT:BIT (TABLE log2 or exp2): flip that bit of one unit's copy of "
+                 "configuration ID's table after the check (shows that a corrupted word is caught)");
+  app.add_option("--fault-lane", o.fault_lane, "the lane whose copy --fault-table corrupts")
+      ->capture_default_str()
+      ->check(brdf::cli::Range(0, kLanes - 1));
+  app.add_flag("--time-golden", o.time_golden,
+               "then time each golden model alone over the same codes, for the ratio");
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
+
+  uint32_t n_lo = 0, n_hi = fmt::kPromDepth - 1;
+  if (!o.n_range.empty()) {
+    const auto r = parse_pair(o.n_range);
+    if (!r || r->first < 0 || r->first > r->second || r->second >= fmt::kPromDepth)
+      return usage_error("--n-range: expected LO:HI with 0 <= LO <= HI <= " +
+                         std::to_string(fmt::kPromDepth - 1) + ", got '" + o.n_range + "'");
+    n_lo = static_cast<uint32_t>(r->first);
+    n_hi = static_cast<uint32_t>(r->second);
+  }
+
+  // Every configuration of the model: in pow_configs(), its tables checked.
+  Shared sh;
+  for (const char* id : kModelIds) {
+    const pw::PowConfig* cfg = pw::find_pow_config(id);
+    if (cfg == nullptr)
+      return usage_error(std::string("the model's configuration ") + id +
+                         " is not in pow_configs(); rebuild");
+    const pw::LoadedPowTables img = pw::load_checked_pow_tables(*cfg, o.rom_dir);
+    if (!img.error.empty()) return usage_error(img.error);
+    const pw::PowTables golden_tables = pw::pow_tables(*cfg);
+    if (const int rc = compare_tables(*cfg, img, golden_tables); rc != 0) return rc;
+    std::printf("%s: %s: tables %s, %s: %d + %d words, equal to pow_tables()\n", kTool, id,
+                img.log2_path.c_str(), img.exp2_path.c_str(), pw::log2_fields(*cfg).depth(),
+                pw::exp2_fields(*cfg).depth());
+    sh.golden.emplace_back(*cfg, golden_tables);
+  }
+  if (const int rc = parse_fault(o, sh, sh.fault); rc != 0) return rc;
+  std::printf("%s: RTL: %d lanes of brdf_pow per configuration, %d configurations in one model%s\n",
+              kTool, kLanes, kConfigs,
+              sh.fault ? (std::string(", fault planted in ") + kModelIds[sh.fault->config] +
+                          " lane " + std::to_string(sh.fault->lane) + "'s copy")
+                             .c_str()
+                       : "");
+  std::fflush(stdout);
+
+  std::vector<Job> jobs;
+  const uint32_t count = n_hi - n_lo + 1;
+  const unsigned parts = std::max(1u, std::min<unsigned>(o.threads, count));
+  for (uint32_t i = 0, start = n_lo; i < parts; ++i) {
+    const uint32_t size = count / parts + (i < count % parts ? 1 : 0);
+    jobs.push_back(Job{start, start + size - 1, 0, {}, {}});
+    start += size;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  brdf::parallel_for(jobs.size(), jobs.size(), [&](size_t i) { run_units(sh, jobs[i]); });
+  const double rtl_s = seconds_since(t0);
+  for (const Job& j : jobs)
+    if (!j.refused.empty()) return usage_error(j.refused);
+  for (const Job& j : jobs) {
+    if (!j.mismatch) continue;
+    const Mismatch& mm = *j.mismatch;
+    std::fprintf(stderr,
+                 "%s: %s: mismatch at n=%u cos=0x%05x in lane %d (output cycle %llu of n %u..%u): "
+                 "expected %s, got %s\n",
+                 kTool, kModelIds[mm.unit / kLanes], mm.n, mm.cos, mm.unit % kLanes,
+                 static_cast<unsigned long long>(mm.cycle), j.n_lo, j.n_hi,
+                 describe(mm.expected).c_str(), describe(mm.got).c_str());
+    return 1;
+  }
+  uint64_t vectors = 0;
+  for (const Job& j : jobs) vectors += j.vectors;
+  for (const char* id : kModelIds)
+    std::printf("%s: %s: %llu vectors (n %u..%u x %u cos codes), all equal\n", kTool, id,
+                static_cast<unsigned long long>(vectors), n_lo, n_hi, kCosCodes);
+  std::printf("%s: RTL + golden, every configuration: %.2f s on %zu thread(s)\n", kTool, rtl_s,
+              jobs.size());
+  if (o.time_golden) {
+    double golden_s = 0;
+    for (int k = 0; k < kConfigs; ++k) {
+      const auto t1 = std::chrono::steady_clock::now();
+      std::vector<uint32_t> sums(jobs.size());
+      brdf::parallel_for(jobs.size(), jobs.size(), [&](size_t i) {
+        sums[i] = run_golden(sh.golden[k], jobs[i].n_lo, jobs[i].n_hi);
+      });
+      const double s = seconds_since(t1);
+      uint32_t checksum = 0;
+      for (uint32_t x : sums) checksum += x;
+      std::printf("%s: %s: golden alone %.2f s (checksum %08x)\n", kTool, kModelIds[k], s, checksum);
+      golden_s += s;
+    }
+    std::printf("%s: golden alone, every configuration: %.2f s; RTL run / golden = %.1f\n", kTool,
+                golden_s, rtl_s / golden_s);
+  }
+  return 0;
+}
