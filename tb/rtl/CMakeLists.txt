@@ -25,17 +25,26 @@ endforeach()
 
 # The log2/exp2 pow unit (docs/pow.md) through its own list, every
 # configuration of rom/pow/configs.txt (its parameters from rom/pow/<id>.json).
+# Its RTL-only checks (lint, Icarus, synthesis) run in the plain build only:
+# they check no C++, and the sanitized build's time counts twice in CI.
 get_property(pow_configs GLOBAL PROPERTY BRDF_POW_CONFIGS)
+set(pow_checks ON)
+if(BRDF_SANITIZE)
+  set(pow_configs)
+  set(pow_checks OFF)
+endif()
 set(pow_lint verilator --lint-only -Wall -f rtl/brdf_pow.f --top-module brdf_pow)
 foreach(id IN LISTS pow_configs)
   brdf_pow_parameters(${id} params)
   add_test(NAME rtl_pow_lint_${id} COMMAND ${pow_lint} ${params} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 # An interpolation degree the unit does not have is refused, naming the fault.
-add_test(NAME rtl_pow_lint_refuses_degree_3
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=brdf_pow_degree_must_be_1_or_2"
-          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${pow_lint} -GDegree=3
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+if(pow_checks)
+  add_test(NAME rtl_pow_lint_refuses_degree_3
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=brdf_pow_degree_must_be_1_or_2"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${pow_lint} -GDegree=3
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endif()
 
 # A Squarings the block does not have leaves the outputs undriven: refused.
 add_test(NAME rtl_lint_refuses_k4 COMMAND ${lint} -GSquarings=4 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -219,16 +228,18 @@ set_tests_properties(rtl_prom_style_equiv_bites PROPERTIES COST 5)
 
 # The pow unit of the first configuration through synth_ice40 (the RTL is
 # the same for every configuration, only its widths and tables differ).
-file(STRINGS ${BRDF_RTL_DIR}/brdf_pow.f pow_listed REGEX "^rtl/[A-Za-z0-9_]+\\.v$")
-list(JOIN pow_listed " " pow_sources)
-list(GET pow_configs 0 pow_first)
-brdf_pow_parameters(${pow_first} params)
-list(TRANSFORM params REPLACE "^-G([A-Za-z0-9]+)=(.*)$" "-set \\1 \\2")
-list(JOIN params " " params)
-add_test(NAME rtl_pow_synth_ice40
-  COMMAND ${BRDF_YOSYS} -q -p "read_verilog -I rtl ${pow_sources}; chparam ${params} -set Log2File \"${BRDF_ROM_DIR}/pow/${pow_first}_log2.hex\" -set Exp2File \"${BRDF_ROM_DIR}/pow/${pow_first}_exp2.hex\" brdf_pow; synth_ice40 -top brdf_pow; check -assert"
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(rtl_pow_synth_ice40 PROPERTIES COST 6)
+if(pow_checks)
+  file(STRINGS ${BRDF_RTL_DIR}/brdf_pow.f pow_listed REGEX "^rtl/[A-Za-z0-9_]+\\.v$")
+  list(JOIN pow_listed " " pow_sources)
+  list(GET pow_configs 0 pow_first)
+  brdf_pow_parameters(${pow_first} params)
+  list(TRANSFORM params REPLACE "^-G([A-Za-z0-9]+)=(.*)$" "-set \\1 \\2")
+  list(JOIN params " " params)
+  add_test(NAME rtl_pow_synth_ice40
+    COMMAND ${BRDF_YOSYS} -q -p "read_verilog -I rtl ${pow_sources}; chparam ${params} -set Log2File \"${BRDF_ROM_DIR}/pow/${pow_first}_log2.hex\" -set Exp2File \"${BRDF_ROM_DIR}/pow/${pow_first}_exp2.hex\" brdf_pow; synth_ice40 -top brdf_pow; check -assert"
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(rtl_pow_synth_ice40 PROPERTIES COST 6)
+endif()
 
 # The stream wrapper through synth_ice40 (k = 0; the wrapper's logic is the
 # same for every k, only its depth follows the latency).
