@@ -246,15 +246,17 @@ add_test(NAME exhaustive_trace_needs_one_thread
 # Verilated model that holds BRDF_POW_LANES copies of brdf_pow for each
 # configuration of rom/pow/configs.txt (brdf_pow_lanes.v, written here from
 # the manifests): one eval() clocks every configuration's lanes, and one
-# class compiles in about the time of one configuration's alone (23 s of
-# CPU each apart, 31 s all three together). Not in the sanitized build:
+# class of all three compiles in about the time of one configuration's
+# alone. 2 lanes: the compile time grows with the lanes (Verilator writes
+# each instance's code) and the run time hardly falls beyond 2
+# (docs/pow.md has the measurements). Not in the sanitized build:
 # its compile time counts twice in CI, and the pow unit's golden model,
 # the C++ that matters, is checked there by golden_tests.
 if(BRDF_SANITIZE)
   return()
 endif()
 get_property(pow_configs GLOBAL PROPERTY BRDF_POW_CONFIGS)
-set(BRDF_POW_LANES 4 CACHE STRING
+set(BRDF_POW_LANES 2 CACHE STRING
     "Pow units of each configuration side by side in brdf-pow-exhaustive's model")
 set(pow_units)
 set(pow_models)

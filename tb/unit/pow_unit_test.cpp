@@ -265,7 +265,11 @@ TEST_CASE("pow: the whole unit against t^n at every cos code, within the bound, 
     const pw::PowTables t = pw::pow_tables(c);
     const pw::PowEvaluator ev(c, t);
     double worst_lsb = 0;
+#if BRDF_POW_QUICK
+    for (int n : {1, 37, 1000}) {
+#else
     for (int n : {1, 2, 3, 7, 37, 100, 255, 511, 700, 999, 1000}) {
+#endif
       INFO(c.id << " n = " << n);
       uint32_t prev = 0;
       for (uint32_t code = 0; code <= 65536; ++code) {
