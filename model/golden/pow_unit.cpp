@@ -43,7 +43,8 @@ std::vector<uint64_t> make_table(const TableFields& tf, double (*fn)(double), ui
   const int n = tf.depth();
   std::vector<uint64_t> c0(n + 1);
   for (int i = 0; i < n; ++i)
-    c0[i] = static_cast<uint64_t>(std::llround(std::ldexp(fn(static_cast<double>(i) / n), tf.frac)));
+    c0[i] =
+        static_cast<uint64_t>(std::llround(std::ldexp(fn(static_cast<double>(i) / n), tf.frac)));
   c0[n] = top;  // F(1) * 2^F, exact
   std::vector<uint64_t> words(n);
   for (int i = 0; i < n; ++i) {
@@ -60,7 +61,6 @@ std::vector<uint64_t> make_table(const TableFields& tf, double (*fn)(double), ui
   }
   return words;
 }
-
 
 }  // namespace
 
@@ -79,8 +79,6 @@ const PowConfig* find_pow_config(const std::string& id) {
     if (id == c.id) return &c;
   return nullptr;
 }
-
-
 
 int l_bits(const PowConfig& cfg) { return kLzBits + cfg.log2_frac; }
 int p_bits(const PowConfig& cfg) { return 14 + cfg.log2_frac; }
@@ -115,11 +113,9 @@ std::string check_pow_config(const PowConfig& cfg) {
   return {};
 }
 
-
-
 PowTables pow_tables(const PowConfig& cfg) {
   const TableFields lf = log2_fields(cfg), ef = exp2_fields(cfg);
-  return {make_table(lf, log2_fn, uint64_t{1} << lf.frac),          // log2(2) = 1
+  return {make_table(lf, log2_fn, uint64_t{1} << lf.frac),         // log2(2) = 1
           make_table(ef, exp2_fn, uint64_t{1} << (ef.frac - 1))};  // 1 - 2^-1 = 1/2
 }
 
@@ -147,17 +143,6 @@ std::string check_pow_tables(const PowConfig& cfg, const PowTables& t) {
   }
   return {};
 }
-
-
-
-
-
-
-
-
-
-
-
 
 PowEvaluator::PowEvaluator(const PowConfig& cfg, PowTables tables)
     : cfg_(cfg),
@@ -199,8 +184,8 @@ double error_bound_lsb(const PowConfig& cfg, uint32_t c, int n) {
   const double z = std::pow(t, n);
   const double ep = std::ldexp(1.0, -(cfg.exp2_in_frac + 1));
   const double el = log2_error_bound(cfg, normalise(c).f);
-  return 0.5 + std::ldexp(z * std::expm1((n * el + ep) * M_LN2) + exp2_error_bound(cfg),
-                          fmt::kOutFrac);
+  return 0.5 +
+         std::ldexp(z * std::expm1((n * el + ep) * M_LN2) + exp2_error_bound(cfg), fmt::kOutFrac);
 }
 
 double error_bound_lsb(const PowConfig& cfg, int n) {

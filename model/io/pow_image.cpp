@@ -53,7 +53,8 @@ ordered_json table_entry(const TableFields& tf, const std::string& name, const s
   fields["c1"] = std::to_string(tf.c0_bits + tf.c1_bits - 1) + ":" + std::to_string(tf.c0_bits);
   if (tf.c2_bits > 0)
     fields["c2"] = std::to_string(tf.word_bits() - 1) + ":" +
-                   std::to_string(tf.c0_bits + tf.c1_bits) + " (magnitude of a negative coefficient)";
+                   std::to_string(tf.c0_bits + tf.c1_bits) +
+                   " (magnitude of a negative coefficient)";
   t["fields"] = fields;
   t["bytes"] = text.size();
   t["sha256"] = sha256_hex(text);
@@ -75,13 +76,15 @@ std::string parse_table(const std::string& path, const std::string& text, const 
   size_t line_no = 0;
   for (size_t start = 0; start < text.size();) {
     size_t end = text.find('\n', start);
-    if (end == std::string::npos) return path + ": line " + std::to_string(line_no + 1) + ": no final newline";
+    if (end == std::string::npos)
+      return path + ": line " + std::to_string(line_no + 1) + ": no final newline";
     const std::string line = text.substr(start, end - start);
     ++line_no;
     if (line.size() != static_cast<size_t>(hex_digits(tf.word_bits())) ||
         line.find_first_not_of("0123456789abcdef") != std::string::npos)
       return path + ": line " + std::to_string(line_no) + ": expected " +
-             std::to_string(hex_digits(tf.word_bits())) + " lowercase hex digits, got '" + line + "'";
+             std::to_string(hex_digits(tf.word_bits())) + " lowercase hex digits, got '" + line +
+             "'";
     const uint64_t w = std::stoull(line, nullptr, 16);
     if (tf.word_bits() < 64 && (w >> tf.word_bits()) != 0)
       return path + ": line " + std::to_string(line_no) + ": word " + line + " wider than " +

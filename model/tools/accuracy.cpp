@@ -4,6 +4,8 @@
 // model with the exact a(n) and for the bit-exact datapath with its PROM.
 // --pow ID (or all) prints the same figures for the log2/exp2 pow unit
 // (docs/pow.md) over every cos code of every n, with its error bound.
+#include "brdf/accuracy.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +13,6 @@
 #include <utility>
 #include <vector>
 
-#include "brdf/accuracy.h"
 #include "brdf/cli.h"
 #include "brdf/error_sweep.h"
 #include "brdf/format.h"
@@ -53,13 +54,16 @@ int print_pow(const std::string& which, double ordinate, unsigned threads) {
   if (configs.empty()) {
     std::string ids;
     for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs()) ids += std::string(" ") + c.id;
-    return brdf::cli::fail(kTool, 2, "--pow: no configuration '" + which + "'; expected all or" + ids);
+    return brdf::cli::fail(kTool, 2,
+                           "--pow: no configuration '" + which + "'; expected all or" + ids);
   }
   std::printf("The log2/exp2 pow unit (docs/pow.md), every cos code 0..1.0 of every n 1..1000\n");
-  std::printf("rel: worst relative error where cos^n >= %.2f; abs: worst absolute error; "
-              "LSB: worst |spec - t^n 2^16| (bound)\n\n", ordinate);
-  std::printf("%-6s %-3s %-4s %-4s | %-22s %-22s %-20s %-10s %s\n", "config", "deg", "S_L",
-              "S_E", "rel, n <= 512 (at n)", "rel, n <= 1000 (at n)", "abs (at n)", "monotonic",
+  std::printf(
+      "rel: worst relative error where cos^n >= %.2f; abs: worst absolute error; "
+      "LSB: worst |spec - t^n 2^16| (bound)\n\n",
+      ordinate);
+  std::printf("%-6s %-3s %-4s %-4s | %-22s %-22s %-20s %-10s %s\n", "config", "deg", "S_L", "S_E",
+              "rel, n <= 512 (at n)", "rel, n <= 1000 (at n)", "abs (at n)", "monotonic",
               "LSB (bound)");
   for (const brdf::pow::PowConfig& cfg : configs) {
     const std::vector<PowAtN> at = pow_figures(cfg, ordinate, threads);
@@ -76,11 +80,12 @@ int print_pow(const std::string& which, double ordinate, unsigned threads) {
       monotonic = monotonic && at[n].fig.monotonic;
       within = within && at[n].fig.max_dev_lsb <= at[n].bound_lsb;
     }
-    std::printf("%-6s %-3d %-4d %-4d | %9.5f %% (%4d)       %9.5f %% (%4d)       %9.4g (%4d)      "
-                "%-10s %.2f (%.2f) at n = %d%s\n",
-                cfg.id, cfg.degree, cfg.log2_index, cfg.exp2_index, 100 * rel512, rel512_n,
-                100 * rel, rel_n, abs, abs_n, monotonic ? "yes" : "NO", lsb, bound, lsb_n,
-                within ? "" : "  ABOVE THE BOUND");
+    std::printf(
+        "%-6s %-3d %-4d %-4d | %9.5f %% (%4d)       %9.5f %% (%4d)       %9.4g (%4d)      "
+        "%-10s %.2f (%.2f) at n = %d%s\n",
+        cfg.id, cfg.degree, cfg.log2_index, cfg.exp2_index, 100 * rel512, rel512_n, 100 * rel,
+        rel_n, abs, abs_n, monotonic ? "yes" : "NO", lsb, bound, lsb_n,
+        within ? "" : "  ABOVE THE BOUND");
     if (!monotonic || !within) return 1;
   }
   return 0;

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "Vbrdf_pow_lanes.h"
 #include "brdf/cli.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
@@ -34,7 +35,6 @@
 #include "brdf/pow_unit.h"
 #include "brdf/verilated_block.h"
 #include "brdf/verilated_pow.h"
-#include "Vbrdf_pow_lanes.h"
 #include "pow_models.h"  // BRDF_POW_MODELS(X): X(id, index), the model's configurations
 
 namespace {
@@ -46,9 +46,9 @@ namespace vl = brdf::verilated;
 constexpr const char* kTool = "brdf-pow-exhaustive";
 constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
 constexpr uint32_t kCosMask = kCosCodes - 1;
-constexpr int kLanes = BRDF_POW_LANES;               // per configuration
+constexpr int kLanes = BRDF_POW_LANES;  // per configuration
 constexpr int kConfigs = BRDF_POW_CONFIG_COUNT;
-constexpr int kUnits = kConfigs * kLanes;             // unit k * kLanes + l
+constexpr int kUnits = kConfigs * kLanes;  // unit k * kLanes + l
 
 constexpr uint32_t pack(uint32_t spec, bool range_err, bool valid) {
   return spec | uint32_t{range_err} << fmt::kOutBits | uint32_t{valid} << (fmt::kOutBits + 1);
@@ -189,7 +189,8 @@ void run_units(Shared& sh, Job& job) {
         const uint32_t got = pack(m.spec_o[u], m.range_err_o[u], m.out_valid_o[u]);
         if (got == expected[u][at[u]]) continue;
         const uint32_t in = input[u][at[u]];
-        job.mismatch = Mismatch{in >> fmt::kCosBits, in & kCosMask, expected[u][at[u]], got, cycle, u};
+        job.mismatch =
+            Mismatch{in >> fmt::kCosBits, in & kCosMask, expected[u][at[u]], got, cycle, u};
         break;
       }
       return false;
@@ -316,10 +317,10 @@ int compare_tables(const pw::PowConfig& cfg, const pw::LoadedPowTables& img,
   for (const auto& [path, got, want, bits] : tables)
     for (size_t i = 0; i < want.size(); ++i)
       if (got[i] != want[i]) {
-        std::fprintf(stderr, "%s: %s: word of segment %zu is 0x%0*llx, pow_tables() gives 0x%0*llx\n",
-                     kTool, path.c_str(), i, (bits + 3) / 4,
-                     static_cast<unsigned long long>(got[i]), (bits + 3) / 4,
-                     static_cast<unsigned long long>(want[i]));
+        std::fprintf(
+            stderr, "%s: %s: word of segment %zu is 0x%0*llx, pow_tables() gives 0x%0*llx\n", kTool,
+            path.c_str(), i, (bits + 3) / 4, static_cast<unsigned long long>(got[i]),
+            (bits + 3) / 4, static_cast<unsigned long long>(want[i]));
         return 1;
       }
   return 0;
@@ -343,13 +344,15 @@ int parse_fault(const Options& o, const Shared& sh, std::optional<Fault>& fault)
       bit = pair->second;
     }
   const bool log2 = table == "log2";
-  const pw::TableFields tf = k < 0 ? pw::TableFields{}
+  const pw::TableFields tf = k < 0  ? pw::TableFields{}
                              : log2 ? pw::log2_fields(sh.golden[k].config())
                                     : pw::exp2_fields(sh.golden[k].config());
   if (k < 0 || (!log2 && table != "exp2") || segment < 0 || segment >= tf.depth() || bit < 0 ||
       bit >= tf.word_bits())
-    return usage_error("--fault-table: expected ID:log2|exp2:SEGMENT:BIT with ID a configuration, "
-                       "SEGMENT and BIT within its table, got '" + t + "'");
+    return usage_error(
+        "--fault-table: expected ID:log2|exp2:SEGMENT:BIT with ID a configuration, "
+        "SEGMENT and BIT within its table, got '" +
+        t + "'");
   fault = Fault{k, log2 ? vl::PowTable::kLog2 : vl::PowTable::kExp2, segment, bit, o.fault_lane};
   return 0;
 }
@@ -361,14 +364,17 @@ int main(int argc, char** argv) {
   brdf::cli::App app{
       "Drives every (n, cos) code through the Verilated log2/exp2 pow unit of every "
       "configuration and compares each output with its golden model (docs/pow.md)."};
-  app.add_option("--rom-dir", o.rom_dir, "directory of the tables <id>_log2.hex, <id>_exp2.hex, <id>.json")
+  app.add_option("--rom-dir", o.rom_dir,
+                 "directory of the tables <id>_log2.hex, <id>_exp2.hex, <id>.json")
       ->capture_default_str();
-  app.add_option("--n-range", o.n_range,
-                 "n codes LO:HI, inclusive (default 0:" + std::to_string(fmt::kPromDepth - 1) + ")");
+  app.add_option(
+      "--n-range", o.n_range,
+      "n codes LO:HI, inclusive (default 0:" + std::to_string(fmt::kPromDepth - 1) + ")");
   brdf::cli::add_threads(app, o.threads, "worker threads, each with its own model");
-  app.add_option("--fault-table", o.fault_text,
-                 "ID:TABLE:SEGMENT:BIT (TABLE log2 or exp2): flip that bit of one unit's copy of "
-                 "configuration ID's table after the check (shows that a corrupted word is caught)");
+  app.add_option(
+      "--fault-table", o.fault_text,
+      "ID:TABLE:SEGMENT:BIT (TABLE log2 or exp2): flip that bit of one unit's copy of "
+      "configuration ID's table after the check (shows that a corrupted word is caught)");
   app.add_option("--fault-lane", o.fault_lane, "the lane whose copy --fault-table corrupts")
       ->capture_default_str()
       ->check(brdf::cli::Range(0, kLanes - 1));
@@ -453,7 +459,8 @@ int main(int argc, char** argv) {
       const double s = seconds_since(t1);
       uint32_t checksum = 0;
       for (uint32_t x : sums) checksum += x;
-      std::printf("%s: %s: golden alone %.2f s (checksum %08x)\n", kTool, kModelIds[k], s, checksum);
+      std::printf("%s: %s: golden alone %.2f s (checksum %08x)\n", kTool, kModelIds[k], s,
+                  checksum);
       golden_s += s;
     }
     std::printf("%s: golden alone, every configuration: %.2f s; RTL run / golden = %.1f\n", kTool,

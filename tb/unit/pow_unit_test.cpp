@@ -3,13 +3,14 @@
 // the tables against their formulas evaluated here, each stage against
 // exact arithmetic at every input it can take, and the whole unit against
 // t^n in long double at every cos code of several n.
+#include "brdf/pow_unit.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 
 #include "brdf/fixed.h"
 #include "brdf/format.h"
-#include "brdf/pow_unit.h"
 
 namespace pw = brdf::pow;
 namespace fmt = brdf::fmt;
@@ -23,8 +24,8 @@ const pw::PowConfig& config(const char* id) {
 }
 
 // REQUIRE at a cost only when it fails: the loops below test millions of codes.
-#define POW_REQUIRE(cond) \
-  do {                    \
+#define POW_REQUIRE(cond)       \
+  do {                          \
     if (!(cond)) REQUIRE(cond); \
   } while (false)
 
@@ -98,8 +99,10 @@ TEST_CASE("pow: table words from the formulas (values computed apart from the ge
   // pack and unpack are inverse.
   for (const pw::PowConfig& c : pw::pow_configs()) {
     const pw::PowTables t = pw::pow_tables(c);
-    for (uint64_t w : t.log2) CHECK(pw::pack(pw::log2_fields(c), pw::unpack(pw::log2_fields(c), w)) == w);
-    for (uint64_t w : t.exp2) CHECK(pw::pack(pw::exp2_fields(c), pw::unpack(pw::exp2_fields(c), w)) == w);
+    for (uint64_t w : t.log2)
+      CHECK(pw::pack(pw::log2_fields(c), pw::unpack(pw::log2_fields(c), w)) == w);
+    for (uint64_t w : t.exp2)
+      CHECK(pw::pack(pw::exp2_fields(c), pw::unpack(pw::exp2_fields(c), w)) == w);
   }
 }
 
@@ -158,9 +161,9 @@ TEST_CASE("pow: MUL, RND and OUT on hand-derived values") {
   CHECK(pw::out_stage(c, one, 18ull << 20, false) == 0);
   CHECK(pw::out_stage(c, one / 2, 0, false) == 32768);
   CHECK(pw::out_stage(c, 3 * one / 4, 0, false) == 49152);
-  CHECK(pw::out_stage(c, 3 * one / 4 + 31, 0, false) == 49152);  // 31/64 LSB
-  CHECK(pw::out_stage(c, 3 * one / 4 + 32, 0, false) == 49153);  // 32/64: half up
-  CHECK(pw::exp2_stage(c, pw::pow_tables(c).exp2, 0) == one);  // 2^0, D(0) = 0
+  CHECK(pw::out_stage(c, 3 * one / 4 + 31, 0, false) == 49152);         // 31/64 LSB
+  CHECK(pw::out_stage(c, 3 * one / 4 + 32, 0, false) == 49153);         // 32/64: half up
+  CHECK(pw::exp2_stage(c, pw::pow_tables(c).exp2, 0) == one);           // 2^0, D(0) = 0
   CHECK(pw::exp2_stage(c, pw::pow_tables(c).exp2, 5ull << 20) == one);  // g = 0 again
 }
 
@@ -173,7 +176,8 @@ TEST_CASE("pow: n maps as brdf_block's, the range flag as fixed::range_error") {
   for (const pw::PowConfig& c : pw::pow_configs()) {
     const pw::PowTables t = pw::pow_tables(c);
     for (int32_t code : {0, 1, 100, 40000, 65000, 65535, 65536}) {
-      CHECK(pw::pow_unit(c, t, 0, cos_bits(code)).spec == pw::pow_unit(c, t, 1, cos_bits(code)).spec);
+      CHECK(pw::pow_unit(c, t, 0, cos_bits(code)).spec ==
+            pw::pow_unit(c, t, 1, cos_bits(code)).spec);
       CHECK(pw::pow_unit(c, t, 1023, cos_bits(code)).spec ==
             pw::pow_unit(c, t, 1000, cos_bits(code)).spec);
     }
@@ -227,8 +231,8 @@ TEST_CASE("pow: LOG2 within its bound at every c, monotonic") {
       POW_REQUIRE(l <= prev);  // L = -log2 t falls as c rises
       prev = l;
       const long double exact = -std::log2(static_cast<long double>(code) / 65536.0L);
-      const double err =
-          static_cast<double>(std::fabs(std::ldexp(static_cast<long double>(l), -c.log2_frac) - exact));
+      const double err = static_cast<double>(
+          std::fabs(std::ldexp(static_cast<long double>(l), -c.log2_frac) - exact));
       const double bound = pw::log2_error_bound(c, nm.f);
       POW_REQUIRE(err <= bound);
       POW_REQUIRE(bound <= pw::log2_error_bound(c));
@@ -254,8 +258,8 @@ TEST_CASE("pow: EXP2 within its bound at every g, monotonic") {
       POW_REQUIRE(m >= (uint64_t{1} << (c.exp2_frac - 1)));
       const long double exact =
           std::exp2(-std::ldexp(static_cast<long double>(g), -c.exp2_in_frac));
-      POW_REQUIRE(static_cast<double>(
-                  std::fabs(std::ldexp(static_cast<long double>(m), -c.exp2_frac) - exact)) <= bound);
+      POW_REQUIRE(static_cast<double>(std::fabs(
+                      std::ldexp(static_cast<long double>(m), -c.exp2_frac) - exact)) <= bound);
     }
   }
 }

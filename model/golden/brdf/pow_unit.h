@@ -71,9 +71,9 @@ inline constexpr int kZeroShift = fmt::kOutFrac + 2;
 // c1 above it, c2 (degree 2 only) above that. All unsigned: c2 is the
 // magnitude of the (negative) square coefficient.
 struct TableFields {
-  int index = 0;    // index bits (S): 2^S words
-  int rem = 0;      // bits of the input below the index (R): x = r / 2^R
-  int frac = 0;     // fraction bits of the value (F)
+  int index = 0;  // index bits (S): 2^S words
+  int rem = 0;    // bits of the input below the index (R): x = r / 2^R
+  int frac = 0;   // fraction bits of the value (F)
   int degree = 1;
   int c0_bits = 0;  // UQ0.F: the function at the segment's start
   int c1_bits = 0;  // UQ.F: the linear coefficient
@@ -87,8 +87,8 @@ inline TableFields log2_fields(const PowConfig& cfg) {
   tf.rem = kMantBits - cfg.log2_index;
   tf.frac = cfg.log2_frac;
   tf.degree = cfg.degree;
-  tf.c0_bits = cfg.log2_frac;                        // log2(1 + x) < 1
-  tf.c1_bits = cfg.log2_frac - cfg.log2_index + 1;   // ~ h / ln 2 < 2h
+  tf.c0_bits = cfg.log2_frac;                                             // log2(1 + x) < 1
+  tf.c1_bits = cfg.log2_frac - cfg.log2_index + 1;                        // ~ h / ln 2 < 2h
   tf.c2_bits = cfg.degree == 2 ? cfg.log2_frac - 2 * cfg.log2_index : 0;  // ~ h^2 / (2 ln 2) < h^2
   return tf;
 }
@@ -98,18 +98,19 @@ inline TableFields exp2_fields(const PowConfig& cfg) {
   tf.rem = cfg.exp2_in_frac - cfg.exp2_index;
   tf.frac = cfg.exp2_frac;
   tf.degree = cfg.degree;
-  tf.c0_bits = cfg.exp2_frac - 1;                    // 1 - 2^-x < 1/2
-  tf.c1_bits = cfg.exp2_frac - cfg.exp2_index;       // ~ h ln 2 < h
-  tf.c2_bits = cfg.degree == 2 ? cfg.exp2_frac - 2 * cfg.exp2_index - 1 : 0;  // ~ h^2 ln^2 2 / 2 < h^2 / 2
+  tf.c0_bits = cfg.exp2_frac - 1;               // 1 - 2^-x < 1/2
+  tf.c1_bits = cfg.exp2_frac - cfg.exp2_index;  // ~ h ln 2 < h
+  tf.c2_bits =
+      cfg.degree == 2 ? cfg.exp2_frac - 2 * cfg.exp2_index - 1 : 0;  // ~ h^2 ln^2 2 / 2 < h^2 / 2
   return tf;
 }
 
 // Bits of the intermediate values (docs/pow.md).
-inline constexpr int kLzBits = 5;                               // lz: 0 .. 16
-int l_bits(const PowConfig& cfg);                               // L: UQ5.F_L
-int p_bits(const PowConfig& cfg);                               // P: UQ14.F_L
-int q_bits(const PowConfig& cfg);                               // Q: UQ14.G
-int m_bits(const PowConfig& cfg);                               // m: UQ1.F_E
+inline constexpr int kLzBits = 5;  // lz: 0 .. 16
+int l_bits(const PowConfig& cfg);  // L: UQ5.F_L
+int p_bits(const PowConfig& cfg);  // P: UQ14.F_L
+int q_bits(const PowConfig& cfg);  // Q: UQ14.G
+int m_bits(const PowConfig& cfg);  // m: UQ1.F_E
 
 // The two tables of one configuration, from double arithmetic (docs/pow.md):
 //   C0[i] = round(F(i / N) * 2^F), and the exact F(1) * 2^F for i = N
@@ -146,7 +147,8 @@ inline uint64_t pack(const TableFields& tf, const Segment& s) {
 
 // n as the unit uses it: 0 as 1, above 1000 as 1000 (brdf_block's PROM map).
 inline uint32_t map_n(uint32_t n) {
-  return static_cast<uint32_t>(prom_n_of_address(static_cast<int>(std::min<uint32_t>(n, fmt::kPromDepth))));
+  return static_cast<uint32_t>(
+      prom_n_of_address(static_cast<int>(std::min<uint32_t>(n, fmt::kPromDepth))));
 }
 
 // NORM: c (0 .. 2^16) = 2^(16 - lz) (1 + f / 2^16); zero for c = 0 (then lz
@@ -186,7 +188,8 @@ inline uint64_t table_value(const TableFields& tf, const std::vector<uint64_t>& 
 }
 
 // LOG2: L = lz * 2^F_L - Y(f), Y = the log2 table at f.
-inline uint64_t log2_stage(const PowConfig& cfg, const std::vector<uint64_t>& table, const Normalised& nm) {
+inline uint64_t log2_stage(const PowConfig& cfg, const std::vector<uint64_t>& table,
+                           const Normalised& nm) {
   const uint64_t y = table_value(log2_fields(cfg), table, nm.f);
   return (uint64_t{nm.lz} << cfg.log2_frac) - y;
 }
@@ -223,7 +226,8 @@ inline uint32_t pow_spec(const PowConfig& cfg, const PowTables& t, uint32_t c, u
 }
 
 // The whole unit from the raw n_i and cos_i bits.
-inline PowResult pow_unit(const PowConfig& cfg, const PowTables& t, uint32_t n_bits, uint32_t cos_bits) {
+inline PowResult pow_unit(const PowConfig& cfg, const PowTables& t, uint32_t n_bits,
+                          uint32_t cos_bits) {
   const uint32_t n = n_bits & ((1u << fmt::kNBits) - 1);
   const uint32_t c = fixed::rg2_saturate(fixed::decode_cos(cos_bits));
   return {pow_spec(cfg, t, c, map_n(n)), fixed::range_error(n)};
@@ -258,8 +262,8 @@ class PowEvaluator {
   PowTables t_;
   TableFields exp2_;
   uint64_t g_mask_, r_mask_, m_one_;
-  std::vector<uint64_t> l_;    // log2_stage at every c
-  std::vector<Segment> seg_;   // the exp2 table, unpacked
+  std::vector<uint64_t> l_;   // log2_stage at every c
+  std::vector<Segment> seg_;  // the exp2 table, unpacked
 };
 
 // --- The error bound (docs/pow.md) ------------------------------------------
