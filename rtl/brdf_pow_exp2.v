@@ -14,7 +14,7 @@ module brdf_pow_exp2 #(
   parameter  integer Degree    = 1,
   parameter  integer InFrac    = 13,   // G: fraction bits of Q
   parameter  integer Index     = 4,    // S_E: segment index bits
-  parameter  integer Frac      = 18,   // F_E: fraction bits of m and of the table, >= OutFrac + 1
+  parameter  integer Frac      = 18,   // F_E: fraction bits of m and of the table, >= OutFrac + 2
   parameter          TableFile = "",
   parameter  integer QW        = 27,   // Q: UQ14.InFrac or wider
   parameter  integer OutW      = 17,   // spec: UQ1.OutFrac

@@ -41,7 +41,7 @@ constexpr uint64_t mask(int bits) { return bits >= 64 ? ~uint64_t{0} : (uint64_t
 // One precision of the unit. The RTL parameters of rtl/brdf_pow.v have the
 // same names in UpperCamelCase (Degree, Log2Index, ...).
 struct PowConfig {
-  const char* id;    // "lin6", ...: rom/pow/<id>_log2.hex, <id>_exp2.hex
+  const char* id;    // "lin5", ...: rom/pow/<id>_log2.hex, <id>_exp2.hex
   int degree;        // interpolation degree, 1 or 2, of both tables
   int log2_index;    // S_L: fraction bits of f that index the log2 table
   int log2_frac;     // F_L: fraction bits of L and of the log2 table
@@ -268,9 +268,10 @@ class PowEvaluator {
 
 // --- The error bound (docs/pow.md) ------------------------------------------
 
-// |Y / 2^F_L - log2(1 + f)| on the segment of f, and for all f: the
-// interpolation error of the segment (from the derivative at its start,
-// where it is largest) plus the coefficients' and the final rounding.
+// |Y / 2^F_L - log2(1 + f)| at f, and for every f: the interpolation error
+// at f's place in its segment (Lagrange's remainder with the derivative's
+// largest magnitude on the segment, at its start), and its largest over
+// every segment, plus the coefficients' and the final rounding.
 double log2_error_bound(const PowConfig& cfg, uint32_t f);
 double log2_error_bound(const PowConfig& cfg);
 // |m / 2^F_E - 2^(-g)| for every g.
