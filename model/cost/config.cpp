@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "brdf/pow_unit.h"
 #include "brdf/squarings.h"
 
 namespace brdf::cost {
@@ -18,7 +19,17 @@ constexpr int kProductBitsMax = 64;
 
 }  // namespace
 
-const char* design_name(Design d) { return d == Design::kStream ? "stream" : "block"; }
+const char* design_name(Design d) {
+  return d == Design::kStream ? "stream" : d == Design::kPow ? "pow" : "block";
+}
+
+int HwConfig::latency() const {
+  if (design == Design::kPow) {
+    const pow::PowConfig* p = pow::find_pow_config(pow_id);
+    return p ? p->latency : 0;
+  }
+  return fmt::latency(k);
+}
 
 std::string check_config(const HwConfig& c) {
   if (c.id.empty()) return "id: expected a name";
@@ -39,6 +50,36 @@ std::string check_config(const HwConfig& c) {
   return {};
 }
 
+namespace {
+
+// The fields of one line after its id into c: empty, or what was expected.
+std::string read_fields(std::istringstream& fields, const std::string& line, HwConfig& c) {
+  std::string second, extra;
+  if (std::istringstream(line) >> second >> second && second == "pow") {
+    if (!(fields >> second >> c.pow_id) || (fields >> extra))
+      return "expected 'id pow POW_ID', got '" + line + "'";
+    c.design = Design::kPow;
+    if (!pow::find_pow_config(c.pow_id)) {
+      std::string ids;
+      for (const pow::PowConfig& p : pow::pow_configs())
+        ids += (ids.empty() ? "" : ", ") + std::string(p.id);
+      return "POW_ID: expected one of " + ids + ", got '" + c.pow_id + "'";
+    }
+    return {};
+  }
+  std::string design;
+  if (!(fields >> c.k >> c.cos_frac >> c.a_word >> c.a_frac) || (fields >> design >> extra))
+    return "expected 'id squarings cos_frac a_word a_frac [design]', got '" + line + "'";
+  if (design == "stream") {
+    c.design = Design::kStream;
+  } else if (!design.empty() && design != "block") {
+    return "design: expected block or stream, got '" + design + "'";
+  }
+  return {};
+}
+
+}  // namespace
+
 std::vector<HwConfig> parse_configs(const std::string& text, const std::string& file,
                                     std::string& error) {
   std::vector<HwConfig> out;
@@ -48,36 +89,22 @@ std::vector<HwConfig> parse_configs(const std::string& text, const std::string& 
     line = line.substr(0, line.find('#'));
     std::istringstream fields(line);
     HwConfig c;
-    std::string design, extra;
     if (!(fields >> c.id)) continue;
     const std::string where = file + ": line " + std::to_string(number) + ": ";
-    if (!(fields >> c.k >> c.cos_frac >> c.a_word >> c.a_frac) || (fields >> design >> extra)) {
-      error = where + "expected 'id squarings cos_frac a_word a_frac [design]', got '" + line + "'";
-      return {};
-    }
-    if (design == "stream") {
-      c.design = Design::kStream;
-    } else if (!design.empty() && design != "block") {
-      error = where + "design: expected block or stream, got '" + design + "'";
-      return {};
-    }
-    if (const std::string why = check_config(c); !why.empty()) {
+    std::string why = read_fields(fields, line, c);
+    if (why.empty()) why = check_config(c);
+    if (why.empty() && find_config(out, c.id)) why = "id: '" + c.id + "' is defined twice";
+    if (why.empty() && c.design == Design::kStream && !c.default_widths())
+      why = "design: brdf_stream has the default widths only (" + std::to_string(fmt::kCosFrac) +
+            " " + std::to_string(fmt::kAWordDefault) + " " + std::to_string(fmt::kAFracDefault) +
+            "), got " + std::to_string(c.cos_frac) + " " + std::to_string(c.a_word) + " " +
+            std::to_string(c.a_frac);
+    if (why.empty() && c.design == Design::kStream && !block_of(out, c))
+      why = "design: a stream row needs a block row of the same squarings and widths before it";
+    if (why.empty() && c.design != Design::kBlock && out.empty())
+      why = "design: the first configuration must be a block";
+    if (!why.empty()) {
       error = where + why;
-      return {};
-    }
-    if (find_config(out, c.id)) {
-      error = where + "id: '" + c.id + "' is defined twice";
-      return {};
-    }
-    if (c.design == Design::kStream && !c.default_widths()) {
-      error = where + "design: brdf_stream has the default widths only (16 24 14), got " +
-              std::to_string(c.cos_frac) + " " + std::to_string(c.a_word) + " " +
-              std::to_string(c.a_frac);
-      return {};
-    }
-    if (c.design != Design::kBlock && !block_of(out, c)) {
-      error = where + "design: a " + design_name(c.design) +
-              " row needs a block row of the same squarings and widths before it";
       return {};
     }
     out.push_back(c);

@@ -1,6 +1,7 @@
 // The hardware configurations of the cost sweep (model/cost/configs.txt): the
 // block's width parameters, its number of squaring stages, and the design
-// placed and routed: the block alone, or the block in its stream wrapper.
+// placed and routed: the block alone, the block in its stream wrapper, or
+// the rival, the log2/exp2 pow unit (rtl/brdf_pow.v) of one precision.
 #pragma once
 
 #include <string>
@@ -15,8 +16,10 @@ namespace brdf::cost {
 // its own: the wrapper passes the block's results bit for bit (the stream
 // lockstep and the formal scoreboard prove it), so its accuracy and latency
 // are those of the block row of the same widths.
-enum class Design { kBlock, kStream };
-const char* design_name(Design d);  // "block", "stream"
+// A pow row is the log2/exp2 unit of brdf::pow::pow_configs() named pow_id,
+// with the block's ports and its own latency: a rival on the same fronts.
+enum class Design { kBlock, kStream, kPow };
+const char* design_name(Design d);  // "block", "stream", "pow"
 
 struct HwConfig {
   std::string id;
@@ -25,12 +28,13 @@ struct HwConfig {
   int a_word = fmt::kAWordDefault;  // the a field of the PROM word
   int a_frac = fmt::kAFracDefault;
   Design design = Design::kBlock;
+  std::string pow_id;  // kPow: the pow unit's configuration
 
   int cos_bits() const { return cos_frac + 2; }  // CosW: sign + 1 integer bit
   // The RTL rounds spec_o to the input's fraction bits: UQ1.cos_frac.
   int out_frac() const { return cos_frac; }
   int out_bits() const { return cos_frac + 1; }  // OutW
-  int latency() const { return fmt::kLatency + k; }
+  int latency() const;
   PromFormat prom_format() const { return {a_word, a_frac}; }
   // The widths the golden functions model (fixed.h: cos and output UQ1.16).
   bool golden_widths() const { return cos_frac == fmt::kCosFrac; }
@@ -50,8 +54,9 @@ std::string check_config(const HwConfig& c);
 
 // The lines of a configs.txt ('#' starts a comment; blank lines are
 // skipped): "id squarings cos_frac a_word a_frac [design]", design block
-// (the default) or stream. The first must be a block, and every stream row
-// needs a block row of the same widths before it. error: "<file>: line <n>:
+// (the default) or stream, or "id pow POW_ID" for the pow unit of that
+// configuration (k 0, the default widths). The first must be a block, and
+// every stream row needs a block row of the same widths before it. error: "<file>: line <n>:
 // <field>: expected ..., got ...".
 std::vector<HwConfig> parse_configs(const std::string& text, const std::string& file,
                                     std::string& error);

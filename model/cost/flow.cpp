@@ -14,6 +14,8 @@
 #include <regex>
 #include <sstream>
 
+#include "brdf/pow_image.h"
+#include "brdf/pow_unit.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
 
@@ -27,6 +29,7 @@ using nlohmann::json;
 
 constexpr const char* kHarnessTop = "brdf_timing_harness";
 constexpr const char* kStreamHarnessTop = "brdf_stream_timing_harness";
+constexpr const char* kPowHarnessTop = "brdf_pow_timing_harness";
 constexpr const char* kClockPort = "clk_i";
 
 std::string read_text(const std::string& path) {
@@ -63,6 +66,60 @@ std::optional<int> used_of(const json& util, const char* name, const std::string
     *available = (*it)["available"].get<int>();
   }
   return (*it)["used"].get<int>();
+}
+
+// The harness of a configuration's design: its file and top, and the
+// chparam arguments of the top, with the image files they name written into
+// the work folder first (as brdf-promgen would write them).
+struct Harness {
+  std::string file, top, params, error;
+};
+
+Harness set_up_harness(const HwConfig& c, const FlowOptions& o) {
+  Harness h;
+  std::vector<std::pair<std::string, std::string>> images;
+  std::ostringstream params;
+  if (c.design == Design::kPow) {
+    h.file = o.pow_harness;
+    h.top = kPowHarnessTop;
+    const pow::PowConfig* pc = pow::find_pow_config(c.pow_id);
+    if (!pc) {
+      h.error = c.id + ": no pow configuration '" + c.pow_id + "'";
+      return h;
+    }
+    const pow::PowTables t = pow::pow_tables(*pc);
+    const std::string log2 = o.work + "/" + c.id + "_log2.hex";
+    const std::string exp2 = o.work + "/" + c.id + "_exp2.hex";
+    images = {{log2, pow::table_hex(pow::log2_fields(*pc), t.log2)},
+              {exp2, pow::table_hex(pow::exp2_fields(*pc), t.exp2)}};
+    params << " -set Degree " << pc->degree << " -set Log2Index " << pc->log2_index
+           << " -set Log2Frac " << pc->log2_frac << " -set Exp2InFrac " << pc->exp2_in_frac
+           << " -set Exp2Index " << pc->exp2_index << " -set Exp2Frac " << pc->exp2_frac
+           << " -set Log2File \"" << log2 << "\" -set Exp2File \"" << exp2 << "\"";
+  } else {
+    const bool stream = c.design == Design::kStream;
+    h.file = stream ? o.stream_harness : o.harness;
+    h.top = stream ? kStreamHarnessTop : kHarnessTop;
+    const std::string hex = o.work + "/" + c.id + ".hex";
+    const PromFormat f = c.prom_format();
+    const std::vector<uint32_t> words = prom_table_squarings(c.k, f);
+    const PromFormat word_format{squarings_word_bits(c.k, f), f.frac_bits};
+    images = {{hex, prom_hex(words, word_format)}};
+    // The stream wrapper has the default widths only (parse_configs checks it).
+    if (!stream)
+      params << " -set CosW " << c.cos_bits() << " -set AW " << c.a_word << " -set AFrac "
+             << c.a_frac << " -set OutW " << c.out_bits();
+    params << " -set Squarings " << c.k << " -set PromFile \"" << hex << "\"";
+  }
+  h.params = params.str();
+  if (!plain_path(h.file)) {
+    h.error = h.file + ": a path with white space, quotes or ';' cannot be passed to Yosys";
+    return h;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.work, ec);
+  h.error = write_files_atomically(images);
+  return h;
 }
 
 }  // namespace
@@ -183,43 +240,29 @@ FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o) {
   FlowResult result;
   const std::string what = c.id + " on " + d.id;
   const std::string base = o.work + "/" + c.id + "-" + d.id;
-  const std::string hex = o.work + "/" + c.id + ".hex";
-  const bool stream = c.design == Design::kStream;
-  const std::string& harness = stream ? o.stream_harness : o.harness;
-  for (const std::string& p : {o.rtl_dir, harness, o.work}) {
+  for (const std::string& p : {o.rtl_dir, o.work}) {
     if (!plain_path(p)) {
       result.error = p + ": a path with white space, quotes or ';' cannot be passed to Yosys";
       return result;
     }
   }
-  std::error_code ec;
-  fs::create_directories(o.work, ec);
-  // The PROM image of this configuration, as brdf-promgen would write it.
-  const PromFormat f = c.prom_format();
-  const std::vector<uint32_t> words = prom_table_squarings(c.k, f);
-  const PromFormat word_format{squarings_word_bits(c.k, f), f.frac_bits};
-  if (const std::string why = write_files_atomically({{hex, prom_hex(words, word_format)}});
-      !why.empty()) {
-    result.error = why;
+  const Harness h = set_up_harness(c, o);
+  if (!h.error.empty()) {
+    result.error = h.error;
     return result;
   }
 
+  std::error_code ec;
   std::vector<std::string> sources;
   for (const auto& e : fs::directory_iterator(o.rtl_dir, ec))
     if (e.path().extension() == ".v") sources.push_back(e.path().string());
   std::sort(sources.begin(), sources.end());
-  sources.push_back(harness);
+  sources.push_back(h.file);
   std::ostringstream ys;
   ys << "read_verilog -I" << o.rtl_dir;
   for (const std::string& s : sources) ys << " " << s;
-  // The stream wrapper has the default widths only (parse_configs checks it).
-  const char* top = stream ? kStreamHarnessTop : kHarnessTop;
-  ys << "; chparam";
-  if (!stream)
-    ys << " -set CosW " << c.cos_bits() << " -set AW " << c.a_word << " -set AFrac " << c.a_frac
-       << " -set OutW " << c.out_bits();
-  ys << " -set Squarings " << c.k << " -set PromFile \"" << hex << "\" " << top << "; synth_ice40"
-     << (d.dsp ? " -dsp" : "") << " -top " << top << " -json " << base << ".json"
+  ys << "; chparam" << h.params << " " << h.top << "; synth_ice40" << (d.dsp ? " -dsp" : "")
+     << " -top " << h.top << " -json " << base << ".json"
      << "; check -assert";
   const std::string yosys_log = base + ".yosys.log";
   const auto t0 = std::chrono::steady_clock::now();

@@ -43,6 +43,7 @@ struct FlowOptions {
   std::string rtl_dir;      // every *.v there is read
   std::string harness;         // brdf_timing_harness.v
   std::string stream_harness;  // brdf_stream_timing_harness.v, for the stream rows
+  std::string pow_harness;     // brdf_pow_timing_harness.v, for the pow rows
   std::string work;         // the PROM image, netlist, logs and report go here
   double freq_mhz = 100.0;  // the target: above what any configuration reaches
   int seed = 1;
@@ -57,8 +58,9 @@ struct FlowResult {
   std::string error;  // one line when both pnr and does_not_fit are empty
 };
 
-// Writes <work>/<id>.hex (the configuration's PROM image), then runs Yosys
-// and nextpnr with their logs in <work>/<id>-<device>.*.
+// Writes <work>/<id>.hex (the configuration's PROM image; a pow row's two
+// tables, <id>_log2.hex and <id>_exp2.hex), then runs Yosys and nextpnr with
+// their logs in <work>/<id>-<device>.*.
 FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o);
 
 // Runs argv with stdout and stderr into output_path; the exit status, or -1

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "brdf/pow_unit.h"
 #include "brdf/prom_image.h"
 #include "config.h"
 #include "pareto.h"
@@ -53,6 +54,8 @@ struct Row {
   // A configuration that competes on accuracy and cost: the fronts, the
   // plots and the goals take these; the stream rows have a table of their own.
   bool is_block() const { return is_config && cfg.design == Design::kBlock; }
+  bool is_pow() const { return is_config && cfg.design == Design::kPow; }
+  bool competes() const { return is_block() || is_pow(); }
   std::optional<double> latency_ns(size_t d) const {
     if (!latency || !pnr[d]) return std::nullopt;
     return *latency * 1000.0 / pnr[d]->fmax_mhz;
@@ -138,7 +141,7 @@ void mark_fronts(std::vector<Row>& rows) {
         std::vector<Row*> taken;
         std::vector<std::pair<double, double>> points;
         for (Row& r : rows)
-          if (r.is_block() && r.error(e) && r.cost(c, d))
+          if (r.competes() && r.error(e) && r.cost(c, d))
             taken.push_back(&r), points.emplace_back(*r.cost(c, d), *r.error(e));
         const std::vector<bool> front = pareto_front(points, kFrontTolerance);
         for (size_t i = 0; i < taken.size(); ++i)
@@ -159,23 +162,32 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
   std::vector<std::pair<std::string, std::string>> files;
   for (size_t d = 0; d < devices().size(); ++d) {
     const std::string dev = devices()[d].id;
-    std::ostringstream pts;
-    pts << "id,latency_ns,lc,dsp,rel,abs,label\n";
-    for (const Row& r : rows) {
-      if (!r.is_block() || !r.acc || !r.pnr[d] || !r.latency) continue;
-      const std::string label =
-          r.id + (devices()[d].dsp ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)" : "");
-      pts << r.id << "," << sweep::csv_number(*r.latency_ns(d)) << "," << r.pnr[d]->lc << ","
-          << r.pnr[d]->dsp << "," << sweep::csv_number(r.acc->rel_1000.value) << ","
-          << sweep::csv_number(r.acc->abs.value) << ",\"" << label << "\"\n";
+    // The block's rows and the pow unit's, in files of their own: their
+    // own colours in the plots.
+    for (const bool pow_rows : {false, true}) {
+      std::ostringstream pts;
+      pts << "id,latency_ns,lc,dsp,rel,abs,label\n";
+      bool any = false;
+      for (const Row& r : rows) {
+        if (!r.competes() || r.is_pow() != pow_rows || !r.acc || !r.pnr[d] || !r.latency) continue;
+        const std::string label =
+            r.id + (devices()[d].dsp ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)" : "");
+        pts << r.id << "," << sweep::csv_number(*r.latency_ns(d)) << "," << r.pnr[d]->lc << ","
+            << r.pnr[d]->dsp << "," << sweep::csv_number(r.acc->rel_1000.value) << ","
+            << sweep::csv_number(r.acc->abs.value) << ",\"" << label << "\"\n";
+        any = true;
+      }
+      // gnuplot refuses a file without data: one point off the axes.
+      if (!any) pts << "none,NaN,NaN,0,NaN,NaN,\"\"\n";
+      files.emplace_back(std::string(pow_rows ? "points_pow_" : "points_") + dev + ".csv",
+                         pts.str());
     }
-    files.emplace_back("points_" + dev + ".csv", pts.str());
     for (int e = 0; e < 2; ++e)
       for (int c = 0; c < 2; ++c) {
         // (cost, error) and the point's label, cheapest first.
         std::vector<std::pair<std::pair<double, double>, std::string>> front;
         for (const Row& r : rows)
-          if (r.is_block() && on_front(r, e, c, d))
+          if (r.competes() && on_front(r, e, c, d))
             front.push_back(
                 {{*r.cost(c, d), *r.error(e)},
                  r.id + (c == 1 && devices()[d].dsp ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)"
@@ -240,6 +252,13 @@ std::string short_resource(std::string s) {
 }
 
 std::string config_label(const HwConfig& c) {
+  if (c.design == Design::kPow) {
+    const pow::PowConfig* p = pow::find_pow_config(c.pow_id);
+    if (!p) return "pow " + c.pow_id;
+    return "pow " + c.pow_id + ": degree " + std::to_string(p->degree) + ", " +
+           std::to_string(1 << p->log2_index) + " + " + std::to_string(1 << p->exp2_index) +
+           " segments";
+  }
   return "SQ1." + std::to_string(c.cos_frac) + " / UQ" + std::to_string(c.a_word - c.a_frac) + "." +
          std::to_string(c.a_frac) + " / " + std::to_string(c.out_bits());
 }
@@ -319,6 +338,14 @@ Row config_row(const HwConfig& c, const std::vector<Row>& methods, std::vector<b
   r.k = c.k;
   r.is_config = true;
   r.latency = c.latency();
+  if (c.design == Design::kPow) {
+    // The rival: no golden method row of its own (its figures are the RTL's).
+    r.k = -1;
+    r.method_id = "exp2_log2_" + c.pow_id;
+    r.name = "exp2(n log2 t) unit " + c.pow_id;
+    r.hardware = "log2 and exp2 tables with interpolation, a multiplier by n (rtl/brdf_pow.v)";
+    return r;
+  }
   r.name = c.k == 0 ? "quadratic"
                     : "quadratic + " + std::to_string(c.k) + " squaring" + (c.k > 1 ? "s" : "");
   if (c.default_widths())
@@ -362,7 +389,7 @@ std::string add_rtl_figures(Row& r, const HwConfig& c, const ReportOptions& o) {
   if (!fs::exists(rtl_file)) return "";
   const json j = read_json_file(rtl_file);
   const HwConfig got = config_from_json(object_at(j, "config", rtl_file), rtl_file + ": config");
-  if (!got.same_block(c) || got.design != c.design)
+  if (!got.same_block(c) || got.design != c.design || got.pow_id != c.pow_id)
     throw InputError(rtl_file + ": config: expected " + c.id + " as " + o.configs +
                      " defines it; rebuild brdf-cost-rtl-" + c.id);
   const int lat = integer_at(j, "latency_cycles", rtl_file);
@@ -395,7 +422,7 @@ void add_pnr_figures(Row& r, const HwConfig& c, const ReportOptions& o) {
     if (!fs::exists(pnr_file)) continue;
     const json j = read_json_file(pnr_file);
     const HwConfig got = config_from_json(object_at(j, "config", pnr_file), pnr_file + ": config");
-    if (!got.same_block(c) || got.design != c.design)
+    if (!got.same_block(c) || got.design != c.design || got.pow_id != c.pow_id)
       throw InputError(pnr_file + ": config: expected " + c.id + " as " + o.configs +
                        " defines it");
     if (string_at(j, "device", pnr_file) != devices()[d].id)
@@ -481,7 +508,8 @@ void md_config_line(std::ostringstream& md, const Row& r) {
     if (!r.no_fit[d].empty()) return "does not fit: " + short_resource(r.no_fit[d]);
     return opt(r.pnr[d], [](const PnrFigures& p) { return num(p.fmax_mhz, "%.1f"); });
   };
-  md << "| " << r.id << " | " << r.k << " | " << config_label(r.cfg) << " | "
+  md << "| " << r.id << " | " << (r.k >= 0 ? std::to_string(r.k) : "—") << " | "
+     << config_label(r.cfg) << " | "
      << opt(r.acc, [](const RangeAccuracy& a) { return at_n(a.rel_512); }) << " | "
      << opt(r.acc, [](const RangeAccuracy& a) { return at_n(a.rel_1000); }) << " | "
      << opt(r.acc, [](const RangeAccuracy& a) { return num(a.abs.value); }) << " | "
@@ -520,7 +548,7 @@ void md_configs(std::ostringstream& md, const std::vector<Row>& rows, size_t n_c
         "UP5K LC + DSP | RAM | figures from | Verilator Mcycles/s (÷ golden) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < n_configs; ++i)
-    if (rows[i].is_block()) md_config_line(md, rows[i]);
+    if (rows[i].competes()) md_config_line(md, rows[i]);
   md << "\n◆: on the Pareto front of rel (n ≤ 1000) against latency in ns for that device. "
         "\"figures from\": RTL = golden means the Verilated RTL and the golden model gave the "
         "same figures bit for bit; RTL alone where the golden functions do not model the "
@@ -531,7 +559,7 @@ void md_configs(std::ostringstream& md, const std::vector<Row>& rows, size_t n_c
 void md_streams(std::ostringstream& md, const std::vector<Row>& rows) {
   std::string lines;
   for (const Row& r : rows) {
-    if (!r.is_config || r.is_block()) continue;
+    if (!r.is_config || r.cfg.design != Design::kStream) continue;
     const auto block = std::find_if(rows.begin(), rows.end(), [&](const Row& b) {
       return b.is_block() && b.cfg.same_block(r.cfg);
     });
@@ -572,7 +600,7 @@ void md_streams(std::ostringstream& md, const std::vector<Row>& rows) {
 std::string front_list(const std::vector<Row>& rows, int e, int c, size_t d) {
   std::vector<const Row*> on;
   for (const Row& r : rows)
-    if (r.is_block() && on_front(r, e, c, d)) on.push_back(&r);
+    if (r.competes() && on_front(r, e, c, d)) on.push_back(&r);
   std::sort(on.begin(), on.end(),
             [&](const Row* a, const Row* b) { return *a->cost(c, d) < *b->cost(c, d); });
   std::string list;
@@ -604,6 +632,94 @@ void md_fronts(std::ostringstream& md, const std::vector<Row>& rows) {
       }
 }
 
+// The block's family against the pow unit, per device and cost: for each
+// accuracy target (every row's worst rel, n <= 1000), the cheapest block row
+// and the cheapest pow row that meet it; then in one sentence where the
+// block is the cheaper choice and from where the pow unit dominates.
+void md_rival(std::ostringstream& md, const std::vector<Row>& rows) {
+  std::vector<const Row*> blocks, pows;
+  for (const Row& r : rows) {
+    if (!r.acc || !r.latency) continue;
+    if (r.is_block()) blocks.push_back(&r);
+    if (r.is_pow()) pows.push_back(&r);
+  }
+  if (pows.empty()) return;
+  md << "\n## The paper's block against the log2/exp2 pow unit\n\n"
+     << "For each accuracy target (worst rel, n ≤ 1000, the rows' own figures), the cheapest "
+        "block row (any k and widths) and the cheapest pow row that meet it, per device, in "
+        "latency and in logic cells (the UP5K's DSPs in brackets; rows that do not fit are "
+        "left out).\n\n";
+  std::vector<double> targets;
+  for (const Row* r : blocks) targets.push_back(*r->error(0));
+  for (const Row* r : pows) targets.push_back(*r->error(0));
+  std::sort(targets.begin(), targets.end(), std::greater<double>());
+  targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
+  const auto cheapest = [&](const std::vector<const Row*>& set, double target, int c,
+                            size_t d) -> const Row* {
+    const Row* best = nullptr;
+    for (const Row* r : set)
+      if (*r->error(0) <= target && r->cost(c, d) && (!best || *r->cost(c, d) < *best->cost(c, d)))
+        best = r;
+    return best;
+  };
+  const auto cost_text = [&](const Row* r, int c, size_t d) {
+    if (!r) return std::string("none");
+    if (c == 0) return r->id + " " + num(*r->cost(c, d), "%.1f") + " ns";
+    return r->id + " " + std::to_string(static_cast<int>(*r->cost(c, d))) +
+           (devices()[d].dsp ? " (" + std::to_string(r->pnr[d]->dsp) + ")" : "");
+  };
+  for (int c = 0; c < 2; ++c) {
+    md << "| target rel |";
+    for (const Device& dv : devices())
+      md << " " << dv.id << " block | " << dv.id << " pow |";
+    md << " (" << (c == 0 ? "latency" : "logic cells") << ")\n|---|";
+    for (size_t d = 0; d < devices().size(); ++d) md << "---|---|";
+    md << "\n";
+    for (const double t : targets) {
+      md << "| " << pct(t) << " |";
+      for (size_t d = 0; d < devices().size(); ++d)
+        md << " " << cost_text(cheapest(blocks, t, c, d), c, d) << " | "
+           << cost_text(cheapest(pows, t, c, d), c, d) << " |";
+      md << "\n";
+    }
+    md << "\n";
+  }
+  // The crossover: the least accurate target from which on (every tighter
+  // target too) the pow unit is at least as cheap as any block meeting it.
+  for (size_t d = 0; d < devices().size(); ++d)
+    for (int c = 0; c < 2; ++c) {
+      std::optional<double> from;
+      for (auto it = targets.rbegin(); it != targets.rend(); ++it) {
+        const Row* b = cheapest(blocks, *it, c, d);
+        const Row* p = cheapest(pows, *it, c, d);
+        if (!p) break;
+        if (b && *b->cost(c, d) < *p->cost(c, d)) break;
+        from = *it;
+      }
+      md << "- **" << devices()[d].id << ", " << (c == 0 ? "latency" : "area") << ":** ";
+      if (!from) {
+        md << "the block is the cheaper choice at every target a pow row meets.\n";
+        continue;
+      }
+      const Row* p = cheapest(pows, *from, c, d);
+      std::string cheaper;
+      for (const double t : targets) {
+        if (t <= *from) continue;
+        const Row* b = cheapest(blocks, t, c, d);
+        const Row* q = cheapest(pows, t, c, d);
+        if (b && (!q || *b->cost(c, d) < *q->cost(c, d))) {
+          cheaper = pct(t) + " (" + cost_text(b, c, d) + " against " + cost_text(q, c, d) + ")";
+        }
+      }
+      md << "the pow unit dominates from a worst relative error of " << pct(*from)
+         << " down (" << cost_text(p, c, d) << ")";
+      if (!cheaper.empty())
+        md << "; above it the block is " << (c == 0 ? "faster" : "smaller")
+           << ", down to " << cheaper;
+      md << ".\n";
+    }
+}
+
 // The goals against the paper's block (k = 0 at the default widths).
 void md_goals(std::ostringstream& md, const std::vector<Row>& rows) {
   md << "\n## The goals\n\n";
@@ -622,7 +738,7 @@ void md_goals(std::ostringstream& md, const std::vector<Row>& rows) {
      << num(paper->acc->abs.value) << ", " << *paper->latency << " cycles.\n\n";
   std::string g1, g2, g3;
   for (const Row& r : rows) {
-    if (!r.acc || !r.latency || &r == paper || (r.is_config && !r.is_block())) continue;
+    if (!r.acc || !r.latency || &r == paper || (r.is_config && !r.competes())) continue;
     const RangeAccuracy& a = *r.acc;
     std::string hw;
     for (size_t d = 0; d < devices().size(); ++d)
@@ -784,6 +900,7 @@ int write_report(const ReportOptions& o, std::string& error) {
     md_configs(md, rows, n_configs);
     md_streams(md, rows);
     md_fronts(md, rows);
+    md_rival(md, rows);
     md_goals(md, rows);
     md_precision(md, rows, n_configs);
     md_methods(md, methods, bench.ref_pow);

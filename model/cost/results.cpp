@@ -91,7 +91,7 @@ json read_json_file(const std::string& path) {
 json to_json(const HwConfig& c) {
   return {{"id", c.id},         {"k", c.k},           {"cos_frac", c.cos_frac},
           {"a_word", c.a_word}, {"a_frac", c.a_frac}, {"out_bits", c.out_bits()},
-          {"design", design_name(c.design)}};
+          {"design", design_name(c.design)}, {"pow_id", c.pow_id}};
 }
 
 HwConfig config_from_json(const json& j, const std::string& where) {
@@ -102,8 +102,10 @@ HwConfig config_from_json(const json& j, const std::string& where) {
   const std::string design = string_at(j, "design", where);
   if (design == "stream")
     c.design = Design::kStream;
+  else if (design == "pow")
+    c.design = Design::kPow, c.pow_id = string_at(j, "pow_id", where);
   else if (design != "block")
-    throw InputError(where + ".design: expected block or stream, got '" + design + "'");
+    throw InputError(where + ".design: expected block, stream or pow, got '" + design + "'");
   if (const std::string why = check_config(c); !why.empty()) throw InputError(where + ": " + why);
   return c;
 }

@@ -60,11 +60,11 @@ step() {
   fi
 }
 
-# A block row has a Verilated build; a stream row takes its block's RTL
-# figures (model/cost/config.h) and is only placed and routed.
+# A block or pow row has a Verilated build; a stream row takes its block's
+# RTL figures (model/cost/config.h) and is only placed and routed.
 design=$("${bin}/brdf-cost" configs | awk -v id="${id}" '$1 == id { print $6 }')
 [ -n "${design}" ] || bad "configuration '${id}' is not in brdf-cost configs"
-if [ "${design}" = block ]; then
+if [ "${design}" != stream ]; then
   echo "sweep task: ${id}: RTL${SLURM_JOB_ID:+, Slurm job ${SLURM_JOB_ID} on $(hostname -s)}, ${threads} threads"
   step "${bin}/brdf-cost-rtl-${id}" --out "${work}/rtl/${id}.json" --threads "${threads}" \
     --bench-seconds "${bench_seconds}" "${n_list[@]}"

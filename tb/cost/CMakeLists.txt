@@ -39,6 +39,17 @@ add_test(NAME cost.pnr_stream_up5k
           --out ${work}/stream/pnr.json)
 set_tests_properties(cost.pnr_stream_up5k PROPERTIES COST 20)
 
+# The pow unit's row through the same flow: the first pow row on the UP5K.
+file(STRINGS ${configs} pow_lines REGEX "^[A-Za-z0-9_]+[ \t]+pow[ \t]")
+list(GET pow_lines 0 first_pow)
+string(REGEX MATCH "^[A-Za-z0-9_]+" first_pow "${first_pow}")
+add_test(NAME cost.pnr_pow_up5k
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=brdf-cost pnr: ${first_pow} on up5k: fmax [0-9.]+ MHz, 10 cycles"
+          -P ${expect} -- ${cost} pnr --config ${first_pow} --device up5k --work ${work}/pow
+          --out ${work}/pow/pnr.json)
+set_tests_properties(cost.pnr_pow_up5k PROPERTIES COST 12)
+
 # A failed tool, a missing report, a malformed report: one line, exit 2.
 add_test(NAME cost.pnr_reports_failed_yosys
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
@@ -128,6 +139,12 @@ foreach(k 0 3)
   add_test(NAME cost.harness_lint_k${k}
     COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_timing_harness
             -GSquarings=${k} ${harness} ${rtl_sources})
+  if(k EQUAL 0)
+    get_property(pow_rtl_sources GLOBAL PROPERTY BRDF_POW_RTL_SOURCES)
+    add_test(NAME cost.pow_harness_lint
+      COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_pow_timing_harness
+              ${BRDF_COST_POW_HARNESS} ${pow_rtl_sources})
+  endif()
   add_test(NAME cost.stream_harness_lint_k${k}
     COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR}
             --top-module brdf_stream_timing_harness -GSquarings=${k} ${BRDF_COST_STREAM_HARNESS}

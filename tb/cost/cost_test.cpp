@@ -1,6 +1,7 @@
 // The cost sweep's own parts: the configurations file, the accuracy figures
 // against brdf::code_errors, the input-precision figures, the nextpnr report
 // parser and the Pareto front.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include "brdf/error_sweep.h"
 #include "brdf/fixed.h"
 #include "brdf/methods.h"
+#include "brdf/pow_unit.h"
 #include "brdf/prom.h"
 #include "code_accuracy.h"
 #include "config.h"
@@ -118,7 +120,37 @@ TEST_CASE("a stream row is the block of the same widths, placed and routed in it
   nlohmann::json j = to_json(c[0]);
   j["design"] = "pipe";
   CHECK_THROWS_WITH(config_from_json(j, "f.json: config"),
-                    "f.json: config.design: expected block or stream, got 'pipe'");
+                    "f.json: config.design: expected block, stream or pow, got 'pipe'");
+}
+
+TEST_CASE("a pow row names a configuration of the pow unit, with its own latency") {
+  std::string error;
+  const std::vector<HwConfig> c = parse_configs("a 0 16 24 14\np pow lin5\n", "c.txt", error);
+  REQUIRE(error.empty());
+  REQUIRE(c.size() == 2);
+  CHECK(c[1].design == Design::kPow);
+  CHECK(c[1].pow_id == "lin5");
+  CHECK(c[1].latency() == brdf::pow::find_pow_config("lin5")->latency);
+  CHECK(c[1].latency() == 10);
+  const HwConfig back = config_from_json(to_json(c[1]), "x");
+  CHECK(back.design == Design::kPow);
+  CHECK(back.pow_id == "lin5");
+  CHECK(parse_error("a 0 16 24 14\np pow\n") == "c.txt: line 2: expected 'id pow POW_ID', got 'p pow'");
+  CHECK(parse_error("a 0 16 24 14\np pow lin5 x\n") ==
+        "c.txt: line 2: expected 'id pow POW_ID', got 'p pow lin5 x'");
+  CHECK(parse_error("a 0 16 24 14\np pow lin9\n") ==
+        "c.txt: line 2: POW_ID: expected one of lin5, quad4, quad6, got 'lin9'");
+  CHECK(parse_error("p pow lin5\n") == "c.txt: line 1: design: the first configuration must be a block");
+  // The committed file sweeps every configuration of the pow unit.
+  const std::vector<HwConfig> committed =
+      parse_configs(read_file(BRDF_COST_CONFIGS), "configs.txt", error);
+  REQUIRE(error.empty());
+  for (const brdf::pow::PowConfig& pc : brdf::pow::pow_configs()) {
+    const bool swept = std::any_of(committed.begin(), committed.end(), [&](const HwConfig& h) {
+      return h.design == Design::kPow && h.pow_id == pc.id;
+    });
+    CHECK(swept);
+  }
 }
 
 TEST_CASE("an n list is increasing, within 1..1000, and its errors say so") {

@@ -250,20 +250,8 @@ add_test(NAME rtl_prom_style_equiv_bites
           ${CMAKE_COMMAND} -E env BRDF_ROM_V=${CMAKE_CURRENT_BINARY_DIR}/a_coeffs_bad_word.v ${equiv})
 set_tests_properties(rtl_prom_style_equiv_bites PROPERTIES COST 5)
 
-# The pow unit of the first configuration through synth_ice40 (the RTL is
-# the same for every configuration, only its widths and tables differ).
-if(pow_checks)
-  file(STRINGS ${BRDF_RTL_DIR}/brdf_pow.f pow_listed REGEX "^rtl/[A-Za-z0-9_]+\\.v$")
-  list(JOIN pow_listed " " pow_sources)
-  list(GET pow_configs 0 pow_first)
-  brdf_pow_parameters(${pow_first} params)
-  list(TRANSFORM params REPLACE "^-G([A-Za-z0-9]+)=(.*)$" "-set \\1 \\2")
-  list(JOIN params " " params)
-  add_test(NAME rtl_pow_synth_ice40
-    COMMAND ${BRDF_YOSYS} -q -p "read_verilog -I rtl ${pow_sources}; chparam ${params} -set Log2File \"${BRDF_ROM_DIR}/pow/${pow_first}_log2.hex\" -set Exp2File \"${BRDF_ROM_DIR}/pow/${pow_first}_exp2.hex\" brdf_pow; synth_ice40 -top brdf_pow; check -assert"
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(rtl_pow_synth_ice40 PROPERTIES COST 6)
-endif()
+# The pow unit through synth_ice40 and nextpnr: cost.pnr_pow_up5k (tb/cost),
+# the cost sweep's own flow, with check -assert.
 
 # The stream wrapper through synth_ice40 and nextpnr: cost.pnr_stream_up5k
 # (tb/cost), the cost sweep's own flow, with check -assert.

@@ -9,3 +9,6 @@ set grid lc rgb "#dddddd"
 set key box opaque
 hx = "#d95f02"
 up = "#1b9e77"
+# The log2/exp2 pow unit's points, beside the block's on each device.
+hx_pow = "#7570b3"
+up_pow = "#e7298a"

@@ -18,6 +18,8 @@ do for [e in "rel abs"] {
        datadir."/front_".e."_ns_up5k.csv" using "x":"y" with steps lw 2 lc rgb up dt 2 title "UP5K front", \
        datadir."/points_hx8k.csv" using "latency_ns":e with points pt 7 ps 1.6 lc rgb hx title "HX8K (LUT multipliers)", \
        datadir."/points_up5k.csv" using "latency_ns":e with points pt 5 ps 1.6 lc rgb up title "UP5K (SB\\_MAC16 DSPs)", \
+       datadir."/points_pow_hx8k.csv" using "latency_ns":e with points pt 9 ps 1.8 lc rgb hx_pow title "HX8K, log2/exp2 pow unit", \
+       datadir."/points_pow_up5k.csv" using "latency_ns":e with points pt 11 ps 1.8 lc rgb up_pow title "UP5K, log2/exp2 pow unit", \
        datadir."/front_".e."_ns_hx8k.csv" using "x":"y":"label" with labels offset char 0.7,0.6 left font ",9" tc rgb hx noenhanced notitle, \
        datadir."/front_".e."_ns_up5k.csv" using "x":"y":"label" with labels offset char -0.7,-0.7 right font ",9" tc rgb up noenhanced notitle
 }

@@ -1,0 +1,303 @@
+// brdf-cost-rtl-<id> for a pow row of the cost sweep: the Verilated
+// brdf_pow (rtl/brdf_pow.v) of one configuration of brdf::pow::pow_configs(),
+// with that configuration's tables (computed, as brdf-promgen --pow writes
+// them). As rtl_cost.cpp does for the block, it measures
+//   - the latency in cycles, from in_valid_i to out_valid_o;
+//   - the accuracy from the RTL's own output at every cos code of every n,
+//     each output compared with the golden pow unit (brdf::pow::PowEvaluator):
+//     exit 1 on any difference;
+//   - Verilator cycles per second beside the golden function on the same
+//     stimulus in the same run,
+// and writes them as JSON for brdf-cost report.
+//
+// The configuration is compiled in: BRDF_COST_ID, BRDF_COST_POW_ID.
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "Vbrdf_pow.h"
+#include "brdf/cli.h"
+#include "brdf/fixed.h"
+#include "brdf/parallel.h"
+#include "brdf/pow_image.h"
+#include "brdf/pow_unit.h"
+#include "brdf/verilated_block.h"
+#include "brdf/verilated_pow.h"
+#include "code_accuracy.h"
+#include "config.h"
+#include "results.h"
+
+namespace {
+
+namespace fmt = brdf::fmt;
+namespace pw = brdf::pow;
+namespace vl = brdf::verilated;
+using brdf::cost::HwConfig;
+
+const std::string kTool = std::string("brdf-cost-rtl-") + BRDF_COST_ID;
+
+int fail(int rc, const std::string& what) { return brdf::cli::fail(kTool, rc, what); }
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The unit's two tables as image text. Every model reads images of its own:
+// a PromImage is a pipe, read once.
+struct Tables {
+  explicit Tables(const pw::PowConfig& cfg, const pw::PowTables& t)
+      : log2(pw::table_hex(pw::log2_fields(cfg), t.log2)),
+        exp2(pw::table_hex(pw::exp2_fields(cfg), t.exp2)) {}
+  std::string log2, exp2;
+};
+
+// The Verilated unit, its tables read at the first evaluation, reset once.
+class PowRtl {
+ public:
+  explicit PowRtl(const Tables& tables) : top_(&context_, "TOP") {
+    const vl::PromImage log2 = vl::PromImage::of_text(tables.log2);
+    const vl::PromImage exp2 = vl::PromImage::of_text(tables.exp2);
+    int asked = 0;
+    {
+      const vl::detail::ImageOffer offer([&](const char* scope) {
+        const vl::PowRom rom = vl::pow_rom_of_scope(scope);
+        if (rom.table == vl::PowTable::kNone) return std::string();
+        ++asked;
+        return rom.table == vl::PowTable::kLog2 ? log2.path() : exp2.path();
+      });
+      top_.clk_i = 0;
+      top_.rst_ni = 1;
+      top_.eval();
+    }
+    if (asked != 2) throw std::runtime_error("the model's two ROMs did not each ask for a table");
+    top_.rst_ni = 0;
+    top_.eval();
+    tick();
+    top_.rst_ni = 1;
+    top_.eval();
+  }
+  PowRtl(const PowRtl&) = delete;
+  PowRtl& operator=(const PowRtl&) = delete;
+  ~PowRtl() { top_.final(); }
+
+  void tick() {
+    top_.clk_i = 1;
+    top_.eval();
+    top_.clk_i = 0;
+    top_.eval();
+  }
+
+  // Clock edges from one valid sample to its out_valid_o, the pipeline
+  // empty before; 0 when it never comes within `limit`.
+  int measure_latency(int limit = 64) {
+    top_.in_valid_i = 1;
+    top_.n_i = 1;
+    top_.cos_i = 0;
+    tick();
+    top_.in_valid_i = 0;
+    for (int edges = 1; edges <= limit; ++edges) {
+      if (top_.out_valid_o) {
+        for (int i = 0; i < limit; ++i) tick();  // drain
+        return edges;
+      }
+      tick();
+    }
+    return 0;
+  }
+
+  // spec_o for n at cos codes 0 .. 1.0, back to back; throws when
+  // out_valid_o does not follow in_valid_i at the given latency.
+  std::vector<uint32_t> every_code(uint32_t n, int latency) {
+    const size_t codes = (size_t{1} << fmt::kCosFrac) + 1;
+    std::vector<uint32_t> out;
+    out.reserve(codes);
+    const size_t lat = static_cast<size_t>(latency);
+    for (size_t i = 0; i < codes + lat; ++i) {
+      const bool valid = i < codes;
+      top_.in_valid_i = valid;
+      top_.n_i = n;
+      top_.cos_i = valid ? static_cast<uint32_t>(i) : 0u;
+      tick();
+      const bool due = i + 1 >= lat && i + 1 - lat < codes;
+      if (static_cast<bool>(top_.out_valid_o) != due)
+        throw std::runtime_error("out_valid_o is " + std::to_string(top_.out_valid_o) +
+                                 " at cycle " + std::to_string(i) + " of n=" + std::to_string(n) +
+                                 "; expected " + std::to_string(due));
+      if (due) out.push_back(top_.spec_o);
+    }
+    return out;
+  }
+
+  Vbrdf_pow& top() { return top_; }
+
+ private:
+  VerilatedContext context_;
+  Vbrdf_pow top_;
+};
+
+struct Options {
+  std::string out_path;
+  std::vector<int> ns;
+  unsigned threads = 2;
+  double bench_seconds = 1.0;
+};
+
+// Accuracy: every code of every n, on `threads` models, each output against
+// the golden unit. Returns 0, or the exit status after saying why.
+int measure_accuracy(const pw::PowEvaluator& golden, const Tables& tables, const Options& o,
+                     int latency, brdf::cost::RangeAccuracy& acc) {
+  std::vector<brdf::cost::CodeAccuracy> per_n(fmt::kNMax + 1);
+  std::atomic<int> done{0};
+  std::mutex error_mutex;
+  std::string mismatch, run_error;
+  const auto t1 = std::chrono::steady_clock::now();
+  brdf::parallel_workers(o.ns.size(), o.threads, [&](brdf::WorkQueue& queue) {
+    try {
+      PowRtl rtl(tables);
+      while (const std::optional<size_t> i = queue.next()) {
+        const int n = o.ns[*i];
+        const std::vector<uint32_t> out = rtl.every_code(static_cast<uint32_t>(n), latency);
+        for (uint32_t c = 0; c < out.size(); ++c) {
+          const uint32_t g = golden.spec(c, static_cast<uint32_t>(n));
+          if (out[c] == g) continue;
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (mismatch.empty())
+            mismatch = "at n=" + std::to_string(n) + ", cos code " + std::to_string(c) +
+                       " the RTL gives " + std::to_string(out[c]) + ", the golden pow unit " +
+                       std::to_string(g);
+          break;
+        }
+        per_n[static_cast<size_t>(n)] = brdf::cost::code_accuracy(
+            out, brdf::cost::ideal_at(fmt::kCosFrac, n), fmt::kCosFrac, fmt::kOutFrac, n);
+        const int d = ++done;
+        if (d % 100 == 0 || d == static_cast<int>(o.ns.size()))
+          std::fprintf(stderr, "%s: %d of %zu n, %zu cos codes each, %.1f s\n", kTool.c_str(), d,
+                       o.ns.size(), out.size(), seconds_since(t1));
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (run_error.empty()) run_error = e.what();
+    }
+  });
+  if (!run_error.empty()) return fail(1, "RTL: " + run_error);
+  if (!mismatch.empty()) return fail(1, mismatch);
+  for (const int n : o.ns) brdf::cost::accumulate(acc, n, per_n[static_cast<size_t>(n)]);
+  std::printf("%s: the RTL equals the golden pow unit at every code of %zu n\n", kTool.c_str(),
+              o.ns.size());
+  std::printf(
+      "%s: latency %d; worst rel %.4g %% (n <= 512), %.4g %% (n <= 1000, at n = %d), abs %.4g, "
+      "%s; with the input rounded %.4g %%\n",
+      kTool.c_str(), latency, 100 * acc.rel_512.value, 100 * acc.rel_1000.value, acc.rel_1000.n,
+      acc.abs.value, acc.monotonic ? "monotonic" : "NOT monotonic",
+      100 * acc.rel_rounded_1000.value);
+  return 0;
+}
+
+// Speed: the Verilated unit alone, then the golden function, same inputs
+// (raw n and cos bits, out-of-range values included). 2^12 of them stay in
+// the L2 cache, as in rtl_cost.cpp.
+nlohmann::json measure_speed(const pw::PowEvaluator& golden, const Tables& tables,
+                             double bench_seconds) {
+  constexpr size_t kSize = 1 << 12;
+  std::vector<uint32_t> n(kSize), cos(kSize);
+  std::mt19937 rng(1);
+  for (size_t i = 0; i < kSize; ++i) {
+    n[i] = rng() & ((1u << fmt::kNBits) - 1);
+    cos[i] = rng() & ((1u << fmt::kCosBits) - 1);
+  }
+  const auto rate = [&](auto batch) {
+    const auto t0 = std::chrono::steady_clock::now();
+    size_t steps = 0;
+    do {
+      batch();
+      steps += kSize;
+    } while (seconds_since(t0) < bench_seconds);
+    return static_cast<double>(steps) / seconds_since(t0);
+  };
+  PowRtl rtl(tables);
+  Vbrdf_pow& top = rtl.top();
+  uint64_t sink = 0;
+  const double cycles = rate([&] {
+    top.in_valid_i = 1;
+    for (size_t i = 0; i < kSize; ++i) {
+      top.n_i = n[i];
+      top.cos_i = cos[i];
+      rtl.tick();
+      sink += top.spec_o;
+    }
+  });
+  std::vector<uint32_t> out(kSize);
+  const double golden_rate = rate([&] {
+    for (size_t i = 0; i < kSize; ++i) out[i] = golden(n[i], cos[i]).spec;
+    sink += out[n[0]];
+  });
+  volatile uint64_t keep = sink;
+  (void)keep;
+  std::printf("%s: Verilator %.3g cycles/s; golden pow unit %.3g samples/s, same run (ratio %.3g)\n",
+              kTool.c_str(), cycles, golden_rate, cycles / golden_rate);
+  return {{"verilator_cycles_per_s", cycles},
+          {"golden_samples_per_s", golden_rate},
+          {"seconds_each", bench_seconds}};
+}
+
+int run(const HwConfig& cfg, const pw::PowConfig& pc, const Options& o) {
+  const pw::PowEvaluator golden(pc, pw::pow_tables(pc));
+  const Tables tables(pc, golden.tables());
+  int latency = 0;
+  {
+    PowRtl rtl(tables);
+    latency = rtl.measure_latency();
+  }
+  if (latency != cfg.latency())
+    return fail(1, "latency: the RTL gives out_valid_o " + std::to_string(latency) +
+                       " edges after in_valid_i; expected " + std::to_string(cfg.latency()));
+  brdf::cost::RangeAccuracy acc;
+  if (const int rc = measure_accuracy(golden, tables, o, latency, acc); rc != 0) return rc;
+  const nlohmann::json speed =
+      o.bench_seconds > 0 ? measure_speed(golden, tables, o.bench_seconds) : nullptr;
+  if (o.out_path.empty()) return 0;
+  const nlohmann::json j = {{"tool", "brdf-cost-rtl"},
+                            {"config", brdf::cost::to_json(cfg)},
+                            {"latency_cycles", latency},
+                            {"golden_checked", true},
+                            {"accuracy", brdf::cost::to_json(acc)},
+                            {"speed", speed}};
+  if (const std::string why = brdf::cost::write_json(o.out_path, j); !why.empty())
+    return fail(2, why);
+  std::fprintf(stderr, "%s: wrote %s\n", kTool.c_str(), o.out_path.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Progress and results in order when stdout is a pipe.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  HwConfig cfg;
+  cfg.id = BRDF_COST_ID;
+  cfg.design = brdf::cost::Design::kPow;
+  cfg.pow_id = BRDF_COST_POW_ID;
+  const pw::PowConfig* pc = pw::find_pow_config(cfg.pow_id);
+  if (!pc) return fail(2, "no pow configuration '" + cfg.pow_id + "' (rebuild)");
+  brdf::cli::App app{"The cost sweep's configuration " + cfg.id + " in the Verilated RTL: the " +
+                     "log2/exp2 pow unit " + cfg.pow_id +
+                     ": latency, accuracy over every cos code of every n, Verilator cycles/s."};
+  Options o;
+  app.add_option("--out", o.out_path, "write the figures to this JSON file");
+  brdf::cli::add_n_list(app, o.ns);
+  brdf::cli::add_threads(app, o.threads, "threads for the accuracy run");
+  app.add_option("--bench-seconds", o.bench_seconds,
+                 "time each speed loop this long (0: no speed figures)")
+      ->capture_default_str();
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
+  if (!(o.bench_seconds >= 0 && o.bench_seconds <= 60))
+    return fail(2, "--bench-seconds: expected 0..60, got " + std::to_string(o.bench_seconds));
+  return run(cfg, *pc, o);
+}
