@@ -563,8 +563,8 @@ void md_streams(std::ostringstream& md, const std::vector<Row>& rows) {
     const auto block = std::find_if(rows.begin(), rows.end(), [&](const Row& b) {
       return b.is_block() && b.cfg.same_block(r.cfg);
     });
-    lines += "| " + r.id + " | " + (block != rows.end() ? block->id : "—") + " | " +
-             std::to_string(r.k);
+    lines +=
+        "| " + r.id + " | " + (block != rows.end() ? block->id : "—") + " | " + std::to_string(r.k);
     for (size_t d = 0; d < devices().size(); ++d) {
       const auto& p = r.pnr[d];
       const std::optional<PnrFigures> q =
@@ -575,7 +575,8 @@ void md_streams(std::ostringstream& md, const std::vector<Row>& rows) {
       }
       lines += " | " + opt(p, [](const PnrFigures& f) { return std::to_string(f.lc); });
       if (p && q)
-        lines += " (" + std::string(p->lc >= q->lc ? "+" : "") + std::to_string(p->lc - q->lc) + ")";
+        lines +=
+            " (" + std::string(p->lc >= q->lc ? "+" : "") + std::to_string(p->lc - q->lc) + ")";
       if (p && devices()[d].dsp) lines += " + " + std::to_string(p->dsp);
       lines += " | " + opt(p, [](const PnrFigures& f) { return num(f.fmax_mhz, "%.1f"); });
       if (q) lines += " (" + num(q->fmax_mhz, "%.1f") + ")";
@@ -670,8 +671,7 @@ void md_rival(std::ostringstream& md, const std::vector<Row>& rows) {
   };
   for (int c = 0; c < 2; ++c) {
     md << "| target rel |";
-    for (const Device& dv : devices())
-      md << " " << dv.id << " block | " << dv.id << " pow |";
+    for (const Device& dv : devices()) md << " " << dv.id << " block | " << dv.id << " pow |";
     md << " (" << (c == 0 ? "latency" : "logic cells") << ")\n|---|";
     for (size_t d = 0; d < devices().size(); ++d) md << "---|---|";
     md << "\n";
@@ -684,39 +684,49 @@ void md_rival(std::ostringstream& md, const std::vector<Row>& rows) {
     }
     md << "\n";
   }
-  // The crossover: the least accurate target from which on (every tighter
-  // target too) the pow unit is at least as cheap as any block meeting it.
+  // Who wins, target by target (loosest first), in runs: "from X to Y the
+  // block (its row at Y against the pow row at Y)", and so on.
   for (size_t d = 0; d < devices().size(); ++d)
     for (int c = 0; c < 2; ++c) {
-      std::optional<double> from;
-      for (auto it = targets.rbegin(); it != targets.rend(); ++it) {
-        const Row* b = cheapest(blocks, *it, c, d);
-        const Row* p = cheapest(pows, *it, c, d);
-        if (!p) break;
-        if (b && *b->cost(c, d) < *p->cost(c, d)) break;
-        from = *it;
-      }
-      md << "- **" << devices()[d].id << ", " << (c == 0 ? "latency" : "area") << ":** ";
-      if (!from) {
-        md << "the block is the cheaper choice at every target a pow row meets.\n";
-        continue;
-      }
-      const Row* p = cheapest(pows, *from, c, d);
-      std::string cheaper;
+      std::vector<std::string> runs;
+      std::string run_winner;
+      double run_from = 0, run_to = 0;
+      const auto close_run = [&] {
+        if (run_winner.empty()) return;
+        const Row* b = cheapest(blocks, run_to, c, d);
+        const Row* p = cheapest(pows, run_to, c, d);
+        const std::string range = run_from == run_to
+                                      ? "at " + pct(run_to)
+                                      : "from " + pct(run_from) + " to " + pct(run_to);
+        std::string line = range + " the " + run_winner;
+        if (run_winner == "block")
+          line += " (" + cost_text(b, c, d) +
+                  (p ? " against " + cost_text(p, c, d) : std::string(", no pow row meets it")) +
+                  ")";
+        else if (run_winner == "pow unit")
+          line += " (" + cost_text(p, c, d) +
+                  (b ? " against " + cost_text(b, c, d) : std::string(", no block row meets it")) +
+                  ")";
+        runs.push_back(line);
+      };
       for (const double t : targets) {
-        if (t <= *from) continue;
         const Row* b = cheapest(blocks, t, c, d);
-        const Row* q = cheapest(pows, t, c, d);
-        if (b && (!q || *b->cost(c, d) < *q->cost(c, d))) {
-          cheaper = pct(t) + " (" + cost_text(b, c, d) + " against " + cost_text(q, c, d) + ")";
+        const Row* p = cheapest(pows, t, c, d);
+        const std::string winner = !b && !p                                         ? ""
+                                   : (b && (!p || *b->cost(c, d) < *p->cost(c, d))) ? "block"
+                                                                                    : "pow unit";
+        if (winner != run_winner) {
+          close_run();
+          run_winner = winner;
+          run_from = t;
         }
+        run_to = t;
       }
-      md << "the pow unit dominates from a worst relative error of " << pct(*from)
-         << " down (" << cost_text(p, c, d) << ")";
-      if (!cheaper.empty())
-        md << "; above it the block is " << (c == 0 ? "faster" : "smaller")
-           << ", down to " << cheaper;
-      md << ".\n";
+      close_run();
+      md << "- **" << devices()[d].id << ", " << (c == 0 ? "latency" : "area") << "**, the "
+         << (c == 0 ? "faster" : "smaller") << " for a target of worst rel: ";
+      for (size_t i = 0; i < runs.size(); ++i) md << (i ? "; " : "") << runs[i];
+      md << (runs.empty() ? "no row has figures" : "") << ".\n";
     }
 }
 
@@ -872,7 +882,7 @@ int write_report(const ReportOptions& o, std::string& error) {
     std::vector<Row> rows;
     std::vector<bool> merged(methods.size(), false);
     for (const HwConfig& c : configs) {
-      if (c.design != Design::kBlock) {
+      if (c.design == Design::kStream) {
         // parse_configs put the block row of the same widths before it.
         const HwConfig* b = block_of(configs, c);
         const auto block = std::find_if(rows.begin(), rows.end(),
