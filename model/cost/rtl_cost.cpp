@@ -35,6 +35,7 @@
 #include "code_accuracy.h"
 #include "config.h"
 #include "results.h"
+#include "rtl_drive.h"
 
 namespace {
 
@@ -78,45 +79,12 @@ class Rtl {
 
   void tick() { block_->tick(); }
 
-  // Clock edges from one valid sample to its out_valid_o, the pipeline
-  // empty before; 0 when it never comes within `limit`.
-  int measure_latency(int limit = 64) {
-    top_->in_valid_i = 1;
-    top_->n_i = 1;
-    top_->cos_i = 0;
-    tick();
-    top_->in_valid_i = 0;
-    for (int edges = 1; edges <= limit; ++edges) {
-      if (top_->out_valid_o) {
-        for (int i = 0; i < limit; ++i) tick();  // drain
-        return edges;
-      }
-      tick();
-    }
-    return 0;
+  int measure_latency() {
+    return brdf::cost::measure_latency(*top_, [this] { tick(); });
   }
-
-  // spec_o for n at cos codes 0 .. 2^cos_frac, back to back; throws when
-  // out_valid_o does not follow in_valid_i at the given latency.
   std::vector<uint32_t> every_code(uint32_t n, int cos_frac, int latency) {
-    const size_t codes = (size_t{1} << cos_frac) + 1;
-    std::vector<uint32_t> out;
-    out.reserve(codes);
-    const size_t lat = static_cast<size_t>(latency);
-    for (size_t i = 0; i < codes + lat; ++i) {
-      const bool valid = i < codes;
-      top_->in_valid_i = valid;
-      top_->n_i = n;
-      top_->cos_i = valid ? static_cast<uint32_t>(i) : 0u;
-      tick();
-      const bool due = i + 1 >= lat && i + 1 - lat < codes;
-      if (static_cast<bool>(top_->out_valid_o) != due)
-        throw std::runtime_error("out_valid_o is " + std::to_string(top_->out_valid_o) +
-                                 " at cycle " + std::to_string(i) + " of n=" + std::to_string(n) +
-                                 "; expected " + std::to_string(due));
-      if (due) out.push_back(top_->spec_o);
-    }
-    return out;
+    return brdf::cost::every_code(
+        *top_, [this] { tick(); }, n, cos_frac, latency);
   }
 
   Vbrdf_block& top() { return block_->top(); }
@@ -154,16 +122,9 @@ struct Stimulus {
   }
 };
 
-// Runs batch() (kSize steps each) until `seconds` have passed: steps per second.
 template <typename Batch>
 double rate(double seconds, Batch batch) {
-  const auto t0 = std::chrono::steady_clock::now();
-  size_t steps = 0;
-  do {
-    batch();
-    steps += Stimulus::kSize;
-  } while (seconds_since(t0) < seconds);
-  return static_cast<double>(steps) / seconds_since(t0);
+  return brdf::cost::steps_per_second(seconds, Stimulus::kSize, batch);
 }
 
 struct Options {
@@ -210,47 +171,23 @@ std::string golden_mismatch(const HwConfig& cfg, const std::vector<uint32_t>& wo
 // exit status after saying why.
 int measure_accuracy(const HwConfig& cfg, const Options& o, const std::vector<uint32_t>& words,
                      int latency, brdf::cost::RangeAccuracy& acc) {
-  std::vector<brdf::cost::CodeAccuracy> per_n(fmt::kNMax + 1);
-  std::atomic<int> done{0};
-  std::mutex error_mutex;
-  std::string mismatch, run_error;
-  const auto t1 = std::chrono::steady_clock::now();
-  brdf::parallel_workers(o.ns.size(), o.threads, [&](brdf::WorkQueue& queue) {
-    try {
-      Rtl rtl(words);
-      if (o.fault_addr >= 0) rtl.flip_prom_bit(o.fault_addr, o.fault_bit);
-      while (const std::optional<size_t> i = queue.next()) {
-        const int n = o.ns[*i];
-        const std::vector<uint32_t> out =
-            rtl.every_code(static_cast<uint32_t>(n), cfg.cos_frac, latency);
-        if (std::string why = golden_mismatch(cfg, words, n, out); !why.empty()) {
-          std::lock_guard<std::mutex> lock(error_mutex);
-          if (mismatch.empty()) mismatch = std::move(why);
-        }
-        per_n[static_cast<size_t>(n)] = brdf::cost::code_accuracy(
-            out, brdf::cost::ideal_at(cfg.cos_frac, n), cfg.cos_frac, cfg.out_frac(), n);
-        const int d = ++done;
-        if (d % 100 == 0 || d == static_cast<int>(o.ns.size()))
-          std::fprintf(stderr, "%s: %d of %zu n, %zu cos codes each, %.1f s\n", kTool.c_str(), d,
-                       o.ns.size(), out.size(), seconds_since(t1));
-      }
-    } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (run_error.empty()) run_error = e.what();
-    }
-  });
-  if (!run_error.empty()) return fail(1, "RTL: " + run_error);
-  if (!mismatch.empty()) return fail(1, mismatch);
-  for (const int n : o.ns) brdf::cost::accumulate(acc, n, per_n[static_cast<size_t>(n)]);
+  const std::string why = brdf::cost::accuracy_over_n(
+      kTool, o.ns, o.threads, cfg.cos_frac, cfg.out_frac(),
+      [&] {
+        auto rtl = std::make_unique<Rtl>(words);
+        if (o.fault_addr >= 0) rtl->flip_prom_bit(o.fault_addr, o.fault_bit);
+        return rtl;
+      },
+      [&](Rtl& rtl, int n) {
+        return rtl.every_code(static_cast<uint32_t>(n), cfg.cos_frac, latency);
+      },
+      [&](int n, const std::vector<uint32_t>& out) { return golden_mismatch(cfg, words, n, out); },
+      acc);
+  if (!why.empty()) return fail(1, why);
   if (cfg.golden_widths())
     std::printf("%s: the RTL equals the golden datapath at every code of %zu n\n", kTool.c_str(),
                 o.ns.size());
-  std::printf(
-      "%s: latency %d; worst rel %.4g %% (n <= 512), %.4g %% (n <= 1000, at n = %d), abs %.4g, "
-      "%s; with the input rounded %.4g %%\n",
-      kTool.c_str(), latency, 100 * acc.rel_512.value, 100 * acc.rel_1000.value, acc.rel_1000.n,
-      acc.abs.value, acc.monotonic ? "monotonic" : "NOT monotonic",
-      100 * acc.rel_rounded_1000.value);
+  brdf::cost::print_accuracy(kTool, latency, acc);
   return 0;
 }
 
@@ -323,15 +260,10 @@ int run(const HwConfig& cfg, const Options& o) {
   const nlohmann::json speed =
       o.bench_seconds > 0 ? measure_speed(cfg, o.bench_seconds, words, golden_words) : nullptr;
   if (o.out_path.empty()) return 0;
-  const nlohmann::json j = {{"tool", "brdf-cost-rtl"},
-                            {"config", brdf::cost::to_json(cfg)},
-                            {"latency_cycles", latency},
-                            {"golden_checked", cfg.golden_widths()},
-                            {"accuracy", brdf::cost::to_json(acc)},
-                            {"speed", speed}};
-  if (const std::string why = brdf::cost::write_json(o.out_path, j); !why.empty())
+  if (const std::string why = brdf::cost::write_rtl_figures(kTool, o.out_path, cfg, latency,
+                                                            cfg.golden_widths(), acc, speed);
+      !why.empty())
     return fail(2, why);
-  std::fprintf(stderr, "%s: wrote %s\n", kTool.c_str(), o.out_path.c_str());
   return 0;
 }
 
@@ -341,10 +273,11 @@ int main(int argc, char** argv) {
   // Progress and results in order when stdout is a pipe.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const HwConfig cfg = compiled_config();
-  brdf::cli::App app{"The cost sweep's configuration " + cfg.id + " in the Verilated RTL (k = " +
-               std::to_string(cfg.k) + ", cos SQ1." + std::to_string(cfg.cos_frac) + ", a UQ" +
-               std::to_string(cfg.a_word - cfg.a_frac) + "." + std::to_string(cfg.a_frac) +
-               "): latency, accuracy over every cos code of every n, Verilator cycles/s."};
+  brdf::cli::App app{"The cost sweep's configuration " + cfg.id +
+                     " in the Verilated RTL (k = " + std::to_string(cfg.k) + ", cos SQ1." +
+                     std::to_string(cfg.cos_frac) + ", a UQ" +
+                     std::to_string(cfg.a_word - cfg.a_frac) + "." + std::to_string(cfg.a_frac) +
+                     "): latency, accuracy over every cos code of every n, Verilator cycles/s."};
   Options o;
   app.add_option("--out", o.out_path, "write the figures to this JSON file");
   brdf::cli::add_n_list(app, o.ns);

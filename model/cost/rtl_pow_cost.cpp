@@ -11,13 +11,10 @@
 // and writes them as JSON for brdf-cost report.
 //
 // The configuration is compiled in: BRDF_COST_ID, BRDF_COST_POW_ID.
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -25,7 +22,6 @@
 #include "Vbrdf_pow.h"
 #include "brdf/cli.h"
 #include "brdf/fixed.h"
-#include "brdf/parallel.h"
 #include "brdf/pow_image.h"
 #include "brdf/pow_unit.h"
 #include "brdf/verilated_block.h"
@@ -33,6 +29,7 @@
 #include "code_accuracy.h"
 #include "config.h"
 #include "results.h"
+#include "rtl_drive.h"
 
 namespace {
 
@@ -44,10 +41,6 @@ using brdf::cost::HwConfig;
 const std::string kTool = std::string("brdf-cost-rtl-") + BRDF_COST_ID;
 
 int fail(int rc, const std::string& what) { return brdf::cli::fail(kTool, rc, what); }
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // The unit's two tables as image text. Every model reads images of its own:
 // a PromImage is a pipe, read once.
@@ -94,45 +87,12 @@ class PowRtl {
     top_.eval();
   }
 
-  // Clock edges from one valid sample to its out_valid_o, the pipeline
-  // empty before; 0 when it never comes within `limit`.
-  int measure_latency(int limit = 64) {
-    top_.in_valid_i = 1;
-    top_.n_i = 1;
-    top_.cos_i = 0;
-    tick();
-    top_.in_valid_i = 0;
-    for (int edges = 1; edges <= limit; ++edges) {
-      if (top_.out_valid_o) {
-        for (int i = 0; i < limit; ++i) tick();  // drain
-        return edges;
-      }
-      tick();
-    }
-    return 0;
+  int measure_latency() {
+    return brdf::cost::measure_latency(top_, [this] { tick(); });
   }
-
-  // spec_o for n at cos codes 0 .. 1.0, back to back; throws when
-  // out_valid_o does not follow in_valid_i at the given latency.
   std::vector<uint32_t> every_code(uint32_t n, int latency) {
-    const size_t codes = (size_t{1} << fmt::kCosFrac) + 1;
-    std::vector<uint32_t> out;
-    out.reserve(codes);
-    const size_t lat = static_cast<size_t>(latency);
-    for (size_t i = 0; i < codes + lat; ++i) {
-      const bool valid = i < codes;
-      top_.in_valid_i = valid;
-      top_.n_i = n;
-      top_.cos_i = valid ? static_cast<uint32_t>(i) : 0u;
-      tick();
-      const bool due = i + 1 >= lat && i + 1 - lat < codes;
-      if (static_cast<bool>(top_.out_valid_o) != due)
-        throw std::runtime_error("out_valid_o is " + std::to_string(top_.out_valid_o) +
-                                 " at cycle " + std::to_string(i) + " of n=" + std::to_string(n) +
-                                 "; expected " + std::to_string(due));
-      if (due) out.push_back(top_.spec_o);
-    }
-    return out;
+    return brdf::cost::every_code(
+        top_, [this] { tick(); }, n, fmt::kCosFrac, latency);
   }
 
   Vbrdf_pow& top() { return top_; }
@@ -153,50 +113,25 @@ struct Options {
 // the golden unit. Returns 0, or the exit status after saying why.
 int measure_accuracy(const pw::PowEvaluator& golden, const Tables& tables, const Options& o,
                      int latency, brdf::cost::RangeAccuracy& acc) {
-  std::vector<brdf::cost::CodeAccuracy> per_n(fmt::kNMax + 1);
-  std::atomic<int> done{0};
-  std::mutex error_mutex;
-  std::string mismatch, run_error;
-  const auto t1 = std::chrono::steady_clock::now();
-  brdf::parallel_workers(o.ns.size(), o.threads, [&](brdf::WorkQueue& queue) {
-    try {
-      PowRtl rtl(tables);
-      while (const std::optional<size_t> i = queue.next()) {
-        const int n = o.ns[*i];
-        const std::vector<uint32_t> out = rtl.every_code(static_cast<uint32_t>(n), latency);
+  const std::string why = brdf::cost::accuracy_over_n(
+      kTool, o.ns, o.threads, fmt::kCosFrac, fmt::kOutFrac,
+      [&] { return std::make_unique<PowRtl>(tables); },
+      [&](PowRtl& rtl, int n) { return rtl.every_code(static_cast<uint32_t>(n), latency); },
+      [&](int n, const std::vector<uint32_t>& out) -> std::string {
         for (uint32_t c = 0; c < out.size(); ++c) {
           const uint32_t g = golden.spec(c, static_cast<uint32_t>(n));
-          if (out[c] == g) continue;
-          std::lock_guard<std::mutex> lock(error_mutex);
-          if (mismatch.empty())
-            mismatch = "at n=" + std::to_string(n) + ", cos code " + std::to_string(c) +
-                       " the RTL gives " + std::to_string(out[c]) + ", the golden pow unit " +
-                       std::to_string(g);
-          break;
+          if (out[c] != g)
+            return "at n=" + std::to_string(n) + ", cos code " + std::to_string(c) +
+                   " the RTL gives " + std::to_string(out[c]) + ", the golden pow unit " +
+                   std::to_string(g);
         }
-        per_n[static_cast<size_t>(n)] = brdf::cost::code_accuracy(
-            out, brdf::cost::ideal_at(fmt::kCosFrac, n), fmt::kCosFrac, fmt::kOutFrac, n);
-        const int d = ++done;
-        if (d % 100 == 0 || d == static_cast<int>(o.ns.size()))
-          std::fprintf(stderr, "%s: %d of %zu n, %zu cos codes each, %.1f s\n", kTool.c_str(), d,
-                       o.ns.size(), out.size(), seconds_since(t1));
-      }
-    } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (run_error.empty()) run_error = e.what();
-    }
-  });
-  if (!run_error.empty()) return fail(1, "RTL: " + run_error);
-  if (!mismatch.empty()) return fail(1, mismatch);
-  for (const int n : o.ns) brdf::cost::accumulate(acc, n, per_n[static_cast<size_t>(n)]);
+        return {};
+      },
+      acc);
+  if (!why.empty()) return fail(1, why);
   std::printf("%s: the RTL equals the golden pow unit at every code of %zu n\n", kTool.c_str(),
               o.ns.size());
-  std::printf(
-      "%s: latency %d; worst rel %.4g %% (n <= 512), %.4g %% (n <= 1000, at n = %d), abs %.4g, "
-      "%s; with the input rounded %.4g %%\n",
-      kTool.c_str(), latency, 100 * acc.rel_512.value, 100 * acc.rel_1000.value, acc.rel_1000.n,
-      acc.abs.value, acc.monotonic ? "monotonic" : "NOT monotonic",
-      100 * acc.rel_rounded_1000.value);
+  brdf::cost::print_accuracy(kTool, latency, acc);
   return 0;
 }
 
@@ -213,13 +148,7 @@ nlohmann::json measure_speed(const pw::PowEvaluator& golden, const Tables& table
     cos[i] = rng() & ((1u << fmt::kCosBits) - 1);
   }
   const auto rate = [&](auto batch) {
-    const auto t0 = std::chrono::steady_clock::now();
-    size_t steps = 0;
-    do {
-      batch();
-      steps += kSize;
-    } while (seconds_since(t0) < bench_seconds);
-    return static_cast<double>(steps) / seconds_since(t0);
+    return brdf::cost::steps_per_second(bench_seconds, kSize, batch);
   };
   PowRtl rtl(tables);
   Vbrdf_pow& top = rtl.top();
@@ -240,8 +169,9 @@ nlohmann::json measure_speed(const pw::PowEvaluator& golden, const Tables& table
   });
   volatile uint64_t keep = sink;
   (void)keep;
-  std::printf("%s: Verilator %.3g cycles/s; golden pow unit %.3g samples/s, same run (ratio %.3g)\n",
-              kTool.c_str(), cycles, golden_rate, cycles / golden_rate);
+  std::printf(
+      "%s: Verilator %.3g cycles/s; golden pow unit %.3g samples/s, same run (ratio %.3g)\n",
+      kTool.c_str(), cycles, golden_rate, cycles / golden_rate);
   return {{"verilator_cycles_per_s", cycles},
           {"golden_samples_per_s", golden_rate},
           {"seconds_each", bench_seconds}};
@@ -263,15 +193,10 @@ int run(const HwConfig& cfg, const pw::PowConfig& pc, const Options& o) {
   const nlohmann::json speed =
       o.bench_seconds > 0 ? measure_speed(golden, tables, o.bench_seconds) : nullptr;
   if (o.out_path.empty()) return 0;
-  const nlohmann::json j = {{"tool", "brdf-cost-rtl"},
-                            {"config", brdf::cost::to_json(cfg)},
-                            {"latency_cycles", latency},
-                            {"golden_checked", true},
-                            {"accuracy", brdf::cost::to_json(acc)},
-                            {"speed", speed}};
-  if (const std::string why = brdf::cost::write_json(o.out_path, j); !why.empty())
+  if (const std::string why =
+          brdf::cost::write_rtl_figures(kTool, o.out_path, cfg, latency, true, acc, speed);
+      !why.empty())
     return fail(2, why);
-  std::fprintf(stderr, "%s: wrote %s\n", kTool.c_str(), o.out_path.c_str());
   return 0;
 }
 
