@@ -49,6 +49,15 @@ constexpr uint32_t kCosMask = kCosCodes - 1;
 constexpr int kLanes = BRDF_POW_LANES;  // per configuration
 constexpr int kConfigs = BRDF_POW_CONFIG_COUNT;
 constexpr int kUnits = kConfigs * kLanes;  // unit k * kLanes + l
+// The configurations whose units are a mutant netlist (the mutation run,
+// docs/mutation.md): their tables are built in, and their ROMs ask for none.
+constexpr unsigned kNetlists = BRDF_POW_NETLIST_MASK;
+constexpr bool is_netlist(int k) { return ((kNetlists >> k) & 1u) != 0; }
+constexpr int asking_roms() {
+  int roms = 0;
+  for (int k = 0; k < kConfigs; ++k) roms += is_netlist(k) ? 0 : 2 * kLanes;
+  return roms;
+}
 
 constexpr uint32_t pack(uint32_t spec, bool range_err, bool valid) {
   return spec | uint32_t{range_err} << fmt::kOutBits | uint32_t{valid} << (fmt::kOutBits + 1);
@@ -113,7 +122,7 @@ int config_of_scope(const char* scope) {
 }
 
 // The first evaluation (each ROM of each unit reads its own copy), then the
-// reset. False unless every ROM asked once.
+// reset. False unless every ROM of the RTL asked once.
 bool start_units(const Shared& sh, Vbrdf_pow_lanes& m) {
   std::vector<vl::PromImage> log2, exp2;  // per unit
   for (int k = 0; k < kConfigs; ++k) {
@@ -133,7 +142,7 @@ bool start_units(const Shared& sh, Vbrdf_pow_lanes& m) {
     const vl::detail::ImageOffer offer([&](const char* scope) {
       const vl::PowRom rom = vl::pow_rom_of_scope(scope);
       const int k = config_of_scope(scope);
-      if (k < 0 || rom.lane < 0 || rom.lane >= kLanes || rom.table == vl::PowTable::kNone)
+      if (k < 0 || is_netlist(k) || rom.lane < 0 || rom.lane >= kLanes || rom.table == vl::PowTable::kNone)
         return std::string();
       ++asked;
       const size_t u = static_cast<size_t>(k * kLanes + rom.lane);
@@ -149,7 +158,7 @@ bool start_units(const Shared& sh, Vbrdf_pow_lanes& m) {
   m.eval();
   m.rst_ni = 1;
   m.eval();
-  return asked == 2 * kUnits;
+  return asked == asking_roms();
 }
 
 void run_units(Shared& sh, Job& job) {
@@ -353,6 +362,9 @@ int parse_fault(const Options& o, const Shared& sh, std::optional<Fault>& fault)
         "--fault-table: expected ID:log2|exp2:SEGMENT:BIT with ID a configuration, "
         "SEGMENT and BIT within its table, got '" +
         t + "'");
+  if (is_netlist(k))
+    return usage_error("--fault-table: the units of " + id +
+                       " are a mutant netlist with its tables built in");
   fault = Fault{k, log2 ? vl::PowTable::kLog2 : vl::PowTable::kExp2, segment, bit, o.fault_lane};
   return 0;
 }
