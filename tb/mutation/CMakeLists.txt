@@ -51,6 +51,23 @@ add_test(NAME mutation.golden_add2_half
           -P ${expect} -- $<TARGET_FILE:mutant-golden_add2_half> --n-lo 1 --n-hi 64
           ${BRDF_ROM_DIR}/a_coeffs.hex)
 
+# A golden mutant of the pow unit: RND with a quarter of Q's LSB instead of
+# the half, in the golden header alone. brdf-pow-exhaustive's RTL, which
+# shares none of that arithmetic, differs from the first codes on.
+if(TARGET brdf_pow_lanes)
+  brdf_cpp_mutant(golden_pow_rnd_half root)
+  add_executable(mutant-golden_pow_rnd_half ${CMAKE_SOURCE_DIR}/tb/exhaustive/pow_exhaustive.cpp)
+  target_include_directories(mutant-golden_pow_rnd_half BEFORE PRIVATE ${root}/model/golden)
+  target_include_directories(mutant-golden_pow_rnd_half PRIVATE
+                             ${CMAKE_BINARY_DIR}/tb/exhaustive/pow_models)
+  target_compile_definitions(mutant-golden_pow_rnd_half PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}"
+                             BRDF_POW_LANES=${BRDF_POW_LANES})
+  target_link_libraries(mutant-golden_pow_rnd_half PRIVATE brdf_io brdf_common brdf_pow_lanes)
+  add_test(NAME mutation.golden_pow_rnd_half
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=lin5: mismatch at n=[0-9]+ cos=0x"
+            -P ${expect} -- $<TARGET_FILE:mutant-golden_pow_rnd_half> --threads 1 --n-range 1:8)
+endif()
+
 # A SystemC model built from mutated sources: its library, then the check
 # that must kill it.
 function(brdf_sc_mutant_library id)
