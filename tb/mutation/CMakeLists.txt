@@ -105,6 +105,24 @@ add_test(NAME mutation.sc_valid_delay
           "-DEXPECT_REGEX=CHECK_FALSE\\( h.out_valid.read\\(\\) \\);test cases: +1 \\| +0 passed \\| +1 failed"
           -P ${expect} -- $<TARGET_FILE:mutant-sc_valid_delay> "one sample moves one stage per rising edge")
 
+# The pow unit's mutant netlist (tb/mutation/pow_mutants.sh, lin5, the
+# sample of scripts/mutate): it is drawn, with every part's mutants, both
+# tables checked word for word in it, and Verilator reads the netlist and
+# its wrapper without an error. scripts/mutate runs its mutants.
+if(BRDF_SYNTH)
+  set(pow_mutants_dir ${CMAKE_CURRENT_BINARY_DIR}/rtl_pow_lin5)
+  add_test(NAME mutation.rtl_pow_lin5_netlist
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+            "-DEXPECT_REGEX=lin5: 20 mutants in [^ ]+/brdf_pow_mutants_lin5.v \\(.*interp:2"
+            -P ${expect} -- ${CMAKE_CURRENT_SOURCE_DIR}/pow_mutants.sh --config lin5 --count 20
+            --seed 1 --out ${pow_mutants_dir})
+  set_tests_properties(mutation.rtl_pow_lin5_netlist PROPERTIES FIXTURES_SETUP brdf_pow_mutants)
+  add_test(NAME mutation.rtl_pow_lin5_netlist_lint
+    COMMAND verilator --lint-only -Wno-fatal -Wno-lint -Wno-style --top-module brdf_pow_lin5
+            ${pow_mutants_dir}/brdf_pow_lin5.v ${pow_mutants_dir}/brdf_pow_mutants_lin5.v)
+  set_tests_properties(mutation.rtl_pow_lin5_netlist_lint PROPERTIES FIXTURES_REQUIRED brdf_pow_mutants)
+endif()
+
 # The RTL mutants need Yosys (for the netlists) and Icarus.
 if(NOT (BRDF_SYNTH AND BRDF_ICARUS))
   return()
