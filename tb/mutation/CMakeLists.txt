@@ -51,6 +51,23 @@ add_test(NAME mutation.golden_add2_half
           -P ${expect} -- $<TARGET_FILE:mutant-golden_add2_half> --n-lo 1 --n-hi 64
           ${BRDF_ROM_DIR}/a_coeffs.hex)
 
+# A golden mutant of the pow unit: RND with a quarter of Q's LSB instead of
+# the half, in the golden header alone. brdf-pow-exhaustive's RTL, which
+# shares none of that arithmetic, differs from the first codes on.
+if(TARGET brdf_pow_lanes)
+  brdf_cpp_mutant(golden_pow_rnd_half root)
+  add_executable(mutant-golden_pow_rnd_half ${CMAKE_SOURCE_DIR}/tb/exhaustive/pow_exhaustive.cpp)
+  target_include_directories(mutant-golden_pow_rnd_half BEFORE PRIVATE ${root}/model/golden)
+  target_include_directories(mutant-golden_pow_rnd_half PRIVATE
+                             ${CMAKE_BINARY_DIR}/tb/exhaustive/pow_models)
+  target_compile_definitions(mutant-golden_pow_rnd_half PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}"
+                             BRDF_POW_LANES=${BRDF_POW_LANES})
+  target_link_libraries(mutant-golden_pow_rnd_half PRIVATE brdf_io brdf_common brdf_pow_lanes)
+  add_test(NAME mutation.golden_pow_rnd_half
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=lin5: mismatch at n=[0-9]+ cos=0x"
+            -P ${expect} -- $<TARGET_FILE:mutant-golden_pow_rnd_half> --threads 1 --n-range 1:8)
+endif()
+
 # A SystemC model built from mutated sources: its library, then the check
 # that must kill it.
 function(brdf_sc_mutant_library id)
@@ -87,6 +104,24 @@ add_test(NAME mutation.sc_valid_delay
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
           "-DEXPECT_REGEX=CHECK_FALSE\\( h.out_valid.read\\(\\) \\);test cases: +1 \\| +0 passed \\| +1 failed"
           -P ${expect} -- $<TARGET_FILE:mutant-sc_valid_delay> "one sample moves one stage per rising edge")
+
+# The pow unit's mutant netlist (tb/mutation/pow_mutants.sh, lin5, the
+# sample of scripts/mutate): it is drawn, with every part's mutants, both
+# tables checked word for word in it, and Verilator reads the netlist and
+# its wrapper without an error. scripts/mutate runs its mutants.
+if(BRDF_SYNTH)
+  set(pow_mutants_dir ${CMAKE_CURRENT_BINARY_DIR}/rtl_pow_lin5)
+  add_test(NAME mutation.rtl_pow_lin5_netlist
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+            "-DEXPECT_REGEX=lin5: 20 mutants in [^ ]+/brdf_pow_mutants_lin5.v \\(.*interp:2"
+            -P ${expect} -- ${CMAKE_CURRENT_SOURCE_DIR}/pow_mutants.sh --config lin5 --count 20
+            --seed 1 --out ${pow_mutants_dir})
+  set_tests_properties(mutation.rtl_pow_lin5_netlist PROPERTIES FIXTURES_SETUP brdf_pow_mutants)
+  add_test(NAME mutation.rtl_pow_lin5_netlist_lint
+    COMMAND verilator --lint-only -Wno-fatal -Wno-lint -Wno-style --top-module brdf_pow_lin5
+            ${pow_mutants_dir}/brdf_pow_lin5.v ${pow_mutants_dir}/brdf_pow_mutants_lin5.v)
+  set_tests_properties(mutation.rtl_pow_lin5_netlist_lint PROPERTIES FIXTURES_REQUIRED brdf_pow_mutants)
+endif()
 
 # The RTL mutants need Yosys (for the netlists) and Icarus.
 if(NOT (BRDF_SYNTH AND BRDF_ICARUS))
