@@ -42,6 +42,61 @@ if(BRDF_RTL_MUTANTS)
   target_link_libraries(brdf_mutant_select PRIVATE brdf_verilator_runtime)
 endif()
 
+# brdf_verilate_with_runtime(<target> [TRACE_FST] PREFIX <class> TOP <module>
+#                            SOURCES <file>... VERILATOR_ARGS <arg>...)
+# What every Verilated model of the build shares (brdf_verilate_block,
+# brdf_verilate_pow): verilate() at -O3 (-O1 sanitized), the one runtime
+# in place of the copy verilate() adds, and the generated C++'s flags.
+function(brdf_verilate_with_runtime target)
+  cmake_parse_arguments(ARG "TRACE_FST" "PREFIX;TOP" "SOURCES;VERILATOR_ARGS" ${ARGN})
+  set(trace)
+  if(ARG_TRACE_FST)
+    set(trace TRACE_FST)
+  endif()
+  # Verilator's own -Os would override -O3 given any other way. The
+  # sanitized build takes -O1: the generated code is large, and its compile
+  # time counts twice in CI, but every check runs it.
+  set(opt -O3)
+  if(BRDF_SANITIZE)
+    set(opt -O1)
+  endif()
+  verilate(${target} ${trace}
+    PREFIX ${ARG_PREFIX}
+    TOP_MODULE ${ARG_TOP}
+    SOURCES ${ARG_SOURCES}
+    INCLUDE_DIRS ${BRDF_RTL_DIR}
+    OPT_FAST ${opt}
+    OPT_GLOBAL ${opt}
+    VERILATOR_ARGS ${ARG_VERILATOR_ARGS}
+  )
+  # The one runtime of the build in place of the copy verilate() adds.
+  get_target_property(target_sources ${target} SOURCES)
+  list(FILTER target_sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/verilated[a-z_]*\\.cpp$")
+  set_property(TARGET ${target} PROPERTY SOURCES ${target_sources})
+  target_link_libraries(${target} PUBLIC brdf_verilated_block brdf_verilator_runtime)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # Verilator 5.006 writes ~ on 1-bit values held in bools; clang warns.
+    get_target_property(generated ${target} SOURCES)
+    foreach(src IN LISTS generated)
+      if(src MATCHES "${ARG_PREFIX}\\.dir/")
+        set_property(SOURCE ${src} APPEND PROPERTY COMPILE_OPTIONS -Wno-bool-operation)
+      endif()
+    endforeach()
+  endif()
+  if(BRDF_SANITIZE)
+    # The C++ Verilator generates from the RTL is not the project's C++
+    # either (its trace code reads 64-bit values from 32-bit slots, which
+    # UBSan rejects): compiled plain, as the runtime. The driver and the
+    # harnesses around it stay instrumented.
+    get_target_property(generated ${target} SOURCES)
+    foreach(src IN LISTS generated)
+      if(src MATCHES "${ARG_PREFIX}\\.dir/")
+        set_property(SOURCE ${src} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
+      endif()
+    endforeach()
+  endif()
+endfunction()
+
 # brdf_verilate_block(<target>
 #                     [PREFIX <class>]            default Vbrdf_block
 #                     [TOP <module>]              default brdf_block; another
@@ -96,48 +151,9 @@ function(brdf_verilate_block target)
     target_compile_definitions(${target} PUBLIC BRDF_RTL_MUTANTS)
     target_link_libraries(${target} PUBLIC brdf_mutant_select)
   endif()
-  # Verilator's own -Os would override -O3 given any other way. The
-  # sanitized build takes -O1: the generated code is large, and its compile
-  # time counts twice in CI, but every check runs it.
-  set(opt -O3)
-  if(BRDF_SANITIZE)
-    set(opt -O1)
-  endif()
-  verilate(${target} ${trace}
-    PREFIX ${ARG_PREFIX}
-    TOP_MODULE ${ARG_TOP}
+  brdf_verilate_with_runtime(${target} ${trace} PREFIX ${ARG_PREFIX} TOP ${ARG_TOP}
     SOURCES ${ARG_SOURCES} ${sources}
-    INCLUDE_DIRS ${BRDF_RTL_DIR}
-    OPT_FAST ${opt}
-    OPT_GLOBAL ${opt}
-    VERILATOR_ARGS -I${BRDF_RTL_DIR} ${squarings_arg} ${ARG_VERILATOR_ARGS}
-  )
-  # The one runtime of the build in place of the copy verilate() adds.
-  get_target_property(target_sources ${target} SOURCES)
-  list(FILTER target_sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/verilated[a-z_]*\\.cpp$")
-  set_property(TARGET ${target} PROPERTY SOURCES ${target_sources})
-  target_link_libraries(${target} PUBLIC brdf_verilated_block brdf_verilator_runtime)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    # Verilator 5.006 writes ~ on 1-bit values held in bools; clang warns.
-    get_target_property(generated ${target} SOURCES)
-    foreach(src IN LISTS generated)
-      if(src MATCHES "${ARG_PREFIX}\\.dir/")
-        set_property(SOURCE ${src} APPEND PROPERTY COMPILE_OPTIONS -Wno-bool-operation)
-      endif()
-    endforeach()
-  endif()
-  if(BRDF_SANITIZE)
-    # The C++ Verilator generates from the RTL is not the project's C++
-    # either (its trace code reads 64-bit values from 32-bit slots, which
-    # UBSan rejects): compiled plain, as the runtime. The driver and the
-    # harnesses around it stay instrumented.
-    get_target_property(generated ${target} SOURCES)
-    foreach(src IN LISTS generated)
-      if(src MATCHES "${ARG_PREFIX}\\.dir/")
-        set_property(SOURCE ${src} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
-      endif()
-    endforeach()
-  endif()
+    VERILATOR_ARGS -I${BRDF_RTL_DIR} ${squarings_arg} ${ARG_VERILATOR_ARGS})
 endfunction()
 
 # The block of each Squarings k Verilated once, as a library, for every bench
@@ -208,21 +224,7 @@ function(brdf_verilate_pow target)
     set(trace TRACE_FST)
   endif()
   get_property(sources GLOBAL PROPERTY BRDF_POW_RTL_SOURCES)
-  set(opt -O3)
-  if(BRDF_SANITIZE)
-    set(opt -O1)
-  endif()
-  verilate(${target} ${trace}
-    PREFIX ${ARG_PREFIX}
-    TOP_MODULE ${ARG_TOP}
+  brdf_verilate_with_runtime(${target} ${trace} PREFIX ${ARG_PREFIX} TOP ${ARG_TOP}
     SOURCES ${ARG_SOURCES} ${sources}
-    INCLUDE_DIRS ${BRDF_RTL_DIR}
-    OPT_FAST ${opt}
-    OPT_GLOBAL ${opt}
-    VERILATOR_ARGS -I${BRDF_RTL_DIR} ${params} ${ARG_VERILATOR_ARGS}
-  )
-  get_target_property(target_sources ${target} SOURCES)
-  list(FILTER target_sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/verilated[a-z_]*\\.cpp$")
-  set_property(TARGET ${target} PROPERTY SOURCES ${target_sources})
-  target_link_libraries(${target} PUBLIC brdf_verilated_block brdf_verilator_runtime)
+    VERILATOR_ARGS -I${BRDF_RTL_DIR} ${params} ${ARG_VERILATOR_ARGS})
 endfunction()
