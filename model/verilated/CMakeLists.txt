@@ -28,6 +28,23 @@ if(BRDF_SANITIZE)
   target_compile_options(brdf_verilator_runtime PRIVATE -fno-sanitize=all)
 endif()
 
+# Verilator's headers, precompiled once for every model of the build: a
+# generated file is a few lines of the design behind them, and parsing them
+# took nine tenths of its compile time. Every model is compiled with the
+# runtime's switches (brdf_verilate_with_runtime), so that one header fits
+# all; of them, only VM_TRACE reaches the headers, and it changes nothing
+# they declare.
+add_library(brdf_verilated_pch OBJECT verilated_pch.cpp)
+target_include_directories(brdf_verilated_pch SYSTEM PRIVATE ${runtime_dir} ${runtime_dir}/vltstd)
+target_compile_definitions(brdf_verilated_pch PRIVATE
+  VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0 VM_TRACE_FST=1)
+target_precompile_headers(brdf_verilated_pch PRIVATE
+  <verilated.h> <verilated_dpi.h> <verilated_fst_c.h>)
+if(BRDF_SANITIZE)
+  # As the generated code it is included into (below).
+  target_compile_options(brdf_verilated_pch PRIVATE -fno-sanitize=all)
+endif()
+
 # The driver of every Verilated block (brdf/verilated_block.h): its own
 # context, the PROM image named at run time through the RTL's DPI import,
 # reset, clock, waveform and planted faults.
@@ -69,6 +86,9 @@ function(brdf_verilate_with_runtime target)
     OPT_GLOBAL ${opt}
     VERILATOR_ARGS ${ARG_VERILATOR_ARGS}
   )
+  # The runtime's switches and the one precompiled header (above).
+  set_target_properties(${target} PROPERTIES VERILATOR_TRACE ON VERILATOR_TRACE_FST ON)
+  target_precompile_headers(${target} REUSE_FROM brdf_verilated_pch)
   # The one runtime of the build in place of the copy verilate() adds.
   get_target_property(target_sources ${target} SOURCES)
   list(FILTER target_sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/verilated[a-z_]*\\.cpp$")
