@@ -98,7 +98,7 @@ HwConfig config_from_json(const json& j, const std::string& where) {
   // HwConfig's members in order, read in that order.
   HwConfig c{string_at(j, "id", where), integer_at(j, "k", where),
              integer_at(j, "cos_frac", where), integer_at(j, "a_word", where),
-             integer_at(j, "a_frac", where)};
+             integer_at(j, "a_frac", where), Design::kBlock, {}};
   const std::string design = string_at(j, "design", where);
   if (design == "stream")
     c.design = Design::kStream;
