@@ -5,8 +5,8 @@ target_link_libraries(brdf-exhaustive PRIVATE brdf_io brdf_wave brdf_common)
 # The lanes: brdf_lanes.v holds BRDF_EXHAUSTIVE_LANES copies of brdf_block,
 # so that one eval() clocks that many vectors (docs/exhaustive.md has the
 # measurements that chose 16); the case-ROM block, proven once more after
-# Yosys has proven its PROM equal, takes 4, which compile in a third of the
-# time at 15 % more run time. The sanitized build, which runs a few n only,
+# Yosys has proven its PROM equal, takes 4, at 15 % more run time
+# (docs/exhaustive.md). The sanitized build, which runs a few n only,
 # takes 2 lanes and no case ROM: its compile time counts twice in CI, and
 # the C++ it checks is the same.
 if(BRDF_SANITIZE)
