@@ -28,6 +28,7 @@ set -euo pipefail
 
 prog=pow_mutants.sh
 die() { echo "$prog: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/yosys_mutants.sh"
 usage() { die "usage: $prog --config ID --count N --seed S --out DIR"; }
 
 id='' count='' seed='' out=''
@@ -45,10 +46,7 @@ while [ $# -gt 0 ]; do
 done
 [ -n "$id" ] && [ -n "$count" ] && [ -n "$seed" ] && [ -n "$out" ] || usage
 [[ $id =~ ^[A-Za-z0-9_]+$ ]] || die "--config: expected a configuration id, got '$id'"
-[[ $count =~ ^[0-9]{1,3}$ ]] && [ "$count" -ge 1 ] && [ "$count" -le 255 ] ||
-  die "--count: expected 1..255, got '$count'"
-[[ $seed =~ ^[0-9]{1,9}$ ]] || die "--seed: expected a non-negative integer, got '$seed'"
-command -v yosys >/dev/null || die "yosys not found in PATH"
+mutants_check_count_seed "$count" "$seed"
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 manifest=$root/rom/pow/$id.json
@@ -57,12 +55,7 @@ exp2_hex=$root/rom/pow/${id}_exp2.hex
 for f in "$manifest" "$log2_hex" "$exp2_hex"; do
   [ -r "$f" ] || die "cannot read $f (configurations: rom/pow/configs.txt)"
 done
-pathok() { [[ $1 =~ ^[A-Za-z0-9_./+-]+$ ]] || die "path '$1' has characters Yosys commands cannot take"; }
-pathok "$root"
-pathok "$out"
-mkdir -p -- "$out" 2>/dev/null || die "cannot create the output directory '$out'"
-out=$(cd -- "$out" && pwd)
-pathok "$out"
+mutants_out_dir
 
 # The rtl_parameters of the manifest: "Name": value lines, as -set pairs.
 params=$(awk '
@@ -76,13 +69,6 @@ while [ $# -ge 2 ]; do set_args="$set_args -set $1 $2"; shift 2; done
 
 tmp=$(mktemp -d "$out/.pow_mutants_$id.XXXXXX") || die "cannot create a temporary directory in $out"
 trap 'rm -rf "$tmp"' EXIT
-
-ys() {
-  if ! (cd "$root" && yosys -q -l "$tmp/$1.log" -s "$2" >/dev/null 2>&1); then
-    msg=$(grep -m1 -E 'ERROR|rror:' "$tmp/$1.log" 2>/dev/null || true)
-    die "Yosys failed ($1 step): ${msg:-see yosys -s $2}"
-  fi
-}
 
 # 1. The design as it is mutated: the files of rtl/brdf_pow.f, elaborated
 #    with the configuration's parameters and tables, flattened, nothing
@@ -147,53 +133,13 @@ mutate -list $((count * 30)) -seed $seed -o $tmp/all.lst -s $tmp/src.txt * t:\$m
 EOF
 ys list "$tmp/list.ys"
 
-# As rtl_mutants.sh: key (mode cell port portbit ctrlbit), part, then the
-# CSV's fields; an async $memrd's CLK and EN are no logic (dropped).
-awk -v cells="$tmp/cells.tsv" '
-  BEGIN { FS = "\t"; while ((getline l < cells) > 0) { split(l, f, "\t"); ty[f[1]] = f[2]; pt[f[1]] = f[3]; lc[f[1]] = f[4] } FS = " " }
-  /^mutate / {
-    mode = cell = port = wire = ""; pb = cb = wb = -1
-    for (i = 2; i <= NF; i++) {
-      if ($i == "-mode") mode = $(++i); else if ($i == "-cell") cell = $(++i)
-      else if ($i == "-port") port = $(++i); else if ($i == "-portbit") pb = $(++i)
-      else if ($i == "-ctrlbit") cb = $(++i); else if ($i == "-wire") wire = $(++i)
-      else if ($i == "-wirebit") wb = $(++i); else if ($i == "-module" || $i == "-src") i++
-    }
-    if (!(cell in ty)) { print "unknown cell " cell > "/dev/stderr"; exit 1 }
-    if (ty[cell] == "$memrd" && (port == "CLK" || port == "EN")) next
-    print mode "|" cell "|" port "|" pb "|" cb "\t" pt[cell] "\t" mode "\t" ty[cell] "\t" lc[cell] "\t" cell "\t" port "\t" pb "\t" cb "\t" wire "\t" wb "\t" $0
-  }' <"$tmp/all.lst" >"$tmp/all.tsv" || die "cannot parse the mutate list"
-# mutate's order, but a slot is kept for every mutant a part still lacks (2 each).
-awk -F'\t' -v n="$count" -v parts="$parts" '
-  BEGIN { np = split(parts, P, " "); for (i = 1; i <= np; i++) need[P[i]] = 2; d = 2 * np; r = n }
-  ($1 in seen) || !($2 in need) || r <= 0 { next }
-  need[$2] == 0 && r <= d { next }
-  { print; seen[$1] = 1; r--; if (need[$2] > 0) { need[$2]--; d-- } }
-  END { for (p in need) if (need[p] > 0) { print "part " p ": fewer than 2 mutants" > "/dev/stderr"; exit 1 } }
-' "$tmp/all.tsv" >"$tmp/chosen.tsv" 2>"$tmp/chosen.err" || die "$(cat "$tmp/chosen.err")"
-total=$(wc -l <"$tmp/chosen.tsv")
+mutants_parse <"$tmp/all.lst" >"$tmp/all.tsv" || die "cannot parse the mutate list"
+# mutate's order, a slot kept for every mutant a part still lacks (2 each).
+mutants_choose "$count" "$parts"
 
-# 3. Every mutant in one design, active when mutsel == its number (see
-#    rtl_mutants.sh for splitnets and the absent opt_clean).
-awk -F'\t' '{ line = $12; sub(/^mutate /, "mutate -ctrl mutsel 8 " NR " ", line); print line }' \
-  "$tmp/chosen.tsv" >"$tmp/pow_mutants_$id.ys"
-cat >"$tmp/apply.ys" <<EOF
-read_rtlil $tmp/base.il
-script $tmp/pow_mutants_$id.ys
-rename brdf_pow brdf_pow_mutants
-splitnets
-check -assert
-write_verilog -noattr $tmp/brdf_pow_mutants_$id.v
-EOF
-ys apply "$tmp/apply.ys"
+# 3. Every mutant in one design, active when mutsel == its number.
+mutants_apply brdf_pow pow_mutants_$id.ys brdf_pow_mutants_$id.v
 net=$tmp/brdf_pow_mutants_$id.v
-{
-  echo '/* verilator lint_off UNUSEDSIGNAL */'
-  echo '/* verilator lint_off DECLFILENAME */'
-  cat "$net"
-  echo '/* verilator lint_on DECLFILENAME */'
-  echo '/* verilator lint_on UNUSEDSIGNAL */'
-} >"$net.lint" && mv "$net.lint" "$net"
 
 # Both tables must be in the netlist word for word (Yosys writes a word in
 # hex or decimal; compared as numbers, exact below 2^53).
@@ -216,10 +162,7 @@ for t in log2 exp2; do
 done
 
 # 4. The wrapper, with the netlist's own port widths and brdf_pow's parameters.
-width() { awk -v p="$1" '$1 ~ /^(input|output)$/ && $NF == p ";" { print (NF == 3 ? $2 " " : "") }' "$net"; }
-for p in clk_i rst_ni in_valid_i n_i cos_i out_valid_o spec_o range_err_o mutsel; do
-  grep -q -E "^ *(input|output) (\[[0-9]+:0\] )?$p;" "$net" || die "netlist lacks port $p"
-done
+mutants_check_ports
 checks='' plist=''
 set -- $params
 while [ $# -ge 2 ]; do
@@ -247,14 +190,9 @@ module brdf_pow_$id #(
 $plist  parameter         Log2File = "",
   parameter         Exp2File = ""
 ) (
-  input  wire $(width clk_i)clk_i,
-  input  wire $(width rst_ni)rst_ni,
-  input  wire $(width in_valid_i)in_valid_i,
-  input  wire $(width n_i)n_i,
-  input  wire $(width cos_i)cos_i,
-  output wire $(width out_valid_o)out_valid_o,
-  output wire $(width spec_o)spec_o,
-  output wire $(width range_err_o)range_err_o
+EOF
+mutants_ports >>"$tmp/brdf_pow_$id.v"
+cat >>"$tmp/brdf_pow_$id.v" <<EOF
 );
 /* verilator lint_on UNUSEDPARAM */
 
@@ -268,61 +206,13 @@ $plist  parameter         Log2File = "",
     brdf_pow_${id}_has_only_the_parameters_of_$id u_error ();
   end
 
-  reg $(width mutsel)mutsel = 8'd0;
-
-  initial begin : select_mutant
-    integer sel;
-\`ifdef VERILATOR
-    sel = brdf_mutant_select();
-\`else
-    if (!\$value\$plusargs("brdf_mutant=%d", sel)) sel = 0;
-\`endif
-    if (sel > Mutants) \$fatal(1, "BRDF_MUTANT = %0d: brdf_pow_$id.v has mutants 1 .. %0d", sel, Mutants);
-    mutsel = sel[7:0];
-  end
-
-  brdf_pow_mutants mutants (
-    .clk_i       (clk_i),
-    .rst_ni      (rst_ni),
-    .in_valid_i  (in_valid_i),
-    .n_i         (n_i),
-    .cos_i       (cos_i),
-    .mutsel      (mutsel),
-    .out_valid_o (out_valid_o),
-    .spec_o      (spec_o),
-    .range_err_o (range_err_o)
-  );
-
-endmodule
-/* verilator lint_on DECLFILENAME */
-
-\`default_nettype wire
 EOF
+mutants_select_and_instance brdf_pow "brdf_pow_$id.v" >>"$tmp/brdf_pow_$id.v"
 
 # 5. The CSV: one line per mutant, numbered as mutsel counts.
-awk -F'\t' -v id="$id" '
-  function q(s) { gsub(/"/, "\"\"", s); return "\"" s "\"" }
-  BEGIN {
-    print "id,part,kind,description,yosys_command"
-    what["inv"] = "inverted"; what["const0"] = "stuck at 0"; what["const1"] = "stuck at 1"
-    what["cnot0"] = "XNORed with bit"; what["cnot1"] = "XORed with bit"
-  }
-  {
-    mode = $3; type = $4; loc = $5; cell = $6; port = $7; pb = $8; cb = $9; wire = $10; wb = $11
-    dir = (port == "Y" || port == "Q" || (type == "$memrd" && port == "DATA")) ? "output" : "input"
-    inst = ""
-    if (sub(/^\$flatten\\/, "", cell)) { inst = substr(cell, 1, index(cell, ".$") - 1); gsub(/\\/, "", inst) }
-    d = dir " " port "[" pb "] of " type " cell " (inst == "" ? "" : "in " inst " ") "at " loc " " what[mode]
-    if (mode ~ /^cnot/) d = d " " port "[" cb "] of the same port"
-    if (wire != "") d = d "; net " wire "[" wb "]"
-    cmd = $12; sub(/^mutate /, "mutate -ctrl mutsel 8 " NR " ", cmd)
-    printf "rtl_pow_%s_%02d,%s,%s,%s,%s\n", id, NR, $2, mode, q(d), q(cmd)
-  }' "$tmp/chosen.tsv" >"$tmp/pow_mutants_$id.csv"
+mutants_csv "rtl_pow_$id" "pow_mutants_$id.csv"
 cp "$tmp/src.txt" "$tmp/pow_mutants_${id}_src.txt"
 
 # 6. Complete: into place, the netlist last.
-for f in pow_mutants_$id.ys pow_mutants_$id.csv pow_mutants_${id}_src.txt brdf_pow_$id.v brdf_pow_mutants_$id.v; do
-  mv -f "$tmp/$f" "$out/$f"
-done
-echo "$prog: $id: $total mutants in $out/brdf_pow_mutants_$id.v" \
-  "($(awk -F'\t' '{ c[$2]++ } END { for (p in c) printf "%s%s:%d", s++ ? " " : "", p, c[p] }' "$tmp/chosen.tsv"))"
+mutants_finish "$id" pow_mutants_$id.ys pow_mutants_$id.csv pow_mutants_${id}_src.txt \
+  brdf_pow_$id.v brdf_pow_mutants_$id.v
