@@ -14,14 +14,20 @@
 // clocking all of them; lane l of every configuration takes the cos codes
 // l, l + lanes, ... of every n, as brdf-exhaustive's lanes do.
 //
+// --check-trace ID:FILE checks instead a trace of another simulator's run
+// of the unit (tb/icarus/brdf_pow_tb.v under Icarus: every edge's inputs and
+// the outputs after it) against configuration ID's golden model, line by
+// line, at the latency the model defines.
+//
 // Exit: 0 all equal, 1 a mismatch (or a table that differs from
-// pow_tables()), 2 bad usage or an unreadable/malformed table.
+// pow_tables()), 2 bad usage or an unreadable/malformed table or trace.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -306,6 +312,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 struct Options {
   std::string rom_dir = std::string(BRDF_ROM_DIR) + "/pow";
+  std::string check_trace;
   std::string n_range;
   unsigned threads = 2;
   std::string fault_text;
@@ -369,6 +376,70 @@ int parse_fault(const Options& o, const Shared& sh, std::optional<Fault>& fault)
   return 0;
 }
 
+// --check-trace ID:FILE: every line of a trace of brdf_pow_tb.v,
+//   rst_n in_valid n(hex) cos(hex) | out_valid range_err spec(hex)
+// (the inputs of an edge, the outputs after it), against configuration ID's
+// golden model. The outputs after the edge of line t are those of line
+// t - (latency - 1)'s inputs, or all 0 when a reset lies in between (or
+// the line is one of the first): rtl/brdf_pow.v's contract. 0 all equal,
+// 1 a mismatch, 2 bad usage or a malformed line.
+int check_trace(const Shared& sh, const std::string& text) {
+  const size_t colon = text.find(':');
+  const std::string id = text.substr(0, colon);
+  int k = -1;
+  for (int i = 0; i < kConfigs; ++i)
+    if (id == kModelIds[i]) k = i;
+  if (colon == std::string::npos || k < 0 || colon + 1 == text.size())
+    return usage_error("--check-trace: expected ID:FILE with ID a configuration, got '" + text +
+                       "'");
+  const std::string path = text.substr(colon + 1);
+  std::ifstream in(path);
+  if (!in) return usage_error(path + ": cannot read");
+  const pw::PowEvaluator& golden = sh.golden[k];
+  const int latency = golden.config().latency;
+  struct Input {
+    uint32_t n, cos;
+    bool valid;
+  };
+  std::vector<Input> inputs;
+  long last_reset = -1;  // the line of the last edge in reset
+  std::string line;
+  for (long t = 0; std::getline(in, line); ++t) {
+    unsigned rst_n, valid, n, cos, out_valid, range_err, spec;
+    char tail;
+    if (std::sscanf(line.c_str(), "%1u %1u %3x %5x | %1u %1u %5x %c", &rst_n, &valid, &n, &cos,
+                    &out_valid, &range_err, &spec, &tail) != 7 ||
+        rst_n > 1 || valid > 1 || out_valid > 1 || range_err > 1 || n >= fmt::kPromDepth ||
+        cos >= kCosCodes || spec >= (1u << fmt::kOutBits))
+      return usage_error(path + ":" + std::to_string(t + 1) +
+                         ": expected 'rst_n in_valid n cos | out_valid range_err spec' (bits "
+                         "0 or 1, n, cos and spec in hex), got '" + line + "'");
+    inputs.push_back({n, cos, valid == 1});
+    if (rst_n == 0) last_reset = t;
+    const long from = t - (latency - 1);
+    uint32_t want = pack(0, false, false);
+    if (from >= 0 && from > last_reset) {
+      const Input& x = inputs[static_cast<size_t>(from)];
+      const pw::PowResult r = golden(x.n, x.cos);
+      want = pack(r.spec, r.range_err, x.valid);
+    }
+    const uint32_t got = pack(spec, range_err == 1, out_valid == 1);
+    if (got != want) {
+      std::fprintf(stderr, "%s: %s: %s:%ld: expected %s (%s), got %s\n", kTool, id.c_str(),
+                   path.c_str(), t + 1, describe(want).c_str(),
+                   from >= 0 && from > last_reset
+                       ? ("of line " + std::to_string(from + 1) + "'s inputs").c_str()
+                       : "a reset lies in between",
+                   describe(got).c_str());
+      return 1;
+    }
+  }
+  if (inputs.empty()) return usage_error(path + ": no edges");
+  std::printf("%s: %s: %zu edges of %s, every output equal to the golden model's at latency %d\n",
+              kTool, id.c_str(), inputs.size(), path.c_str(), latency);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -390,6 +461,9 @@ int main(int argc, char** argv) {
   app.add_option("--fault-lane", o.fault_lane, "the lane whose copy --fault-table corrupts")
       ->capture_default_str()
       ->check(brdf::cli::Range(0, kLanes - 1));
+  app.add_option("--check-trace", o.check_trace,
+                 "ID:FILE: check a trace of brdf_pow_tb.v (another simulator's run of "
+                 "configuration ID) against its golden model, instead of running the RTL");
   app.add_flag("--time-golden", o.time_golden,
                "then time each golden model alone over the same codes, for the ratio");
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
@@ -419,6 +493,12 @@ int main(int argc, char** argv) {
                 img.log2_path.c_str(), img.exp2_path.c_str(), pw::log2_fields(*cfg).depth(),
                 pw::exp2_fields(*cfg).depth());
     sh.golden.emplace_back(*cfg, golden_tables);
+  }
+  if (!o.check_trace.empty()) {
+    if (!o.fault_text.empty() || !o.n_range.empty() || o.time_golden)
+      return usage_error("--check-trace: checks a trace alone; drop --fault-table, --n-range and "
+                         "--time-golden");
+    return check_trace(sh, o.check_trace);
   }
   if (const int rc = parse_fault(o, sh, sh.fault); rc != 0) return rc;
   std::printf("%s: RTL: %d lanes of brdf_pow per configuration, %d configurations in one model%s\n",

@@ -118,3 +118,43 @@ add_test(NAME icarus_compare_bites_k2
 # Waveforms of the 3-stage block: the paper's signals and those of g_sq[1..3].
 icarus_waveform_test(_k3 "same: 116 signals equal over 297 cycles"
   -DVECTORS=$<TARGET_FILE:brdf-vectors-k3> -DSQUARINGS=3 ${run_icarus_common})
+
+# The log2/exp2 pow unit under Icarus against its golden model, every
+# configuration: 20000 edges of random inputs with resets in mid-stream
+# (tb/icarus/brdf_pow_tb.v), each checked by brdf-pow-exhaustive
+# --check-trace at the model's latency (run_pow_icarus.cmake).
+if(TARGET brdf-pow-exhaustive)
+  get_property(pow_configs GLOBAL PROPERTY BRDF_POW_CONFIGS)
+  set(run_pow_icarus -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP}
+      -DCHECK=$<TARGET_FILE:brdf-pow-exhaustive> -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+      -DROM_DIR=${BRDF_ROM_DIR}/pow)
+  # PARAMS with commas: the list passes through expect.cmake's command line.
+  foreach(id IN LISTS pow_configs)
+    brdf_pow_parameters(${id} params)
+    string(REPLACE ";" "," params "${params}")
+    add_test(NAME icarus_pow_matches_golden_${id}
+      COMMAND ${CMAKE_COMMAND} ${run_pow_icarus} -DCONFIG=${id} "-DPARAMS=${params}"
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pow_${id}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/run_pow_icarus.cmake)
+    set_tests_properties(icarus_pow_matches_golden_${id} PROPERTIES COST 3)
+  endforeach()
+  # The check bites: bit 10 of c0 (2^-8) of lin5's last log2 segment (cos
+  # just below 1.0) flipped in Icarus' copy of the table.
+  brdf_pow_parameters(lin5 params)
+  string(REPLACE ";" "," params "${params}")
+  add_test(NAME icarus_pow_check_bites
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=brdf-pow-exhaustive: lin5: [^ ]+icarus\\.trace:[0-9]+: expected spec=0x[0-9a-f]+ range_err=. out_valid=. \\(of line [0-9]+'s inputs\\), got spec="
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${CMAKE_COMMAND} ${run_pow_icarus} -DCONFIG=lin5 "-DPARAMS=${params}" 
+            -DTABLE_FAULT=log2:31:10 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pow_fault
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_pow_icarus.cmake)
+  # A trace line that is not 0/1 bits and hex (an x from Icarus) is refused
+  # in one line.
+  set(bad_trace ${CMAKE_CURRENT_BINARY_DIR}/pow_bad.trace)
+  file(WRITE ${bad_trace} "0 0 000 00000 | 0 0 00000\n1 1 3e8 00400 | 0 0 0x0x0\n")
+  add_test(NAME icarus_pow_check_refuses_x
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=pow_bad\\.trace:2: expected 'rst_n in_valid n cos \\| out_valid range_err spec'"
+            -DEXPECT_STDERR_LINES=1 -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            $<TARGET_FILE:brdf-pow-exhaustive> --check-trace lin5:${bad_trace})
+endif()

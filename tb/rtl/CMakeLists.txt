@@ -153,18 +153,8 @@ if(BRDF_ICARUS)
     COMMAND ${BRDF_IVERILOG} -g2012 -o ${CMAKE_CURRENT_BINARY_DIR}/file_list.vvp
             -c rtl/brdf_block.f tb/icarus/brdf_block_tb.v
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  # The pow unit's list compiles and elaborates under Icarus with the tables
-  # of each configuration ($readmemh at time 0).
-  foreach(id IN LISTS pow_configs)
-    brdf_pow_parameters(${id} params)
-    list(TRANSFORM params REPLACE "^-G" "-Pbrdf_pow.")
-    set(vvp ${CMAKE_CURRENT_BINARY_DIR}/pow_${id}.vvp)
-    add_test(NAME rtl_pow_icarus_${id}
-      COMMAND sh -c "\"$0\" -g2012 -s brdf_pow \"$@\" '-Pbrdf_pow.Log2File=\"${BRDF_ROM_DIR}/pow/${id}_log2.hex\"' '-Pbrdf_pow.Exp2File=\"${BRDF_ROM_DIR}/pow/${id}_exp2.hex\"' -o ${vvp} -c rtl/brdf_pow.f && vvp -n ${vvp}"
-              ${BRDF_IVERILOG} ${params}
-      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(rtl_pow_icarus_${id} PROPERTIES FAIL_REGULAR_EXPRESSION "WARNING|[Ww]arning|ERROR|[Ee]rror")
-  endforeach()
+  # The pow unit's list under Icarus: icarus_pow_matches_golden_<id>
+  # (tb/icarus), which runs it against the golden model.
   # The stream wrapper's list compiles with a small bench, which runs a
   # random source and sink against a bare brdf_block, every k
   # (rtl_stream_icarus_k<K>).
