@@ -70,9 +70,8 @@ function(brdf_verilate_with_runtime target)
   if(ARG_TRACE_FST)
     set(trace TRACE_FST)
   endif()
-  # Verilator's own -Os would override -O3 given any other way. The
-  # sanitized build takes -O1: the generated code is large, and its compile
-  # time counts twice in CI, but every check runs it.
+  # The unit of generated code (below) at -O3. The sanitized build takes
+  # -O1: its compile time counts twice in CI, but every check runs it.
   set(opt -O3)
   if(BRDF_SANITIZE)
     set(opt -O1)
@@ -82,8 +81,6 @@ function(brdf_verilate_with_runtime target)
     TOP_MODULE ${ARG_TOP}
     SOURCES ${ARG_SOURCES}
     INCLUDE_DIRS ${BRDF_RTL_DIR}
-    OPT_FAST ${opt}
-    OPT_GLOBAL ${opt}
     VERILATOR_ARGS ${ARG_VERILATOR_ARGS}
   )
   # The runtime's switches and the one precompiled header (above).
