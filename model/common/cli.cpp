@@ -1,8 +1,14 @@
 #include "brdf/cli.h"
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <type_traits>
 
 #include "brdf/format.h"
 
@@ -50,9 +56,44 @@ Option* App::adopt(CLI::Option* o) {
   return options_.back().get();
 }
 
+namespace {
+
+// Why text is not a number of type T by the syntax of cli.h, or "".
+template <typename T>
+std::string number_syntax(const std::string& text) {
+  if constexpr (std::is_floating_point_v<T>) {
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double v = text.empty() || std::isspace(static_cast<unsigned char>(text[0]))
+                         ? 0.0
+                         : std::strtod(begin, &end);
+    if (end == begin + text.size() && end != begin && errno == 0 && std::isfinite(v)) return {};
+    return "expected a finite number, got '" + text + "'";
+  } else {
+    using Limits = std::numeric_limits<T>;
+    const bool ok = std::is_signed_v<T>
+                        ? parse_signed(text, Limits::min(), Limits::max()).has_value()
+                        : parse_unsigned(text, Limits::max()).has_value();
+    if (ok) return {};
+    return "expected a whole number " + std::to_string(Limits::min()) + ".." +
+           std::to_string(Limits::max()) + ", got '" + text + "'";
+  }
+}
+
+template <typename T>
+CLI::Validator number_validator() {
+  // No description: --help keeps CLI11's own UINT, INT, FLOAT.
+  return CLI::Validator([](std::string& text) { return number_syntax<T>(text); }, "");
+}
+
+}  // namespace
+
 template <typename T>
 Option* App::add_option(const std::string& name, T& value, const std::string& help) {
-  return adopt(app_->add_option(name, value, help));
+  CLI::Option* o = app_->add_option(name, value, help);
+  if constexpr (std::is_arithmetic_v<T>) o->check(number_validator<T>());
+  return adopt(o);
 }
 template Option* App::add_option(const std::string&, std::string&, const std::string&);
 template Option* App::add_option(const std::string&, int&, const std::string&);
@@ -80,6 +121,11 @@ App* App::require_subcommand(int count) {
   return this;
 }
 
+App* App::exit_codes(const std::string& meaning) {
+  app_->footer("Exit: " + meaning);
+  return this;
+}
+
 bool App::parsed() const { return app_->parsed(); }
 
 std::optional<int> parse(App& command, int argc, const char* const* argv,
@@ -104,15 +150,10 @@ int fail(const std::string& tool, int rc, const std::string& what) {
 
 namespace {
 
-// text as a decimal int, all of it; nullopt if any of it is not.
 std::optional<int> whole_int(const std::string& text) {
-  size_t used = 0;
-  try {
-    const int n = std::stoi(text, &used);
-    if (used == text.size()) return n;
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
+  const std::optional<std::int64_t> n = parse_signed(text, INT32_MIN, INT32_MAX);
+  if (!n) return std::nullopt;
+  return static_cast<int>(*n);
 }
 
 // Checks the text, before CLI11 converts it, so that every spelling of a bad
@@ -130,7 +171,8 @@ CLI::Validator threads_range() {
 
 template <typename Count>
 Option* add_threads_option(App& app, Count& threads, const std::string& help) {
-  return app.add_option("--threads", threads, help)
+  // Not App::add_option: threads_range() alone speaks for every bad spelling.
+  return app.adopt(app.cli().add_option("--threads", threads, help))
       ->check(Validator(std::make_shared<CLI::Validator>(threads_range())))
       ->capture_default_str();
 }
@@ -145,7 +187,44 @@ Option* add_threads(App& app, int& threads, const std::string& help) {
   return add_threads_option(app, threads, help);
 }
 
-std::vector<int> parse_n_list(const std::string& text, std::string& error, NListWording wording) {
+std::optional<std::uint64_t> parse_unsigned(const std::string& text, std::uint64_t hi) {
+  if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string::npos)
+    return std::nullopt;
+  std::uint64_t v = 0;
+  for (const char c : text) {
+    const auto digit = static_cast<std::uint64_t>(c - '0');
+    if (v > (UINT64_MAX - digit) / 10) return std::nullopt;  // past 2^64 - 1
+    v = v * 10 + digit;
+  }
+  if (v > hi) return std::nullopt;
+  return v;
+}
+
+std::optional<std::int64_t> parse_signed(const std::string& text, std::int64_t lo,
+                                         std::int64_t hi) {
+  const bool negative = !text.empty() && text[0] == '-';
+  const std::optional<std::uint64_t> magnitude = parse_unsigned(negative ? text.substr(1) : text);
+  if (!magnitude) return std::nullopt;
+  const std::uint64_t limit = negative ? std::uint64_t{1} << 63 : (std::uint64_t{1} << 63) - 1;
+  if (*magnitude > limit) return std::nullopt;
+  const std::int64_t v =
+      negative ? static_cast<std::int64_t>(0 - *magnitude) : static_cast<std::int64_t>(*magnitude);
+  if (v < lo || v > hi) return std::nullopt;
+  return v;
+}
+
+std::optional<std::pair<std::uint64_t, std::uint64_t>> parse_unsigned_pair(const std::string& text,
+                                                                           char sep,
+                                                                           std::uint64_t hi) {
+  const size_t at = text.find(sep);
+  if (at == std::string::npos) return std::nullopt;
+  const auto a = parse_unsigned(text.substr(0, at), hi);
+  const auto b = parse_unsigned(text.substr(at + 1), hi);
+  if (!a || !b) return std::nullopt;
+  return std::make_pair(*a, *b);
+}
+
+std::vector<int> parse_n_list(const std::string& text, std::string& error) {
   std::vector<int> ns;
   // Every item between commas, the empty ones (as in "1,,2" or "1,") too.
   for (size_t start = 0;;) {
@@ -154,10 +233,8 @@ std::vector<int> parse_n_list(const std::string& text, std::string& error, NList
     const std::optional<int> n = whole_int(item);
     if (!n || *n < fmt::kNMin || *n > fmt::kNMax || (!ns.empty() && *n <= ns.back())) {
       const std::string range = std::to_string(fmt::kNMin) + ".." + std::to_string(fmt::kNMax);
-      error = wording == NListWording::kRangeFirst
-                  ? "--n-list: expected n in " + range + ", increasing, separated by commas"
-                  : "--n-list: expected increasing n in " + range + " separated by commas";
-      error += ", got '" + item + "'";
+      error = "--n-list: expected increasing n in " + range + " separated by commas, got '" +
+              item + "'";
       return {};
     }
     ns.push_back(*n);
@@ -173,13 +250,13 @@ std::vector<int> every_n() {
   return ns;
 }
 
-Option* add_n_list(App& command, std::vector<int>& ns, NListWording wording) {
+Option* add_n_list(App& command, std::vector<int>& ns) {
   ns = every_n();
   return command.adopt(command.cli().add_option_function<std::string>(
       "--n-list",
-      [&ns, wording](const std::string& text) {
+      [&ns](const std::string& text) {
         std::string error;
-        ns = parse_n_list(text, error, wording);
+        ns = parse_n_list(text, error);
         if (!error.empty()) throw CLI::ValidationError(error);
       },
       "only these n, increasing, e.g. 1,2,100 (default every n " + std::to_string(fmt::kNMin) +

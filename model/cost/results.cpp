@@ -8,10 +8,24 @@
 
 namespace brdf::cost {
 
-std::string write_json(const std::string& path, const nlohmann::json& j) {
-  std::error_code ec;
+namespace {
+
+void create_parent(const std::string& path) {
+  std::error_code ec;  // a failure shows in the write that follows
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+}
+
+}  // namespace
+
+std::string check_json_output(const std::string& path) {
+  if (path.empty()) return {};
+  create_parent(path);
+  return check_writable({path});
+}
+
+std::string write_json(const std::string& path, const nlohmann::json& j) {
+  create_parent(path);
   return write_files_atomically({{path, j.dump(1) + "\n"}});
 }
 

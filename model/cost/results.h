@@ -21,6 +21,9 @@ struct InputError : std::runtime_error {
 
 // Writes j to path atomically, creating its folder: empty, or why not.
 std::string write_json(const std::string& path, const nlohmann::json& j);
+// Before the work: creates path's folder and checks that write_json can
+// write there (brdf::check_writable); empty, or why not. "" passes.
+std::string check_json_output(const std::string& path);
 
 nlohmann::json to_json(const HwConfig& c);
 nlohmann::json to_json(const RangeAccuracy& r);

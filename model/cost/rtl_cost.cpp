@@ -231,15 +231,16 @@ int check_options(const HwConfig& cfg, Options& o) {
   if (!(o.bench_seconds >= 0 && o.bench_seconds <= 60))
     return fail(2, "--bench-seconds: expected 0..60, got " + std::to_string(o.bench_seconds));
   if (!o.fault.empty()) {
-    char tail = 0;
     const int word_bits = brdf::squarings_word_bits(cfg.k, cfg.prom_format());
-    if (std::sscanf(o.fault.c_str(), "%d:%d%c", &o.fault_addr, &o.fault_bit, &tail) != 2 ||
-        o.fault_addr < 0 || o.fault_addr >= fmt::kPromDepth || o.fault_bit < 0 ||
-        o.fault_bit >= word_bits)
+    const auto fault = brdf::cli::parse_unsigned_pair(o.fault, ':', INT32_MAX);
+    o.fault_addr = fault ? static_cast<int>(fault->first) : -1;
+    o.fault_bit = fault ? static_cast<int>(fault->second) : -1;
+    if (!fault || o.fault_addr >= fmt::kPromDepth || o.fault_bit >= word_bits)
       return fail(2, "--fault-prom: expected ADDR:BIT, ADDR 0..1023, BIT 0.." +
                          std::to_string(word_bits - 1) + ", got '" + o.fault + "'");
   }
   if (const std::string why = brdf::cost::check_config(cfg); !why.empty()) return fail(2, why);
+  if (const std::string why = brdf::cost::check_json_output(o.out_path); !why.empty()) return fail(2, why);
   return 0;
 }
 
@@ -278,6 +279,7 @@ int main(int argc, char** argv) {
                      std::to_string(cfg.cos_frac) + ", a UQ" +
                      std::to_string(cfg.a_word - cfg.a_frac) + "." + std::to_string(cfg.a_frac) +
                      "): latency, accuracy over every cos code of every n, Verilator cycles/s."};
+  app.exit_codes("0 done, 1 the RTL differs from the golden model, 2 bad usage or output.");
   Options o;
   app.add_option("--out", o.out_path, "write the figures to this JSON file");
   brdf::cli::add_n_list(app, o.ns);

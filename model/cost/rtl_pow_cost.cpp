@@ -23,6 +23,7 @@
 #include "brdf/cli.h"
 #include "brdf/fixed.h"
 #include "brdf/pow_image.h"
+#include "brdf/prom_image.h"
 #include "brdf/pow_unit.h"
 #include "brdf/verilated_block.h"
 #include "brdf/verilated_pow.h"
@@ -214,6 +215,7 @@ int main(int argc, char** argv) {
   brdf::cli::App app{"The cost sweep's configuration " + cfg.id + " in the Verilated RTL: the " +
                      "log2/exp2 pow unit " + cfg.pow_id +
                      ": latency, accuracy over every cos code of every n, Verilator cycles/s."};
+  app.exit_codes("0 done, 1 the RTL differs from the golden model, 2 bad usage or output.");
   Options o;
   app.add_option("--out", o.out_path, "write the figures to this JSON file");
   brdf::cli::add_n_list(app, o.ns);
@@ -224,5 +226,6 @@ int main(int argc, char** argv) {
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
   if (!(o.bench_seconds >= 0 && o.bench_seconds <= 60))
     return fail(2, "--bench-seconds: expected 0..60, got " + std::to_string(o.bench_seconds));
+  if (const std::string why = brdf::cost::check_json_output(o.out_path); !why.empty()) return fail(2, why);
   return run(cfg, *pc, o);
 }

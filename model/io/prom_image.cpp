@@ -413,6 +413,44 @@ std::string verilog_format_header() {
   return out;
 }
 
+namespace {
+
+// A hidden name in the target's directory, so the rename stays on one file
+// system and half-written files never carry the final name.
+std::string temporary_name(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  const std::string file = slash == std::string::npos ? path : path.substr(slash + 1);
+  return dir + "." + file + ".tmp" + std::to_string(::getpid());
+}
+
+std::string refuse_directory(const std::string& path) {
+  // A rename fails onto a directory.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    return path + ": is a directory; expected a file name";
+  return {};
+}
+
+}  // namespace
+
+std::string check_writable(const std::vector<std::string>& paths) {
+  for (const std::string& path : paths) {
+    if (path.empty()) continue;
+    if (std::string why = refuse_directory(path); !why.empty()) return why;
+    const std::string tmp = temporary_name(path);
+    const temp_files::Tracked tracked(tmp);  // unlinked if the run is interrupted
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) {
+      const std::string why = errno_text();
+      return path + ": cannot create temporary file " + tmp + ": " + why;
+    }
+    ::close(fd);
+    ::unlink(tmp.c_str());
+  }
+  return {};
+}
+
 std::string write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
   std::vector<std::string> temps;
   auto remove_temps = [&temps](size_t from) {
@@ -421,20 +459,12 @@ std::string write_files_atomically(const std::vector<std::pair<std::string, std:
       temp_files::remove(temps[i]);
     }
   };
-  // A rename fails onto a directory: refuse it before any file is replaced,
-  // so that the set is written whole or not at all.
+  // Every directory refused before any file is replaced, so that the set is
+  // written whole or not at all.
+  for (const auto& [path, contents] : files)
+    if (std::string why = refuse_directory(path); !why.empty()) return why;
   for (const auto& [path, contents] : files) {
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-      return path + ": is a directory; expected a file name";
-  }
-  for (const auto& [path, contents] : files) {
-    // A hidden name in the target's directory, so the rename stays on one
-    // file system and half-written files never carry the final name.
-    const size_t slash = path.rfind('/');
-    const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-    const std::string file = slash == std::string::npos ? path : path.substr(slash + 1);
-    const std::string tmp = dir + "." + file + ".tmp" + std::to_string(::getpid());
+    const std::string tmp = temporary_name(path);
     temp_files::add(tmp);  // unlinked if the run is interrupted
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) {

@@ -513,6 +513,8 @@ int render(const Options& opt) {
   Scene scene = std::move(*parsed.scene);
   if (const std::string why = check_request(opt, scene); !why.empty()) return bad_input(why);
   const std::string output = opt.output.empty() ? base_name_png(opt.scene) : opt.output;
+  if (const std::string why = check_writable({output, opt.heatmap, opt.wave}); !why.empty())
+    return bad_input(why);
   stages.push_back({"parse", since(t0)});
 
   t0 = Clock::now();

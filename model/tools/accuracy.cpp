@@ -95,6 +95,8 @@ int print_pow(const std::string& which, double ordinate, unsigned threads) {
 
 int main(int argc, char** argv) {
   brdf::cli::App app{"Accuracy summary of the quadratic BRDF approximation"};
+  app.exit_codes(
+      "0 done, 1 with --pow: a configuration not monotonic or above its bound, 2 bad usage.");
   brdf::PromFormat format;
   double ordinate = brdf::kPaperOrdinate;
   app.add_option("--ordinate", ordinate, "relative error counted where cos^n >= this")

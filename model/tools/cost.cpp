@@ -76,6 +76,7 @@ int run_configs(const Options& o) {
 }
 
 int run_software(const Options& o) {
+  if (const std::string why = brdf::cost::check_json_output(o.sw_out); !why.empty()) return fail(2, why);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<cost::MethodRow> rows =
       cost::software_accuracy(o.ns, o.threads, [&](int done, int total) {
@@ -106,6 +107,7 @@ int run_pnr(const Options& o) {
   if (!d) return fail(2, "--device: expected hx8k or up5k, got '" + o.device_id + "'");
   if (!(o.flow.freq_mhz > 0 && o.flow.freq_mhz < 1000))
     return fail(2, "--freq: expected a target in MHz, 0 .. 1000");
+  if (const std::string why = brdf::cost::check_json_output(o.pnr_out); !why.empty()) return fail(2, why);
   const cost::FlowResult r = cost::run_flow(*c, *d, o.flow);
   if (!r.pnr && r.does_not_fit.empty()) return fail(2, r.error);
   if (r.pnr)
@@ -223,6 +225,9 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   brdf::cli::App app{"The cost sweep: configurations, golden accuracy, place and route, report."};
   app.require_subcommand(1);
+  app.exit_codes(
+      "0 done, 1 the RTL and the golden model disagree, 2 bad input, a failed tool or a "
+      "malformed log.");
   Options o;
   brdf::cli::App* configs = add_configs(app, o);
   brdf::cli::App* software = add_software(app, o);

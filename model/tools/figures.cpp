@@ -252,10 +252,10 @@ int load_rtl(const FiguresOptions& o, std::vector<uint32_t>& prom,
 
   rtl.emplace(img.words);
   if (o.fault_text.empty()) return 0;
-  int addr = -1, bit = -1;
-  char tail = 0;
-  if (std::sscanf(o.fault_text.c_str(), "%d:%d%c", &addr, &bit, &tail) != 2 || addr < 0 ||
-      addr >= fmt::kPromDepth || bit < 0 || bit >= rtl_format.word_bits)
+  const auto fault = brdf::cli::parse_unsigned_pair(o.fault_text, ':', INT32_MAX);
+  const int addr = fault ? static_cast<int>(fault->first) : -1;
+  const int bit = fault ? static_cast<int>(fault->second) : -1;
+  if (!fault || addr >= fmt::kPromDepth || bit >= rtl_format.word_bits)
     return fail(2, "--fault-prom: expected ADDR:BIT with ADDR 0.." +
                        std::to_string(fmt::kPromDepth - 1) + " and BIT 0.." +
                        std::to_string(rtl_format.word_bits - 1) + ", got '" + o.fault_text + "'");
@@ -315,6 +315,7 @@ int main(int argc, char** argv) {
   brdf::cli::App app{
       "The paper's Fig. 2a, 2b and 3 from the golden model and the Verilated RTL, as CSV "
       "and PNG (gnuplot)."};
+  app.exit_codes("0 done, 1 a check failed, 2 bad usage, input or environment.");
   FiguresOptions o;
   std::string check;
   bool no_png = false;

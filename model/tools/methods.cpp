@@ -15,13 +15,15 @@ int main(int argc, char** argv) {
   brdf::cli::App app{
       "Accuracy of every method of computing cos^n and of the quadratic with k squarings, "
       "double and fixed point, for every n."};
+  app.exit_codes(
+      "0 done, 1 a fixed-point version beyond its bound or not monotonic, 2 bad usage or input.");
   brdf::sweep::MethodsOptions o;
   o.tool = "brdf-methods";
   o.gnuplot = BRDF_GNUPLOT;
   o.plot_dir = BRDF_PLOT_DIR;
   bool no_png = false;
   app.add_option("--out", o.out_dir, "directory for the CSV, Markdown and PNG files");
-  brdf::cli::add_n_list(app, o.ns, brdf::cli::NListWording::kRangeFirst);
+  brdf::cli::add_n_list(app, o.ns);
   brdf::cli::add_threads(app, o.threads, "worker threads");
   app.add_flag("--no-png", no_png, "no plots");
   app.add_option("--gnuplot", o.gnuplot, "gnuplot executable")->capture_default_str();

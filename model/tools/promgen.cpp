@@ -80,9 +80,9 @@ int main(int argc, char** argv) {
       ".coe (Xilinx), .bin (raw, little-endian), .v (a synthesizable case ROM, module\n"
       "brdf_prom_case) and .json (manifest with SHA-256 of each).\n"
       "--squarings K writes the image of a block with K squaring stages instead: j above a\n"
-      "in each word (docs/accuracy.md).\n"
-      "Exit: 0 written, 2 bad input or usage (nothing written).",
+      "in each word (docs/accuracy.md).",
       "brdf-promgen"};
+  app.exit_codes("0 written, 2 bad input or usage (nothing written).");
   app.add_option("--out-dir", out_dir, "Existing directory to write the images to")
       ->capture_default_str();
   app.add_option("--basename", basename,

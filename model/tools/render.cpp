@@ -22,8 +22,8 @@ int run(int argc, char** argv) {
   opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   brdf::cli::App app{
       "Renders a JSON scene (docs/render.md) to a PNG image: ray casting in double, the specular "
-      "term of each lit fragment through the chosen engine. Exit 0: done; 1: the engines differ "
-      "(printed); 2: bad input."};
+      "term of each lit fragment through the chosen engine."};
+  app.exit_codes("0 done, 1 the engines differ (printed), 2 bad usage or input.");
   app.add_option("scene", opt.scene, "scene file (JSON)")->required();
   app.add_option("--engine", engine,
                  "exact (pow in double), golden (the bit-exact model), systemc, rtl (Verilated) or "
@@ -48,16 +48,13 @@ int run(int argc, char** argv) {
   if (const auto rc = brdf::cli::parse(app, argc, argv, kProg)) return *rc;
   opt.engine = *brdf::render::parse_engine(engine);
   if (!size.empty()) {
-    const size_t x = size.find('x');
-    const auto digits = [](const std::string& s) {
-      return !s.empty() && s.size() <= 6 && s.find_first_not_of("0123456789") == std::string::npos;
-    };
-    if (x == std::string::npos || !digits(size.substr(0, x)) || !digits(size.substr(x + 1))) {
+    const auto wh = brdf::cli::parse_unsigned_pair(size, 'x', 999999);
+    if (!wh) {
       std::fprintf(stderr, "%s: --size %s: expected WxH, e.g. 64x64\n", kProg, size.c_str());
       return 2;
     }
-    opt.width = std::stoi(size.substr(0, x));
-    opt.height = std::stoi(size.substr(x + 1));
+    opt.width = static_cast<int>(wh->first);
+    opt.height = static_cast<int>(wh->second);
     if (opt.width == 0 || opt.height == 0) {
       std::fprintf(stderr, "%s: --size %s: expected a width and height of at least 1\n", kProg,
                    size.c_str());

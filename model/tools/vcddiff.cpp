@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
       "Compares two waveforms (.vcd, or .fst through fst2vcd) cycle by cycle: signals matched "
       "by hierarchical name, values as bit vectors of their width, sampled at every rising "
       "edge of a clock (or every --period). Ignores $date, $version, comments, identifier "
-      "codes and declaration order. Exit 0: the same; 1: different; 2: bad input."};
+      "codes and declaration order."};
+  app.exit_codes("0 the same, 1 different, 2 bad usage or input.");
   std::string file_a, file_b;
   brdf::wave::CompareOptions opt;
   size_t max_diffs = 10;

@@ -31,6 +31,7 @@ int bad_input(const std::string& what) { return brdf::cli::fail(kTool, 2, what);
 int main(int argc, char** argv) {
   brdf::cli::App app{
       "Rewrites a VCD file with deliberate changes (for the waveform regression's tests)."};
+  app.exit_codes("0 written, 2 bad usage or input.");
   std::string in_path, out_path, date;
   bool reverse = false, minimal = false;
   int code_offset = 0;

@@ -345,17 +345,9 @@ std::string describe(uint32_t p) {
 
 // "LO:HI" with both in [min, max]; nullopt if malformed.
 std::optional<std::pair<int, int>> parse_pair(const std::string& s) {
-  const size_t colon = s.find(':');
-  if (colon == std::string::npos) return std::nullopt;
-  try {
-    size_t used1 = 0, used2 = 0;
-    const int lo = std::stoi(s.substr(0, colon), &used1, 0);
-    const int hi = std::stoi(s.substr(colon + 1), &used2, 0);
-    if (used1 != colon || used2 != s.size() - colon - 1) return std::nullopt;
-    return std::make_pair(lo, hi);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+  const auto pair = brdf::cli::parse_unsigned_pair(s, ':', INT32_MAX);
+  if (!pair) return std::nullopt;
+  return std::make_pair(static_cast<int>(pair->first), static_cast<int>(pair->second));
 }
 
 std::vector<std::pair<uint32_t, uint32_t>> split(uint32_t lo, uint32_t hi, unsigned parts) {
@@ -453,6 +445,9 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
       "output with the golden datapath at latency " +
       std::to_string(fmt::kLatency) + " (" + std::to_string(fmt::kLatency) +
       " + k for an image of k squaring stages)."};
+  app.exit_codes(
+      "0 all equal, 1 a mismatch (or an image that differs from its table), 2 bad usage or an "
+      "unreadable or malformed image.");
   brdf::cli::Option* prom =
       app.add_option("--prom", o.prom, "PROM image ($readmemh hex) checked and loaded into the RTL")
           ->capture_default_str();

@@ -285,17 +285,9 @@ uint32_t run_golden(const pw::PowEvaluator& golden, uint32_t n_lo, uint32_t n_hi
 int usage_error(const std::string& what) { return brdf::cli::fail(kTool, 2, what); }
 
 std::optional<std::pair<int, int>> parse_pair(const std::string& s) {
-  const size_t colon = s.find(':');
-  if (colon == std::string::npos) return std::nullopt;
-  try {
-    size_t used1 = 0, used2 = 0;
-    const int lo = std::stoi(s.substr(0, colon), &used1, 0);
-    const int hi = std::stoi(s.substr(colon + 1), &used2, 0);
-    if (used1 != colon || used2 != s.size() - colon - 1) return std::nullopt;
-    return std::make_pair(lo, hi);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+  const auto pair = brdf::cli::parse_unsigned_pair(s, ':', INT32_MAX);
+  if (!pair) return std::nullopt;
+  return std::make_pair(static_cast<int>(pair->first), static_cast<int>(pair->second));
 }
 
 std::string describe(uint32_t p) {
@@ -447,6 +439,9 @@ int main(int argc, char** argv) {
   brdf::cli::App app{
       "Drives every (n, cos) code through the Verilated log2/exp2 pow unit of every "
       "configuration and compares each output with its golden model (docs/pow.md)."};
+  app.exit_codes(
+      "0 all equal, 1 a mismatch (or a table that differs from its golden one), 2 bad usage or "
+      "an unreadable or malformed table or trace.");
   app.add_option("--rom-dir", o.rom_dir,
                  "directory of the tables <id>_log2.hex, <id>_exp2.hex, <id>.json")
       ->capture_default_str();

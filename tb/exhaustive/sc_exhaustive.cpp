@@ -117,6 +117,7 @@ int check_image(const std::string& path, uint32_t lo, uint32_t hi, unsigned thre
 
 int sc_main(int argc, char** argv) {
   brdf::cli::App app{"Compares the SystemC model's datapath with the golden one at every (n, cos) code."};
+  app.exit_codes("0 all equal, 1 a mismatch, 2 bad usage or an unreadable image.");
   std::vector<std::string> images;
   for (int k = 0; k <= fmt::kMaxSquarings; ++k)
     images.push_back(std::string(BRDF_ROM_DIR) + "/" + brdf::prom_basename(k) + ".hex");

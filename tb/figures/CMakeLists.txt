@@ -79,7 +79,7 @@ add_test(NAME figures.figures_refuses_bad_fault
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--fault-prom: expected ADDR:BIT" -DEXPECT_STDERR_LINES=1
           -P ${expect} -- $<TARGET_FILE:brdf-figures> --out ${work}/x --fault-prom 1024:0)
 add_test(NAME figures.methods_refuses_bad_n
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--n-list: expected n in 1\\.\\.1000" -DEXPECT_STDERR_LINES=1
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--n-list: expected increasing n in 1\\.\\.1000" -DEXPECT_STDERR_LINES=1
           -P ${expect} -- $<TARGET_FILE:brdf-methods> --n-list 1,1001)
 
 # The method table on a few n (every cos code each): every fixed-point

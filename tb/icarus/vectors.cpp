@@ -151,6 +151,8 @@ std::vector<Cycle> random_cycles(uint64_t seed, int count) {
 }
 
 int gen(const Build& b, const std::string& out_path, uint64_t seed, int random_count) {
+  if (const std::string err = brdf::check_writable({out_path}); !err.empty())
+    return fail(b, 2, err);
   const std::vector<uint32_t> table = golden_table(b);
   std::vector<Cycle> cycles;
   // Reset with busy inputs: the reset must win over them.
@@ -285,6 +287,8 @@ int run(const Build& b, const std::string& stim_path, const std::string& out_pat
     trace_as = brdf::wave::format_for(trace_path, trace_format, why);
     if (!trace_as) return fail(b, 2, "--trace " + why);
   }
+  if (const std::string err = brdf::check_writable({out_path, trace_path}); !err.empty())
+    return fail(b, 2, err);
   // Verilator reads a missing image as zeros with only a warning: check it.
   const brdf::LoadedProm img = brdf::load_checked_prom(b.prom);
   if (!img.error.empty()) return fail(b, 2, img.error);
@@ -320,6 +324,9 @@ int run(const Build& b, const std::string& stim_path, const std::string& out_pat
 int brdf::vectors::main(int argc, char** argv, const Build& b) {
   if (b.squarings < 0 || b.squarings > fmt::kMaxSquarings) return fail(b, 2, "Squarings: 0..3");
   brdf::cli::App app{"Stimulus for brdf_block_tb.v (Icarus) and its run through the Verilated block."};
+  app.exit_codes(
+      "0 done, 1 the Verilated output differs from the golden (or the image from its table), 2 "
+      "bad usage or input.");
   app.require_subcommand(1);
 
   std::string gen_out;

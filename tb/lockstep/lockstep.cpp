@@ -73,9 +73,7 @@ const char* kFaultHelp =
     "prom:ADDR:BIT flips one bit of one word of that model's copy of the PROM image";
 
 std::optional<uint64_t> parse_uint(const std::string& s) {
-  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 18)
-    return std::nullopt;
-  return std::stoull(s);
+  return cli::parse_unsigned(s, INT64_MAX);
 }
 
 // An empty string on success, else what was expected.
@@ -566,8 +564,8 @@ int run(int argc, char** argv) {
   Options opt;
   brdf::cli::App app{
       "Three-way lockstep of the block: the SystemC model, the Verilated RTL and the golden "
-      "reference, compared on every clock cycle. Exit 0: all agree; 1: a mismatch (printed); "
-      "2: bad input."};
+      "reference, compared on every clock cycle."};
+  app.exit_codes("0 all agree, 1 a mismatch (printed), 2 bad usage or input.");
   add_options(app, opt);
   if (const auto rc = brdf::cli::parse(app, argc, argv, kProg)) return *rc;
   LoadedProm image;
@@ -582,6 +580,10 @@ int run(int argc, char** argv) {
           stderr, "%s: --vectors-out: expected --models both or rtl (it records the RTL)\n", kProg);
       return 2;
     }
+    if (!opt.vectors_out.empty())
+      if (const std::string why = check_writable({opt.vectors_out + ".stim", opt.vectors_out + ".out"});
+          !why.empty())
+        return brdf::cli::fail(kProg, 2, why);
     if (!opt.seed_given) opt.seed = std::random_device{}();
     StreamConfig config;
     config.seed = opt.seed;

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "brdf/cli.h"
 #include "brdf/fields.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
@@ -78,11 +79,12 @@ std::string parse_stream_fault(const std::string& text, StreamFault& out) {
     return where + "KIND: expected drop, ready, lsb or idle, got '" + kind + "'";
   }
   const std::string& num = parts[2];
-  if (num.empty() || num.size() > 18 || num.find_first_not_of("0123456789") != std::string::npos)
+  const std::optional<uint64_t> arg = cli::parse_unsigned(num, INT64_MAX);
+  if (!arg)
     return where + "expected " + parts[0] + ":" + kind + ":" +
            (out.kind == StreamFault::Kind::kReady || out.kind == StreamFault::Kind::kIdle ? "CYCLE"
                                                                                           : "K");
-  out.arg = std::stoull(num);
+  out.arg = *arg;
   if (out.kind != StreamFault::Kind::kReady && out.kind != StreamFault::Kind::kIdle && out.arg == 0)
     return where + "K: expected 1 or more (the first sample is 1)";
   return {};

@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "brdf/cli.h"
+#include "brdf/fields.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/prom_image.h"
@@ -215,10 +216,16 @@ int run_sc(const brdf::LoadedProm (&images)[kKs], const std::vector<uint32_t> (&
 
 std::optional<Fault> parse_fault(const std::string& s, std::string& error) {
   Fault f;
-  char model[8] = {};
-  char tail = 0;
-  if (std::sscanf(s.c_str(), "%3[a-z]:%d:%d:%d%c", model, &f.k, &f.address, &f.bit, &tail) != 4 ||
-      (std::string(model) != "rtl" && std::string(model) != "sc")) {
+  const std::vector<std::string> parts = brdf::cli::split_fields(s, ':');
+  const std::string model = parts[0];
+  const auto number = [&parts](size_t i) {
+    const auto v = parts.size() == 4 ? brdf::cli::parse_unsigned(parts[i], INT32_MAX) : std::nullopt;
+    return v ? static_cast<int>(*v) : -1;
+  };
+  f.k = number(1);
+  f.address = number(2);
+  f.bit = number(3);
+  if (parts.size() != 4 || (model != "rtl" && model != "sc")) {
     error = "--fault " + s + ": expected MODEL:K:N:BIT with MODEL rtl or sc";
   } else if (f.k < 0 || f.k >= kKs) {
     error = "--fault " + s + ": K: expected 0..3";
@@ -227,7 +234,7 @@ std::optional<Fault> parse_fault(const std::string& s, std::string& error) {
   } else if (f.bit < 0 || f.bit >= brdf::squarings_word_bits(f.k)) {
     error = "--fault " + s + ": BIT: expected 0.." + std::to_string(brdf::squarings_word_bits(f.k) - 1);
   } else {
-    f.rtl = std::string(model) == "rtl";
+    f.rtl = model == "rtl";
     return f;
   }
   return std::nullopt;
@@ -237,6 +244,9 @@ std::optional<Fault> parse_fault(const std::string& s, std::string& error) {
 
 int sc_main(int argc, char** argv) {
   brdf::cli::App app{"The hard-case codes through the SystemC model and the RTL, every k, against the golden"};
+  app.exit_codes(
+      "0 all equal, 1 a mismatch or a failed RTL range check, 2 bad usage or an unreadable "
+      "image.");
   std::string fault_arg, plant;
   int plant_k = 0;
   app.add_option("--fault", fault_arg, "MODEL:K:N:BIT: flip a bit of PROM word N in one model's copy");

@@ -8,6 +8,12 @@
 //                 no blanks and no empty items ("1,2,100,1000"); without the
 //                 option every n 1..1000
 //
+// Every number on a command line has one syntax, checked before CLI11
+// converts it: decimal digits only (a leading '-' where the type is signed),
+// no blank, no '+', nothing after the digits, and within the option's type;
+// a double is a whole finite number as strtod reads it. CLI11 alone would
+// wrap "-5" into an unsigned 18446744073709551611 and take " 5".
+//
 // App and Option are CLI11's, behind a thin layer with the same calls, so
 // that CLI11 (header-only) is compiled once, in cli.cpp, and not in every
 // tool: it cost each tool's main 6 to 10 s of compile.
@@ -66,7 +72,9 @@ class App {
   App& operator=(const App&) = delete;
 
   // T: std::string, int, unsigned, uint64_t, double or
-  // std::vector<std::string> (cli.cpp instantiates these).
+  // std::vector<std::string> (cli.cpp instantiates these). A number's text
+  // is checked by the syntax above: "--cycles: expected a whole number
+  // 0..18446744073709551615, got '-5'".
   template <typename T>
   Option* add_option(const std::string& name, T& value, const std::string& help = "");
   Option* add_flag(const std::string& name, bool& value, const std::string& help = "");
@@ -75,6 +83,9 @@ class App {
                    const std::string& help = "");
   App* add_subcommand(const std::string& name, const std::string& help);
   App* require_subcommand(int count);
+  // The exit statuses, printed by --help as its last line "Exit: <meaning>"
+  // (every tool gives them; ctest checks each --help).
+  App* exit_codes(const std::string& meaning);
   bool parsed() const;
   // CLI11 itself, for cli.cpp: an option added there is handed to adopt().
   CLI::App& cli() { return *app_; }
@@ -104,23 +115,27 @@ constexpr int kThreadsMax = 64;
 Option* add_threads(App& app, unsigned& threads, const std::string& help);
 Option* add_threads(App& app, int& threads, const std::string& help);
 
-// The same words in another order: the tools' tests pin both.
-enum class NListWording {
-  kRangeFirst,  // "--n-list: expected n in 1..1000, increasing, ..."
-  kOrderFirst,  // "--n-list: expected increasing n in 1..1000 ..."
-};
+// Whole decimal numbers by the syntax above, for the options that a tool
+// splits itself ("LO:HI", "WxH", "ADDR:BIT"): nullopt unless all of text is
+// one number in [lo, hi].
+std::optional<std::uint64_t> parse_unsigned(const std::string& text,
+                                            std::uint64_t hi = UINT64_MAX);
+std::optional<std::int64_t> parse_signed(const std::string& text, std::int64_t lo,
+                                         std::int64_t hi);
+// "A<sep>B" ("1:1000", "64x64"), each number by parse_unsigned up to hi.
+std::optional<std::pair<std::uint64_t, std::uint64_t>> parse_unsigned_pair(
+    const std::string& text, char sep, std::uint64_t hi = UINT64_MAX);
 
 // The n of an --n-list value; empty and error set to "--n-list: expected
-// ..., got '<item>'" when text breaks the syntax above.
-std::vector<int> parse_n_list(const std::string& text, std::string& error,
-                              NListWording wording = NListWording::kOrderFirst);
+// increasing n in 1..1000 separated by commas, got '<item>'" when text breaks
+// the syntax above.
+std::vector<int> parse_n_list(const std::string& text, std::string& error);
 
 // Every n, kNMin..kNMax.
 std::vector<int> every_n();
 
 // --n-list into ns, which holds every n unless the option is given; a value
 // that breaks the syntax is a parse error.
-Option* add_n_list(App& app, std::vector<int>& ns,
-                        NListWording wording = NListWording::kOrderFirst);
+Option* add_n_list(App& app, std::vector<int>& ns);
 
 }  // namespace brdf::cli

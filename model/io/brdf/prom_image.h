@@ -94,4 +94,11 @@ std::string sha256_hex(const std::string& bytes);
 // one line naming the file and the cause.
 std::string write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
+// What write_files_atomically would refuse before its renames, checked now:
+// for each path, that it is no directory and that its temporary can be
+// created (it is removed again). A tool calls it before a long run, so
+// that an unwritable output is refused before the work, not after it, with
+// the same line. Empty paths are skipped.
+std::string check_writable(const std::vector<std::string>& paths);
+
 }  // namespace brdf
