@@ -9,11 +9,14 @@
 // (opens, then every read fails with EIO); an unwritable output lies under
 // /proc; a full disk is RLIMIT_FSIZE, under which a write fails with EFBIG.
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -401,6 +404,213 @@ TEST_CASE("methods: interrupt") { interrupt(kMethods, SIGINT); }
 TEST_CASE("vcddiff: nonsense arguments") { nonsense(kVcddiff); }
 TEST_CASE("vcddiff: missing waveform") { missing_input(kVcddiff); }
 TEST_CASE("vcddiff: waveform is a directory") { unreadable_input(kVcddiff, false); }
+
+// ------------------------------------------------------------ numbers
+// One rule for every number on every command line (brdf/cli.h): digits
+// only, no blank, nothing after them, within the type. Each tool's numeric
+// options are read off its --help (CLI11 prints INT, UINT or FLOAT), so a
+// new option is covered as soon as it exists.
+
+// A program and the words before its options ("gen" of brdf-vectors).
+struct Command {
+  std::string name, path;
+  std::vector<std::string> words;
+  std::vector<std::string> expect_numeric;  // must be among the options found
+};
+
+std::vector<Command> commands_with_numbers() {
+  std::vector<Command> c = {
+      {"brdf-promgen", BRDF_TOOL_PROMGEN, {}, {"--squarings", "--word-bits", "--frac-bits"}},
+      {"brdf-accuracy", BRDF_TOOL_ACCURACY, {}, {"--ordinate", "--word-bits", "--threads"}},
+      {"brdf-lockstep", BRDF_TOOL_LOCKSTEP, {}, {"--seed", "--cycles", "--squarings"}},
+      {"brdf-exhaustive", BRDF_TOOL_EXHAUSTIVE, {}, {"--threads", "--fault-lane"}},
+      {"brdf-vectors", BRDF_TOOL_VECTORS, {"gen"}, {"--seed", "--random"}},
+      {"brdf-render", BRDF_TOOL_RENDER, {}, {"--threads"}},
+      {"brdf-methods", BRDF_TOOL_METHODS, {}, {"--threads"}},
+      {"brdf-vcddiff", BRDF_TOOL_VCDDIFF, {}, {"--max-diffs"}},
+  };
+#ifdef BRDF_TOOL_VCDEDIT
+  c.push_back({"brdf-vcdedit", BRDF_TOOL_VCDEDIT, {}, {"--code-offset"}});
+#endif
+#ifdef BRDF_TOOL_SC_EXHAUSTIVE
+  c.push_back({"brdf-sc-exhaustive", BRDF_TOOL_SC_EXHAUSTIVE, {}, {"--threads", "--n-lo"}});
+#endif
+#ifdef BRDF_TOOL_POW_EXHAUSTIVE
+  c.push_back({"brdf-pow-exhaustive", BRDF_TOOL_POW_EXHAUSTIVE, {}, {"--threads"}});
+#endif
+#ifdef BRDF_TOOL_STABILITY
+  c.push_back({"brdf-stability", BRDF_TOOL_STABILITY, {}, {"--plant-k"}});
+#endif
+#ifdef BRDF_TOOL_COST
+  c.push_back({"brdf-cost", BRDF_TOOL_COST, {"software"}, {"--threads"}});
+  c.push_back({"brdf-cost", BRDF_TOOL_COST, {"pnr"}, {"--freq", "--seed"}});
+  c.push_back({"brdf-cost", BRDF_TOOL_COST, {"report"}, {"--seconds"}});
+#endif
+#ifdef BRDF_TOOL_COST_RTL_PAPER
+  c.push_back({"brdf-cost-rtl-paper", BRDF_TOOL_COST_RTL_PAPER, {}, {"--bench-seconds"}});
+#endif
+  return c;
+}
+
+// (option, CLI11's type) of every numeric option in a command's --help.
+std::vector<std::pair<std::string, std::string>> numeric_options(const Command& c) {
+  Scratch s;
+  std::vector<std::string> argv{c.path};
+  argv.insert(argv.end(), c.words.begin(), c.words.end());
+  argv.push_back("--help");
+  const Run run = run_in(s, argv);
+  INFO(c.name << " --help: " << report(run));
+  REQUIRE(run.r.exited(0));
+  std::vector<std::pair<std::string, std::string>> found;
+  std::istringstream lines(run.r.out);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string names, type;
+    if (!(words >> names >> type) || names.rfind("-", 0) != 0) continue;
+    const std::string option = names.substr(names.rfind(',') + 1);
+    type = type.substr(0, type.find_first_of(":="));
+    if (option.rfind("--", 0) == 0 && (type == "INT" || type == "UINT" || type == "FLOAT"))
+      found.emplace_back(option, type);
+  }
+  return found;
+}
+
+// The option with a bad value (after the arguments `rest`): exit 2, one
+// line that names the option and the value (the bad item of a list),
+// nothing written.
+void check_bad_number(const Command& c, const std::string& option, const std::string& value,
+                      const std::vector<std::string>& rest = {}, std::string mention = "") {
+  Scratch s;
+  const Tool as_tool{c.name, c.path, {}, {}, {}, {}, {}};
+  std::vector<std::string> args = c.words;
+  args.insert(args.end(), rest.begin(), rest.end());
+  args.push_back(option);
+  args.push_back(value);
+  INFO(option << " '" << value << "'");
+  const Run run = run_in(s, expand(as_tool, args, s));
+  check_refused(as_tool, run, option);
+  CHECK(run.r.err.find(mention.empty() ? value : mention) != std::string::npos);
+}
+
+std::vector<std::string> bad_numbers(const std::string& type) {
+  if (type == "FLOAT") return {"1e999", " 1", "1x", "nan"};
+  std::vector<std::string> bad = {"99999999999999999999", " 1", "1x", "+1"};
+  if (type == "UINT") bad.push_back("-1");
+  return bad;
+}
+
+TEST_CASE("numbers: every numeric option refuses a sign, overflow, a blank and garbage") {
+  size_t checked = 0;
+  for (const Command& c : commands_with_numbers()) {
+    const auto found = numeric_options(c);
+    for (const std::string& want : c.expect_numeric) {
+      INFO(c.name << " " << (c.words.empty() ? "" : c.words[0]) << ": " << want);
+      CHECK(std::any_of(found.begin(), found.end(), [&](const auto& f) { return f.first == want; }));
+    }
+    for (const auto& [option, type] : found)
+      for (const std::string& value : bad_numbers(type)) {
+        check_bad_number(c, option, value);
+        ++checked;
+      }
+  }
+  CHECK(checked >= 80);
+}
+
+// Numbers that a tool splits out of one value share the same rule.
+TEST_CASE("numbers: values split by the tool refuse a sign, a blank and garbage") {
+  const Command exhaustive{"brdf-exhaustive", BRDF_TOOL_EXHAUSTIVE, {}, {}};
+  for (const char* v : {"-1:2", " 1:2", "1:2x", "1:99999999999999999999", "1: 2", "0x1:2"})
+    check_bad_number(exhaustive, "--n-range", v);
+  for (const char* v : {"-1:0", " 1:0", "1:0x"}) check_bad_number(exhaustive, "--fault-prom", v);
+  const Command methods{"brdf-methods", BRDF_TOOL_METHODS, {}, {}};
+  for (const auto& [v, item] : std::vector<std::pair<std::string, std::string>>{
+           {"1, 2", "' 2'"}, {" 1", "' 1'"}, {"1,2x", "'2x'"}, {"-1", "'-1'"},
+           {"99999999999999999999", "'99999999999999999999'"}})
+    check_bad_number(methods, "--n-list", v, {}, item);
+  const Command figures{"brdf-figures", BRDF_TOOL_FIGURES, {}, {}};
+  for (const char* v : {" 1:0", "1:0x", "+1:0"})
+    check_bad_number(figures, "--fault-prom", v, {"--out", "@OUT@", "--only", "fig2", "--no-png"});
+  const Command render{"brdf-render", BRDF_TOOL_RENDER, {}, {}};
+  for (const char* v : {" 64x64", "64x64x", "-64x64", "64x+64"})
+    check_bad_number(render, "--size", v, {kTiny});
+}
+
+// Every --help ends with the exit statuses.
+TEST_CASE("help: every tool gives its exit codes") {
+  for (const Command& c : commands_with_numbers()) {
+    Scratch s;
+    std::vector<std::string> argv{c.path, "--help"};
+    const Run run = run_in(s, argv);
+    INFO(c.name << ": " << report(run));
+    CHECK(run.r.exited(0));
+    CHECK(run.r.out.find("\nExit: 0 ") != std::string::npos);
+  }
+}
+
+// ------------------------------------------------- outputs before the work
+// An output that cannot be written is refused before the work, in
+// milliseconds: each run below takes many times timeout_s if the tool
+// works first (it is then killed at the timeout, and the check fails).
+// @FIFO@ is a named pipe that nobody writes: a tool that opens it as its
+// input before it checks its output waits there until it is killed.
+void refused_before_work(const Tool& t, const std::vector<std::string>& args,
+                         double timeout_s = 15) {
+  Scratch s;
+  const std::string fifo = s.dir + "/input.fifo";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  ChildSpec spec;
+  const Run run = [&] {
+    Run r;
+    r.before = brdf::fuzz::snapshot(s.dir);
+    spec.argv = expand(t, args, s);
+    for (std::string& a : spec.argv)
+      if (a == "@FIFO@") a = fifo;
+    spec.cwd = s.dir;
+    spec.timeout_s = timeout_s;
+    r.r = brdf::fuzz::run_child(spec);
+    r.after = brdf::fuzz::snapshot(s.dir);
+    r.changed = brdf::fuzz::changes(r.before, r.after);
+    return r;
+  }();
+  CHECK(!run.r.timed_out);
+  check_refused(t, run, "/proc");
+}
+
+TEST_CASE("before the work: render") {
+  // About 6 s of work on one thread (the largest image, no culling), 5 of
+  // them before the images are written.
+  const std::vector<std::string> work = {kDefaultScene, "--size", "2800x2800", "--threads", "1",
+                                         "--engine", "all", "--no-cull"};
+  for (const auto& outputs : std::vector<std::vector<std::string>>{
+           {"-o", "/proc/x.png"}, {"-o", "@OUT@/x.png", "--heatmap", "/proc/h.png"}}) {
+    std::vector<std::string> args = work;
+    args.insert(args.end(), outputs.begin(), outputs.end());
+    refused_before_work(kRender, args, 2);
+  }
+}
+TEST_CASE("before the work: vectors") {
+  refused_before_work(kVectorsGen, {"gen", "--random", "100000000", "--out", "/proc/stim.txt"});
+  refused_before_work(kVectorsRun, {"run", "--stim", "@FIFO@", "--out", "/proc/o.txt"}, 5);
+  refused_before_work(kVectorsRun, {"run", "--stim", "@FIFO@", "--out", "@OUT@/o.txt", "--trace",
+                                    "/proc/w.fst"},
+                      5);
+}
+TEST_CASE("before the work: lockstep vectors") {
+  refused_before_work(kLockstep, {"--stream", "--cycles", "1000000000", "--seed", "1",
+                                  "--vectors-out", "/proc/v"});
+}
+#ifdef BRDF_TOOL_COST
+TEST_CASE("before the work: cost") {
+  const Tool cost{"brdf-cost", BRDF_TOOL_COST, {}, {}, {}, {}, {}};
+  refused_before_work(cost, {"software", "--out", "/proc/sw.json"});
+}
+#endif
+#ifdef BRDF_TOOL_COST_RTL_PAPER
+TEST_CASE("before the work: cost RTL") {
+  const Tool rtl{"brdf-cost-rtl-paper", BRDF_TOOL_COST_RTL_PAPER, {}, {}, {}, {}, {}};
+  refused_before_work(rtl, {"--bench-seconds", "60", "--out", "/proc/rtl.json"});
+}
+#endif
 
 // The checks bite: a run that leaves a temporary, one that exits 2 with two
 // lines, and one that changes a file are each caught.
