@@ -1,10 +1,11 @@
-# cmake -DEXPECT_RC=<code> [-DEXPECT_REGEX=<regex;...>] [-DEXPECT_STDERR_LINES=<k>]
-#       -P expect.cmake [--] <command> [args...]
+# cmake -DEXPECT_RC=<code> [-DEXPECT_REGEX=<regex;...>] [-DEXPECT_NO_REGEX=<regex;...>]
+#       [-DEXPECT_STDERR_LINES=<k>] -P expect.cmake [--] <command> [args...]
 # Runs the command; fails unless it exits with EXPECT_RC, its stdout + stderr
 # match every regex of EXPECT_REGEX (a CMake list; each tried on the output
 # as it is and with every run of white space made one space, since CMake
-# wraps its own messages) and, when EXPECT_STDERR_LINES is given, stderr has
-# exactly that many lines. "--" keeps cmake from reading the arguments.
+# wraps its own messages), match no regex of EXPECT_NO_REGEX (tried the same
+# two ways) and, when EXPECT_STDERR_LINES is given, stderr has exactly that
+# many lines. "--" keeps cmake from reading the arguments.
 set(cmd)
 set(take OFF)
 math(EXPR last "${CMAKE_ARGC} - 1")
@@ -38,6 +39,11 @@ string(REGEX REPLACE "[ \t\r\n]+" " " flat "${out}${err}")
 foreach(regex IN LISTS EXPECT_REGEX)
   if(NOT "${out}${err}" MATCHES "${regex}" AND NOT flat MATCHES "${regex}")
     message(FATAL_ERROR "expected the output to match '${regex}'")
+  endif()
+endforeach()
+foreach(regex IN LISTS EXPECT_NO_REGEX)
+  if("${out}${err}" MATCHES "${regex}" OR flat MATCHES "${regex}")
+    message(FATAL_ERROR "expected the output not to match '${regex}'")
   endif()
 endforeach()
 if(DEFINED EXPECT_STDERR_LINES)
