@@ -177,3 +177,24 @@ endif()
 # scripts/waves refuses a bad argument before it builds anything.
 wave_test(wave_script_bad_model 2 "^waves: --model: expected rtl or sc, got 'x'"
   -DEXPECT_STDERR_LINES=1 ${run} ${CMAKE_SOURCE_DIR}/scripts/waves --model x)
+# Where scripts/waves cannot open GTKWave (no display, or a gtkwave that
+# fails to start: fake_gtkwave/ prints a usage text and an error, exit 1),
+# it prints the waveform's path and the gtkwave command, and nothing of
+# gtkwave's, exit 0. Its last step (scripts/lib/waves_open.sh) runs here on
+# the golden waveform, since scripts/waves builds first.
+set(waves_open ${CMAKE_SOURCE_DIR}/scripts/lib/waves_open.sh ${golden}/rtl.vcd
+    ${CMAKE_SOURCE_DIR}/model/wave/gtkw/brdf_block_rtl.gtkw)
+set(later "waves: waveform written to [^\n]*/golden/rtl\\.vcd\n"
+          "\n  gtkwave [^ \n]*/golden/rtl\\.vcd [^ \n]*/model/wave/gtkw/brdf_block_rtl\\.gtkw\n")
+set(fake_output "GTKWave Analyzer" "Could not initialize GTK")
+wave_test(wave_script_no_display 0 "${later};waves: no display \\(\\$DISPLAY and \\$WAYLAND_DISPLAY unset\\)"
+  "-DEXPECT_NO_REGEX=${fake_output}" -DEXPECT_STDERR_LINES=0 ${run} ${waves_open})
+wave_test(wave_script_gtkwave_fails 0 "${later};waves: gtkwave could not start \\(exit 1\\)"
+  "-DEXPECT_NO_REGEX=${fake_output}" -DEXPECT_STDERR_LINES=0 ${run} ${waves_open})
+wave_test(wave_script_no_open 0 "${later};waves: --no-open"
+  "-DEXPECT_NO_REGEX=${fake_output}" -DEXPECT_STDERR_LINES=0 ${run} ${waves_open} --no-open)
+set(fake_path "PATH=path_list_prepend:${CMAKE_CURRENT_SOURCE_DIR}/fake_gtkwave")
+set_tests_properties(wave_script_no_display wave_script_no_open PROPERTIES ENVIRONMENT_MODIFICATION
+  "${fake_path};DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+set_tests_properties(wave_script_gtkwave_fails PROPERTIES ENVIRONMENT_MODIFICATION
+  "${fake_path};DISPLAY=set::99;WAYLAND_DISPLAY=unset:")
