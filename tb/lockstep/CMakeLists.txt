@@ -70,6 +70,7 @@ lockstep_test(lockstep_fault_rtl_reset 1
 
 # Bad input: one line on stderr, exit 2.
 set(bad_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_images)
+file(MAKE_DIRECTORY ${bad_dir})
 add_test(NAME lockstep_bad_image_setup
   COMMAND ${CMAKE_COMMAND} -DSRC=${BRDF_ROM_DIR}/a_coeffs.hex -DOUT=${bad_dir}/short.hex
           -P ${CMAKE_CURRENT_SOURCE_DIR}/make_short_image.cmake)
@@ -77,6 +78,20 @@ set_tests_properties(lockstep_bad_image_setup PROPERTIES FIXTURES_SETUP lockstep
 lockstep_test(lockstep_bad_image 2 "short\\.hex: 1023 lines; expected exactly 1024"
   -DEXPECT_STDERR_LINES=1 ${script} --prom ${bad_dir}/short.hex)
 set_tests_properties(lockstep_bad_image PROPERTIES FIXTURES_REQUIRED lockstep_bad_images)
+# An image of other widths (a in UQ10.10, 20 bits): both models are built
+# for the default ones, and the message says which flow takes others (the
+# RTL's parameters), not a --models that would fail in turn.
+add_test(NAME lockstep_bad_widths_setup
+  COMMAND $<TARGET_FILE:brdf-promgen> --word-bits 20 --frac-bits 10 --formats hex,json
+          --basename a20 --out-dir ${bad_dir} --quiet)
+set_tests_properties(lockstep_bad_widths_setup PROPERTIES FIXTURES_SETUP lockstep_bad_widths)
+set(widths_message "a20\\.hex: word_bits 20, frac_bits 10; brdf-lockstep's RTL and SystemC model are built for 24 and 14 \\(other widths: the RTL's parameters AW and AFrac")
+foreach(models both sc rtl)
+  lockstep_test(lockstep_bad_widths_${models} 2 "${widths_message}"
+    -DEXPECT_NO_REGEX=--models -DEXPECT_STDERR_LINES=1
+    ${script} --models ${models} --prom ${bad_dir}/a20.hex)
+  set_tests_properties(lockstep_bad_widths_${models} PROPERTIES FIXTURES_REQUIRED lockstep_bad_widths)
+endforeach()
 lockstep_test(lockstep_bad_fault 2 "--fault rtl:prom:1024:0: ADDR: expected 0\\.\\.1023"
   -DEXPECT_STDERR_LINES=1 ${script} --fault rtl:prom:1024:0)
 # Waveforms (tb/wave tests them): a name that says no format, a model not

@@ -458,12 +458,16 @@ int load_image(Options& opt, LoadedProm& image) {
     std::fprintf(stderr, "%s: %s: %s\n", kProg, opt.prom.c_str(), why.c_str());
     return 2;
   }
-  // The RTL's widths are fixed when it is Verilated, from format.h.
-  if (opt.with_rtl() && (image.format.word_bits != fmt::kAWordDefault ||
-                         image.format.frac_bits != fmt::kAFracDefault)) {
+  // Both models' widths are fixed when they are built, from format.h: the
+  // Verilated RTL's parameters AW and AFrac and the SystemC model's types.
+  // Only the RTL takes other widths, through those parameters (as the cost
+  // sweep builds each configuration of model/cost/configs.txt).
+  if ((opt.with_rtl() || opt.with_sc()) && (image.format.word_bits != fmt::kAWordDefault ||
+                                            image.format.frac_bits != fmt::kAFracDefault)) {
     std::fprintf(stderr,
-                 "%s: %s: word_bits %d, frac_bits %d; the RTL is built for %d and %d "
-                 "(use --models sc for another format)\n",
+                 "%s: %s: word_bits %d, frac_bits %d; brdf-lockstep's RTL and SystemC model "
+                 "are built for %d and %d (other widths: the RTL's parameters AW and AFrac, "
+                 "as scripts/cost builds them from model/cost/configs.txt)\n",
                  kProg, opt.prom.c_str(), image.format.word_bits, image.format.frac_bits,
                  fmt::kAWordDefault, fmt::kAFracDefault);
     return 2;
