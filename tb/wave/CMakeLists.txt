@@ -198,3 +198,8 @@ set_tests_properties(wave_script_no_display wave_script_no_open PROPERTIES ENVIR
   "${fake_path};DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
 set_tests_properties(wave_script_gtkwave_fails PROPERTIES ENVIRONMENT_MODIFICATION
   "${fake_path};DISPLAY=set::99;WAYLAND_DISPLAY=unset:")
+# The README's two commands that compare the models' waveforms, run as the
+# README writes them.
+add_test(NAME wave_readme_vcddiff
+  COMMAND ${CMAKE_COMMAND} -DREADME=${CMAKE_SOURCE_DIR}/README.md -DBIN=${CMAKE_BINARY_DIR}/bin
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/readme -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.cmake)
