@@ -1,5 +1,6 @@
 #include "scene.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -307,12 +308,12 @@ class PathTracker {
         break;
       }
       case E::value:
-        if (!frames_.empty() && frames_.back().array) ++frames_.back().count;
+        value_done();
         break;
       case E::object_end:
       case E::array_end:
         frames_.pop_back();
-        if (!frames_.empty() && frames_.back().array) ++frames_.back().count;
+        value_done();
         break;
     }
     return true;
@@ -330,6 +331,19 @@ class PathTracker {
   }
 
  private:
+  // A value of the innermost frame is complete: an array moves on to its
+  // next element; an object's key is no longer where the parser is, so an
+  // error before the next key (a missing comma, the end of the input) is
+  // not placed at it.
+  void value_done() {
+    if (frames_.empty()) return;
+    Frame& f = frames_.back();
+    if (f.array)
+      ++f.count;
+    else
+      f.key.clear();
+  }
+
   struct Frame {
     bool array;
     std::string key;
@@ -338,6 +352,13 @@ class PathTracker {
   };
   std::vector<Frame> frames_;
 };
+
+// The line of text's last byte (1 for an empty text): where a file cut short
+// ends.
+size_t last_line(const std::string& text) {
+  if (text.empty()) return 1;
+  return 1 + static_cast<size_t>(std::count(text.begin(), text.end() - 1, '\n'));
+}
 
 std::string where(const std::string& file, const std::string& path) {
   return path.empty() ? file + ": " : file + ": " + path + ": ";
@@ -391,6 +412,16 @@ ParsedScene parse_scene(const std::string& text, const std::string& file) {
         what.rfind("[json.exception.", 0) == 0 && close != std::string::npos)
       what = what.substr(close + 2);
     if (e.id == 406) what += " (NaN and Inf are not numbers)";
+    // Input that ends inside a value (a file cut short): the library reads
+    // one byte past the end; it is placed at the file's last line, not at
+    // the last key the parser saw.
+    if (const auto* pe = dynamic_cast<const nlohmann::json::parse_error*>(&e);
+        pe != nullptr && pe->byte > text.size())
+      return {std::nullopt,
+              one_line(file + ": line " + std::to_string(last_line(text)) +
+                       ": malformed JSON: unexpected end of input" +
+                       (text.empty() ? " (an empty file)"
+                                     : " (cut short: a value is not complete)"))};
     return {std::nullopt, one_line(where(file, tracker.path()) + "malformed JSON: " + what)};
   }
   try {

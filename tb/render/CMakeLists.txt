@@ -92,8 +92,9 @@ add_test(NAME render.cull_identity_catches_bad_threshold
 
 # Bad input: exit 2, one line naming the file and the field, nothing written.
 set(bad_cases
-  "malformed|malformed\\.json: camera: malformed JSON: parse error at line 4, column 10"
-  "empty|empty\\.json: malformed JSON: parse error at line 1, column 1"
+  "malformed|malformed\\.json: malformed JSON: parse error at line 4, column 10: syntax error while parsing object - unexpected string literal"
+  "empty|empty\\.json: line 1: malformed JSON: unexpected end of input \\(an empty file\\)"
+  "cut_short|cut_short\\.json: line 17: malformed JSON: unexpected end of input \\(cut short"
   "not_object|not_object\\.json: expected an object, got an array"
   "missing_key|missing_key\\.json: camera\\.fov_deg: missing \\(required\\)"
   "unknown_key|unknown_key\\.json: materials\\.matte\\.shininess: unknown key"

@@ -1,5 +1,6 @@
 // Unit tests of the renderer's parts that need no simulator: the scene
 // parser, ray casting, the zero thresholds and the fragment selection.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -114,6 +115,24 @@ TEST_CASE("parse errors name the file and the field") {
   CHECK(error_of(replaced(kTiny, "[1, 1, 1]}\n  ],", "[1, 1, 1]}\n  ")) ==
         "s.json: lights[4]: malformed JSON: parse error at line 10, column 13: syntax error while "
         "parsing array - unexpected string literal; expected ']'");
+  // Once a key's value is complete, an error before the next key is not
+  // placed at it: here a missing comma after camera's object.
+  CHECK(error_of(replaced(kTiny, "\"fov_deg\": 90},", "\"fov_deg\": 90}")) ==
+        "s.json: malformed JSON: parse error at line 4, column 10: syntax error while parsing "
+        "object - unexpected string literal; expected '}'");
+}
+
+TEST_CASE("a scene cut short anywhere is reported at its end, not at a key") {
+  const std::string tiny = kTiny;
+  const size_t close = tiny.rfind('}');
+  for (size_t cut = 0; cut <= close; ++cut) {
+    const std::string text = tiny.substr(0, cut);
+    INFO("cut after " << cut << " bytes: ..." << text.substr(text.size() - std::min<size_t>(20, text.size())));
+    const size_t line = text.empty() ? 1 : 1 + std::count(text.begin(), text.end() - 1, '\n');
+    CHECK(error_of(text) == "s.json: line " + std::to_string(line) +
+                                ": malformed JSON: unexpected end of input " +
+                                (cut == 0 ? "(an empty file)" : "(cut short: a value is not complete)"));
+  }
 }
 
 TEST_CASE("each zero threshold c0 is the last code the golden datapath maps to 0") {
