@@ -156,10 +156,48 @@ bool on_front(const Row& r, int e, int c, size_t d) {
   return r.fronts[e][c].find(devices()[d].id) != std::string::npos;
 }
 
+// A gnuplot range for the values of one axis: autoscaled, unless every
+// value is one (autoscaling would warn of an empty range), then 10 % each
+// side of it, which a logarithmic axis takes too.
+std::string plot_range(const std::vector<double>& values) {
+  if (values.empty()) return "[1:10]";  // nothing is plotted on it
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  if (*lo != *hi) return "[*:*]";
+  return "[" + sweep::csv_number(*lo * 0.9) + ":" + sweep::csv_number(*lo * 1.1) + "]";
+}
+
+// plot_vars.gp, which model/cost/plots/common.gp loads: the data files that
+// hold points (every other file has one row of NaN), the ranges of the
+// Pareto plots' axes, and the cos fraction bits of the RTL's steps.
+std::string plot_vars(const std::vector<Row>& rows, const std::vector<std::string>& series,
+                      const std::vector<int>& rtl_fracs) {
+  // The values the Pareto plots show: every point of both devices.
+  std::vector<double> ns, lc, rel, abs;
+  for (size_t d = 0; d < devices().size(); ++d)
+    for (const Row& r : rows) {
+      if (!r.competes() || !r.acc || !r.pnr[d] || !r.latency) continue;
+      ns.push_back(*r.latency_ns(d));
+      lc.push_back(static_cast<double>(r.pnr[d]->lc));
+      rel.push_back(r.acc->rel_1000.value);
+      abs.push_back(r.acc->abs.value);
+    }
+  std::ostringstream v;
+  v << "# Written by brdf-cost report with the data files of this folder.\nseries = \" ";
+  for (const std::string& f : series) v << f << " ";
+  v << "\"\nrtl_fracs = \" ";
+  for (const int f : rtl_fracs) v << f << " ";
+  v << "\"\nxrange_ns = \"" << plot_range(ns) << "\"\nxrange_lc = \"" << plot_range(lc)
+    << "\"\nyrange_rel = \"" << plot_range(rel) << "\"\nyrange_abs = \"" << plot_range(abs)
+    << "\"\n";
+  return v.str();
+}
+
 // The files gnuplot reads, into dir.
 std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row>& rows,
                                                            const std::string& precision_csv) {
   std::vector<std::pair<std::string, std::string>> files;
+  std::vector<std::string> series;  // the files with points
+  std::vector<int> rtl_fracs;
   for (size_t d = 0; d < devices().size(); ++d) {
     const std::string dev = devices()[d].id;
     // The block's rows and the pow unit's, in files of their own: their
@@ -177,10 +215,12 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
             << sweep::csv_number(r.acc->abs.value) << ",\"" << label << "\"\n";
         any = true;
       }
-      // gnuplot refuses a file without data: one point off the axes.
+      // gnuplot refuses a file without data: one point off the axes (and
+      // the plots leave it out).
       if (!any) pts << "none,NaN,NaN,0,NaN,NaN,\"\"\n";
       files.emplace_back(std::string(pow_rows ? "points_pow_" : "points_") + dev + ".csv",
                          pts.str());
+      if (any) series.push_back(files.back().first);
     }
     for (int e = 0; e < 2; ++e)
       for (int c = 0; c < 2; ++c) {
@@ -198,11 +238,13 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
         for (const auto& [p, label] : front)
           f << sweep::csv_number(p.first) << "," << sweep::csv_number(p.second) << ",\"" << label
             << "\"\n";
-        // gnuplot refuses a file without data: one point off the axes.
+        // gnuplot refuses a file without data: one point off the axes (and
+        // the plots leave it out).
         if (front.empty()) f << "NaN,NaN,\"\"\n";
         files.emplace_back(std::string("front_") + (e == 0 ? "rel" : "abs") + "_" +
                                (c == 0 ? "ns" : "lc") + "_" + dev + ".csv",
                            f.str());
+        if (!front.empty()) series.push_back(files.back().first);
       }
   }
   // The steps the RTL's own outputs show, per configuration with k = 0.
@@ -211,12 +253,17 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
   bool any = false;
   for (const Row& r : rows)
     if (r.is_block() && r.k == 0 && r.acc && r.cfg.a_frac == fmt::kAFracDefault)
-      for (const auto& [n, s] : r.acc->max_step)
+      for (const auto& [n, s] : r.acc->max_step) {
         steps << r.id << "," << r.cfg.cos_frac << "," << n << "," << sweep::csv_number(s) << "\n",
             any = true;
+        if (std::find(rtl_fracs.begin(), rtl_fracs.end(), r.cfg.cos_frac) == rtl_fracs.end())
+          rtl_fracs.push_back(r.cfg.cos_frac);
+      }
   if (!any) steps << "none,0,NaN,NaN\n";
   files.emplace_back("rtl_steps.csv", steps.str());
   files.emplace_back("precision.csv", precision_csv);
+  std::sort(rtl_fracs.begin(), rtl_fracs.end());
+  files.emplace_back("plot_vars.gp", plot_vars(rows, series, rtl_fracs));
   return files;
 }
 

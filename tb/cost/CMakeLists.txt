@@ -23,9 +23,19 @@ set(cost $<TARGET_FILE:brdf-cost>)
 add_test(NAME cost.sweep_quick
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
           "-DEXPECT_REGEX=brdf-cost-rtl-${first_config}: the RTL equals the golden datapath at every code of 5 n;brdf-cost pnr: ${first_config} on up5k: fmax [0-9.]+ MHz;brdf-cost report: wrote .*report\\.md, sweep\\.csv, precision\\.csv and the plots;quick run done"
+          "-DEXPECT_NO_REGEX=[Ww]arning;\\.gp\" line [0-9]+"
           -P ${expect} -- ${CMAKE_SOURCE_DIR}/scripts/cost --quick --no-build
           --build ${CMAKE_BINARY_DIR} --work ${work}/quick --out ${work}/quick/report)
 set_tests_properties(cost.sweep_quick PROPERTIES FIXTURES_SETUP brdf_cost_quick COST 8)
+# The report's plotting step says nothing on stderr: gnuplot meets no empty
+# series and no empty range, though the quick run has one point per plot
+# and no HX8K or pow unit rows.
+add_test(NAME cost.report_plots_without_warnings
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=brdf-cost report: wrote .* and the plots"
+          -DEXPECT_STDERR_LINES=0
+          -P ${expect} -- ${cost} report --work ${work}/quick --out ${work}/quiet
+          --machine test --command test --seconds 0)
+set_tests_properties(cost.report_plots_without_warnings PROPERTIES FIXTURES_REQUIRED brdf_cost_quick)
 
 # The stream wrapper's row through the same flow (synth_ice40 -dsp, check
 # -assert, nextpnr): the first stream row of configs.txt on the UP5K.

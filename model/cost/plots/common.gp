@@ -12,3 +12,16 @@ up = "#1b9e77"
 # The log2/exp2 pow unit's points, beside the block's on each device.
 hx_pow = "#7570b3"
 up_pow = "#e7298a"
+# datadir/plot_vars.gp, written with the CSV files, names the files that
+# hold points (series) and the ranges of the axes where all points have one
+# value (xrange_ns, xrange_lc, yrange_rel, yrange_abs; "[*:*]" otherwise),
+# and the cos fraction bits of the RTL's own steps (rtl_fracs). A plot is a
+# string of elements, each added only when its file holds points (gnuplot
+# reads the file of an element even in an empty iteration), then eval'd:
+# gnuplot then meets no file without points and no empty range to warn of.
+load datadir."/plot_vars.gp"
+has(file) = strstrt(series, " ".file." ") > 0
+# ", element" when file holds points, else nothing; plot_of() drops the
+# first ", ".
+add(file, element) = has(file) ? ", ".element : ""
+plot_of(elements) = "plot ".elements[3:]

@@ -27,10 +27,18 @@ set key top left
 fracs = "12 14 16 18 20"
 colors = "#7570b3 #1b9e77 #56b4e9 #e69f00 #cc79a7"
 r = datadir."/rtl_steps.csv"
-plot for [i=1:5] f using "n":"step_f".word(fracs, i)."_exact" with lines lw 2 lc rgb word(colors, i) \
-       title "f = ".word(fracs, i).", cos^n", \
-     for [i=1:5] r using "n":(column("cos_frac") == int(word(fracs, i)) ? column("step") : NaN) \
-       with points pt 7 ps 1.5 lc rgb word(colors, i) title (i == 1 ? "the RTL's output, k = 0 (same colours)" : ""), \
-     0.01 with lines dt 3 lc rgb "#1b9e77" title "1 %", \
-     0.005 with lines dt 3 lc rgb "#d95f02" title "0.5 %"
+# The RTL's steps of each f that rtl_fracs (plot_vars.gp) names, the first
+# titled for all.
+rtl = ""
+do for [i=1:5] {
+  if (strstrt(rtl_fracs, " ".word(fracs, i)." ") > 0) {
+    rtl = rtl.sprintf(', r using "n":(column("cos_frac") == %s ? column("step") : NaN) with points pt 7 ps 1.5 lc rgb "%s" title "%s"', \
+                      word(fracs, i), word(colors, i), \
+                      rtl eq "" ? "the RTL's output, k = 0 (same colours)" : "")
+  }
+}
+eval 'plot for [i=1:5] f using "n":"step_f".word(fracs, i)."_exact" with lines lw 2 lc rgb word(colors, i) '. \
+       'title "f = ".word(fracs, i).", cos^n"'.rtl. \
+     ', 0.01 with lines dt 3 lc rgb "#1b9e77" title "1 %", '. \
+     '0.005 with lines dt 3 lc rgb "#d95f02" title "0.5 %"'
 unset multiplot
