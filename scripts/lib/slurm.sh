@@ -26,14 +26,14 @@ slurm_count=0
 slurm_finished=0
 
 slurm_fail() {
-  echo "sweep: $*" >&2
+  echo "cost: $*" >&2
   exit 2
 }
 
 # On the way out before the job was gathered: cancel what is left of it.
 slurm_cancel() {
   [ -n "${slurm_job}" ] && [ "${slurm_finished}" = 0 ] || return 0
-  echo "sweep: cancelling Slurm job ${slurm_job}" >&2
+  echo "cost: cancelling Slurm job ${slurm_job}" >&2
   scancel "${slurm_job}" 2>/dev/null || true
 }
 
@@ -51,7 +51,7 @@ slurm_submit() {
     --output="${slurm_dir}/task-%a.log" "${submit_options[@]}" \
     "${task}" --ids "${slurm_dir}/ids" "${submit_args[@]}" 2>&1) || rc=$?
   if [ "${rc}" -ne 0 ]; then
-    echo "sweep: sbatch failed (exit ${rc}), nothing submitted: $(tail -n 1 <<<"${out}")" >&2
+    echo "cost: sbatch failed (exit ${rc}), nothing submitted: $(tail -n 1 <<<"${out}")" >&2
     exit 2
   fi
   slurm_job=$(tail -n 1 <<<"${out}")
@@ -159,14 +159,14 @@ slurm_gather() {
     failed=$((failed + 1))
     log=${slurm_dir}/task-${i}.log
     if [ "${state}" = COMPLETED ]; then
-      echo "sweep: array task ${i} of job ${slurm_job} (configuration ${id}): COMPLETED but" \
+      echo "cost: array task ${i} of job ${slurm_job} (configuration ${id}): COMPLETED but" \
         "${missing} is missing: is ${work} on a filesystem every node shares? (log ${log})" >&2
     elif [ -z "${state}" ]; then
-      echo "sweep: array task ${i} of job ${slurm_job} (configuration ${id}): state unknown" \
+      echo "cost: array task ${i} of job ${slurm_job} (configuration ${id}): state unknown" \
         "(scontrol and sacct no longer know the job) and ${missing} is missing; log ${log} ends:" >&2
       if [ -f "${log}" ]; then tail -n 3 "${log}" | sed 's/^/    /' >&2; else echo "    (no log)" >&2; fi
     else
-      echo "sweep: array task ${i} of job ${slurm_job} (configuration ${id}): ${state}, exit" \
+      echo "cost: array task ${i} of job ${slurm_job} (configuration ${id}): ${state}, exit" \
         "${code:-unknown}; log ${log} ends:" >&2
       if [ -f "${log}" ]; then tail -n 3 "${log}" | sed 's/^/    /' >&2; else echo "    (no log)" >&2; fi
     fi
@@ -175,7 +175,7 @@ slurm_gather() {
   done
   if [ "${failed}" -gt 0 ]; then
     slurm_finished=1
-    echo "sweep: ${failed} of ${#gather_ids[@]} array task(s) of job ${slurm_job} failed; no report written" >&2
+    echo "cost: ${failed} of ${#gather_ids[@]} array task(s) of job ${slurm_job} failed; no report written" >&2
     exit "${rc}"
   fi
   slurm_finished=1

@@ -37,6 +37,19 @@ add_test(NAME cost.report_plots_without_warnings
           --machine test --command test --seconds 0)
 set_tests_properties(cost.report_plots_without_warnings PROPERTIES FIXTURES_REQUIRED brdf_cost_quick)
 
+# scripts/cost on a bad command line: one line named after the script, exit
+# 2, before it builds or runs anything.
+function(cost_script_bad_usage name regex)
+  add_test(NAME cost.script_bad_usage_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=${regex}" -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- ${CMAKE_SOURCE_DIR}/scripts/cost ${ARGN})
+endfunction()
+cost_script_bad_usage(unknown "^cost: unknown option '--bogus'. see --help" --bogus)
+cost_script_bad_usage(missing_value "^cost: --out: expected a folder. see --help" --out)
+# (A last, unknown argument: a script that took --quick for the folder stops
+# there rather than running a sweep.)
+cost_script_bad_usage(option_as_value "^cost: --work: expected a folder. see --help" --work --quick --bogus)
+
 # The stream wrapper's row through the same flow (synth_ice40 -dsp, check
 # -assert, nextpnr): the first stream row of configs.txt on the UP5K.
 file(STRINGS ${configs} stream_lines REGEX "^[A-Za-z0-9_]+[ \t].*[ \t]stream[ \t]*$")
