@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -487,6 +488,14 @@ std::string read_manifest(const std::string& mpath, const std::string& hex_path,
            hex_path;
   try {
     m = ordered_json::parse(*mtext);
+  } catch (const nlohmann::json::parse_error& e) {
+    // A file cut short: the parser reads one byte past its end.
+    if (e.byte > mtext->size())
+      return mpath + ": line " +
+             std::to_string(1 + std::count(mtext->begin(), mtext->end() - (mtext->empty() ? 0 : 1),
+                                           '\n')) +
+             ": not valid JSON: unexpected end of input (cut short)";
+    return mpath + ": not valid JSON: " + e.what();
   } catch (const nlohmann::json::exception& e) {
     return mpath + ": not valid JSON: " + e.what();
   }

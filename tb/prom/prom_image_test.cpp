@@ -554,8 +554,13 @@ TEST_CASE("load_checked_prom rejects a bad manifest, naming it", "[prom]") {
   }
   SECTION("manifest that is not JSON") {
     t.reset();
-    spit(t.json, "{ \"word_bits\": 24,");
-    t.expect_error(t.json, {"not valid JSON"});
+    spit(t.json, "{ \"word_bits\": 24,\n \"frac_bits\": 14");
+    t.expect_error(t.json, {": line 2: not valid JSON: unexpected end of input (cut short)"});
+  }
+  SECTION("manifest with a syntax error") {
+    t.reset();
+    spit(t.json, "{ \"word_bits\": 24 \"frac_bits\": 14 }");
+    t.expect_error(t.json, {"not valid JSON", "line 1, column"});
   }
   SECTION("manifest without the hex file's checksum") {
     t.reset();
