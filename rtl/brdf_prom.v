@@ -3,7 +3,8 @@
 // addresses it directly. The words come, by Style, from
 //   "file"  MemInitFile, a $readmemh image (one word per address). With
 //           MemInitFile = "" they are undefined until a testbench loads them:
-//           under Verilator, the image its driver names at run time
+//           with BRDF_PROM_RUN_TIME_IMAGE defined (the project's own
+//           Verilations), the image its driver names at run time
 //           (model/verilated/brdf/verilated_block.h);
 //   "case"  the module brdf_prom_case, a case statement that brdf-promgen
 //           writes from the same table (rom/a_coeffs*.v), for flows that
@@ -45,13 +46,16 @@ module brdf_prom #(
       end
     end
 
-`ifdef VERILATOR
-    // The Verilator benches choose the image per run, while MemInitFile is
-    // fixed when Verilating: their driver names the file through this DPI
-    // import ("" for none). An import, not an export: the several Verilated
-    // configurations of one executable then share a single C function. A
-    // context import, so that the driver can tell PROMs apart by their
-    // scope and give one lane of the exhaustive run its own image.
+`ifdef BRDF_PROM_RUN_TIME_IMAGE
+    // The project's Verilator benches choose the image per run, while
+    // MemInitFile is fixed when Verilating: their driver names the file
+    // through this DPI import ("" for none). An import, not an export: the
+    // several Verilated configurations of one executable then share a
+    // single C function. A context import, so that the driver can tell
+    // PROMs apart by their scope and give one lane of the exhaustive run
+    // its own image. Only their Verilations define the macro
+    // (model/verilated/CMakeLists.txt), since only their driver defines the
+    // function: a user's own Verilator build links with nothing added.
     import "DPI-C" context function string brdf_prom_image_file();
     initial begin : load_run_time_image
       string image_file;

@@ -63,7 +63,12 @@ endif()
 #                            SOURCES <file>... VERILATOR_ARGS <arg>...)
 # What every Verilated model of the build shares (brdf_verilate_block,
 # brdf_verilate_pow): verilate() at -O3 (-O1 sanitized), the one runtime
-# in place of the copy verilate() adds, and the generated C++'s flags.
+# in place of the copy verilate() adds, the generated C++'s flags, and
+# BRDF_PROM_RUN_TIME_IMAGE: every PROM then takes the image its driver names
+# at run time through brdf_prom's DPI import (brdf/verilated_block.cpp
+# defines the function), and brdf_block needs no PromFile. A user's own
+# Verilator build leaves the macro out, so it needs no such function and
+# names its image with PromFile.
 function(brdf_verilate_with_runtime target)
   cmake_parse_arguments(ARG "TRACE_FST" "PREFIX;TOP" "SOURCES;VERILATOR_ARGS" ${ARGN})
   set(trace)
@@ -81,7 +86,7 @@ function(brdf_verilate_with_runtime target)
     TOP_MODULE ${ARG_TOP}
     SOURCES ${ARG_SOURCES}
     INCLUDE_DIRS ${BRDF_RTL_DIR}
-    VERILATOR_ARGS ${ARG_VERILATOR_ARGS}
+    VERILATOR_ARGS -DBRDF_PROM_RUN_TIME_IMAGE ${ARG_VERILATOR_ARGS}
   )
   # The runtime's switches and the one precompiled header (above).
   set_target_properties(${target} PROPERTIES VERILATOR_TRACE ON VERILATOR_TRACE_FST ON)
@@ -131,7 +136,8 @@ endfunction()
 #
 # Adds the Verilated brdf_block (--cc, C++ compiled with -O3) to <target>,
 # with no PromFile: the driver (brdf_verilated_block, linked here) names the
-# image at run time, and the RTL reads it at its first evaluation.
+# image at run time, and the RTL reads it at its first evaluation
+# (BRDF_PROM_RUN_TIME_IMAGE, above).
 function(brdf_verilate_block target)
   cmake_parse_arguments(ARG "TRACE_FST" "PREFIX;TOP;SQUARINGS" "SOURCES;VERILATOR_ARGS"
                         ${ARGN})
