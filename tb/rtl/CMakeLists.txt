@@ -23,6 +23,37 @@ foreach(k 0 1 2 3)
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
+# A user's own Verilator build through the file lists, with nothing added
+# (no define, no C++ of the project's: the PROM's DPI import is the
+# project's drivers' alone), runs and matches the golden datapath bit for
+# bit (run_user_flow.cmake, user_flow_tb.sv, user_flow_stream_tb.sv). The
+# check bites: the same executable run where its image has bit 13 of a(100)
+# (a + 1/2) flipped. Plain build only, like the pow unit's RTL checks below.
+if(NOT BRDF_SANITIZE)
+  add_executable(brdf-user-flow-check user_flow_check.cpp)
+  target_link_libraries(brdf-user-flow-check PRIVATE brdf_golden brdf_common)
+  set(user_flow -DVERILATOR=verilator -DCHECK=$<TARGET_FILE:brdf-user-flow-check>
+      -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DPROM=rom/a_coeffs.hex)
+  set(user_flow_block ${user_flow} -DLIST=rtl/brdf_block.f -DTB=tb/rtl/user_flow_tb.sv
+      -DTOP=user_flow_tb -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/user_flow
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_user_flow.cmake)
+  add_test(NAME rtl_user_flow_verilator COMMAND ${CMAKE_COMMAND} ${user_flow_block})
+  add_test(NAME rtl_user_flow_verilator_stream
+    COMMAND ${CMAKE_COMMAND} ${user_flow} -DLIST=rtl/brdf_stream.f
+            -DTB=tb/rtl/user_flow_stream_tb.sv -DTOP=user_flow_stream_tb
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/user_flow_stream
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_user_flow.cmake)
+  # Seconds, nearly all of it Verilator's build (tb/CMakeLists.txt).
+  set_tests_properties(rtl_user_flow_verilator rtl_user_flow_verilator_stream PROPERTIES COST 30)
+  set_tests_properties(rtl_user_flow_verilator PROPERTIES FIXTURES_SETUP brdf_user_flow)
+  add_test(NAME rtl_user_flow_check_bites
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=results_fault\\.txt: line [0-9]+: n 064 cos [0-9a-f]+: spec [0-9a-f]+ range_err 0, golden spec [0-9a-f]+ range_err 0"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${CMAKE_COMMAND} -DPROM_FAULT=100:13 ${user_flow_block})
+  set_tests_properties(rtl_user_flow_check_bites PROPERTIES FIXTURES_REQUIRED brdf_user_flow)
+endif()
+
 # The log2/exp2 pow unit (docs/pow.md) through its own list, every
 # configuration of rom/pow/configs.txt (its parameters from rom/pow/<id>.json).
 # Its RTL-only checks (lint, Icarus, synthesis) run in the plain build only:
