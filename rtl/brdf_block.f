@@ -1,6 +1,8 @@
 // The block's RTL for any simulator or flow, paths from the repository root:
-//   verilator --lint-only -Wall -f rtl/brdf_block.f --top-module brdf_block
-//   iverilog -g2012 -c rtl/brdf_block.f your_tb.v
+//   verilator --lint-only -Wall -f rtl/brdf_block.f --top-module brdf_block -GPromFile='"rom/a_coeffs.hex"'
+//   verilator --binary --timing -f rtl/brdf_block.f -GPromFile='"rom/a_coeffs.hex"' your_tb.sv
+//   iverilog -g2012 -Pyour_tb.PromFile='"rom/a_coeffs.hex"' -c rtl/brdf_block.f your_tb.v
+// (your_tb passes its PromFile on: the "file" PROM requires one).
 // One module per file: this list names every .v of rtl/ but the stream
 // wrapper's (brdf_stream.f adds it, and ctest checks both), and the CMake build
 // reads its sources from it (rtl/CMakeLists.txt). With PromStyle = "case",

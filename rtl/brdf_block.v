@@ -26,7 +26,8 @@ module brdf_block #(
   parameter integer AW       = `BRDF_A_WORD,    // PROM word a: UQ(AW-AF).AF
   parameter integer AFrac    = `BRDF_A_FRAC,
   parameter integer OutW     = `BRDF_OUT_BITS,  // spec: UQ1.f
-  parameter         PromFile = "",              // $readmemh image: a(n), j above it
+  parameter         PromFile = "",              // $readmemh image: a(n), j above it;
+                                                // required by the "file" style
   // Out of the waveforms, like the localparams they set, so that a block
   // without squarings traces exactly the paper's signals, in either style.
   /* verilator tracing_off */
@@ -55,6 +56,23 @@ module brdf_block #(
   localparam integer J_W      = $clog2(Squarings + 1);   // j: 0 .. Squarings
   localparam integer WORD_W   = AW + J_W;                // the PROM word: j above a
   /* verilator tracing_on */
+
+  // A "file" PROM without an image holds undefined words, which every
+  // simulator would pass on silently as x or 0: elaboration stops here,
+  // naming the parameter, in every tool (Icarus 11 has no elaboration-time
+  // $error). Left out where the PROM's words legitimately come from
+  // elsewhere: the project's Verilated drivers name the image at run time
+  // (BRDF_PROM_RUN_TIME_IMAGE, rtl/brdf_prom.v), and the formal proofs
+  // (FORMAL, which read_verilog -formal defines) hold for any word. Yosys
+  // elaborates each module it reads with its defaults, so a design that
+  // instantiates the block reads it with read_verilog -defer (README).
+`ifndef BRDF_PROM_RUN_TIME_IMAGE
+`ifndef FORMAL
+  if (PromStyle == "file" && PromFile == "") begin : g_no_prom_file
+    brdf_block_PromFile_must_name_a_prom_image no_prom_file ();
+  end
+`endif
+`endif
 
   // Stage 1
   wire [NW-1:0]    n_q;

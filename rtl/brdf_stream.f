@@ -1,6 +1,8 @@
 // brdf_stream (docs/stream.md), paths from the repository root:
-//   verilator --lint-only -Wall -f rtl/brdf_stream.f --top-module brdf_stream
-//   iverilog -g2012 -c rtl/brdf_stream.f your_tb.v
+//   verilator --lint-only -Wall -f rtl/brdf_stream.f --top-module brdf_stream -GPromFile='"rom/a_coeffs.hex"'
+//   verilator --binary --timing -f rtl/brdf_stream.f -GPromFile='"rom/a_coeffs.hex"' your_tb.sv
+//   iverilog -g2012 -Pyour_tb.PromFile='"rom/a_coeffs.hex"' -c rtl/brdf_stream.f your_tb.v
+// (your_tb passes its PromFile on: the "file" PROM requires one).
 // brdf_block.f's files and brdf_stream.v, written out: Icarus reads a nested
 // -f/-c relative to the including list, Verilator relative to the working
 // directory, so no one nested line serves both. ctest checks that this list

@@ -258,8 +258,11 @@ FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o) {
     if (e.path().extension() == ".v") sources.push_back(e.path().string());
   std::sort(sources.begin(), sources.end());
   sources.push_back(h.file);
+  // -defer: brdf_block, a submodule here, is elaborated only with the
+  // harness's parameters; elaborated with its defaults, a "file" PROM
+  // without PromFile, it would stop hierarchy (rtl/brdf_block.v).
   std::ostringstream ys;
-  ys << "read_verilog -I" << o.rtl_dir;
+  ys << "read_verilog -defer -I" << o.rtl_dir;
   for (const std::string& s : sources) ys << " " << s;
   ys << "; chparam" << h.params << " " << h.top << "; synth_ice40" << (d.dsp ? " -dsp" : "")
      << " -top " << h.top << " -json " << base << ".json"

@@ -136,9 +136,13 @@ set_tests_properties(cost.report_catches_rtl_golden_difference cost.report_refus
 # The harness is lint-clean like the RTL, with and without squarings.
 get_property(rtl_sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
 foreach(k 0 3)
+  set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
+  if(k EQUAL 0)
+    set(image ${BRDF_ROM_DIR}/a_coeffs.hex)
+  endif()
   add_test(NAME cost.harness_lint_k${k}
     COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_timing_harness
-            -GSquarings=${k} ${harness} ${rtl_sources})
+            -GSquarings=${k} -GPromFile=\"${image}\" ${harness} ${rtl_sources})
   if(k EQUAL 0)
     get_property(pow_rtl_sources GLOBAL PROPERTY BRDF_POW_RTL_SOURCES)
     add_test(NAME cost.pow_harness_lint
@@ -147,7 +151,8 @@ foreach(k 0 3)
   endif()
   add_test(NAME cost.stream_harness_lint_k${k}
     COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR}
-            --top-module brdf_stream_timing_harness -GSquarings=${k} ${BRDF_COST_STREAM_HARNESS}
+            --top-module brdf_stream_timing_harness -GSquarings=${k} -GPromFile=\"${image}\"
+            ${BRDF_COST_STREAM_HARNESS}
             ${rtl_sources}
             ${BRDF_RTL_DIR}/brdf_stream.v)
 endforeach()

@@ -83,13 +83,15 @@ if(DEFINED TRACE)
 endif()
 run("brdf-vectors run" "${VECTORS}" run --stim "${stim}" --out "${out_v}" ${trace_v})
 
-# One module per file: every .v of rtl/ is part of the design.
+# One module per file: every .v of rtl/ is part of the design. -s: the
+# bench is the one root; brdf_stream, another, would elaborate its block
+# without PromFile, which stops elaboration (rtl/brdf_block.v).
 if(DEFINED RTL_SOURCES)
   string(REPLACE "|" ";" rtl_sources "${RTL_SOURCES}")
 else()
   file(GLOB rtl_sources "${RTL_DIR}/*.v")
 endif()
-run("iverilog" "${IVERILOG}" -g2012 -Wall -I "${RTL_DIR}" "-Pbrdf_block_tb.PromFile=\"${PROM}\""
+run("iverilog" "${IVERILOG}" -g2012 -Wall -s brdf_block_tb -I "${RTL_DIR}" "-Pbrdf_block_tb.PromFile=\"${PROM}\""
     "-Pbrdf_block_tb.Squarings=${SQUARINGS}"
     -o "${vvp_file}" "${TB}" ${rtl_sources})
 set(iverilog_output "${run_output}")

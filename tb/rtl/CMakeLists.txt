@@ -4,24 +4,42 @@ set(BRDF_PROM_HEX ${BRDF_ROM_DIR}/a_coeffs.hex)
 
 # Lint: every Verilator -Wall warning is an error; no waivers. rtl_lint is
 # the paper's block, rtl_lint_k<K> the block with K squaring stages; all
-# through the file list, from the repository root, as a user runs it.
-set(lint verilator --lint-only -Wall -f rtl/brdf_block.f --top-module brdf_block)
+# through the file list, from the repository root, as a user runs it, with
+# the image of that k (the "file" PROM requires one).
+set(lint_no_image verilator --lint-only -Wall -f rtl/brdf_block.f --top-module brdf_block)
+set(lint ${lint_no_image} -GPromFile=\"rom/a_coeffs.hex\")
 foreach(k 0 1 2 3)
   set(name rtl_lint_k${k})
-  set(gen -GSquarings=${k})
+  set(gen -GPromFile=\"rom/a_coeffs_k${k}.hex\" -GSquarings=${k})
   if(k EQUAL 0)
     set(name rtl_lint)
-    set(gen)
+    set(gen -GPromFile=\"rom/a_coeffs.hex\")
   endif()
-  add_test(NAME ${name} COMMAND ${lint} ${gen} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${lint_no_image} ${gen} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
 # The stream wrapper (docs/stream.md) through its own list, every k.
 set(stream_lint verilator --lint-only -Wall -f rtl/brdf_stream.f --top-module brdf_stream)
 foreach(k 0 1 2 3)
+  set(image rom/a_coeffs_k${k}.hex)
+  if(k EQUAL 0)
+    set(image rom/a_coeffs.hex)
+  endif()
   add_test(NAME rtl_stream_lint_k${k} COMMAND ${stream_lint} -GSquarings=${k}
-           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+           -GPromFile=\"${image}\" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+
+# A "file" PROM without an image is refused, naming PromFile, by Verilator,
+# Icarus (below) and Yosys (further below): it would simulate as x or 0.
+set(no_image_regex "brdf_block_PromFile_must_name_a_prom_image")
+add_test(NAME rtl_lint_refuses_no_prom_file
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=${no_image_regex}"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${lint_no_image}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME rtl_stream_lint_refuses_no_prom_file
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=${no_image_regex}"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${stream_lint}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 # A user's own Verilator build through the file lists, with nothing added
 # (no define, no C++ of the project's: the PROM's DPI import is the
@@ -82,15 +100,15 @@ add_test(NAME rtl_lint_refuses_k4 COMMAND ${lint} -GSquarings=4 WORKING_DIRECTOR
 set_tests_properties(rtl_lint_refuses_k4 PROPERTIES WILL_FAIL TRUE)
 
 # The "case" PROM (rom/a_coeffs*.v, brdf_prom_case) lints clean with the
-# block of its Squarings; any other PromStyle than "file" or "case" is
-# refused, naming the fault.
+# block of its Squarings, and no PromFile; any other PromStyle than "file"
+# or "case" is refused, naming the fault.
 foreach(k 0 1 2 3)
   set(rom rom/a_coeffs_k${k}.v)
   if(k EQUAL 0)
     set(rom rom/a_coeffs.v)
   endif()
   add_test(NAME rtl_lint_case_rom_k${k}
-    COMMAND ${lint} ${rom} -GSquarings=${k} -GPromStyle=\"case\"
+    COMMAND ${lint_no_image} ${rom} -GSquarings=${k} -GPromStyle=\"case\"
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 add_test(NAME rtl_lint_refuses_other_prom_style
@@ -182,6 +200,14 @@ if(BRDF_ICARUS)
   find_program(BRDF_IVERILOG iverilog REQUIRED)
   add_test(NAME rtl_file_list_icarus
     COMMAND ${BRDF_IVERILOG} -g2012 -o ${CMAKE_CURRENT_BINARY_DIR}/file_list.vvp
+            -Pbrdf_block_tb.PromFile=\"rom/a_coeffs.hex\" -c rtl/brdf_block.f
+            tb/icarus/brdf_block_tb.v
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # Without PromFile, elaboration stops, naming it.
+  add_test(NAME rtl_icarus_refuses_no_prom_file
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=Unknown module type: ${no_image_regex}"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${BRDF_IVERILOG} -g2012 -o ${CMAKE_CURRENT_BINARY_DIR}/no_prom_file.vvp
             -c rtl/brdf_block.f tb/icarus/brdf_block_tb.v
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   # The pow unit's list under Icarus: icarus_pow_matches_golden_<id>
@@ -249,6 +275,16 @@ foreach(k 0 1 2 3)
   )
   set_tests_properties(${name} PROPERTIES COST 4)  # seconds, for the order (tb/CMakeLists.txt)
 endforeach()
+
+# Without PromFile, hierarchy stops, naming it: read_verilog elaborates
+# brdf_block with its defaults.
+list(JOIN BRDF_RTL_SOURCES " " rtl_files)
+add_test(NAME rtl_yosys_refuses_no_prom_file
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=ERROR: Module `.${no_image_regex}' referenced in module `.brdf_block'"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+          ${BRDF_YOSYS} -q -p "read_verilog -I${BRDF_RTL_DIR} ${rtl_files}"
+          -p "hierarchy -check -top brdf_block")
 
 # The two PROM styles are one circuit, proven by SAT for every Squarings
 # (prom_style_equiv.tcl), and the proof fails on a case ROM with one word

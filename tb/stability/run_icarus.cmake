@@ -8,9 +8,11 @@ foreach(v IVERILOG VVP RTL_DIR TB PROM WORK_DIR)
   endif()
 endforeach()
 file(MAKE_DIRECTORY "${WORK_DIR}")
+# -s: the bench is the one root (brdf_stream, another, would elaborate its
+# block without PromFile, which stops elaboration: rtl/brdf_block.v).
 file(GLOB rtl_sources "${RTL_DIR}/*.v")
 set(vvp_file "${WORK_DIR}/range_check_tb.vvp")
-execute_process(COMMAND "${IVERILOG}" -g2012 -I "${RTL_DIR}" "-Prange_check_tb.PromFile=\"${PROM}\""
+execute_process(COMMAND "${IVERILOG}" -g2012 -s range_check_tb -I "${RTL_DIR}" "-Prange_check_tb.PromFile=\"${PROM}\""
                         -o "${vvp_file}" "${TB}" ${rtl_sources}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
