@@ -52,6 +52,7 @@
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
 #include "brdf/verilated_block.h"
+#include "lane_check.h"
 #include "wave_io.h"
 
 namespace {
@@ -59,23 +60,9 @@ namespace {
 namespace fmt = brdf::fmt;
 namespace fixed = brdf::fixed;
 
+using namespace brdf::exhaustive;  // NOLINT: the checks' shared vocabulary
+
 constexpr const char* kTool = "brdf-exhaustive";
-constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
-constexpr uint32_t kCosMask = kCosCodes - 1;
-
-// The three outputs of one cycle in one word, compared at once.
-constexpr uint32_t pack(uint32_t spec, bool range_err, bool valid) {
-  return spec | uint32_t{range_err} << fmt::kOutBits | uint32_t{valid} << (fmt::kOutBits + 1);
-}
-constexpr uint32_t packed_spec(uint32_t p) { return p & ((1u << fmt::kOutBits) - 1); }
-constexpr bool packed_range_err(uint32_t p) { return (p >> fmt::kOutBits) & 1u; }
-constexpr bool packed_valid(uint32_t p) { return (p >> (fmt::kOutBits + 1)) & 1u; }
-
-// in_valid_i for a vector: a fixed pseudo-random pattern, so that bubbles
-// sit anywhere; the data path loads regardless, out_valid_o must follow.
-constexpr bool in_valid_of(uint32_t n, uint32_t cos) {
-  return (((cos * 2654435761u) >> 31) ^ (n & 1u)) == 0;
-}
 
 // The lanes of tb/exhaustive/brdf_lanes.v: blocks clocked by one eval(),
 // for the "file" PROM and the case ROM (0: not built).
@@ -86,24 +73,6 @@ struct Fault {
   int address = 0;
   int bit = 0;
   int lane = 0;  // with the lanes: the one lane whose PROM copy has it
-};
-
-struct Mismatch {
-  uint32_t n = 0;
-  uint32_t cos = 0;
-  uint32_t expected = 0;
-  uint32_t got = 0;
-  uint64_t cycle = 0;  // cycle of the output, counted from the end of reset
-  int lane = -1;       // -1: the single block
-};
-
-// One thread's share: n in [n_lo, n_hi] times every code of cos_codes.
-struct Job {
-  uint32_t n_lo = 0;
-  uint32_t n_hi = 0;
-  uint64_t vectors = 0;
-  std::optional<Mismatch> mismatch;
-  std::string refused;  // why the job could not run
 };
 
 enum class Driven { kLanesFile, kLanesCase, kSingleBlock };
@@ -211,33 +180,15 @@ bool start_lanes(const Shared& sh, Model& m) {
     if (sh.fault && sh.fault->lane == l) fault = vl::PromFault{sh.fault->address, sh.fault->bit};
     images.push_back(vl::PromImage::of_words(*sh.image, fault));
   }
-  m.clk_i = 0;
-  m.rst_ni = 1;
-  bool loaded = false;
-  {
-    const vl::detail::ImageOffer offer([&images](const char* scope) {
-      const char* at = std::strstr(scope, "g_lane[");
-      const int lane = at != nullptr ? std::atoi(at + 7) : -1;
-      return lane >= 0 && lane < kLaneCount ? images[lane].path() : std::string();
-    });
-    m.eval();
-    loaded = offer.asked();
-  }
-  m.rst_ni = 0;
-  m.eval();
-  m.clk_i = 1;
-  m.eval();
-  m.clk_i = 0;
-  m.eval();
-  m.rst_ni = 1;
-  m.eval();
-  return loaded;
+  return start_model(m, [&images](const char* scope) {
+           const char* at = std::strstr(scope, "g_lane[");
+           const int lane = at != nullptr ? std::atoi(at + 7) : -1;
+           return lane >= 0 && lane < kLaneCount ? images[lane].path() : std::string();
+         }) > 0;
 }
 
-// The lanes model (brdf_lanes.v, kLaneCount blocks): for every n of the job,
-// lane l takes the cos codes l, l + kLaneCount, l + 2 kLaneCount, ..., so that every
-// lane reads every PROM word and sees cos codes across the whole range.
-// Same clocking and checks as run_rtl, per lane.
+// The lanes model (brdf_lanes.v, kLaneCount blocks of one Squarings),
+// checked by check_lanes (lane_check.h) against the golden datapath.
 template <typename Model, int kLatency, int kLaneCount>
 void run_lanes(Shared& sh, Job& job) {
   VerilatedContext context;
@@ -247,78 +198,16 @@ void run_lanes(Shared& sh, Job& job) {
     m.final();
     return;
   }
-
-  uint32_t expected[kLatency][kLaneCount] = {};
-  uint32_t input[kLatency][kLaneCount] = {};  // n << kCosBits | cos, for the message
-  int k = 0;
-  uint64_t cycle = 0;
-
-  // One clock: compare what every lane shows now with what is due, then
-  // drive the next vectors (n is already on n_i) and clock them in.
-  auto step = [&](uint32_t n, const uint32_t* cos, const uint32_t* want) -> bool {
-    uint32_t diff = 0;
-    for (int l = 0; l < kLaneCount; ++l)
-      diff |= pack(m.spec_o[l], m.range_err_o[l], m.out_valid_o[l]) ^ expected[k][l];
-    if (diff != 0) {
-      for (int l = 0; l < kLaneCount; ++l) {
-        const uint32_t got = pack(m.spec_o[l], m.range_err_o[l], m.out_valid_o[l]);
-        if (got == expected[k][l]) continue;
-        job.mismatch = Mismatch{input[k][l] >> fmt::kCosBits, input[k][l] & kCosMask,
-                                expected[k][l], got, cycle, l};
-        break;
-      }
-      return false;
-    }
-    for (int l = 0; l < kLaneCount; ++l) {
-      expected[k][l] = want[l];
-      input[k][l] = n << fmt::kCosBits | cos[l];
-      m.in_valid_i[l] = packed_valid(want[l]);
-      m.cos_i[l] = cos[l];
-    }
-    k = k + 1 == kLatency ? 0 : k + 1;
-    ++cycle;
-    m.clk_i = 0;
-    m.eval();
-    m.clk_i = 1;
-    m.eval();
-    return true;
-  };
-
-  // Lane l's vectors of one n: cos codes l, l + kLaneCount, ...; past the last
-  // code (a count that kLaneCount does not divide) a lane repeats the last one,
-  // checked again but not counted. The golden outputs of a chunk of steps
-  // are computed first, in one tight loop.
-  const std::vector<uint32_t>& codes = *sh.cos_codes;
-  const size_t steps = (codes.size() + kLaneCount - 1) / kLaneCount;
-  constexpr size_t kChunkSteps = 256;
-  std::vector<uint32_t> chunk_cos(kChunkSteps * kLaneCount), chunk_want(kChunkSteps * kLaneCount);
-  bool ok = true;
-  for (uint32_t n = job.n_lo; ok && n <= job.n_hi; ++n) {
-    if (sh.stop.load(std::memory_order_relaxed)) break;
+  const int latency[1] = {kLatency};
+  // k by value: a store to the chunk's words could alias sh.squarings.
+  const auto golden = [&sh, k = sh.squarings](uint32_t n) {
     const uint32_t a = (*sh.table)[n];
     const bool range_err = fixed::range_error(n);
-    for (int l = 0; l < kLaneCount; ++l) m.n_i[l] = n;
-    for (size_t s0 = 0; ok && s0 < steps; s0 += kChunkSteps) {
-      const size_t chunk = std::min(kChunkSteps, steps - s0);
-      for (size_t i = 0; i < chunk * kLaneCount; ++i) {
-        const uint32_t cos = codes[std::min(s0 * kLaneCount + i, codes.size() - 1)];
-        chunk_cos[i] = cos;
-        chunk_want[i] = pack(golden_spec(sh, a, cos), range_err, in_valid_of(n, cos));
-      }
-      for (size_t s = 0; ok && s < chunk; ++s)
-        ok = step(n, &chunk_cos[s * kLaneCount], &chunk_want[s * kLaneCount]);
-    }
-    if (ok) job.vectors += codes.size();
-  }
-  // Drain the pipeline: the last kLatency results.
-  const uint32_t idle_cos[kLaneCount] = {};
-  uint32_t idle[kLaneCount];
-  std::fill(idle, idle + kLaneCount,
-            pack(golden_spec(sh, (*sh.table)[0], 0), fixed::range_error(0), false));
-  for (int l = 0; l < kLaneCount; ++l) m.n_i[l] = 0;
-  for (int i = 0; ok && i < kLatency && !sh.stop.load(std::memory_order_relaxed); ++i)
-    ok = step(0, idle_cos, idle);
-  if (!ok) sh.stop = true;
+    return [k, a, range_err](int, uint32_t cos) {
+      return pack(fixed::spec_squarings(k, a, cos), range_err, false);
+    };
+  };
+  check_lanes<kLaneCount, 1, kLatency>(m, latency, *sh.cos_codes, golden, sh.stop, job);
   m.final();
 }
 
@@ -336,36 +225,6 @@ uint32_t run_golden(const Shared& sh, uint32_t n_lo, uint32_t n_hi) {
 
 const char* table_name(int k) { return k == 0 ? "prom_table()" : "prom_table_squarings()"; }
 
-std::string describe(uint32_t p) {
-  char buf[80];
-  std::snprintf(buf, sizeof buf, "spec=0x%05x range_err=%d out_valid=%d", packed_spec(p),
-                packed_range_err(p), packed_valid(p));
-  return buf;
-}
-
-// "LO:HI" with both in [min, max]; nullopt if malformed.
-std::optional<std::pair<int, int>> parse_pair(const std::string& s) {
-  const auto pair = brdf::cli::parse_unsigned_pair(s, ':', INT32_MAX);
-  if (!pair) return std::nullopt;
-  return std::make_pair(static_cast<int>(pair->first), static_cast<int>(pair->second));
-}
-
-std::vector<std::pair<uint32_t, uint32_t>> split(uint32_t lo, uint32_t hi, unsigned parts) {
-  const uint32_t count = hi - lo + 1;
-  parts = std::max(1u, std::min<unsigned>(parts, count));
-  std::vector<std::pair<uint32_t, uint32_t>> out;
-  uint32_t start = lo;
-  for (unsigned i = 0; i < parts; ++i) {
-    const uint32_t size = count / parts + (i < count % parts ? 1 : 0);
-    out.emplace_back(start, start + size - 1);
-    start += size;
-  }
-  return out;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // The Verilated class of each k, with its latency and lanes, for a generic
 // lambda.
@@ -514,14 +373,8 @@ int choose_model(const Options& o, Driven& driven) {
 // The n codes of the run, from --n-range and --in-range-only: 0, or 2 after saying why.
 int n_bounds(const Options& o, uint32_t& n_lo, uint32_t& n_hi) {
   n_lo = 0, n_hi = fmt::kPromDepth - 1;
-  if (!o.n_range.empty()) {
-    const auto r = parse_pair(o.n_range);
-    if (!r || r->first < 0 || r->first > r->second || r->second >= fmt::kPromDepth)
-      return usage_error("--n-range: expected LO:HI with 0 <= LO <= HI <= " +
-                         std::to_string(fmt::kPromDepth - 1) + ", got '" + o.n_range + "'");
-    n_lo = static_cast<uint32_t>(r->first);
-    n_hi = static_cast<uint32_t>(r->second);
-  }
+  if (const std::string why = parse_n_range(o.n_range, n_lo, n_hi); !why.empty())
+    return usage_error(why);
   if (o.in_range_only) {
     n_lo = std::max<uint32_t>(n_lo, fmt::kNMin);
     n_hi = std::min<uint32_t>(n_hi, fmt::kNMax);
@@ -564,12 +417,12 @@ int check_image(const std::string& prom, const std::string& manifest, brdf::Load
 // --fault-prom: 0, or 2 after saying why.
 int parse_fault(const std::string& text, int lane, int word_bits, std::optional<Fault>& fault) {
   if (text.empty()) return 0;
-  const auto f = parse_pair(text);
-  if (!f || f->first < 0 || f->first >= fmt::kPromDepth || f->second < 0 || f->second >= word_bits)
+  const auto f = brdf::cli::parse_unsigned_pair(text, ':', INT32_MAX);
+  if (!f || f->first >= fmt::kPromDepth || f->second >= static_cast<uint64_t>(word_bits))
     return usage_error("--fault-prom: expected ADDR:BIT with ADDR 0.." +
                        std::to_string(fmt::kPromDepth - 1) + " and BIT 0.." +
                        std::to_string(word_bits - 1) + ", got '" + text + "'");
-  fault = Fault{f->first, f->second, lane};
+  fault = Fault{static_cast<int>(f->first), static_cast<int>(f->second), lane};
   return 0;
 }
 
@@ -609,7 +462,7 @@ int run_jobs(Shared& sh, std::vector<Job>& jobs, std::optional<brdf::wave::Trace
   for (const Job& j : jobs) {
     if (!j.mismatch) continue;
     const Mismatch& mm = *j.mismatch;
-    const std::string lane = mm.lane < 0 ? "" : " in lane " + std::to_string(mm.lane);
+    const std::string lane = mm.unit < 0 ? "" : " in lane " + std::to_string(mm.unit);
     std::fprintf(stderr,
                  "%s: mismatch at n=%u cos=0x%05x%s (output cycle %llu of n %u..%u): "
                  "expected %s, got %s\n",
@@ -669,8 +522,7 @@ int run_image(const Options& o, const std::string& prom, const std::string& mani
   }
   Shared sh{k,     driven, &table, &img.words, &cos_codes, fault,
             trace_out ? trace_out->writer_path() : "", {}};
-  std::vector<Job> jobs;
-  for (const auto& [lo, hi] : split(n_lo, n_hi, o.threads)) jobs.push_back(Job{lo, hi, 0, {}, {}});
+  std::vector<Job> jobs = split_jobs(n_lo, n_hi, o.threads);
   std::printf("%s: image %s: %d words, UQ%d.%d, %d squarings, equal to %s%s\n", kTool,
               prom.c_str(), fmt::kPromDepth, img.format.word_bits - img.format.frac_bits,
               img.format.frac_bits, k, table_name(k),

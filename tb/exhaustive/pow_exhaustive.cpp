@@ -41,6 +41,7 @@
 #include "brdf/pow_unit.h"
 #include "brdf/verilated_block.h"
 #include "brdf/verilated_pow.h"
+#include "lane_check.h"
 #include "pow_models.h"  // BRDF_POW_MODELS(X): X(id, index), the model's configurations
 
 namespace {
@@ -49,9 +50,9 @@ namespace fmt = brdf::fmt;
 namespace pw = brdf::pow;
 namespace vl = brdf::verilated;
 
+using namespace brdf::exhaustive;  // NOLINT: the checks' shared vocabulary
+
 constexpr const char* kTool = "brdf-pow-exhaustive";
-constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
-constexpr uint32_t kCosMask = kCosCodes - 1;
 constexpr int kLanes = BRDF_POW_LANES;  // per configuration
 constexpr int kConfigs = BRDF_POW_CONFIG_COUNT;
 constexpr int kUnits = kConfigs * kLanes;  // unit k * kLanes + l
@@ -63,17 +64,6 @@ constexpr int asking_roms() {
   int roms = 0;
   for (int k = 0; k < kConfigs; ++k) roms += is_netlist(k) ? 0 : 2 * kLanes;
   return roms;
-}
-
-constexpr uint32_t pack(uint32_t spec, bool range_err, bool valid) {
-  return spec | uint32_t{range_err} << fmt::kOutBits | uint32_t{valid} << (fmt::kOutBits + 1);
-}
-constexpr bool packed_valid(uint32_t p) { return (p >> (fmt::kOutBits + 1)) & 1u; }
-
-// in_valid_i: the pseudo-random pattern of brdf-exhaustive, so that bubbles
-// sit anywhere; the data path loads regardless.
-constexpr bool in_valid_of(uint32_t n, uint32_t cos) {
-  return (((cos * 2654435761u) >> 31) ^ (n & 1u)) == 0;
 }
 
 // The configurations of the model, in the order of its units.
@@ -89,19 +79,6 @@ struct Fault {
   int segment = 0;
   int bit = 0;
   int lane = 0;
-};
-
-struct Mismatch {
-  uint32_t n = 0, cos = 0, expected = 0, got = 0;
-  uint64_t cycle = 0;
-  int unit = 0;
-};
-
-struct Job {
-  uint32_t n_lo = 0, n_hi = 0;
-  uint64_t vectors = 0;  // per configuration
-  std::optional<Mismatch> mismatch;
-  std::string refused;
 };
 
 struct Shared {
@@ -141,29 +118,16 @@ bool start_units(const Shared& sh, Vbrdf_pow_lanes& m) {
           table_text(pw::exp2_fields(cfg), t.exp2, sh.fault, k, vl::PowTable::kExp2, l)));
     }
   }
-  m.clk_i = 0;
-  m.rst_ni = 1;
   int asked = 0;
-  {
-    const vl::detail::ImageOffer offer([&](const char* scope) {
-      const vl::PowRom rom = vl::pow_rom_of_scope(scope);
-      const int k = config_of_scope(scope);
-      if (k < 0 || is_netlist(k) || rom.lane < 0 || rom.lane >= kLanes || rom.table == vl::PowTable::kNone)
-        return std::string();
-      ++asked;
-      const size_t u = static_cast<size_t>(k * kLanes + rom.lane);
-      return rom.table == vl::PowTable::kLog2 ? log2[u].path() : exp2[u].path();
-    });
-    m.eval();
-  }
-  m.rst_ni = 0;
-  m.eval();
-  m.clk_i = 1;
-  m.eval();
-  m.clk_i = 0;
-  m.eval();
-  m.rst_ni = 1;
-  m.eval();
+  start_model(m, [&](const char* scope) {
+    const vl::PowRom rom = vl::pow_rom_of_scope(scope);
+    const int k = config_of_scope(scope);
+    if (k < 0 || is_netlist(k) || rom.lane < 0 || rom.lane >= kLanes || rom.table == vl::PowTable::kNone)
+      return std::string();
+    ++asked;
+    const size_t u = static_cast<size_t>(k * kLanes + rom.lane);
+    return rom.table == vl::PowTable::kLog2 ? log2[u].path() : exp2[u].path();
+  });
   return asked == asking_roms();
 }
 
@@ -175,99 +139,22 @@ void run_units(Shared& sh, Job& job) {
     m.final();
     return;
   }
-  // Per unit, the outputs due and the input of each cycle in flight: a ring
-  // of the unit's configuration's latency.
-  int latency[kUnits];
-  for (int u = 0; u < kUnits; ++u) latency[u] = sh.golden[u / kLanes].config().latency;
-  constexpr int kMaxLatency = 64;
-  for (int u = 0; u < kUnits; ++u)
-    if (latency[u] > kMaxLatency) {
-      job.refused = "a latency above " + std::to_string(kMaxLatency);
-      m.final();
-      return;
-    }
-  static thread_local uint32_t expected[kUnits][kMaxLatency];
-  static thread_local uint32_t input[kUnits][kMaxLatency];
-  int at[kUnits] = {};
-  for (int u = 0; u < kUnits; ++u)
-    for (int i = 0; i < kMaxLatency; ++i) expected[u][i] = pack(0, false, false), input[u][i] = 0;
-  uint64_t cycle = 0;
-
-  // One clock: compare what every unit shows now with what is due, then
-  // drive the next vectors (n is already on n_i) and clock them in.
-  auto step = [&](uint32_t n, const uint32_t* cos, const uint32_t* want) -> bool {
-    uint32_t diff = 0;
-    for (int u = 0; u < kUnits; ++u)
-      diff |= pack(m.spec_o[u], m.range_err_o[u], m.out_valid_o[u]) ^ expected[u][at[u]];
-    if (diff != 0) {
-      for (int u = 0; u < kUnits; ++u) {
-        const uint32_t got = pack(m.spec_o[u], m.range_err_o[u], m.out_valid_o[u]);
-        if (got == expected[u][at[u]]) continue;
-        const uint32_t in = input[u][at[u]];
-        job.mismatch =
-            Mismatch{in >> fmt::kCosBits, in & kCosMask, expected[u][at[u]], got, cycle, u};
-        break;
-      }
-      return false;
-    }
-    for (int u = 0; u < kUnits; ++u) {
-      const int l = u % kLanes;
-      expected[u][at[u]] = want[u];
-      input[u][at[u]] = n << fmt::kCosBits | cos[l];
-      at[u] = at[u] + 1 == latency[u] ? 0 : at[u] + 1;
-      m.in_valid_i[u] = packed_valid(want[u]);
-      m.cos_i[u] = cos[l];
-    }
-    ++cycle;
-    m.clk_i = 0;
-    m.eval();
-    m.clk_i = 1;
-    m.eval();
-    return true;
-  };
-
-  // Lane l's codes of one n: l, l + kLanes, ... (kLanes divides 2^18). The
-  // golden outputs of a chunk of steps first, in one loop per configuration.
-  constexpr size_t kSteps = kCosCodes / kLanes;
-  static_assert(kCosCodes % kLanes == 0, "the lanes share the cos codes evenly");
-  constexpr size_t kChunk = 256;
-  std::vector<uint32_t> chunk_cos(kChunk * kLanes), chunk_want(kChunk * kUnits);
-  bool ok = true;
-  for (uint32_t n = job.n_lo; ok && n <= job.n_hi; ++n) {
-    if (sh.stop.load(std::memory_order_relaxed)) break;
-    for (int u = 0; u < kUnits; ++u) m.n_i[u] = n;
+  int latency[kConfigs];
+  for (int k = 0; k < kConfigs; ++k) latency[k] = sh.golden[k].config().latency;
+  static const std::vector<uint32_t> codes = [] {
+    std::vector<uint32_t> all(kCosCodes);
+    for (uint32_t c = 0; c < kCosCodes; ++c) all[c] = c;
+    return all;
+  }();
+  const auto golden = [&sh](uint32_t n) {
     const uint32_t n_mapped = pw::map_n(n);
     const bool range_err = brdf::fixed::range_error(n);
-    for (size_t s0 = 0; ok && s0 < kSteps; s0 += kChunk) {
-      const size_t chunk = std::min(kChunk, kSteps - s0);
-      for (size_t i = 0; i < chunk * kLanes; ++i)
-        chunk_cos[i] = static_cast<uint32_t>(s0 * kLanes + i);
-      for (int k = 0; k < kConfigs; ++k) {
-        const pw::PowEvaluator& g = sh.golden[k];
-        for (size_t s = 0; s < chunk; ++s)
-          for (int l = 0; l < kLanes; ++l) {
-            const uint32_t cos = chunk_cos[s * kLanes + l];
-            const uint32_t c = brdf::fixed::rg2_saturate(brdf::fixed::decode_cos(cos));
-            chunk_want[s * kUnits + k * kLanes + l] =
-                pack(g.spec(c, n_mapped), range_err, in_valid_of(n, cos));
-          }
-      }
-      for (size_t s = 0; ok && s < chunk; ++s)
-        ok = step(n, &chunk_cos[s * kLanes], &chunk_want[s * kUnits]);
-    }
-    if (ok) job.vectors += kCosCodes;
-  }
-  // Drain the pipelines: the last results (n = 0, cos = 0, not valid).
-  const uint32_t idle_cos[kLanes] = {};
-  uint32_t idle[kUnits];
-  for (int u = 0; u < kUnits; ++u) {
-    const pw::PowResult r0 = sh.golden[u / kLanes](0, 0);
-    idle[u] = pack(r0.spec, r0.range_err, false);
-  }
-  for (int u = 0; u < kUnits; ++u) m.n_i[u] = 0;
-  for (int i = 0; ok && i < kMaxLatency && !sh.stop.load(std::memory_order_relaxed); ++i)
-    ok = step(0, idle_cos, idle);
-  if (!ok) sh.stop = true;
+    return [&sh, n_mapped, range_err](int k, uint32_t cos) {
+      const uint32_t c = brdf::fixed::rg2_saturate(brdf::fixed::decode_cos(cos));
+      return pack(sh.golden[k].spec(c, n_mapped), range_err, false);
+    };
+  };
+  check_lanes<kLanes, kConfigs, 64>(m, latency, codes, golden, sh.stop, job);
   m.final();
 }
 
@@ -283,24 +170,6 @@ uint32_t run_golden(const pw::PowEvaluator& golden, uint32_t n_lo, uint32_t n_hi
 }
 
 int usage_error(const std::string& what) { return brdf::cli::fail(kTool, 2, what); }
-
-std::optional<std::pair<int, int>> parse_pair(const std::string& s) {
-  const auto pair = brdf::cli::parse_unsigned_pair(s, ':', INT32_MAX);
-  if (!pair) return std::nullopt;
-  return std::make_pair(static_cast<int>(pair->first), static_cast<int>(pair->second));
-}
-
-std::string describe(uint32_t p) {
-  char buf[80];
-  std::snprintf(buf, sizeof buf, "spec=0x%05x range_err=%u out_valid=%u",
-                p & ((1u << fmt::kOutBits) - 1), (p >> fmt::kOutBits) & 1u,
-                (p >> (fmt::kOutBits + 1)) & 1u);
-  return buf;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 struct Options {
   std::string rom_dir = std::string(BRDF_ROM_DIR) + "/pow";
@@ -347,9 +216,9 @@ int parse_fault(const Options& o, const Shared& sh, std::optional<Fault>& fault)
     if (id == kModelIds[i]) k = i;
   int segment = -1, bit = -1;
   if (c2 != std::string::npos)
-    if (const auto pair = parse_pair(t.substr(c2 + 1))) {
-      segment = pair->first;
-      bit = pair->second;
+    if (const auto pair = brdf::cli::parse_unsigned_pair(t.substr(c2 + 1), ':', INT32_MAX)) {
+      segment = static_cast<int>(pair->first);
+      bit = static_cast<int>(pair->second);
     }
   const bool log2 = table == "log2";
   const pw::TableFields tf = k < 0  ? pw::TableFields{}
@@ -434,8 +303,8 @@ int check_trace(const Shared& sh, const std::string& text) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  Options o;
+// The command line into o: the exit status when the run ends here.
+std::optional<int> parse_options(int argc, char** argv, Options& o) {
   brdf::cli::App app{
       "Drives every (n, cos) code through the Verilated log2/exp2 pow unit of every "
       "configuration and compares each output with its golden model (docs/pow.md)."};
@@ -461,20 +330,12 @@ int main(int argc, char** argv) {
                  "configuration ID) against its golden model, instead of running the RTL");
   app.add_flag("--time-golden", o.time_golden,
                "then time each golden model alone over the same codes, for the ratio");
-  if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
+  return brdf::cli::parse(app, argc, argv, kTool);
+}
 
-  uint32_t n_lo = 0, n_hi = fmt::kPromDepth - 1;
-  if (!o.n_range.empty()) {
-    const auto r = parse_pair(o.n_range);
-    if (!r || r->first < 0 || r->first > r->second || r->second >= fmt::kPromDepth)
-      return usage_error("--n-range: expected LO:HI with 0 <= LO <= HI <= " +
-                         std::to_string(fmt::kPromDepth - 1) + ", got '" + o.n_range + "'");
-    n_lo = static_cast<uint32_t>(r->first);
-    n_hi = static_cast<uint32_t>(r->second);
-  }
-
-  // Every configuration of the model: in pow_configs(), its tables checked.
-  Shared sh;
+// Every configuration of the model: in pow_configs(), its tables checked
+// and equal to pow_tables(), its golden model in sh. 0, or the exit status.
+int load_configs(const Options& o, Shared& sh) {
   for (const char* id : kModelIds) {
     const pw::PowConfig* cfg = pw::find_pow_config(id);
     if (cfg == nullptr)
@@ -489,6 +350,39 @@ int main(int argc, char** argv) {
                 pw::exp2_fields(*cfg).depth());
     sh.golden.emplace_back(*cfg, golden_tables);
   }
+  return 0;
+}
+
+// Each golden model alone over the jobs' codes, and the ratio to rtl_s.
+void time_golden(const Shared& sh, const std::vector<Job>& jobs, double rtl_s) {
+  double golden_s = 0;
+  for (int k = 0; k < kConfigs; ++k) {
+    const auto t1 = std::chrono::steady_clock::now();
+    std::vector<uint32_t> sums(jobs.size());
+    brdf::parallel_for(jobs.size(), jobs.size(), [&](size_t i) {
+      sums[i] = run_golden(sh.golden[k], jobs[i].n_lo, jobs[i].n_hi);
+    });
+    const double s = seconds_since(t1);
+    uint32_t checksum = 0;
+    for (uint32_t x : sums) checksum += x;
+    std::printf("%s: %s: golden alone %.2f s (checksum %08x)\n", kTool, kModelIds[k], s,
+                checksum);
+    golden_s += s;
+  }
+  std::printf("%s: golden alone, every configuration: %.2f s; RTL run / golden = %.1f\n", kTool,
+              golden_s, rtl_s / golden_s);
+}
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const auto rc = parse_options(argc, argv, o)) return *rc;
+
+  uint32_t n_lo = 0, n_hi = fmt::kPromDepth - 1;
+  if (const std::string why = parse_n_range(o.n_range, n_lo, n_hi); !why.empty())
+    return usage_error(why);
+
+  Shared sh;
+  if (const int rc = load_configs(o, sh); rc != 0) return rc;
   if (!o.check_trace.empty()) {
     if (!o.fault_text.empty() || !o.n_range.empty() || o.time_golden)
       return usage_error("--check-trace: checks a trace alone; drop --fault-table, --n-range and "
@@ -504,14 +398,7 @@ int main(int argc, char** argv) {
                        : "");
   std::fflush(stdout);
 
-  std::vector<Job> jobs;
-  const uint32_t count = n_hi - n_lo + 1;
-  const unsigned parts = std::max(1u, std::min<unsigned>(o.threads, count));
-  for (uint32_t i = 0, start = n_lo; i < parts; ++i) {
-    const uint32_t size = count / parts + (i < count % parts ? 1 : 0);
-    jobs.push_back(Job{start, start + size - 1, 0, {}, {}});
-    start += size;
-  }
+  std::vector<Job> jobs = split_jobs(n_lo, n_hi, o.threads);
   const auto t0 = std::chrono::steady_clock::now();
   brdf::parallel_for(jobs.size(), jobs.size(), [&](size_t i) { run_units(sh, jobs[i]); });
   const double rtl_s = seconds_since(t0);
@@ -535,23 +422,6 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(vectors), n_lo, n_hi, kCosCodes);
   std::printf("%s: RTL + golden, every configuration: %.2f s on %zu thread(s)\n", kTool, rtl_s,
               jobs.size());
-  if (o.time_golden) {
-    double golden_s = 0;
-    for (int k = 0; k < kConfigs; ++k) {
-      const auto t1 = std::chrono::steady_clock::now();
-      std::vector<uint32_t> sums(jobs.size());
-      brdf::parallel_for(jobs.size(), jobs.size(), [&](size_t i) {
-        sums[i] = run_golden(sh.golden[k], jobs[i].n_lo, jobs[i].n_hi);
-      });
-      const double s = seconds_since(t1);
-      uint32_t checksum = 0;
-      for (uint32_t x : sums) checksum += x;
-      std::printf("%s: %s: golden alone %.2f s (checksum %08x)\n", kTool, kModelIds[k], s,
-                  checksum);
-      golden_s += s;
-    }
-    std::printf("%s: golden alone, every configuration: %.2f s; RTL run / golden = %.1f\n", kTool,
-                golden_s, rtl_s / golden_s);
-  }
+  if (o.time_golden) time_golden(sh, jobs, rtl_s);
   return 0;
 }

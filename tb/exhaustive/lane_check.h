@@ -1,0 +1,232 @@
+#pragma once
+// The exhaustive check of a Verilated lanes model, shared by brdf-exhaustive
+// (the block, tb/exhaustive/brdf_lanes.v) and brdf-pow-exhaustive (the pow
+// unit, brdf_pow_lanes): the outputs of one cycle packed in one word, the
+// in_valid_i pattern, the jobs of the threads, and check_lanes(), which
+// clocks every unit of the model through every n of a job and compares each
+// output with its golden value at the unit's latency.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "brdf/cli.h"
+#include "brdf/format.h"
+#include "brdf/verilated_block.h"
+
+namespace brdf::exhaustive {
+
+constexpr uint32_t kCosCodes = 1u << fmt::kCosBits;
+constexpr uint32_t kCosMask = kCosCodes - 1;
+
+// The three outputs of one cycle in one word, compared at once.
+constexpr uint32_t pack(uint32_t spec, bool range_err, bool valid) {
+  return spec | uint32_t{range_err} << fmt::kOutBits | uint32_t{valid} << (fmt::kOutBits + 1);
+}
+constexpr uint32_t packed_spec(uint32_t p) { return p & ((1u << fmt::kOutBits) - 1); }
+constexpr bool packed_range_err(uint32_t p) { return (p >> fmt::kOutBits) & 1u; }
+constexpr bool packed_valid(uint32_t p) { return (p >> (fmt::kOutBits + 1)) & 1u; }
+
+inline std::string describe(uint32_t p) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "spec=0x%05x range_err=%d out_valid=%d", packed_spec(p),
+                packed_range_err(p), packed_valid(p));
+  return buf;
+}
+
+// in_valid_i for a vector: a fixed pseudo-random pattern, so that bubbles
+// sit anywhere; the data path loads regardless, out_valid_o must follow.
+constexpr bool in_valid_of(uint32_t n, uint32_t cos) {
+  return (((cos * 2654435761u) >> 31) ^ (n & 1u)) == 0;
+}
+
+struct Mismatch {
+  uint32_t n = 0;
+  uint32_t cos = 0;
+  uint32_t expected = 0;
+  uint32_t got = 0;
+  uint64_t cycle = 0;  // cycle of the output, counted from the end of reset
+  int unit = -1;       // -1: a model of one unit
+};
+
+// One thread's share: n in [n_lo, n_hi] times every cos code of the run.
+struct Job {
+  uint32_t n_lo = 0;
+  uint32_t n_hi = 0;
+  uint64_t vectors = 0;
+  std::optional<Mismatch> mismatch;
+  std::string refused;  // why the job could not run
+};
+
+// n_lo..n_hi in at most `threads` jobs of nearly equal size.
+inline std::vector<Job> split_jobs(uint32_t n_lo, uint32_t n_hi, unsigned threads) {
+  const uint32_t count = n_hi - n_lo + 1;
+  const unsigned parts = std::max(1u, std::min<unsigned>(threads, count));
+  std::vector<Job> jobs;
+  for (uint32_t i = 0, start = n_lo; i < parts; ++i) {
+    const uint32_t size = count / parts + (i < count % parts ? 1 : 0);
+    jobs.push_back(Job{start, start + size - 1, 0, {}, {}});
+    start += size;
+  }
+  return jobs;
+}
+
+// --n-range LO:HI into n_lo, n_hi (untouched when text is empty): "" or
+// the line that refuses it.
+inline std::string parse_n_range(const std::string& text, uint32_t& n_lo, uint32_t& n_hi) {
+  if (text.empty()) return {};
+  const auto r = cli::parse_unsigned_pair(text, ':', fmt::kPromDepth - 1);
+  if (!r || r->first > r->second)
+    return "--n-range: expected LO:HI with 0 <= LO <= HI <= " +
+           std::to_string(fmt::kPromDepth - 1) + ", got '" + text + "'";
+  n_lo = static_cast<uint32_t>(r->first);
+  n_hi = static_cast<uint32_t>(r->second);
+  return {};
+}
+
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The model's first evaluation (clock low, out of reset, inputs 0), which
+// runs its initial blocks: each ROM that reads an image asks
+// image_of_scope(its scope) for the file ("" for none). Then one clock of
+// reset. The number of ROMs that asked.
+template <typename Model, typename ImageOfScope>
+int start_model(Model& m, ImageOfScope&& image_of_scope) {
+  m.clk_i = 0;
+  m.rst_ni = 1;
+  int asked = 0;
+  {
+    const verilated::detail::ImageOffer offer([&](const char* scope) {
+      ++asked;
+      return image_of_scope(scope);
+    });
+    m.eval();
+  }
+  m.rst_ni = 0;
+  m.eval();
+  m.clk_i = 1;
+  m.eval();
+  m.clk_i = 0;
+  m.eval();
+  m.rst_ni = 1;
+  m.eval();
+  return asked;
+}
+
+// Checks a lanes model that holds kUnits = kConfigs x kLanes units (unit u:
+// configuration u / kLanes, lane u % kLanes), out of reset, for
+// every n of the job: lane l takes the cos codes codes[l], codes[l + kLanes],
+// ..., so that every lane reads every ROM word and sees cos codes across the
+// whole range; past the last code (a count that kLanes does not divide) a
+// lane repeats the last one, checked again but not counted. Each clock
+// compares what every unit shows with what is due from the vector it took
+// its configuration's latency[k] clocks earlier (a ring of kRing >= every
+// latency rows, best kRing = the latency where all configurations share
+// one; after reset every unit shows 0), then drives the next
+// vectors; the last results are drained with n = 0, cos = 0, not valid.
+// golden(n) gives a function (configuration, cos code) -> pack(spec,
+// range_err, false).
+template <int kLanes, int kConfigs, int kRing, typename Model, typename Golden>
+void check_lanes(Model& m, const int (&latency)[kConfigs], const std::vector<uint32_t>& codes,
+                 Golden&& golden, std::atomic<bool>& stop, Job& job) {
+  constexpr int kUnits = kConfigs * kLanes;
+  for (int k = 0; k < kConfigs; ++k)
+    if (latency[k] < 1 || latency[k] > kRing) {
+      job.refused = "a latency of " + std::to_string(latency[k]) + ", expected 1.." +
+                    std::to_string(kRing);
+      return;
+    }
+  // Arrays of their own, so that the compiler sees they alias nothing of
+  // the model's and can vectorize the loops over the lanes.
+  uint32_t expected[kRing][kUnits] = {};  // pack(0, false, false): the reset's
+  uint32_t input[kRing][kUnits] = {};     // n << kCosBits | cos, for the message
+  uint32_t row = 0;
+  uint64_t cycle = 0;
+
+  // One clock: compare what every unit shows now with what is due, then
+  // drive the next vectors (n is already on n_i; lane l's cos code cos[l],
+  // unit (k, l)'s output want[k * stride + l]) and clock them in.
+  auto step = [&](uint32_t n, const uint32_t* cos, const uint32_t* want, size_t stride) -> bool {
+    uint32_t diff = 0;
+    for (int u = 0; u < kUnits; ++u)
+      diff |= pack(m.spec_o[u], m.range_err_o[u], m.out_valid_o[u]) ^ expected[row][u];
+    if (diff != 0) {
+      for (int u = 0; u < kUnits; ++u) {
+        const uint32_t got = pack(m.spec_o[u], m.range_err_o[u], m.out_valid_o[u]);
+        if (got == expected[row][u]) continue;
+        const uint32_t in = input[row][u];
+        job.mismatch =
+            Mismatch{in >> fmt::kCosBits, in & kCosMask, expected[row][u], got, cycle, u};
+        break;
+      }
+      return false;
+    }
+    for (int k = 0; k < kConfigs; ++k) {
+      const uint32_t late = row + static_cast<uint32_t>(latency[k]);
+      const uint32_t at = late >= kRing ? late - kRing : late;
+      for (int l = 0; l < kLanes; ++l) {
+        const int u = k * kLanes + l;
+        const uint32_t w = want[k * stride + l];
+        expected[at][u] = w;
+        input[at][u] = n << fmt::kCosBits | cos[l];
+        m.in_valid_i[u] = packed_valid(w);
+        m.cos_i[u] = cos[l];
+      }
+    }
+    row = row + 1 == kRing ? 0 : row + 1;
+    ++cycle;
+    m.clk_i = 0;
+    m.eval();
+    m.clk_i = 1;
+    m.eval();
+    return true;
+  };
+
+  // The golden outputs of a chunk of steps first, in one tight loop per
+  // configuration (chunk_want: configuration k's from k * kChunkCodes on).
+  const size_t steps = (codes.size() + kLanes - 1) / kLanes;
+  constexpr size_t kChunk = 256;
+  constexpr size_t kChunkCodes = kChunk * kLanes;
+  std::vector<uint32_t> chunk_cos(kChunkCodes), chunk_want(kConfigs * kChunkCodes);
+  bool ok = true;
+  for (uint32_t n = job.n_lo; ok && n <= job.n_hi; ++n) {
+    if (stop.load(std::memory_order_relaxed)) break;
+    for (int u = 0; u < kUnits; ++u) m.n_i[u] = n;
+    const auto at_n = golden(n);
+    for (size_t s0 = 0; ok && s0 < steps; s0 += kChunk) {
+      const size_t chunk = std::min(kChunk, steps - s0);
+      for (size_t i = 0; i < chunk * kLanes; ++i) {
+        const uint32_t cos = codes[std::min(s0 * kLanes + i, codes.size() - 1)];
+        chunk_cos[i] = cos;
+        chunk_want[i] = at_n(0, cos) | pack(0, false, in_valid_of(n, cos));
+      }
+      for (int k = 1; k < kConfigs; ++k) {
+        uint32_t* want = &chunk_want[k * kChunkCodes];
+        for (size_t i = 0; i < chunk * kLanes; ++i) {
+          const uint32_t cos = chunk_cos[i];
+          want[i] = at_n(k, cos) | pack(0, false, in_valid_of(n, cos));
+        }
+      }
+      for (size_t s = 0; ok && s < chunk; ++s)
+        ok = step(n, &chunk_cos[s * kLanes], &chunk_want[s * kLanes], kChunkCodes);
+    }
+    if (ok) job.vectors += codes.size();
+  }
+  // Drain the pipelines.
+  const uint32_t idle_cos[kLanes] = {};
+  uint32_t idle[kUnits];
+  const auto at_0 = golden(0);
+  for (int u = 0; u < kUnits; ++u) idle[u] = at_0(u / kLanes, 0);
+  for (int u = 0; u < kUnits; ++u) m.n_i[u] = 0;
+  for (int i = 0; ok && i < kRing && !stop.load(std::memory_order_relaxed); ++i)
+    ok = step(0, idle_cos, idle, kLanes);
+  if (!ok) stop = true;
+}
+
+}  // namespace brdf::exhaustive
