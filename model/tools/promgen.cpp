@@ -64,6 +64,41 @@ std::string check_basename(const std::string& basename) {
 
 }  // namespace
 
+// Every file into place at once, then (unless quiet) one line each.
+int write_all(const std::vector<std::pair<std::string, std::string>>& files, bool quiet) {
+  if (const std::string error = brdf::write_files_atomically(files); !error.empty())
+    return fail(error);
+  if (!quiet)
+    for (const auto& [path, contents] : files)
+      std::cout << "wrote " << path << " (" << contents.size() << " bytes)\n";
+  return 0;
+}
+
+// --pow ID: the tables of one configuration of the pow unit, or of all.
+int write_pow_tables(const std::string& pow_id, const std::string& out_dir, bool quiet) {
+  std::vector<brdf::pow::PowConfig> configs;
+  for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs())
+    if (pow_id == "all" || pow_id == c.id) configs.push_back(c);
+  if (configs.empty()) {
+    std::string ids;
+    for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs()) ids += std::string(" ") + c.id;
+    return fail("--pow: no configuration '" + pow_id + "'; expected all or" + ids);
+  }
+  if (!is_directory(out_dir)) return fail("--out-dir: " + out_dir + " is not an existing directory");
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const brdf::pow::PowConfig& c : configs) {
+    if (const std::string why = brdf::pow::check_pow_config(c); !why.empty()) return fail(why);
+    if (const std::string why = brdf::pow::check_pow_tables(c, brdf::pow::pow_tables(c));
+        !why.empty())
+      return fail(why);
+    for (auto& [name, contents] : brdf::pow::pow_image_set(c))
+      files.emplace_back(out_dir + "/" + name, std::move(contents));
+  }
+  if (pow_id == "all")
+    files.emplace_back(out_dir + "/configs.txt", brdf::pow::pow_config_index(configs));
+  return write_all(files, quiet);
+}
+
 int main(int argc, char** argv) {
   std::string out_dir = ".";
   std::string basename;
@@ -107,35 +142,7 @@ int main(int argc, char** argv) {
 
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
 
-  if (!pow_id.empty()) {
-    std::vector<brdf::pow::PowConfig> configs;
-    for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs())
-      if (pow_id == "all" || pow_id == c.id) configs.push_back(c);
-    if (configs.empty()) {
-      std::string ids;
-      for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs()) ids += std::string(" ") + c.id;
-      return fail("--pow: no configuration '" + pow_id + "'; expected all or" + ids);
-    }
-    if (!is_directory(out_dir))
-      return fail("--out-dir: " + out_dir + " is not an existing directory");
-    std::vector<std::pair<std::string, std::string>> files;
-    for (const brdf::pow::PowConfig& c : configs) {
-      if (const std::string why = brdf::pow::check_pow_config(c); !why.empty()) return fail(why);
-      if (const std::string why = brdf::pow::check_pow_tables(c, brdf::pow::pow_tables(c));
-          !why.empty())
-        return fail(why);
-      for (auto& [name, contents] : brdf::pow::pow_image_set(c))
-        files.emplace_back(out_dir + "/" + name, std::move(contents));
-    }
-    if (pow_id == "all")
-      files.emplace_back(out_dir + "/configs.txt", brdf::pow::pow_config_index(configs));
-    if (const std::string error = brdf::write_files_atomically(files); !error.empty())
-      return fail(error);
-    if (!quiet)
-      for (const auto& [path, contents] : files)
-        std::cout << "wrote " << path << " (" << contents.size() << " bytes)\n";
-    return 0;
-  }
+  if (!pow_id.empty()) return write_pow_tables(pow_id, out_dir, quiet);
 
   if (const std::string bad = brdf::check_squarings_format(squarings, format); !bad.empty()) {
     // The check names the field ("frac_bits: ..."); say the option.
@@ -159,10 +166,5 @@ int main(int argc, char** argv) {
     files.emplace_back(out_dir + "/" + img.name, std::move(img.contents));
   if (!header_path.empty()) files.emplace_back(header_path, brdf::verilog_format_header());
 
-  if (const std::string error = brdf::write_files_atomically(files); !error.empty())
-    return fail(error);
-  if (!quiet)
-    for (const auto& [path, contents] : files)
-      std::cout << "wrote " << path << " (" << contents.size() << " bytes)\n";
-  return 0;
+  return write_all(files, quiet);
 }
