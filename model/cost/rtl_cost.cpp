@@ -127,11 +127,8 @@ double rate(double seconds, Batch batch) {
   return brdf::cost::steps_per_second(seconds, Stimulus::kSize, batch);
 }
 
-struct Options {
-  std::string out_path, fault;
-  std::vector<int> ns;
-  unsigned threads = 2;
-  double bench_seconds = 1.0;
+struct Options : brdf::cost::RtlStageOptions {
+  std::string fault;
   int fault_addr = -1, fault_bit = -1;
 };
 
@@ -228,8 +225,8 @@ nlohmann::json measure_speed(const HwConfig& cfg, double bench_seconds,
 
 // The checks of the options that CLI11 does not make: 0, or 2 after saying why.
 int check_options(const HwConfig& cfg, Options& o) {
-  if (!(o.bench_seconds >= 0 && o.bench_seconds <= 60))
-    return fail(2, "--bench-seconds: expected 0..60, got " + std::to_string(o.bench_seconds));
+  if (const std::string why = brdf::cost::check_rtl_stage_options(o); !why.empty())
+    return fail(2, why);
   if (!o.fault.empty()) {
     const int word_bits = brdf::squarings_word_bits(cfg.k, cfg.prom_format());
     const auto fault = brdf::cli::parse_unsigned_pair(o.fault, ':', INT32_MAX);
@@ -240,7 +237,6 @@ int check_options(const HwConfig& cfg, Options& o) {
                          std::to_string(word_bits - 1) + ", got '" + o.fault + "'");
   }
   if (const std::string why = brdf::cost::check_config(cfg); !why.empty()) return fail(2, why);
-  if (const std::string why = brdf::cost::check_json_output(o.out_path); !why.empty()) return fail(2, why);
   return 0;
 }
 
@@ -252,10 +248,8 @@ int run(const HwConfig& cfg, const Options& o) {
     Rtl rtl(words);
     latency = rtl.measure_latency();
   }
-  if (latency != cfg.latency())
-    return fail(1,
-                "latency: the RTL gives out_valid_o " + std::to_string(latency) +
-                    " edges after in_valid_i; expected 4 + k = " + std::to_string(cfg.latency()));
+  if (const std::string why = brdf::cost::check_latency(cfg, latency); !why.empty())
+    return fail(1, why);
   brdf::cost::RangeAccuracy acc;
   if (const int rc = measure_accuracy(cfg, o, words, latency, acc); rc != 0) return rc;
   const nlohmann::json speed =
@@ -279,14 +273,8 @@ int main(int argc, char** argv) {
                      std::to_string(cfg.cos_frac) + ", a UQ" +
                      std::to_string(cfg.a_word - cfg.a_frac) + "." + std::to_string(cfg.a_frac) +
                      "): latency, accuracy over every cos code of every n, Verilator cycles/s."};
-  app.exit_codes("0 done, 1 the RTL differs from the golden model, 2 bad usage or output.");
   Options o;
-  app.add_option("--out", o.out_path, "write the figures to this JSON file");
-  brdf::cli::add_n_list(app, o.ns);
-  brdf::cli::add_threads(app, o.threads, "threads for the accuracy run");
-  app.add_option("--bench-seconds", o.bench_seconds,
-                 "time each speed loop this long (0: no speed figures)")
-      ->capture_default_str();
+  brdf::cost::add_rtl_stage_options(app, o);
   app.add_option("--fault-prom", o.fault, "flip bit BIT of the RTL's PROM word ADDR (ADDR:BIT)");
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
   if (const int rc = check_options(cfg, o); rc != 0) return rc;

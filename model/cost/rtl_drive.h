@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "brdf/cli.h"
 #include "brdf/format.h"
 #include "brdf/parallel.h"
 #include "code_accuracy.h"
@@ -23,6 +24,39 @@
 #include "results.h"
 
 namespace brdf::cost {
+
+// The options of every RTL stage (brdf-cost-rtl-<id>).
+struct RtlStageOptions {
+  std::string out_path;
+  std::vector<int> ns;
+  unsigned threads = 2;
+  double bench_seconds = 1.0;
+};
+
+// Its command line: the exit codes, --out, --n-list, --threads, --bench-seconds.
+inline void add_rtl_stage_options(cli::App& app, RtlStageOptions& o) {
+  app.exit_codes("0 done, 1 the RTL differs from the golden model, 2 bad usage or output.");
+  app.add_option("--out", o.out_path, "write the figures to this JSON file");
+  cli::add_n_list(app, o.ns);
+  cli::add_threads(app, o.threads, "threads for the accuracy run");
+  app.add_option("--bench-seconds", o.bench_seconds,
+                 "time each speed loop this long (0: no speed figures)")
+      ->capture_default_str();
+}
+
+// What CLI11 does not check, and the output before the work: "" or why not.
+inline std::string check_rtl_stage_options(const RtlStageOptions& o) {
+  if (!(o.bench_seconds >= 0 && o.bench_seconds <= 60))
+    return "--bench-seconds: expected 0..60, got " + std::to_string(o.bench_seconds);
+  return check_json_output(o.out_path);
+}
+
+// The latency the RTL showed against the configuration's: "" or why not.
+inline std::string check_latency(const HwConfig& cfg, int latency) {
+  if (latency == cfg.latency()) return {};
+  return "latency: the RTL gives out_valid_o " + std::to_string(latency) +
+         " edges after in_valid_i; expected " + std::to_string(cfg.latency());
+}
 
 // Clock edges from one valid sample to its out_valid_o, the pipeline empty
 // before; 0 when it never comes within `limit`.

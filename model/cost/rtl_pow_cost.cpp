@@ -103,12 +103,7 @@ class PowRtl {
   Vbrdf_pow top_;
 };
 
-struct Options {
-  std::string out_path;
-  std::vector<int> ns;
-  unsigned threads = 2;
-  double bench_seconds = 1.0;
-};
+using Options = brdf::cost::RtlStageOptions;
 
 // Accuracy: every code of every n, on `threads` models, each output against
 // the golden unit. Returns 0, or the exit status after saying why.
@@ -186,9 +181,8 @@ int run(const HwConfig& cfg, const pw::PowConfig& pc, const Options& o) {
     PowRtl rtl(tables);
     latency = rtl.measure_latency();
   }
-  if (latency != cfg.latency())
-    return fail(1, "latency: the RTL gives out_valid_o " + std::to_string(latency) +
-                       " edges after in_valid_i; expected " + std::to_string(cfg.latency()));
+  if (const std::string why = brdf::cost::check_latency(cfg, latency); !why.empty())
+    return fail(1, why);
   brdf::cost::RangeAccuracy acc;
   if (const int rc = measure_accuracy(golden, tables, o, latency, acc); rc != 0) return rc;
   const nlohmann::json speed =
@@ -215,17 +209,10 @@ int main(int argc, char** argv) {
   brdf::cli::App app{"The cost sweep's configuration " + cfg.id + " in the Verilated RTL: the " +
                      "log2/exp2 pow unit " + cfg.pow_id +
                      ": latency, accuracy over every cos code of every n, Verilator cycles/s."};
-  app.exit_codes("0 done, 1 the RTL differs from the golden model, 2 bad usage or output.");
   Options o;
-  app.add_option("--out", o.out_path, "write the figures to this JSON file");
-  brdf::cli::add_n_list(app, o.ns);
-  brdf::cli::add_threads(app, o.threads, "threads for the accuracy run");
-  app.add_option("--bench-seconds", o.bench_seconds,
-                 "time each speed loop this long (0: no speed figures)")
-      ->capture_default_str();
+  brdf::cost::add_rtl_stage_options(app, o);
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
-  if (!(o.bench_seconds >= 0 && o.bench_seconds <= 60))
-    return fail(2, "--bench-seconds: expected 0..60, got " + std::to_string(o.bench_seconds));
-  if (const std::string why = brdf::cost::check_json_output(o.out_path); !why.empty()) return fail(2, why);
+  if (const std::string why = brdf::cost::check_rtl_stage_options(o); !why.empty())
+    return fail(2, why);
   return run(cfg, *pc, o);
 }
