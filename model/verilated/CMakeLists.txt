@@ -185,33 +185,32 @@ function(brdf_verilate_block target)
     VERILATOR_ARGS -I${BRDF_RTL_DIR} ${squarings_arg} ${ARG_VERILATOR_ARGS})
 endfunction()
 
+# brdf_verilate_each_k(<library stem> <class> [ARGS of brdf_verilate_block]):
+# one library <stem>_k<K> for each Squarings k, its class <class> for k = 0
+# and <class>_k<K> else.
+function(brdf_verilate_each_k stem class)
+  foreach(k 0 1 2 3)
+    set(prefix ${class})
+    if(k GREATER 0)
+      set(prefix ${class}_k${k})
+    endif()
+    add_library(${stem}_k${k} STATIC)
+    brdf_verilate_block(${stem}_k${k} PREFIX ${prefix} SQUARINGS ${k} ${ARGN})
+  endforeach()
+endfunction()
+
 # The block of each Squarings k Verilated once, as a library, for every bench
 # and tool that drives it (lockstep, exhaustive, stability, vectors, figures,
 # render): class Vbrdf_block for k = 0, Vbrdf_block_k<K> else. FST tracing,
 # and public the registers brdf-stability plants values into.
-foreach(k 0 1 2 3)
-  set(prefix Vbrdf_block)
-  if(k GREATER 0)
-    set(prefix Vbrdf_block_k${k})
-  endif()
-  add_library(brdf_rtl_k${k} STATIC)
-  brdf_verilate_block(brdf_rtl_k${k} TRACE_FST PREFIX ${prefix} SQUARINGS ${k}
-    SOURCES ${CMAKE_SOURCE_DIR}/tb/stability/range_plant.vlt)
-endforeach()
-
+brdf_verilate_each_k(brdf_rtl Vbrdf_block TRACE_FST
+  SOURCES ${CMAKE_SOURCE_DIR}/tb/stability/range_plant.vlt)
 
 # The stream wrapper (rtl/brdf_stream.v) around the block, for each k:
 # class Vbrdf_stream for k = 0, Vbrdf_stream_k<K> else, without tracing
 # (brdf-lockstep --stream drives them).
-foreach(k 0 1 2 3)
-  set(prefix Vbrdf_stream)
-  if(k GREATER 0)
-    set(prefix Vbrdf_stream_k${k})
-  endif()
-  add_library(brdf_stream_rtl_k${k} STATIC)
-  brdf_verilate_block(brdf_stream_rtl_k${k} PREFIX ${prefix} TOP brdf_stream SQUARINGS ${k}
-    SOURCES ${BRDF_RTL_DIR}/brdf_stream.v)
-endforeach()
+brdf_verilate_each_k(brdf_stream_rtl Vbrdf_stream TOP brdf_stream
+  SOURCES ${BRDF_RTL_DIR}/brdf_stream.v)
 
 # brdf_verilate_pow(<target> [CONFIG <id>]
 #                   [PREFIX <class>]            default Vbrdf_pow_<id>
