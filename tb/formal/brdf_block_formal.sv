@@ -57,24 +57,16 @@ module brdf_block_formal #(
   wire le0_d   = cos_i[`BRDF_COS_BITS-1] || (cos_i == 0);
   wire ge1_d   = !cos_i[`BRDF_COS_BITS-1] && cos_i[`BRDF_COS_BITS-2];
 
+  `include "reset_history.vh"
+
   // Histories, bit i = i + 1 cycles ago.
-  reg [Latency-1:0] h_rst_n, h_valid, h_range, h_le0, h_ge1;
+  reg [Latency-1:0] h_valid, h_range, h_le0, h_ge1;
   always @(posedge clk_i) begin
-    h_rst_n <= {h_rst_n[Latency-2:0], rst_ni};
     h_valid <= {h_valid[Latency-2:0], in_valid_i};
     h_range <= {h_range[Latency-2:0], range_d};
     h_le0   <= {h_le0[Latency-2:0], le0_d};
     h_ge1   <= {h_ge1[Latency-2:0], ge1_d};
   end
-
-  // The first cycle is in reset; afterwards the reset is free.
-  reg first = 1'b1;
-  always @(posedge clk_i) first <= 1'b0;
-  always @(*) if (first) assume (!rst_ni);
-
-  // The sample of Latency cycles ago is through: no reset in the cycles
-  // from its own to this one.
-  wire through = rst_ni && &h_rst_n;
 
   always @(*) begin
     if (!first) begin

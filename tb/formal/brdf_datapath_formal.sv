@@ -66,22 +66,15 @@ module brdf_datapath_formal #(
                                + (NumW'(1) <<< (SHIFT - 1));
   wire [OutW-1:0]        ref_d = num < 0 ? {OutW{1'b0}} : OutW'(num >>> SHIFT);
 
-  // Histories: bit / entry i = i + 1 cycles ago.
-  reg [Latency-1:0] h_rst_n;
-  reg [OutW-1:0]    h_ref [0:Latency-1];
+  `include "reset_history.vh"
+
+  // The reference of entry i = i + 1 cycles ago.
+  reg [OutW-1:0] h_ref [0:Latency-1];
   integer i;
   always @(posedge clk_i) begin
-    h_rst_n  <= {h_rst_n[Latency-2:0], rst_ni};
     h_ref[0] <= ref_d;
     for (i = 1; i < Latency; i = i + 1) h_ref[i] <= h_ref[i-1];
   end
-
-  // The first cycle is in reset; afterwards the reset is free.
-  reg first = 1'b1;
-  always @(posedge clk_i) first <= 1'b0;
-  always @(*) if (first) assume (!rst_ni);
-
-  wire through = rst_ni && &h_rst_n;
 
   always @(*) begin
     if (!first && through) datapath: assert (spec == h_ref[Latency-1]);

@@ -72,12 +72,12 @@ case $proof in
   block)
     top=brdf_block_formal
     reads="read_verilog -formal -DSYNTHESIS -I rtl $sources
-read_verilog -formal -sv -DSYNTHESIS -I rtl formal/brdf_block_formal.sv"
+read_verilog -formal -sv -DSYNTHESIS -I rtl -I formal formal/brdf_block_formal.sv"
     params="chparam -set Squarings $k $top" ;;
   datapath)
     top=brdf_datapath_formal
     reads="read_verilog -formal -DSYNTHESIS -DBRDF_FORMAL_AW=$a_w -I rtl $sources formal/brdf_prom_case_formal.v
-read_verilog -formal -sv -DSYNTHESIS -I rtl formal/brdf_datapath_formal.sv"
+read_verilog -formal -sv -DSYNTHESIS -I rtl -I formal formal/brdf_datapath_formal.sv"
     params="chparam -set CosW $cos_w -set AW $a_w -set AFrac $a_frac $top" ;;
   stream)
     top=brdf_stream
