@@ -243,23 +243,12 @@ int check_options(const HwConfig& cfg, Options& o) {
 int run(const HwConfig& cfg, const Options& o) {
   std::vector<uint32_t> words, golden_words;
   build_proms(cfg, words, golden_words);
-  int latency = 0;
-  {
-    Rtl rtl(words);
-    latency = rtl.measure_latency();
-  }
-  if (const std::string why = brdf::cost::check_latency(cfg, latency); !why.empty())
-    return fail(1, why);
-  brdf::cost::RangeAccuracy acc;
-  if (const int rc = measure_accuracy(cfg, o, words, latency, acc); rc != 0) return rc;
-  const nlohmann::json speed =
-      o.bench_seconds > 0 ? measure_speed(cfg, o.bench_seconds, words, golden_words) : nullptr;
-  if (o.out_path.empty()) return 0;
-  if (const std::string why = brdf::cost::write_rtl_figures(kTool, o.out_path, cfg, latency,
-                                                            cfg.golden_widths(), acc, speed);
-      !why.empty())
-    return fail(2, why);
-  return 0;
+  return brdf::cost::run_rtl_stage(
+      kTool, cfg, o, cfg.golden_widths(), [&] { return Rtl(words).measure_latency(); },
+      [&](int latency, brdf::cost::RangeAccuracy& acc) {
+        return measure_accuracy(cfg, o, words, latency, acc);
+      },
+      [&] { return measure_speed(cfg, o.bench_seconds, words, golden_words); });
 }
 
 }  // namespace

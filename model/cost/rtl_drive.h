@@ -51,12 +51,6 @@ inline std::string check_rtl_stage_options(const RtlStageOptions& o) {
   return check_json_output(o.out_path);
 }
 
-// The latency the RTL showed against the configuration's: "" or why not.
-inline std::string check_latency(const HwConfig& cfg, int latency) {
-  if (latency == cfg.latency()) return {};
-  return "latency: the RTL gives out_valid_o " + std::to_string(latency) +
-         " edges after in_valid_i; expected " + std::to_string(cfg.latency());
-}
 
 // Clock edges from one valid sample to its out_valid_o, the pipeline empty
 // before; 0 when it never comes within `limit`.
@@ -181,6 +175,30 @@ inline std::string write_rtl_figures(const std::string& tool, const std::string&
   if (std::string why = write_json(path, j); !why.empty()) return why;
   std::fprintf(stderr, "%s: wrote %s\n", tool.c_str(), path.c_str());
   return {};
+}
+
+// A stage's run: the latency that latency_of() measures against the
+// configuration's (exit 1 if it differs), accuracy(latency, acc) over every
+// code (its exit status), speed() when --bench-seconds is above 0, then the
+// figures into --out. The exit status.
+template <typename LatencyOf, typename Accuracy, typename Speed>
+int run_rtl_stage(const std::string& tool, const HwConfig& cfg, const RtlStageOptions& o,
+                  bool golden_widths, LatencyOf&& latency_of, Accuracy&& accuracy,
+                  Speed&& speed) {
+  const int latency = latency_of();
+  if (latency != cfg.latency())
+    return cli::fail(tool, 1,
+                     "latency: the RTL gives out_valid_o " + std::to_string(latency) +
+                         " edges after in_valid_i; expected " + std::to_string(cfg.latency()));
+  RangeAccuracy acc;
+  if (const int rc = accuracy(latency, acc); rc != 0) return rc;
+  const nlohmann::json figures = o.bench_seconds > 0 ? speed() : nlohmann::json(nullptr);
+  if (o.out_path.empty()) return 0;
+  if (const std::string why =
+          write_rtl_figures(tool, o.out_path, cfg, latency, golden_widths, acc, figures);
+      !why.empty())
+    return cli::fail(tool, 2, why);
+  return 0;
 }
 
 }  // namespace brdf::cost

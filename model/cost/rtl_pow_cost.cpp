@@ -176,23 +176,12 @@ nlohmann::json measure_speed(const pw::PowEvaluator& golden, const Tables& table
 int run(const HwConfig& cfg, const pw::PowConfig& pc, const Options& o) {
   const pw::PowEvaluator golden(pc, pw::pow_tables(pc));
   const Tables tables(pc, golden.tables());
-  int latency = 0;
-  {
-    PowRtl rtl(tables);
-    latency = rtl.measure_latency();
-  }
-  if (const std::string why = brdf::cost::check_latency(cfg, latency); !why.empty())
-    return fail(1, why);
-  brdf::cost::RangeAccuracy acc;
-  if (const int rc = measure_accuracy(golden, tables, o, latency, acc); rc != 0) return rc;
-  const nlohmann::json speed =
-      o.bench_seconds > 0 ? measure_speed(golden, tables, o.bench_seconds) : nullptr;
-  if (o.out_path.empty()) return 0;
-  if (const std::string why =
-          brdf::cost::write_rtl_figures(kTool, o.out_path, cfg, latency, true, acc, speed);
-      !why.empty())
-    return fail(2, why);
-  return 0;
+  return brdf::cost::run_rtl_stage(
+      kTool, cfg, o, true, [&] { return PowRtl(tables).measure_latency(); },
+      [&](int latency, brdf::cost::RangeAccuracy& acc) {
+        return measure_accuracy(golden, tables, o, latency, acc);
+      },
+      [&] { return measure_speed(golden, tables, o.bench_seconds); });
 }
 
 }  // namespace
