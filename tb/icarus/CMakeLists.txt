@@ -122,12 +122,11 @@ icarus_waveform_test(_k3 "same: 116 signals equal over 297 cycles"
 # The log2/exp2 pow unit under Icarus against its golden model, every
 # configuration: 20000 edges of random inputs with resets in mid-stream
 # (tb/icarus/brdf_pow_tb.v), each checked by brdf-pow-exhaustive
-# --check-trace at the model's latency (run_pow_icarus.cmake).
+# --check-trace at the model's latency (run_icarus.cmake, UNIT=pow).
 if(TARGET brdf-pow-exhaustive)
   get_property(pow_configs GLOBAL PROPERTY BRDF_POW_CONFIGS)
-  set(run_pow_icarus -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP}
-      -DCHECK=$<TARGET_FILE:brdf-pow-exhaustive> -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-      -DROM_DIR=${BRDF_ROM_DIR}/pow)
+  set(run_pow_icarus -DUNIT=pow -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP}
+      -DCHECK=$<TARGET_FILE:brdf-pow-exhaustive> -DROM_DIR=${BRDF_ROM_DIR}/pow)
   # PARAMS with commas: the list passes through expect.cmake's command line.
   foreach(id IN LISTS pow_configs)
     brdf_pow_parameters(${id} params)
@@ -135,7 +134,7 @@ if(TARGET brdf-pow-exhaustive)
     add_test(NAME icarus_pow_matches_golden_${id}
       COMMAND ${CMAKE_COMMAND} ${run_pow_icarus} -DCONFIG=${id} "-DPARAMS=${params}"
               -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pow_${id}
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/run_pow_icarus.cmake)
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake)
     set_tests_properties(icarus_pow_matches_golden_${id} PROPERTIES COST 3)
   endforeach()
   # The check bites: bit 10 of c0 (2^-8) of lin5's last log2 segment (cos
@@ -146,9 +145,9 @@ if(TARGET brdf-pow-exhaustive)
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
             "-DEXPECT_REGEX=brdf-pow-exhaustive: lin5: [^ ]+icarus\\.trace:[0-9]+: expected spec=0x[0-9a-f]+ range_err=. out_valid=. \\(of line [0-9]+'s inputs\\), got spec="
             -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-            ${CMAKE_COMMAND} ${run_pow_icarus} -DCONFIG=lin5 "-DPARAMS=${params}" 
+            ${CMAKE_COMMAND} ${run_pow_icarus} -DCONFIG=lin5 "-DPARAMS=${params}"
             -DTABLE_FAULT=log2:31:10 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pow_fault
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_pow_icarus.cmake)
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake)
   # A trace line that is not 0/1 bits and hex (an x from Icarus) is refused
   # in one line.
   set(bad_trace ${CMAKE_CURRENT_BINARY_DIR}/pow_bad.trace)

@@ -7,7 +7,7 @@
 //
 // The bench knows nothing of the arithmetic: brdf-pow-exhaustive
 // --check-trace compares every line with the golden model at the latency
-// that model defines (run_pow_icarus.cmake).
+// that model defines (run_icarus.cmake, UNIT=pow).
 //
 //   vvp -n tb.vvp +out=FILE [+seed=S] [+edges=N]
 `default_nettype none

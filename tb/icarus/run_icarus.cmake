@@ -1,4 +1,10 @@
-# The flow of icarus_matches_verilator:
+# The RTL under Icarus against a reference, one flow for each unit with RTL:
+# compile the unit's sources and its testbench with the unit's parameters,
+# run vvp, and compare what Icarus wrote with the Verilated RTL's output
+# (block, stream) or check it against the golden model (pow). UNIT is the
+# data that differs:
+#
+# UNIT=block (the default; icarus_matches_verilator*):
 #   cmake -DVECTORS=<brdf-vectors[-k<K>]> -DIVERILOG=<iverilog> -DVVP=<vvp>
 #         -DRTL_DIR=<rtl/> -DTB=<brdf_block_tb.v>
 #         (-DROM_DIR=<rom/> | -DPROM=<abs .hex>) [-DSQUARINGS=<K>]
@@ -6,67 +12,79 @@
 #         -DWORK_DIR=<dir> [-DSEED=<n>] [-DRANDOM=<n>]
 #         [-DTRACE=<prefix>] [-DRTL_SOURCES=<a.v|b.v>] [-DPLUSARGS=<+x=1>]
 #         -P run_icarus.cmake
-# SQUARINGS K (0..3, default 0) is Icarus' Squarings and, without PROM, picks
-# Icarus' image: ROM_DIR/a_coeffs.hex for 0, ROM_DIR/a_coeffs_k<K>.hex else;
-# VECTORS must be the tool built with the same K (brdf-vectors-k<K>).
-# PROM_FAULT flips one bit of one word of Icarus' image (a copy in WORK_DIR):
-# a planted fault the comparison must catch.
-# Writes a stimulus with brdf-vectors, runs it through the Verilated block
-# (checked there against the golden) and through Icarus, then requires no
-# x/z in Icarus' outputs from the first reset on, the two output files
-# identical, and no warning from Icarus. TRACE=<dir>/w writes the two
-# waveforms, <dir>/w.verilator.fst and <dir>/w.icarus.vcd (off by default).
-# RTL_SOURCES puts other sources in place of rtl/*.v under Icarus (the
-# mutation tests' netlists), PLUSARGS goes to vvp.
-foreach(v VECTORS IVERILOG VVP RTL_DIR TB WORK_DIR)
+#   SQUARINGS K (0..3, default 0) is Icarus' Squarings and, without PROM,
+#   picks Icarus' image: ROM_DIR/a_coeffs.hex for 0, ROM_DIR/a_coeffs_k<K>.hex
+#   else; VECTORS must be the tool built with the same K (brdf-vectors-k<K>).
+#   brdf-vectors writes a stimulus and runs it through the Verilated block
+#   (checked there against the golden); tb/icarus/brdf_block_tb.v runs it
+#   through Icarus. TRACE=<dir>/w writes the two waveforms,
+#   <dir>/w.verilator.fst and <dir>/w.icarus.vcd (off by default).
+#   RTL_SOURCES puts other sources in place of rtl/*.v under Icarus (the
+#   mutation tests' netlists), PLUSARGS goes to vvp.
+#
+# UNIT=stream (rtl_stream_icarus_matches_verilator_k<K>):
+#   cmake -DUNIT=stream -DLOCKSTEP=<brdf-lockstep> -DIVERILOG=<iverilog> -DVVP=<vvp>
+#         -DSQUARINGS=<K> -DPROM=<abs .hex> -DWORK_DIR=<dir> [-DSEED=<n>]
+#         [-DCYCLES=<n>] [-DPROM_FAULT=<address>:<bit>] -P run_icarus.cmake
+#   The stream lockstep (the Verilated brdf_stream against the SystemC model
+#   and the golden queue, under its random source and sink) records every
+#   edge's inputs and the Verilated outputs; tb/rtl/brdf_stream_replay_tb.v
+#   replays the inputs through rtl/brdf_stream.f. Every bit of every edge is
+#   compared (data while m_valid is low too).
+#
+# UNIT=pow (icarus_pow_matches_golden_<id>):
+#   cmake -DUNIT=pow -DIVERILOG=<iverilog> -DVVP=<vvp> -DCHECK=<brdf-pow-exhaustive>
+#         -DCONFIG=<id> -DROM_DIR=<rom/pow> -DPARAMS=<-GName=value,...>
+#         -DWORK_DIR=<dir> [-DSEED=<n>] [-DEDGES=<n>]
+#         [-DTABLE_FAULT=log2|exp2:<segment>:<bit>] -P run_icarus.cmake
+#   tb/icarus/brdf_pow_tb.v runs rtl/brdf_pow.f with the configuration's
+#   parameters and tables and writes every edge; brdf-pow-exhaustive
+#   --check-trace checks every line against the golden model, and every
+#   edge must be written.
+#
+# For every unit: no warning or error message from Icarus, even when the
+# outputs agree (a short or unreadable $readmemh image, a width mismatch).
+# Block and stream: the two output files identical, line by line, with no
+# x/z in Icarus' outputs from the first reset on. PROM_FAULT flips one bit
+# of one word of Icarus' image (TABLE_FAULT: of one of its tables), a copy
+# in WORK_DIR: a planted fault the comparison or the check must catch.
+# SOURCE_DIR (default: the repository holding this file) is the working
+# directory of every command, from which the file lists name the RTL.
+if(NOT DEFINED UNIT)
+  set(UNIT block)
+endif()
+if(UNIT STREQUAL "block")
+  set(required VECTORS RTL_DIR TB)
+elseif(UNIT STREQUAL "stream")
+  set(required LOCKSTEP SQUARINGS PROM)
+elseif(UNIT STREQUAL "pow")
+  set(required CHECK CONFIG ROM_DIR PARAMS)
+else()
+  message(FATAL_ERROR "run_icarus.cmake: UNIT: expected block, stream or pow, got '${UNIT}'")
+endif()
+foreach(v IVERILOG VVP WORK_DIR ${required})
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "run_icarus.cmake: -D${v}=... expected")
   endif()
 endforeach()
+if(NOT DEFINED SOURCE_DIR)
+  get_filename_component(SOURCE_DIR "${CMAKE_CURRENT_LIST_DIR}/../.." ABSOLUTE)
+endif()
 if(NOT DEFINED SQUARINGS)
   set(SQUARINGS 0)
 endif()
 if(NOT SQUARINGS MATCHES "^[0-3]$")
   message(FATAL_ERROR "run_icarus.cmake: SQUARINGS: expected 0..3, got '${SQUARINGS}'")
 endif()
-# The Verilated side's Squarings is built into the tool: its name says it.
-get_filename_component(vectors_name "${VECTORS}" NAME)
-set(vectors_expected brdf-vectors)
-if(SQUARINGS GREATER 0)
-  set(vectors_expected brdf-vectors-k${SQUARINGS})
-endif()
-if(NOT vectors_name STREQUAL vectors_expected)
-  message(FATAL_ERROR "run_icarus.cmake: VECTORS: expected ${vectors_expected} for SQUARINGS ${SQUARINGS}, got ${vectors_name}")
-endif()
-if(NOT DEFINED PROM)
-  if(NOT DEFINED ROM_DIR)
-    message(FATAL_ERROR "run_icarus.cmake: -DPROM=... or -DROM_DIR=... expected")
-  endif()
-  set(PROM "${ROM_DIR}/a_coeffs.hex")
-  if(SQUARINGS GREATER 0)
-    set(PROM "${ROM_DIR}/a_coeffs_k${SQUARINGS}.hex")
-  endif()
-endif()
 if(NOT DEFINED SEED)
   set(SEED 1)
 endif()
-if(NOT DEFINED RANDOM)
-  set(RANDOM 50000)
-endif()
 file(MAKE_DIRECTORY "${WORK_DIR}")
-set(stim "${WORK_DIR}/stim.txt")
-set(out_v "${WORK_DIR}/verilator.txt")
-set(out_i "${WORK_DIR}/icarus.txt")
-set(vvp_file "${WORK_DIR}/brdf_block_tb.vvp")
-file(REMOVE "${stim}" "${out_v}" "${out_i}" "${vvp_file}")
-
-if(DEFINED PROM_FAULT)
-  include("${CMAKE_CURRENT_LIST_DIR}/../cmake/prom_fault.cmake")
-  brdf_prom_fault("${PROM}" "${PROM_FAULT}" "${WORK_DIR}" PROM)
-endif()
+set(vvp_file "${WORK_DIR}/${UNIT}_tb.vvp")
 
 function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  WORKING_DIRECTORY "${SOURCE_DIR}")
   message("${out}${err}")
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${what} failed (exit ${rc})")
@@ -74,83 +92,190 @@ function(run what)
   set(run_output "${out}${err}" PARENT_SCOPE)
 endfunction()
 
-run("brdf-vectors gen" "${VECTORS}" gen --out "${stim}" --seed ${SEED} --random ${RANDOM})
-set(trace_v)
-set(trace_i)
-if(DEFINED TRACE)
-  set(trace_v --trace "${TRACE}.verilator.fst")
-  set(trace_i "+vcd=${TRACE}.icarus.vcd")
-endif()
-run("brdf-vectors run" "${VECTORS}" run --stim "${stim}" --out "${out_v}" ${trace_v})
-
-# One module per file: every .v of rtl/ is part of the design. -s: the
-# bench is the one root; brdf_stream, another, would elaborate its block
-# without PromFile, which stops elaboration (rtl/brdf_block.v).
-if(DEFINED RTL_SOURCES)
-  string(REPLACE "|" ";" rtl_sources "${RTL_SOURCES}")
-else()
-  file(GLOB rtl_sources "${RTL_DIR}/*.v")
-endif()
-run("iverilog" "${IVERILOG}" -g2012 -Wall -s brdf_block_tb -I "${RTL_DIR}" "-Pbrdf_block_tb.PromFile=\"${PROM}\""
-    "-Pbrdf_block_tb.Squarings=${SQUARINGS}"
-    -o "${vvp_file}" "${TB}" ${rtl_sources})
-set(iverilog_output "${run_output}")
-run("vvp" "${VVP}" -n "${vvp_file}" "+stim=${stim}" "+out=${out_i}" ${trace_i} ${PLUSARGS})
-set(vvp_output "${run_output}")
-
-file(STRINGS "${stim}" stim_lines REGEX "^[^#]")
-file(STRINGS "${out_i}" icarus_lines)
-file(STRINGS "${out_v}" verilator_lines)
-list(LENGTH stim_lines n_stim)
-list(LENGTH icarus_lines n_icarus)
-list(LENGTH verilator_lines n_verilator)
-if(NOT n_icarus EQUAL n_stim OR NOT n_verilator EQUAL n_stim)
-  message(FATAL_ERROR "${n_stim} stimulus cycles, but ${n_icarus} Icarus and ${n_verilator} Verilator output lines")
-endif()
-
-# From the first cycle with rst_n = 0 on, every output bit must be 0 or 1.
-set(first_reset -1)
-set(i 0)
-foreach(line IN LISTS stim_lines)
-  if(line MATCHES "^0 ")
-    set(first_reset ${i})
-    break()
+# The unit's data: the reference run, Icarus' top, parameters, sources and
+# plusargs, the line vvp prints when the bench is done, and the files to
+# compare (step: what one line of them is).
+if(UNIT STREQUAL "block")
+  # The Verilated side's Squarings is built into the tool: its name says it.
+  get_filename_component(vectors_name "${VECTORS}" NAME)
+  set(vectors_expected brdf-vectors)
+  if(SQUARINGS GREATER 0)
+    set(vectors_expected brdf-vectors-k${SQUARINGS})
   endif()
-  math(EXPR i "${i} + 1")
-endforeach()
-if(first_reset LESS 0)
-  message(FATAL_ERROR "${stim}: no cycle with rst_n = 0; expected a reset to check from")
-endif()
-set(i 0)
-foreach(line IN LISTS icarus_lines)
-  if(i GREATER_EQUAL first_reset AND line MATCHES "[xXzZ]")
-    message(FATAL_ERROR "${out_i}: cycle ${i}: x/z in the outputs after the reset at cycle ${first_reset}: '${line}'")
+  if(NOT vectors_name STREQUAL vectors_expected)
+    message(FATAL_ERROR "run_icarus.cmake: VECTORS: expected ${vectors_expected} for SQUARINGS ${SQUARINGS}, got ${vectors_name}")
   endif()
-  math(EXPR i "${i} + 1")
-endforeach()
-
-# Identical, line by line. A differing output names the stimulus that
-# produced it, BRDF_LATENCY + SQUARINGS cycles earlier.
-file(STRINGS "${RTL_DIR}/brdf_format.vh" latency_line REGEX "define BRDF_LATENCY ")
-string(REGEX REPLACE ".*BRDF_LATENCY ([0-9]+).*" "\\1" latency "${latency_line}")
-math(EXPR latency "${latency} + ${SQUARINGS}")
-set(i 0)
-foreach(a b IN ZIP_LISTS icarus_lines verilator_lines)
-  if(NOT a STREQUAL b)
-    set(from "?")
-    if(i GREATER_EQUAL latency)
-      math(EXPR k "${i} - ${latency}")
-      list(GET stim_lines ${k} s)
-      set(from "cycle ${k}, '${s}'")
+  if(NOT DEFINED PROM)
+    if(NOT DEFINED ROM_DIR)
+      message(FATAL_ERROR "run_icarus.cmake: -DPROM=... or -DROM_DIR=... expected")
     endif()
-    message(FATAL_ERROR "cycle ${i}: Icarus '${a}', Verilator '${b}' (stimulus of ${from})")
+    set(PROM "${ROM_DIR}/a_coeffs.hex")
+    if(SQUARINGS GREATER 0)
+      set(PROM "${ROM_DIR}/a_coeffs_k${SQUARINGS}.hex")
+    endif()
   endif()
-  math(EXPR i "${i} + 1")
-endforeach()
+  if(NOT DEFINED RANDOM)
+    set(RANDOM 50000)
+  endif()
+  set(step cycle)
+  set(stim "${WORK_DIR}/stim.txt")
+  set(out_v "${WORK_DIR}/verilator.txt")
+  set(out_i "${WORK_DIR}/icarus.txt")
+  set(top brdf_block_tb)
+  # One module per file: every .v of rtl/ is part of the design. -s: the
+  # bench is the one root; brdf_stream, another, would elaborate its block
+  # without PromFile, which stops elaboration (rtl/brdf_block.v).
+  if(DEFINED RTL_SOURCES)
+    string(REPLACE "|" ";" rtl_sources "${RTL_SOURCES}")
+  else()
+    file(GLOB rtl_sources "${RTL_DIR}/*.v")
+  endif()
+  set(sources -I "${RTL_DIR}" "${TB}" ${rtl_sources})
+  set(plusargs "+stim=${stim}" "+out=${out_i}")
+  set(trace_v)
+  if(DEFINED TRACE)
+    set(trace_v --trace "${TRACE}.verilator.fst")
+    list(APPEND plusargs "+vcd=${TRACE}.icarus.vcd")
+  endif()
+  list(APPEND plusargs ${PLUSARGS})
+  set(done_regex "brdf_block_tb: [0-9]+ cycles")
+  file(REMOVE "${stim}" "${out_v}" "${out_i}" "${vvp_file}")
+  run("brdf-vectors gen" "${VECTORS}" gen --out "${stim}" --seed ${SEED} --random ${RANDOM})
+  run("brdf-vectors run" "${VECTORS}" run --stim "${stim}" --out "${out_v}" ${trace_v})
+  # A differing output names the stimulus that produced it, BRDF_LATENCY +
+  # SQUARINGS cycles earlier.
+  file(STRINGS "${RTL_DIR}/brdf_format.vh" latency_line REGEX "define BRDF_LATENCY ")
+  string(REGEX REPLACE ".*BRDF_LATENCY ([0-9]+).*" "\\1" lag "${latency_line}")
+  math(EXPR lag "${lag} + ${SQUARINGS}")
+elseif(UNIT STREQUAL "stream")
+  if(NOT DEFINED CYCLES)
+    set(CYCLES 20000)
+  endif()
+  set(step edge)
+  set(prefix "${WORK_DIR}/verilator")
+  set(stim "${prefix}.stim")
+  set(out_v "${prefix}.out")
+  set(out_i "${WORK_DIR}/icarus.out")
+  set(top brdf_stream_replay_tb)
+  set(sources -c rtl/brdf_stream.f tb/rtl/brdf_stream_replay_tb.v)
+  set(plusargs "+stim=${stim}" "+out=${out_i}")
+  set(done_regex "PASS: [0-9]+ edges replayed")
+  file(REMOVE "${stim}" "${out_v}" "${out_i}" "${vvp_file}")
+  run("brdf-lockstep --stream" "${LOCKSTEP}" --stream --squarings ${SQUARINGS} --prom "${PROM}"
+      --seed ${SEED} --cycles ${CYCLES} --vectors-out "${prefix}")
+  # Each line is the outputs after the edge of the same line's inputs.
+  set(lag 0)
+else()
+  if(NOT DEFINED EDGES)
+    set(EDGES 20000)
+  endif()
+  set(out_i "${WORK_DIR}/icarus.trace")
+  set(top brdf_pow_tb)
+  set(sources -c rtl/brdf_pow.f tb/icarus/brdf_pow_tb.v)
+  set(plusargs "+out=${out_i}" "+seed=${SEED}" "+edges=${EDGES}")
+  set(done_regex "PASS: ${EDGES} edges written")
+  file(REMOVE "${out_i}" "${vvp_file}")
+endif()
 
-# A warning or error message (a short or unreadable $readmemh image, a
-# width mismatch) fails even when the outputs agree.
+# Icarus' images, and its parameters (PARAMS from -G, Verilator's form, to -P).
+set(icarus_params)
+if(UNIT STREQUAL "pow")
+  foreach(t log2 exp2)
+    set(${t}_file "${ROM_DIR}/${CONFIG}_${t}.hex")
+  endforeach()
+  if(DEFINED TABLE_FAULT)
+    if(NOT TABLE_FAULT MATCHES "^(log2|exp2):([0-9]+:[0-9]+)$")
+      message(FATAL_ERROR "TABLE_FAULT: expected log2|exp2:<segment>:<bit>, got '${TABLE_FAULT}'")
+    endif()
+    set(table ${CMAKE_MATCH_1})
+    include("${CMAKE_CURRENT_LIST_DIR}/../cmake/prom_fault.cmake")
+    brdf_prom_fault("${${table}_file}" "${CMAKE_MATCH_2}" "${WORK_DIR}" ${table}_file)
+  endif()
+  string(REPLACE "," ";" PARAMS "${PARAMS}")
+  foreach(p IN LISTS PARAMS)
+    string(REGEX REPLACE "^-G" "-P${top}." p "${p}")
+    list(APPEND icarus_params "${p}")
+  endforeach()
+  list(APPEND icarus_params "-P${top}.Log2File=\"${log2_file}\"" "-P${top}.Exp2File=\"${exp2_file}\"")
+else()
+  set(icarus_prom "${PROM}")
+  if(DEFINED PROM_FAULT)
+    include("${CMAKE_CURRENT_LIST_DIR}/../cmake/prom_fault.cmake")
+    brdf_prom_fault("${PROM}" "${PROM_FAULT}" "${WORK_DIR}" icarus_prom)
+  endif()
+  set(icarus_params "-P${top}.PromFile=\"${icarus_prom}\"" "-P${top}.Squarings=${SQUARINGS}")
+endif()
+
+run("iverilog" "${IVERILOG}" -g2012 -Wall -s ${top} ${icarus_params} -o "${vvp_file}" ${sources})
+set(iverilog_output "${run_output}")
+run("vvp" "${VVP}" -n "${vvp_file}" ${plusargs})
+set(vvp_output "${run_output}")
+if(NOT vvp_output MATCHES "${done_regex}")
+  message(FATAL_ERROR "the Icarus run did not finish (see above)")
+endif()
+
+if(UNIT STREQUAL "pow")
+  run("brdf-pow-exhaustive --check-trace" "${CHECK}" --check-trace "${CONFIG}:${out_i}")
+  if(NOT run_output MATCHES "${EDGES} edges of")
+    message(FATAL_ERROR "brdf-pow-exhaustive --check-trace did not check ${EDGES} edges")
+  endif()
+else()
+  file(STRINGS "${stim}" stim_lines REGEX "^[^#]")
+  file(STRINGS "${out_i}" icarus_lines)
+  file(STRINGS "${out_v}" verilator_lines)
+  list(LENGTH stim_lines n_stim)
+  list(LENGTH icarus_lines n_icarus)
+  list(LENGTH verilator_lines n_verilator)
+  if(n_stim EQUAL 0 OR NOT n_icarus EQUAL n_stim OR NOT n_verilator EQUAL n_stim)
+    message(FATAL_ERROR "${n_stim} stimulus ${step}s, but ${n_icarus} Icarus and ${n_verilator} Verilator output lines")
+  endif()
+
+  # From the first step with rst_n = 0 on, every output bit must be 0 or 1.
+  set(first_reset -1)
+  set(i 0)
+  foreach(line IN LISTS stim_lines)
+    if(line MATCHES "^0 ")
+      set(first_reset ${i})
+      break()
+    endif()
+    math(EXPR i "${i} + 1")
+  endforeach()
+  if(first_reset LESS 0)
+    message(FATAL_ERROR "${stim}: no ${step} with rst_n = 0; expected a reset to check from")
+  endif()
+  set(i 0)
+  foreach(line IN LISTS icarus_lines)
+    if(i GREATER_EQUAL first_reset AND line MATCHES "[xXzZ]")
+      message(FATAL_ERROR "${out_i}: ${step} ${i}: x/z in the outputs after the reset at ${step} ${first_reset}: '${line}'")
+    endif()
+    math(EXPR i "${i} + 1")
+  endforeach()
+
+  # Identical, line by line; a differing line names the inputs behind it.
+  set(i 0)
+  foreach(a b IN ZIP_LISTS icarus_lines verilator_lines)
+    if(NOT a STREQUAL b)
+      set(from "stimulus of ?")
+      if(i GREATER_EQUAL lag)
+        math(EXPR k "${i} - ${lag}")
+        list(GET stim_lines ${k} s)
+        if(UNIT STREQUAL "block")
+          set(from "stimulus of cycle ${k}, '${s}'")
+        else()
+          set(from "s_ready m_valid m_range_err m_spec; inputs '${s}'")
+        endif()
+      endif()
+      message(FATAL_ERROR "${step} ${i}: Icarus '${a}', Verilator '${b}' (${from})")
+    endif()
+    math(EXPR i "${i} + 1")
+  endforeach()
+endif()
+
 if("${iverilog_output}${vvp_output}" MATCHES "[Ww]arning|WARNING|[Ee]rror|ERROR")
   message(FATAL_ERROR "Icarus reported a problem (see above)")
 endif()
-message("icarus_matches_verilator: Squarings ${SQUARINGS}, ${n_stim} cycles identical, no x/z after cycle ${first_reset}")
+if(UNIT STREQUAL "block")
+  message("icarus_matches_verilator: Squarings ${SQUARINGS}, ${n_stim} cycles identical, no x/z after cycle ${first_reset}")
+elseif(UNIT STREQUAL "stream")
+  message("rtl_stream_icarus_matches_verilator: Squarings ${SQUARINGS}, ${n_stim} edges identical, no x/z from edge ${first_reset}")
+endif()

@@ -232,9 +232,9 @@ if(BRDF_ICARUS)
 
   # Icarus and Verilator on the same stream stimulus: the lockstep's random
   # source and sink recorded edge by edge, replayed through Icarus, every
-  # output bit of every edge compared (run_stream_icarus.cmake).
-  set(stream_replay -DLOCKSTEP=$<TARGET_FILE:brdf-lockstep> -DIVERILOG=${BRDF_IVERILOG}
-      -DVVP=${BRDF_VVP} -DSOURCE_DIR=${CMAKE_SOURCE_DIR})
+  # output bit of every edge compared (tb/icarus/run_icarus.cmake, UNIT=stream).
+  set(stream_replay -DUNIT=stream -DLOCKSTEP=$<TARGET_FILE:brdf-lockstep>
+      -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP})
   foreach(k 0 1 2 3)
     set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
     if(k EQUAL 0)
@@ -243,7 +243,7 @@ if(BRDF_ICARUS)
     add_test(NAME rtl_stream_icarus_matches_verilator_k${k}
       COMMAND ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=${k} -DPROM=${image} -DSEED=${k}
               -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_k${k}
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/run_stream_icarus.cmake)
+              -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
   endforeach()
   # The comparison bites: bit 13 of a(1) (a + 1/2) flipped in Icarus' image alone.
   add_test(NAME rtl_stream_icarus_compare_bites
@@ -252,7 +252,7 @@ if(BRDF_ICARUS)
             -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
             ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=0 -DPROM=${BRDF_PROM_HEX}
             -DPROM_FAULT=1:13 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_fault
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_stream_icarus.cmake)
+            -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
 endif()
 
 

@@ -2,7 +2,7 @@
 // stimulus. `brdf-lockstep --stream --vectors-out P` writes the inputs of
 // every clock edge to P.stim and the Verilated brdf_stream's outputs after
 // that edge to P.out; this bench drives P.stim into brdf_stream and writes
-// its outputs in P.out's format, so that run_stream_icarus.cmake compares
+// its outputs in P.out's format, so that tb/icarus/run_icarus.cmake compares
 // the two files line by line.
 //
 //   P.stim  rst_n s_valid s_n(hex) s_cos(hex) m_ready      one line an edge
