@@ -29,50 +29,25 @@ module stream_episode_tb;
   parameter integer StallFirst = 10;
   parameter integer StallLast  = 17;
   parameter integer Edges      = 28;
-  localparam integer OutW = `BRDF_OUT_BITS;
+  localparam integer Squarings = 0;
+  localparam integer QueueDepth = 64;
 
-  reg                        clk = 1'b0;
-  reg                        rst_n = 1'b0;
-  reg                        s_valid = 1'b0;
-  reg  [`BRDF_N_BITS-1:0]    s_n = 0;
-  reg  [`BRDF_COS_BITS-1:0]  s_cos = 0;
-  reg                        m_ready = 1'b0;
-  wire                       s_ready, m_valid, m_range_err;
-  wire [OutW-1:0]            m_spec;
-  wire                       ref_valid, ref_range_err;
-  wire [OutW-1:0]            ref_spec;
+`define BRDF_STREAM_BENCH_REFERENCE
+`include "tb/rtl/brdf_stream_bench.vh"
 
-  brdf_stream #(.PromFile(PromFile), .Squarings(0)) dut (
-    .clk_i (clk), .rst_ni (rst_n),
-    .s_valid_i (s_valid), .s_ready_o (s_ready), .s_n_i (s_n), .s_cos_i (s_cos),
-    .m_valid_o (m_valid), .m_ready_i (m_ready), .m_spec_o (m_spec), .m_range_err_o (m_range_err)
-  );
-
-  brdf_block #(.PromFile(PromFile), .Squarings(0)) ref_block (
-    .clk_i (clk), .rst_ni (rst_n), .in_valid_i (s_valid & s_ready), .n_i (s_n), .cos_i (s_cos),
-    .out_valid_o (ref_valid), .spec_o (ref_spec), .range_err_o (ref_range_err)
-  );
-
-  reg [OutW:0] expected [0:63];
-  integer edge_no = 0, sent = 0, queued = 0, got = 0;
+  integer edge_no = 0, sent = 0;
 
   // Rising edges at 5, 15, 25, ...: edge c at 10 c + 5.
   always #5 clk = ~clk;
 
   always @(posedge clk) begin
-    if (ref_valid) begin
-      expected[queued] = {ref_range_err, ref_spec};
-      queued = queued + 1;
-    end
+    queue_reference;
     if (s_valid && s_ready) begin
       $display("edge %0d: accept sample %0d (n %0d, cos %h)", edge_no, sent, s_n, s_cos);
       sent = sent + 1;
     end
     if (m_valid && m_ready) begin
-      if (got >= queued || {m_range_err, m_spec} !== expected[got]) begin
-        $display("FAIL result %0d: %h, expected %h", got, {m_range_err, m_spec}, expected[got]);
-        $finish;
-      end
+      check_delivery;
       $display("edge %0d: deliver result %0d (spec %h)", edge_no, got, m_spec);
       got = got + 1;
     end
@@ -96,10 +71,6 @@ module stream_episode_tb;
       m_ready <= !(edge_no >= StallFirst && edge_no <= StallLast);
     end
   end
-
-  // Whether the last edge moved the sample (sampled at the edge).
-  reg moved = 1'b0;
-  always @(posedge clk) moved <= s_valid && s_ready;
 
   initial begin
     $dumpfile(VcdFile);

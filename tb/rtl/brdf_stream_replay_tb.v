@@ -16,22 +16,8 @@ module brdf_stream_replay_tb;
 
   parameter PromFile = "";
   parameter integer Squarings = 0;
-  localparam integer OutW = `BRDF_OUT_BITS;
 
-  reg                        clk = 1'b0;
-  reg                        rst_n = 1'b0;
-  reg                        s_valid = 1'b0;
-  reg  [`BRDF_N_BITS-1:0]    s_n = 0;
-  reg  [`BRDF_COS_BITS-1:0]  s_cos = 0;
-  reg                        m_ready = 1'b0;
-  wire                       s_ready, m_valid, m_range_err;
-  wire [OutW-1:0]            m_spec;
-
-  brdf_stream #(.PromFile(PromFile), .Squarings(Squarings)) dut (
-    .clk_i (clk), .rst_ni (rst_n),
-    .s_valid_i (s_valid), .s_ready_o (s_ready), .s_n_i (s_n), .s_cos_i (s_cos),
-    .m_valid_o (m_valid), .m_ready_i (m_ready), .m_spec_o (m_spec), .m_range_err_o (m_range_err)
-  );
+`include "tb/rtl/brdf_stream_bench.vh"
 
   reg [1023:0] stim_path, out_path;
   integer stim, out, fields, edges;
