@@ -50,28 +50,24 @@ cost_script_bad_usage(missing_value "^cost: --out: expected a folder. see --help
 # there rather than running a sweep.)
 cost_script_bad_usage(option_as_value "^cost: --work: expected a folder. see --help" --work --quick --bogus)
 
-# The stream wrapper's row through the same flow (synth_ice40 -dsp, check
-# -assert, nextpnr): the first stream row of configs.txt on the UP5K.
-file(STRINGS ${configs} stream_lines REGEX "^[A-Za-z0-9_]+[ \t].*[ \t]stream[ \t]*$")
-list(GET stream_lines 0 first_stream)
-string(REGEX MATCH "^[A-Za-z0-9_]+" first_stream "${first_stream}")
-add_test(NAME cost.pnr_stream_up5k
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-          "-DEXPECT_REGEX=brdf-cost pnr: ${first_stream} on up5k: fmax [0-9.]+ MHz"
-          -P ${expect} -- ${cost} pnr --config ${first_stream} --device up5k --work ${work}/stream
-          --out ${work}/stream/pnr.json)
-set_tests_properties(cost.pnr_stream_up5k PROPERTIES COST 20)
-
-# The pow unit's row through the same flow: the first pow row on the UP5K.
-file(STRINGS ${configs} pow_lines REGEX "^[A-Za-z0-9_]+[ \t]+pow[ \t]")
-list(GET pow_lines 0 first_pow)
-string(REGEX MATCH "^[A-Za-z0-9_]+" first_pow "${first_pow}")
-add_test(NAME cost.pnr_pow_up5k
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-          "-DEXPECT_REGEX=brdf-cost pnr: ${first_pow} on up5k: fmax [0-9.]+ MHz, 10 cycles"
-          -P ${expect} -- ${cost} pnr --config ${first_pow} --device up5k --work ${work}/pow
-          --out ${work}/pow/pnr.json)
-set_tests_properties(cost.pnr_pow_up5k PROPERTIES COST 12)
+# cost_pnr_first_row(<what> <row regex> <report regex> <cost>): the first
+# row of configs.txt that <row regex> matches through the same flow
+# (synth_ice40 -dsp, check -assert, nextpnr) on the UP5K, cost.pnr_<what>_up5k;
+# the report's line must go on with <report regex>.
+function(cost_pnr_first_row what row_regex report_regex test_cost)
+  file(STRINGS ${configs} lines REGEX "${row_regex}")
+  list(GET lines 0 first)
+  string(REGEX MATCH "^[A-Za-z0-9_]+" first "${first}")
+  add_test(NAME cost.pnr_${what}_up5k
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+            "-DEXPECT_REGEX=brdf-cost pnr: ${first} on up5k: fmax [0-9.]+ MHz${report_regex}"
+            -P ${expect} -- ${cost} pnr --config ${first} --device up5k --work ${work}/${what}
+            --out ${work}/${what}/pnr.json)
+  set_tests_properties(cost.pnr_${what}_up5k PROPERTIES COST ${test_cost})
+endfunction()
+# The stream wrapper's row, and the pow unit's (its latency too).
+cost_pnr_first_row(stream "^[A-Za-z0-9_]+[ \t].*[ \t]stream[ \t]*$" "" 20)
+cost_pnr_first_row(pow "^[A-Za-z0-9_]+[ \t]+pow[ \t]" ", 10 cycles" 12)
 
 # A failed tool, a missing report, a malformed report: one line, exit 2.
 add_test(NAME cost.pnr_reports_failed_yosys

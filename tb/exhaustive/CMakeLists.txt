@@ -71,12 +71,16 @@ set(bad_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_images)
 # runs them by name). Under the sanitizers (ten times slower) the runs take
 # the n at the edge of the range (996..1000 and three out-of-range ones)
 # instead of every n: ASan and UBSan see the same code paths, and the plain
-# build keeps the proof.
+# build keeps the proof. The SystemC model's proof (sc_exhaustive_k<K>,
+# below), whose datatypes run about 100 times slower under them, takes the
+# same n (sc_n_args, its own options).
 if(BRDF_SANITIZE)
   set(all_n_args --n-range 996:1003)
+  set(sc_n_args --n-lo 996 --n-hi 1003)
   set(all_n_regex "2097152 vectors \\(n 996\\.\\.1003 x")
 else()
   set(all_n_args)
+  set(sc_n_args)
   set(all_n_regex "268435456 vectors \\(n 0\\.\\.1023 x")
 endif()
 foreach(k 0 1 2 3)
@@ -161,15 +165,6 @@ add_test(NAME exhaustive_single_block_refuses_case
 add_executable(brdf-sc-exhaustive sc_exhaustive.cpp)
 target_compile_definitions(brdf-sc-exhaustive PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
 target_link_libraries(brdf-sc-exhaustive PRIVATE brdf_sc brdf_io brdf_common)
-if(BRDF_SANITIZE)
-  # SystemC's datatypes under ASan and UBSan run about 100 times slower:
-  # the n at the edge of the range, n = 1000 and three above it.
-  set(sc_n_args --n-lo 996 --n-hi 1003)
-  set(sc_n_regex "2097152 vectors \\(n 996\\.\\.1003 x")
-else()
-  set(sc_n_args)
-  set(sc_n_regex "268435456 vectors \\(n 0\\.\\.1023 x")
-endif()
 foreach(k 0 1 2 3)
   if(k EQUAL 0)
     set(image ${BRDF_ROM_DIR}/a_coeffs.hex)
@@ -178,7 +173,7 @@ foreach(k 0 1 2 3)
   endif()
   add_test(NAME sc_exhaustive_k${k}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-            "-DEXPECT_REGEX=k=${k} [^ ]+: ${sc_n_regex} 262144 cos codes\\), all equal"
+            "-DEXPECT_REGEX=k=${k} [^ ]+: ${all_n_regex} 262144 cos codes\\), all equal"
             -P ${expect} -- $<TARGET_FILE:brdf-sc-exhaustive> --threads 2 ${sc_n_args} ${image}
   )
   set_tests_properties(sc_exhaustive_k${k} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
@@ -214,7 +209,7 @@ add_test(NAME exhaustive_catches_prom_fault_out_of_range
 # Bad images: written by make_bad_images.cmake from the committed one, each
 # with a manifest whose SHA-256 matches, so that the intended check fires.
 add_test(NAME exhaustive_bad_images_setup
-  COMMAND ${CMAKE_COMMAND} -DSRC=${BRDF_ROM_DIR}/a_coeffs.hex -DOUT_DIR=${bad_dir}
+  COMMAND ${CMAKE_COMMAND} -DSRC=${BRDF_ROM_DIR}/a_coeffs.hex -DOUT_DIR=${bad_dir} -DDIGIT=8
           -P ${CMAKE_CURRENT_SOURCE_DIR}/make_bad_images.cmake
 )
 set_tests_properties(exhaustive_bad_images_setup PROPERTIES FIXTURES_SETUP brdf_bad_images)
@@ -396,12 +391,14 @@ add_test(NAME pow_exhaustive_refuses_unknown_fault
           "-DEXPECT_REGEX=--fault-table: expected ID:log2\\|exp2:SEGMENT:BIT .* got 'nosuch:log2:0:0'"
           -P ${expect} -- ${pow_exhaustive} --n-range 1:1 --fault-table nosuch:log2:0:0)
 
-# Bad tables (make_bad_pow_tables.cmake): a missing and a short file, one
-# clear line and exit 2; a well-formed word that pow_tables() does not give, exit 1.
+# Bad tables (make_bad_images.cmake, a directory of tables each): a missing
+# and a short file, one clear line and exit 2; a well-formed word that
+# pow_tables() does not give, exit 1.
 set(pow_bad ${CMAKE_CURRENT_BINARY_DIR}/bad_pow)
 add_test(NAME pow_exhaustive_bad_tables_setup
-  COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${BRDF_ROM_DIR}/pow -DOUT_DIR=${pow_bad} -DCONFIG=${pow_first}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/make_bad_pow_tables.cmake)
+  COMMAND ${CMAKE_COMMAND} -DSRC=${BRDF_ROM_DIR}/pow/${pow_first}_log2.hex
+          -DMANIFEST=${BRDF_ROM_DIR}/pow/${pow_first}.json -DOUT_DIR=${pow_bad} -DDIGIT=1 -DLAYOUT=dirs
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/make_bad_images.cmake)
 set_tests_properties(pow_exhaustive_bad_tables_setup PROPERTIES FIXTURES_SETUP brdf_bad_pow)
 add_test(NAME pow_exhaustive_refuses_missing_table
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 -DEXPECT_STDERR_LINES=1

@@ -135,23 +135,25 @@ add_test(NAME rtl_file_list_pow_complete
   COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_pow.f ${pow_only} ${check_list})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${BRDF_RTL_DIR}/brdf_block.f ${BRDF_RTL_DIR}/brdf_stream.f ${BRDF_RTL_DIR}/brdf_pow.f)
-# A pow list without its interpolator is refused.
-file(STRINGS ${BRDF_RTL_DIR}/brdf_pow.f list_lines)
-list(FILTER list_lines EXCLUDE REGEX "brdf_pow_interp\\.v")
-list(JOIN list_lines "\n" short_list)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/pow_short.f "${short_list}\n")
-add_test(NAME rtl_file_list_check_bites_pow
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=pow_short\\.f: does not list .*brdf_pow_interp\\.v"
-          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-          ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/pow_short.f ${pow_only} ${check_list})
-file(STRINGS ${BRDF_RTL_DIR}/brdf_block.f list_lines)
-list(FILTER list_lines EXCLUDE REGEX "brdf_clamp\\.v")
-list(JOIN list_lines "\n" short_list)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/short_list.f "${short_list}\n")
-add_test(NAME rtl_file_list_check_bites
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=short_list\\.f: does not list .*brdf_clamp\\.v"
-          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-          ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/short_list.f ${block_only} ${check_list})
+# file_list_check_bites(<test> <list> <file> <short> <check args>...): the
+# check refuses <list> without the lines naming <file>, written as
+# <short>.f; every other line stays as it is (read whole: a ';' in a
+# comment is no list separator).
+function(file_list_check_bites name list file short)
+  string(REPLACE "." "\\." file_regex "${file}")
+  file(READ ${BRDF_RTL_DIR}/${list} list_text)
+  string(REGEX REPLACE "[^\n]*${file_regex}[^\n]*\n" "" short_list "${list_text}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${short}.f "${short_list}")
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=${short}\\.f: does not list .*${file_regex}"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/${short}.f ${ARGN} ${check_list})
+endfunction()
+# A pow list without its interpolator is refused, and so are a block list
+# without brdf_clamp.v and a stream list without brdf_stream.v.
+file_list_check_bites(rtl_file_list_check_bites_pow brdf_pow.f brdf_pow_interp.v pow_short ${pow_only})
+file_list_check_bites(rtl_file_list_check_bites brdf_block.f brdf_clamp.v short_list ${block_only})
+file_list_check_bites(rtl_file_list_check_bites_stream brdf_stream.f brdf_stream.v stream_short ${not_pow})
 file(READ ${BRDF_RTL_DIR}/brdf_block.f block_list)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/block_with_stream.f "${block_list}rtl/brdf_stream.v\n")
 add_test(NAME rtl_file_list_check_bites_block_with_stream
@@ -160,14 +162,6 @@ add_test(NAME rtl_file_list_check_bites_block_with_stream
           -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
           ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/block_with_stream.f ${block_only}
           ${check_list})
-file(STRINGS ${BRDF_RTL_DIR}/brdf_stream.f list_lines)
-list(FILTER list_lines EXCLUDE REGEX "brdf_stream\\.v")
-list(JOIN list_lines "\n" short_list)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stream_short.f "${short_list}\n")
-add_test(NAME rtl_file_list_check_bites_stream
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=stream_short\\.f: does not list .*brdf_stream\\.v"
-          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-          ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/stream_short.f ${not_pow} ${check_list})
 
 # The FuseSoC core names existing files, the RTL of the file list, and
 # parameters of brdf_block; the check bites on a core without brdf_clamp.v.
