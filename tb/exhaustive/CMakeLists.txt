@@ -274,7 +274,7 @@ set(pow_units)
 set(pow_models)
 set(pow_index 0)
 # The mutation run (scripts/mutate, docs/mutation.md) gives the units of a
-# configuration it has a Yosys mutant netlist of (tb/mutation/pow_mutants.sh,
+# configuration it has a Yosys mutant netlist of (tb/mutation/rtl_mutants.sh,
 # brdf_pow_<id>.v) that netlist in place of brdf_pow: its tables are built
 # in, BRDF_MUTANT picks the mutant at run time (0: none), and the other
 # configurations stay the RTL.

@@ -105,7 +105,7 @@ add_test(NAME mutation.sc_valid_delay
           "-DEXPECT_REGEX=CHECK_FALSE\\( h.out_valid.read\\(\\) \\);test cases: +1 \\| +0 passed \\| +1 failed"
           -P ${expect} -- $<TARGET_FILE:mutant-sc_valid_delay> "one sample moves one stage per rising edge")
 
-# The pow unit's mutant netlist (tb/mutation/pow_mutants.sh, lin5, the
+# The pow unit's mutant netlist (tb/mutation/rtl_mutants.sh --config lin5, the
 # sample of scripts/mutate): it is drawn, with every part's mutants, both
 # tables checked word for word in it, and Verilator reads the netlist and
 # its wrapper without an error. scripts/mutate runs its mutants.
@@ -114,7 +114,7 @@ if(BRDF_SYNTH)
   add_test(NAME mutation.rtl_pow_lin5_netlist
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
             "-DEXPECT_REGEX=lin5: 20 mutants in [^ ]+/brdf_pow_mutants_lin5.v \\(.*interp:2"
-            -P ${expect} -- ${CMAKE_CURRENT_SOURCE_DIR}/pow_mutants.sh --config lin5 --count 20
+            -P ${expect} -- ${CMAKE_CURRENT_SOURCE_DIR}/rtl_mutants.sh --config lin5 --count 20
             --seed 1 --out ${pow_mutants_dir})
   set_tests_properties(mutation.rtl_pow_lin5_netlist PROPERTIES FIXTURES_SETUP brdf_pow_mutants)
   add_test(NAME mutation.rtl_pow_lin5_netlist_lint

@@ -1,64 +1,160 @@
 #!/usr/bin/env bash
-# RTL mutants of brdf_block from Yosys's own `mutate` pass: every mutant of
-# one Squarings in ONE netlist, brdf_block_mutants, whose mutsel input picks
-# the mutant (0 = the unmutated design). The wrapper brdf_block_kK.v has the
-# original ports and takes mutsel from the DPI function brdf_mutant_select()
-# (tb/mutation/mutant_select.cpp, environment variable BRDF_MUTANT).
+# RTL mutants from Yosys's own `mutate` pass, for either datapath with RTL:
+# every mutant of one configuration in ONE netlist, <top>_mutants, whose
+# mutsel input picks the mutant (0 = the unmutated design), with the
+# configuration's parameters and images baked in. The wrapper has the top's
+# ports and parameters and takes mutsel from the DPI function
+# brdf_mutant_select() (tb/mutation/mutant_select.cpp, environment
+# variable BRDF_MUTANT), or +brdf_mutant=N under Icarus.
 #
 #   tb/mutation/rtl_mutants.sh --squarings K --count N --seed S --out DIR
+#   tb/mutation/rtl_mutants.sh --config ID --count N --seed S --out DIR
 #
-# Writes to DIR (K = 0 .. 3):
+# --squarings K (0 .. 3): brdf_block with Squarings = K and its image
+# rom/a_coeffs[_kK].hex; the sources are rtl/*.v. Writes to DIR:
 #   brdf_block_mutants_kK.v  the netlist with all mutants (write_verilog -noattr)
 #   brdf_block_kK.v          the wrapper: module brdf_block, original ports
 #   mutants_kK.ys            the mutate commands applied, one per mutant
 #   mutants_kK.csv           id,part,kind,description,yosys_command
 #   mutants_kK_src.txt       the src tags of the design (mutate -s)
+# The parts: each source file under brdf_block (MUL1 inside a squaring
+# stage is part square), and block (brdf_block's own registers).
+#
+# --config ID: the log2/exp2 pow unit (rtl/brdf_pow.v, docs/pow.md), the
+# files of rtl/brdf_pow.f, with the configuration's parameters
+# (rom/pow/ID.json, rtl_parameters) and its two tables (rom/pow/ID_log2.hex,
+# ID_exp2.hex). Writes to DIR:
+#   brdf_pow_mutants_ID.v  the netlist with all mutants (write_verilog -noattr)
+#   brdf_pow_ID.v          the wrapper: module brdf_pow_ID, brdf_pow's ports
+#   pow_mutants_ID.ys      the mutate commands applied, one per mutant
+#   pow_mutants_ID.csv     id,part,kind,description,yosys_command
+#   pow_mutants_ID_src.txt the src tags of the design (mutate -s)
+# The parts: rg1, rg2 (the block's input registers), norm, log2 (LOG2 but
+# its ROM and interpolator), exp2 (EXP2 but those and OUT), rom (both
+# tables' ROMs), interp (both interpolators), mul (MUL and RND, brdf_pow.v's
+# p_d and p_half), out (EXP2's final shift, rounding and live gate) and top
+# (brdf_pow's own registers, n's map, the valid and range flags).
 #
 # `mutate -list N` spreads the mutants over src tags and wires, not over the
-# parts of the block, so every part (source file under brdf_block) is given
-# at least 2, from a `mutate -list` of its own cells when the design-wide
-# list has fewer; the total stays N (at least 2 per part).
+# parts, so every part is given at least 2: the block's from a `mutate
+# -list` of the part's own cells when the design-wide list has fewer, the
+# pow unit's from a design-wide list long enough to hold them. The total
+# stays N (at least 2 per part).
 set -euo pipefail
 
 prog=rtl_mutants.sh
 die() { echo "$prog: $*" >&2; exit 1; }
-source "$(dirname "${BASH_SOURCE[0]}")/yosys_mutants.sh"
-usage() { die "usage: $prog --squarings 0..3 --count N --seed S --out DIR"; }
+usage() { die "usage: $prog (--squarings 0..3 | --config ID) --count N --seed S --out DIR"; }
 
-k='' count='' seed='' out=''
+k='' id='' count='' seed='' out=''
 while [ $# -gt 0 ]; do
   case $1 in
-    --squarings|--count|--seed|--out)
+    --squarings|--config|--count|--seed|--out)
       [ $# -ge 2 ] || usage
       case $1 in
-        --squarings) k=$2 ;; --count) count=$2 ;; --seed) seed=$2 ;; --out) out=$2 ;;
+        --squarings) k=$2 ;; --config) id=$2 ;; --count) count=$2 ;; --seed) seed=$2 ;; --out) out=$2 ;;
       esac
       shift 2 ;;
-    -h|--help) echo "usage: $prog --squarings 0..3 --count N --seed S --out DIR"; exit 0 ;;
-    *) die "unknown argument '$1' (usage: --squarings 0..3 --count N --seed S --out DIR)" ;;
+    -h|--help) echo "usage: $prog (--squarings 0..3 | --config ID) --count N --seed S --out DIR"; exit 0 ;;
+    *) die "unknown argument '$1' (usage: (--squarings 0..3 | --config ID) --count N --seed S --out DIR)" ;;
   esac
 done
-[ -n "$k" ] && [ -n "$count" ] && [ -n "$seed" ] && [ -n "$out" ] || usage
-[[ $k =~ ^[0-3]$ ]] || die "--squarings: expected 0..3, got '$k'"
-mutants_check_count_seed "$count" "$seed"
+[ -n "$k$id" ] && [ -n "$count" ] && [ -n "$seed" ] && [ -n "$out" ] || usage
+[ -z "$k" ] || [ -z "$id" ] || die "--squarings and --config: expected one of them"
+if [ -n "$k" ]; then
+  [[ $k =~ ^[0-3]$ ]] || die "--squarings: expected 0..3, got '$k'"
+else
+  [[ $id =~ ^[A-Za-z0-9_]+$ ]] || die "--config: expected a configuration id, got '$id'"
+fi
+# mutsel is 8 bits wide, 0 the unmutated design.
+[[ $count =~ ^[0-9]{1,3}$ ]] && [ "$count" -ge 1 ] && [ "$count" -le 255 ] ||
+  die "--count: expected 1..255, got '$count'"
+[[ $seed =~ ^[0-9]{1,9}$ ]] || die "--seed: expected a non-negative integer, got '$seed'"
+command -v yosys >/dev/null || die "yosys not found in PATH"
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-image=a_coeffs.hex
-[ "$k" -eq 0 ] || image=a_coeffs_k$k.hex
-prom=$root/rom/$image
-[ -r "$prom" ] || die "cannot read the PROM image $prom"
-mutants_out_dir
+
+# pathok PATH: the paths go into Yosys command lines unquoted.
+pathok() { [[ $1 =~ ^[A-Za-z0-9_./+-]+$ ]] || die "path '$1' has characters Yosys commands cannot take"; }
+
+# The datapath's data: its top module, its sources and parameters, the
+# images (memory name, file) that must be in the netlist word for word, its
+# parts, how many mutants the design-wide list has, and the names of what
+# is written.
+if [ -n "$k" ]; then
+  unit=block
+  module=brdf_block
+  image=a_coeffs.hex
+  [ "$k" -eq 0 ] || image=a_coeffs_k$k.hex
+  prom=$root/rom/$image
+  [ -r "$prom" ] || die "cannot read the PROM image $prom"
+  images=("prom_a" "$prom")
+  sources=$(cd "$root" && echo rtl/*.v)
+  chparams="-set Squarings $k -set PromFile \"$prom\""
+  parts="rg1 rg2 prom mul1 add1 mul2 add2 clamp"
+  [ "$k" -eq 0 ] || parts="$parts square"
+  parts="$parts block"
+  list_count=$((count + 20))
+  part_lists=yes
+  label=Squarings=$k csv_prefix=rtl_k$k tmp_name=.rtl_mutants_k$k
+  ys=mutants_k$k.ys csv=mutants_k$k.csv src=mutants_k${k}_src.txt
+  wrapper=brdf_block_k$k.v netlist=brdf_block_mutants_k$k.v
+else
+  unit=pow
+  module=brdf_pow
+  manifest=$root/rom/pow/$id.json
+  log2_hex=$root/rom/pow/${id}_log2.hex
+  exp2_hex=$root/rom/pow/${id}_exp2.hex
+  for f in "$manifest" "$log2_hex" "$exp2_hex"; do
+    [ -r "$f" ] || die "cannot read $f (configurations: rom/pow/configs.txt)"
+  done
+  images=("log2.rom" "$log2_hex" "exp2.rom" "$exp2_hex")
+  sources=$(cd "$root" && grep -E '^rtl/[A-Za-z0-9_]+\.v$' rtl/brdf_pow.f | paste -sd ' ')
+  [ -n "$sources" ] || die "rtl/brdf_pow.f lists no sources"
+  # The rtl_parameters of the manifest: "Name": value lines, as -set pairs.
+  params=$(awk '
+    /"rtl_parameters" *: *\{/ { on = 1; next }
+    on && /\}/ { exit }
+    on { gsub(/[",]/, ""); sub(/:/, ""); if (NF == 2 && $1 ~ /^[A-Za-z0-9]+$/ && $2 ~ /^[0-9]+$/) printf "%s %s ", $1, $2 }
+  ' "$manifest")
+  [ -n "$params" ] || die "$manifest: no rtl_parameters"
+  chparams=''
+  set -- $params
+  while [ $# -ge 2 ]; do chparams="$chparams-set $1 $2 "; shift 2; done
+  chparams="$chparams-set Log2File \"$log2_hex\" -set Exp2File \"$exp2_hex\""
+  parts="rg1 rg2 norm log2 interp rom mul exp2 out top"
+  list_count=$((count * 30))
+  part_lists=no
+  label=$id csv_prefix=rtl_pow_$id tmp_name=.pow_mutants_$id
+  ys=pow_mutants_$id.ys csv=pow_mutants_$id.csv src=pow_mutants_${id}_src.txt
+  wrapper=brdf_pow_$id.v netlist=brdf_pow_mutants_$id.v
+fi
+
+pathok "$root"
+pathok "$out"
+mkdir -p -- "$out" 2>/dev/null || die "cannot create the output directory '$out'"
+out=$(cd -- "$out" && pwd)
+pathok "$out"
 
 # Everything is built here and renamed into DIR only when complete.
-tmp=$(mktemp -d "$out/.rtl_mutants_k$k.XXXXXX") || die "cannot create a temporary directory in $out"
+tmp=$(mktemp -d "$out/$tmp_name.XXXXXX") || die "cannot create a temporary directory in $out"
 trap 'rm -rf "$tmp"' EXIT
 
-# 1. The design as it is mutated: elaborated, flattened, nothing optimised
-#    but unused wires and cells (opt_clean), so every mutant is of the RTL.
+# ys STEP SCRIPT: run it, or fail with the first error line of the log.
+ys() {
+  if ! (cd "$root" && yosys -q -l "$tmp/$1.log" -s "$2" >/dev/null 2>&1); then
+    msg=$(grep -m1 -E 'ERROR|rror:' "$tmp/$1.log" 2>/dev/null || true)
+    die "Yosys failed ($1 step): ${msg:-see yosys -s $2}"
+  fi
+}
+
+# 1. The design as it is mutated: elaborated with the configuration's
+#    parameters and images, flattened, nothing optimised but unused wires
+#    and cells (opt_clean), so every mutant is of the RTL.
 cat >"$tmp/prepare.ys" <<EOF
-read_verilog -DSYNTHESIS -I rtl $(cd "$root" && echo rtl/*.v)
-chparam -set Squarings $k -set PromFile "$prom" brdf_block
-hierarchy -check -top brdf_block
+read_verilog -DSYNTHESIS -I rtl $sources
+chparam $chparams $module
+hierarchy -check -top $module
 proc
 flatten
 opt_clean
@@ -67,81 +163,194 @@ write_rtlil $tmp/base.il
 EOF
 ys prepare "$tmp/prepare.ys"
 
-# Cell table: name, type, part, source location. The src tags of a
-# flattened cell name brdf_block.v (the instance) and its part's file, in no
-# set order; MUL1 inside a squaring stage names brdf_square.v too and is
-# part square. No file but brdf_block.v: brdf_block's own registers, block.
-awk '
-  $1 == "attribute" && $2 == "\\src" { src = $3; gsub(/"/, "", src); next }
-  $1 == "cell" {
-    name = $3; sub(/^\\/, "", name)
-    n = split(src, tag, "|"); part = ""; ploc = nloc = bloc = ""
-    for (i = 1; i <= n; i++) {
-      f = tag[i]; sub(/:.*/, "", f); sub(/.*\//, "", f); sub(/^brdf_/, "", f); sub(/\.v$/, "", f)
-      if (f != "block" && (part == "" || f == "square")) part = f
+# Cell table: name, type, part, source location.
+if [ "$unit" = block ]; then
+  # The src tags of a flattened cell name brdf_block.v (the instance) and
+  # its part's file, in no set order; MUL1 inside a squaring stage names
+  # brdf_square.v too and is part square. No file but brdf_block.v:
+  # brdf_block's own registers, block. The location: the innermost file's.
+  awk '
+    $1 == "attribute" && $2 == "\\src" { src = $3; gsub(/"/, "", src); next }
+    $1 == "cell" {
+      name = $3; sub(/^\\/, "", name)
+      n = split(src, tag, "|"); part = ""; ploc = nloc = bloc = ""
+      for (i = 1; i <= n; i++) {
+        f = tag[i]; sub(/:.*/, "", f); sub(/.*\//, "", f); sub(/^brdf_/, "", f); sub(/\.v$/, "", f)
+        if (f != "block" && (part == "" || f == "square")) part = f
+      }
+      if (part == "") part = "block"
+      for (i = 1; i <= n; i++) {  # own line: the innermost file
+        l = tag[i]; sub(/.*\//, "", l); sub(/\.[0-9]+-.*$/, "", l)
+        if (l ~ "^brdf_" part "\\.v:") ploc = l; else if (l ~ /^brdf_block\.v:/) bloc = l; else nloc = l
+      }
+      print name "\t" $2 "\t" part "\t" (nloc != "" ? nloc : ploc != "" ? ploc : bloc)
     }
-    if (part == "") part = "block"
-    for (i = 1; i <= n; i++) {  # own line: the innermost file
-      l = tag[i]; sub(/.*\//, "", l); sub(/\.[0-9]+-.*$/, "", l)
-      if (l ~ "^brdf_" part "\\.v:") ploc = l; else if (l ~ /^brdf_block\.v:/) bloc = l; else nloc = l
+    $1 != "attribute" { src = "" }
+  ' "$tmp/base.il" >"$tmp/cells.tsv"
+else
+  # The source lines of the parts that share a file with another: MUL and
+  # RND in brdf_pow.v, OUT in brdf_pow_exp2.v. The location: the innermost
+  # file's line.
+  lines_of() { grep -n -E "$2" "$root/rtl/$1" | cut -d: -f1 | paste -sd ' '; }
+  mul_lines=$(lines_of brdf_pow.v '^ *wire \[P_W-1:0\] p_(d|half) =')
+  out_lines=$(lines_of brdf_pow_exp2.v '(shifted|rounded) =|spec_d = ')
+  [ -n "$mul_lines" ] && [ -n "$out_lines" ] || die "cannot find MUL's or OUT's lines in the RTL"
+  awk -v mul="$mul_lines" -v outl="$out_lines" '
+    BEGIN { n = split(mul, a, " "); for (i = 1; i <= n; i++) ml[a[i]] = 1
+            n = split(outl, a, " "); for (i = 1; i <= n; i++) ol[a[i]] = 1 }
+    $1 == "attribute" && $2 == "\\src" { src = $3; gsub(/"/, "", src); next }
+    $1 == "cell" {
+      name = $3; sub(/^\\/, "", name)
+      n = split(src, tag, "|"); delete has; delete line
+      for (i = 1; i <= n; i++) {
+        f = tag[i]; sub(/:.*/, "", f); sub(/.*\//, "", f); sub(/^brdf_/, "", f); sub(/\.v$/, "", f)
+        l = tag[i]; sub(/^[^:]*:/, "", l); sub(/\..*/, "", l)
+        has[f] = 1; line[f] = l
+      }
+      if ("pow_interp" in has) { part = "interp"; f = "pow_interp" }
+      else if ("prom" in has) { part = "rom"; f = "prom" }
+      else if ("pow_norm" in has) { part = "norm"; f = "pow_norm" }
+      else if ("rg1" in has) { part = "rg1"; f = "rg1" }
+      else if ("rg2" in has) { part = "rg2"; f = "rg2" }
+      else if ("pow_log2" in has) { part = "log2"; f = "pow_log2" }
+      else if ("pow_exp2" in has) { f = "pow_exp2"; part = (line[f] in ol) ? "out" : "exp2" }
+      else { f = "pow"; part = (line[f] in ml) ? "mul" : "top" }
+      print name "\t" $2 "\t" part "\t" "brdf_" f ".v:" line[f]
     }
-    print name "\t" $2 "\t" part "\t" (nloc != "" ? nloc : ploc != "" ? ploc : bloc)
-  }
-  $1 != "attribute" { src = "" }
-' "$tmp/base.il" >"$tmp/cells.tsv"
+    $1 != "attribute" { src = "" }
+  ' "$tmp/base.il" >"$tmp/cells.tsv"
+fi
 
-parts="rg1 rg2 prom mul1 add1 mul2 add2 clamp"
-[ "$k" -eq 0 ] || parts="$parts square"
-parts="$parts block"
 for p in $parts; do
   awk -F'\t' -v p="$p" '$3 == p { f = 1 } END { exit !f }' "$tmp/cells.tsv" || die "no cells of part $p in the design (cells.tsv)"
 done
 
-# 2. The lists: N over the whole design, and a few of each part for the
-#    top-up. $meminit's ports must stay constant, so it is never mutated.
+# 2. The lists: one over the whole design, in mutate's order (its spread
+#    over src tags and wires), and, where the datapath takes them, a few of
+#    each part for the top-up. $meminit's ports must stay constant, so it
+#    is never mutated.
 {
   echo "read_rtlil $tmp/base.il"
-  echo "mutate -list $((count + 20)) -seed $seed -o $tmp/all.lst -s $tmp/src.txt * t:\$meminit* %d"
-  for p in $parts; do
-    case $p in
-      block)  sel='c:* a:src=*|* %d' ;;
-      square) sel='c:* a:src=*/brdf_square.v:* %i' ;;
-      *)      sel="c:* a:src=*/brdf_$p.v:* %i a:src=*/brdf_square.v:* %d" ;;
-    esac
-    echo "mutate -list 6 -seed $seed -o $tmp/part_$p.lst $sel t:\$meminit* %d w:* %u"
-  done
+  echo "mutate -list $list_count -seed $seed -o $tmp/all.lst -s $tmp/src.txt * t:\$meminit* %d"
+  if [ "$part_lists" = yes ]; then
+    for p in $parts; do
+      case $p in
+        block)  sel='c:* a:src=*|* %d' ;;
+        square) sel='c:* a:src=*/brdf_square.v:* %i' ;;
+        *)      sel="c:* a:src=*/brdf_$p.v:* %i a:src=*/brdf_square.v:* %d" ;;
+      esac
+      echo "mutate -list 6 -seed $seed -o $tmp/part_$p.lst $sel t:\$meminit* %d w:* %u"
+    done
+  fi
 } >"$tmp/list.ys"
 ys list "$tmp/list.ys"
 
+# mutants_parse < LIST: a mutate line into key (mode cell port portbit
+# ctrlbit), part (from $tmp/cells.tsv: name, type, part, location), then
+# the fields the CSV needs. Async $memrd's CLK and EN are no logic in the
+# netlist (equivalent mutants), so those lines are dropped.
+mutants_parse() {
+  awk -v cells="$tmp/cells.tsv" '
+    BEGIN { FS = "\t"; while ((getline l < cells) > 0) { split(l, f, "\t"); ty[f[1]] = f[2]; pt[f[1]] = f[3]; lc[f[1]] = f[4] } FS = " " }
+    /^mutate / {
+      mode = cell = port = wire = ""; pb = cb = wb = -1
+      for (i = 2; i <= NF; i++) {
+        if ($i == "-mode") mode = $(++i); else if ($i == "-cell") cell = $(++i)
+        else if ($i == "-port") port = $(++i); else if ($i == "-portbit") pb = $(++i)
+        else if ($i == "-ctrlbit") cb = $(++i); else if ($i == "-wire") wire = $(++i)
+        else if ($i == "-wirebit") wb = $(++i); else if ($i == "-module" || $i == "-src") i++
+      }
+      if (!(cell in ty)) { print "unknown cell " cell > "/dev/stderr"; exit 1 }
+      if (ty[cell] == "$memrd" && (port == "CLK" || port == "EN")) next
+      print mode "|" cell "|" port "|" pb "|" cb "\t" pt[cell] "\t" mode "\t" ty[cell] "\t" lc[cell] "\t" cell "\t" port "\t" pb "\t" cb "\t" wire "\t" wb "\t" $0
+    }'
+}
+
 mutants_parse <"$tmp/all.lst" >"$tmp/all.tsv" || die "cannot parse the mutate list"
-for p in $parts; do
-  mutants_parse <"$tmp/part_$p.lst" >"$tmp/part_$p.tsv" || die "cannot parse the mutate list of part $p"
+lists=()
+if [ "$part_lists" = yes ]; then
+  for p in $parts; do
+    mutants_parse <"$tmp/part_$p.lst" >"$tmp/part_$p.tsv" || die "cannot parse the mutate list of part $p"
+    lists+=("part_$p.tsv")
+  done
+fi
+
+# $tmp/chosen.tsv from $tmp/all.tsv in mutate's order (best spread first),
+# but a slot is left for every mutant still missing from a part (2 each),
+# taken from the part's own list where there is one.
+(cd "$tmp" && awk -F'\t' -v n="$count" -v parts="$parts" '
+  BEGIN { np = split(parts, P, " "); for (i = 1; i <= np; i++) need[P[i]] = 2; d = 2 * np; r = n }
+  ($1 in seen) || !($2 in need) { next }
+  FILENAME == "all.tsv" && (r <= 0 || (need[$2] == 0 && r <= d)) { next }
+  FILENAME != "all.tsv" && need[$2] == 0 { next }
+  { print; seen[$1] = 1; r--; if (need[$2] > 0) { need[$2]--; d-- } }
+  END { for (p in need) if (need[p] > 0) { print "part " p ": fewer than 2 mutants" > "/dev/stderr"; exit 1 } }
+' all.tsv "${lists[@]}") >"$tmp/chosen.tsv" 2>"$tmp/chosen.err" || die "$(cat "$tmp/chosen.err")"
+total=$(wc -l <"$tmp/chosen.tsv")
+
+# 3. Every mutant in one design, active when mutsel == its number (the
+#    commands written to $tmp/$ys), the top renamed <top>_mutants. A cnot
+#    mutant feeds one bit of a net from another bit of the same net, and
+#    the net can be driven through aliases (which splitnets -driver
+#    misses): splitnets makes every net but the ports one wire per bit, or
+#    Verilator sees a word-level loop (UNOPTFLAT). No opt_clean: it would
+#    drop a mutant's logic on a bit nothing reads, and leave the net
+#    undriven.
+net=$tmp/$netlist
+awk -F'\t' '{ line = $12; sub(/^mutate /, "mutate -ctrl mutsel 8 " NR " ", line); print line }' \
+  "$tmp/chosen.tsv" >"$tmp/$ys"
+cat >"$tmp/apply.ys" <<EOF
+read_rtlil $tmp/base.il
+script $tmp/$ys
+rename $module ${module}_mutants
+splitnets
+check -assert
+write_verilog -noattr $net
+EOF
+ys apply "$tmp/apply.ys"
+# A flattened netlist keeps the parts' unused port wires; its module is
+# not named after its file. Verilator -Wall would report both, nothing else.
+{
+  echo '/* verilator lint_off UNUSEDSIGNAL */'
+  echo '/* verilator lint_off DECLFILENAME */'
+  cat "$net"
+  echo '/* verilator lint_on DECLFILENAME */'
+  echo '/* verilator lint_on UNUSEDSIGNAL */'
+} >"$net.lint" && mv "$net.lint" "$net"
+
+# Every image must be in the netlist word for word (not zeros, not x; Yosys
+# writes a word in hex or decimal, compared as numbers, exact below 2^53).
+set -- "${images[@]}"
+while [ $# -ge 2 ]; do
+  awk -v t="$1" '
+    function hexval(s,   i, v) { v = 0; s = tolower(s)
+      for (i = 1; i <= length(s); i++) v = v * 16 + index("0123456789abcdef", substr(s, i, 1)) - 1
+      return v }
+    BEGIN { mem = t; gsub(/\./, "[.]", mem); mem = mem "[.](g_file[.])?mem \\[[0-9]+\\] = " }
+    FILENAME == ARGV[1] { img[n++] = hexval($1); next }
+    $0 ~ mem {
+      a = $0; sub(/.*mem \[/, "", a); sub(/\].*/, "", a)
+      v = $0; sub(/.*= [0-9]+'"'"'/, "", v); sub(/;.*/, "", v)
+      got[a] = substr(v, 1, 1) == "h" ? hexval(substr(v, 2)) : substr(v, 2) + 0; m++
+    }
+    END {
+      if (m != n) { print t ": netlist has " m + 0 " words, the image " n; exit 1 }
+      for (i = 0; i < n; i++) if (got[i] != img[i]) { print t ": word " i " differs from the image"; exit 1 }
+    }' "$2" "$net" >"$tmp/rom.chk" || die "image check failed: $(cat "$tmp/rom.chk")"
+  shift 2
 done
-# mutate's order, the parts topped up from their own lists.
-mutants_choose "$count" "$parts" $(for p in $parts; do echo part_$p.tsv; done)
 
-# 3. Every mutant in one design, active when mutsel == its number.
-mutants_apply brdf_block mutants_k$k.ys brdf_block_mutants_k$k.v
-net=$tmp/brdf_block_mutants_k$k.v
-
-# The PROM image must be in the netlist word for word (not zeros, not x).
-awk '
-  FILENAME == ARGV[1] { w = tolower($1); sub(/^0+/, "", w); img[n++] = w; next }
-  /prom_a\.(g_file\.)?mem \[[0-9]+\] = / {
-    a = $0; sub(/.*mem \[/, "", a); sub(/\].*/, "", a)
-    v = $0; sub(/.*'"'"'h/, "", v); sub(/;.*/, "", v); v = tolower(v); sub(/^0+/, "", v)
-    got[a] = v; m++
-  }
-  END {
-    if (m != n) { print "netlist has " m + 0 " PROM words, image " n; exit 1 }
-    for (i = 0; i < n; i++) if (got[i] != img[i]) { print "PROM word " i " differs from the image"; exit 1 }
-  }' "$prom" "$net" >"$tmp/prom.chk" || die "PROM init check failed: $(cat "$tmp/prom.chk")"
-
-# 4. The wrapper, with the netlist's own port widths.
-mutants_check_ports
-cat >"$tmp/brdf_block_k$k.v" <<EOF
+# 4. The wrapper, with the netlist's own port widths and the top's
+#    parameters. width PORT: the netlist's width of PORT ("[W:0] ", or
+#    nothing).
+width() { awk -v p="$1" '$1 ~ /^(input|output)$/ && $NF == p ";" { print (NF == 3 ? $2 " " : "") }' "$net"; }
+for p in clk_i rst_ni in_valid_i n_i cos_i out_valid_o spec_o range_err_o mutsel; do
+  grep -q -E "^ *(input|output) (\[[0-9]+:0\] )?$p;" "$net" || die "netlist lacks port $p"
+done
+if [ "$unit" = block ]; then
+  cat >"$tmp/$wrapper" <<EOF
 // Generated by tb/mutation/rtl_mutants.sh --squarings $k --count $count --seed $seed:
-// brdf_block with its $total Yosys mutants (mutants_k$k.csv) baked in. The
+// brdf_block with its $total Yosys mutants ($csv) baked in. The
 // mutant is BRDF_MUTANT, read once through DPI (tb/mutation/mutant_select.cpp),
 // or +brdf_mutant=N under Icarus; 0 is the unmutated design.
 \`default_nettype none
@@ -157,9 +366,49 @@ module brdf_block #(
   parameter integer Squarings = $k
 ) (
 EOF
-mutants_ports >>"$tmp/brdf_block_k$k.v"
-cat >>"$tmp/brdf_block_k$k.v" <<EOF
+else
+  checks='' plist=''
+  set -- $params
+  while [ $# -ge 2 ]; do
+    plist="$plist  parameter integer $1 = $2,
+"
+    checks="$checks${checks:+ || }$1 != $2"
+    shift 2
+  done
+  cat >"$tmp/$wrapper" <<EOF
+// Generated by tb/mutation/rtl_mutants.sh --config $id --count $count --seed $seed:
+// brdf_pow of configuration $id with its $total Yosys mutants
+// ($csv) baked in, and its tables. The mutant is BRDF_MUTANT,
+// read once through DPI (tb/mutation/mutant_select.cpp), or +brdf_mutant=N
+// under Icarus; 0 is the unmutated design.
+\`default_nettype none
+
+/* verilator lint_off DECLFILENAME */
+/* verilator lint_off UNUSEDPARAM */
+module brdf_pow_$id #(
+  // brdf_pow's parameters: those of $id, or elaboration stops. The
+  // tables are in the netlist; files given here are ignored.
+  parameter integer NW = 10,
+  parameter integer CosW = 18,
+  parameter integer OutW = 17,
+$plist  parameter         Log2File = "",
+  parameter         Exp2File = ""
+) (
+EOF
+fi
+cat >>"$tmp/$wrapper" <<EOF
+  input  wire $(width clk_i)clk_i,
+  input  wire $(width rst_ni)rst_ni,
+  input  wire $(width in_valid_i)in_valid_i,
+  input  wire $(width n_i)n_i,
+  input  wire $(width cos_i)cos_i,
+  output wire $(width out_valid_o)out_valid_o,
+  output wire $(width spec_o)spec_o,
+  output wire $(width range_err_o)range_err_o
 );
+EOF
+if [ "$unit" = block ]; then
+  cat >>"$tmp/$wrapper" <<EOF
 
 \`ifdef VERILATOR
   import "DPI-C" function int brdf_mutant_select();
@@ -174,12 +423,82 @@ cat >>"$tmp/brdf_block_k$k.v" <<EOF
   end
 
 EOF
-mutants_select_and_instance brdf_block "brdf_block_k$k.v" >>"$tmp/brdf_block_k$k.v"
+else
+  cat >>"$tmp/$wrapper" <<EOF
+/* verilator lint_on UNUSEDPARAM */
 
-# 5. The CSV: one line per mutant, numbered as mutsel counts.
-mutants_csv "rtl_k$k" "mutants_k$k.csv"
-cp "$tmp/src.txt" "$tmp/mutants_k${k}_src.txt"
+\`ifdef VERILATOR
+  import "DPI-C" function int brdf_mutant_select();
+\`endif
 
-# 6. Complete: into place, the netlist last.
-mutants_finish "Squarings=$k" mutants_k$k.ys mutants_k$k.csv mutants_k${k}_src.txt \
-  brdf_block_k$k.v brdf_block_mutants_k$k.v
+  localparam integer Mutants = $total;
+
+  if ($checks) begin : parameters_mismatch
+    brdf_pow_${id}_has_only_the_parameters_of_$id u_error ();
+  end
+
+EOF
+fi
+# The wrapper's end picks the mutant (DPI under Verilator, +brdf_mutant=N
+# under Icarus, which has no DPI) and instantiates <top>_mutants with it.
+cat >>"$tmp/$wrapper" <<EOF
+  reg $(width mutsel)mutsel = 8'd0;
+
+  initial begin : select_mutant
+    integer sel;
+\`ifdef VERILATOR
+    sel = brdf_mutant_select();
+\`else
+    // Icarus has no DPI: +brdf_mutant=N on vvp's command line.
+    if (!\$value\$plusargs("brdf_mutant=%d", sel)) sel = 0;
+\`endif
+    if (sel > Mutants) \$fatal(1, "BRDF_MUTANT = %0d: $wrapper has mutants 1 .. %0d", sel, Mutants);
+    mutsel = sel[7:0];
+  end
+
+  ${module}_mutants mutants (
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .in_valid_i  (in_valid_i),
+    .n_i         (n_i),
+    .cos_i       (cos_i),
+    .mutsel      (mutsel),
+    .out_valid_o (out_valid_o),
+    .spec_o      (spec_o),
+    .range_err_o (range_err_o)
+  );
+
+endmodule
+/* verilator lint_on DECLFILENAME */
+
+\`default_nettype wire
+EOF
+
+# 5. The CSV: one line per mutant, numbered as mutsel counts, ids
+#    <prefix>_01, <prefix>_02, ...
+awk -F'\t' -v prefix="$csv_prefix" '
+  function q(s) { gsub(/"/, "\"\"", s); return "\"" s "\"" }
+  BEGIN {
+    print "id,part,kind,description,yosys_command"
+    what["inv"] = "inverted"; what["const0"] = "stuck at 0"; what["const1"] = "stuck at 1"
+    what["cnot0"] = "XNORed with bit"; what["cnot1"] = "XORed with bit"
+  }
+  {
+    mode = $3; type = $4; loc = $5; cell = $6; port = $7; pb = $8; cb = $9; wire = $10; wb = $11
+    dir = (port == "Y" || port == "Q" || (type == "$memrd" && port == "DATA")) ? "output" : "input"
+    inst = ""  # the instance path of a flattened cell: $flatten\INST.$type$...
+    if (sub(/^\$flatten\\/, "", cell)) { inst = substr(cell, 1, index(cell, ".$") - 1); gsub(/\\/, "", inst) }
+    d = dir " " port "[" pb "] of " type " cell " (inst == "" ? "" : "in " inst " ") "at " loc " " what[mode]
+    if (mode ~ /^cnot/) d = d " " port "[" cb "] of the same port"
+    if (wire != "") d = d "; net " wire "[" wb "]"
+    cmd = $12; sub(/^mutate /, "mutate -ctrl mutsel 8 " NR " ", cmd)
+    printf "%s_%02d,%s,%s,%s,%s\n", prefix, NR, $2, mode, q(d), q(cmd)
+  }' "$tmp/chosen.tsv" >"$tmp/$csv"
+cp "$tmp/src.txt" "$tmp/$src"
+
+# 6. Complete: into place in DIR, the netlist last; then the count per part.
+for f in "$ys" "$csv" "$src" "$wrapper" "$netlist"; do
+  mv -f "$tmp/$f" "$out/$f"
+done
+echo "$prog: $label: $total mutants in $out/$netlist" \
+  "($(awk -F'\t' '{ c[$2]++ } END { for (p in c) printf "%s%s:%d", s++ ? " " : "", p, c[p] }' "$tmp/chosen.tsv"))"
