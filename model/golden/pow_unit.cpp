@@ -80,6 +80,17 @@ const PowConfig* find_pow_config(const std::string& id) {
   return nullptr;
 }
 
+std::vector<PowConfig> pow_configs_named(const std::string& which, std::string& error) {
+  std::vector<PowConfig> named;
+  std::string ids;
+  for (const PowConfig& c : pow_configs()) {
+    if (which == "all" || which == c.id) named.push_back(c);
+    ids += std::string(" ") + c.id;
+  }
+  if (named.empty()) error = "--pow: no configuration '" + which + "'; expected all or" + ids;
+  return named;
+}
+
 int l_bits(const PowConfig& cfg) { return kLzBits + cfg.log2_frac; }
 int p_bits(const PowConfig& cfg) { return 14 + cfg.log2_frac; }
 int q_bits(const PowConfig& cfg) { return 14 + cfg.exp2_in_frac; }

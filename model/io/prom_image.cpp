@@ -103,27 +103,36 @@ std::optional<int> int_field(const ordered_json& j, const char* key, const std::
 
 }  // namespace
 
-const char* image_format_name(ImageFormat f) {
-  switch (f) {
-    case ImageFormat::kHex:
-      return "hex";
-    case ImageFormat::kMif:
-      return "mif";
-    case ImageFormat::kCoe:
-      return "coe";
-    case ImageFormat::kBin:
-      return "bin";
-    case ImageFormat::kVerilog:
-      return "v";
-    case ImageFormat::kJson:
-      return "json";
-  }
-  return "?";
+namespace {
+
+// Each format's name and writer, in the order of ImageFormat; the manifest
+// has none (it needs the others' bytes first).
+struct FormatEntry {
+  ImageFormat format;
+  const char* name;
+  std::string (*write)(const std::vector<uint32_t>&, const PromFormat&, int);
+};
+const FormatEntry kFormats[] = {{ImageFormat::kHex, "hex", prom_hex},
+                                {ImageFormat::kMif, "mif", prom_mif},
+                                {ImageFormat::kCoe, "coe", prom_coe},
+                                {ImageFormat::kBin, "bin", prom_bin},
+                                {ImageFormat::kVerilog, "v", prom_verilog},
+                                {ImageFormat::kJson, "json", nullptr}};
+
+const FormatEntry& entry(ImageFormat f) {
+  for (const FormatEntry& e : kFormats)
+    if (e.format == f) return e;
+  return kFormats[0];  // every ImageFormat is in the table
 }
 
+}  // namespace
+
+const char* image_format_name(ImageFormat f) { return entry(f).name; }
+
 std::vector<ImageFormat> all_image_formats() {
-  return {ImageFormat::kHex, ImageFormat::kMif,     ImageFormat::kCoe,
-          ImageFormat::kBin, ImageFormat::kVerilog, ImageFormat::kJson};
+  std::vector<ImageFormat> all;
+  for (const FormatEntry& e : kFormats) all.push_back(e.format);
+  return all;
 }
 
 std::optional<ImageFormat> parse_image_format(const std::string& name) {
@@ -371,25 +380,7 @@ std::vector<ImageFile> prom_image_set(const PromFormat& f, const std::string& ba
   std::vector<ImageFile> images;
   for (ImageFormat fm : formats) {
     ImageFile img{fm, basename + "." + image_format_name(fm), {}};
-    switch (fm) {
-      case ImageFormat::kHex:
-        img.contents = prom_hex(words, f, squarings);
-        break;
-      case ImageFormat::kMif:
-        img.contents = prom_mif(words, f, squarings);
-        break;
-      case ImageFormat::kCoe:
-        img.contents = prom_coe(words, f, squarings);
-        break;
-      case ImageFormat::kBin:
-        img.contents = prom_bin(words, f, squarings);
-        break;
-      case ImageFormat::kVerilog:
-        img.contents = prom_verilog(words, f, squarings);
-        break;
-      case ImageFormat::kJson:
-        break;  // needs the others first
-    }
+    if (const auto write = entry(fm).write) img.contents = write(words, f, squarings);
     images.push_back(std::move(img));
   }
   for (ImageFile& img : images)

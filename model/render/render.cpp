@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <thread>
 #include <utility>
 
@@ -460,25 +461,19 @@ void print_results(const Options& opt, const Scene& scene, const Casting& castin
 
 }  // namespace
 
-const char* engine_name(Engine e) {
-  switch (e) {
-    case Engine::kExact:
-      return "exact";
-    case Engine::kGolden:
-      return "golden";
-    case Engine::kSystemc:
-      return "systemc";
-    case Engine::kRtl:
-      return "rtl";
-    case Engine::kAll:
-      return "all";
-  }
-  return "?";
-}
+namespace {
+
+// In the order of Engine.
+constexpr const char* kEngineNames[] = {"exact", "golden", "systemc", "rtl", "all"};
+static_assert(std::size(kEngineNames) == static_cast<size_t>(Engine::kAll) + 1);
+
+}  // namespace
+
+const char* engine_name(Engine e) { return kEngineNames[static_cast<size_t>(e)]; }
 
 std::optional<Engine> parse_engine(const std::string& name) {
-  for (Engine e : {Engine::kExact, Engine::kGolden, Engine::kSystemc, Engine::kRtl, Engine::kAll})
-    if (name == engine_name(e)) return e;
+  for (size_t i = 0; i < std::size(kEngineNames); ++i)
+    if (name == kEngineNames[i]) return static_cast<Engine>(i);
   return std::nullopt;
 }
 

@@ -48,15 +48,9 @@ std::vector<PowAtN> pow_figures(const brdf::pow::PowConfig& cfg, double ordinate
 }
 
 int print_pow(const std::string& which, double ordinate, unsigned threads) {
-  std::vector<brdf::pow::PowConfig> configs;
-  for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs())
-    if (which == "all" || which == c.id) configs.push_back(c);
-  if (configs.empty()) {
-    std::string ids;
-    for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs()) ids += std::string(" ") + c.id;
-    return brdf::cli::fail(kTool, 2,
-                           "--pow: no configuration '" + which + "'; expected all or" + ids);
-  }
+  std::string error;
+  const std::vector<brdf::pow::PowConfig> configs = brdf::pow::pow_configs_named(which, error);
+  if (configs.empty()) return brdf::cli::fail(kTool, 2, error);
   std::printf("The log2/exp2 pow unit (docs/pow.md), every cos code 0..1.0 of every n 1..1000\n");
   std::printf(
       "rel: worst relative error where cos^n >= %.2f; abs: worst absolute error; "

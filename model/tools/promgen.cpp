@@ -76,14 +76,9 @@ int write_all(const std::vector<std::pair<std::string, std::string>>& files, boo
 
 // --pow ID: the tables of one configuration of the pow unit, or of all.
 int write_pow_tables(const std::string& pow_id, const std::string& out_dir, bool quiet) {
-  std::vector<brdf::pow::PowConfig> configs;
-  for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs())
-    if (pow_id == "all" || pow_id == c.id) configs.push_back(c);
-  if (configs.empty()) {
-    std::string ids;
-    for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs()) ids += std::string(" ") + c.id;
-    return fail("--pow: no configuration '" + pow_id + "'; expected all or" + ids);
-  }
+  std::string error;
+  const std::vector<brdf::pow::PowConfig> configs = brdf::pow::pow_configs_named(pow_id, error);
+  if (configs.empty()) return fail(error);
   if (!is_directory(out_dir)) return fail("--out-dir: " + out_dir + " is not an existing directory");
   std::vector<std::pair<std::string, std::string>> files;
   for (const brdf::pow::PowConfig& c : configs) {

@@ -56,6 +56,10 @@ struct PowConfig {
 const std::vector<PowConfig>& pow_configs();
 // nullptr when there is no configuration of that id.
 const PowConfig* find_pow_config(const std::string& id);
+// The configuration `which` names, or every one for "all"; empty and error
+// set to "--pow: no configuration '<which>'; expected all or <ids>" when it
+// names none (the tools' --pow).
+std::vector<PowConfig> pow_configs_named(const std::string& which, std::string& error);
 // An empty string when cfg is a valid configuration (widths in range, the
 // coefficient words at most 64 bits); otherwise why not, one line.
 std::string check_pow_config(const PowConfig& cfg);
