@@ -37,6 +37,7 @@
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
+#include "brdf/of_squarings.h"
 #include "brdf/verilated_block.h"
 #include "wave_io.h"
 
@@ -307,16 +308,8 @@ int run(const Build& b, const std::string& stim_path, const std::string& out_pat
     using Model = typename decltype(model)::type;
     return simulate<Model>(b, cycles, table, stim_path, out_path, trace_path, trace_as);
   };
-  switch (b.squarings) {
-    case 0:
-      return with(std::common_type<Vbrdf_block>{});
-    case 1:
-      return with(std::common_type<Vbrdf_block_k1>{});
-    case 2:
-      return with(std::common_type<Vbrdf_block_k2>{});
-    default:
-      return with(std::common_type<Vbrdf_block_k3>{});
-  }
+  return brdf::verilated::with_class_of_squarings<Vbrdf_block, Vbrdf_block_k1, Vbrdf_block_k2,
+                                                  Vbrdf_block_k3>(b.squarings, with);
 }
 
 }  // namespace

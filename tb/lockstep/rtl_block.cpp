@@ -5,6 +5,7 @@
 #include "Vbrdf_block_k1.h"
 #include "Vbrdf_block_k2.h"
 #include "Vbrdf_block_k3.h"
+#include "brdf/of_squarings.h"
 #include "brdf/verilated_block.h"
 
 #include "rtl_block.h"
@@ -38,19 +39,8 @@ class Verilated final : public VerilatedBlock {
 };
 
 std::unique_ptr<VerilatedBlock> make_block(const verilated::PromImage& image, int squarings) {
-  switch (squarings) {
-    case 0:
-      return std::make_unique<Verilated<Vbrdf_block>>(image);
-    case 1:
-      return std::make_unique<Verilated<Vbrdf_block_k1>>(image);
-    case 2:
-      return std::make_unique<Verilated<Vbrdf_block_k2>>(image);
-    case 3:
-      return std::make_unique<Verilated<Vbrdf_block_k3>>(image);
-    default:
-      throw std::invalid_argument("RTL: squarings " + std::to_string(squarings) + "; expected 0.." +
-                                  std::to_string(fmt::kMaxSquarings));
-  }
+  return verilated::make_of_squarings<VerilatedBlock, Verilated, Vbrdf_block, Vbrdf_block_k1,
+                                      Vbrdf_block_k2, Vbrdf_block_k3>(squarings, image);
 }
 
 }  // namespace

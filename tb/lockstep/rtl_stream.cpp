@@ -4,6 +4,7 @@
 #include "Vbrdf_stream_k1.h"
 #include "Vbrdf_stream_k2.h"
 #include "Vbrdf_stream_k3.h"
+#include "brdf/of_squarings.h"
 #include "brdf/verilated_block.h"
 
 #include "rtl_stream.h"
@@ -49,19 +50,8 @@ class Verilated final : public VerilatedStream {
 };
 
 std::unique_ptr<VerilatedStream> make_stream(const verilated::PromImage& image, int squarings) {
-  switch (squarings) {
-    case 0:
-      return std::make_unique<Verilated<Vbrdf_stream>>(image);
-    case 1:
-      return std::make_unique<Verilated<Vbrdf_stream_k1>>(image);
-    case 2:
-      return std::make_unique<Verilated<Vbrdf_stream_k2>>(image);
-    case 3:
-      return std::make_unique<Verilated<Vbrdf_stream_k3>>(image);
-    default:
-      throw std::invalid_argument("RTL: squarings " + std::to_string(squarings) + "; expected 0.." +
-                                  std::to_string(fmt::kMaxSquarings));
-  }
+  return verilated::make_of_squarings<VerilatedStream, Verilated, Vbrdf_stream, Vbrdf_stream_k1,
+                                      Vbrdf_stream_k2, Vbrdf_stream_k3>(squarings, image);
 }
 
 }  // namespace
