@@ -4,7 +4,7 @@
 //   iverilog -g2012 -Pyour_tb.PromFile='"rom/a_coeffs.hex"' -c rtl/brdf_block.f your_tb.v
 // (your_tb passes its PromFile on: the "file" PROM requires one).
 // One module per file: this list names every .v of rtl/ but the stream
-// wrapper's (brdf_stream.f adds it) and the pow unit's (brdf_pow.f); ctest
+// wrapper's (brdf_stream.f adds it) and the pow unit's (brdf_pow.f). ctest
 // checks all three lists (tb/rtl/check_file_list.cmake), and the CMake build
 // reads its sources from it (rtl/CMakeLists.txt). With PromStyle = "case",
 // add the case ROM of the block's Squarings, rom/a_coeffs*.v.
