@@ -14,9 +14,9 @@ if(NOT BRDF_COST_GNUPLOT)
 endif()
 
 set(configs ${CMAKE_CURRENT_SOURCE_DIR}/configs.txt)
+# The timing harness of every design, and its shell beside it.
 set(harness ${CMAKE_CURRENT_SOURCE_DIR}/brdf_timing_harness.v)
-set(stream_harness ${CMAKE_CURRENT_SOURCE_DIR}/brdf_stream_timing_harness.v)
-set(pow_harness ${CMAKE_CURRENT_SOURCE_DIR}/brdf_pow_timing_harness.v)
+set(harness_shell ${CMAKE_CURRENT_SOURCE_DIR}/brdf_timing_shell.v)
 # A new configuration re-runs CMake.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${configs})
 
@@ -104,7 +104,6 @@ endforeach()
 # For the tests (tb/cost) and the tool (tools/).
 set(BRDF_COST_CONFIGS ${configs} CACHE INTERNAL "")
 set(BRDF_COST_HARNESS ${harness} CACHE INTERNAL "")
-set(BRDF_COST_STREAM_HARNESS ${stream_harness} CACHE INTERNAL "")
-set(BRDF_COST_POW_HARNESS ${pow_harness} CACHE INTERNAL "")
+set(BRDF_COST_HARNESS_SHELL ${harness_shell} CACHE INTERNAL "")
 set(BRDF_COST_FIRST_CONFIG ${first_config} CACHE INTERNAL "")
 set(BRDF_COST_PLOT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/plots CACHE INTERNAL "")

@@ -1,28 +1,51 @@
-// Timing harness for place and route: brdf_block behind registers on both
-// sides, so that every path of the block runs from a register to a register
-// and the whole design needs four pins: the block has 31 inputs (clock and
-// reset included) and 19 outputs, and the UP5K's SG48 package 39 I/O pins.
+// Timing harness for place and route: the design of one row of configs.txt
+// inside the shell of brdf_timing_shell.v (a shift register from din_i
+// drives every input, the XOR of every output goes to dout_o through a
+// register: four pins, every path of the design from a register to a
+// register). Design picks what sits inside:
 //
-//   din_i   shifted into a register of 1 + NW + CosW bits every clock, which
-//           drives in_valid_i, n_i and cos_i
-//   dout_o  the XOR of every output bit of the block, registered
+//   "block"   brdf_block, with every width and its PROM image as parameters
+//   "stream"  brdf_stream (the valid/ready wrapper, default widths only):
+//             s_valid_i and m_ready_i also come from the shift register,
+//             s_ready_o and m_valid_o also go into the XOR, so the shell is
+//             one bit wider on each side
+//   "pow"     brdf_pow, the log2/exp2 pow unit, with its precision and its
+//             two tables as parameters; the block's ports
 //
-// Both sides are shallow (a shift register; a tree of three LUT levels), so
-// the critical path is the block's own. The harness adds 1 + NW + CosW + 1
-// flip-flops and about (OutW + 2) / 3 LUTs.
-//
-// brdf_stream_timing_harness.v does the same for the stream wrapper.
+// The shell is one module, so that the three designs are measured in the
+// same surroundings and its logic is written once; the designs differ only
+// in their instance below. The block and the pow unit have the same ports,
+// the stream wrapper the same data ports under other names and one more
+// handshake on each side: the inputs are taken from the shell as
+// {valid, [m_ready], n, cos}, the outputs given to it as
+// {[s_ready], valid, range_err, spec}. The parameters of the designs not
+// picked are ignored. A Design other than these three, or a stream with
+// other than the default widths, stops elaboration (a missing module naming
+// the rule, as brdf_block does for its PROM image).
 `default_nettype none
 `include "brdf_format.vh"
 
 module brdf_timing_harness #(
-  parameter integer NW        = `BRDF_N_BITS,
-  parameter integer CosW      = `BRDF_COS_BITS,
-  parameter integer AW        = `BRDF_A_WORD,
-  parameter integer AFrac     = `BRDF_A_FRAC,
-  parameter integer OutW      = `BRDF_OUT_BITS,
-  parameter integer Squarings = 0,
-  parameter         PromFile  = ""
+  parameter         Design     = "block",  // "block", "stream" or "pow"
+  // The widths of the block and the pow unit (NW, CosW, OutW); the
+  // stream wrapper has the defaults only.
+  parameter integer NW         = `BRDF_N_BITS,
+  parameter integer CosW       = `BRDF_COS_BITS,
+  parameter integer OutW       = `BRDF_OUT_BITS,
+  // The block's PROM and squarings (also the stream wrapper's).
+  parameter integer AW         = `BRDF_A_WORD,
+  parameter integer AFrac      = `BRDF_A_FRAC,
+  parameter integer Squarings  = 0,
+  parameter         PromFile   = "",
+  // The pow unit's (rtl/brdf_pow.v).
+  parameter integer Degree     = 1,
+  parameter integer Log2Index  = 5,
+  parameter integer Log2Frac   = 18,
+  parameter integer Exp2InFrac = 13,
+  parameter integer Exp2Index  = 4,
+  parameter integer Exp2Frac   = 18,
+  parameter         Log2File   = "",
+  parameter         Exp2File   = ""
 ) (
   input  wire clk_i,
   input  wire rst_ni,
@@ -30,48 +53,74 @@ module brdf_timing_harness #(
   output wire dout_o
 );
 
-  localparam integer IN_W  = 1 + NW + CosW;  // in_valid_i, n_i, cos_i
-  localparam integer OUT_W = 2 + OutW;       // out_valid_o, range_err_o, spec_o
+  // Design against each name (a string compares as a number, the shorter
+  // one widened with zeros: Verilator's WIDTH warning is of no use here).
+  /* verilator lint_off WIDTH */
+  localparam         STREAM = Design == "stream";
+  localparam         BLOCK  = Design == "block";
+  localparam         POW    = Design == "pow";
+  /* verilator lint_on WIDTH */
 
-  reg  [IN_W-1:0]  shift_q;
-  wire [IN_W-1:0]  shift_d = {shift_q[IN_W-2:0], din_i};
-  wire             out_valid;
-  wire             range_err;
+  localparam integer HS    = STREAM ? 1 : 0;      // the stream's extra handshake bits
+  localparam integer IN_W  = 1 + HS + NW + CosW;  // valid, [m_ready], n, cos
+  localparam integer OUT_W = HS + 2 + OutW;       // [s_ready], valid, range_err, spec
+
+  wire [IN_W-1:0]  ins;
+  wire [OUT_W-1:0] outs;
+  wire             in_valid = ins[IN_W-1];
+  wire [NW-1:0]    n        = ins[NW+CosW-1:CosW];
+  wire [CosW-1:0]  cos      = ins[CosW-1:0];
+  wire             out_valid, range_err;
   wire [OutW-1:0]  spec;
-  wire [OUT_W-1:0] outs = {out_valid, range_err, spec};
-  wire             dout_d = ^outs;
-  reg              dout_q;
 
-  brdf_block #(
-    .NW        (NW),
-    .CosW      (CosW),
-    .AW        (AW),
-    .AFrac     (AFrac),
-    .OutW      (OutW),
-    .PromFile  (PromFile),
-    .Squarings (Squarings)
-  ) dut (
-    .clk_i       (clk_i),
-    .rst_ni      (rst_ni),
-    .in_valid_i  (shift_q[IN_W-1]),
-    .n_i         (shift_q[NW+CosW-1:CosW]),
-    .cos_i       (shift_q[CosW-1:0]),
-    .out_valid_o (out_valid),
-    .spec_o      (spec),
-    .range_err_o (range_err)
+  brdf_timing_shell #(
+    .InW  (IN_W),
+    .OutW (OUT_W)
+  ) shell (
+    .clk_i  (clk_i),
+    .rst_ni (rst_ni),
+    .din_i  (din_i),
+    .ins_o  (ins),
+    .outs_i (outs),
+    .dout_o (dout_o)
   );
 
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      shift_q <= {IN_W{1'b0}};
-      dout_q  <= 1'b0;
-    end else begin
-      shift_q <= shift_d;
-      dout_q  <= dout_d;
+  if (STREAM) begin : g_stream
+    wire s_ready;
+    assign outs = {s_ready, out_valid, range_err, spec};
+    brdf_stream #(.PromFile (PromFile), .Squarings (Squarings)) dut (
+      .clk_i (clk_i), .rst_ni (rst_ni),
+      .s_valid_i (in_valid), .s_ready_o (s_ready), .s_n_i (n), .s_cos_i (cos),
+      .m_valid_o (out_valid), .m_ready_i (ins[IN_W-2]),
+      .m_spec_o (spec), .m_range_err_o (range_err)
+    );
+    if (NW != `BRDF_N_BITS || CosW != `BRDF_COS_BITS || OutW != `BRDF_OUT_BITS ||
+        AW != `BRDF_A_WORD || AFrac != `BRDF_A_FRAC) begin : g_widths
+      brdf_timing_harness_stream_has_the_default_widths_only widths ();
+    end
+  end else begin : g_ports
+    assign outs = {out_valid, range_err, spec};
+    if (BLOCK) begin : g_block
+      brdf_block #(
+        .NW (NW), .CosW (CosW), .AW (AW), .AFrac (AFrac), .OutW (OutW),
+        .PromFile (PromFile), .Squarings (Squarings)
+      ) dut (
+        .clk_i (clk_i), .rst_ni (rst_ni), .in_valid_i (in_valid), .n_i (n), .cos_i (cos),
+        .out_valid_o (out_valid), .spec_o (spec), .range_err_o (range_err)
+      );
+    end else if (POW) begin : g_pow
+      brdf_pow #(
+        .NW (NW), .CosW (CosW), .OutW (OutW), .Degree (Degree),
+        .Log2Index (Log2Index), .Log2Frac (Log2Frac), .Exp2InFrac (Exp2InFrac),
+        .Exp2Index (Exp2Index), .Exp2Frac (Exp2Frac), .Log2File (Log2File), .Exp2File (Exp2File)
+      ) dut (
+        .clk_i (clk_i), .rst_ni (rst_ni), .in_valid_i (in_valid), .n_i (n), .cos_i (cos),
+        .out_valid_o (out_valid), .spec_o (spec), .range_err_o (range_err)
+      );
+    end else begin : g_design
+      brdf_timing_harness_Design_must_be_block_stream_or_pow bad_design ();
     end
   end
-
-  assign dout_o = dout_q;
 
 endmodule
 

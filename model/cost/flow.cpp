@@ -28,8 +28,8 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kHarnessTop = "brdf_timing_harness";
-constexpr const char* kStreamHarnessTop = "brdf_stream_timing_harness";
-constexpr const char* kPowHarnessTop = "brdf_pow_timing_harness";
+// The harness's shell, read from the harness's folder.
+constexpr const char* kShellFile = "brdf_timing_shell.v";
 constexpr const char* kClockPort = "clk_i";
 
 std::string read_text(const std::string& path) {
@@ -68,20 +68,21 @@ std::optional<int> used_of(const json& util, const char* name, const std::string
   return (*it)["used"].get<int>();
 }
 
-// The harness of a configuration's design: its file and top, and the
-// chparam arguments of the top, with the image files they name written into
-// the work folder first (as brdf-promgen would write them).
+// The harness's files (the harness and its shell) and the chparam arguments
+// of its top for a configuration's design, with the image files they name
+// written into the work folder first (as brdf-promgen would write them).
 struct Harness {
-  std::string file, top, params, error;
+  std::vector<std::string> files;
+  std::string params, error;
 };
 
 Harness set_up_harness(const HwConfig& c, const FlowOptions& o) {
   Harness h;
+  h.files = {(std::filesystem::path(o.harness).parent_path() / kShellFile).string(), o.harness};
   std::vector<std::pair<std::string, std::string>> images;
   std::ostringstream params;
+  params << " -set Design \"" << design_name(c.design) << "\"";
   if (c.design == Design::kPow) {
-    h.file = o.pow_harness;
-    h.top = kPowHarnessTop;
     const pow::PowConfig* pc = pow::find_pow_config(c.pow_id);
     if (!pc) {
       h.error = c.id + ": no pow configuration '" + c.pow_id + "'";
@@ -97,24 +98,22 @@ Harness set_up_harness(const HwConfig& c, const FlowOptions& o) {
            << " -set Exp2Index " << pc->exp2_index << " -set Exp2Frac " << pc->exp2_frac
            << " -set Log2File \"" << log2 << "\" -set Exp2File \"" << exp2 << "\"";
   } else {
-    const bool stream = c.design == Design::kStream;
-    h.file = stream ? o.stream_harness : o.harness;
-    h.top = stream ? kStreamHarnessTop : kHarnessTop;
     const std::string hex = o.work + "/" + c.id + ".hex";
     const PromFormat f = c.prom_format();
     const std::vector<uint32_t> words = prom_table_squarings(c.k, f);
     const PromFormat word_format{squarings_word_bits(c.k, f), f.frac_bits};
     images = {{hex, prom_hex(words, word_format)}};
-    // The stream wrapper has the default widths only (parse_configs checks it).
-    if (!stream)
-      params << " -set CosW " << c.cos_bits() << " -set AW " << c.a_word << " -set AFrac "
-             << c.a_frac << " -set OutW " << c.out_bits();
-    params << " -set Squarings " << c.k << " -set PromFile \"" << hex << "\"";
+    // The stream wrapper has the default widths only (parse_configs checks
+    // it, and the harness stops elaboration otherwise).
+    params << " -set CosW " << c.cos_bits() << " -set AW " << c.a_word << " -set AFrac "
+           << c.a_frac << " -set OutW " << c.out_bits() << " -set Squarings " << c.k << " -set PromFile \"" << hex << "\"";
   }
   h.params = params.str();
-  if (!plain_path(h.file)) {
-    h.error = h.file + ": a path with white space, quotes or ';' cannot be passed to Yosys";
-    return h;
+  for (const std::string& f : h.files) {
+    if (!plain_path(f)) {
+      h.error = f + ": a path with white space, quotes or ';' cannot be passed to Yosys";
+      return h;
+    }
   }
   std::error_code ec;
   std::filesystem::create_directories(o.work, ec);
@@ -257,15 +256,15 @@ FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o) {
   for (const auto& e : fs::directory_iterator(o.rtl_dir, ec))
     if (e.path().extension() == ".v") sources.push_back(e.path().string());
   std::sort(sources.begin(), sources.end());
-  sources.push_back(h.file);
+  sources.insert(sources.end(), h.files.begin(), h.files.end());
   // -defer: brdf_block, a submodule here, is elaborated only with the
   // harness's parameters; elaborated with its defaults, a "file" PROM
   // without PromFile, it would stop hierarchy (rtl/brdf_block.v).
   std::ostringstream ys;
   ys << "read_verilog -defer -I" << o.rtl_dir;
   for (const std::string& s : sources) ys << " " << s;
-  ys << "; chparam" << h.params << " " << h.top << "; synth_ice40" << (d.dsp ? " -dsp" : "")
-     << " -top " << h.top << " -json " << base << ".json"
+  ys << "; chparam" << h.params << " " << kHarnessTop << "; synth_ice40" << (d.dsp ? " -dsp" : "")
+     << " -top " << kHarnessTop << " -json " << base << ".json"
      << "; check -assert";
   const std::string yosys_log = base + ".yosys.log";
   const auto t0 = std::chrono::steady_clock::now();

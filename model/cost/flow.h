@@ -1,5 +1,6 @@
-// Place and route of one hardware configuration on one iCE40: the block in
-// its timing harness (brdf_timing_harness.v) through Yosys' synth_ice40 and
+// Place and route of one hardware configuration on one iCE40: its design
+// (the block, the stream wrapper or the pow unit) in the timing harness
+// (brdf_timing_harness.v, its shell brdf_timing_shell.v) through Yosys' synth_ice40 and
 // nextpnr-ice40, and the figures of nextpnr's JSON report.
 #pragma once
 
@@ -41,9 +42,7 @@ struct FlowOptions {
   std::string yosys = "yosys";
   std::string nextpnr = "nextpnr-ice40";
   std::string rtl_dir;      // every *.v there is read
-  std::string harness;         // brdf_timing_harness.v
-  std::string stream_harness;  // brdf_stream_timing_harness.v, for the stream rows
-  std::string pow_harness;     // brdf_pow_timing_harness.v, for the pow rows
+  std::string harness;      // brdf_timing_harness.v; brdf_timing_shell.v beside it is read too
   std::string work;         // the PROM image, netlist, logs and report go here
   double freq_mhz = 100.0;  // the target: above what any configuration reaches
   int seed = 1;

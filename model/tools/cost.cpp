@@ -176,18 +176,14 @@ brdf::cli::App* add_pnr(brdf::cli::App& app, Options& o) {
   brdf::cli::App* cmd = app.add_subcommand("pnr", "Yosys and nextpnr-ice40 of one configuration");
   o.flow.rtl_dir = BRDF_RTL_DIR_PATH;
   o.flow.harness = BRDF_COST_HARNESS;
-  o.flow.stream_harness = BRDF_COST_STREAM_HARNESS;
-  o.flow.pow_harness = BRDF_COST_POW_HARNESS;
   cmd->add_option("--configs", o.configs_file, "configurations file")->capture_default_str();
   cmd->add_option("--config", o.config_id, "the configuration's id")->required();
   cmd->add_option("--device", o.device_id, "hx8k or up5k")->required();
   cmd->add_option("--work", o.flow.work, "folder for the image, netlist and logs")->required();
   cmd->add_option("--out", o.pnr_out, "JSON file to write");
   cmd->add_option("--rtl-dir", o.flow.rtl_dir, "the RTL")->capture_default_str();
-  cmd->add_option("--harness", o.flow.harness, "the timing harness")->capture_default_str();
-  cmd->add_option("--stream-harness", o.flow.stream_harness, "the stream rows' timing harness")
-      ->capture_default_str();
-  cmd->add_option("--pow-harness", o.flow.pow_harness, "the pow rows' timing harness")
+  cmd->add_option("--harness", o.flow.harness,
+                  "the timing harness of every design (its shell, brdf_timing_shell.v, beside it)")
       ->capture_default_str();
   cmd->add_option("--yosys", o.flow.yosys, "Yosys executable")->capture_default_str();
   cmd->add_option("--nextpnr", o.flow.nextpnr, "nextpnr-ice40 executable")->capture_default_str();

@@ -156,29 +156,38 @@ set_tests_properties(cost.report_catches_rtl_golden_difference cost.report_refus
                      cost.report_refuses_malformed_rtl cost.report_failed_plot_writes_nothing
                      cost.report_failed_plot_left_no_file
                      PROPERTIES FIXTURES_REQUIRED brdf_cost_bad)
-# The harness is lint-clean like the RTL, with and without squarings.
+# The harness is lint-clean like the RTL for each design, the block and the
+# stream wrapper with and without squarings, each read with its own files
+# alone (brdf_timing_shell.v beside it; a design not picked needs none).
 get_property(rtl_sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
+get_property(pow_rtl_sources GLOBAL PROPERTY BRDF_POW_RTL_SOURCES)
+set(harness_lint verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_timing_harness
+    ${harness} ${BRDF_COST_HARNESS_SHELL})
+set(block_sources ${rtl_sources})
+set(stream_sources ${rtl_sources} ${BRDF_RTL_DIR}/brdf_stream.v)
 foreach(k 0 3)
   set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
   if(k EQUAL 0)
     set(image ${BRDF_ROM_DIR}/a_coeffs.hex)
   endif()
-  add_test(NAME cost.harness_lint_k${k}
-    COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_timing_harness
-            -GSquarings=${k} -GPromFile=\"${image}\" ${harness} ${rtl_sources})
-  if(k EQUAL 0)
-    get_property(pow_rtl_sources GLOBAL PROPERTY BRDF_POW_RTL_SOURCES)
-    add_test(NAME cost.pow_harness_lint
-      COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf_pow_timing_harness
-              ${BRDF_COST_POW_HARNESS} ${pow_rtl_sources})
-  endif()
-  add_test(NAME cost.stream_harness_lint_k${k}
-    COMMAND verilator --lint-only -Wall -I${BRDF_RTL_DIR}
-            --top-module brdf_stream_timing_harness -GSquarings=${k} -GPromFile=\"${image}\"
-            ${BRDF_COST_STREAM_HARNESS}
-            ${rtl_sources}
-            ${BRDF_RTL_DIR}/brdf_stream.v)
+  foreach(design block stream)
+    add_test(NAME cost.harness_lint_${design}_k${k}
+      COMMAND ${harness_lint} -GDesign=\"${design}\" -GSquarings=${k} -GPromFile=\"${image}\"
+              ${${design}_sources})
+  endforeach()
 endforeach()
+add_test(NAME cost.harness_lint_pow COMMAND ${harness_lint} -GDesign=\"pow\" ${pow_rtl_sources})
+# What the harness refuses stops elaboration by a missing module named after
+# the rule: a design it does not know, a stream wrapper of other widths.
+add_test(NAME cost.harness_refuses_unknown_design
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=module: 'brdf_timing_harness_Design_must_be_block_stream_or_pow'"
+          -P ${expect} -- ${harness_lint} -GDesign=\"bogus\" ${block_sources})
+add_test(NAME cost.harness_refuses_stream_widths
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=module: 'brdf_timing_harness_stream_has_the_default_widths_only'"
+          -P ${expect} -- ${harness_lint} -GDesign=\"stream\" -GAFrac=8
+          -GPromFile=\"${BRDF_ROM_DIR}/a_coeffs.hex\" ${stream_sources})
 add_test(NAME cost.help
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=parse-report" -P ${expect} -- ${cost} --help)
 add_test(NAME cost.software_refuses_bad_n
