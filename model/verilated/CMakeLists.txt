@@ -106,7 +106,10 @@ function(brdf_verilate_with_runtime target)
   foreach(src IN LISTS generated)
     string(APPEND unit_text "#include \"${src}\"\n")
   endforeach()
-  set(unit ${CMAKE_CURRENT_BINARY_DIR}/${ARG_PREFIX}__ALL.cpp)
+  # Named after the target: targets of one folder may share a prefix (the
+  # cost sweep's Vbrdf_block of every configuration), and one unit file for
+  # them all would compile one configuration's model into every target.
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/${target}_${ARG_PREFIX}__ALL.cpp)
   file(CONFIGURE OUTPUT ${unit} CONTENT "${unit_text}" @ONLY)
   set_source_files_properties(${generated} PROPERTIES HEADER_FILE_ONLY ON)
   target_sources(${target} PRIVATE ${unit})
