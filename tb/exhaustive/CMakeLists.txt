@@ -56,7 +56,7 @@ foreach(k 0 1 2 3)
     add_library(${lib} STATIC)
     brdf_verilate_block(${lib} PREFIX V${lib} TOP brdf_lanes SQUARINGS ${k}
       SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/brdf_lanes.v ${extra}
-      VERILATOR_ARGS -GLanes=${lanes} -GPromStyle=\"${style}\"
+      VERILATOR_ARGS -I${CMAKE_CURRENT_SOURCE_DIR} -GLanes=${lanes} -GPromStyle=\"${style}\"
                      --x-assign fast --x-initial fast)
     target_link_libraries(brdf-exhaustive PRIVATE ${lib})
   endforeach()
@@ -314,14 +314,7 @@ module brdf_pow_lanes #(
   parameter integer Lanes = 4,
   localparam integer UNITS = ${pow_index} * Lanes
 ) (
-  input  wire                      clk_i,
-  input  wire                      rst_ni,
-  input  wire                      in_valid_i  [UNITS],
-  input  wire [`BRDF_N_BITS-1:0]   n_i         [UNITS],
-  input  wire [`BRDF_COS_BITS-1:0] cos_i       [UNITS],
-  output wire                      out_valid_o [UNITS],
-  output wire [`BRDF_OUT_BITS-1:0] spec_o      [UNITS],
-  output wire                      range_err_o [UNITS]
+`include \"lanes_ports.vh\"
 );
 
   for (genvar l = 0; l < Lanes; l++) begin : g_lane
@@ -346,7 +339,7 @@ endif()
 add_library(brdf_pow_lanes STATIC)
 brdf_verilate_pow(brdf_pow_lanes PREFIX Vbrdf_pow_lanes TOP brdf_pow_lanes
   SOURCES ${pow_gen}/brdf_pow_lanes.v ${pow_netlists}
-  VERILATOR_ARGS ${pow_lanes_args})
+  VERILATOR_ARGS -I${CMAKE_CURRENT_SOURCE_DIR} ${pow_lanes_args})
 if(pow_netlists)
   target_link_libraries(brdf_pow_lanes PUBLIC brdf_mutant_select)
 endif()

@@ -7,18 +7,12 @@
 `include "brdf_format.vh"
 
 module brdf_lanes #(
-  parameter integer Lanes     = 16,
-  parameter integer Squarings = 0,
-  parameter         PromStyle = "file"
+  parameter  integer Lanes     = 16,
+  parameter  integer Squarings = 0,
+  parameter          PromStyle = "file",
+  localparam integer UNITS     = Lanes
 ) (
-  input  wire                      clk_i,
-  input  wire                      rst_ni,
-  input  wire                      in_valid_i  [Lanes],
-  input  wire [`BRDF_N_BITS-1:0]   n_i         [Lanes],
-  input  wire [`BRDF_COS_BITS-1:0] cos_i       [Lanes],
-  output wire                      out_valid_o [Lanes],
-  output wire [`BRDF_OUT_BITS-1:0] spec_o      [Lanes],
-  output wire                      range_err_o [Lanes]
+`include "lanes_ports.vh"
 );
 
   for (genvar l = 0; l < Lanes; l++) begin : g_lane
