@@ -60,6 +60,11 @@ endif()
 # Where the committed PROM images and RTL live, for harnesses and tests.
 set(BRDF_ROM_DIR ${CMAKE_SOURCE_DIR}/rom)
 set(BRDF_RTL_DIR ${CMAKE_SOURCE_DIR}/rtl)
+# The datapaths with RTL (their tops, file lists, configurations and
+# latencies), generated from model/io/brdf/datapath.h: the one description
+# the build's benches read, as the C++ ones read brdf/datapath.h.
+include(${BRDF_RTL_DIR}/datapaths.cmake)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BRDF_RTL_DIR}/datapaths.cmake)
 
 enable_testing()
 add_subdirectory(rtl)

@@ -2,12 +2,12 @@
 # checks (tb/rtl) and the synthesis targets below.
 
 # brdf_rtl_sources(<list> <var>): <var> = the .v files that the file list
-# <list> of this folder names (paths from the repository root), set here
+# <list> (from the repository root) names, set here
 # and as a global property of that name, so that brdf_verilate_block() sees
 # them from any directory (Verilator itself tracks the included
 # brdf_format.vh). A change of the list configures anew.
 function(brdf_rtl_sources list var)
-  set(file_list ${CMAKE_CURRENT_SOURCE_DIR}/${list})
+  set(file_list ${CMAKE_SOURCE_DIR}/${list})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file_list})
   file(STRINGS ${file_list} listed REGEX "^rtl/[A-Za-z0-9_]+\\.v$")
   set(sources)
@@ -20,7 +20,7 @@ endfunction()
 
 # One module per file, brdf_block.v the top. The sources are those of the
 # file list brdf_block.f, which other flows and simulators read too.
-brdf_rtl_sources(brdf_block.f BRDF_RTL_SOURCES)
+brdf_rtl_sources(${BRDF_DATAPATH_block_FILE_LIST} BRDF_RTL_SOURCES)
 
 set(BRDF_PROM_HEX ${BRDF_ROM_DIR}/a_coeffs.hex)
 
@@ -29,7 +29,7 @@ set(BRDF_PROM_HEX ${BRDF_ROM_DIR}/a_coeffs.hex)
 # rom/pow/<id>.json, which brdf-promgen writes from
 # model/golden/brdf/pow_unit.h (ctest checks them fresh): BRDF_POW_CONFIGS
 # lists the ids, brdf_pow_parameters(<id> <var>) gives the RTL's parameters.
-brdf_rtl_sources(brdf_pow.f BRDF_POW_RTL_SOURCES)
+brdf_rtl_sources(${BRDF_DATAPATH_pow_FILE_LIST} BRDF_POW_RTL_SOURCES)
 set(BRDF_POW_DIR ${BRDF_ROM_DIR}/pow)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BRDF_POW_DIR}/configs.txt)
 file(STRINGS ${BRDF_POW_DIR}/configs.txt BRDF_POW_CONFIGS REGEX "^[A-Za-z0-9_]+$")

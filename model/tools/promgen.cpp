@@ -19,6 +19,7 @@
 #include "brdf/pow_image.h"
 #include "brdf/pow_unit.h"
 #include "brdf/prom.h"
+#include "brdf/datapath.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
 
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
   int squarings = 0;
   brdf::PromFormat format;
   std::string formats_text = "hex,mif,coe,bin,v,json";
-  std::string header_path;
+  std::string header_path, datapaths_path;
   bool quiet = false;
   std::string pow_id;
 
@@ -131,6 +132,8 @@ int main(int argc, char** argv) {
                  "Also write the Verilog `define header of model/golden/brdf/format.h "
                  "(rtl/brdf_format.vh; its widths are format.h's, not --word-bits/--frac-bits)");
   app.add_flag("--quiet", quiet, "Print nothing on success");
+  app.add_option("--datapaths", datapaths_path,
+                 "Also write the datapaths' CMake table (rtl/datapaths.cmake)");
   app.add_option("--pow", pow_id,
                  "Instead: the tables of the log2/exp2 pow unit's configuration ID "
                  "(ID_log2.hex, ID_exp2.hex, ID.json), or of all and configs.txt (docs/pow.md)");
@@ -160,6 +163,7 @@ int main(int argc, char** argv) {
   for (brdf::ImageFile& img : brdf::prom_image_set(format, basename, formats, squarings))
     files.emplace_back(out_dir + "/" + img.name, std::move(img.contents));
   if (!header_path.empty()) files.emplace_back(header_path, brdf::verilog_format_header());
+  if (!datapaths_path.empty()) files.emplace_back(datapaths_path, brdf::datapaths_cmake());
 
   return write_all(files, quiet);
 }

@@ -45,6 +45,7 @@
 #include "Vbrdf_lanes_k2.h"
 #include "Vbrdf_lanes_k3.h"
 #include "brdf/cli.h"
+#include "brdf/datapath.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/parallel.h"
@@ -198,7 +199,10 @@ void run_lanes(Shared& sh, Job& job) {
     m.final();
     return;
   }
-  const int latency[1] = {kLatency};
+  // The latency the datapath description gives (the ring holds the
+  // format's, kLatency): the run proves it.
+  const int latency[1] = {
+      brdf::find_datapath("block").configuration(std::to_string(sh.squarings)).latency};
   // k by value: a store to the chunk's words could alias sh.squarings.
   const auto golden = [&sh, k = sh.squarings](uint32_t n) {
     const uint32_t a = (*sh.table)[n];

@@ -34,6 +34,7 @@
 
 #include "Vbrdf_pow_lanes.h"
 #include "brdf/cli.h"
+#include "brdf/datapath.h"
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/parallel.h"
@@ -139,8 +140,11 @@ void run_units(Shared& sh, Job& job) {
     m.final();
     return;
   }
+  // Each configuration's latency as the datapath description gives it: the
+  // run proves it.
+  const brdf::Datapath& pow = brdf::find_datapath("pow");
   int latency[kConfigs];
-  for (int k = 0; k < kConfigs; ++k) latency[k] = sh.golden[k].config().latency;
+  for (int k = 0; k < kConfigs; ++k) latency[k] = pow.configuration(kModelIds[k]).latency;
   static const std::vector<uint32_t> codes = [] {
     std::vector<uint32_t> all(kCosCodes);
     for (uint32_t c = 0; c < kCosCodes; ++c) all[c] = c;

@@ -32,6 +32,7 @@ find_program(BRDF_VVP vvp REQUIRED)
 set(run_icarus_common
   -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP} -DROM_DIR=${BRDF_ROM_DIR}
   -DRTL_DIR=${BRDF_RTL_DIR} -DTB=${CMAKE_CURRENT_SOURCE_DIR}/brdf_block_tb.v
+  -DFILE_LIST=${BRDF_DATAPATH_block_FILE_LIST}
 )
 set(run_icarus -DVECTORS=$<TARGET_FILE:brdf-vectors> ${run_icarus_common})
 
@@ -125,7 +126,8 @@ icarus_waveform_test(_k3 "same: 116 signals equal over 297 cycles"
 # --check-trace at the model's latency (run_icarus.cmake, UNIT=pow).
 if(TARGET brdf-pow-exhaustive)
   get_property(pow_configs GLOBAL PROPERTY BRDF_POW_CONFIGS)
-  set(run_pow_icarus -DUNIT=pow -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP}
+  set(run_pow_icarus -DUNIT=pow -DFILE_LIST=${BRDF_DATAPATH_pow_FILE_LIST}
+      -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP}
       -DCHECK=$<TARGET_FILE:brdf-pow-exhaustive> -DROM_DIR=${BRDF_ROM_DIR}/pow)
   # PARAMS with commas: the list passes through expect.cmake's command line.
   foreach(id IN LISTS pow_configs)

@@ -2,7 +2,7 @@
 // line out, per clock cycle.
 //
 //   iverilog -g2012 -I rtl -Pbrdf_block_tb.PromFile='"<abs>/rom/a_coeffs.hex"' \
-//            [-Pbrdf_block_tb.Squarings=K] -o tb.vvp tb/icarus/brdf_block_tb.v rtl/*.v
+//            [-Pbrdf_block_tb.Squarings=K] -o tb.vvp tb/icarus/brdf_block_tb.v -c rtl/brdf_block.f
 //
 // Squarings (default 0, the paper's block) goes to brdf_block: K = 1..3
 // squaring stages, with the image rom/a_coeffs_k<K>.hex, latency 4 + K.

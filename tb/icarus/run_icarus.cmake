@@ -42,7 +42,10 @@
 #   --check-trace checks every line against the golden model, and every
 #   edge must be written.
 #
-# For every unit: no warning or error message from Icarus, even when the
+# For every unit: FILE_LIST=<rtl/brdf_*.f>, its RTL as the datapath
+# description names it (rtl/datapaths.cmake: BRDF_DATAPATH_<unit>_FILE_LIST),
+# paths from SOURCE_DIR; RTL_SOURCES, where given, stands in its place.
+# No warning or error message from Icarus, even when the
 # outputs agree (a short or unreadable $readmemh image, a width mismatch).
 # Block and stream: the two output files identical, line by line, with no
 # x/z in Icarus' outputs from the first reset on. PROM_FAULT flips one bit
@@ -62,7 +65,7 @@ elseif(UNIT STREQUAL "pow")
 else()
   message(FATAL_ERROR "run_icarus.cmake: UNIT: expected block, stream or pow, got '${UNIT}'")
 endif()
-foreach(v IVERILOG VVP WORK_DIR ${required})
+foreach(v IVERILOG VVP WORK_DIR FILE_LIST ${required})
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "run_icarus.cmake: -D${v}=... expected")
   endif()
@@ -122,13 +125,11 @@ if(UNIT STREQUAL "block")
   set(out_v "${WORK_DIR}/verilator.txt")
   set(out_i "${WORK_DIR}/icarus.txt")
   set(top brdf_block_tb)
-  # One module per file: every .v of rtl/ is part of the design. -s: the
-  # bench is the one root; brdf_stream, another, would elaborate its block
-  # without PromFile, which stops elaboration (rtl/brdf_block.v).
+  # -s: the bench is the one root (a netlist of RTL_SOURCES may hold more).
   if(DEFINED RTL_SOURCES)
     string(REPLACE "|" ";" rtl_sources "${RTL_SOURCES}")
   else()
-    file(GLOB rtl_sources "${RTL_DIR}/*.v")
+    set(rtl_sources -c "${FILE_LIST}")
   endif()
   set(sources -I "${RTL_DIR}" "${TB}" ${rtl_sources})
   set(plusargs "+stim=${stim}" "+out=${out_i}")
@@ -157,7 +158,7 @@ elseif(UNIT STREQUAL "stream")
   set(out_v "${prefix}.out")
   set(out_i "${WORK_DIR}/icarus.out")
   set(top brdf_stream_replay_tb)
-  set(sources -c rtl/brdf_stream.f tb/rtl/brdf_stream_replay_tb.v)
+  set(sources -c "${FILE_LIST}" tb/rtl/brdf_stream_replay_tb.v)
   set(plusargs "+stim=${stim}" "+out=${out_i}")
   set(done_regex "PASS: [0-9]+ edges replayed")
   file(REMOVE "${stim}" "${out_v}" "${out_i}" "${vvp_file}")
@@ -171,7 +172,7 @@ else()
   endif()
   set(out_i "${WORK_DIR}/icarus.trace")
   set(top brdf_pow_tb)
-  set(sources -c rtl/brdf_pow.f tb/icarus/brdf_pow_tb.v)
+  set(sources -c "${FILE_LIST}" tb/icarus/brdf_pow_tb.v)
   set(plusargs "+out=${out_i}" "+seed=${SEED}" "+edges=${EDGES}")
   set(done_regex "PASS: ${EDGES} edges written")
   file(REMOVE "${out_i}" "${vvp_file}")

@@ -147,6 +147,7 @@ function(rtl_mutant_test name mutant)
   set(run -DVECTORS=$<TARGET_FILE:brdf-vectors> -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP}
       -DROM_DIR=${BRDF_ROM_DIR} -DRTL_DIR=${BRDF_RTL_DIR}
       -DTB=${CMAKE_SOURCE_DIR}/tb/icarus/brdf_block_tb.v -DRTL_SOURCES=${netlist_arg}
+      -DFILE_LIST=${BRDF_DATAPATH_block_FILE_LIST}
       -DPLUSARGS=+brdf_mutant=${mutant} -DRANDOM=2000
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${name}
       -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)

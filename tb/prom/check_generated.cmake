@@ -5,7 +5,8 @@
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 execute_process(
-  COMMAND ${PROMGEN} --out-dir ${WORK_DIR} --verilog-header ${WORK_DIR}/brdf_format.vh --quiet
+  COMMAND ${PROMGEN} --out-dir ${WORK_DIR} --verilog-header ${WORK_DIR}/brdf_format.vh
+          --datapaths ${WORK_DIR}/datapaths.cmake --quiet
   RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "brdf-promgen failed (${rc}): ${err}")
@@ -52,12 +53,14 @@ foreach(base a_coeffs a_coeffs_k1 a_coeffs_k2 a_coeffs_k3)
     endif()
   endforeach()
 endforeach()
-execute_process(
-  COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/brdf_format.vh ${RTL_DIR}/brdf_format.vh
-  RESULT_VARIABLE diff)
-if(NOT diff EQUAL 0)
-  list(APPEND stale rtl/brdf_format.vh)
-endif()
+foreach(name brdf_format.vh datapaths.cmake)
+  execute_process(
+    COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/${name} ${RTL_DIR}/${name}
+    RESULT_VARIABLE diff)
+  if(NOT diff EQUAL 0)
+    list(APPEND stale rtl/${name})
+  endif()
+endforeach()
 if(stale)
   string(REPLACE ";" ", " stale "${stale}")
   message(FATAL_ERROR "stale generated files: ${stale}; run scripts/update-generated")

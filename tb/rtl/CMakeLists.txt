@@ -227,7 +227,8 @@ if(BRDF_ICARUS)
   # Icarus and Verilator on the same stream stimulus: the lockstep's random
   # source and sink recorded edge by edge, replayed through Icarus, every
   # output bit of every edge compared (tb/icarus/run_icarus.cmake, UNIT=stream).
-  set(stream_replay -DUNIT=stream -DLOCKSTEP=$<TARGET_FILE:brdf-lockstep>
+  set(stream_replay -DUNIT=stream -DFILE_LIST=${BRDF_DATAPATH_stream_FILE_LIST}
+      -DLOCKSTEP=$<TARGET_FILE:brdf-lockstep>
       -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP})
   foreach(k 0 1 2 3)
     set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
