@@ -62,14 +62,12 @@ namespace {
 template <typename T>
 std::string number_syntax(const std::string& text) {
   if constexpr (std::is_floating_point_v<T>) {
-    const char* begin = text.c_str();
+    const std::string why = "expected a finite number, got '" + text + "'";
+    if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return why;
     char* end = nullptr;
     errno = 0;
-    const double v = text.empty() || std::isspace(static_cast<unsigned char>(text[0]))
-                         ? 0.0
-                         : std::strtod(begin, &end);
-    if (end == begin + text.size() && end != begin && errno == 0 && std::isfinite(v)) return {};
-    return "expected a finite number, got '" + text + "'";
+    const double v = std::strtod(text.c_str(), &end);
+    return *end == '\0' && errno == 0 && std::isfinite(v) ? "" : why;
   } else {
     using Limits = std::numeric_limits<T>;
     const bool ok = std::is_signed_v<T>

@@ -1,6 +1,5 @@
 #include "render.h"
 
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -108,10 +107,6 @@ std::string check_request(const Options& opt, Scene& scene) {
              ": only the systemc engine writes waveforms (--engine systemc or all)";
     if (!ends_with(opt.wave, ".vcd") || opt.wave.size() <= 4)
       return "--wave " + opt.wave + ": expected a file name ending in .vcd";
-    // The rename at the end would fail, after the images are in place.
-    struct stat st {};
-    if (::stat(opt.wave.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-      return "--wave " + opt.wave + ": is a directory; expected a file name";
   }
   if (!opt.heatmap.empty() && opt.engine == Engine::kExact)
     return "--heatmap " + opt.heatmap +
