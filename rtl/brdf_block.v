@@ -12,6 +12,27 @@
 // holds j (0..k, $clog2(k + 1) bits) above a, j is delayed alongside the
 // data, and the latency is `BRDF_LATENCY + k.
 //
+// Pipeline = 1 is the block at full speed (docs/pipeline.md): the same
+// output bits from registers placed inside the arithmetic, so that no
+// carry chain is longer than 10 bits and no multiplier wider than 16 x 12:
+//
+//   stage 1  rg1, rg2 as above
+//   stage 2  prom_a: a      e_q2: 1 - c                (ADD1 first)
+//   stage 3  m_lo_q3, m_hi_q3: c (1 - c) in two pieces  (MUL1)
+//   stage 4  m_q4: the pieces joined
+//   stage 5  p00_q5 .. p11_q5: a c (1 - c) in four pieces (MUL2)
+//   stage 6  sum_q6, carry_q6: c + 1/2 LSB - a c (1 - c), carry-save (ADD2)
+//   stage 7  the chunks of that sum, for either carry in
+//   stage 8  the true carry into the output bits, both candidates
+//   stage 9  spec: the candidate of the carry, clamped at 0 (CLAMP)
+//   stage 9 + 2i - 1, 9 + 2i (i = 1 .. Squarings)  g_sq[i]: y^2 in two
+//            pieces, then joined, rounded, and used when j >= i
+//
+// The latency is `BRDF_LATENCY_PIPELINED (+ 2 Squarings); the paper's
+// registers of stages 2 and 3 (sq_q .. range_err_q3) stay 0, and spec_q,
+// valid_q4 and range_err_q4 hold stage 9's results. Pipeline = 1 takes
+// the default widths only.
+//
 // Latency `BRDF_LATENCY (+ Squarings) clock edges. Every register, data included, loads
 // every cycle whether the sample is valid or not and resets asynchronously
 // to 0, so the outputs are exactly the function of the inputs `BRDF_LATENCY
@@ -34,7 +55,9 @@ module brdf_block #(
   parameter integer Squarings = 0,              // squaring stages, 0 .. 3
   // "file": the PROM reads PromFile; "case": the PROM is the module
   // brdf_prom_case of rom/a_coeffs*.v (that of this Squarings), no file.
-  parameter         PromStyle = "file"
+  parameter         PromStyle = "file",
+  // 0: the paper's block; 1: registers inside the arithmetic (see above).
+  parameter integer Pipeline  = 0
   /* verilator tracing_on */
 ) (
   input  wire            clk_i,
@@ -73,6 +96,14 @@ module brdf_block #(
   end
 `endif
 `endif
+
+  if (Pipeline != 0 && Pipeline != 1) begin : g_bad_pipeline
+    brdf_block_Pipeline_must_be_0_or_1 bad_pipeline ();
+  end
+  if (Pipeline == 1 && (NW != `BRDF_N_BITS || CosW != `BRDF_COS_BITS || AW != `BRDF_A_WORD ||
+                        AFrac != `BRDF_A_FRAC || OutW != `BRDF_OUT_BITS)) begin : g_bad_widths
+    brdf_block_Pipeline_needs_the_default_widths bad_widths ();
+  end
 
   // Stage 1
   wire [NW-1:0]    n_q;
@@ -179,10 +210,18 @@ module brdf_block #(
   );
 
   // The pipeline registers between the parts, and the valid and range
-  // flags travelling alongside the data.
+  // flags travelling alongside the data. Stages 2 and 3 are the paper's
+  // alone: with Pipeline = 1 they keep their reset value.
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       valid_q1     <= 1'b0;
+    end else begin
+      valid_q1     <= in_valid_i;
+    end
+  end
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
       sq_q         <= {SQ_W{1'b0}};
       c_q2         <= {RG2_W{1'b0}};
       valid_q2     <= 1'b0;
@@ -191,11 +230,7 @@ module brdf_block #(
       c_q3         <= {RG2_W{1'b0}};
       valid_q3     <= 1'b0;
       range_err_q3 <= 1'b0;
-      spec_q       <= {OutW{1'b0}};
-      valid_q4     <= 1'b0;
-      range_err_q4 <= 1'b0;
-    end else begin
-      valid_q1     <= in_valid_i;
+    end else if (Pipeline == 0) begin
       sq_q         <= sq_d;
       c_q2         <= c_q;
       valid_q2     <= valid_q1;
@@ -204,10 +239,183 @@ module brdf_block #(
       c_q3         <= c_q2;
       valid_q3     <= valid_q2;
       range_err_q3 <= range_err_q2;
-      spec_q       <= spec_d;
-      valid_q4     <= valid_q3;
-      range_err_q4 <= range_err_q3;
     end
+  end
+
+  // Stage 4 of the paper, stage 9 of the pipelined block: the quadratic's
+  // result, from either path (g_pipe drives the wires with Pipeline = 1).
+  /* verilator tracing_off */
+  wire [OutW-1:0] spec_in;
+  wire            valid_in;
+  wire            range_err_in;
+  /* verilator tracing_on */
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      spec_q       <= {OutW{1'b0}};
+      valid_q4     <= 1'b0;
+      range_err_q4 <= 1'b0;
+    end else begin
+      spec_q       <= spec_in;
+      valid_q4     <= valid_in;
+      range_err_q4 <= range_err_in;
+    end
+  end
+
+  if (Pipeline == 0) begin : g_paper_out
+    assign spec_in      = spec_d;
+    assign valid_in     = valid_q3;
+    assign range_err_in = range_err_q3;
+  end else begin : g_pipe
+    // Stages 2 .. 8 (see the top): each part's result in a brdf_delay
+    // register named after it, and beside it in lines the copies of c, of
+    // the PROM word, of j and of the flags; stage 9 is spec_q above.
+    //
+    // The range flag of n from RG1's register, a stage later than the
+    // paper's: the comparison of n_i in stage 1 sits behind the input
+    // routing, 17 ns on the UP5K (docs/pipeline.md). n_loaded: n_q holds a
+    // sample, not its reset value (whose flag is 0, as RG1's).
+    localparam [NW-1:0] N_MIN = `BRDF_N_MIN;
+    localparam [NW-1:0] N_MAX = `BRDF_N_MAX;
+    wire               n_loaded;
+    wire               range_err_n = n_loaded && ((n_q < N_MIN) || (n_q > N_MAX));
+    // The lines: after stage s, bits (s - 2) W +: W (c: stages 2 .. 5, the
+    // word: 3 and 4, the flags: 2 .. 8).
+    wire [4*RG2_W-1:0] c_line;
+    wire [2*WORD_W-1:0] a_line;
+    wire [6:0]         valid_line, range_err_line;
+    wire [RG2_W-1:0]   c_q5 = c_line[3*RG2_W +: RG2_W];
+    wire [WORD_W-1:0]  a_q4 = a_line[WORD_W +: WORD_W];
+
+    brdf_delay #(.W (1)) n_loaded_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (1'b1), .q_o (n_loaded));
+    brdf_delay #(.W (RG2_W), .N (4)) c_line_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (c_q), .q_o (c_line));
+    brdf_delay #(.W (WORD_W), .N (2)) a_line_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (a_q), .q_o (a_line));
+    brdf_delay #(.W (1), .N (7)) valid_line_q (
+      .clk_i (clk_i), .rst_ni (rst_ni), .d_i (valid_q1), .q_o (valid_line)
+    );
+    brdf_delay #(.W (1), .N (7)) range_err_line_q (
+      .clk_i (clk_i), .rst_ni (rst_ni), .d_i (range_err_n), .q_o (range_err_line)
+    );
+
+    // Stage 2, ADD1: 1 - c.
+    wire [RG2_W-1:0] e_d, e_q2;
+    brdf_one_minus #(.CW (RG2_W)) add1 (.c_i (c_q), .e_o (e_d));
+    brdf_delay #(.W (RG2_W)) e_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (e_d), .q_o (e_q2));
+
+    // Stage 3, MUL1: c (1 - c) in two pieces. c = 1.0 or e = 1.0 leaves
+    // the other 0 below 1.0: 16 bits hold both factors, and their product
+    // is c (1 - c) (docs/pipeline.md).
+    wire [27:0] m_lo_d, m_lo_q3;
+    wire [19:0] m_hi_d, m_hi_q3;
+    brdf_mul_split #(.F (COS_FRAC), .Split (12)) mul1 (
+      .x_i (c_line[COS_FRAC-1:0]), .y_i (e_q2[COS_FRAC-1:0]), .lo_o (m_lo_d), .hi_o (m_hi_d)
+    );
+    brdf_delay #(.W (28)) m_lo_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (m_lo_d), .q_o (m_lo_q3));
+    brdf_delay #(.W (20)) m_hi_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (m_hi_d), .q_o (m_hi_q3));
+
+    // Stage 4: the pieces joined. m = c (1 - c) <= 1/4: 2f - 1 bits hold it.
+    wire [2*COS_FRAC-1:0] m_d;
+    wire [DIFF_W-1:0]     m_q4;
+    brdf_mul_join #(.F (COS_FRAC), .Split (12)) mul1_join (
+      .lo_i (m_lo_q3), .hi_i (m_hi_q3), .prod_o (m_d)
+    );
+    brdf_delay #(.W (DIFF_W)) m_q (
+      .clk_i (clk_i), .rst_ni (rst_ni), .d_i (m_d[DIFF_W-1:0]), .q_o (m_q4)
+    );
+
+    // Stage 5, MUL2: a c (1 - c) in four pieces, one register.
+    wire [27:0]  p00_d, p10_d;
+    wire [26:0]  p01_d, p11_d;
+    wire [109:0] p_q5;  // {p11, p10, p01, p00}
+    brdf_mul2_split #(.AW (AW), .MW (DIFF_W)) mul2 (
+      .a_i (a_q4[AW-1:0]), .m_i (m_q4),
+      .p00_o (p00_d), .p01_o (p01_d), .p10_o (p10_d), .p11_o (p11_d)
+    );
+    brdf_delay #(.W (110)) p_q (
+      .clk_i (clk_i), .rst_ni (rst_ni), .d_i ({p11_d, p10_d, p01_d, p00_d}), .q_o (p_q5)
+    );
+
+    // Stage 6, ADD2: c + 1/2 LSB - a c (1 - c) as a carry-save pair.
+    wire [PROD_W-1:0] sum_d, carry_d;
+    wire [2*PROD_W-1:0] sum_carry_q6;  // {carry, sum}
+    brdf_add2_csa #(.AW (AW), .CW (RG2_W), .AFrac (AFrac)) add2 (
+      .p00_i (p_q5[27:0]), .p01_i (p_q5[54:28]), .p10_i (p_q5[82:55]), .p11_i (p_q5[109:83]),
+      .c_i (c_q5), .sum_o (sum_d), .carry_o (carry_d)
+    );
+    brdf_delay #(.W (2 * PROD_W)) sum_carry_q (
+      .clk_i (clk_i), .rst_ni (rst_ni), .d_i ({carry_d, sum_d}), .q_o (sum_carry_q6)
+    );
+
+    // Stage 7: the pair's chunks, for either carry in, one register.
+    localparam integer CHUNKS_W = 1 + 2 + 2 + 2 * 11 + 2 * (OutW - 9) + 2;
+    wire               l0_carry;
+    wire [1:0]         l1_carry, l2_carry, sign;
+    wire [10:0]        u0_sum0, u0_sum1;
+    wire [OutW-10:0]   u1_sum0, u1_sum1;
+    wire [CHUNKS_W-1:0] chunks_q7;
+    brdf_add2_chunks #(.ProdW (PROD_W), .S (AFrac + COS_FRAC), .OutW (OutW)) add2_chunks (
+      .sum_i (sum_carry_q6[PROD_W-1:0]), .carry_i (sum_carry_q6[2*PROD_W-1:PROD_W]),
+      .l0_carry_o (l0_carry), .l1_carry_o (l1_carry), .l2_carry_o (l2_carry),
+      .u0_sum0_o (u0_sum0), .u0_sum1_o (u0_sum1), .u1_sum0_o (u1_sum0), .u1_sum1_o (u1_sum1),
+      .sign_o (sign)
+    );
+    brdf_delay #(.W (CHUNKS_W)) chunks_q (
+      .clk_i (clk_i), .rst_ni (rst_ni),
+      .d_i ({sign, u1_sum1, u1_sum0, u0_sum1, u0_sum0, l2_carry, l1_carry, l0_carry}),
+      .q_o (chunks_q7)
+    );
+
+    // Stage 8: the carry into the output bits, and both candidates.
+    localparam integer U1 = 27;  // u1_sum0's first bit in chunks_q7
+    localparam integer U1_W = OutW - 9;
+    wire            carry;
+    wire [1:0]      neg;
+    wire [OutW-1:0] bits0, bits1;
+    wire [2*OutW+2:0] candidates_q8;  // {bits1, bits0, neg, carry}
+    brdf_add2_resolve #(.OutW (OutW)) add2_resolve (
+      .l0_carry_i (chunks_q7[0]), .l1_carry_i (chunks_q7[2:1]), .l2_carry_i (chunks_q7[4:3]),
+      .u0_sum0_i (chunks_q7[15:5]), .u0_sum1_i (chunks_q7[26:16]),
+      .u1_sum0_i (chunks_q7[U1 +: U1_W]), .u1_sum1_i (chunks_q7[U1 + U1_W +: U1_W]),
+      .sign_i (chunks_q7[CHUNKS_W-1 -: 2]),
+      .carry_o (carry), .neg_o (neg), .bits0_o (bits0), .bits1_o (bits1)
+    );
+    brdf_delay #(.W (2 * OutW + 3)) candidates_q (
+      .clk_i (clk_i), .rst_ni (rst_ni), .d_i ({bits1, bits0, neg, carry}), .q_o (candidates_q8)
+    );
+
+    // Stage 9, CLAMP: the candidate of the carry, into spec_q.
+    brdf_spec_select #(.OutW (OutW)) spec_select (
+      .carry_i (candidates_q8[0]), .neg_i (candidates_q8[2:1]),
+      .bits0_i (candidates_q8[3 +: OutW]), .bits1_i (candidates_q8[3 + OutW +: OutW]),
+      .spec_o (spec_in)
+    );
+    assign valid_in     = valid_line[6];
+    assign range_err_in = range_err_line[6];
+
+    // e = 1.0 has c = 0 (the product is 0 without e's top bit); the paper's
+    // stage 3 and 4 values are unused here.
+    wire unused_bits = ^{m_d[2*COS_FRAC-1], e_q2[COS_FRAC], c_line[3*RG2_W-1:COS_FRAC],
+                         a_line[WORD_W-1:0], valid_line[5:0], range_err_line[5:0], valid_q3,
+                         range_err_q3, spec_d, range_err_q1};
+
+    // j beside stages 5 .. 7 (the word's copy holds it beside stage 4); the
+    // squaring stages take it from there as the paper's from the PROM word.
+    if (Squarings > 0) begin : g_j
+      wire [3*J_W-1:0] j_line;
+      wire [J_W-1:0]   j_q7 = j_line[2*J_W +: J_W];
+      wire             unused_j = ^j_line[2*J_W-1:0];  // the line's taps before j_q7
+      brdf_delay #(.W (J_W), .N (3)) j_q (
+        .clk_i (clk_i), .rst_ni (rst_ni), .d_i (a_q4[AW +: J_W]), .q_o (j_line)
+      );
+    end
+
+`ifndef SYNTHESIS
+    // The pipelined path's range (docs/stability.md): m = c (1 - c) within
+    // 0 .. 1/4, so that 2f - 1 bits hold it.
+    always @(posedge clk_i) begin
+      if (m_q4 > {1'b1, {(DIFF_W - 1){1'b0}}}) $error("MUL1 m_q4 = 0x%h above 1/4", m_q4);
+    end
+`endif
   end
 
   // Simulation-only range checks (docs/stability.md): every intermediate of
@@ -254,20 +462,36 @@ module brdf_block #(
     reg             valid_q;
     reg             range_err_q;
     // The previous stage's registers: names only, the waveforms show them
-    // where they are held.
+    // where they are held. And what loads this stage's registers: the
+    // paper's squarer's result and the previous stage's flags, or with
+    // Pipeline = 1 the second half's (g_split).
     /* verilator tracing_off */
     wire [J_W-1:0]  j_prev;
     wire [OutW-1:0] y_prev;
     wire            valid_prev;
     wire            range_err_prev;
+    wire [OutW-1:0] y_whole;
+    wire [OutW-1:0] y_split;
+    wire            valid_d;
+    wire            range_err_d;
     /* verilator tracing_on */
 
     if (i == 1) begin : g_first
+      // j beside stage 3 (Pipeline = 1: beside stage 8), before the first squaring.
       reg [J_W-1:0] j_q3;
+      /* verilator tracing_off */
+      wire [J_W-1:0] j_d;
+      /* verilator tracing_on */
+
+      if (Pipeline == 0) begin : g_from_prom
+        assign j_d = a_q[AW +: J_W];
+      end else begin : g_from_pipe
+        assign j_d = g_pipe.g_j.j_q7;
+      end
 
       always @(posedge clk_i or negedge rst_ni) begin
         if (!rst_ni) j_q3 <= {J_W{1'b0}};
-        else         j_q3 <= a_q[AW +: J_W];
+        else         j_q3 <= j_d;
       end
 
       assign j_prev         = j_q3;
@@ -275,7 +499,12 @@ module brdf_block #(
       assign valid_prev     = valid_q4;
       assign range_err_prev = range_err_q4;
     end else begin : g_next
-      assign j_prev         = g_sq[i-1].j_q;
+      // j beside the previous stage's y_q: held by its first half when pipelined.
+      if (Pipeline == 0) begin : g_j_whole
+        assign j_prev = g_sq[i-1].j_q;
+      end else begin : g_j_split
+        assign j_prev = g_sq[i-1].g_split.j_in_q;
+      end
       assign y_prev         = g_sq[i-1].y_q;
       assign valid_prev     = g_sq[i-1].valid_q;
       assign range_err_prev = g_sq[i-1].range_err_q;
@@ -286,10 +515,56 @@ module brdf_block #(
       .JW    (J_W),
       .Stage (i)
     ) square (
-      .y_i (y_prev),
+      .y_i (y_whole),
       .j_i (j_q),
       .y_o (y_d)
     );
+
+    // Pipeline = 1: the square in two stages, y^2 in two pieces
+    // (brdf_mul_split, the first half's registers), then joined and rounded
+    // (brdf_square_join); the paper's squarer above sees 0 and is unused.
+    if (Pipeline == 0) begin : g_whole
+      assign y_whole     = y_prev;
+      assign y_split     = {OutW{1'b0}};
+      assign valid_d     = valid_prev;
+      assign range_err_d = range_err_prev;
+    end else begin : g_split
+      // The first half's registers: y'^2's pieces (y' = y below 1.0), and
+      // beside them y, j and the flags.
+      wire [OutW+10:0]    lo_d, lo_q;  // y' * y'[11:0]
+      wire [OutW+2:0]     hi_d, hi_q;  // y' * y'[15:12]
+      wire [OutW+J_W+1:0] in_q;        // {range_err, valid, j, y}
+      wire [OutW-1:0]     y_in_q         = in_q[OutW-1:0];
+      wire [J_W-1:0]      j_in_q         = in_q[OutW +: J_W];
+      wire                valid_in_q     = in_q[OutW+J_W];
+      wire                range_err_in_q = in_q[OutW+J_W+1];
+
+      brdf_mul_split #(.F (OutW - 1), .Split (12)) square_split (
+        .x_i (y_prev[OutW-2:0]), .y_i (y_prev[OutW-2:0]), .lo_o (lo_d), .hi_o (hi_d)
+      );
+      brdf_delay #(.W (OutW + 11)) lo_reg (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (lo_d), .q_o (lo_q));
+      brdf_delay #(.W (OutW + 3)) hi_reg (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (hi_d), .q_o (hi_q));
+      brdf_delay #(.W (OutW + J_W + 2)) in_reg (
+        .clk_i (clk_i), .rst_ni (rst_ni), .d_i ({range_err_prev, valid_prev, j_q, y_prev}),
+        .q_o (in_q)
+      );
+
+      brdf_square_join #(
+        .CW    (OutW),
+        .JW    (J_W),
+        .Stage (i)
+      ) square_join (
+        .lo_i (lo_q),
+        .hi_i (hi_q),
+        .y_i  (y_in_q),
+        .j_i  (j_in_q),
+        .y_o  (y_split)
+      );
+
+      assign y_whole     = {OutW{1'b0}};
+      assign valid_d     = valid_in_q;
+      assign range_err_d = range_err_in_q;
+    end
 
     always @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) begin
@@ -299,9 +574,9 @@ module brdf_block #(
         range_err_q <= 1'b0;
       end else begin
         j_q         <= j_prev;
-        y_q         <= y_d;
-        valid_q     <= valid_prev;
-        range_err_q <= range_err_prev;
+        y_q         <= Pipeline == 0 ? y_d : y_split;
+        valid_q     <= valid_d;
+        range_err_q <= range_err_d;
       end
     end
 

@@ -18,4 +18,15 @@ rtl/brdf_mul2.v
 rtl/brdf_add2.v
 rtl/brdf_clamp.v
 rtl/brdf_square.v
+rtl/brdf_one_minus.v
+rtl/brdf_mul_split.v
+rtl/brdf_mul_join.v
+rtl/brdf_chunk_add.v
+rtl/brdf_mul2_split.v
+rtl/brdf_add2_csa.v
+rtl/brdf_add2_chunks.v
+rtl/brdf_add2_resolve.v
+rtl/brdf_spec_select.v
+rtl/brdf_square_join.v
+rtl/brdf_delay.v
 rtl/brdf_stream.v

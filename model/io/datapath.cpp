@@ -13,12 +13,16 @@ namespace brdf {
 
 namespace {
 
-std::vector<Datapath::Configuration> squarings_configurations() {
+// The block's configurations: "<k>" for Squarings = k, "<k>p" for the
+// same with Pipeline = 1 (the same images, the same results).
+std::vector<Datapath::Configuration> squarings_configurations(int max_pipeline) {
   std::vector<Datapath::Configuration> all;
-  for (int k = 0; k <= fmt::kMaxSquarings; ++k) {
-    const std::string base = "rom/" + prom_basename(k);
-    all.push_back({std::to_string(k), fmt::latency(k), {base + ".hex", base + ".json"}});
-  }
+  for (int pipeline = 0; pipeline <= max_pipeline; ++pipeline)
+    for (int k = 0; k <= fmt::kMaxSquarings; ++k) {
+      const std::string base = "rom/" + prom_basename(k);
+      all.push_back({block_configuration(k, pipeline), fmt::latency(k, pipeline),
+                     {base + ".hex", base + ".json"}});
+    }
   return all;
 }
 
@@ -33,13 +37,17 @@ std::vector<Datapath::Configuration> pow_configurations() {
 
 std::vector<Datapath> make_datapaths() {
   return {
-      {"block", "brdf_block", "rtl/brdf_block.f", "Squarings", squarings_configurations()},
-      {"stream", "brdf_stream", "rtl/brdf_stream.f", "Squarings", squarings_configurations()},
+      {"block", "brdf_block", "rtl/brdf_block.f", "Squarings", squarings_configurations(1)},
+      {"stream", "brdf_stream", "rtl/brdf_stream.f", "Squarings", squarings_configurations(0)},
       {"pow", "brdf_pow", "rtl/brdf_pow.f", "Config", pow_configurations()},
   };
 }
 
 }  // namespace
+
+std::string block_configuration(int squarings, int pipeline) {
+  return std::to_string(squarings) + (pipeline ? "p" : "");
+}
 
 const Datapath::Configuration& Datapath::configuration(const std::string& value) const {
   for (const Configuration& c : configurations)

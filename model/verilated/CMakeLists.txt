@@ -133,6 +133,7 @@ endfunction()
 #                     [TOP <module>]              default brdf_block; another
 #                                                 top instantiates it (SOURCES)
 #                     [SQUARINGS <k>]             the Squarings parameter, default 0
+#                     [PIPELINE <p>]              the Pipeline parameter, default 0
 #                     [TRACE_FST]
 #                     [SOURCES <file>...]         extra .v/.vlt files
 #                     [VERILATOR_ARGS <arg>...])
@@ -142,7 +143,7 @@ endfunction()
 # image at run time, and the RTL reads it at its first evaluation
 # (BRDF_PROM_RUN_TIME_IMAGE, above).
 function(brdf_verilate_block target)
-  cmake_parse_arguments(ARG "TRACE_FST" "PREFIX;TOP;SQUARINGS" "SOURCES;VERILATOR_ARGS"
+  cmake_parse_arguments(ARG "TRACE_FST" "PREFIX;TOP;SQUARINGS;PIPELINE" "SOURCES;VERILATOR_ARGS"
                         ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "brdf_verilate_block: unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
@@ -163,6 +164,12 @@ function(brdf_verilate_block target)
   if(ARG_SQUARINGS GREATER 0)
     # Only then: a block without squarings is Verilated exactly as before.
     set(squarings_arg -GSquarings=${ARG_SQUARINGS})
+  endif()
+  if(ARG_PIPELINE)
+    if(NOT ARG_PIPELINE STREQUAL "1")
+      message(FATAL_ERROR "brdf_verilate_block: PIPELINE: expected 0 or 1, got ${ARG_PIPELINE}")
+    endif()
+    list(APPEND squarings_arg -GPipeline=1)
   endif()
   set(trace)
   if(ARG_TRACE_FST)
@@ -188,25 +195,39 @@ function(brdf_verilate_block target)
     VERILATOR_ARGS -I${BRDF_RTL_DIR} ${squarings_arg} ${ARG_VERILATOR_ARGS})
 endfunction()
 
-# brdf_verilate_each_k(<library stem> <class> [ARGS of brdf_verilate_block]):
+# brdf_verilate_each_k(<library stem> <class> [PIPELINED] [ARGS of brdf_verilate_block]):
 # one library <stem>_k<K> for each Squarings k, its class <class> for k = 0
-# and <class>_k<K> else.
+# and <class>_k<K> else; with PIPELINED also the same with Pipeline = 1
+# (docs/pipeline.md): <stem>_p1_k<K>, classes <class>_p1 and <class>_p1_k<K>.
 function(brdf_verilate_each_k stem class)
-  foreach(k 0 1 2 3)
-    set(prefix ${class})
-    if(k GREATER 0)
-      set(prefix ${class}_k${k})
-    endif()
-    add_library(${stem}_k${k} STATIC)
-    brdf_verilate_block(${stem}_k${k} PREFIX ${prefix} SQUARINGS ${k} ${ARGN})
+  set(pipelines 0)
+  if(ARGV2 STREQUAL "PIPELINED")
+    set(pipelines 0 1)
+    list(REMOVE_AT ARGN 0)
+  endif()
+  foreach(p ${pipelines})
+    foreach(k 0 1 2 3)
+      set(lib ${stem}_k${k})
+      set(prefix ${class})
+      if(p EQUAL 1)
+        set(lib ${stem}_p1_k${k})
+        set(prefix ${class}_p1)
+      endif()
+      if(k GREATER 0)
+        set(prefix ${prefix}_k${k})
+      endif()
+      add_library(${lib} STATIC)
+      brdf_verilate_block(${lib} PREFIX ${prefix} SQUARINGS ${k} PIPELINE ${p} ${ARGN})
+    endforeach()
   endforeach()
 endfunction()
 
 # The block of each Squarings k Verilated once, as a library, for every bench
 # and tool that drives it (lockstep, exhaustive, stability, vectors, figures,
-# render): class Vbrdf_block for k = 0, Vbrdf_block_k<K> else. FST tracing,
+# render): class Vbrdf_block for k = 0, Vbrdf_block_k<K> else, and the
+# pipelined block's Vbrdf_block_p1[_k<K>] (brdf_rtl_p1_k<K>). FST tracing,
 # and public the registers brdf-stability plants values into.
-brdf_verilate_each_k(brdf_rtl Vbrdf_block TRACE_FST
+brdf_verilate_each_k(brdf_rtl Vbrdf_block PIPELINED TRACE_FST
   SOURCES ${CMAKE_SOURCE_DIR}/tb/stability/range_plant.vlt)
 
 # The stream wrapper (rtl/brdf_stream.v) around the block, for each k:

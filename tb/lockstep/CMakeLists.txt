@@ -8,7 +8,8 @@ target_compile_definitions(brdf_lockstep_objects PRIVATE BRDF_ROM_DIR="${BRDF_RO
 target_link_libraries(brdf_lockstep_objects PUBLIC brdf_sc brdf_io brdf_wave brdf_common
                       PkgConfig::SYSTEMC)
 # One Verilated class per Squarings (--squarings K picks one).
-target_link_libraries(brdf_lockstep_objects PUBLIC brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
+target_link_libraries(brdf_lockstep_objects PUBLIC brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3
+                      brdf_rtl_p1_k0 brdf_rtl_p1_k1 brdf_rtl_p1_k2 brdf_rtl_p1_k3)
 # And one of the stream wrapper per Squarings (--stream).
 target_link_libraries(brdf_lockstep_objects PUBLIC brdf_stream_rtl_k0 brdf_stream_rtl_k1
                       brdf_stream_rtl_k2 brdf_stream_rtl_k3)
@@ -111,6 +112,25 @@ foreach(k 1 2 3)
   lockstep_test(lockstep_k${k}_reset_mid_stream 0 "mismatches 0;cycles 2000[0-9] \\([0-9][0-9][0-9]+ in reset\\)"
     ${script} --squarings ${k} --stimulus resets --seed 3 --cycles 20000)
 endforeach()
+# The pipelined block (--pipeline 1, docs/pipeline.md), every k: latency
+# 9 + 2k, the same results. RTL and golden (the SystemC model follows).
+foreach(k 0 1 2 3)
+  lockstep_test(lockstep_p1_k${k}_all 0 "models rtl,;mismatches 0;cycles 200[0-9][0-9][0-9] "
+    ${script} --pipeline 1 --models rtl --squarings ${k} --stimulus all --seed 11 --cycles 200000)
+  lockstep_test(lockstep_p1_k${k}_reset_mid_stream 0
+    "mismatches 0;cycles 200[0-9][0-9] \\([0-9][0-9][0-9]+ in reset\\)"
+    ${script} --pipeline 1 --models rtl --squarings ${k} --stimulus resets --seed 3 --cycles 20000)
+endforeach()
+# The checker bites on the pipelined block: an output LSB and a valid flag
+# of the RTL, and a reset it misses, each at its cycle.
+lockstep_test(lockstep_p1_fault_rtl_lsb 1 "mismatch at cycle 100 in rtl"
+  ${script} --pipeline 1 --models rtl --stimulus directed --fault rtl:lsb:100)
+lockstep_test(lockstep_p1_k2_fault_rtl_reset 1
+  "mismatch at cycle 218 in rtl[^ ];none since the reset sampled at cycle 206"
+  ${script} --pipeline 1 --models rtl --squarings 2 --stimulus directed --fault rtl:reset:206)
+lockstep_test(lockstep_bad_pipeline 2 "--pipeline: expected 0\\.\\.1, got 2"
+  -DEXPECT_STDERR_LINES=1 ${script} --pipeline 2)
+
 # The checker bites with squarings too. The j field's high bit of n = 1000
 # (j 2 -> 0: no squaring) in the RTL's image: seen at cycle 50.
 lockstep_test(lockstep_k2_fault_rtl_prom_j 1

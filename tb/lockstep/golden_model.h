@@ -47,13 +47,15 @@ class GoldenModel {
   // table: kPromDepth words computed from a(n) (brdf::prom_table, or
   // prom_table_squarings for a block with squarings), not read from the
   // image under test; a_word_bits: the width of its a field.
+  // pipeline: the block's Pipeline, which sets the latency alone (the same
+  // results).
   GoldenModel(std::vector<uint32_t> table, int a_frac, int squarings = 0,
-              int a_word_bits = fmt::kAWordDefault)
+              int a_word_bits = fmt::kAWordDefault, int pipeline = 0)
       : table_(std::move(table)),
         a_frac_(a_frac),
         a_word_bits_(a_word_bits),
         squarings_(squarings),
-        latency_(fmt::latency(squarings)) {}
+        latency_(fmt::latency(squarings, pipeline)) {}
 
   // in: what the rising edge of `cycle` sampled. Reset clears every stage to
   // zero outputs at once (asynchronous, all registers reset to 0).

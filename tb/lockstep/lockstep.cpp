@@ -295,6 +295,7 @@ struct Options {
   uint64_t cycles = 1000000;
   std::string prom;  // default: the committed image of --squarings
   int squarings = 0;
+  int pipeline = 0;
   std::string manifest;
   std::string models = "both";
   bool bench = false;
@@ -324,7 +325,8 @@ RunResult simulate(const Options& opt, const LoadedProm& image, const std::vecto
       opt.stimulus == "resets" ? RandomStimulus::kOftenPeriodLog2 : RandomStimulus::kRarePeriodLog2;
   Bench bench("bench",
               Stimulus(std::move(directed), random_cycles, RandomStimulus(opt.seed, reset_period)),
-              GoldenModel(table, image.format.frac_bits, image.squarings, image.format.word_bits));
+              GoldenModel(table, image.format.frac_bits, image.squarings, image.format.word_bits,
+                          opt.pipeline));
 
   auto faults_of = [&](Model m, bool prom) {
     std::vector<Fault> v;
@@ -362,7 +364,8 @@ RunResult simulate(const Options& opt, const LoadedProm& image, const std::vecto
   }
   if (with_rtl) {
     rtl_model = std::make_unique<RtlBlock>("rtl", image_of(Model::kRtl).words,
-                                           rtl_out ? rtl_out->writer_path() : "", image.squarings);
+                                           rtl_out ? rtl_out->writer_path() : "", image.squarings,
+                                           opt.pipeline);
     bench.attach(*rtl_model, Model::kRtl, faults_of(Model::kRtl, false));
   }
 
@@ -403,6 +406,10 @@ void add_options(brdf::cli::App& app, Options& opt) {
                  "squaring stages of the block, 0..3: the RTL built with that Squarings, the "
                  "SystemC model and the golden reference with that many stages")
       ->capture_default_str();
+  app.add_option("--pipeline", opt.pipeline,
+                 "the block's Pipeline, 0 or 1 (docs/pipeline.md): the RTL built with it, the "
+                 "SystemC model and the golden reference with its latency; the same results")
+      ->capture_default_str();
   app.add_option("--prom", opt.prom,
                  "$readmemh PROM image (default: rom/a_coeffs.hex, rom/a_coeffs_kK.hex with "
                  "--squarings K); its manifest's squarings must be K");
@@ -438,6 +445,11 @@ int load_image(Options& opt, LoadedProm& image) {
   if (opt.squarings < 0 || opt.squarings > fmt::kMaxSquarings) {
     std::fprintf(stderr, "%s: --squarings: expected 0..%d, got %d\n", kProg, fmt::kMaxSquarings,
                  opt.squarings);
+    return 2;
+  }
+  if (opt.pipeline < 0 || opt.pipeline > fmt::kMaxPipeline) {
+    std::fprintf(stderr, "%s: --pipeline: expected 0..%d, got %d\n", kProg, fmt::kMaxPipeline,
+                 opt.pipeline);
     return 2;
   }
   if (opt.prom.empty()) opt.prom = BRDF_ROM_DIR "/" + prom_basename(opt.squarings) + ".hex";
@@ -574,6 +586,15 @@ int run(int argc, char** argv) {
   if (const auto rc = brdf::cli::parse(app, argc, argv, kProg)) return *rc;
   LoadedProm image;
   if (const int rc = load_image(opt, image); rc != 0) return rc;
+  if (opt.pipeline != 0 && opt.stream) {
+    std::fprintf(stderr, "%s: --pipeline: the stream wrapper has the paper's block only\n", kProg);
+    return 2;
+  }
+  if (opt.pipeline != 0 && opt.with_sc()) {
+    std::fprintf(stderr, "%s: --pipeline: the SystemC model has the paper's block only; use "
+                 "--models rtl\n", kProg);
+    return 2;
+  }
   if (opt.stream) {
     if (opt.bench || !opt.trace_rtl.empty() || !opt.trace_sc.empty()) {
       std::fprintf(stderr, "%s: --stream: no --bench, --trace-rtl or --trace-sc\n", kProg);

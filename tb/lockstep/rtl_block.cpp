@@ -5,6 +5,10 @@
 #include "Vbrdf_block_k1.h"
 #include "Vbrdf_block_k2.h"
 #include "Vbrdf_block_k3.h"
+#include "Vbrdf_block_p1.h"
+#include "Vbrdf_block_p1_k1.h"
+#include "Vbrdf_block_p1_k2.h"
+#include "Vbrdf_block_p1_k3.h"
 #include "brdf/of_squarings.h"
 #include "brdf/verilated_block.h"
 
@@ -38,7 +42,14 @@ class Verilated final : public VerilatedBlock {
   verilated::VerilatedBlock<V> block_;
 };
 
-std::unique_ptr<VerilatedBlock> make_block(const verilated::PromImage& image, int squarings) {
+std::unique_ptr<VerilatedBlock> make_block(const verilated::PromImage& image, int squarings,
+                                           int pipeline) {
+  if (pipeline == 1)
+    return verilated::make_of_squarings<VerilatedBlock, Verilated, Vbrdf_block_p1,
+                                        Vbrdf_block_p1_k1, Vbrdf_block_p1_k2, Vbrdf_block_p1_k3>(
+        squarings, image);
+  if (pipeline != 0)
+    throw std::invalid_argument("RTL: pipeline " + std::to_string(pipeline) + "; expected 0..1");
   return verilated::make_of_squarings<VerilatedBlock, Verilated, Vbrdf_block, Vbrdf_block_k1,
                                       Vbrdf_block_k2, Vbrdf_block_k3>(squarings, image);
 }
@@ -46,12 +57,12 @@ std::unique_ptr<VerilatedBlock> make_block(const verilated::PromImage& image, in
 }  // namespace
 
 RtlBlock::RtlBlock(const sc_core::sc_module_name& name, const std::vector<uint32_t>& prom_words,
-                   const std::string& fst_path, int squarings)
+                   const std::string& fst_path, int squarings, int pipeline)
     : sc_core::sc_module(name) {
   if (prom_words.size() != static_cast<size_t>(fmt::kPromDepth))
     throw std::invalid_argument("RTL PROM: expected " + std::to_string(fmt::kPromDepth) +
                                 " words, got " + std::to_string(prom_words.size()));
-  top_ = make_block(verilated::PromImage::of_words(prom_words), squarings);
+  top_ = make_block(verilated::PromImage::of_words(prom_words), squarings, pipeline);
   // Settle the model in reset, as the bench's rst_n starts low.
   top_->set_inputs(false, false, false, 0, 0);
   top_->eval();

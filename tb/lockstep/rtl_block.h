@@ -7,9 +7,10 @@
 // waveform does the model follow every clock edge and input change, so that
 // the waveform shows them when they happen.
 //
-// Verilator fixes the Squarings parameter when it Verilates, so the
-// executable holds one Verilated class per squarings count (Vbrdf_block,
-// Vbrdf_block_k1 .. _k3) and RtlBlock drives the one asked for.
+// Verilator fixes the Squarings and Pipeline parameters when it Verilates,
+// so the executable holds one Verilated class per configuration
+// (Vbrdf_block, Vbrdf_block_k1 .. _k3, Vbrdf_block_p1, Vbrdf_block_p1_k1 ..
+// _k3) and RtlBlock drives the one asked for.
 #pragma once
 
 #include <cstdint>
@@ -56,9 +57,9 @@ class RtlBlock : public sc_core::sc_module, public sc::BlockPorts {
   // inputs when they really change.
   //
   // squarings: the Squarings the RTL is built with, 0 .. fmt::kMaxSquarings;
-  // prom_words then hold j above a.
+  // prom_words then hold j above a. pipeline: its Pipeline, 0 or 1.
   RtlBlock(const sc_core::sc_module_name& name, const std::vector<uint32_t>& prom_words,
-           const std::string& fst_path = "", int squarings = 0);
+           const std::string& fst_path = "", int squarings = 0, int pipeline = 0);
   ~RtlBlock() override;
 
   // Writes the last time step and closes the waveform (again: nothing).

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "brdf/fixed.h"
 #include "brdf/format.h"
@@ -55,12 +56,17 @@ TEST_CASE("datapaths: each configuration's images exist") {
 }
 
 TEST_CASE("datapaths: the latencies are the formats' and the pow unit's") {
-  for (const char* id : {"block", "stream"}) {
+  // The block in both Pipeline settings, the stream wrapper with the paper's.
+  for (const auto& [id, max_pipeline] : {std::pair{"block", 1}, std::pair{"stream", 0}}) {
     const brdf::Datapath& d = brdf::find_datapath(id);
-    REQUIRE(d.configurations.size() == brdf::fmt::kMaxSquarings + 1);
-    for (int k = 0; k <= brdf::fmt::kMaxSquarings; ++k)
-      CHECK(d.configuration(std::to_string(k)).latency == brdf::fmt::latency(k));
+    REQUIRE(d.configurations.size() == (brdf::fmt::kMaxSquarings + 1) * (max_pipeline + 1));
+    for (int p = 0; p <= max_pipeline; ++p)
+      for (int k = 0; k <= brdf::fmt::kMaxSquarings; ++k)
+        CHECK(d.configuration(brdf::block_configuration(k, p)).latency ==
+              brdf::fmt::latency(k, p));
   }
+  CHECK(brdf::find_datapath("block").configuration("0p").latency == 9);
+  CHECK(brdf::find_datapath("block").configuration("3p").latency == 15);
   const brdf::Datapath& pow = brdf::find_datapath("pow");
   REQUIRE(pow.configurations.size() == brdf::pow::pow_configs().size());
   for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs())
@@ -69,19 +75,23 @@ TEST_CASE("datapaths: the latencies are the formats' and the pow unit's") {
 
 TEST_CASE("datapaths: each configuration's golden model is its own") {
   namespace fixed = brdf::fixed;
-  for (int k = 0; k <= brdf::fmt::kMaxSquarings; ++k) {
-    const brdf::DatapathGolden g = brdf::golden_of(brdf::find_datapath("block"), std::to_string(k));
-    const std::vector<uint32_t> table = brdf::prom_table_squarings(k);
-    for (const uint32_t n : {0u, 1u, 2u, 77u, 512u, 1000u, 1001u, 1023u})
-      for (const uint32_t cos : {0x00000u, 0x08000u, 0x0f000u, 0x0ffffu, 0x10000u, 0x3ffffu}) {
-        const brdf::DatapathResult r = g(n, cos);
-        CHECK(r.spec == fixed::spec_squarings(k, table[n], cos));
-        CHECK(r.range_err == fixed::range_error(n));
-      }
-    // cos = 1.0 gives 1.0 at every n; n = 0 is out of range.
-    CHECK(g(512, static_cast<uint32_t>(brdf::fmt::kCosOne)).spec ==
-          static_cast<uint32_t>(brdf::fmt::kCosOne));
-    CHECK(g(0, 0).range_err);
+  // The pipelined block ("<k>p") gives the paper's block's results.
+  for (const std::string p : {"", "p"}) {
+    for (int k = 0; k <= brdf::fmt::kMaxSquarings; ++k) {
+      const brdf::DatapathGolden g =
+          brdf::golden_of(brdf::find_datapath("block"), std::to_string(k) + p);
+      const std::vector<uint32_t> table = brdf::prom_table_squarings(k);
+      for (const uint32_t n : {0u, 1u, 2u, 77u, 512u, 1000u, 1001u, 1023u})
+        for (const uint32_t cos : {0x00000u, 0x08000u, 0x0f000u, 0x0ffffu, 0x10000u, 0x3ffffu}) {
+          const brdf::DatapathResult r = g(n, cos);
+          CHECK(r.spec == fixed::spec_squarings(k, table[n], cos));
+          CHECK(r.range_err == fixed::range_error(n));
+        }
+      // cos = 1.0 gives 1.0 at every n; n = 0 is out of range.
+      CHECK(g(512, static_cast<uint32_t>(brdf::fmt::kCosOne)).spec ==
+            static_cast<uint32_t>(brdf::fmt::kCosOne));
+      CHECK(g(0, 0).range_err);
+    }
   }
   for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs()) {
     const brdf::DatapathGolden g = brdf::golden_of(brdf::find_datapath("pow"), c.id);

@@ -57,11 +57,24 @@ constexpr int squarings_j_bits(int k) {
   return bits;
 }
 
-// Clock edges from a sample on the inputs to its result on the outputs:
-// RG1/RG2 -> PROM read and MUL1 -> ADD1 and MUL2 -> ADD2, round and clamp,
-// then one edge per squaring stage.
-constexpr int latency(int squarings) { return 4 + squarings; }
+// The block at full speed (docs/pipeline.md, rtl/brdf_block.v's Pipeline):
+// 0 is the paper's block; 1 places registers inside the arithmetic, with
+// the same output bits.
+inline constexpr int kMaxPipeline = 1;
+
+// Clock edges from a sample on the inputs to its result on the outputs.
+// The paper's block: RG1/RG2 -> PROM read and MUL1 -> ADD1 and MUL2 ->
+// ADD2, round and clamp, then one edge per squaring stage. Pipeline = 1:
+// RG1/RG2 -> 1 - c and the PROM read -> MUL1's pieces -> joined -> MUL2's
+// pieces -> ADD2 carry-save -> its chunks -> their carries -> the clamped
+// output, then two edges per squaring stage (y^2's pieces, then joined).
+inline constexpr int kQuadStages[kMaxPipeline + 1] = {4, 9};
+inline constexpr int kSquaringStages[kMaxPipeline + 1] = {1, 2};
+constexpr int latency(int squarings, int pipeline = 0) {
+  return kQuadStages[pipeline] + kSquaringStages[pipeline] * squarings;
+}
 inline constexpr int kLatency = latency(0);
-inline constexpr int kLatencyMax = latency(kMaxSquarings);
+inline constexpr int kLatencyPipelined = latency(0, 1);
+inline constexpr int kLatencyMax = latency(kMaxSquarings, kMaxPipeline);
 
 }  // namespace brdf::fmt

@@ -41,6 +41,9 @@ struct Datapath {
 };
 
 const std::vector<Datapath>& datapaths();
+// A block configuration's value: "<k>" (Squarings = k), "<k>p" (and
+// Pipeline = 1).
+std::string block_configuration(int squarings, int pipeline);
 // Throws std::invalid_argument naming the ids there are.
 const Datapath& find_datapath(const std::string& id);
 
