@@ -6,28 +6,46 @@
 // brdf_block runs free, with in_valid_i = the accept, and cannot stall: a
 // sample it has taken comes out Latency = `BRDF_LATENCY + Squarings cycles
 // later whether the sink is ready or not. So a sample is accepted only
-// against a credit, a slot of a Depth-entry output FIFO that it is sure to
-// find when it leaves the pipeline. credit_q counts the samples accepted and
-// not yet delivered (in the pipeline or in the FIFO); s_ready_o is a
-// register, loaded with credit_d < Depth, so that no path runs from
+// against a credit, a place it is sure to find when it leaves the pipeline:
+// a slot of a Slots-entry output FIFO or, with OutReg = 1, the output
+// register after it. credit_q counts the samples accepted and not yet
+// delivered (in the pipeline, the FIFO or the output register); s_ready_o
+// is a register, loaded with credit_d < Depth, so that no path runs from
 // m_ready_i or s_valid_i to it.
 //
-// Depth = Latency + 1 is the least that keeps one sample per clock moving:
-// the FIFO falls through (an empty FIFO shows the block's output as it
-// comes, so a sample takes Latency cycles from accept to m_valid_o), and
-// with the sink ready on every clock, the samples accepted in the last
-// Latency cycles are still counted in a cycle where the oldest of them
-// leaves, since the ready register cannot see that cycle's transfer. A
-// credit of Latency + 1 leaves one to spare for the next accept; Latency
-// would take one clock in Latency + 1. A stalled sink lets every credited
-// sample reach the FIFO, so the FIFO needs as many entries as credits.
+// The FIFO falls through: an empty FIFO offers the block's output as it
+// comes. OutReg picks what the source port shows:
+//   0  the FIFO's offer itself: a sample takes Latency cycles from accept
+//      to m_valid_o, but m_valid_o and the data come through the FIFO's
+//      read select and the fall-through mux, and m_ready_i reaches the
+//      FIFO's pointers in the same cycle;
+//   1  an output register loaded with the FIFO's offer whenever it is free
+//      or emptied by the transfer: m_valid_o, m_spec_o and m_range_err_o
+//      are register outputs, and no path runs from the read select or
+//      m_ready_i to a port, at the price of one clock (Latency + 1 from
+//      accept to m_valid_o) and one credit.
+// The default is 0, the wrapper as it was first built, so that every
+// existing instance keeps its latency and its timing; a wrapper on the
+// system clock, whose outputs feed more logic in the same cycle, wants 1
+// (docs/stream.md, "Which OutReg").
+//
+// Depth = Latency + 1 + OutReg credits is the least that keeps one sample
+// per clock moving: with the sink ready on every clock, a sample leaves
+// Latency + OutReg cycles after its accept, so the samples accepted in the
+// last Latency + OutReg cycles are still counted in a cycle where the
+// oldest of them leaves, since the ready register cannot see that cycle's
+// transfer; one credit more is left for the next accept. With one credit
+// less the wrapper takes one clock in Depth. A stalled sink lets every
+// credited sample leave the pipeline: the output register holds one, so
+// the FIFO needs Slots = Depth - OutReg = Latency + 1 entries either way.
 `default_nettype none
 `include "brdf_format.vh"
 
 module brdf_stream #(
   parameter         PromFile  = "",     // brdf_block's $readmemh image
   parameter integer Squarings = 0,      // brdf_block's squaring stages, 0 .. 3
-  parameter         PromStyle = "file"  // brdf_block's PROM: "file" or "case"
+  parameter         PromStyle = "file", // brdf_block's PROM: "file" or "case"
+  parameter integer OutReg    = 0       // 1: the source port from registers (above)
 ) (
   input  wire                     clk_i,
   input  wire                     rst_ni,
@@ -45,11 +63,12 @@ module brdf_stream #(
 
   localparam integer OutW    = `BRDF_OUT_BITS;
   localparam integer Latency = `BRDF_LATENCY + Squarings;
-  localparam integer Depth   = Latency + 1;          // FIFO entries = credits
-  localparam integer PtrW    = $clog2(Depth);        // a FIFO slot
+  localparam integer Slots   = Latency + 1;          // FIFO entries
+  localparam integer Depth   = Slots + OutReg;       // credits
+  localparam integer PtrW    = $clog2(Slots);        // a FIFO slot
   localparam integer CntW    = $clog2(Depth + 1);    // 0 .. Depth
   localparam integer WordW   = OutW + 1;             // a result: {range_err, spec}
-  localparam integer LastSlot = Depth - 1;
+  localparam integer LastSlot = Slots - 1;
 
   // As codes of the widths they are compared with.
   localparam [PtrW-1:0] LAST_SLOT = LastSlot[PtrW-1:0];
@@ -58,7 +77,7 @@ module brdf_stream #(
 
   reg             s_ready_q;
   reg  [CntW-1:0] credit_q;    // accepted, not yet delivered
-  reg  [CntW-1:0] fill_q;      // results in the FIFO
+  reg  [CntW-1:0] fill_q;      // results in the FIFO, 0 .. Slots
   reg  [PtrW-1:0] wr_slot_q;   // where the next result goes
   reg  [PtrW-1:0] rd_slot_q;   // the oldest result, when fill_q > 0
 
@@ -83,24 +102,59 @@ module brdf_stream #(
     .range_err_o (blk_range_err)
   );
 
-  // The FIFO: Depth words, slot i in slots[i * WordW +: WordW]. A result
-  // from the block is written unless it leaves at once (FIFO empty, sink
-  // ready); the head is read away on a transfer from a non-empty FIFO.
+  // The FIFO: Slots words, slot i in slots[i * WordW +: WordW]. It offers
+  // its head or, empty, the block's result as it comes; fifo_ready says
+  // that an offer would be taken on this edge (by the sink, or into the
+  // output register), fifo_take that one is. A result from the block is
+  // written unless it is taken at once; the head is read away when taken.
   wire               fifo_empty = (fill_q == {CntW{1'b0}});
   wire [WordW-1:0]   blk_word   = {blk_range_err, blk_spec};
-  wire [WordW*Depth-1:0] slots;
+  wire [WordW*Slots-1:0] slots;
   wire [WordW-1:0]   head_word  = slots[rd_slot_q * WordW +: WordW];
-  wire [WordW-1:0]   out_word   = fifo_empty ? blk_word : head_word;
+  wire               fifo_valid = ~fifo_empty | blk_valid;
+  wire [WordW-1:0]   fifo_word  = fifo_empty ? blk_word : head_word;
+  wire               fifo_ready, fifo_take;
+  wire [WordW-1:0]   out_word;  // {m_range_err_o, m_spec_o}
+  wire               deliver = m_valid_o & m_ready_i;
 
-  assign m_valid_o               = ~fifo_empty | blk_valid;
+  if (OutReg == 0) begin : g_fall_through
+    assign fifo_ready = m_ready_i;
+    assign fifo_take  = deliver;
+    assign m_valid_o  = fifo_valid;
+    assign out_word   = fifo_word;
+  end else if (OutReg == 1) begin : g_out_reg
+    reg             valid_q;
+    reg [WordW-1:0] word_q;
+
+    // Free, or emptied by this edge's transfer. It loads then whether the
+    // offer is valid or not: its enable needs no FIFO state.
+    assign fifo_ready = ~valid_q | m_ready_i;
+    assign fifo_take  = fifo_valid & fifo_ready;
+
+    always @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        valid_q <= 1'b0;
+        word_q  <= {WordW{1'b0}};
+      end else if (fifo_ready) begin
+        valid_q <= fifo_valid;
+        word_q  <= fifo_word;
+      end
+    end
+
+    assign m_valid_o = valid_q;
+    assign out_word  = word_q;
+  end else begin : g_bad_out_reg
+    // Elaboration stops here, naming the fault, in every tool.
+    brdf_stream_OutReg_must_be_0_or_1 bad_out_reg ();
+  end
+
   assign {m_range_err_o, m_spec_o} = out_word;
 
-  wire deliver = m_valid_o & m_ready_i;
-  wire push    = blk_valid & ~(fifo_empty & m_ready_i);
-  wire pop     = deliver & ~fifo_empty;
+  wire push = blk_valid & ~(fifo_empty & fifo_ready);
+  wire pop  = fifo_take & ~fifo_empty;
 
   genvar i;
-  for (i = 0; i < Depth; i = i + 1) begin : g_slot
+  for (i = 0; i < Slots; i = i + 1) begin : g_slot
     localparam [PtrW-1:0] SLOT = i;
     reg [WordW-1:0] word_q;
 
@@ -116,7 +170,8 @@ module brdf_stream #(
   end
 
   // The counters. credit_q never exceeds Depth: an accept needs s_ready_q,
-  // which was loaded with credit < Depth and nothing added since.
+  // which was loaded with credit < Depth and nothing added since. fill_q
+  // never exceeds Slots: a credited sample finds a place.
   wire [CntW-1:0] credit_d = credit_q + (accept ? ONE : {CntW{1'b0}})
                                       - (deliver ? ONE : {CntW{1'b0}});
   wire [CntW-1:0] fill_d   = fill_q + (push ? ONE : {CntW{1'b0}})

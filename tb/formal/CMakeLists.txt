@@ -64,7 +64,7 @@ endif()
 # (a/b: either; which one the solver's first trace breaks depends on the
 # model, and both are the fault's symptom)
 set(faults
-  "stream_valid_drops|brdf_stream.v|blk_valid & ~(fifo_empty & m_ready_i)|blk_valid & ~fifo_empty|stream|12|valid_holds/data_holds"
+  "stream_valid_drops|brdf_stream.v|blk_valid & ~(fifo_empty & fifo_ready)|blk_valid & ~fifo_empty|stream|12|valid_holds/data_holds"
   "stream_skipped_slot|brdf_stream.v|(wr_slot_q == LAST_SLOT)|(wr_slot_q == LAST_SLOT - 1'b1)|stream|14|data_holds/bit_exact"
   "stream_latency_off_by_one|brdf_stream.v|integer Latency = `BRDF_LATENCY + Squarings|integer Latency = `BRDF_LATENCY + Squarings - 1|stream|12|ready_follows"
   "block_latency_off_by_one|brdf_block.v|valid_q4     <= valid_q3|valid_q4     <= valid_q2|block|6|reset_zero"

@@ -18,7 +18,8 @@ foreach(k 0 1 2 3)
   add_test(NAME ${name} COMMAND ${lint_no_image} ${gen} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
-# The stream wrapper (docs/stream.md) through its own list, every k.
+# The stream wrapper (docs/stream.md) through its own list, every k, with
+# either OutReg (rtl_stream_lint_out_reg_k<K>: the registered source port).
 set(stream_lint verilator --lint-only -Wall -f rtl/brdf_stream.f --top-module brdf_stream)
 foreach(k 0 1 2 3)
   set(image rom/a_coeffs_k${k}.hex)
@@ -27,7 +28,15 @@ foreach(k 0 1 2 3)
   endif()
   add_test(NAME rtl_stream_lint_k${k} COMMAND ${stream_lint} -GSquarings=${k}
            -GPromFile=\"${image}\" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  add_test(NAME rtl_stream_lint_out_reg_k${k} COMMAND ${stream_lint} -GSquarings=${k} -GOutReg=1
+           -GPromFile=\"${image}\" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+# An OutReg other than 0 and 1 stops elaboration, naming the rule.
+add_test(NAME rtl_stream_lint_refuses_bad_out_reg
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=brdf_stream_OutReg_must_be_0_or_1"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${stream_lint} -GOutReg=2
+          -GPromFile=\"rom/a_coeffs.hex\"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 # A "file" PROM without an image is refused, naming PromFile, by Verilator,
 # Icarus (below) and Yosys (further below): it would simulate as x or 0.
@@ -207,21 +216,27 @@ if(BRDF_ICARUS)
   # The pow unit's list under Icarus: icarus_pow_matches_golden_<id>
   # (tb/icarus), which runs it against the golden model.
   # The stream wrapper's list compiles with a small bench, which runs a
-  # random source and sink against a bare brdf_block, every k
-  # (rtl_stream_icarus_k<K>).
+  # random source and sink against a bare brdf_block, every k and OutReg
+  # (rtl_stream_icarus_k<K>, rtl_stream_icarus_out_reg_k<K>).
   find_program(BRDF_VVP vvp REQUIRED)
   foreach(k 0 1 2 3)
     set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
     if(k EQUAL 0)
       set(image ${BRDF_PROM_HEX})
     endif()
-    set(vvp ${CMAKE_CURRENT_BINARY_DIR}/stream_tb_k${k}.vvp)
-    add_test(NAME rtl_stream_icarus_k${k}
-      COMMAND sh -c "\"$0\" -g2012 -Pbrdf_stream_tb.Squarings=${k} '-Pbrdf_stream_tb.PromFile=\"${image}\"' -o \"$1\" -c rtl/brdf_stream.f tb/rtl/brdf_stream_tb.v && \"$2\" -n \"$1\""
-              ${BRDF_IVERILOG} ${vvp} ${BRDF_VVP}
-      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(rtl_stream_icarus_k${k} PROPERTIES
-      PASS_REGULAR_EXPRESSION "^PASS " FAIL_REGULAR_EXPRESSION "FAIL")
+    foreach(out_reg 0 1)
+      set(name rtl_stream_icarus_k${k})
+      if(out_reg)
+        set(name rtl_stream_icarus_out_reg_k${k})
+      endif()
+      set(vvp ${CMAKE_CURRENT_BINARY_DIR}/${name}.vvp)
+      add_test(NAME ${name}
+        COMMAND sh -c "\"$0\" -g2012 -Pbrdf_stream_tb.Squarings=${k} -Pbrdf_stream_tb.OutReg=${out_reg} '-Pbrdf_stream_tb.PromFile=\"${image}\"' -o \"$1\" -c rtl/brdf_stream.f tb/rtl/brdf_stream_tb.v && \"$2\" -n \"$1\""
+                ${BRDF_IVERILOG} ${vvp} ${BRDF_VVP}
+        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      set_tests_properties(${name} PROPERTIES
+        PASS_REGULAR_EXPRESSION "^PASS " FAIL_REGULAR_EXPRESSION "FAIL")
+    endforeach()
   endforeach()
 
   # Icarus and Verilator on the same stream stimulus: the lockstep's random

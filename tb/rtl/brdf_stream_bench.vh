@@ -2,8 +2,11 @@
 // tb/rtl/brdf_stream_replay_tb.v, tb/figures/stream_episode_tb.v), included
 // in the bench's module body after its parameters PromFile and Squarings
 // (from the repository root: `include "tb/rtl/brdf_stream_bench.vh"): the
-// wrapper's inputs, held in reset with no sample and no ready, its outputs,
-// and the wrapper itself as dut. A bench that defines
+// parameter OutReg, the wrapper's, 0 unless the command line sets it
+// (-P<bench>.OutReg=1; here, so that a bench that names no OutReg keeps the
+// fall-through wrapper whatever the wrapper's default), the wrapper's
+// inputs, held in reset with no sample and no ready, its outputs, and the
+// wrapper itself as dut. A bench that defines
 // BRDF_STREAM_BENCH_REFERENCE before the include gets beside it a bare
 // brdf_block, ref_block, fed every sample the wrapper accepts at once
 // (ref_valid, ref_spec, ref_range_err); moved, whether the last rising
@@ -13,6 +16,7 @@
 // the bench calls queue_reference first, then check_delivery for a result
 // the wrapper delivers there, before it counts it in got.
 
+  parameter integer OutReg = 0;
   localparam integer OutW = `BRDF_OUT_BITS;
 
   reg                        clk = 1'b0;
@@ -24,7 +28,7 @@
   wire                       s_ready, m_valid, m_range_err;
   wire [OutW-1:0]            m_spec;
 
-  brdf_stream #(.PromFile(PromFile), .Squarings(Squarings)) dut (
+  brdf_stream #(.PromFile(PromFile), .Squarings(Squarings), .OutReg(OutReg)) dut (
     .clk_i (clk), .rst_ni (rst_n),
     .s_valid_i (s_valid), .s_ready_o (s_ready), .s_n_i (s_n), .s_cos_i (s_cos),
     .m_valid_o (m_valid), .m_ready_i (m_ready), .m_spec_o (m_spec), .m_range_err_o (m_range_err)
