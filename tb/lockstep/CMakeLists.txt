@@ -208,7 +208,7 @@ endfunction()
 
 # The model takes Latency credits, not Latency + 1: s_ready low with
 # Latency samples outstanding (at cycle 44, 12 taken, 8 delivered).
-stream_sc_mutant(depth_off_by_one "depth_(block_.latency() + 1)" "depth_(block_.latency())")
+stream_sc_mutant(depth_off_by_one "ring_size_(block_.latency() + 1)" "ring_size_(block_.latency())")
 lockstep_test(lockstep_stream_sc_mutant_depth_off_by_one 1
   "mismatch at cycle 44 in sc[^ ];samples taken 12, delivered 8;expected: s_ready=1;sc: +s_ready=0 .*MISMATCH"
   -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake ${depth_off_by_one_exe} --stream ${seed})
@@ -216,15 +216,15 @@ lockstep_test(lockstep_stream_sc_mutant_depth_off_by_one 1
 # ring: it is lost, and the next result, if any, takes its place (here
 # sample 5's, equal to it; at cycle 26 m_valid is low with sample 4 still
 # undelivered).
-stream_sc_mutant(result_not_held "from_block && !(ring_empty && taken_out)"
+stream_sc_mutant(result_not_held "from_block && !(ring_empty && moves)"
                  "from_block && !ring_empty")
 lockstep_test(lockstep_stream_sc_mutant_result_not_held 1
   "mismatch at cycle 26 in sc[^ ];on the source port: sample 4, taken at cycle 21;sc: +s_ready=1 m_valid=0 .*MISMATCH"
   -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake ${result_not_held_exe} --stream ${seed})
 # The ring's write slot wraps one early (a slot skipped, another overwritten):
 # sample 10 comes out with another's result (0 for 0x06e6e).
-stream_sc_mutant(skipped_slot "ring_[(oldest_ + held_) % depth_]"
-                 "ring_[(oldest_ + held_) % (depth_ - 1)]")
+stream_sc_mutant(skipped_slot "ring_[(oldest_ + held_) % ring_size_]"
+                 "ring_[(oldest_ + held_) % (ring_size_ - 1)]")
 lockstep_test(lockstep_stream_sc_mutant_skipped_slot 1
   "mismatch at cycle 48 in sc[^ ];on the source port: sample 10;sc: +s_ready=1 m_valid=1 m_spec=0x00000 .*MISMATCH"
   -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake ${skipped_slot_exe} --stream ${seed})
