@@ -211,9 +211,12 @@ brdf_verilate_each_k(brdf_rtl Vbrdf_block TRACE_FST
 
 # The stream wrapper (rtl/brdf_stream.v) around the block, for each k:
 # class Vbrdf_stream for k = 0, Vbrdf_stream_k<K> else, without tracing
-# (brdf-lockstep --stream drives them).
+# (brdf-lockstep --stream drives them); and the same with its registered
+# source port, OutReg = 1 (--stream --out-reg 1).
 brdf_verilate_each_k(brdf_stream_rtl Vbrdf_stream TOP brdf_stream
   SOURCES ${BRDF_RTL_DIR}/brdf_stream.v)
+brdf_verilate_each_k(brdf_stream_out_reg_rtl Vbrdf_stream_out_reg TOP brdf_stream
+  SOURCES ${BRDF_RTL_DIR}/brdf_stream.v VERILATOR_ARGS -GOutReg=1)
 
 # brdf_verilate_pow(<target> [CONFIG <id>]
 #                   [PREFIX <class>]            default Vbrdf_pow_<id>

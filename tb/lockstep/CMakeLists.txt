@@ -9,9 +9,11 @@ target_link_libraries(brdf_lockstep_objects PUBLIC brdf_sc brdf_io brdf_wave brd
                       PkgConfig::SYSTEMC)
 # One Verilated class per Squarings (--squarings K picks one).
 target_link_libraries(brdf_lockstep_objects PUBLIC brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
-# And one of the stream wrapper per Squarings (--stream).
-target_link_libraries(brdf_lockstep_objects PUBLIC brdf_stream_rtl_k0 brdf_stream_rtl_k1
-                      brdf_stream_rtl_k2 brdf_stream_rtl_k3)
+# And one of the stream wrapper per Squarings and OutReg (--stream, --out-reg).
+foreach(k 0 1 2 3)
+  target_link_libraries(brdf_lockstep_objects PUBLIC brdf_stream_rtl_k${k}
+                        brdf_stream_out_reg_rtl_k${k})
+endforeach()
 add_executable(brdf-lockstep $<TARGET_OBJECTS:brdf_lockstep_objects>)
 target_link_libraries(brdf-lockstep PRIVATE brdf_lockstep_objects)
 
@@ -136,11 +138,19 @@ lockstep_test(lockstep_bad_squarings 2 "--squarings: expected 0\\.\\.3, got 4"
 
 # The stream wrapper (--stream, docs/stream.md): the Verilated brdf_stream,
 # the SystemC BrdfStream and the golden queue model under a random source and
-# sink, half a million cycles for each k, then drained.
+# sink, half a million cycles for each k, then drained; for each OutReg
+# (lockstep_stream_out_reg_k<K>: the registered source port, one clock and
+# one credit more).
 foreach(k 0 1 2 3)
+  math(EXPR latency "4 + ${k}")
+  math(EXPR depth "${latency} + 1")
   lockstep_test(lockstep_stream_k${k} 0
-    "latency [4-7], depth [5-8], models both;cycles 500[0-9][0-9][0-9] .*delivered [0-9]+ .*mismatches 0"
+    "latency ${latency}, out_reg 0, depth ${depth}, models both;cycles 500[0-9][0-9][0-9] .*delivered [0-9]+ .*mismatches 0"
     ${script} --stream --squarings ${k} --seed 11 --cycles 500000)
+  math(EXPR depth "${latency} + 2")
+  lockstep_test(lockstep_stream_out_reg_k${k} 0
+    "latency ${latency}, out_reg 1, depth ${depth}, models both;cycles 500[0-9][0-9][0-9] .*delivered [0-9]+ .*mismatches 0"
+    ${script} --stream --out-reg 1 --squarings ${k} --seed 11 --cycles 500000)
 endforeach()
 lockstep_test(lockstep_stream_sc_only 0 "models sc,;mismatches 0"
   ${script} --stream --models sc --seed 5 --cycles 100000)
@@ -181,6 +191,18 @@ lockstep_test(lockstep_stream_fault_rtl_idle 1
 lockstep_test(lockstep_stream_k2_fault_source_hold 1
   "the source broke the AXI rule at cycle 46053: dropped s_valid before the transfer of the sample offered at cycle 46052"
   ${script} --stream --squarings 2 ${seed} --fault source:hold:7000)
+# The registered source port: the SystemC model never sees sample 20000
+# (k = 0, seed 20261216; the extra credit changes the run, and it is taken
+# at cycle 105767): its result is missing Latency = 4 cycles later, one
+# later than without the output register.
+lockstep_test(lockstep_stream_out_reg_fault_sc_drop 1
+  "mismatch at cycle 105771 in sc[^ ];on the source port: sample 20000, taken at cycle 105767;rtl: .*  ok;sc: +s_ready=1 m_valid=0 .*MISMATCH"
+  ${script} --stream --out-reg 1 ${seed} --fault sc:drop:20000)
+lockstep_test(lockstep_stream_bad_out_reg 2 "--out-reg: expected 0 or 1, with --stream; got 2"
+  -DEXPECT_STDERR_LINES=1 ${script} --stream --out-reg 2)
+lockstep_test(lockstep_stream_out_reg_needs_stream 2
+  "--out-reg: expected 0 or 1, with --stream; got 1 without --stream"
+  -DEXPECT_STDERR_LINES=1 ${script} --out-reg 1)
 lockstep_test(lockstep_stream_bad_fault 2 "--fault sink:ready:3: MODEL: expected sc, rtl or source"
   -DEXPECT_STDERR_LINES=1 ${script} --stream --fault sink:ready:3)
 lockstep_test(lockstep_stream_bad_trace 2 "--stream: no --bench, --trace-rtl or --trace-sc"
@@ -228,3 +250,19 @@ stream_sc_mutant(skipped_slot "ring_[(oldest_ + held_) % ring_size_]"
 lockstep_test(lockstep_stream_sc_mutant_skipped_slot 1
   "mismatch at cycle 48 in sc[^ ];on the source port: sample 10;sc: +s_ready=1 m_valid=1 m_spec=0x00000 .*MISMATCH"
   -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake ${skipped_slot_exe} --stream ${seed})
+
+# The registered source port (--out-reg 1), planted in the model too. The
+# output stage loads while the sink stalls it: at cycle 10 sample 2, held
+# there, is overwritten by a bubble, and m_valid drops without a transfer.
+# (Without --out-reg the mutant is the model unchanged.)
+stream_sc_mutant(stage_not_held "stage_free = !stage_valid_ || m_ready.read()" "stage_free = true")
+lockstep_test(lockstep_stream_sc_mutant_stage_not_held 1
+  "mismatch at cycle 10 in sc[^ ];on the source port: sample 2, taken at cycle 5;inputs: .* m_ready=0;sc: +s_ready=1 m_valid=0 .*MISMATCH"
+  -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake ${stage_not_held_exe} --stream --out-reg 1 ${seed})
+# The stage's credit left out (Latency + 1 credits with the output stage):
+# s_ready low with Latency + 1 samples outstanding (cycle 296, 62 taken, 57
+# delivered).
+stream_sc_mutant(out_reg_depth_off_by_one "depth_(ring_size_ + (out_reg ? 1 : 0))" "depth_(ring_size_)")
+lockstep_test(lockstep_stream_sc_mutant_out_reg_depth_off_by_one 1
+  "mismatch at cycle 296 in sc[^ ];samples taken 62, delivered 57;expected: s_ready=1;sc: +s_ready=0 .*MISMATCH"
+  -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake ${out_reg_depth_off_by_one_exe} --stream --out-reg 1 ${seed})

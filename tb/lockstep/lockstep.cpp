@@ -299,6 +299,7 @@ struct Options {
   std::string models = "both";
   bool bench = false;
   bool stream = false;
+  int out_reg = 0;  // --stream: the wrapper's OutReg
   std::string vectors_out;
   std::vector<std::string> faults;
   std::string trace_rtl, trace_sc, trace_format;
@@ -419,6 +420,11 @@ void add_options(brdf::cli::App& app, Options& opt) {
                "the stream wrapper instead of the block: the Verilated brdf_stream, the SystemC "
                "BrdfStream and a golden queue model, under a seeded random source and sink for "
                "--cycles cycles, then drained (docs/stream.md); --stimulus does not apply");
+  app.add_option("--out-reg", opt.out_reg,
+                 "with --stream: the wrapper's OutReg, 0 (the source port falls through from "
+                 "the FIFO) or 1 (it comes from an output register, one clock later), for the "
+                 "Verilated brdf_stream, BrdfStream and the golden reference alike")
+      ->capture_default_str();
   app.add_option("--vectors-out", opt.vectors_out,
                  "with --stream: write the inputs of every clock edge to PREFIX.stim and the "
                  "Verilated brdf_stream's outputs after it to PREFIX.out, when all agree (for "
@@ -572,6 +578,11 @@ int run(int argc, char** argv) {
   app.exit_codes("0 all agree, 1 a mismatch (printed), 2 bad usage or input.");
   add_options(app, opt);
   if (const auto rc = brdf::cli::parse(app, argc, argv, kProg)) return *rc;
+  if (opt.out_reg != 0 && (opt.out_reg != 1 || !opt.stream)) {
+    std::fprintf(stderr, "%s: --out-reg: expected 0 or 1, with --stream; got %d%s\n", kProg,
+                 opt.out_reg, opt.stream ? "" : " without --stream");
+    return 2;
+  }
   LoadedProm image;
   if (const int rc = load_image(opt, image); rc != 0) return rc;
   if (opt.stream) {
@@ -594,6 +605,7 @@ int run(int argc, char** argv) {
     config.cycles = opt.cycles;
     config.with_sc = opt.with_sc();
     config.with_rtl = opt.with_rtl();
+    config.out_reg = opt.out_reg == 1;
     config.faults = opt.faults;
     config.prom_path = opt.prom;
     config.vectors_out = opt.vectors_out;

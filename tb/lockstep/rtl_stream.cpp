@@ -4,6 +4,10 @@
 #include "Vbrdf_stream_k1.h"
 #include "Vbrdf_stream_k2.h"
 #include "Vbrdf_stream_k3.h"
+#include "Vbrdf_stream_out_reg.h"
+#include "Vbrdf_stream_out_reg_k1.h"
+#include "Vbrdf_stream_out_reg_k2.h"
+#include "Vbrdf_stream_out_reg_k3.h"
 #include "brdf/of_squarings.h"
 #include "brdf/verilated_block.h"
 
@@ -49,7 +53,12 @@ class Verilated final : public VerilatedStream {
   V model_;
 };
 
-std::unique_ptr<VerilatedStream> make_stream(const verilated::PromImage& image, int squarings) {
+std::unique_ptr<VerilatedStream> make_stream(const verilated::PromImage& image, int squarings,
+                                             bool out_reg) {
+  if (out_reg)
+    return verilated::make_of_squarings<VerilatedStream, Verilated, Vbrdf_stream_out_reg,
+                                        Vbrdf_stream_out_reg_k1, Vbrdf_stream_out_reg_k2,
+                                        Vbrdf_stream_out_reg_k3>(squarings, image);
   return verilated::make_of_squarings<VerilatedStream, Verilated, Vbrdf_stream, Vbrdf_stream_k1,
                                       Vbrdf_stream_k2, Vbrdf_stream_k3>(squarings, image);
 }
@@ -57,12 +66,12 @@ std::unique_ptr<VerilatedStream> make_stream(const verilated::PromImage& image, 
 }  // namespace
 
 RtlStream::RtlStream(const sc_core::sc_module_name& name, const std::vector<uint32_t>& prom_words,
-                     int squarings)
+                     int squarings, bool out_reg)
     : sc_core::sc_module(name) {
   if (prom_words.size() != static_cast<size_t>(fmt::kPromDepth))
     throw std::invalid_argument("RTL PROM: expected " + std::to_string(fmt::kPromDepth) +
                                 " words, got " + std::to_string(prom_words.size()));
-  top_ = make_stream(verilated::PromImage::of_words(prom_words), squarings);
+  top_ = make_stream(verilated::PromImage::of_words(prom_words), squarings, out_reg);
   SC_METHOD(step);
   sensitive << clk.pos() << rst_n.neg();
   dont_initialize();

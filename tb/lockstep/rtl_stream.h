@@ -4,10 +4,12 @@
 // edge, lowers the model's clock again and copies the outputs. Once per
 // edge is enough: no output of brdf_stream depends on an input without a
 // register in between (s_ready_o is a register; m_valid_o and the data come
-// from the FIFO's registers and the block's output registers).
+// from the FIFO's registers and the block's output registers, or with
+// OutReg = 1 from the output register).
 //
-// One Verilated class per Squarings (Vbrdf_stream, Vbrdf_stream_k1 .. _k3);
-// no waveform.
+// One Verilated class per Squarings and OutReg (Vbrdf_stream,
+// Vbrdf_stream_k1 .. _k3; Vbrdf_stream_out_reg, Vbrdf_stream_out_reg_k1 ..
+// _k3); no waveform.
 #pragma once
 
 #include <cstdint>
@@ -43,9 +45,9 @@ class VerilatedStream {
 class RtlStream : public sc_core::sc_module, public sc::StreamPorts {
  public:
   SC_HAS_PROCESS(RtlStream);
-  // prom_words, squarings: as RtlBlock's.
+  // prom_words, squarings: as RtlBlock's; out_reg: the wrapper's OutReg.
   RtlStream(const sc_core::sc_module_name& name, const std::vector<uint32_t>& prom_words,
-            int squarings);
+            int squarings, bool out_reg);
   ~RtlStream() override;
 
  private:

@@ -481,9 +481,10 @@ int run_stream(const StreamConfig& config, const LoadedProm& image,
     faults.push_back(f);
   }
   const int latency = fmt::latency(image.squarings);
+  const int out_reg = config.out_reg ? 1 : 0;
   std::printf("%s: stream, %" PRIu64 " random cycles then the drain, seed %" PRIu64
-              ", latency %d, depth %d, models %s, prom %s\n",
-              kProg, config.cycles, config.seed, latency, latency + 1,
+              ", latency %d, out_reg %d, depth %d, models %s, prom %s\n",
+              kProg, config.cycles, config.seed, latency, out_reg, latency + 1 + out_reg,
               config.with_sc && config.with_rtl ? "both"
               : config.with_sc                  ? "sc"
               : config.with_rtl                 ? "rtl"
@@ -493,16 +494,17 @@ int run_stream(const StreamConfig& config, const LoadedProm& image,
 
   StreamBench bench(
       "bench", config,
-      StreamGolden(table, image.format.frac_bits, image.squarings, image.format.word_bits),
+      StreamGolden(table, image.format.frac_bits, image.squarings, image.format.word_bits,
+                   config.out_reg),
       std::move(faults));
   std::unique_ptr<RtlStream> rtl;
   std::unique_ptr<sc::BrdfStream> sc_model;
   if (config.with_rtl) {
-    rtl = std::make_unique<RtlStream>("rtl", image.words, image.squarings);
+    rtl = std::make_unique<RtlStream>("rtl", image.words, image.squarings, config.out_reg);
     bench.attach(*rtl, Who::kRtl);
   }
   if (config.with_sc) {
-    sc_model = std::make_unique<sc::BrdfStream>("sc", image);
+    sc_model = std::make_unique<sc::BrdfStream>("sc", image, config.out_reg);
     bench.attach(*sc_model, Who::kSc);
   }
   if (!config.vectors_out.empty()) bench.record_vectors();

@@ -15,6 +15,7 @@ struct StreamConfig {
   uint64_t seed = 0;
   uint64_t cycles = 0;  // random cycles, then the drain
   bool with_sc = true, with_rtl = true;
+  bool out_reg = false;             // the wrapper's OutReg (all three models)
   std::vector<std::string> faults;  // --fault texts, parsed here
   std::string prom_path;            // for the first line
   std::string vectors_out;          // PREFIX of .stim and .out, or none

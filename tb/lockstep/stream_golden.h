@@ -7,13 +7,14 @@
 //     the edge) are high; a result moves where m_valid and m_ready are.
 //   - Every sample taken joins the back of one queue with its result, from
 //     the golden datapath (brdf::fixed::spec_squarings, the computed PROM
-//     table), and the edge it reaches the block's output: Latency - 1 edges
-//     after its own (Latency = fmt::latency(k), the block's latency).
-//   - m_valid: the front of the queue has reached the output; m_spec and
-//     m_range_err are then its result. (In order and with the fixed latency,
-//     if any sample has arrived, the front has.)
-//   - s_ready: the register "fewer than Depth = Latency + 1 samples taken
-//     and not delivered", after this edge's transfers.
+//     table), and the edge it reaches the source port: Latency - 1 + OutReg
+//     edges after its own (Latency = fmt::latency(k), the block's latency;
+//     OutReg = 1, the registered source port, one edge later).
+//   - m_valid: the front of the queue has reached the source port; m_spec
+//     and m_range_err are then its result. (In order and with the fixed
+//     latency, if any sample has arrived, the front has.)
+//   - s_ready: the register "fewer than Depth = Latency + 1 + OutReg samples
+//     taken and not delivered", after this edge's transfers.
 //   - Reset (rst_n low at an edge, or between two edges: asynchronous)
 //     empties the queue; s_ready and m_valid are low.
 #pragma once
@@ -57,14 +58,17 @@ struct Pending {
 
 class StreamGolden {
  public:
-  // table, a_frac, squarings, a_word_bits: as GoldenModel's.
-  StreamGolden(std::vector<uint32_t> table, int a_frac, int squarings, int a_word_bits)
+  // table, a_frac, squarings, a_word_bits: as GoldenModel's; out_reg: the
+  // wrapper's OutReg.
+  StreamGolden(std::vector<uint32_t> table, int a_frac, int squarings, int a_word_bits,
+               bool out_reg)
       : table_(std::move(table)),
         a_frac_(a_frac),
         a_word_bits_(a_word_bits),
         squarings_(squarings),
         latency_(fmt::latency(squarings)),
-        depth_(latency_ + 1) {}
+        lag_(latency_ - 1 + (out_reg ? 1 : 0)),
+        depth_(latency_ + 1 + (out_reg ? 1 : 0)) {}
 
   StreamOutputs step(const StreamInputs& in, int64_t edge) {
     took_ = gave_ = false;
@@ -92,7 +96,7 @@ class StreamGolden {
       queue_.push_back(p);
     }
     out_.s_ready = static_cast<int>(queue_.size()) < depth_;
-    out_.m_valid = !queue_.empty() && queue_.front().taken + latency_ - 1 <= edge;
+    out_.m_valid = !queue_.empty() && queue_.front().taken + lag_ <= edge;
     out_.m_spec = out_.m_valid ? queue_.front().spec : 0;
     out_.m_range_err = out_.m_valid && queue_.front().range_err;
     return out_;
@@ -114,7 +118,7 @@ class StreamGolden {
 
  private:
   std::vector<uint32_t> table_;
-  int a_frac_, a_word_bits_, squarings_, latency_, depth_;
+  int a_frac_, a_word_bits_, squarings_, latency_, lag_, depth_;
   std::deque<Pending> queue_;
   StreamOutputs out_;
   bool took_ = false, gave_ = false;
