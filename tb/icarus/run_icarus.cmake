@@ -25,12 +25,15 @@
 # UNIT=stream (rtl_stream_icarus_matches_verilator_k<K>):
 #   cmake -DUNIT=stream -DLOCKSTEP=<brdf-lockstep> -DIVERILOG=<iverilog> -DVVP=<vvp>
 #         -DSQUARINGS=<K> -DPROM=<abs .hex> -DWORK_DIR=<dir> [-DSEED=<n>]
-#         [-DCYCLES=<n>] [-DPROM_FAULT=<address>:<bit>] -P run_icarus.cmake
+#         [-DCYCLES=<n>] [-DOUT_REG=0|1] [-DICARUS_OUT_REG=0|1]
+#         [-DPROM_FAULT=<address>:<bit>] -P run_icarus.cmake
 #   The stream lockstep (the Verilated brdf_stream against the SystemC model
 #   and the golden queue, under its random source and sink) records every
 #   edge's inputs and the Verilated outputs; tb/rtl/brdf_stream_replay_tb.v
 #   replays the inputs through rtl/brdf_stream.f. Every bit of every edge is
-#   compared (data while m_valid is low too).
+#   compared (data while m_valid is low too). OUT_REG (default 0) is the
+#   wrapper's OutReg on both sides; ICARUS_OUT_REG, Icarus' alone (default
+#   OUT_REG), is a planted fault: the other OutReg.
 #
 # UNIT=pow (icarus_pow_matches_golden_<id>):
 #   cmake -DUNIT=pow -DIVERILOG=<iverilog> -DVVP=<vvp> -DCHECK=<brdf-pow-exhaustive>
@@ -152,6 +155,17 @@ elseif(UNIT STREQUAL "stream")
   if(NOT DEFINED CYCLES)
     set(CYCLES 20000)
   endif()
+  if(NOT DEFINED OUT_REG)
+    set(OUT_REG 0)
+  endif()
+  if(NOT DEFINED ICARUS_OUT_REG)
+    set(ICARUS_OUT_REG ${OUT_REG})
+  endif()
+  foreach(v OUT_REG ICARUS_OUT_REG)
+    if(NOT ${v} MATCHES "^[01]$")
+      message(FATAL_ERROR "run_icarus.cmake: ${v}: expected 0 or 1, got '${${v}}'")
+    endif()
+  endforeach()
   set(step edge)
   set(prefix "${WORK_DIR}/verilator")
   set(stim "${prefix}.stim")
@@ -163,7 +177,7 @@ elseif(UNIT STREQUAL "stream")
   set(done_regex "PASS: [0-9]+ edges replayed")
   file(REMOVE "${stim}" "${out_v}" "${out_i}" "${vvp_file}")
   run("brdf-lockstep --stream" "${LOCKSTEP}" --stream --squarings ${SQUARINGS} --prom "${PROM}"
-      --seed ${SEED} --cycles ${CYCLES} --vectors-out "${prefix}")
+      --out-reg ${OUT_REG} --seed ${SEED} --cycles ${CYCLES} --vectors-out "${prefix}")
   # Each line is the outputs after the edge of the same line's inputs.
   set(lag 0)
 else()
@@ -205,6 +219,9 @@ else()
     brdf_prom_fault("${PROM}" "${PROM_FAULT}" "${WORK_DIR}" icarus_prom)
   endif()
   set(icarus_params "-P${top}.PromFile=\"${icarus_prom}\"" "-P${top}.Squarings=${SQUARINGS}")
+  if(UNIT STREQUAL "stream")
+    list(APPEND icarus_params "-P${top}.OutReg=${ICARUS_OUT_REG}")
+  endif()
 endif()
 
 run("iverilog" "${IVERILOG}" -g2012 -Wall -s ${top} ${icarus_params} -o "${vvp_file}" ${sources})
@@ -278,5 +295,5 @@ endif()
 if(UNIT STREQUAL "block")
   message("icarus_matches_verilator: Squarings ${SQUARINGS}, ${n_stim} cycles identical, no x/z after cycle ${first_reset}")
 elseif(UNIT STREQUAL "stream")
-  message("rtl_stream_icarus_matches_verilator: Squarings ${SQUARINGS}, ${n_stim} edges identical, no x/z from edge ${first_reset}")
+  message("rtl_stream_icarus_matches_verilator: Squarings ${SQUARINGS}, OutReg ${OUT_REG}, ${n_stim} edges identical, no x/z from edge ${first_reset}")
 endif()

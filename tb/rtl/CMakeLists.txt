@@ -254,6 +254,11 @@ if(BRDF_ICARUS)
       COMMAND ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=${k} -DPROM=${image} -DSEED=${k}
               -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_k${k}
               -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
+    # The registered source port (OutReg = 1) on both sides.
+    add_test(NAME rtl_stream_icarus_matches_verilator_out_reg_k${k}
+      COMMAND ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=${k} -DPROM=${image} -DSEED=${k}
+              -DOUT_REG=1 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_out_reg_k${k}
+              -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
   endforeach()
   # The comparison bites: bit 13 of a(1) (a + 1/2) flipped in Icarus' image alone.
   add_test(NAME rtl_stream_icarus_compare_bites
@@ -262,6 +267,19 @@ if(BRDF_ICARUS)
             -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
             ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=0 -DPROM=${BRDF_PROM_HEX}
             -DPROM_FAULT=1:13 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_fault
+            -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
+  # And the wrong OutReg: Icarus' wrapper falls through (OutReg = 0) where
+  # the recording's has the output register. The first difference is edge 4,
+  # out of reset with nothing valid: the fall-through port shows the block's
+  # output as it comes (10000, a bubble's), the output register still its
+  # reset word.
+  add_test(NAME rtl_stream_icarus_compare_bites_out_reg
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=edge 4: Icarus '1 0 0 10000', Verilator '1 0 0 00000'"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=0 -DPROM=${BRDF_PROM_HEX}
+            -DOUT_REG=1 -DICARUS_OUT_REG=0
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_out_reg_fault
             -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
 endif()
 

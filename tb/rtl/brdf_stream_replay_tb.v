@@ -9,6 +9,8 @@
 //   P.out   s_ready m_valid m_range_err m_spec(hex)        after that edge
 //
 //   vvp -n tb.vvp +stim=P.stim +out=icarus.out
+//
+// OutReg (brdf_stream_bench.vh) must be the recording's (--out-reg).
 `default_nettype none
 `include "brdf_format.vh"
 
