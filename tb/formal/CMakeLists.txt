@@ -15,22 +15,32 @@ endif()
 
 # scripts/test runs these; the proofs of the other k take longer (about 7,
 # 10, 38 and 56 s of CPU for block k=1, 2 and stream k=2, 3) and are behind
-# this option.
-option(BRDF_FORMAL_ALL_CONFIGS "The formal proofs for every Squarings, not only k = 0 and 3 (block), 0 and 1 (stream)" OFF)
+# this option, as the registered stream's (OutReg = 1) beyond k = 0.
+option(BRDF_FORMAL_ALL_CONFIGS "The formal proofs for every Squarings, not only k = 0 and 3 (block), 0 and 1 (stream), 0 (stream with OutReg = 1)" OFF)
 
 set(prove ${CMAKE_CURRENT_SOURCE_DIR}/prove.sh)
 set(work ${CMAKE_CURRENT_BINARY_DIR})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BRDF_RTL_DIR}/brdf_stream.v)
 
 # The proofs: formal_<proof>_k<K>, k-induction of depth Latency + 1 (block)
-# and Latency + 2 (stream, datapath), Latency = 4 + K. The datapath proof
+# and Latency + 2 (stream, datapath), Latency = 4 + K; stream_out_reg is the
+# stream with OutReg = 1, which closes at the same depth. The datapath proof
 # runs at reduced widths (8-bit cos and a, prove.sh --widths 8,8,4: about
 # 10 s); at 10-bit cos and a, every a word of 10 bits, it takes about a
 # minute of CPU (formal_datapath_wide, with BRDF_FORMAL_ALL_CONFIGS).
-set(configs block:0 block:3 stream:0 stream:1 datapath:0)
+set(configs block:0 block:3 stream:0 stream:1 stream_out_reg:0 datapath:0)
 if(BRDF_FORMAL_ALL_CONFIGS)
-  list(APPEND configs block:1 block:2 stream:2 stream:3)
+  list(APPEND configs block:1 block:2 stream:2 stream:3 stream_out_reg:1 stream_out_reg:2
+       stream_out_reg:3)
 endif()
+# prove.sh's arguments of a proof's name: stream_out_reg is the stream's.
+function(formal_proof_args name out_var)
+  if(name STREQUAL stream_out_reg)
+    set(${out_var} --proof stream --out-reg 1 PARENT_SCOPE)
+  else()
+    set(${out_var} --proof ${name} PARENT_SCOPE)
+  endif()
+endfunction()
 foreach(config IN LISTS configs)
   string(REPLACE ":" ";" config ${config})
   list(GET config 0 proof)
@@ -41,8 +51,9 @@ foreach(config IN LISTS configs)
     math(EXPR depth "6 + ${k}")
   endif()
   set(name formal_${proof}_k${k})
+  formal_proof_args(${proof} args)
   add_test(NAME ${name}
-    COMMAND ${prove} --proof ${proof} --squarings ${k} --mode prove --depth ${depth} --out ${work}/${name}
+    COMMAND ${prove} ${args} --squarings ${k} --mode prove --depth ${depth} --out ${work}/${name}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES LABELS formal TIMEOUT 300
     PASS_REGULAR_EXPRESSION "k-induction of depth ${depth} PASSED: proven")
@@ -67,6 +78,9 @@ set(faults
   "stream_valid_drops|brdf_stream.v|blk_valid & ~(fifo_empty & fifo_ready)|blk_valid & ~fifo_empty|stream|12|valid_holds/data_holds"
   "stream_skipped_slot|brdf_stream.v|(wr_slot_q == LAST_SLOT)|(wr_slot_q == LAST_SLOT - 1'b1)|stream|14|data_holds/bit_exact"
   "stream_latency_off_by_one|brdf_stream.v|integer Latency = `BRDF_LATENCY + Squarings|integer Latency = `BRDF_LATENCY + Squarings - 1|stream|12|ready_follows"
+  "stream_out_reg_not_held|brdf_stream.v|end else if (fifo_ready) begin|end else begin|stream_out_reg|12|valid_holds/data_holds"
+  "stream_out_reg_no_credit|brdf_stream.v|integer Depth   = Slots + OutReg|integer Depth   = Slots|stream_out_reg|12|ready_follows"
+  "stream_out_reg_skips_fifo|brdf_stream.v|word_q  <= fifo_word|word_q  <= blk_word|stream_out_reg|12|bit_exact"
   "block_latency_off_by_one|brdf_block.v|valid_q4     <= valid_q3|valid_q4     <= valid_q2|block|6|reset_zero"
   "block_range_off_by_one|brdf_rg1.v|(n_i > N_MAX)|(n_i > N_MAX + 1'b1)|block|6|range_delay"
   "block_no_clamp|brdf_clamp.v|is_neg ? {OutW{1'b0}} : sum_i[SHIFT +: OutW]|sum_i[SHIFT +: OutW]|block|6|at_most_one"
@@ -84,15 +98,16 @@ foreach(fault IN LISTS faults)
   list(GET f 6 property)
   string(REPLACE "/" "|" property "${property}")
   set(iface)
-  if(proof STREQUAL stream)
+  if(proof MATCHES "^stream")
     set(iface --interface-only)
   endif()
+  formal_proof_args(${proof} args)
   set(test formal_fault_${name})
   add_test(NAME ${test}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
             "-DEXPECT_REGEX=failed: [a-z_]+: (${property})\n;base case FAILED within ${depth} cycles, counterexample [^ ]+/trace\\.vcd \\([1-9][0-9]* bytes\\)"
             -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-            ${prove} --proof ${proof} --squarings 0 --mode bmc --depth ${depth} ${iface}
+            ${prove} ${args} --squarings 0 --mode bmc --depth ${depth} ${iface}
             --mutate ${file} --from ${from} --to ${to} --out ${work}/${test}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(${test} PROPERTIES LABELS formal TIMEOUT 120)

@@ -3,12 +3,13 @@
 #
 #   tb/formal/prove.sh --proof NAME --squarings K --mode bmc|prove --depth D
 #                      --out DIR [--mutate FILE --from TEXT --to TEXT]
-#                      [--interface-only] [--widths COSW,AW,AFRAC]
+#                      [--interface-only] [--widths COSW,AW,AFRAC] [--out-reg 0|1]
 #
 # NAME is one of:
 #   block   brdf_block under tb/formal/brdf_block_formal.sv (any PROM word)
 #   stream  brdf_stream with tb/formal/brdf_stream_props.vh included into a
-#           copy of it made in DIR (the properties read its registers)
+#           copy of it made in DIR (the properties read its registers), its
+#           OutReg from --out-reg (default 0)
 #   datapath  brdf_block at the reduced --widths (default 8,8,4; k = 0) under
 #           tb/formal/brdf_datapath_formal.sv, its PROM a = the low AW bits
 #           of n (tb/formal/brdf_prom_case_formal.v): spec_o against a
@@ -26,14 +27,14 @@ prog=prove.sh
 die() { echo "$prog: $*" >&2; exit 2; }
 
 proof='' k='' mode='' depth='' out='' mutate='' mfrom='' mto=''
-iface='' widths=8,8,4
+iface='' widths=8,8,4 out_reg=0
 while [ $# -gt 0 ]; do
   if [ "$1" = --interface-only ]; then iface=-DBRDF_FORMAL_INTERFACE_ONLY; shift; continue; fi
   [ $# -ge 2 ] || die "$1: expected a value"
   case $1 in
     --proof) proof=$2 ;; --squarings) k=$2 ;; --mode) mode=$2 ;; --depth) depth=$2 ;;
     --out) out=$2 ;; --mutate) mutate=$2 ;; --from) mfrom=$2 ;; --to) mto=$2 ;;
-    --widths) widths=$2 ;;
+    --widths) widths=$2 ;; --out-reg) out_reg=$2 ;;
     *) die "unknown argument '$1'" ;;
   esac
   shift 2
@@ -44,6 +45,8 @@ cos_w=${BASH_REMATCH[1]} a_w=${BASH_REMATCH[2]} a_frac=${BASH_REMATCH[3]}
 [ "$proof" != datapath ] || [ "$a_w" -le 10 ] || die "--widths: AW must be at most 10 (n's bits)"
 [ "$proof" != datapath ] || [ "$k" = 0 ] || die "--proof datapath: expected --squarings 0" 
 [[ $k =~ ^[0-3]$ ]] || die "--squarings: expected 0..3"
+[[ $out_reg =~ ^[01]$ ]] || die "--out-reg: expected 0 or 1"
+[ "$proof" = stream ] || [ "$out_reg" = 0 ] || die "--out-reg: the stream's parameter (--proof stream)"
 case $mode in bmc|prove) ;; *) die "--mode: expected bmc or prove" ;; esac
 [[ $depth =~ ^[1-9][0-9]?$ ]] || die "--depth: expected 1..99"
 [ -n "$out" ] || die "--out: required"
@@ -86,7 +89,7 @@ read_verilog -formal -sv -DSYNTHESIS -I rtl -I formal formal/brdf_datapath_forma
     grep -q 'brdf_stream_props.vh' "$out/rtl/brdf_stream.v" || die "cannot include the properties"
     reads="read_verilog -formal -DSYNTHESIS -I rtl $sources
 read_verilog -formal -sv -DSYNTHESIS $iface -I rtl -I formal rtl/brdf_stream.v"
-    params="chparam -set Squarings $k $top" ;;
+    params="chparam -set Squarings $k -set OutReg $out_reg $top" ;;
 esac
 
 cat >"$out/model.ys" <<YS
@@ -102,6 +105,8 @@ YS
 # every work tree.
 (cd "$out" && yosys -q -l yosys.log model.ys >/dev/null 2>&1) || die "yosys failed: $out/yosys.log"
 
+label="$proof k=$k"
+[ "$out_reg" = 0 ] || label="$label OutReg=1"
 smtbmc() { yosys-smtbmc -s z3 --unroll "$@" "$out/model.smt2"; }
 set +e
 smtbmc -t "$depth" --dump-vcd "$out/trace.vcd" >"$out/bmc.log" 2>&1
@@ -112,10 +117,10 @@ if [ $rc -ne 0 ]; then
   grep -q 'Assert failed\|FAILED' "$out/bmc.log" || die "yosys-smtbmc failed: $out/bmc.log"
   grep -a 'Assert failed' "$out/bmc.log" | sed 's/^.*Assert failed in /failed: /'
   [ -s "$out/trace.vcd" ] || die "no counterexample written to $out/trace.vcd"
-  echo "$prog: $proof k=$k: base case FAILED within $depth cycles, counterexample $out/trace.vcd ($(wc -c <"$out/trace.vcd") bytes)"
+  echo "$prog: $label: base case FAILED within $depth cycles, counterexample $out/trace.vcd ($(wc -c <"$out/trace.vcd") bytes)"
   exit 1
 fi
-echo "$prog: $proof k=$k: bounded check of $depth cycles PASSED"
+echo "$prog: $label: bounded check of $depth cycles PASSED"
 [ "$mode" = prove ] || exit 0
 set +e
 smtbmc -i -t "$depth" --dump-vcd "$out/induction.vcd" >"$out/induction.log" 2>&1
@@ -124,7 +129,7 @@ set -e
 grep -a 'Status' "$out/induction.log" | sed 's/^##  *[0-9:]*  */induction: /'
 if [ $rc -ne 0 ]; then
   grep -q 'Assert failed\|FAILED' "$out/induction.log" || die "yosys-smtbmc failed: $out/induction.log"
-  echo "$prog: $proof k=$k: induction step of depth $depth FAILED (unproven, not a counterexample): $out/induction.vcd"
+  echo "$prog: $label: induction step of depth $depth FAILED (unproven, not a counterexample): $out/induction.vcd"
   exit 1
 fi
-echo "$prog: $proof k=$k: k-induction of depth $depth PASSED: proven"
+echo "$prog: $label: k-induction of depth $depth PASSED: proven"
