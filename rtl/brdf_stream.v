@@ -35,7 +35,7 @@
 // last Latency + OutReg cycles are still counted in a cycle where the
 // oldest of them leaves, since the ready register cannot see that cycle's
 // transfer; one credit more is left for the next accept. With one credit
-// less the wrapper takes one clock in Depth. A stalled sink lets every
+// less the wrapper loses one clock in every Depth. A stalled sink lets every
 // credited sample leave the pipeline: the output register holds one, so
 // the FIFO needs Slots = Depth - OutReg = Latency + 1 entries either way.
 `default_nettype none
