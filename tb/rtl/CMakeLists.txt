@@ -18,7 +18,8 @@ foreach(k 0 1 2 3)
   add_test(NAME ${name} COMMAND ${lint_no_image} ${gen} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
-# The stream wrapper (docs/stream.md) through its own list, every k.
+# The stream wrapper (docs/stream.md) through its own list, every k, with
+# either OutReg (rtl_stream_lint_out_reg_k<K>: the registered source port).
 set(stream_lint verilator --lint-only -Wall -f rtl/brdf_stream.f --top-module brdf_stream)
 foreach(k 0 1 2 3)
   set(image rom/a_coeffs_k${k}.hex)
@@ -27,7 +28,15 @@ foreach(k 0 1 2 3)
   endif()
   add_test(NAME rtl_stream_lint_k${k} COMMAND ${stream_lint} -GSquarings=${k}
            -GPromFile=\"${image}\" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  add_test(NAME rtl_stream_lint_out_reg_k${k} COMMAND ${stream_lint} -GSquarings=${k} -GOutReg=1
+           -GPromFile=\"${image}\" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+# An OutReg other than 0 and 1 stops elaboration, naming the rule.
+add_test(NAME rtl_stream_lint_refuses_bad_out_reg
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=brdf_stream_OutReg_must_be_0_or_1"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${stream_lint} -GOutReg=2
+          -GPromFile=\"rom/a_coeffs.hex\"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 # A "file" PROM without an image is refused, naming PromFile, by Verilator,
 # Icarus (below) and Yosys (further below): it would simulate as x or 0.
@@ -208,21 +217,27 @@ if(BRDF_ICARUS)
   # The pow unit's list under Icarus: icarus_pow_matches_golden_<id>
   # (tb/icarus), which runs it against the golden model.
   # The stream wrapper's list compiles with a small bench, which runs a
-  # random source and sink against a bare brdf_block, every k
-  # (rtl_stream_icarus_k<K>).
+  # random source and sink against a bare brdf_block, every k and OutReg
+  # (rtl_stream_icarus_k<K>, rtl_stream_icarus_out_reg_k<K>).
   find_program(BRDF_VVP vvp REQUIRED)
   foreach(k 0 1 2 3)
     set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
     if(k EQUAL 0)
       set(image ${BRDF_PROM_HEX})
     endif()
-    set(vvp ${CMAKE_CURRENT_BINARY_DIR}/stream_tb_k${k}.vvp)
-    add_test(NAME rtl_stream_icarus_k${k}
-      COMMAND sh -c "\"$0\" -g2012 -Pbrdf_stream_tb.Squarings=${k} '-Pbrdf_stream_tb.PromFile=\"${image}\"' -o \"$1\" -c rtl/brdf_stream.f tb/rtl/brdf_stream_tb.v && \"$2\" -n \"$1\""
-              ${BRDF_IVERILOG} ${vvp} ${BRDF_VVP}
-      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(rtl_stream_icarus_k${k} PROPERTIES
-      PASS_REGULAR_EXPRESSION "^PASS " FAIL_REGULAR_EXPRESSION "FAIL")
+    foreach(out_reg 0 1)
+      set(name rtl_stream_icarus_k${k})
+      if(out_reg)
+        set(name rtl_stream_icarus_out_reg_k${k})
+      endif()
+      set(vvp ${CMAKE_CURRENT_BINARY_DIR}/${name}.vvp)
+      add_test(NAME ${name}
+        COMMAND sh -c "\"$0\" -g2012 -Pbrdf_stream_tb.Squarings=${k} -Pbrdf_stream_tb.OutReg=${out_reg} '-Pbrdf_stream_tb.PromFile=\"${image}\"' -o \"$1\" -c rtl/brdf_stream.f tb/rtl/brdf_stream_tb.v && \"$2\" -n \"$1\""
+                ${BRDF_IVERILOG} ${vvp} ${BRDF_VVP}
+        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      set_tests_properties(${name} PROPERTIES
+        PASS_REGULAR_EXPRESSION "^PASS " FAIL_REGULAR_EXPRESSION "FAIL")
+    endforeach()
   endforeach()
 
   # Icarus and Verilator on the same stream stimulus: the lockstep's random
@@ -240,6 +255,11 @@ if(BRDF_ICARUS)
       COMMAND ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=${k} -DPROM=${image} -DSEED=${k}
               -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_k${k}
               -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
+    # The registered source port (OutReg = 1) on both sides.
+    add_test(NAME rtl_stream_icarus_matches_verilator_out_reg_k${k}
+      COMMAND ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=${k} -DPROM=${image} -DSEED=${k}
+              -DOUT_REG=1 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_out_reg_k${k}
+              -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
   endforeach()
   # The comparison bites: bit 13 of a(1) (a + 1/2) flipped in Icarus' image alone.
   add_test(NAME rtl_stream_icarus_compare_bites
@@ -248,6 +268,19 @@ if(BRDF_ICARUS)
             -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
             ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=0 -DPROM=${BRDF_PROM_HEX}
             -DPROM_FAULT=1:13 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_fault
+            -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
+  # And the wrong OutReg: Icarus' wrapper falls through (OutReg = 0) where
+  # the recording's has the output register. The first difference is edge 4,
+  # out of reset with nothing valid: the fall-through port shows the block's
+  # output as it comes (10000, a bubble's), the output register still its
+  # reset word.
+  add_test(NAME rtl_stream_icarus_compare_bites_out_reg
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=edge 4: Icarus '1 0 0 10000', Verilator '1 0 0 00000'"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${CMAKE_COMMAND} ${stream_replay} -DSQUARINGS=0 -DPROM=${BRDF_PROM_HEX}
+            -DOUT_REG=1 -DICARUS_OUT_REG=0
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stream_replay_out_reg_fault
             -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
 endif()
 
