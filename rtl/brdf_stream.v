@@ -4,8 +4,8 @@
 // has the timing and the proofs (tb/formal).
 //
 // brdf_block runs free, with in_valid_i = the accept, and cannot stall: a
-// sample it has taken comes out Latency = `BRDF_LATENCY + Squarings cycles
-// later whether the sink is ready or not. So a sample is accepted only
+// sample it has taken comes out Latency cycles later (4 + k, or 9 + 2k
+// with Pipeline = 1) whether the sink is ready or not. So a sample is accepted only
 // against a credit, a place it is sure to find when it leaves the pipeline:
 // a slot of a Slots-entry output FIFO or, with OutReg = 1, the output
 // register after it. credit_q counts the samples accepted and not yet
@@ -45,7 +45,8 @@ module brdf_stream #(
   parameter         PromFile  = "",     // brdf_block's $readmemh image
   parameter integer Squarings = 0,      // brdf_block's squaring stages, 0 .. 3
   parameter         PromStyle = "file", // brdf_block's PROM: "file" or "case"
-  parameter integer OutReg    = 0       // 1: the source port from registers (above)
+  parameter integer OutReg    = 0,      // 1: the source port from registers (above)
+  parameter integer Pipeline  = 0       // brdf_block's Pipeline (docs/pipeline.md)
 ) (
   input  wire                     clk_i,
   input  wire                     rst_ni,
@@ -62,7 +63,10 @@ module brdf_stream #(
 );
 
   localparam integer OutW    = `BRDF_OUT_BITS;
-  localparam integer Latency = `BRDF_LATENCY + Squarings;
+  // The block's latency (model/golden/brdf/format.h's fmt::latency).
+  localparam integer Latency = Pipeline == 0 ? `BRDF_LATENCY + Squarings
+                                             : `BRDF_LATENCY_PIPELINED +
+                                               `BRDF_SQUARING_EDGES_PIPELINED * Squarings;
   localparam integer Slots   = Latency + 1;          // FIFO entries
   localparam integer Depth   = Slots + OutReg;       // credits
   localparam integer PtrW    = $clog2(Slots);        // a FIFO slot
@@ -90,7 +94,8 @@ module brdf_stream #(
   brdf_block #(
     .PromFile  (PromFile),
     .Squarings (Squarings),
-    .PromStyle (PromStyle)
+    .PromStyle (PromStyle),
+    .Pipeline  (Pipeline)
   ) block (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),

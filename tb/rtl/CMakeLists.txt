@@ -16,6 +16,25 @@ foreach(k 0 1 2 3)
     set(gen -GPromFile=\"rom/a_coeffs.hex\")
   endif()
   add_test(NAME ${name} COMMAND ${lint_no_image} ${gen} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # The pipelined block (docs/pipeline.md), and around it the stream wrapper
+  # with its registered source port.
+  add_test(NAME rtl_lint_p1_k${k} COMMAND ${lint_no_image} ${gen} -GPipeline=1
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  add_test(NAME rtl_stream_lint_p1_k${k}
+           COMMAND verilator --lint-only -Wall -f rtl/brdf_stream.f --top-module brdf_stream ${gen}
+                   -GPipeline=1 -GOutReg=1
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+# A Pipeline other than 0 and 1, or Pipeline = 1 with other than the default
+# widths, stops elaboration, naming the rule.
+foreach(bad "pipeline_2;-GPipeline=2;brdf_block_Pipeline_must_be_0_or_1"
+            "pipeline_widths;-GPipeline=1;-GAW=20;brdf_block_Pipeline_needs_the_default_widths")
+  list(POP_FRONT bad name)
+  list(POP_BACK bad regex)
+  add_test(NAME rtl_lint_refuses_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=${regex}"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${lint} ${bad}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 
 # The stream wrapper (docs/stream.md) through its own list, every k, with
