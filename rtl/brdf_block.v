@@ -323,27 +323,28 @@ module brdf_block #(
       .clk_i (clk_i), .rst_ni (rst_ni), .d_i (m_d[DIFF_W-1:0]), .q_o (m_q4)
     );
 
-    // Stage 5, MUL2: a c (1 - c) in four pieces, one register.
-    wire [27:0]  p00_d, p10_d;
-    wire [26:0]  p01_d, p11_d;
-    wire [109:0] p_q5;  // {p11, p10, p01, p00}
+    // Stage 5, MUL2: a c (1 - c) in four pieces. (Registers of at most 64
+    // bits each: wider ones cost the Verilated model several times over.)
+    wire [27:0] p00_d, p00_q5, p10_d, p10_q5;
+    wire [26:0] p01_d, p01_q5, p11_d, p11_q5;
     brdf_mul2_split #(.AW (AW), .MW (DIFF_W)) mul2 (
       .a_i (a_q4[AW-1:0]), .m_i (m_q4),
       .p00_o (p00_d), .p01_o (p01_d), .p10_o (p10_d), .p11_o (p11_d)
     );
-    brdf_delay #(.W (110)) p_q (
-      .clk_i (clk_i), .rst_ni (rst_ni), .d_i ({p11_d, p10_d, p01_d, p00_d}), .q_o (p_q5)
-    );
+    brdf_delay #(.W (28)) p00_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (p00_d), .q_o (p00_q5));
+    brdf_delay #(.W (27)) p01_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (p01_d), .q_o (p01_q5));
+    brdf_delay #(.W (28)) p10_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (p10_d), .q_o (p10_q5));
+    brdf_delay #(.W (27)) p11_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (p11_d), .q_o (p11_q5));
 
     // Stage 6, ADD2: c + 1/2 LSB - a c (1 - c) as a carry-save pair.
-    wire [PROD_W-1:0] sum_d, carry_d;
-    wire [2*PROD_W-1:0] sum_carry_q6;  // {carry, sum}
+    wire [PROD_W-1:0] sum_d, sum_q6, carry_d, carry_q6;
     brdf_add2_csa #(.AW (AW), .CW (RG2_W), .AFrac (AFrac)) add2 (
-      .p00_i (p_q5[27:0]), .p01_i (p_q5[54:28]), .p10_i (p_q5[82:55]), .p11_i (p_q5[109:83]),
+      .p00_i (p00_q5), .p01_i (p01_q5), .p10_i (p10_q5), .p11_i (p11_q5),
       .c_i (c_q5), .sum_o (sum_d), .carry_o (carry_d)
     );
-    brdf_delay #(.W (2 * PROD_W)) sum_carry_q (
-      .clk_i (clk_i), .rst_ni (rst_ni), .d_i ({carry_d, sum_d}), .q_o (sum_carry_q6)
+    brdf_delay #(.W (PROD_W)) sum_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (sum_d), .q_o (sum_q6));
+    brdf_delay #(.W (PROD_W)) carry_q (
+      .clk_i (clk_i), .rst_ni (rst_ni), .d_i (carry_d), .q_o (carry_q6)
     );
 
     // Stage 7: the pair's chunks, for either carry in, one register.
@@ -354,7 +355,7 @@ module brdf_block #(
     wire [OutW-10:0]   u1_sum0, u1_sum1;
     wire [CHUNKS_W-1:0] chunks_q7;
     brdf_add2_chunks #(.ProdW (PROD_W), .S (AFrac + COS_FRAC), .OutW (OutW)) add2_chunks (
-      .sum_i (sum_carry_q6[PROD_W-1:0]), .carry_i (sum_carry_q6[2*PROD_W-1:PROD_W]),
+      .sum_i (sum_q6), .carry_i (carry_q6),
       .l0_carry_o (l0_carry), .l1_carry_o (l1_carry), .l2_carry_o (l2_carry),
       .u0_sum0_o (u0_sum0), .u0_sum1_o (u0_sum1), .u1_sum0_o (u1_sum0), .u1_sum1_o (u1_sum1),
       .sign_o (sign)

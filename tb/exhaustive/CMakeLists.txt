@@ -24,10 +24,13 @@ set(BRDF_EXHAUSTIVE_CASE_LANES ${case_lanes_default} CACHE STRING
 # the exhaustive run of k = 0 witnesses that proof in simulation. Every k
 # costs three more Verilated models (scripts/bench turns them on).
 option(BRDF_EXHAUSTIVE_CASE_ALL_K "brdf-exhaustive: the case-ROM lanes of every k, not only k = 0" OFF)
+option(BRDF_EXHAUSTIVE_PIPELINED_ALL_K
+       "brdf-exhaustive: the pipelined block's lanes of every k, not only k = 0 and 3" OFF)
 target_compile_definitions(brdf-exhaustive PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}"
                            BRDF_LANES=${BRDF_EXHAUSTIVE_LANES}
                            BRDF_CASE_LANES=${BRDF_EXHAUSTIVE_CASE_LANES}
-                           BRDF_CASE_ALL_K=$<BOOL:${BRDF_EXHAUSTIVE_CASE_ALL_K}>)
+                           BRDF_CASE_ALL_K=$<BOOL:${BRDF_EXHAUSTIVE_CASE_ALL_K}>
+                           BRDF_PIPELINED_ALL_K=$<BOOL:${BRDF_EXHAUSTIVE_PIPELINED_ALL_K}>)
 # One Verilated class per Squarings and PROM style, for this tool alone; the
 # image's manifest picks the k. --single-block and --trace drive the shared
 # single block instead (brdf_rtl_k<K>, with TRACE_FST).
@@ -60,6 +63,19 @@ foreach(k 0 1 2 3)
                      --x-assign fast --x-initial fast)
     target_link_libraries(brdf-exhaustive PRIVATE ${lib})
   endforeach()
+  # The pipelined block's lanes (--pipeline 1, docs/pipeline.md), file PROM:
+  # k = 0 and 3 by default (about 8 and 13 s each on two threads, several
+  # times the paper's block), every k with BRDF_EXHAUSTIVE_PIPELINED_ALL_K.
+  if((k EQUAL 1 OR k EQUAL 2) AND NOT BRDF_EXHAUSTIVE_PIPELINED_ALL_K)
+    continue()
+  endif()
+  set(lib brdf_lanes_p1_k${k})
+  add_library(${lib} STATIC)
+  brdf_verilate_block(${lib} PREFIX V${lib} TOP brdf_lanes SQUARINGS ${k}
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/brdf_lanes.v
+    VERILATOR_ARGS -I${CMAKE_CURRENT_SOURCE_DIR} -GLanes=${BRDF_EXHAUSTIVE_LANES} -GPipeline=1
+                   --x-assign fast --x-initial fast)
+  target_link_libraries(brdf-exhaustive PRIVATE ${lib})
 endforeach()
 
 set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)
@@ -98,6 +114,17 @@ foreach(k 0 1 2 3)
             -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 ${all_n_args} --prom ${image}
   )
   set_tests_properties(${name} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE COST 3)
+  # The same proof of the pipelined block (docs/pipeline.md): k = 0 and 3,
+  # every k with BRDF_EXHAUSTIVE_PIPELINED_ALL_K.
+  if(k EQUAL 0 OR k EQUAL 3 OR BRDF_EXHAUSTIVE_PIPELINED_ALL_K)
+    add_test(NAME exhaustive_all_codes_p1_k${k}
+      COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+              "-DEXPECT_REGEX=${k} squarings, equal to ${table};RTL: ${BRDF_EXHAUSTIVE_LANES} lanes of brdf_block Pipeline = 1, file PROM;: ${all_n_regex} 262144 cos codes\\), all equal"
+              -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 ${all_n_args}
+              --prom ${image} --pipeline 1
+    )
+    set_tests_properties(exhaustive_all_codes_p1_k${k} PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE COST 12)
+  endif()
   # The same proof of the block with the case ROM (rom/a_coeffs*.v).
   if(BRDF_EXHAUSTIVE_CASE_LANES GREATER 0 AND (k EQUAL 0 OR BRDF_EXHAUSTIVE_CASE_ALL_K))
     add_test(NAME exhaustive_case_rom_k${k}

@@ -10,6 +10,7 @@ module brdf_lanes #(
   parameter  integer Lanes     = 16,
   parameter  integer Squarings = 0,
   parameter          PromStyle = "file",
+  parameter  integer Pipeline  = 0,
   localparam integer UNITS     = Lanes
 ) (
 `include "lanes_ports.vh"
@@ -18,7 +19,8 @@ module brdf_lanes #(
   for (genvar l = 0; l < Lanes; l++) begin : g_lane
     brdf_block #(
       .Squarings (Squarings),
-      .PromStyle (PromStyle)
+      .PromStyle (PromStyle),
+      .Pipeline  (Pipeline)
     ) block (
       .clk_i       (clk_i),
       .rst_ni      (rst_ni),

@@ -44,6 +44,12 @@
 #include "Vbrdf_lanes_k1.h"
 #include "Vbrdf_lanes_k2.h"
 #include "Vbrdf_lanes_k3.h"
+#include "Vbrdf_lanes_p1_k0.h"
+#if BRDF_PIPELINED_ALL_K
+#include "Vbrdf_lanes_p1_k1.h"
+#include "Vbrdf_lanes_p1_k2.h"
+#endif
+#include "Vbrdf_lanes_p1_k3.h"
 #include "brdf/cli.h"
 #include "brdf/datapath.h"
 #include "brdf/fixed.h"
@@ -76,11 +82,12 @@ struct Fault {
   int lane = 0;  // with the lanes: the one lane whose PROM copy has it
 };
 
-enum class Driven { kLanesFile, kLanesCase, kSingleBlock };
+enum class Driven { kLanesFile, kLanesCase, kSingleBlock, kLanesPipelined };
 
 struct Shared {
   int squarings;                           // of the block and the image
   Driven driven;                           // which Verilated model
+  int pipeline;                            // its Pipeline: 1 for kLanesPipelined
   const std::vector<uint32_t>* table;      // golden words, prom_table_squarings()
   const std::vector<uint32_t>* image;      // the checked image, for the RTL
   const std::vector<uint32_t>* cos_codes;  // the cos_i codes driven per n
@@ -201,8 +208,9 @@ void run_lanes(Shared& sh, Job& job) {
   }
   // The latency the datapath description gives (the ring holds the
   // format's, kLatency): the run proves it.
-  const int latency[1] = {
-      brdf::find_datapath("block").configuration(std::to_string(sh.squarings)).latency};
+  const int latency[1] = {brdf::find_datapath("block")
+                              .configuration(brdf::block_configuration(sh.squarings, sh.pipeline))
+                              .latency};
   // k by value: a store to the chunk's words could alias sh.squarings.
   const auto golden = [&sh, k = sh.squarings](uint32_t n) {
     const uint32_t a = (*sh.table)[n];
@@ -239,17 +247,18 @@ struct ModelOf {
   static constexpr int kLaneCount = N;
 };
 
-template <typename M0, typename M1, typename M2, typename M3, int kLaneCount, typename F>
+template <typename M0, typename M1, typename M2, typename M3, int kLaneCount, int kPipeline = 0,
+          typename F>
 void with_model_of_k(int k, F&& run) {
   switch (k) {
     case 0:
-      return run(ModelOf<M0, fmt::latency(0), kLaneCount>{});
+      return run(ModelOf<M0, fmt::latency(0, kPipeline), kLaneCount>{});
     case 1:
-      return run(ModelOf<M1, fmt::latency(1), kLaneCount>{});
+      return run(ModelOf<M1, fmt::latency(1, kPipeline), kLaneCount>{});
     case 2:
-      return run(ModelOf<M2, fmt::latency(2), kLaneCount>{});
+      return run(ModelOf<M2, fmt::latency(2, kPipeline), kLaneCount>{});
     default:
-      return run(ModelOf<M3, fmt::latency(3), kLaneCount>{});
+      return run(ModelOf<M3, fmt::latency(3, kPipeline), kLaneCount>{});
   }
 }
 
@@ -266,6 +275,17 @@ void run_block(Shared& sh, Job& job) {
     case Driven::kLanesFile:
       return with_model_of_k<Vbrdf_lanes_k0, Vbrdf_lanes_k1, Vbrdf_lanes_k2, Vbrdf_lanes_k3,
                              kLanes>(sh.squarings, lanes);
+    case Driven::kLanesPipelined:
+#if BRDF_PIPELINED_ALL_K
+      return with_model_of_k<Vbrdf_lanes_p1_k0, Vbrdf_lanes_p1_k1, Vbrdf_lanes_p1_k2,
+                             Vbrdf_lanes_p1_k3, kLanes, 1>(sh.squarings, lanes);
+#else
+      if (sh.squarings == 0) return lanes(ModelOf<Vbrdf_lanes_p1_k0, fmt::latency(0, 1), kLanes>{});
+      if (sh.squarings == 3) return lanes(ModelOf<Vbrdf_lanes_p1_k3, fmt::latency(3, 1), kLanes>{});
+      job.refused = "--pipeline 1: this build has the pipelined lanes of k = 0 and 3 only "
+                    "(BRDF_EXHAUSTIVE_PIPELINED_ALL_K=ON builds every k)";
+      return;
+#endif
     case Driven::kLanesCase:
 #if BRDF_CASE_LANES > 0 && BRDF_CASE_ALL_K
       return with_model_of_k<Vbrdf_lanes_case_k0, Vbrdf_lanes_case_k1, Vbrdf_lanes_case_k2,
@@ -295,6 +315,7 @@ struct Options {
   bool in_range_only = false;
   std::string prom_style = "file";
   bool single_block = false;
+  int pipeline = 0;
   std::string fault_text;
   int fault_lane = 0;
   bool fault_lane_given = false;
@@ -331,6 +352,11 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
                  "rom/a_coeffs*.v, its words built in)")
       ->capture_default_str()
       ->check(brdf::cli::IsMember({"file", "case"}));
+  app.add_option("--pipeline", o.pipeline,
+                 "the block's Pipeline: 1 runs the lanes of the pipelined block (docs/pipeline.md), "
+                 "file PROM, at its latency")
+      ->capture_default_str()
+      ->check(brdf::cli::Range(0, fmt::kMaxPipeline));
   app.add_flag("--single-block", o.single_block,
                "drive one Verilated brdf_block (the model of the other benches) instead of " +
                    std::to_string(kLanes) + " lanes of it in one model");
@@ -368,8 +394,12 @@ int choose_model(const Options& o, Driven& driven) {
   if (single && o.prom_style == "case")
     return usage_error("--prom-style case: runs on the lanes; the single block (--single-block, "
                        "--trace) has the file PROM");
+  if (o.pipeline != 0 && (single || o.prom_style == "case"))
+    return usage_error("--pipeline 1: runs on the lanes of the file PROM; drop --single-block, "
+                       "--trace and --prom-style case");
   driven = single                   ? Driven::kSingleBlock
            : o.prom_style == "case" ? Driven::kLanesCase
+           : o.pipeline != 0        ? Driven::kLanesPipelined
                                     : Driven::kLanesFile;
   return 0;
 }
@@ -499,7 +529,8 @@ int run_jobs(Shared& sh, std::vector<Job>& jobs, std::optional<brdf::wave::Trace
 // In the order of Driven.
 const char* model_name(Driven d) {
   constexpr const char* kNames[] = {"lanes of brdf_block, file PROM",
-                                    "lanes of brdf_block, case PROM", "one brdf_block, file PROM"};
+                                    "lanes of brdf_block, case PROM", "one brdf_block, file PROM",
+                                    "lanes of brdf_block Pipeline = 1, file PROM"};
   return kNames[static_cast<int>(d)];
 }
 
@@ -524,8 +555,9 @@ int run_image(const Options& o, const std::string& prom, const std::string& mani
     const auto as = brdf::wave::format_for(o.trace, o.trace_format, why);
     trace_out.emplace(o.trace, *as, brdf::wave::Format::kFst);
   }
-  Shared sh{k,     driven, &table, &img.words, &cos_codes, fault,
-            trace_out ? trace_out->writer_path() : "", {}};
+  Shared sh{k,          driven, driven == Driven::kLanesPipelined ? 1 : 0,
+            &table,     &img.words, &cos_codes, fault, trace_out ? trace_out->writer_path() : "",
+            {}};
   std::vector<Job> jobs = split_jobs(n_lo, n_hi, o.threads);
   std::printf("%s: image %s: %d words, UQ%d.%d, %d squarings, equal to %s%s\n", kTool,
               prom.c_str(), fmt::kPromDepth, img.format.word_bits - img.format.frac_bits,
