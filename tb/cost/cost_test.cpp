@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "brdf/cli.h"
 #include "brdf/error_sweep.h"
@@ -62,30 +63,34 @@ TEST_CASE("the committed configs.txt parses, the paper first") {
 }
 
 TEST_CASE("configs.txt errors name the line and the field") {
-  CHECK(parse_error("# only a comment\n") == "c.txt: expected at least one configuration");
-  CHECK(parse_error("a 0 16 24\n") ==
-        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design]', got 'a 0 16 24'");
-  CHECK(parse_error("a 0 16 24 14 stream x\n") ==
-        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design]', got 'a 0 16 24 "
-        "14 stream x'");
-  CHECK(parse_error("a 0 16 24 14 9\n") ==
-        "c.txt: line 1: design: expected block or stream, got '9'");
-  CHECK(parse_error("a 0 16 24 14\ns 1 16 24 14 stream\n") ==
-        "c.txt: line 2: design: a stream row needs a block row of the same squarings and widths "
-        "before it");
-  CHECK(parse_error("s 0 16 24 14 stream\na 0 16 24 14\n") ==
-        "c.txt: line 1: design: a stream row needs a block row of the same squarings and widths "
-        "before it");
-  CHECK(parse_error("a 0 18 24 14\ns 0 18 24 14 stream\n") ==
-        "c.txt: line 2: design: brdf_stream has the default widths only (16 24 14), got 18 24 14");
-  CHECK(parse_error("a 0 16 24 14\n\nb 4 16 24 14\n") ==
-        "c.txt: line 3: squarings: expected 0..3, got 4");
-  CHECK(parse_error("a 0 7 24 14\n") == "c.txt: line 1: cos_frac: expected 8..20, got 7");
-  CHECK(parse_error("a-b 0 16 24 14\n") ==
-        "c.txt: line 1: id: expected letters, digits and _, got 'a-b'");
-  CHECK(parse_error("a 0 16 24 14\na 1 16 24 14\n") == "c.txt: line 2: id: 'a' is defined twice");
-  CHECK(parse_error("a 0 20 30 20\n") ==
-        "c.txt: line 1: a_word: the product a (c^2 - c) needs 70 bits, more than 64");
+  // (configs.txt text, the error it gives)
+  const std::pair<const char*, const char*> cases[] = {
+      {"# only a comment\n", "c.txt: expected at least one configuration"},
+      {"a 0 16 24\n",
+       "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design]', got 'a 0 16 24'"},
+      {"a 0 16 24 14 stream x\n",
+       "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design]', got 'a 0 16 24 "
+       "14 stream x'"},
+      {"a 0 16 24 14 9\n", "c.txt: line 1: design: expected block or stream, got '9'"},
+      {"a 0 16 24 14\ns 1 16 24 14 stream\n",
+       "c.txt: line 2: design: a stream row needs a block row of the same squarings and widths "
+       "before it"},
+      {"s 0 16 24 14 stream\na 0 16 24 14\n",
+       "c.txt: line 1: design: a stream row needs a block row of the same squarings and widths "
+       "before it"},
+      {"a 0 18 24 14\ns 0 18 24 14 stream\n",
+       "c.txt: line 2: design: brdf_stream has the default widths only (16 24 14), got 18 24 14"},
+      {"a 0 16 24 14\n\nb 4 16 24 14\n", "c.txt: line 3: squarings: expected 0..3, got 4"},
+      {"a 0 7 24 14\n", "c.txt: line 1: cos_frac: expected 8..20, got 7"},
+      {"a-b 0 16 24 14\n", "c.txt: line 1: id: expected letters, digits and _, got 'a-b'"},
+      {"a 0 16 24 14\na 1 16 24 14\n", "c.txt: line 2: id: 'a' is defined twice"},
+      {"a 0 20 30 20\n",
+       "c.txt: line 1: a_word: the product a (c^2 - c) needs 70 bits, more than 64"},
+  };
+  for (const auto& [text, expected] : cases) {
+    CAPTURE(text);
+    CHECK(parse_error(text) == expected);
+  }
   // The PROM format's own check: a(1000) = 786.4 needs 10 integer bits.
   CHECK(parse_error("a 0 16 20 12\n").rfind("c.txt: line 1: ", 0) == 0);
   CHECK(parse_error("a 0 16 20 12\n").size() > std::string("c.txt: line 1: ").size());
