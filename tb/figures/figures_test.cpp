@@ -134,13 +134,13 @@ TEST_CASE("a squaring stage rounds y^2 to nearest and keeps 0 and 1.0") {
 }
 
 TEST_CASE("the PROM word packs a below and j above it") {
-  CHECK(brdf::squarings_j_bits(0) == 0);
-  CHECK(brdf::squarings_j_bits(1) == 1);
-  CHECK(brdf::squarings_j_bits(2) == 2);
-  CHECK(brdf::squarings_j_bits(3) == 2);
-  CHECK(brdf::squarings_word_bits(0) == 24);
-  CHECK(brdf::squarings_word_bits(1) == 25);
-  CHECK(brdf::squarings_word_bits(3) == 26);
+  // k, the bits of j, the bits of the word.
+  const int bits[][3] = {{0, 0, 24}, {1, 1, 25}, {2, 2, 26}, {3, 2, 26}};
+  for (const auto& [k, j_bits, word_bits] : bits) {
+    CAPTURE(k);
+    CHECK(brdf::squarings_j_bits(k) == j_bits);
+    CHECK(brdf::squarings_word_bits(k) == word_bits);
+  }
   const uint32_t w = 3u << 24 | 0x123456u;
   CHECK(fx::squarings_a(w) == 0x123456u);
   CHECK(fx::squarings_j(w, 3) == 3u);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <utility>
 
 #include "brdf/coeff.h"
 #include "brdf/fixed.h"
@@ -34,20 +35,28 @@ uint32_t spec_rational(uint32_t a_word, int32_t code, int a_frac) {
 }  // namespace
 
 TEST_CASE("cos_i decodes as 18-bit two's complement and RG2 saturates it") {
-  CHECK(fx::decode_cos(0) == 0);
-  CHECK(fx::decode_cos(0x10000) == 65536);
-  CHECK(fx::decode_cos(0x1FFFF) == 131071);
-  CHECK(fx::decode_cos(0x20000) == -131072);  // the most negative code
-  CHECK(fx::decode_cos(0x3FFFF) == -1);
-  CHECK(fx::decode_cos(0xFFFC0000u) == 0);  // bits above the field are ignored
-  CHECK(fx::rg2_saturate(-131072) == 0);
-  CHECK(fx::rg2_saturate(-1) == 0);
-  CHECK(fx::rg2_saturate(0) == 0);
-  CHECK(fx::rg2_saturate(1) == 1);
-  CHECK(fx::rg2_saturate(65535) == 65535);
-  CHECK(fx::rg2_saturate(65536) == 65536);
-  CHECK(fx::rg2_saturate(65537) == 65536);
-  CHECK(fx::rg2_saturate(131071) == 65536);
+  // (cos_i's bits, the code they decode to)
+  const std::pair<uint32_t, int32_t> codes[] = {
+      {0, 0},
+      {0x10000, 65536},
+      {0x1FFFF, 131071},
+      {0x20000, -131072},  // the most negative code
+      {0x3FFFF, -1},
+      {0xFFFC0000u, 0},  // bits above the field are ignored
+  };
+  for (const auto& [bits, code] : codes) {
+    CAPTURE(bits);
+    CHECK(fx::decode_cos(bits) == code);
+  }
+  // (a code, saturated to 0 .. 1.0)
+  const std::pair<int32_t, uint32_t> saturated[] = {
+      {-131072, 0},   {-1, 0},        {0, 0},         {1, 1},
+      {65535, 65535}, {65536, 65536}, {65537, 65536}, {131071, 65536},
+  };
+  for (const auto& [code, c] : saturated) {
+    CAPTURE(code);
+    CHECK(fx::rg2_saturate(code) == c);
+  }
 }
 
 TEST_CASE("n = 0 and n > 1000 raise the range flag") {

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "brdf/fixed.h"
 #include "brdf/format.h"
@@ -168,11 +169,13 @@ TEST_CASE("pow: MUL, RND and OUT on hand-derived values") {
 }
 
 TEST_CASE("pow: n maps as brdf_block's, the range flag as fixed::range_error") {
-  CHECK(pw::map_n(0) == 1);
-  CHECK(pw::map_n(1) == 1);
-  CHECK(pw::map_n(1000) == 1000);
-  CHECK(pw::map_n(1001) == 1000);
-  CHECK(pw::map_n(1023) == 1000);
+  // (n, the n it maps to)
+  const std::pair<uint32_t, uint32_t> mapped[] = {
+      {0, 1}, {1, 1}, {1000, 1000}, {1001, 1000}, {1023, 1000}};
+  for (const auto& [n, to] : mapped) {
+    CAPTURE(n);
+    CHECK(pw::map_n(n) == to);
+  }
   for (const pw::PowConfig& c : pw::pow_configs()) {
     const pw::PowTables t = pw::pow_tables(c);
     for (int32_t code : {0, 1, 100, 40000, 65000, 65535, 65536}) {
