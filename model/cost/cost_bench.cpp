@@ -62,6 +62,26 @@ void add(const std::string& name, F f) {
   });
 }
 
+// A method of a parameter k, named <stem>_k<K> for a fixed k and
+// <stem>_per_n for k_of_n[n]: its two benchmarks, Fixed over the codes and
+// Double over the cosines. False, and nothing added, when id is neither.
+template <uint32_t (*Fixed)(uint32_t, int, int), double (*Double)(double, double, int)>
+bool add_k_method(const std::string& id, const std::string& stem, const Samples& s,
+                  const std::vector<int>& k_of_n) {
+  const std::string fx = "fixed/" + id, db = "double/" + id;
+  int k = -1;
+  if (std::sscanf(id.c_str(), (stem + "_k%d").c_str(), &k) == 1) {
+    add(fx, [&s, k](size_t i) { return Fixed(s.c[i], s.n[i], k); });
+    add(db, [&s, k](size_t i) { return Double(s.t[i], s.n[i], k); });
+  } else if (id == stem + "_per_n") {
+    add(fx, [&s, &k_of_n](size_t i) { return Fixed(s.c[i], s.n[i], k_of_n[s.n[i]]); });
+    add(db, [&s, &k_of_n](size_t i) { return Double(s.t[i], s.n[i], k_of_n[s.n[i]]); });
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -115,22 +135,11 @@ int main(int argc, char** argv) {
     } else if (id == "schlick") {
       add(fx, [](size_t i) { return m::schlick_fixed(s.c[i], s.n[i]); });
       add(db, [](size_t i) { return m::schlick_double(s.t[i], s.n[i]); });
-    } else if (std::sscanf(id.c_str(), "lyon_k%d", &k) == 1) {
-      add(fx, [k](size_t i) { return m::lyon_fixed(s.c[i], s.n[i], k); });
-      add(db, [k](size_t i) { return m::lyon_double(s.t[i], s.n[i], k); });
-    } else if (id == "lyon_per_n") {
-      add(fx, [](size_t i) { return m::lyon_fixed(s.c[i], s.n[i], lyon_k[s.n[i]]); });
-      add(db, [](size_t i) { return m::lyon_double(s.t[i], s.n[i], lyon_k[s.n[i]]); });
-    } else if (std::sscanf(id.c_str(), "ref4_k%d", &k) == 1) {
-      add(fx, [k](size_t i) { return m::ref4_fixed(s.c[i], s.n[i], k); });
-      add(db, [k](size_t i) { return m::ref4_double(s.t[i], s.n[i], k); });
-    } else if (id == "ref4_per_n") {
-      add(fx, [](size_t i) { return m::ref4_fixed(s.c[i], s.n[i], ref4_k[s.n[i]]); });
-      add(db, [](size_t i) { return m::ref4_double(s.t[i], s.n[i], ref4_k[s.n[i]]); });
     } else if (id == "table256") {
       add(fx, [](size_t i) { return m::table_fixed(s.c[i], tables[s.n[i]]); });
       add(db, [](size_t i) { return m::table_double(s.t[i], s.n[i]); });
-    } else {
+    } else if (!add_k_method<m::lyon_fixed, m::lyon_double>(id, "lyon", s, lyon_k) &&
+               !add_k_method<m::ref4_fixed, m::ref4_double>(id, "ref4", s, ref4_k)) {
       std::fprintf(stderr,
                    "brdf-cost-bench: method '%s': no benchmark for it; expected one "
                    "for every method of comparison_methods()\n",
