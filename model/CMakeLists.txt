@@ -42,8 +42,9 @@ if(BRDF_SANITIZE)
   set_source_files_properties(io/sha256.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-sanitize=all")
 endif()
 
-# What every tool shares: the command-line helper and parallel_for.
-add_library(brdf_common common/cli.cpp)
+# What every tool shares: the command-line helper, parallel_for and the
+# running of other programs.
+add_library(brdf_common common/cli.cpp common/process.cpp)
 target_include_directories(brdf_common PUBLIC common)
 target_link_libraries(brdf_common PUBLIC brdf_golden CLI11::CLI11 Threads::Threads)
 

@@ -1,7 +1,6 @@
 #include "flow.h"
 
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -16,10 +15,9 @@
 
 #include "brdf/pow_image.h"
 #include "brdf/pow_unit.h"
+#include "brdf/process.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
-
-extern char** environ;
 
 namespace brdf::cost {
 
@@ -189,28 +187,19 @@ std::optional<PnrFigures> parse_nextpnr_report(const std::string& text, const st
 
 int run_command(const std::vector<std::string>& argv, const std::string& output_path,
                 std::string& error) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0666);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
+  brdf::process::Spawn child;
+  child.open(1, output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+  child.dup2(1, 2);
+  child.open(0, "/dev/null", O_RDONLY);
   pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
+  if (const int rc = child.start(argv, pid); rc != 0) {
     error = argv[0] + ": cannot run: " + std::strerror(rc);
     return -1;
   }
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      error = argv[0] + ": wait: " + std::strerror(errno);
-      return -1;
-    }
+  if (const int rc = brdf::process::wait_for(pid, status); rc != 0) {
+    error = argv[0] + ": wait: " + std::strerror(rc);
+    return -1;
   }
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   error = argv[0] + ": killed by signal " + std::to_string(WTERMSIG(status));

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "brdf/process.h"
 #include "brdf/temp_files.h"
 
 #ifndef BRDF_FST2VCD
@@ -21,8 +21,6 @@
 #ifndef BRDF_VCD2FST
 #define BRDF_VCD2FST "vcd2fst"
 #endif
-
-extern char** environ;
 
 namespace brdf::wave {
 namespace {
@@ -115,20 +113,15 @@ std::string run_program(const std::vector<std::string>& argv, std::string* captu
   int fds[2] = {-1, -1};
   if (captured && pipe2(fds, O_CLOEXEC) != 0)
     return "cannot create a pipe for " + name + ": " + std::strerror(errno);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  brdf::process::Spawn child;
+  child.open(0, "/dev/null", O_RDONLY);
   if (captured)
-    posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+    child.dup2(fds[1], 1);
   else
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
+    child.open(1, "/dev/null", O_WRONLY);
+  child.open(2, "/dev/null", O_WRONLY);
   pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const int spawned = child.start(argv, pid);
   if (captured) close(fds[1]);
   if (spawned != 0) {
     if (captured) close(fds[0]);
@@ -154,8 +147,8 @@ std::string run_program(const std::vector<std::string>& argv, std::string* captu
     close(fds[0]);
   }
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  if (const int rc = brdf::process::wait_for(pid, status); rc != 0)
+    return "cannot wait for " + name + ": " + std::strerror(rc);
   if (hung) return name + " gave no output for " + std::to_string(idle_seconds) + " s; stopped";
   if (WIFSIGNALED(status)) return name + " died of signal " + std::to_string(WTERMSIG(status));
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
