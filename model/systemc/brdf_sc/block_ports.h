@@ -7,12 +7,11 @@
 #include <systemc>
 
 #include "brdf/format.h"
+#include "brdf_sc/clock_ports.h"
 
 namespace brdf::sc {
 
-struct BlockPorts {
-  sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> rst_n{"rst_n"};
+struct BlockPorts : ClockPorts {
   sc_core::sc_in<bool> in_valid{"in_valid"};
   sc_core::sc_in<sc_dt::sc_uint<fmt::kNBits>> n{"n"};
   sc_core::sc_in<sc_dt::sc_uint<fmt::kCosBits>> cos{"cos"};

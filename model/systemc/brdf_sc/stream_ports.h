@@ -7,12 +7,11 @@
 #include <systemc>
 
 #include "brdf/format.h"
+#include "brdf_sc/clock_ports.h"
 
 namespace brdf::sc {
 
-struct StreamPorts {
-  sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> rst_n{"rst_n"};
+struct StreamPorts : ClockPorts {
   // Sink port: the samples in.
   sc_core::sc_in<bool> s_valid{"s_valid"};
   sc_core::sc_out<bool> s_ready{"s_ready"};
