@@ -81,12 +81,9 @@ std::string parse_fault(const std::string& text, const PromFormat& f, Fault& out
   const std::vector<std::string> parts = cli::split_fields(text, ':');
   const std::string where = "--fault " + text + ": ";
   if (parts.size() < 3) return where + "expected " + kFaultHelp;
-  if (parts[0] == "sc")
-    out.model = Model::kSc;
-  else if (parts[0] == "rtl")
-    out.model = Model::kRtl;
-  else
-    return where + "MODEL: expected sc or rtl, got '" + parts[0] + "'";
+  const auto model = cli::choose<Model>(parts[0], {{"sc", Model::kSc}, {"rtl", Model::kRtl}});
+  if (!model) return where + "MODEL: expected sc or rtl, got '" + parts[0] + "'";
+  out.model = *model;
   const std::string& kind = parts[1];
   if (kind == "prom") {
     if (parts.size() != 4) return where + "expected MODEL:prom:ADDR:BIT";

@@ -55,14 +55,10 @@ std::string parse_stream_fault(const std::string& text, StreamFault& out) {
   const std::vector<std::string> parts = cli::split_fields(text, ':');
   const std::string where = "--fault " + text + ": ";
   if (parts.size() != 3) return where + "expected " + kStreamFaultHelp;
-  if (parts[0] == "sc")
-    out.who = Who::kSc;
-  else if (parts[0] == "rtl")
-    out.who = Who::kRtl;
-  else if (parts[0] == "source")
-    out.who = Who::kSource;
-  else
-    return where + "MODEL: expected sc, rtl or source, got '" + parts[0] + "'";
+  const auto who =
+      cli::choose<Who>(parts[0], {{"sc", Who::kSc}, {"rtl", Who::kRtl}, {"source", Who::kSource}});
+  if (!who) return where + "MODEL: expected sc, rtl or source, got '" + parts[0] + "'";
+  out.who = *who;
   const std::string& kind = parts[1];
   if (out.who == Who::kSource) {
     if (kind != "hold") return where + "KIND: expected hold for the source, got '" + kind + "'";

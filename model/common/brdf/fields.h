@@ -1,6 +1,10 @@
 #pragma once
-// Splitting a command-line value such as --fault's MODEL:WHAT:ARG.
+// Splitting a command-line value such as --fault's MODEL:WHAT:ARG, and
+// reading a field that names one of a few choices.
+#include <initializer_list>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace brdf::cli {
@@ -15,6 +19,15 @@ inline std::vector<std::string> split_fields(const std::string& text, char sep) 
     if (at == std::string::npos) return fields;
     start = at + 1;
   }
+}
+
+// The value that choices pairs with the name field, or nullopt.
+template <typename T>
+std::optional<T> choose(const std::string& field,
+                        std::initializer_list<std::pair<const char*, T>> choices) {
+  for (const auto& [name, value] : choices)
+    if (field == name) return value;
+  return std::nullopt;
 }
 
 }  // namespace brdf::cli
