@@ -317,80 +317,116 @@ const Tool kMethods{"brdf-methods",
                     true};
 const Tool kVcddiff{"brdf-vcddiff", BRDF_TOOL_VCDDIFF, {}, {kVcdA, "@IN@"}, {}, {}, {}};
 
+// A case above as a test: its name, @IN@ standing for what the tool reads
+// and @OUT@ for what it writes, and its run.
+struct Case {
+  std::string name;
+  void (*run)(const Tool&);
+  const char* tags = "";
+};
+
+const Case kNonsense{"nonsense arguments", nonsense};
+const Case kMissing{"missing @IN@", missing_input};
+const Case kDirectory{"@IN@ is a directory", [](const Tool& t) { unreadable_input(t, false); }};
+const Case kUnreadable{"@IN@ unreadable", [](const Tool& t) { unreadable_input(t, true); }};
+const Case kUnwritable{"unwritable @OUT@", unwritable_output};
+const Case kFullDisk{"full disk", full_disk};
+const Case kSecondRun{"second run", second_run};
+const Case kInterrupt{"interrupt", [](const Tool& t) { interrupt(t, SIGINT); }};
+const Case kTerminate{"terminate", [](const Tool& t) { interrupt(t, SIGTERM); }};
+
+// An open finding (docs/robustness.md), listed as open(kCase): tagged
+// [!shouldfail], its test passes while the tool still fails it, and fails
+// once the tool is fixed, to drop the open().
+[[maybe_unused]] Case open(Case c) {
+  c.tags = "[!shouldfail]";
+  return c;
+}
+
+// One tool's tests, "<label>: <case>": input names what @IN@ is, output
+// what @OUT@ is.
+struct Contract {
+  std::string label;
+  const Tool& tool;
+  std::string input, output;
+  std::vector<Case> cases;
+};
+
+const Contract kContracts[] = {
+    {"promgen", kPromgen, "", "output directory", {kNonsense, kUnwritable, kFullDisk, kSecondRun}},
+    {"accuracy", kAccuracy, "", "", {kNonsense, kInterrupt}},
+    {"lockstep",
+     kLockstep,
+     "PROM image",
+     "waveform",
+     {kNonsense, kMissing, kDirectory, kUnreadable, kUnwritable, kFullDisk, kSecondRun,
+      kInterrupt}},
+    {"exhaustive",
+     kExhaustive,
+     "PROM image",
+     "waveform",
+     {kNonsense, kMissing, kDirectory, kUnreadable, kUnwritable, kFullDisk, kSecondRun,
+      kInterrupt}},
+    {"vectors gen", kVectorsGen, "", "output", {kNonsense, kUnwritable, kFullDisk, kSecondRun}},
+    {"vectors run",
+     kVectorsRun,
+     "stimulus",
+     "output",
+     {kMissing, kDirectory, kUnreadable, kUnwritable, kFullDisk, kSecondRun, kInterrupt}},
+    {"render",
+     kRender,
+     "scene",
+     "image",
+     {kNonsense, kMissing, kDirectory, kUnreadable, kUnwritable, kFullDisk, kSecondRun, kInterrupt,
+      kTerminate}},
+    {"figures",
+     kFigures,
+     "PROM image",
+     "output directory",
+     {kNonsense, kMissing, kDirectory, kUnwritable, kFullDisk, kSecondRun, kInterrupt}},
+    {"figures check", kFiguresCheck, "CSV", "", {kMissing, kDirectory, kUnreadable}},
+    {"methods",
+     kMethods,
+     "",
+     "output directory",
+     {kNonsense, kUnwritable, kFullDisk, kSecondRun, kInterrupt}},
+    {"vcddiff", kVcddiff, "waveform", "", {kNonsense, kMissing, kDirectory}},
+};
+
+// Each case of each contract a test of its own, registered as TEST_CASE
+// registers one, under the name made here.
+class ContractTest : public Catch::ITestInvoker {
+ public:
+  ContractTest(const Tool& t, void (*run)(const Tool&)) : tool_(t), run_(run) {}
+  void invoke() const override { run_(tool_); }
+
+ private:
+  const Tool& tool_;
+  void (*run_)(const Tool&);
+};
+
+const bool kContractsRegistered = [] {
+  for (const Contract& c : kContracts)
+    for (const Case& k : c.cases) {
+      std::string name = c.label + ": " + k.name;
+      for (size_t at; (at = name.find("@IN@")) != std::string::npos;) name.replace(at, 4, c.input);
+      for (size_t at; (at = name.find("@OUT@")) != std::string::npos;)
+        name.replace(at, 5, c.output);
+      Catch::AutoReg(new ContractTest(c.tool, k.run), CATCH_INTERNAL_LINEINFO, Catch::StringRef(),
+                     Catch::NameAndTags{name, k.tags});
+    }
+  return true;
+}();
+
 }  // namespace
 
-// [!shouldfail]: an open finding (docs/robustness.md): the test passes while
-// the tool still fails it, and fails once the tool is fixed, to drop the tag.
-TEST_CASE("promgen: nonsense arguments") { nonsense(kPromgen); }
-TEST_CASE("promgen: unwritable output directory") { unwritable_output(kPromgen); }
-TEST_CASE("promgen: full disk") { full_disk(kPromgen); }
-TEST_CASE("promgen: second run") { second_run(kPromgen); }
-
-TEST_CASE("accuracy: nonsense arguments") { nonsense(kAccuracy); }
-TEST_CASE("accuracy: interrupt") { interrupt(kAccuracy, SIGINT); }
-
-TEST_CASE("lockstep: nonsense arguments") { nonsense(kLockstep); }
-TEST_CASE("lockstep: missing PROM image") { missing_input(kLockstep); }
-TEST_CASE("lockstep: PROM image is a directory") { unreadable_input(kLockstep, false); }
-TEST_CASE("lockstep: PROM image unreadable") { unreadable_input(kLockstep, true); }
-TEST_CASE("lockstep: unwritable waveform") { unwritable_output(kLockstep); }
-TEST_CASE("lockstep: full disk") { full_disk(kLockstep); }
 TEST_CASE("lockstep: full disk, SystemC waveform") { full_disk(kLockstepSc); }
-TEST_CASE("lockstep: second run") { second_run(kLockstep); }
-TEST_CASE("lockstep: interrupt") { interrupt(kLockstep, SIGINT); }
-
-TEST_CASE("exhaustive: nonsense arguments") { nonsense(kExhaustive); }
-TEST_CASE("exhaustive: missing PROM image") { missing_input(kExhaustive); }
-TEST_CASE("exhaustive: PROM image is a directory") { unreadable_input(kExhaustive, false); }
-TEST_CASE("exhaustive: PROM image unreadable") { unreadable_input(kExhaustive, true); }
-TEST_CASE("exhaustive: unwritable waveform") { unwritable_output(kExhaustive); }
-TEST_CASE("exhaustive: full disk") { full_disk(kExhaustive); }
-TEST_CASE("exhaustive: second run") { second_run(kExhaustive); }
-TEST_CASE("exhaustive: interrupt") { interrupt(kExhaustive, SIGINT); }
-
-TEST_CASE("vectors gen: nonsense arguments") { nonsense(kVectorsGen); }
-TEST_CASE("vectors gen: unwritable output") { unwritable_output(kVectorsGen); }
-TEST_CASE("vectors gen: full disk") { full_disk(kVectorsGen); }
-TEST_CASE("vectors gen: second run") { second_run(kVectorsGen); }
-TEST_CASE("vectors run: missing stimulus") { missing_input(kVectorsRun); }
-TEST_CASE("vectors run: stimulus is a directory") { unreadable_input(kVectorsRun, false); }
-TEST_CASE("vectors run: stimulus unreadable") { unreadable_input(kVectorsRun, true); }
-TEST_CASE("vectors run: unwritable output") { unwritable_output(kVectorsRun); }
-TEST_CASE("vectors run: full disk") { full_disk(kVectorsRun); }
-TEST_CASE("vectors run: second run") { second_run(kVectorsRun); }
-TEST_CASE("vectors run: interrupt") { interrupt(kVectorsRun, SIGINT); }
-
-TEST_CASE("render: nonsense arguments") { nonsense(kRender); }
-TEST_CASE("render: missing scene") { missing_input(kRender); }
-TEST_CASE("render: scene is a directory") { unreadable_input(kRender, false); }
-TEST_CASE("render: scene unreadable") { unreadable_input(kRender, true); }
-TEST_CASE("render: unwritable image") { unwritable_output(kRender); }
-TEST_CASE("render: full disk") { full_disk(kRender); }
-TEST_CASE("render: second run") { second_run(kRender); }
-TEST_CASE("render: interrupt") { interrupt(kRender, SIGINT); }
-TEST_CASE("render: terminate") { interrupt(kRender, SIGTERM); }
-
-TEST_CASE("figures: nonsense arguments") { nonsense(kFigures); }
-TEST_CASE("figures: missing PROM image") { missing_input(kFigures); }
-TEST_CASE("figures: PROM image is a directory") { unreadable_input(kFigures, false); }
-TEST_CASE("figures: unwritable output directory") { unwritable_output(kFigures); }
-TEST_CASE("figures: full disk") { full_disk(kFigures); }
-TEST_CASE("figures: second run") { second_run(kFigures); }
-TEST_CASE("figures: interrupt") { interrupt(kFigures, SIGINT); }
 TEST_CASE("figures: gnuplot missing") {
   Scratch s;
   check_refused(kFigures,
                 run_in(s, expand(kFigures, {"--out", "@OUT@", "--gnuplot", "no-such-gnuplot"}, s)),
                 "no-such-gnuplot");
 }
-TEST_CASE("figures check: missing CSV") { missing_input(kFiguresCheck); }
-TEST_CASE("figures check: CSV is a directory") { unreadable_input(kFiguresCheck, false); }
-TEST_CASE("figures check: CSV unreadable") { unreadable_input(kFiguresCheck, true); }
-
-TEST_CASE("methods: nonsense arguments") { nonsense(kMethods); }
-TEST_CASE("methods: unwritable output directory") { unwritable_output(kMethods); }
-TEST_CASE("methods: full disk") { full_disk(kMethods); }
-TEST_CASE("methods: second run") { second_run(kMethods); }
 TEST_CASE("methods: gnuplot missing") {
   Scratch s;
   check_refused(
@@ -399,11 +435,6 @@ TEST_CASE("methods: gnuplot missing") {
                        {"--n-list", "5", "--out", "@OUT@", "--gnuplot", "/nonexistent/gp"}, s)),
       "/nonexistent/gp");
 }
-TEST_CASE("methods: interrupt") { interrupt(kMethods, SIGINT); }
-
-TEST_CASE("vcddiff: nonsense arguments") { nonsense(kVcddiff); }
-TEST_CASE("vcddiff: missing waveform") { missing_input(kVcddiff); }
-TEST_CASE("vcddiff: waveform is a directory") { unreadable_input(kVcddiff, false); }
 
 // ------------------------------------------------------------ numbers
 // One rule for every number on every command line (brdf/cli.h): digits
@@ -639,6 +670,25 @@ TEST_CASE("robust: the checks catch a broken tool") {
 // The cleanup every tool relies on (brdf/temp_files.h), in a child process:
 // a registered name is unlinked on the signal, an unregistered one is not,
 // the child still dies of the signal, and a signal it ignores stays ignored.
+namespace {
+
+// The wait status of a forked child that runs body, then exits 0 unless
+// body has ended it.
+template <typename Body>
+int child_status(Body body) {
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    body();
+    _exit(0);
+  }
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  return status;
+}
+
+}  // namespace
+
 TEST_CASE("robust: registered temporaries go on a signal, others stay") {
   Scratch s;
   const std::string kept = s.out + "/kept.tmp", gone = s.out + "/gone.tmp";
@@ -647,33 +697,24 @@ TEST_CASE("robust: registered temporaries go on a signal, others stay") {
     INFO("signal " << sig);
     make(kept);
     make(gone);
-    const pid_t pid = fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
+    const int status = child_status([&] {
       brdf::temp_files::add(gone);
       brdf::temp_files::add(kept);
       brdf::temp_files::remove(kept);
       raise(sig);
-      _exit(0);
-    }
-    int status = 0;
-    REQUIRE(waitpid(pid, &status, 0) == pid);
+    });
     CHECK(WIFSIGNALED(status));
     CHECK(WTERMSIG(status) == sig);
     CHECK(fs::exists(kept));
     CHECK_FALSE(fs::exists(gone));
   }
   make(gone);
-  const pid_t pid = fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
+  const int status = child_status([&] {
     signal(SIGHUP, SIG_IGN);  // as under nohup
     brdf::temp_files::add(gone);
     raise(SIGHUP);
     _exit(7);
-  }
-  int status = 0;
-  REQUIRE(waitpid(pid, &status, 0) == pid);
+  });
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 7);
   CHECK(fs::exists(gone));
