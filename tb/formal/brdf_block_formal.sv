@@ -32,22 +32,14 @@ module brdf_block_formal #(
   localparam [`BRDF_N_BITS-1:0] N_MIN = `BRDF_N_MIN;
   localparam [`BRDF_N_BITS-1:0] N_MAX = `BRDF_N_MAX;
 
-  wire            out_valid;
-  wire [OutW-1:0] spec;
-  wire            range_err;
+  // The block's outputs, named as its ports: dut connects by name.
+  wire            out_valid_o;
+  wire [OutW-1:0] spec_o;
+  wire            range_err_o;
 
   brdf_block #(
     .Squarings (Squarings)
-  ) dut (
-    .clk_i       (clk_i),
-    .rst_ni      (rst_ni),
-    .in_valid_i  (in_valid_i),
-    .n_i         (n_i),
-    .cos_i       (cos_i),
-    .out_valid_o (out_valid),
-    .spec_o      (spec),
-    .range_err_o (range_err)
-  );
+  ) dut (.*);
 
   // What each cycle's inputs should give, written from the interface
   // (README, "The block"), not from the RTL: SQ1.16 cos, <= 0 when the sign
@@ -70,14 +62,14 @@ module brdf_block_formal #(
 
   always @(*) begin
     if (!first) begin
-      at_most_one: assert (spec <= ONE);
+      at_most_one: assert (spec_o <= ONE);
       if (through) begin
-        valid_delay: assert (out_valid == h_valid[Latency-1]);
-        range_delay: assert (range_err == h_range[Latency-1]);
-        if (h_le0[Latency-1]) zero_at_or_below_0: assert (spec == 0);
-        if (h_ge1[Latency-1]) one_at_or_above_1: assert (spec == ONE);
+        valid_delay: assert (out_valid_o == h_valid[Latency-1]);
+        range_delay: assert (range_err_o == h_range[Latency-1]);
+        if (h_le0[Latency-1]) zero_at_or_below_0: assert (spec_o == 0);
+        if (h_ge1[Latency-1]) one_at_or_above_1: assert (spec_o == ONE);
       end else begin
-        reset_zero: assert (!out_valid && !range_err && spec == 0);
+        reset_zero: assert (!out_valid_o && !range_err_o && spec_o == 0);
       end
     end
   end

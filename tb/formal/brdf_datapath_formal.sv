@@ -32,9 +32,10 @@ module brdf_datapath_formal #(
   localparam integer SHIFT   = AFrac + F;  // the sum's fraction - spec's
   localparam integer NumW    = 3 + AW + 2 * (F + 1);  // a c^2 and the terms added, signed
 
-  wire            out_valid;
-  wire [OutW-1:0] spec;
-  wire            range_err;
+  // The block's outputs, named as its ports: dut connects by name.
+  wire            out_valid_o;
+  wire [OutW-1:0] spec_o;
+  wire            range_err_o;
 
   brdf_block #(
     .CosW      (CosW),
@@ -42,16 +43,7 @@ module brdf_datapath_formal #(
     .AFrac     (AFrac),
     .OutW      (OutW),
     .PromStyle ("case")
-  ) dut (
-    .clk_i       (clk_i),
-    .rst_ni      (rst_ni),
-    .in_valid_i  (in_valid_i),
-    .n_i         (n_i),
-    .cos_i       (cos_i),
-    .out_valid_o (out_valid),
-    .spec_o      (spec),
-    .range_err_o (range_err)
-  );
+  ) dut (.*);
 
   // The reference, from this cycle's inputs: c = cos saturated to [0, 1.0],
   // then round(a c^2 / 2^(AF+2F) + c / 2^F - a c / 2^(AF+F)) in output LSBs,
@@ -77,7 +69,7 @@ module brdf_datapath_formal #(
   end
 
   always @(*) begin
-    if (!first && through) datapath: assert (spec == h_ref[Latency-1]);
+    if (!first && through) datapath: assert (spec_o == h_ref[Latency-1]);
   end
 
 endmodule
