@@ -10,7 +10,8 @@
 // (results come in the order of the samples):
 //   user_flow_stream_tb: n <hex> cos <hex> spec <hex> range_err <0|1>
 // and at the end "user_flow_stream_tb: <count> results", for
-// brdf-user-flow-check.
+// brdf-user-flow-check. What it shares with user_flow_tb.sv is in
+// tb/rtl/user_flow_bench.svh.
 `default_nettype none
 `include "brdf_format.vh"
 
@@ -18,92 +19,39 @@ module user_flow_stream_tb #(
   parameter PromFile = ""
 );
 
-  localparam int NW      = `BRDF_N_BITS;
-  localparam int CosW    = `BRDF_COS_BITS;
-  localparam int OutW    = `BRDF_OUT_BITS;
+`include "tb/rtl/user_flow_bench.svh"
+
   localparam int Samples = 1000;
 
-  logic            clk     = 1'b0;
-  logic            rst_n   = 1'b1;
-  logic            s_valid = 1'b0;
-  logic [NW-1:0]   s_n     = '0;
-  logic [CosW-1:0] s_cos   = '0;
-  logic            m_ready = 1'b0;
-  wire             s_ready;
-  wire             m_valid;
-  wire [OutW-1:0]  m_spec;
-  wire             m_range_err;
+  // The wrapper's other ports, connected by name.
+  logic            s_valid_i = 1'b0;
+  logic [NW-1:0]   s_n_i     = '0;
+  logic [CosW-1:0] s_cos_i   = '0;
+  logic            m_ready_i = 1'b0;
+  wire             s_ready_o;
+  wire             m_valid_o;
+  wire [OutW-1:0]  m_spec_o;
+  wire             m_range_err_o;
 
   brdf_stream #(
     .PromFile (PromFile)
-  ) dut (
-    .clk_i         (clk),
-    .rst_ni        (rst_n),
-    .s_valid_i     (s_valid),
-    .s_ready_o     (s_ready),
-    .s_n_i         (s_n),
-    .s_cos_i       (s_cos),
-    .m_valid_o     (m_valid),
-    .m_ready_i     (m_ready),
-    .m_spec_o      (m_spec),
-    .m_range_err_o (m_range_err)
-  );
+  ) dut (.*);
 
-  initial forever #5 clk = ~clk;
-
-  // xorshift32: the same run every time.
-  logic [31:0] rnd = 32'h1b87_3593;
-  function automatic logic [31:0] next(logic [31:0] x);
-    x = x ^ (x << 13);
-    x = x ^ (x >> 17);
-    return x ^ (x << 5);
+  // The wrapper's valid and ready outputs come from registers, so the
+  // transfers of the rising edge ahead are known once the inputs are set.
+  function automatic void step();
+    // Each side busy a quarter of the time.
+    if (!s_valid_i || s_ready_o) begin  // a raised valid holds until taken
+      s_valid_i = sent < Samples && rnd[31:30] != 2'b00;
+      s_n_i     = rnd[9:0];
+      s_cos_i   = rnd[28] ? rnd[27:10] : {2'b00, rnd[25:10]};
+    end
+    m_ready_i = rnd[29:28] != 2'b00;
+    if (s_valid_i && s_ready_o) take(s_n_i, s_cos_i);
+    if (m_valid_o && m_ready_i) answer(m_spec_o, m_range_err_o);
   endfunction
 
-  // The samples accepted and not yet delivered, oldest first.
-  logic [NW-1:0]   sent_n   [$];
-  logic [CosW-1:0] sent_cos [$];
-
-  int sent    = 0;
-  int results = 0;
-  int cycle   = 0;
-
-  // The inputs change at the falling edge. The wrapper's valid and ready
-  // outputs come from registers, so the transfers of the rising edge ahead
-  // are known once the inputs are set.
-  initial begin
-    #1 rst_n = 1'b0;  // an edge the asynchronous reset sees
-    repeat (2) @(negedge clk);
-    rst_n = 1'b1;
-    while (results < Samples) begin
-      @(negedge clk);
-      cycle++;
-      if (cycle > 4 * Samples + 100)
-        $fatal(1, "user_flow_stream_tb: %0d results of %0d", results, Samples);
-      rnd = next(rnd);
-      // Each side busy a quarter of the time.
-      if (!s_valid || s_ready) begin  // a raised valid holds until taken
-        s_valid = sent < Samples && rnd[31:30] != 2'b00;
-        s_n     = rnd[9:0];
-        s_cos   = rnd[28] ? rnd[27:10] : {2'b00, rnd[25:10]};
-      end
-      m_ready = rnd[29:28] != 2'b00;
-      if (s_valid && s_ready) begin
-        sent_n.push_back(s_n);
-        sent_cos.push_back(s_cos);
-        sent++;
-      end
-      if (m_valid && m_ready) begin
-        if (sent_n.size() == 0) $fatal(1, "user_flow_stream_tb: a result with no sample taken");
-        $display("user_flow_stream_tb: n %03h cos %05h spec %05h range_err %0d", sent_n[0],
-                 sent_cos[0], m_spec, m_range_err);
-        void'(sent_n.pop_front());
-        void'(sent_cos.pop_front());
-        results++;
-      end
-    end
-    $display("user_flow_stream_tb: %0d results", results);
-    $finish;
-  end
+  initial run("user_flow_stream_tb", Samples, 4 * Samples + 100, 32'h1b87_3593);
 
 endmodule
 

@@ -13,7 +13,11 @@
 //   user_flow_tb: n <hex> cos <hex> spec <hex> range_err <0|1>
 // and at the end "user_flow_tb: <count> results"; brdf-user-flow-check
 // compares every line with the golden datapath. The latency and the order of
-// the results are checked here.
+// the results are checked here. The clock, the reset, the random numbers,
+// the queue of samples and the run are those of user_flow_stream_tb.sv too,
+// in tb/rtl/user_flow_bench.svh, which Verilator resolves against the
+// working directory, the repository root, as it does the file list (not
+// beside this file).
 `default_nettype none
 `include "brdf_format.vh"
 
@@ -21,9 +25,8 @@ module user_flow_tb #(
   parameter PromFile = ""
 );
 
-  localparam int NW      = `BRDF_N_BITS;
-  localparam int CosW    = `BRDF_COS_BITS;
-  localparam int OutW    = `BRDF_OUT_BITS;
+`include "tb/rtl/user_flow_bench.svh"
+
   localparam int Latency = `BRDF_LATENCY;
   localparam int Random  = 3000;  // samples after the corners
 
@@ -41,90 +44,39 @@ module user_flow_tb #(
   };
   localparam int Samples = NCorners * CosCorners + Random;
 
-  logic            clk      = 1'b0;
-  logic            rst_n    = 1'b1;
-  logic            in_valid = 1'b0;
-  logic [NW-1:0]   n        = '0;
-  logic [CosW-1:0] cos      = '0;
-  wire             out_valid;
-  wire [OutW-1:0]  spec;
-  wire             range_err;
+  // The block's other ports, connected by name.
+  logic            in_valid_i = 1'b0;
+  logic [NW-1:0]   n_i        = '0;
+  logic [CosW-1:0] cos_i      = '0;
+  wire             out_valid_o;
+  wire [OutW-1:0]  spec_o;
+  wire             range_err_o;
 
   brdf_block #(
     .PromFile (PromFile)
-  ) dut (
-    .clk_i       (clk),
-    .rst_ni      (rst_n),
-    .in_valid_i  (in_valid),
-    .n_i         (n),
-    .cos_i       (cos),
-    .out_valid_o (out_valid),
-    .spec_o      (spec),
-    .range_err_o (range_err)
-  );
+  ) dut (.*);
 
-  initial forever #5 clk = ~clk;
-
-  // xorshift32: the same samples in every run.
-  logic [31:0] rnd = 32'h2545_f491;
-  function automatic logic [31:0] next(logic [31:0] x);
-    x = x ^ (x << 13);
-    x = x ^ (x >> 17);
-    return x ^ (x << 5);
+  // This cycle's result, then the next cycle's inputs.
+  function automatic void step();
+    if (out_valid_o) begin
+      if (age() != Latency)
+        $fatal(1, "%s: result %0d after %0d cycles, expected %0d", name, results, age(), Latency);
+      answer(spec_o, range_err_o);
+    end
+    // Every fifth cycle on average a bubble, whose inputs must not show.
+    in_valid_i = sent < Samples && rnd[31:29] > 3'd1;
+    if (sent < NCorners * CosCorners) begin
+      n_i   = CornerN[sent / CosCorners];
+      cos_i = CornerCos[sent % CosCorners];
+    end else begin
+      n_i   = rnd[9:0];
+      // Mostly 0 .. 1.0, now and then any code (negative, above 1.0).
+      cos_i = rnd[28] ? rnd[27:10] : {2'b00, rnd[25:10]};
+    end
+    if (in_valid_i) take(n_i, cos_i);
   endfunction
 
-  // The samples taken, and the cycle each was taken in, oldest first.
-  logic [NW-1:0]   sent_n   [$];
-  logic [CosW-1:0] sent_cos [$];
-  int              sent_at  [$];
-
-  int sent    = 0;
-  int results = 0;
-  int cycle   = 0;
-
-  // Inputs change and outputs are read at the falling edge, half a cycle
-  // away from the block's registers.
-  initial begin
-    #1 rst_n = 1'b0;  // an edge the asynchronous reset sees
-    repeat (2) @(negedge clk);
-    rst_n = 1'b1;
-    while (results < Samples) begin
-      @(negedge clk);
-      cycle++;
-      if (cycle > 2 * Samples + 100) $fatal(1, "user_flow_tb: %0d results of %0d", results, Samples);
-      if (out_valid) begin
-        if (sent_n.size() == 0) $fatal(1, "user_flow_tb: a result with no sample taken");
-        if (cycle - sent_at[0] != Latency)
-          $fatal(1, "user_flow_tb: result %0d after %0d cycles, expected %0d", results,
-                 cycle - sent_at[0], Latency);
-        $display("user_flow_tb: n %03h cos %05h spec %05h range_err %0d", sent_n[0], sent_cos[0],
-                 spec, range_err);
-        void'(sent_n.pop_front());
-        void'(sent_cos.pop_front());
-        void'(sent_at.pop_front());
-        results++;
-      end
-      rnd = next(rnd);
-      // Every fifth cycle on average a bubble, whose inputs must not show.
-      in_valid = sent < Samples && rnd[31:29] > 3'd1;
-      if (sent < NCorners * CosCorners) begin
-        n   = CornerN[sent / CosCorners];
-        cos = CornerCos[sent % CosCorners];
-      end else begin
-        n   = rnd[9:0];
-        // Mostly 0 .. 1.0, now and then any code (negative, above 1.0).
-        cos = rnd[28] ? rnd[27:10] : {2'b00, rnd[25:10]};
-      end
-      if (in_valid) begin
-        sent_n.push_back(n);
-        sent_cos.push_back(cos);
-        sent_at.push_back(cycle);
-        sent++;
-      end
-    end
-    $display("user_flow_tb: %0d results", results);
-    $finish;
-  end
+  initial run("user_flow_tb", Samples, 2 * Samples + 100, 32'h2545_f491);
 
 endmodule
 
