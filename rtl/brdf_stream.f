@@ -3,19 +3,13 @@
 //   verilator --binary --timing -f rtl/brdf_stream.f -GPromFile='"rom/a_coeffs.hex"' your_tb.sv
 //   iverilog -g2012 -Pyour_tb.PromFile='"rom/a_coeffs.hex"' -c rtl/brdf_stream.f your_tb.v
 // (your_tb passes its PromFile on: the "file" PROM requires one).
-// brdf_block.f's files and brdf_stream.v, written out: Icarus reads a nested
-// -f/-c relative to the including list, Verilator relative to the working
-// directory, so no one nested line serves both. ctest checks that this list
-// is brdf_block.f's plus brdf_stream.v (tb/rtl/check_file_list.cmake).
+// brdf_stream.v, and the block's parts found by their module names in rtl/
+// (-y, one module per file named after it) rather than listed again:
+// brdf_block.f cannot be nested, as Icarus reads a nested -f/-c relative to
+// the including list, Verilator relative to the working directory, so no
+// one nested line serves both. ctest checks that this list names
+// brdf_stream.v alone, with rtl/ as its library (tb/rtl/check_file_list.cmake).
 +incdir+rtl
-rtl/brdf_block.v
-rtl/brdf_rg1.v
-rtl/brdf_rg2.v
-rtl/brdf_prom.v
-rtl/brdf_mul1.v
-rtl/brdf_add1.v
-rtl/brdf_mul2.v
-rtl/brdf_add2.v
-rtl/brdf_clamp.v
-rtl/brdf_square.v
+-y rtl
++libext+.v
 rtl/brdf_stream.v

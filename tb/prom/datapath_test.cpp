@@ -20,12 +20,14 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kRoot = fs::path(BRDF_RTL_DIR).parent_path();
 
-// The .v files a file list names, in its order.
+// The .v files a file list names, in its order: not its comments, nor its
+// options (+incdir+, -y, +libext+.v).
 std::vector<std::string> listed_sources(const fs::path& list) {
   std::ifstream in(list);
   std::vector<std::string> files;
   for (std::string line; std::getline(in, line);)
-    if (line.size() > 2 && line.compare(line.size() - 2, 2, ".v") == 0 && line.rfind("//", 0) != 0)
+    if (line.size() > 2 && line.compare(line.size() - 2, 2, ".v") == 0 &&
+        line.rfind("//", 0) != 0 && line[0] != '+' && line[0] != '-')
       files.push_back(line);
   return files;
 }

@@ -117,9 +117,10 @@ add_test(NAME rtl_lint_refuses_other_prom_style
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 # The file lists name every source once: brdf_block.f every .v but the
-# stream wrapper's, brdf_stream.f every one. The check bites on a block list
-# without brdf_clamp.v, on one with brdf_stream.v and on a stream list
-# without brdf_stream.v.
+# stream wrapper's, brdf_stream.f the wrapper's and the rest by its library,
+# rtl/. The check bites on a block list without brdf_clamp.v, on one with
+# brdf_stream.v and on a stream list without brdf_stream.v or without its
+# library.
 set(check_list -DRTL_DIR=${BRDF_RTL_DIR} -DROOT=${CMAKE_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_file_list.cmake)
 # The pow unit's own files (brdf_pow*.v) are in neither of the block's lists;
@@ -128,40 +129,47 @@ set(not_pow "-DEXCLUDE_REGEX=^brdf_pow.*\\.v$")
 set(block_only -DEXCLUDE=brdf_stream.v ${not_pow})
 add_test(NAME rtl_file_list_complete
   COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_block.f ${block_only} ${check_list})
+set(stream_only -DLISTED=brdf_stream.v)
 add_test(NAME rtl_file_list_stream_complete
-  COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_stream.f ${not_pow} ${check_list})
+  COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_stream.f ${stream_only} ${check_list})
 set(pow_only "-DEXCLUDE=brdf_block.v,brdf_mul1.v,brdf_add1.v,brdf_mul2.v,brdf_add2.v,brdf_clamp.v,brdf_square.v,brdf_stream.v")
 add_test(NAME rtl_file_list_pow_complete
   COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_pow.f ${pow_only} ${check_list})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${BRDF_RTL_DIR}/brdf_block.f ${BRDF_RTL_DIR}/brdf_stream.f ${BRDF_RTL_DIR}/brdf_pow.f)
+# file_list_refused(<test> <short> <text> <regex> <check args>...): the
+# check refuses the list <text>, written as <short>.f, saying
+# "<short>.f: <regex>".
+function(file_list_refused name short text regex)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${short}.f "${text}")
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=${short}\\.f: ${regex}"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/${short}.f ${ARGN} ${check_list})
+endfunction()
 # file_list_check_bites(<test> <list> <file> <short> <check args>...): the
-# check refuses <list> without the lines naming <file>, written as
-# <short>.f; every other line stays as it is (read whole: a ';' in a
-# comment is no list separator).
+# check refuses <list> without the lines naming <file>; every other line
+# stays as it is (read whole: a ';' in a comment is no list separator).
 function(file_list_check_bites name list file short)
   string(REPLACE "." "\\." file_regex "${file}")
   file(READ ${BRDF_RTL_DIR}/${list} list_text)
   string(REGEX REPLACE "[^\n]*${file_regex}[^\n]*\n" "" short_list "${list_text}")
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${short}.f "${short_list}")
-  add_test(NAME ${name}
-    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=${short}\\.f: does not list .*${file_regex}"
-            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-            ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/${short}.f ${ARGN} ${check_list})
+  file_list_refused(${name} ${short} "${short_list}" "does not list .*${file_regex}" ${ARGN})
 endfunction()
 # A pow list without its interpolator is refused, and so are a block list
-# without brdf_clamp.v and a stream list without brdf_stream.v.
+# without brdf_clamp.v, a stream list without brdf_stream.v or without its
+# library, and a block list with brdf_stream.v.
 file_list_check_bites(rtl_file_list_check_bites_pow brdf_pow.f brdf_pow_interp.v pow_short ${pow_only})
 file_list_check_bites(rtl_file_list_check_bites brdf_block.f brdf_clamp.v short_list ${block_only})
-file_list_check_bites(rtl_file_list_check_bites_stream brdf_stream.f brdf_stream.v stream_short ${not_pow})
+file_list_check_bites(rtl_file_list_check_bites_stream brdf_stream.f brdf_stream.v stream_short ${stream_only})
+file(READ ${BRDF_RTL_DIR}/brdf_stream.f stream_list)
+string(REGEX REPLACE "\n-y [^\n]*" "" stream_no_library "${stream_list}")
+file_list_refused(rtl_file_list_check_bites_stream_library stream_no_library "${stream_no_library}"
+                  "expected -y of .* and \\+libext\\+\\.v" ${stream_only})
 file(READ ${BRDF_RTL_DIR}/brdf_block.f block_list)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/block_with_stream.f "${block_list}rtl/brdf_stream.v\n")
-add_test(NAME rtl_file_list_check_bites_block_with_stream
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
-          "-DEXPECT_REGEX=block_with_stream\\.f: lists .*brdf_stream\\.v, which it must leave out"
-          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
-          ${CMAKE_COMMAND} -DFILE_LIST=${CMAKE_CURRENT_BINARY_DIR}/block_with_stream.f ${block_only}
-          ${check_list})
+file_list_refused(rtl_file_list_check_bites_block_with_stream block_with_stream
+                  "${block_list}rtl/brdf_stream.v\n"
+                  "lists .*brdf_stream\\.v, which it must leave out" ${block_only})
 
 # The FuseSoC core names existing files, the RTL of the file list, and
 # parameters of brdf_block; the check bites on a core without brdf_clamp.v.

@@ -1,13 +1,17 @@
 # cmake -DFILE_LIST=<rtl/brdf_block.f> -DRTL_DIR=<rtl/> -DROOT=<repository>
-#       [-DEXCLUDE=<name.v,...>] [-DEXCLUDE_REGEX=<regex>] -P check_file_list.cmake
+#       [-DEXCLUDE=<name.v,...>] [-DEXCLUDE_REGEX=<regex>] [-DLISTED=<name.v,...>]
+#       -P check_file_list.cmake
 # The file list names every .v of RTL_DIR but those of EXCLUDE (a list,
 # items separated by ';' or ',') and those whose names match EXCLUDE_REGEX,
 # and nothing else (one module per file: every .v there is part of the
 # design, as synth.tcl and the Icarus run take it), each once and each an
 # existing file; +incdir+ names RTL_DIR. brdf_block.f is checked with
 # EXCLUDE=brdf_stream.v (the wrapper is not part of the block) and the pow
-# unit's files left out, brdf_stream.f with the pow unit's left out,
-# brdf_pow.f with the block's own parts and the wrapper left out.
+# unit's files left out, brdf_pow.f with the block's own parts and the
+# wrapper left out.
+# With LISTED, the list names exactly those .v of RTL_DIR and takes the rest
+# from RTL_DIR as a library (-y RTL_DIR, +libext+.v), where each .v holds
+# one module, named as the file: brdf_stream.f, LISTED=brdf_stream.v.
 # Exit 1 with one line naming the first difference.
 cmake_minimum_required(VERSION 3.20)
 foreach(v FILE_LIST RTL_DIR ROOT)
@@ -16,19 +20,32 @@ foreach(v FILE_LIST RTL_DIR ROOT)
   endif()
 endforeach()
 string(REPLACE "," ";" EXCLUDE "${EXCLUDE}")
+string(REPLACE "," ";" LISTED "${LISTED}")
+get_filename_component(rtl ${RTL_DIR} REALPATH)
 file(STRINGS ${FILE_LIST} lines)
 set(listed)
 set(incdir OFF)
+set(library OFF)
+set(libext OFF)
 foreach(line IN LISTS lines)
   string(STRIP "${line}" line)
   if(line STREQUAL "" OR line MATCHES "^//")
     continue()
   elseif(line MATCHES "^\\+incdir\\+(.+)$")
     get_filename_component(dir ${ROOT}/${CMAKE_MATCH_1} REALPATH)
-    get_filename_component(rtl ${RTL_DIR} REALPATH)
     if(dir STREQUAL rtl)
       set(incdir ON)
     endif()
+  elseif(line MATCHES "^-y[ \t]+(.+)$")
+    get_filename_component(dir ${ROOT}/${CMAKE_MATCH_1} REALPATH)
+    if(NOT LISTED)
+      message(FATAL_ERROR "${FILE_LIST}: ${line}: expected every file named, no library")
+    elseif(NOT dir STREQUAL rtl)
+      message(FATAL_ERROR "${FILE_LIST}: ${line}: expected the library ${RTL_DIR}")
+    endif()
+    set(library ON)
+  elseif(line STREQUAL "+libext+.v")
+    set(libext ON)
   else()
     get_filename_component(path ${ROOT}/${line} REALPATH)
     if(NOT EXISTS ${path})
@@ -43,12 +60,26 @@ endforeach()
 if(NOT incdir)
   message(FATAL_ERROR "${FILE_LIST}: expected +incdir+ of ${RTL_DIR} (brdf_format.vh)")
 endif()
+if(LISTED AND NOT (library AND libext))
+  message(FATAL_ERROR "${FILE_LIST}: expected -y of ${RTL_DIR} and +libext+.v (the library of all but ${LISTED})")
+endif()
 file(GLOB sources ${RTL_DIR}/*.v)
 foreach(s IN LISTS sources)
   get_filename_component(path ${s} REALPATH)
   get_filename_component(name ${s} NAME)
   set(excluded OFF)
-  if(name IN_LIST EXCLUDE OR (DEFINED EXCLUDE_REGEX AND name MATCHES "${EXCLUDE_REGEX}"))
+  if(LISTED)
+    # A library finds module m in m.v: one module per file, named as it.
+    file(STRINGS ${s} modules REGEX "^[ \t]*module[ \t]")
+    get_filename_component(stem ${s} NAME_WE)
+    list(LENGTH modules count)
+    if(NOT count EQUAL 1 OR NOT modules MATCHES "^[ \t]*module[ \t]+${stem}([^A-Za-z0-9_$]|$)")
+      message(FATAL_ERROR "${s}: expected one module, ${stem}, for the library of ${FILE_LIST}")
+    endif()
+    if(NOT name IN_LIST LISTED)
+      set(excluded ON)
+    endif()
+  elseif(name IN_LIST EXCLUDE OR (DEFINED EXCLUDE_REGEX AND name MATCHES "${EXCLUDE_REGEX}"))
     set(excluded ON)
   endif()
   if(excluded)
@@ -61,13 +92,14 @@ foreach(s IN LISTS sources)
 endforeach()
 foreach(path IN LISTS listed)
   get_filename_component(dir ${path} DIRECTORY)
-  get_filename_component(rtl ${RTL_DIR} REALPATH)
   if(NOT dir STREQUAL rtl OR NOT path MATCHES "\\.v$")
     message(FATAL_ERROR "${FILE_LIST}: ${path}: expected only the .v files of ${RTL_DIR}")
   endif()
 endforeach()
 list(LENGTH listed count)
-if(EXCLUDE OR DEFINED EXCLUDE_REGEX)
+if(LISTED)
+  message(STATUS "${FILE_LIST}: ${LISTED}, the rest of ${RTL_DIR} by its library")
+elseif(EXCLUDE OR DEFINED EXCLUDE_REGEX)
   message(STATUS "${FILE_LIST}: ${count} files, every .v of ${RTL_DIR} but ${EXCLUDE} ${EXCLUDE_REGEX}")
 else()
   message(STATUS "${FILE_LIST}: ${count} files, every .v of ${RTL_DIR}")
