@@ -77,11 +77,11 @@ endif()
 set(faults
   "stream_valid_drops|brdf_stream.v|blk_valid & ~(fifo_empty & fifo_ready)|blk_valid & ~fifo_empty|stream|12|valid_holds/data_holds"
   "stream_skipped_slot|brdf_stream.v|(wr_slot_q == LAST_SLOT)|(wr_slot_q == LAST_SLOT - 1'b1)|stream|14|data_holds/bit_exact"
-  "stream_latency_off_by_one|brdf_stream.v|integer Latency = `BRDF_LATENCY + Squarings|integer Latency = `BRDF_LATENCY + Squarings - 1|stream|12|ready_follows"
+  "stream_latency_off_by_one|brdf_stream.v|Latency = Pipeline == 0 ? `BRDF_LATENCY + Squarings|Latency = Pipeline == 0 ? `BRDF_LATENCY + Squarings - 1|stream|12|ready_follows"
   "stream_out_reg_not_held|brdf_stream.v|end else if (fifo_ready) begin|end else begin|stream_out_reg|12|valid_holds/data_holds"
   "stream_out_reg_no_credit|brdf_stream.v|integer Depth   = Slots + OutReg|integer Depth   = Slots|stream_out_reg|12|ready_follows"
   "stream_out_reg_skips_fifo|brdf_stream.v|word_q  <= fifo_word|word_q  <= blk_word|stream_out_reg|12|bit_exact"
-  "block_latency_off_by_one|brdf_block.v|valid_q4     <= valid_q3|valid_q4     <= valid_q2|block|6|reset_zero"
+  "block_latency_off_by_one|brdf_block.v|assign valid_in     = valid_q3|assign valid_in     = valid_q2|block|6|reset_zero"
   "block_range_off_by_one|brdf_rg1.v|(n_i > N_MAX)|(n_i > N_MAX + 1'b1)|block|6|range_delay"
   "block_no_clamp|brdf_clamp.v|is_neg ? {OutW{1'b0}} : sum_i[SHIFT +: OutW]|sum_i[SHIFT +: OutW]|block|6|at_most_one"
   "datapath_no_rounding|brdf_add2.v|c_i, 1'b1,|c_i, 1'b0,|datapath|6|datapath"
