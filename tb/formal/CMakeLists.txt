@@ -28,15 +28,20 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BRDF_RTL_DIR}/b
 # runs at reduced widths (8-bit cos and a, prove.sh --widths 8,8,4: about
 # 10 s); at 10-bit cos and a, every a word of 10 bits, it takes about a
 # minute of CPU (formal_datapath_wide, with BRDF_FORMAL_ALL_CONFIGS).
-set(configs block:0 block:3 stream:0 stream:1 stream_out_reg:0 datapath:0)
+# block_p1 is the pipelined block (Pipeline = 1, docs/pipeline.md), Latency
+# 9 + 2K: k = 0 about 5 s, k = 3 about 32 s of CPU (with the rest).
+set(configs block:0 block:3 block_p1:0 stream:0 stream:1 stream_out_reg:0 datapath:0)
 if(BRDF_FORMAL_ALL_CONFIGS)
-  list(APPEND configs block:1 block:2 stream:2 stream:3 stream_out_reg:1 stream_out_reg:2
-       stream_out_reg:3)
+  list(APPEND configs block:1 block:2 block_p1:1 block_p1:2 block_p1:3 stream:2 stream:3
+       stream_out_reg:1 stream_out_reg:2 stream_out_reg:3)
 endif()
-# prove.sh's arguments of a proof's name: stream_out_reg is the stream's.
+# prove.sh's arguments of a proof's name: stream_out_reg is the stream's,
+# block_p1 the block's.
 function(formal_proof_args name out_var)
   if(name STREQUAL stream_out_reg)
     set(${out_var} --proof stream --out-reg 1 PARENT_SCOPE)
+  elseif(name STREQUAL block_p1)
+    set(${out_var} --proof block --pipeline 1 PARENT_SCOPE)
   else()
     set(${out_var} --proof ${name} PARENT_SCOPE)
   endif()
@@ -47,6 +52,8 @@ foreach(config IN LISTS configs)
   list(GET config 1 k)
   if(proof STREQUAL block)
     math(EXPR depth "5 + ${k}")
+  elseif(proof STREQUAL block_p1)
+    math(EXPR depth "10 + 2 * ${k}")
   else()
     math(EXPR depth "6 + ${k}")
   endif()
@@ -83,6 +90,8 @@ set(faults
   "stream_out_reg_skips_fifo|brdf_stream.v|word_q  <= fifo_word|word_q  <= blk_word|stream_out_reg|12|bit_exact"
   "block_latency_off_by_one|brdf_block.v|assign valid_in     = valid_q3|assign valid_in     = valid_q2|block|6|reset_zero"
   "block_range_off_by_one|brdf_rg1.v|(n_i > N_MAX)|(n_i > N_MAX + 1'b1)|block|6|range_delay"
+  "block_p1_latency_off_by_one|brdf_block.v|assign valid_in     = valid_line[6]|assign valid_in     = valid_line[5]|block_p1|11|reset_zero"
+  "block_p1_range_off_by_one|brdf_block.v|(n_q > N_MAX)|(n_q > N_MAX + 1'b1)|block_p1|11|range_delay"
   "block_no_clamp|brdf_clamp.v|is_neg ? {OutW{1'b0}} : sum_i[SHIFT +: OutW]|sum_i[SHIFT +: OutW]|block|6|at_most_one"
   "datapath_no_rounding|brdf_add2.v|c_i, 1'b1,|c_i, 1'b0,|datapath|6|datapath"
   "datapath_diff_unsigned|brdf_mul2.v|{(1 + AW){diff_i[DiffW-1]}}|{(1 + AW){1'b0}}|datapath|6|datapath"

@@ -17,7 +17,8 @@
 `include "brdf_format.vh"
 
 module brdf_block_formal #(
-  parameter integer Squarings = 0
+  parameter integer Squarings = 0,
+  parameter integer Pipeline  = 0   // the block's (docs/pipeline.md)
 ) (
   input wire                       clk_i,
   input wire                       rst_ni,
@@ -26,7 +27,9 @@ module brdf_block_formal #(
   input wire [`BRDF_COS_BITS-1:0]  cos_i
 );
 
-  localparam integer Latency = `BRDF_LATENCY + Squarings;
+  localparam integer Latency = Pipeline == 0 ? `BRDF_LATENCY + Squarings
+                                             : `BRDF_LATENCY_PIPELINED +
+                                               `BRDF_SQUARING_EDGES_PIPELINED * Squarings;
   localparam integer OutW    = `BRDF_OUT_BITS;
   localparam [OutW-1:0] ONE  = 1 << `BRDF_COS_FRAC;
   localparam [`BRDF_N_BITS-1:0] N_MIN = `BRDF_N_MIN;
@@ -38,7 +41,8 @@ module brdf_block_formal #(
   wire            range_err_o;
 
   brdf_block #(
-    .Squarings (Squarings)
+    .Squarings (Squarings),
+    .Pipeline  (Pipeline)
   ) dut (.*);
 
   // What each cycle's inputs should give, written from the interface

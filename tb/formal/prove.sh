@@ -4,6 +4,7 @@
 #   tb/formal/prove.sh --proof NAME --squarings K --mode bmc|prove --depth D
 #                      --out DIR [--mutate FILE --from TEXT --to TEXT]
 #                      [--interface-only] [--widths COSW,AW,AFRAC] [--out-reg 0|1]
+#                      [--pipeline 0|1]
 #
 # NAME is one of:
 #   block   brdf_block under tb/formal/brdf_block_formal.sv (any PROM word)
@@ -27,14 +28,14 @@ prog=prove.sh
 die() { echo "$prog: $*" >&2; exit 2; }
 
 proof='' k='' mode='' depth='' out='' mutate='' mfrom='' mto=''
-iface='' widths=8,8,4 out_reg=0
+iface='' widths=8,8,4 out_reg=0 pipeline=0
 while [ $# -gt 0 ]; do
   if [ "$1" = --interface-only ]; then iface=-DBRDF_FORMAL_INTERFACE_ONLY; shift; continue; fi
   [ $# -ge 2 ] || die "$1: expected a value"
   case $1 in
     --proof) proof=$2 ;; --squarings) k=$2 ;; --mode) mode=$2 ;; --depth) depth=$2 ;;
     --out) out=$2 ;; --mutate) mutate=$2 ;; --from) mfrom=$2 ;; --to) mto=$2 ;;
-    --widths) widths=$2 ;; --out-reg) out_reg=$2 ;;
+    --widths) widths=$2 ;; --out-reg) out_reg=$2 ;; --pipeline) pipeline=$2 ;;
     *) die "unknown argument '$1'" ;;
   esac
   shift 2
@@ -46,6 +47,8 @@ cos_w=${BASH_REMATCH[1]} a_w=${BASH_REMATCH[2]} a_frac=${BASH_REMATCH[3]}
 [ "$proof" != datapath ] || [ "$k" = 0 ] || die "--proof datapath: expected --squarings 0" 
 [[ $k =~ ^[0-3]$ ]] || die "--squarings: expected 0..3"
 [[ $out_reg =~ ^[01]$ ]] || die "--out-reg: expected 0 or 1"
+[[ $pipeline =~ ^[01]$ ]] || die "--pipeline: expected 0 or 1"
+[ "$proof" = block ] || [ "$pipeline" = 0 ] || die "--pipeline: the block's parameter (--proof block)"
 [ "$proof" = stream ] || [ "$out_reg" = 0 ] || die "--out-reg: the stream's parameter (--proof stream)"
 case $mode in bmc|prove) ;; *) die "--mode: expected bmc or prove" ;; esac
 [[ $depth =~ ^[1-9][0-9]?$ ]] || die "--depth: expected 1..99"
@@ -76,7 +79,7 @@ case $proof in
     top=brdf_block_formal
     reads="read_verilog -formal -DSYNTHESIS -I rtl $sources
 read_verilog -formal -sv -DSYNTHESIS -I rtl -I formal formal/brdf_block_formal.sv"
-    params="chparam -set Squarings $k $top" ;;
+    params="chparam -set Squarings $k -set Pipeline $pipeline $top" ;;
   datapath)
     top=brdf_datapath_formal
     reads="read_verilog -formal -DSYNTHESIS -DBRDF_FORMAL_AW=$a_w -I rtl $sources formal/brdf_prom_case_formal.v
@@ -107,6 +110,7 @@ YS
 
 label="$proof k=$k"
 [ "$out_reg" = 0 ] || label="$label OutReg=1"
+[ "$pipeline" = 0 ] || label="$label Pipeline=1"
 smtbmc() { yosys-smtbmc -s z3 --unroll "$@" "$out/model.smt2"; }
 set +e
 smtbmc -t "$depth" --dump-vcd "$out/trace.vcd" >"$out/bmc.log" 2>&1
