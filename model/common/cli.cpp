@@ -222,24 +222,29 @@ std::optional<std::pair<std::uint64_t, std::uint64_t>> parse_unsigned_pair(const
   return std::make_pair(*a, *b);
 }
 
-std::vector<int> parse_n_list(const std::string& text, std::string& error) {
-  std::vector<int> ns;
+std::vector<int> parse_increasing_list(const std::string& text, int lo, int hi,
+                                       const std::string& option, const std::string& what,
+                                       std::string& error) {
+  std::vector<int> values;
   // Every item between commas, the empty ones (as in "1,,2" or "1,") too.
   for (size_t start = 0;;) {
     const size_t comma = text.find(',', start);
     const std::string item = text.substr(start, comma - start);
-    const std::optional<int> n = whole_int(item);
-    if (!n || *n < fmt::kNMin || *n > fmt::kNMax || (!ns.empty() && *n <= ns.back())) {
-      const std::string range = std::to_string(fmt::kNMin) + ".." + std::to_string(fmt::kNMax);
-      error = "--n-list: expected increasing n in " + range + " separated by commas, got '" +
-              item + "'";
+    const std::optional<int> v = whole_int(item);
+    if (!v || *v < lo || *v > hi || (!values.empty() && *v <= values.back())) {
+      error = option + ": expected increasing " + what + " in " + std::to_string(lo) + ".." +
+              std::to_string(hi) + " separated by commas, got '" + item + "'";
       return {};
     }
-    ns.push_back(*n);
+    values.push_back(*v);
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
-  return ns;
+  return values;
+}
+
+std::vector<int> parse_n_list(const std::string& text, std::string& error) {
+  return parse_increasing_list(text, fmt::kNMin, fmt::kNMax, "--n-list", "n", error);
 }
 
 std::vector<int> every_n() {
@@ -248,17 +253,24 @@ std::vector<int> every_n() {
   return ns;
 }
 
-Option* add_n_list(App& command, std::vector<int>& ns) {
-  ns = every_n();
+Option* add_increasing_list(App& command, const std::string& name, std::vector<int>& values,
+                            int lo, int hi, const std::string& what, const std::string& help) {
   return command.adopt(command.cli().add_option_function<std::string>(
-      "--n-list",
-      [&ns](const std::string& text) {
+      name,
+      [&values, name, lo, hi, what](const std::string& text) {
         std::string error;
-        ns = parse_n_list(text, error);
+        values = parse_increasing_list(text, lo, hi, name, what, error);
         if (!error.empty()) throw CLI::ValidationError(error);
       },
-      "only these n, increasing, e.g. 1,2,100 (default every n " + std::to_string(fmt::kNMin) +
-          ".." + std::to_string(fmt::kNMax) + ")"));
+      help));
+}
+
+Option* add_n_list(App& command, std::vector<int>& ns) {
+  ns = every_n();
+  return add_increasing_list(command, "--n-list", ns, fmt::kNMin, fmt::kNMax, "n",
+                             "only these n, increasing, e.g. 1,2,100 (default every n " +
+                                 std::to_string(fmt::kNMin) + ".." + std::to_string(fmt::kNMax) +
+                                 ")");
 }
 
 }  // namespace brdf::cli

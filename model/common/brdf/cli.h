@@ -6,7 +6,8 @@
 //   --threads T   worker threads, 1..64
 //   --n-list L    the n of a run: increasing n in 1..1000 separated by commas,
 //                 no blanks and no empty items ("1,2,100,1000"); without the
-//                 option every n 1..1000
+//                 option every n 1..1000 (a tool's other lists of numbers,
+//                 such as brdf-cost pnr --seeds, have the same syntax)
 //
 // Every number on a command line has one syntax, checked before CLI11
 // converts it: decimal digits only (a leading '-' where the type is signed),
@@ -126,16 +127,27 @@ std::optional<std::int64_t> parse_signed(const std::string& text, std::int64_t l
 std::optional<std::pair<std::uint64_t, std::uint64_t>> parse_unsigned_pair(
     const std::string& text, char sep, std::uint64_t hi = UINT64_MAX);
 
-// The n of an --n-list value; empty and error set to "--n-list: expected
-// increasing n in 1..1000 separated by commas, got '<item>'" when text breaks
-// the syntax above.
+// An increasing list of whole numbers in lo..hi separated by commas, each by
+// the syntax above, no blanks and no empty items; empty and error set to
+// "<option>: expected increasing <what> in <lo>..<hi> separated by commas,
+// got '<item>'" when text breaks it.
+std::vector<int> parse_increasing_list(const std::string& text, int lo, int hi,
+                                       const std::string& option, const std::string& what,
+                                       std::string& error);
+
+// The n of an --n-list value: parse_increasing_list over 1..1000, "n".
 std::vector<int> parse_n_list(const std::string& text, std::string& error);
 
 // Every n, kNMin..kNMax.
 std::vector<int> every_n();
 
-// --n-list into ns, which holds every n unless the option is given; a value
-// that breaks the syntax is a parse error.
+// The option name, a parse_increasing_list value, into values (which keep
+// their default unless it is given); a value that breaks the syntax is a
+// parse error.
+Option* add_increasing_list(App& app, const std::string& name, std::vector<int>& values, int lo,
+                            int hi, const std::string& what, const std::string& help);
+
+// --n-list into ns, which holds every n unless the option is given.
 Option* add_n_list(App& app, std::vector<int>& ns);
 
 }  // namespace brdf::cli
