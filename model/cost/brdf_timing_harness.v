@@ -22,6 +22,15 @@
 // picked are ignored. A Design other than these three, or a stream with
 // other than the default widths, stops elaboration (a missing module naming
 // the rule, as brdf_block does for its PROM image).
+//
+// Pipeline (the block's, also the stream wrapper's own, which hands it to
+// its block) and OutReg (the stream wrapper's) reach the design only when
+// they are not 0, in generate branches of their own: with both 0 the
+// design elaborates as it did before they existed (Yosys and the linter
+// refuse an override of a parameter a module lacks). Those branches come
+// last in the chain, inside g_ports, so that the instances of the others
+// keep their hierarchical names (Yosys names an else-if by its place in
+// the chain), and with them their placement.
 `default_nettype none
 `include "brdf_format.vh"
 
@@ -37,6 +46,8 @@ module brdf_timing_harness #(
   parameter integer AFrac      = `BRDF_A_FRAC,
   parameter integer Squarings  = 0,
   parameter         PromFile   = "",
+  parameter integer Pipeline   = 0,        // 0: the block as it has always been
+  parameter integer OutReg     = 0,        // the stream wrapper's, 0 or 1
   // The pow unit's (rtl/brdf_pow.v).
   parameter integer Degree     = 1,
   parameter integer Log2Index  = 5,
@@ -85,42 +96,87 @@ module brdf_timing_harness #(
     .dout_o (dout_o)
   );
 
-  if (STREAM) begin : g_stream
+  // The instances' connections, the same in every branch.
+`define BRDF_TIMING_STREAM_PORTS \
+      .clk_i (clk_i), .rst_ni (rst_ni), \
+      .s_valid_i (in_valid), .s_ready_o (s_ready), .s_n_i (n), .s_cos_i (cos), \
+      .m_valid_o (out_valid), .m_ready_i (ins[IN_W-2]), \
+      .m_spec_o (spec), .m_range_err_o (range_err)
+`define BRDF_TIMING_BLOCK_PARAMS \
+        .NW (NW), .CosW (CosW), .AW (AW), .AFrac (AFrac), .OutW (OutW), \
+        .PromFile (PromFile), .Squarings (Squarings)
+`define BRDF_TIMING_BLOCK_PORTS \
+        .clk_i (clk_i), .rst_ni (rst_ni), .in_valid_i (in_valid), .n_i (n), .cos_i (cos), \
+        .out_valid_o (out_valid), .spec_o (spec), .range_err_o (range_err)
+
+  if (STREAM && Pipeline == 0 && OutReg == 0) begin : g_stream
     wire s_ready;
     assign outs = {s_ready, out_valid, range_err, spec};
     brdf_stream #(.PromFile (PromFile), .Squarings (Squarings)) dut (
-      .clk_i (clk_i), .rst_ni (rst_ni),
-      .s_valid_i (in_valid), .s_ready_o (s_ready), .s_n_i (n), .s_cos_i (cos),
-      .m_valid_o (out_valid), .m_ready_i (ins[IN_W-2]),
-      .m_spec_o (spec), .m_range_err_o (range_err)
+      `BRDF_TIMING_STREAM_PORTS
     );
-    if (NW != `BRDF_N_BITS || CosW != `BRDF_COS_BITS || OutW != `BRDF_OUT_BITS ||
-        AW != `BRDF_A_WORD || AFrac != `BRDF_A_FRAC) begin : g_widths
-      brdf_timing_harness_stream_has_the_default_widths_only widths ();
-    end
   end else begin : g_ports
-    assign outs = {out_valid, range_err, spec};
-    if (BLOCK) begin : g_block
+    if (BLOCK && Pipeline == 0) begin : g_block
+      assign outs = {out_valid, range_err, spec};
       brdf_block #(
-        .NW (NW), .CosW (CosW), .AW (AW), .AFrac (AFrac), .OutW (OutW),
-        .PromFile (PromFile), .Squarings (Squarings)
+        `BRDF_TIMING_BLOCK_PARAMS
       ) dut (
-        .clk_i (clk_i), .rst_ni (rst_ni), .in_valid_i (in_valid), .n_i (n), .cos_i (cos),
-        .out_valid_o (out_valid), .spec_o (spec), .range_err_o (range_err)
+        `BRDF_TIMING_BLOCK_PORTS
       );
     end else if (POW) begin : g_pow
+      assign outs = {out_valid, range_err, spec};
       brdf_pow #(
         .NW (NW), .CosW (CosW), .OutW (OutW), .Degree (Degree),
         .Log2Index (Log2Index), .Log2Frac (Log2Frac), .Exp2InFrac (Exp2InFrac),
         .Exp2Index (Exp2Index), .Exp2Frac (Exp2Frac), .Log2File (Log2File), .Exp2File (Exp2File)
       ) dut (
-        .clk_i (clk_i), .rst_ni (rst_ni), .in_valid_i (in_valid), .n_i (n), .cos_i (cos),
-        .out_valid_o (out_valid), .spec_o (spec), .range_err_o (range_err)
+        `BRDF_TIMING_BLOCK_PORTS
       );
+    // The linter checks the parameters of every branch's instance, even of
+    // those not picked; Yosys, and the linter in the branch picked, still
+    // refuse a parameter the module lacks.
+    /* verilator lint_off PINNOTFOUND */
+    end else if (BLOCK) begin : g_block_pipeline
+      assign outs = {out_valid, range_err, spec};
+      brdf_block #(
+        `BRDF_TIMING_BLOCK_PARAMS, .Pipeline (Pipeline)
+      ) dut (
+        `BRDF_TIMING_BLOCK_PORTS
+      );
+    end else if (STREAM && OutReg == 0) begin : g_stream_pipeline
+      wire s_ready;
+      assign outs = {s_ready, out_valid, range_err, spec};
+      brdf_stream #(.PromFile (PromFile), .Squarings (Squarings), .Pipeline (Pipeline)) dut (
+        `BRDF_TIMING_STREAM_PORTS
+      );
+    end else if (STREAM && Pipeline == 0) begin : g_stream_out_reg
+      wire s_ready;
+      assign outs = {s_ready, out_valid, range_err, spec};
+      brdf_stream #(.PromFile (PromFile), .Squarings (Squarings), .OutReg (OutReg)) dut (
+        `BRDF_TIMING_STREAM_PORTS
+      );
+    end else if (STREAM) begin : g_stream_pipeline_out_reg
+      wire s_ready;
+      assign outs = {s_ready, out_valid, range_err, spec};
+      brdf_stream #(
+        .PromFile (PromFile), .Squarings (Squarings), .Pipeline (Pipeline), .OutReg (OutReg)
+      ) dut (
+        `BRDF_TIMING_STREAM_PORTS
+      );
+    /* verilator lint_on PINNOTFOUND */
     end else begin : g_design
       brdf_timing_harness_Design_must_be_block_stream_or_pow bad_design ();
     end
   end
+
+  if (STREAM && (NW != `BRDF_N_BITS || CosW != `BRDF_COS_BITS || OutW != `BRDF_OUT_BITS ||
+                 AW != `BRDF_A_WORD || AFrac != `BRDF_A_FRAC)) begin : g_widths
+    brdf_timing_harness_stream_has_the_default_widths_only widths ();
+  end
+
+`undef BRDF_TIMING_STREAM_PORTS
+`undef BRDF_TIMING_BLOCK_PARAMS
+`undef BRDF_TIMING_BLOCK_PORTS
 
 endmodule
 

@@ -184,6 +184,31 @@ add_test(NAME cost.harness_refuses_stream_widths
           "-DEXPECT_REGEX=module: 'brdf_timing_harness_stream_has_the_default_widths_only'"
           -P ${expect} -- ${harness_lint} -GDesign=\"stream\" -GAFrac=8
           -GPromFile=\"${BRDF_ROM_DIR}/a_coeffs.hex\" ${stream_sources})
+# The harness hands Pipeline and OutReg on when they are not 0: stand-ins of
+# the block and the wrapper with those parameters (testdata/param_rtl) stop
+# elaboration unless they get the values EXPECT_PIPELINE and EXPECT_OUT_REG
+# name. (The lint tests above show that with both 0 the RTL, which has
+# neither, gets neither.)
+set(param_rtl ${CMAKE_CURRENT_SOURCE_DIR}/testdata/param_rtl)
+set(param_lint verilator --lint-only -I${BRDF_RTL_DIR} --top-module brdf_timing_harness
+    ${harness} ${BRDF_COST_HARNESS_SHELL})
+# cost_harness_passes(<name> <design> <pipeline> <out_reg> [-G...]): the
+# harness with those -G parameters gives the stand-in those values.
+function(cost_harness_passes name design pipeline out_reg)
+  add_test(NAME cost.harness_passes_${name}
+    COMMAND ${param_lint} -GDesign=\"${design}\" ${ARGN} +define+EXPECT_PIPELINE=${pipeline}
+            +define+EXPECT_OUT_REG=${out_reg} ${param_rtl}/brdf_${design}.v)
+endfunction()
+cost_harness_passes(block_pipeline block 2 0 -GPipeline=2)
+cost_harness_passes(stream_pipeline stream 3 0 -GPipeline=3)
+cost_harness_passes(stream_out_reg stream 0 1 -GOutReg=1)
+cost_harness_passes(stream_both stream 3 1 -GPipeline=3 -GOutReg=1)
+# The stand-in itself catches a value not handed on.
+add_test(NAME cost.harness_stand_in_catches_missing_pipeline
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=module: 'brdf_stream_stub_Pipeline_is_not_EXPECT_PIPELINE'"
+          -P ${expect} -- ${param_lint} -GDesign=\"stream\" -GOutReg=1 +define+EXPECT_PIPELINE=2
+          +define+EXPECT_OUT_REG=1 ${param_rtl}/brdf_stream.v)
 add_test(NAME cost.help
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=parse-report" -P ${expect} -- ${cost} --help)
 add_test(NAME cost.software_refuses_bad_n
