@@ -40,6 +40,15 @@ set(first_config "")
 foreach(line IN LISTS config_lines)
   string(REGEX REPLACE "#.*" "" line "${line}")
   string(REGEX MATCHALL "[^ \t]+" f "${line}")
+  # The keys (pipeline=P, outreg=0|1; brdf-cost checks them) apart from the
+  # columns.
+  set(pipeline 0)
+  foreach(field IN LISTS f)
+    if(field MATCHES "^pipeline=(.*)$")
+      set(pipeline ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  list(FILTER f EXCLUDE REGEX "=")
   list(LENGTH f nf)
   # A pow row, "id pow POW_ID": the Verilated brdf_pow of that configuration.
   if(nf EQUAL 3)
@@ -61,7 +70,7 @@ foreach(line IN LISTS config_lines)
     continue()
   endif()
   if(NOT nf EQUAL 5 AND NOT nf EQUAL 6)
-    message(FATAL_ERROR "${configs}: expected 'id squarings cos_frac a_word a_frac [design]', got '${line}'")
+    message(FATAL_ERROR "${configs}: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] [outreg=0|1]', got '${line}'")
   endif()
   # A stream row places and routes brdf_stream; its figures of accuracy
   # are its block's (config.h), so it has no Verilated build.
@@ -93,11 +102,17 @@ foreach(line IN LISTS config_lines)
   target_link_libraries(${target} PRIVATE brdf_cost brdf_common)
   target_compile_definitions(${target} PRIVATE
     BRDF_COST_ID="${id}" BRDF_COST_K=${k} BRDF_COST_COS_FRAC=${cos_frac}
-    BRDF_COST_A_WORD=${a_word} BRDF_COST_A_FRAC=${a_frac})
+    BRDF_COST_A_WORD=${a_word} BRDF_COST_A_FRAC=${a_frac} BRDF_COST_PIPELINE=${pipeline})
+  # Pipeline only when set, as the timing harness passes it: an RTL without
+  # the parameter builds as before.
+  set(pipeline_arg "")
+  if(NOT pipeline STREQUAL "0")
+    set(pipeline_arg -GPipeline=${pipeline})
+  endif()
   # The driver loads the PROM at run time: every configuration its own image.
   brdf_verilate_block(${target}
     VERILATOR_ARGS -GCosW=${cos_w} -GAW=${a_word} -GAFrac=${a_frac} -GOutW=${out_w}
-                   -GSquarings=${k})
+                   -GSquarings=${k} ${pipeline_arg})
 endforeach()
 
 

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "brdf/cli.h"
 #include "brdf/pow_unit.h"
 #include "brdf/squarings.h"
 
@@ -28,7 +29,10 @@ int HwConfig::latency() const {
     const pow::PowConfig* p = pow::find_pow_config(pow_id);
     return p ? p->latency : 0;
   }
-  return fmt::latency(k);
+  // The project's one definition of latency (format.h). A pipelined block's
+  // Pipeline registers add a cycle each, until fmt::latency takes
+  // (squarings, pipeline) and this line becomes its call.
+  return fmt::latency(k) + pipeline;
 }
 
 std::string check_config(const HwConfig& c) {
@@ -47,10 +51,42 @@ std::string check_config(const HwConfig& c) {
   if (1 + c.a_word + 2 * c.cos_frac - 1 > kProductBitsMax)
     return "a_word: the product a (c^2 - c) needs " + std::to_string(c.a_word + 2 * c.cos_frac) +
            " bits, more than " + std::to_string(kProductBitsMax);
+  if (c.pipeline < 0 || c.pipeline > kPipelineMax)
+    return "pipeline: expected 0.." + std::to_string(kPipelineMax) + ", got " +
+           std::to_string(c.pipeline);
+  if (c.pipeline != 0 && c.design == Design::kPow)
+    return "pipeline: a parameter of brdf_block and brdf_stream, not of the pow unit";
+  if (c.out_reg && c.design != Design::kStream)
+    return "outreg: a parameter of brdf_stream, for a stream row only";
   return {};
 }
 
 namespace {
+
+constexpr const char* kBlockLine =
+    "expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] [outreg=0|1]'";
+
+// One key=value of a block or stream line into c: empty, or what was
+// expected. seen: the keys given so far on the line.
+std::string read_key(const std::string& token, HwConfig& c, std::string& seen) {
+  const size_t eq = token.find('=');
+  const std::string key = token.substr(0, eq), value = token.substr(eq + 1);
+  if (key != "pipeline" && key != "outreg")
+    return "key: expected pipeline=P or outreg=0|1, got '" + token + "'";
+  if (seen.find(" " + key + " ") != std::string::npos) return key + ": given twice";
+  seen += " " + key + " ";
+  if (key == "pipeline") {
+    const auto p = cli::parse_unsigned(value, kPipelineMax);
+    if (!p)
+      return "pipeline: expected 0.." + std::to_string(kPipelineMax) + ", got '" + value + "'";
+    c.pipeline = static_cast<int>(*p);
+    return {};
+  }
+  const auto r = cli::parse_unsigned(value, 1);
+  if (!r) return "outreg: expected 0 or 1, got '" + value + "'";
+  c.out_reg = *r == 1;
+  return {};
+}
 
 // The fields of one line after its id into c: empty, or what was expected.
 std::string read_fields(std::istringstream& fields, const std::string& line, HwConfig& c) {
@@ -67,13 +103,20 @@ std::string read_fields(std::istringstream& fields, const std::string& line, HwC
     }
     return {};
   }
-  std::string design;
-  if (!(fields >> c.k >> c.cos_frac >> c.a_word >> c.a_frac) || (fields >> design >> extra))
-    return "expected 'id squarings cos_frac a_word a_frac [design]', got '" + line + "'";
-  if (design == "stream") {
-    c.design = Design::kStream;
-  } else if (!design.empty() && design != "block") {
-    return "design: expected block or stream, got '" + design + "'";
+  if (!(fields >> c.k >> c.cos_frac >> c.a_word >> c.a_frac))
+    return std::string(kBlockLine) + ", got '" + line + "'";
+  // Then the design, if given, then the keys.
+  std::string token, seen;
+  for (bool first = true; fields >> token; first = false) {
+    if (token.find('=') != std::string::npos) {
+      if (const std::string why = read_key(token, c, seen); !why.empty()) return why;
+    } else if (!first || !seen.empty()) {
+      return std::string(kBlockLine) + ", got '" + line + "'";
+    } else if (token == "stream") {
+      c.design = Design::kStream;
+    } else if (token != "block") {
+      return "design: expected block or stream, got '" + token + "'";
+    }
   }
   return {};
 }
@@ -100,7 +143,8 @@ std::vector<HwConfig> parse_configs(const std::string& text, const std::string& 
             "), got " + std::to_string(c.cos_frac) + " " + std::to_string(c.a_word) + " " +
             std::to_string(c.a_frac);
     if (why.empty() && c.design == Design::kStream && !block_of(out, c))
-      why = "design: a stream row needs a block row of the same squarings and widths before it";
+      why = "design: a stream row needs a block row of the same squarings, widths and pipeline "
+            "before it";
     if (why.empty() && c.design != Design::kBlock && out.empty())
       why = "design: the first configuration must be a block";
     if (!why.empty()) {

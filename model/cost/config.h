@@ -29,6 +29,10 @@ struct HwConfig {
   int a_frac = fmt::kAFracDefault;
   Design design = Design::kBlock;
   std::string pow_id;  // kPow: the pow unit's configuration
+  // brdf_block's Pipeline (a stream row: the wrapper's own, which hands it
+  // to its block); 0 is the block without it. Key pipeline=P.
+  int pipeline = 0;
+  bool out_reg = false;  // brdf_stream's OutReg, stream rows only; key outreg=0|1
 
   int cos_bits() const { return cos_frac + 2; }  // CosW: sign + 1 integer bit
   // The RTL rounds spec_o to the input's fraction bits: UQ1.cos_frac.
@@ -44,27 +48,38 @@ struct HwConfig {
            a_frac == fmt::kAFracDefault;
   }
   bool same_block(const HwConfig& o) const {
-    return k == o.k && cos_frac == o.cos_frac && a_word == o.a_word && a_frac == o.a_frac;
+    return k == o.k && cos_frac == o.cos_frac && a_word == o.a_word && a_frac == o.a_frac &&
+           pipeline == o.pipeline;
+  }
+  // The same design with the same parameters (the id aside).
+  bool same_design(const HwConfig& o) const {
+    return same_block(o) && design == o.design && pow_id == o.pow_id && out_reg == o.out_reg;
   }
 };
+
+// The largest pipeline=P a configuration takes: a bound against typing
+// errors; the RTL checks its own range.
+constexpr int kPipelineMax = 8;
 
 // Empty when the RTL and the golden PROM tables can build c; otherwise why
 // not, one line naming the field.
 std::string check_config(const HwConfig& c);
 
 // The lines of a configs.txt ('#' starts a comment; blank lines are
-// skipped): "id squarings cos_frac a_word a_frac [design]", design block
-// (the default) or stream, or "id pow POW_ID" for the pow unit of that
-// configuration (k 0, the default widths). The first must be a block, and
-// every stream row needs a block row of the same widths before it. error: "<file>: line <n>:
-// <field>: expected ..., got ...".
+// skipped): "id squarings cos_frac a_word a_frac [design] [pipeline=P]
+// [outreg=0|1]", design block (the default) or stream, outreg on a stream
+// row only; or "id pow POW_ID" for the pow unit of that configuration (k 0,
+// the default widths). The first must be a block, and every stream row
+// needs a block row of the same widths and pipeline before it. error:
+// "<file>: line <n>: <field>: expected ..., got ...".
 std::vector<HwConfig> parse_configs(const std::string& text, const std::string& file,
                                     std::string& error);
 
 // The configuration named id, or nullptr.
 const HwConfig* find_config(const std::vector<HwConfig>& configs, const std::string& id);
 
-// The first block row with c's widths (c itself for a block), or nullptr.
+// The first block row with c's widths and pipeline (c itself for a block),
+// or nullptr.
 const HwConfig* block_of(const std::vector<HwConfig>& configs, const HwConfig& c);
 
 // The golden method of brdf::methods::comparison_methods() that is the

@@ -107,6 +107,10 @@ Harness set_up_harness(const HwConfig& c, const FlowOptions& o) {
     // it, and the harness stops elaboration otherwise).
     params << " -set CosW " << c.cos_bits() << " -set AW " << c.a_word << " -set AFrac "
            << c.a_frac << " -set OutW " << c.out_bits() << " -set Squarings " << c.k << " -set PromFile \"" << hex << "\"";
+    // Only when set, so that the command of every other row stays as it was
+    // (the harness hands them on only when they are not 0).
+    if (c.pipeline != 0) params << " -set Pipeline " << c.pipeline;
+    if (c.out_reg) params << " -set OutReg 1";
   }
   h.params = params.str();
   for (const std::string& f : h.files) {
@@ -219,8 +223,9 @@ int run_command(const std::vector<std::string>& argv, const std::string& output_
 
 std::string first_error_line(const std::string& log_text) {
   std::istringstream in(log_text);
+  // Yosys puts the source's place before some: "x.v:0: ERROR: ...".
   for (std::string line; std::getline(in, line);)
-    if (line.rfind("ERROR:", 0) == 0) return line;
+    if (line.rfind("ERROR:", 0) == 0 || line.find(": ERROR: ") != std::string::npos) return line;
   return {};
 }
 

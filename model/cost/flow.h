@@ -67,7 +67,8 @@ FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o);
 int run_command(const std::vector<std::string>& argv, const std::string& output_path,
                 std::string& error);
 
-// The first line of a log that starts with "ERROR:", or "".
+// The first line of a log that starts with "ERROR:" or holds ": ERROR: "
+// (after a source's place), or "".
 std::string first_error_line(const std::string& log_text);
 
 // From a nextpnr log that failed for want of a resource, "<used> of

@@ -298,6 +298,14 @@ std::string short_resource(std::string s) {
   return s;
 }
 
+// The parameters a row sets beyond the widths: "pipeline 2, OutReg 1", or "".
+std::string parameters_text(const HwConfig& c) {
+  std::string s;
+  if (c.pipeline != 0) s = "pipeline " + std::to_string(c.pipeline);
+  if (c.out_reg) s += (s.empty() ? "" : ", ") + std::string("OutReg 1");
+  return s;
+}
+
 std::string config_label(const HwConfig& c) {
   if (c.design == Design::kPow) {
     const pow::PowConfig* p = pow::find_pow_config(c.pow_id);
@@ -306,8 +314,10 @@ std::string config_label(const HwConfig& c) {
            std::to_string(1 << p->log2_index) + " + " + std::to_string(1 << p->exp2_index) +
            " segments";
   }
+  const std::string params = parameters_text(c);
   return "SQ1." + std::to_string(c.cos_frac) + " / UQ" + std::to_string(c.a_word - c.a_frac) + "." +
-         std::to_string(c.a_frac) + " / " + std::to_string(c.out_bits());
+         std::to_string(c.a_frac) + " / " + std::to_string(c.out_bits()) +
+         (params.empty() ? "" : ", " + params);
 }
 
 // The configurations file, parsed.
@@ -436,7 +446,7 @@ std::string add_rtl_figures(Row& r, const HwConfig& c, const ReportOptions& o) {
   if (!fs::exists(rtl_file)) return "";
   const json j = read_json_file(rtl_file);
   const HwConfig got = config_from_json(object_at(j, "config", rtl_file), rtl_file + ": config");
-  if (!got.same_block(c) || got.design != c.design || got.pow_id != c.pow_id)
+  if (!got.same_design(c))
     throw InputError(rtl_file + ": config: expected " + c.id + " as " + o.configs +
                      " defines it; rebuild brdf-cost-rtl-" + c.id);
   const int lat = integer_at(j, "latency_cycles", rtl_file);
@@ -610,8 +620,9 @@ void md_streams(std::ostringstream& md, const std::vector<Row>& rows) {
     const auto block = std::find_if(rows.begin(), rows.end(), [&](const Row& b) {
       return b.is_block() && b.cfg.same_block(r.cfg);
     });
-    lines +=
-        "| " + r.id + " | " + (block != rows.end() ? block->id : "—") + " | " + std::to_string(r.k);
+    const std::string params = parameters_text(r.cfg);
+    lines += "| " + r.id + (params.empty() ? "" : " (" + params + ")") + " | " +
+             (block != rows.end() ? block->id : "—") + " | " + std::to_string(r.k);
     for (size_t d = 0; d < devices().size(); ++d) {
       const auto& p = r.pnr[d];
       const std::optional<PnrFigures> q =
@@ -636,7 +647,9 @@ void md_streams(std::ostringstream& md, const std::vector<Row>& rows) {
         "widths, in the same timing harness, which for it also drives s_valid and m_ready from "
         "the shift register and XORs s_ready and m_valid into the output. Its accuracy and its "
         "latency from accept to m_valid (when empty) are the block's, at one transfer per "
-        "clock; what it adds is area. In brackets: the block alone, from the same run.\n\n"
+        "clock; what it adds is area. In brackets: the block alone, from the same run; after "
+        "a row's id, its Pipeline (the block's, handed on by the wrapper) and OutReg where "
+        "set.\n\n"
      << "| config | block | k | HX8K LC (+ over the block) | HX8K MHz (block) | "
         "UP5K LC (+) + DSP | UP5K MHz (block) |\n"
      << "|---|---|---|---|---|---|---|\n"

@@ -105,7 +105,8 @@ json read_json_file(const std::string& path) {
 json to_json(const HwConfig& c) {
   return {{"id", c.id},         {"k", c.k},           {"cos_frac", c.cos_frac},
           {"a_word", c.a_word}, {"a_frac", c.a_frac}, {"out_bits", c.out_bits()},
-          {"design", design_name(c.design)}, {"pow_id", c.pow_id}};
+          {"design", design_name(c.design)}, {"pow_id", c.pow_id},
+          {"pipeline", c.pipeline},   {"out_reg", c.out_reg}};
 }
 
 HwConfig config_from_json(const json& j, const std::string& where) {
@@ -120,6 +121,8 @@ HwConfig config_from_json(const json& j, const std::string& where) {
     c.design = Design::kPow, c.pow_id = string_at(j, "pow_id", where);
   else if (design != "block")
     throw InputError(where + ".design: expected block, stream or pow, got '" + design + "'");
+  c.pipeline = integer_at(j, "pipeline", where);
+  c.out_reg = bool_at(j, "out_reg", where);
   if (const std::string why = check_config(c); !why.empty()) throw InputError(where + ": " + why);
   return c;
 }

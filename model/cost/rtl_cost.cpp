@@ -12,7 +12,7 @@
 // and writes them as JSON for brdf-cost report.
 //
 // The configuration is compiled in: BRDF_COST_ID, BRDF_COST_K,
-// BRDF_COST_COS_FRAC, BRDF_COST_A_WORD, BRDF_COST_A_FRAC.
+// BRDF_COST_COS_FRAC, BRDF_COST_A_WORD, BRDF_COST_A_FRAC, BRDF_COST_PIPELINE.
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -59,6 +59,7 @@ HwConfig compiled_config() {
   c.cos_frac = BRDF_COST_COS_FRAC;
   c.a_word = BRDF_COST_A_WORD;
   c.a_frac = BRDF_COST_A_FRAC;
+  c.pipeline = BRDF_COST_PIPELINE;
   return c;
 }
 

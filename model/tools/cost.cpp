@@ -70,8 +70,8 @@ int run_configs(const Options& o) {
   std::vector<cost::HwConfig> configs;
   if (const std::string e = load_configs(o.configs_file, configs); !e.empty()) return fail(2, e);
   for (const cost::HwConfig& c : configs)
-    std::printf("%s %d %d %d %d %s\n", c.id.c_str(), c.k, c.cos_frac, c.a_word, c.a_frac,
-                cost::design_name(c.design));
+    std::printf("%s %d %d %d %d %s %d %d\n", c.id.c_str(), c.k, c.cos_frac, c.a_word, c.a_frac,
+                cost::design_name(c.design), c.pipeline, c.out_reg ? 1 : 0);
   return 0;
 }
 
@@ -159,7 +159,8 @@ int run_report(Options& o) {
 brdf::cli::App* add_configs(brdf::cli::App& app, Options& o) {
   brdf::cli::App* cmd = app.add_subcommand("configs",
                                      "list the configurations: id k cos_frac "
-                                     "a_word a_frac design (block, stream or pow)");
+                                     "a_word a_frac design (block, stream or pow) "
+                                     "pipeline outreg");
   cmd->add_option("--configs", o.configs_file, "configurations file")->capture_default_str();
   return cmd;
 }

@@ -64,18 +64,19 @@ TEST_CASE("the committed configs.txt parses, the paper first") {
 TEST_CASE("configs.txt errors name the line and the field") {
   CHECK(parse_error("# only a comment\n") == "c.txt: expected at least one configuration");
   CHECK(parse_error("a 0 16 24\n") ==
-        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design]', got 'a 0 16 24'");
+        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
+        "[outreg=0|1]', got 'a 0 16 24'");
   CHECK(parse_error("a 0 16 24 14 stream x\n") ==
-        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design]', got 'a 0 16 24 "
-        "14 stream x'");
+        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
+        "[outreg=0|1]', got 'a 0 16 24 14 stream x'");
   CHECK(parse_error("a 0 16 24 14 9\n") ==
         "c.txt: line 1: design: expected block or stream, got '9'");
   CHECK(parse_error("a 0 16 24 14\ns 1 16 24 14 stream\n") ==
-        "c.txt: line 2: design: a stream row needs a block row of the same squarings and widths "
-        "before it");
+        "c.txt: line 2: design: a stream row needs a block row of the same squarings, widths and "
+        "pipeline before it");
   CHECK(parse_error("s 0 16 24 14 stream\na 0 16 24 14\n") ==
-        "c.txt: line 1: design: a stream row needs a block row of the same squarings and widths "
-        "before it");
+        "c.txt: line 1: design: a stream row needs a block row of the same squarings, widths and "
+        "pipeline before it");
   CHECK(parse_error("a 0 18 24 14\ns 0 18 24 14 stream\n") ==
         "c.txt: line 2: design: brdf_stream has the default widths only (16 24 14), got 18 24 14");
   CHECK(parse_error("a 0 16 24 14\n\nb 4 16 24 14\n") ==
@@ -121,6 +122,73 @@ TEST_CASE("a stream row is the block of the same widths, placed and routed in it
   j["design"] = "pipe";
   CHECK_THROWS_WITH(config_from_json(j, "f.json: config"),
                     "f.json: config.design: expected block, stream or pow, got 'pipe'");
+}
+
+TEST_CASE("pipeline= and outreg= set the RTL's Pipeline and OutReg, checked") {
+  std::string error;
+  const std::vector<HwConfig> c = parse_configs(
+      "a 0 16 24 14\n"
+      "p 1 16 24 14 pipeline=2\n"
+      "q 1 16 24 14 block pipeline=0\n"
+      "s 1 16 24 14 stream pipeline=2 outreg=1\n"
+      "t 1 16 24 14 stream outreg=0 pipeline=2\n"
+      "u 1 16 24 14 stream\n",
+      "c.txt", error);
+  REQUIRE(error.empty());
+  REQUIRE(c.size() == 6);
+  CHECK((c[0].pipeline == 0 && !c[0].out_reg));
+  CHECK((c[1].pipeline == 2 && !c[1].out_reg && c[1].design == Design::kBlock));
+  CHECK((c[2].pipeline == 0 && c[2].design == Design::kBlock));
+  CHECK((c[3].pipeline == 2 && c[3].out_reg && c[3].design == Design::kStream));
+  CHECK((c[4].pipeline == 2 && !c[4].out_reg));
+  CHECK((c[5].pipeline == 0 && !c[5].out_reg));
+  // A stream row's block is the one of the same pipeline.
+  CHECK(block_of(c, c[3]) == &c[1]);
+  CHECK(block_of(c, c[5]) == &c[2]);
+  CHECK_FALSE(c[1].same_block(c[2]));
+  CHECK_FALSE(c[3].same_design(c[4]));
+  CHECK(c[3].same_design(c[3]));
+  // The block's latency, one cycle a pipeline stage (config.cpp).
+  CHECK(c[2].latency() == fmt::latency(1));
+  CHECK(c[1].latency() == fmt::latency(1) + 2);
+  // JSON keeps both.
+  const HwConfig back = config_from_json(to_json(c[3]), "x");
+  CHECK(back.pipeline == 2);
+  CHECK(back.out_reg);
+  CHECK(back.same_design(c[3]));
+  nlohmann::json j = to_json(c[1]);
+  j["out_reg"] = true;
+  CHECK_THROWS_WITH(config_from_json(j, "f.json: config"),
+                    "f.json: config: outreg: a parameter of brdf_stream, for a stream row only");
+  j = to_json(c[1]);
+  j.erase("pipeline");
+  CHECK_THROWS_WITH(config_from_json(j, "f.json: config"),
+                    "f.json: config.pipeline: expected an integer, missing");
+
+  CHECK(parse_error("a 0 16 24 14 pipeline=x\n") ==
+        "c.txt: line 1: pipeline: expected 0..8, got 'x'");
+  CHECK(parse_error("a 0 16 24 14 pipeline=-1\n") ==
+        "c.txt: line 1: pipeline: expected 0..8, got '-1'");
+  CHECK(parse_error("a 0 16 24 14 pipeline=9\n") ==
+        "c.txt: line 1: pipeline: expected 0..8, got '9'");
+  CHECK(parse_error("a 0 16 24 14 pipeline=\n") == "c.txt: line 1: pipeline: expected 0..8, got ''");
+  CHECK(parse_error("a 0 16 24 14 pipeline=1 pipeline=2\n") ==
+        "c.txt: line 1: pipeline: given twice");
+  CHECK(parse_error("a 0 16 24 14\ns 0 16 24 14 stream outreg=2\n") ==
+        "c.txt: line 2: outreg: expected 0 or 1, got '2'");
+  CHECK(parse_error("a 0 16 24 14 outreg=1\n") ==
+        "c.txt: line 1: outreg: a parameter of brdf_stream, for a stream row only");
+  CHECK(parse_error("a 0 16 24 14 depth=3\n") ==
+        "c.txt: line 1: key: expected pipeline=P or outreg=0|1, got 'depth=3'");
+  CHECK(parse_error("a 0 16 24 14 pipeline=1 stream\n") ==
+        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
+        "[outreg=0|1]', got 'a 0 16 24 14 pipeline=1 stream'");
+  CHECK(parse_error("a 0 16 24 14\np pow lin5 pipeline=1\n") ==
+        "c.txt: line 2: expected 'id pow POW_ID', got 'p pow lin5 pipeline=1'");
+  // A stream row of pipeline 1 needs a block row of pipeline 1.
+  CHECK(parse_error("a 0 16 24 14\ns 0 16 24 14 stream pipeline=1\n") ==
+        "c.txt: line 2: design: a stream row needs a block row of the same squarings, widths and "
+        "pipeline before it");
 }
 
 TEST_CASE("a pow row names a configuration of the pow unit, with its own latency") {
@@ -300,7 +368,9 @@ TEST_CASE("a design too large for the device is told apart from a failed tool") 
 TEST_CASE("first_error_line finds the tool's ERROR line") {
   CHECK(first_error_line("Info: x\nERROR: no such module\nERROR: second\n") ==
         "ERROR: no such module");
-  CHECK(first_error_line("Warning: x\n").empty());
+  CHECK(first_error_line("Info: x\nh.v:0: ERROR: Can't find object for defparam `Pipeline`!\n") ==
+        "h.v:0: ERROR: Can't find object for defparam `Pipeline`!");
+  CHECK(first_error_line("Warning: x\nInfo: no ERROR: here\n").empty());
 }
 
 TEST_CASE("the Pareto front keeps exactly the points nothing beats") {
