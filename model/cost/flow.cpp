@@ -239,23 +239,13 @@ std::string resource_overflow(const std::string& log_text) {
   return std::string(m[1]) + " of " + std::string(m[2]) + " " + type;
 }
 
-FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o) {
-  namespace fs = std::filesystem;
-  FlowResult result;
-  const std::string what = c.id + " on " + d.id;
-  const std::string base = o.work + "/" + c.id + "-" + d.id;
-  for (const std::string& p : {o.rtl_dir, o.work}) {
-    if (!plain_path(p)) {
-      result.error = p + ": a path with white space, quotes or ';' cannot be passed to Yosys";
-      return result;
-    }
-  }
-  const Harness h = set_up_harness(c, o);
-  if (!h.error.empty()) {
-    result.error = h.error;
-    return result;
-  }
+namespace {
 
+// Yosys on the harness around c's design, into <base>.json: empty, or the
+// error's one line.
+std::string synthesize(const Harness& h, const Device& d, const FlowOptions& o,
+                       const std::string& base, const std::string& what, double& seconds) {
+  namespace fs = std::filesystem;
   std::error_code ec;
   std::vector<std::string> sources;
   for (const auto& e : fs::directory_iterator(o.rtl_dir, ec))
@@ -274,45 +264,110 @@ FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o) {
   const std::string yosys_log = base + ".yosys.log";
   const auto t0 = std::chrono::steady_clock::now();
   std::string error;
-  int rc =
+  const int rc =
       run_command({o.yosys, "-q", "-l", yosys_log, "-p", ys.str()}, base + ".yosys.out", error);
-  result.synth_seconds = seconds_since(t0);
-  if (rc != 0) {
-    const std::string line =
-        first_error_line(read_text(yosys_log) + read_text(base + ".yosys.out"));
-    result.error = rc < 0
-                       ? error
-                       : "yosys failed (exit " + std::to_string(rc) + ") for " + what + ": " +
-                             (line.empty() ? "no ERROR line" : line) + " (log " + yosys_log + ")";
-    return result;
-  }
+  seconds = seconds_since(t0);
+  if (rc == 0) return {};
+  if (rc < 0) return error;
+  const std::string line = first_error_line(read_text(yosys_log) + read_text(base + ".yosys.out"));
+  return "yosys failed (exit " + std::to_string(rc) + ") for " + what + ": " +
+         (line.empty() ? "no ERROR line" : line) + " (log " + yosys_log + ")";
+}
 
-  const std::string report = base + ".report.json", pnr_log = base + ".nextpnr.log";
+// nextpnr at one seed on <base>.json: its figures, or does_not_fit, or the
+// error's one line in r.
+std::optional<PnrFigures> place_and_route(const Device& d, const FlowOptions& o, int seed,
+                                          const std::string& base, const std::string& what,
+                                          FlowResult& r) {
+  namespace fs = std::filesystem;
+  const std::string run = base + "-seed" + std::to_string(seed);
+  const std::string report = run + ".report.json", pnr_log = run + ".nextpnr.log";
+  std::error_code ec;
   fs::remove(report, ec);
   char freq[32];
   std::snprintf(freq, sizeof freq, "%g", o.freq_mhz);
-  const auto t1 = std::chrono::steady_clock::now();
-  rc = run_command({o.nextpnr, "--" + d.id, "--package", d.package, "--json", base + ".json",
-                    "--freq", freq, "--seed", std::to_string(o.seed), "--pcf-allow-unconstrained",
-                    "--timing-allow-fail", "--report", report, "-l", pnr_log, "-q"},
-                   base + ".nextpnr.out", error);
-  result.pnr_seconds = seconds_since(t1);
+  std::string error;
+  const int rc = run_command(
+      {o.nextpnr, "--" + d.id, "--package", d.package, "--json", base + ".json", "--freq", freq,
+       "--seed", std::to_string(seed), "--pcf-allow-unconstrained", "--timing-allow-fail",
+       "--report", report, "-l", pnr_log, "-q"},
+      run + ".nextpnr.out", error);
   if (rc != 0) {
-    const std::string text = read_text(pnr_log) + read_text(base + ".nextpnr.out");
-    result.does_not_fit = resource_overflow(text);
-    if (rc > 0 && !result.does_not_fit.empty()) return result;
+    const std::string text = read_text(pnr_log) + read_text(run + ".nextpnr.out");
+    r.does_not_fit = resource_overflow(text);
+    if (rc > 0 && !r.does_not_fit.empty()) return std::nullopt;
+    r.does_not_fit.clear();
     const std::string line = first_error_line(text);
-    result.error = rc < 0 ? error
-                          : "nextpnr-ice40 failed (exit " + std::to_string(rc) + ") for " + what +
-                                ": " + (line.empty() ? "no ERROR line" : line) + " (log " +
-                                pnr_log + ")";
-    return result;
+    r.error = rc < 0 ? error
+                     : "nextpnr-ice40 failed (exit " + std::to_string(rc) + ") for " + what +
+                           ", seed " + std::to_string(seed) + ": " +
+                           (line.empty() ? "no ERROR line" : line) + " (log " + pnr_log + ")";
+    return std::nullopt;
   }
   if (!fs::exists(report, ec)) {
-    result.error = report + ": nextpnr-ice40 exited 0 but wrote no report for " + what;
+    r.error = report + ": nextpnr-ice40 exited 0 but wrote no report for " + what;
+    return std::nullopt;
+  }
+  return parse_nextpnr_report(read_text(report), report, kClockPort, r.error);
+}
+
+}  // namespace
+
+const std::vector<int>& default_seeds() {
+  static const std::vector<int> s{1, 2, 3};
+  return s;
+}
+
+void add_seeds_option(cli::App& app, std::vector<int>& seeds) {
+  std::string list;
+  for (const int s : default_seeds()) list += (list.empty() ? "" : ",") + std::to_string(s);
+  cli::add_increasing_list(app, "--seeds", seeds, 1, kSeedMax, "seeds",
+                           "nextpnr's placer seeds, increasing, e.g. 1,2,3; Fmax is the best "
+                           "seed's (default " + list + ")");
+}
+
+size_t best_run(const std::vector<SeedRun>& runs) {
+  size_t best = 0;
+  for (size_t i = 1; i < runs.size(); ++i)
+    if (runs[i].fmax_mhz > runs[best].fmax_mhz) best = i;
+  return best;
+}
+
+FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o) {
+  FlowResult result;
+  const std::string what = c.id + " on " + d.id;
+  const std::string base = o.work + "/" + c.id + "-" + d.id;
+  for (const std::string& p : {o.rtl_dir, o.work}) {
+    if (!plain_path(p)) {
+      result.error = p + ": a path with white space, quotes or ';' cannot be passed to Yosys";
+      return result;
+    }
+  }
+  if (o.seeds.empty()) {
+    result.error = "seeds: expected at least one";
     return result;
   }
-  result.pnr = parse_nextpnr_report(read_text(report), report, kClockPort, result.error);
+  const Harness h = set_up_harness(c, o);
+  if (!h.error.empty()) {
+    result.error = h.error;
+    return result;
+  }
+  result.error = synthesize(h, d, o, base, what, result.synth_seconds);
+  if (!result.error.empty()) return result;
+  // One netlist, placed and routed at each seed.
+  std::vector<PnrFigures> figures;
+  for (const int seed : o.seeds) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::optional<PnrFigures> f = place_and_route(d, o, seed, base, what, result);
+    const double seconds = seconds_since(t0);
+    result.pnr_seconds += seconds;
+    if (!f) return result;  // does not fit, or an error
+    result.runs.push_back({seed, f->fmax_mhz, seconds});
+    figures.push_back(*f);
+  }
+  const size_t best = best_run(result.runs);
+  result.pnr = figures[best];
+  result.best_seed = result.runs[best].seed;
   return result;
 }
 

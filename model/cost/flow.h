@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "brdf/cli.h"
 #include "config.h"
 
 namespace brdf::cost {
@@ -38,6 +39,16 @@ struct PnrFigures {
 std::optional<PnrFigures> parse_nextpnr_report(const std::string& text, const std::string& file,
                                                const std::string& clock_port, std::string& error);
 
+// The placer's seeds of every row by default. Fmax moves by a few percent
+// from seed to seed (docs/cost.md, "Noise"); the best of the same seeds for
+// every row compares like with like.
+const std::vector<int>& default_seeds();
+constexpr int kSeedMax = 2147483647;  // nextpnr's --seed is an int
+
+// --seeds into seeds (default_seeds() unless given): increasing seeds
+// 1..kSeedMax separated by commas, a parse error otherwise.
+void add_seeds_option(cli::App& app, std::vector<int>& seeds);
+
 struct FlowOptions {
   std::string yosys = "yosys";
   std::string nextpnr = "nextpnr-ice40";
@@ -45,21 +56,36 @@ struct FlowOptions {
   std::string harness;      // brdf_timing_harness.v; brdf_timing_shell.v beside it is read too
   std::string work;         // the PROM image, netlist, logs and report go here
   double freq_mhz = 100.0;  // the target: above what any configuration reaches
-  int seed = 1;
+  std::vector<int> seeds = default_seeds();  // nextpnr runs once per seed on one netlist
 };
 
+// One seed's place and route.
+struct SeedRun {
+  int seed = 0;
+  double fmax_mhz = 0.0;
+  double seconds = 0.0;
+};
+
+// The index of the run with the highest Fmax, the first of equals (the
+// order the seeds were given in); runs is not empty.
+size_t best_run(const std::vector<SeedRun>& runs);
+
 struct FlowResult {
-  std::optional<PnrFigures> pnr;
+  std::optional<PnrFigures> pnr;  // the best seed's
+  std::vector<SeedRun> runs;      // every seed's, in the order of FlowOptions::seeds
+  int best_seed = 0;
   // When the design needs more of a resource than the device has (nextpnr:
-  // "no BELs remaining"): e.g. "9 of 8 ICESTORM_DSP". A result, not an error.
+  // "no BELs remaining"): e.g. "9 of 8 ICESTORM_DSP". A result, not an error;
+  // the first seed tells (packing, before any placement), the others do not run.
   std::string does_not_fit;
-  double synth_seconds = 0.0, pnr_seconds = 0.0;
+  double synth_seconds = 0.0, pnr_seconds = 0.0;  // pnr: every seed's
   std::string error;  // one line when both pnr and does_not_fit are empty
 };
 
 // Writes <work>/<id>.hex (the configuration's PROM image; a pow row's two
-// tables, <id>_log2.hex and <id>_exp2.hex), then runs Yosys and nextpnr with
-// their logs in <work>/<id>-<device>.*.
+// tables, <id>_log2.hex and <id>_exp2.hex), then runs Yosys once and nextpnr
+// once per seed, with their logs in <work>/<id>-<device>.* (nextpnr's
+// <work>/<id>-<device>-seed<seed>.*). Fmax is the best seed's.
 FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o);
 
 // Runs argv with stdout and stderr into output_path; the exit status, or -1

@@ -182,4 +182,66 @@ PnrFigures pnr_from_json(const json& j, const std::string& where) {
   return f;
 }
 
+json to_json(const PnrRecord& r) {
+  json runs = json::array();
+  for (const SeedRun& s : r.runs)
+    runs.push_back({{"seed", s.seed}, {"fmax_mhz", s.fmax_mhz}, {"seconds", s.seconds}});
+  return {{"tool", "brdf-cost pnr"},
+          {"config", to_json(r.config)},
+          {"device", r.device},
+          {"freq_target_mhz", r.freq_target_mhz},
+          {"seeds", r.seeds},
+          {"runs", runs},
+          {"best_seed", r.best_seed},
+          {"figures", r.figures ? to_json(*r.figures) : json()},
+          {"does_not_fit", r.does_not_fit},
+          {"synth_seconds", r.synth_seconds},
+          {"pnr_seconds", r.pnr_seconds}};
+}
+
+namespace {
+
+std::vector<SeedRun> runs_from(const json& j, const std::string& file) {
+  std::vector<SeedRun> runs;
+  for (const json& s : array_at(j, "runs", file)) {
+    const std::string where = file + ": runs[" + std::to_string(runs.size()) + "]";
+    runs.push_back({integer_at(s, "seed", where), number_at(s, "fmax_mhz", where),
+                    number_at(s, "seconds", where)});
+    if (!(runs.back().fmax_mhz > 0))
+      throw InputError(where + ".fmax_mhz: expected a frequency above 0");
+  }
+  return runs;
+}
+
+}  // namespace
+
+PnrRecord pnr_record_from_json(const json& j, const std::string& file) {
+  PnrRecord r;
+  r.config = config_from_json(object_at(j, "config", file), file + ": config");
+  r.device = string_at(j, "device", file);
+  r.freq_target_mhz = number_at(j, "freq_target_mhz", file);
+  for (const json& s : array_at(j, "seeds", file)) {
+    if (!s.is_number_integer() || s.get<int>() < 1 || (!r.seeds.empty() && s.get<int>() <= r.seeds.back()))
+      throw InputError(file + ": seeds: expected increasing seeds above 0, got " + s.dump());
+    r.seeds.push_back(s.get<int>());
+  }
+  if (r.seeds.empty()) throw InputError(file + ": seeds: expected at least one seed");
+  r.runs = runs_from(j, file);
+  r.best_seed = integer_at(j, "best_seed", file);
+  r.does_not_fit = string_at(j, "does_not_fit", file);
+  r.synth_seconds = number_at(j, "synth_seconds", file);
+  r.pnr_seconds = number_at(j, "pnr_seconds", file);
+  if (!r.does_not_fit.empty()) return r;
+  r.figures = pnr_from_json(object_at(j, "figures", file), file + ": figures");
+  std::vector<int> ran;
+  for (const SeedRun& s : r.runs) ran.push_back(s.seed);
+  if (ran != r.seeds)
+    throw InputError(file + ": runs: expected one run per seed of seeds, in their order");
+  const SeedRun& best = r.runs[best_run(r.runs)];
+  if (r.best_seed != best.seed || r.figures->fmax_mhz != best.fmax_mhz)
+    throw InputError(file + ": best_seed: expected the seed of the highest Fmax, " +
+                     std::to_string(best.seed) + ", with figures.fmax_mhz its Fmax");
+  return r;
+}
+
 }  // namespace brdf::cost

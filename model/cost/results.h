@@ -6,8 +6,10 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "code_accuracy.h"
 #include "config.h"
@@ -33,6 +35,25 @@ nlohmann::json to_json(const PnrFigures& f);
 HwConfig config_from_json(const nlohmann::json& j, const std::string& where);
 RangeAccuracy range_from_json(const nlohmann::json& j, const std::string& where);
 PnrFigures pnr_from_json(const nlohmann::json& j, const std::string& where);
+
+// One place-and-route run as brdf-cost pnr writes it (JSON): the
+// configuration, the device, the seeds asked for and each one's Fmax, the
+// best seed and its figures, or why the design does not fit.
+struct PnrRecord {
+  HwConfig config;
+  std::string device;
+  double freq_target_mhz = 0.0;
+  std::vector<int> seeds;    // asked for, increasing
+  std::vector<SeedRun> runs;  // every seed placed: all of them, or none when it does not fit
+  int best_seed = 0;          // 0 when it does not fit
+  std::optional<PnrFigures> figures;
+  std::string does_not_fit;
+  double synth_seconds = 0.0, pnr_seconds = 0.0;
+};
+nlohmann::json to_json(const PnrRecord& r);
+// Checks what a run implies: the runs' seeds are those asked for, the best
+// seed is the run of the highest Fmax (best_run) and its Fmax the figures'.
+PnrRecord pnr_record_from_json(const nlohmann::json& j, const std::string& file);
 
 // The parsed contents of a file; throws InputError when it cannot be read
 // or is not JSON.

@@ -4,8 +4,10 @@
 //
 //   brdf-cost configs                  the configurations of configs.txt
 //   brdf-cost software --out F         every golden method's accuracy (every n, every code)
-//   brdf-cost pnr --config ID --device hx8k|up5k --work DIR --out F
-//                                      Yosys + nextpnr-ice40 of one configuration
+//   brdf-cost pnr --config ID --device hx8k|up5k --work DIR --out F [--seeds 1,2,3]
+//                                      Yosys + nextpnr-ice40 of one configuration,
+//                                      Fmax the best of the seeds
+//   brdf-cost seeds [--seeds L]        the seeds pnr would run (checks a --seeds value)
 //   brdf-cost parse-report F           the figures of a nextpnr --report file
 //   brdf-cost report --work DIR --out DIR
 //
@@ -75,6 +77,21 @@ int run_configs(const Options& o) {
   return 0;
 }
 
+// A list of numbers as "a<sep>b<sep>c".
+template <typename T, typename F>
+std::string joined(const std::vector<T>& items, const char* sep, F text) {
+  std::string s;
+  for (const T& x : items) s += (s.empty() ? "" : sep) + text(x);
+  return s;
+}
+
+std::string seed_text(int seed) { return std::to_string(seed); }
+
+int run_seeds(const Options& o) {
+  std::printf("%s\n", joined(o.flow.seeds, " ", seed_text).c_str());
+  return 0;
+}
+
 int run_software(const Options& o) {
   if (const std::string why = brdf::cost::check_json_output(o.sw_out); !why.empty()) return fail(2, why);
   const auto t0 = std::chrono::steady_clock::now();
@@ -110,27 +127,40 @@ int run_pnr(const Options& o) {
   if (const std::string why = brdf::cost::check_json_output(o.pnr_out); !why.empty()) return fail(2, why);
   const cost::FlowResult r = cost::run_flow(*c, *d, o.flow);
   if (!r.pnr && r.does_not_fit.empty()) return fail(2, r.error);
-  if (r.pnr)
+  if (r.pnr) {
+    const std::string seeds =
+        "best of seeds " + joined(o.flow.seeds, "/", seed_text) + ": " +
+        joined(r.runs, "/", [](const cost::SeedRun& s) {
+          char b[32];
+          std::snprintf(b, sizeof b, "%.2f", s.fmax_mhz);
+          return std::string(b);
+        }) +
+        " MHz (seed " + std::to_string(r.best_seed) + ")";
     std::printf(
         "%s pnr: %s on %s: fmax %.2f MHz, %d cycles = %.1f ns; %d LC of %d, %d DSP, %d "
-        "RAM; synthesis %.1f s, place and route %.1f s\n",
+        "RAM; %s; synthesis %.1f s, place and route %.1f s\n",
         kTool, c->id.c_str(), d->id.c_str(), r.pnr->fmax_mhz, c->latency(),
         c->latency() * 1000.0 / r.pnr->fmax_mhz, r.pnr->lc, r.pnr->lc_available, r.pnr->dsp,
-        r.pnr->ram, r.synth_seconds, r.pnr_seconds);
-  else
+        r.pnr->ram, seeds.c_str(), r.synth_seconds, r.pnr_seconds);
+  } else {
     std::printf("%s pnr: %s on %s: does not fit, needs %s\n", kTool, c->id.c_str(), d->id.c_str(),
                 r.does_not_fit.c_str());
+  }
   if (o.pnr_out.empty()) return 0;
-  const nlohmann::json j = {{"tool", "brdf-cost pnr"},
-                            {"config", cost::to_json(*c)},
-                            {"device", d->id},
-                            {"freq_target_mhz", o.flow.freq_mhz},
-                            {"seed", o.flow.seed},
-                            {"figures", r.pnr ? cost::to_json(*r.pnr) : nlohmann::json()},
-                            {"does_not_fit", r.does_not_fit},
-                            {"synth_seconds", r.synth_seconds},
-                            {"pnr_seconds", r.pnr_seconds}};
-  if (const std::string why = cost::write_json(o.pnr_out, j); !why.empty()) return fail(2, why);
+  cost::PnrRecord rec;
+  rec.config = *c;
+  rec.device = d->id;
+  rec.freq_target_mhz = o.flow.freq_mhz;
+  rec.seeds = o.flow.seeds;
+  rec.runs = r.runs;
+  rec.best_seed = r.best_seed;
+  rec.figures = r.pnr;
+  rec.does_not_fit = r.does_not_fit;
+  rec.synth_seconds = r.synth_seconds;
+  rec.pnr_seconds = r.pnr_seconds;
+  if (!r.does_not_fit.empty()) rec.runs.clear(), rec.best_seed = 0;
+  if (const std::string why = cost::write_json(o.pnr_out, cost::to_json(rec)); !why.empty())
+    return fail(2, why);
   return 0;
 }
 
@@ -189,7 +219,14 @@ brdf::cli::App* add_pnr(brdf::cli::App& app, Options& o) {
   cmd->add_option("--yosys", o.flow.yosys, "Yosys executable")->capture_default_str();
   cmd->add_option("--nextpnr", o.flow.nextpnr, "nextpnr-ice40 executable")->capture_default_str();
   cmd->add_option("--freq", o.flow.freq_mhz, "target frequency, MHz")->capture_default_str();
-  cmd->add_option("--seed", o.flow.seed, "placer seed")->capture_default_str();
+  cost::add_seeds_option(*cmd, o.flow.seeds);
+  return cmd;
+}
+
+brdf::cli::App* add_seeds(brdf::cli::App& app, Options& o) {
+  brdf::cli::App* cmd =
+      app.add_subcommand("seeds", "the seeds pnr runs, one line (checks a --seeds value)");
+  cost::add_seeds_option(*cmd, o.flow.seeds);
   return cmd;
 }
 
@@ -229,12 +266,14 @@ int main(int argc, char** argv) {
   brdf::cli::App* configs = add_configs(app, o);
   brdf::cli::App* software = add_software(app, o);
   brdf::cli::App* pnr = add_pnr(app, o);
+  brdf::cli::App* seeds = add_seeds(app, o);
   brdf::cli::App* parse_report = add_parse_report(app, o);
   brdf::cli::App* report = add_report(app, o);
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
   if (configs->parsed()) return run_configs(o);
   if (software->parsed()) return run_software(o);
   if (pnr->parsed()) return run_pnr(o);
+  if (seeds->parsed()) return run_seeds(o);
   if (parse_report->parsed()) return run_parse_report(o);
   if (report->parsed()) return run_report(o);
   return 2;

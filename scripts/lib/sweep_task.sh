@@ -6,18 +6,19 @@
 # job array (scripts/cost --slurm): the same commands either way.
 #
 #   sweep_task.sh --bin DIR --work DIR --devices hx8k,up5k --bench-seconds S
-#                 [--n-list L] [--threads N] [--yosys F] [--nextpnr F]
+#                 [--n-list L] [--threads N] [--seeds L] [--yosys F] [--nextpnr F]
 #                 (--id ID | --ids FILE)
 #
 # --ids FILE: the configuration is line SLURM_ARRAY_TASK_ID + 1 of FILE (one
 # id a line), for a job array. --threads: the RTL stage's worker threads; by
-# default SLURM_CPUS_PER_TASK, else 1 under Slurm, else all cores.
+# default SLURM_CPUS_PER_TASK, else 1 under Slurm, else all cores. --seeds:
+# brdf-cost pnr's (its default otherwise).
 # Writes WORK/rtl/<id>.json, WORK/pnr/<id>-<device>.json and the flow's files
 # in WORK/flow/. Exit 0, or the exit code of the first stage that failed
 # after its own one-line message and this script's.
 set -euo pipefail
 
-usage() { sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 bad() { echo "sweep task: $*; see --help" >&2; exit 2; }
 bin="" work="" devices="" bench_seconds="" n_list=() threads="" id="" ids=""
 pnr_tools=()
@@ -30,6 +31,7 @@ while [ $# -gt 0 ]; do
     --n-list) n_list=(--n-list "${2:?--n-list needs a list}"); shift ;;
     --threads) threads=${2:?--threads needs a count}; shift ;;
     --yosys | --nextpnr) pnr_tools+=("$1" "${2:?$1 needs a program}"); shift ;;
+    --seeds) pnr_tools+=("$1" "${2:?--seeds needs a list}"); shift ;;
     --id) id=${2:?--id needs a configuration}; shift ;;
     --ids) ids=${2:?--ids needs a file}; shift ;;
     -h | --help) usage; exit 0 ;;

@@ -49,6 +49,15 @@ cost_script_bad_usage(missing_value "^cost: --out: expected a folder. see --help
 # (A last, unknown argument: a script that took --quick for the folder stops
 # there rather than running a sweep.)
 cost_script_bad_usage(option_as_value "^cost: --work: expected a folder. see --help" --work --quick --bogus)
+cost_script_bad_usage(seeds_missing "^cost: --seeds: expected seeds, e.g. 1,2,3. see --help" --seeds)
+# A bad --seeds: brdf-cost's own line, before any stage runs.
+add_test(NAME cost.script_refuses_bad_seeds
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+          "-DEXPECT_REGEX=^brdf-cost: --seeds: expected increasing seeds in 1\\.\\.2147483647 separated by commas, got 'x'"
+          "-DEXPECT_NO_REGEX=1/5 golden" -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${CMAKE_SOURCE_DIR}/scripts/cost --quick --no-build
+          --build ${CMAKE_BINARY_DIR} --work ${work}/bad_seeds --out ${work}/bad_seeds/report
+          --seeds 1,x)
 
 # cost_pnr_first_row(<what> <row regex> <report regex> <cost>): the first
 # row of configs.txt that <row regex> matches through the same flow
@@ -62,7 +71,7 @@ function(cost_pnr_first_row what row_regex report_regex test_cost)
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
             "-DEXPECT_REGEX=brdf-cost pnr: ${first} on up5k: fmax [0-9.]+ MHz${report_regex}"
             -P ${expect} -- ${cost} pnr --config ${first} --device up5k --work ${work}/${what}
-            --out ${work}/${what}/pnr.json)
+            --out ${work}/${what}/pnr.json --seeds 1)
   set_tests_properties(cost.pnr_${what}_up5k PROPERTIES COST ${test_cost})
 endfunction()
 # The stream wrapper's row, and the pow unit's (its latency too).
@@ -77,7 +86,7 @@ add_test(NAME cost.pnr_reports_failed_yosys
           -P ${expect} -- ${cost} pnr --config ${first_config} --device up5k --work ${work}/fail1 --yosys false)
 add_test(NAME cost.pnr_reports_failed_nextpnr
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
-          "-DEXPECT_REGEX=^brdf-cost: nextpnr-ice40 failed \\(exit [0-9]+\\) for ${first_config} on hx8k: ERROR: .*\\(log .*nextpnr\\.log\\)"
+          "-DEXPECT_REGEX=^brdf-cost: nextpnr-ice40 failed \\(exit [0-9]+\\) for ${first_config} on hx8k, seed 1: ERROR: .*\\(log .*seed1\\.nextpnr\\.log\\)"
           -DEXPECT_STDERR_LINES=1
           -P ${expect} -- ${cost} pnr --config ${first_config} --device hx8k --work ${work}/fail2 --yosys true)
 add_test(NAME cost.pnr_reports_missing_report
@@ -86,6 +95,28 @@ add_test(NAME cost.pnr_reports_missing_report
           -DEXPECT_STDERR_LINES=1
           -P ${expect} -- ${cost} pnr --config ${first_config} --device up5k --work ${work}/fail3
           --yosys true --nextpnr true)
+# The best of the seeds, with a stand-in nextpnr whose Fmax is known per
+# seed (fake_nextpnr.sh: 50, 60, 55, then 40 MHz); one synthesis.
+set(fake_nextpnr ${CMAKE_CURRENT_SOURCE_DIR}/fake_nextpnr.sh)
+add_test(NAME cost.pnr_best_of_seeds
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=brdf-cost pnr: ${first_config} on up5k: fmax 60\\.00 MHz, 4 cycles = 66\\.7 ns; 300 LC of 5280, 5 DSP, 6 RAM; best of seeds 1/2/3: 50\\.00/60\\.00/55\\.00 MHz \\(seed 2\\)"
+          -P ${expect} -- ${cost} pnr --config ${first_config} --device up5k --work ${work}/seeds
+          --out ${work}/seeds/pnr.json --seeds 1,2,3 --yosys true --nextpnr ${fake_nextpnr})
+add_test(NAME cost.pnr_best_of_other_seeds
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=fmax 55\\.00 MHz, 4 cycles = 72\\.7 ns; .* best of seeds 3/4: 55\\.00/40\\.00 MHz \\(seed 3\\)"
+          -P ${expect} -- ${cost} pnr --config ${first_config} --device up5k --work ${work}/seeds2
+          --seeds 3,4 --yosys true --nextpnr ${fake_nextpnr})
+add_test(NAME cost.pnr_refuses_bad_seeds
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+          "-DEXPECT_REGEX=^brdf-cost: --seeds: expected increasing seeds in 1\\.\\.2147483647 separated by commas, got '1'"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} pnr --config ${first_config} --device up5k --work ${work}/seeds3
+          --seeds 2,1)
+add_test(NAME cost.seeds_default
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=^1 2 3\n$"
+          -P ${expect} -- ${cost} seeds)
 add_test(NAME cost.pnr_refuses_unknown_config
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--config: no configuration 'nosuch' in .*configs\\.txt"
           -DEXPECT_STDERR_LINES=1
@@ -209,6 +240,31 @@ add_test(NAME cost.harness_stand_in_catches_missing_pipeline
           "-DEXPECT_REGEX=module: 'brdf_stream_stub_Pipeline_is_not_EXPECT_PIPELINE'"
           -P ${expect} -- ${param_lint} -GDesign=\"stream\" -GOutReg=1 +define+EXPECT_PIPELINE=2
           +define+EXPECT_OUT_REG=1 ${param_rtl}/brdf_stream.v)
+# The same through brdf-cost pnr and Yosys, from the keys of a
+# configurations file (testdata/param_configs.txt) to the stand-ins.
+add_test(NAME cost.param_rtl_setup
+  COMMAND ${CMAKE_COMMAND} -DSRC=${param_rtl} -DINCLUDE=${BRDF_RTL_DIR}/brdf_format.vh
+          -DOUT=${work}/param_rtl -P ${CMAKE_CURRENT_SOURCE_DIR}/make_param_rtl.cmake)
+set_tests_properties(cost.param_rtl_setup PROPERTIES FIXTURES_SETUP brdf_cost_param_rtl)
+foreach(row pipe2 stream2)
+  add_test(NAME cost.pnr_passes_parameters_${row}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=brdf-cost pnr: ${row} on up5k: fmax 50\\.00 MHz"
+            -P ${expect} -- ${cost} pnr --configs ${CMAKE_CURRENT_SOURCE_DIR}/testdata/param_configs.txt
+            --config ${row} --device up5k --work ${work}/param_${row} --rtl-dir ${work}/param_rtl
+            --seeds 1 --nextpnr ${fake_nextpnr})
+  set_tests_properties(cost.pnr_passes_parameters_${row} PROPERTIES
+                       FIXTURES_REQUIRED brdf_cost_param_rtl)
+endforeach()
+# The stand-ins refuse a row without the keys: the test above can fail.
+add_test(NAME cost.pnr_stand_in_catches_missing_pipeline
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+          "-DEXPECT_REGEX=^brdf-cost: yosys failed \\(exit 1\\) for base on up5k: .*brdf_block_stub_Pipeline_is_not_EXPECT_PIPELINE"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- ${cost} pnr --configs ${CMAKE_CURRENT_SOURCE_DIR}/testdata/param_configs.txt
+          --config base --device up5k --work ${work}/param_base --rtl-dir ${work}/param_rtl
+          --seeds 1 --nextpnr ${fake_nextpnr})
+set_tests_properties(cost.pnr_stand_in_catches_missing_pipeline PROPERTIES
+                     FIXTURES_REQUIRED brdf_cost_param_rtl)
 add_test(NAME cost.help
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=parse-report" -P ${expect} -- ${cost} --help)
 add_test(NAME cost.software_refuses_bad_n

@@ -373,6 +373,71 @@ TEST_CASE("first_error_line finds the tool's ERROR line") {
   CHECK(first_error_line("Warning: x\nInfo: no ERROR: here\n").empty());
 }
 
+TEST_CASE("the best of the seeds is the highest Fmax, the first of equals") {
+  CHECK(best_run({{1, 50.0, 0}, {2, 60.0, 0}, {3, 55.0, 0}}) == 1);
+  CHECK(best_run({{1, 56.7, 0}, {2, 52.9, 0}, {3, 56.7, 0}}) == 0);
+  CHECK(best_run({{7, 40.0, 0}}) == 0);
+  CHECK(default_seeds() == std::vector<int>{1, 2, 3});
+  std::string error;
+  CHECK(brdf::cli::parse_increasing_list("1,2,3", 1, kSeedMax, "--seeds", "seeds", error) ==
+        std::vector<int>{1, 2, 3});
+  CHECK(error.empty());
+  // (the list, the item the message names)
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {"", ""}, {"0", "0"}, {"2,1", "1"}, {"1,1", "1"}, {"1,x", "x"}, {"1,", ""},
+      {"2147483648", "2147483648"}};
+  for (const auto& [list, item] : bad) {
+    error.clear();
+    CHECK(brdf::cli::parse_increasing_list(list, 1, kSeedMax, "--seeds", "seeds", error).empty());
+    CHECK(error == "--seeds: expected increasing seeds in 1..2147483647 separated by commas, got '" +
+                       item + "'");
+  }
+}
+
+TEST_CASE("a place-and-route file keeps every seed's Fmax and is checked on reading") {
+  PnrRecord r;
+  r.config.id = "a";
+  r.device = "up5k";
+  r.freq_target_mhz = 100;
+  r.seeds = {1, 2, 3};
+  r.runs = {{1, 50.0, 0.5}, {2, 60.0, 0.5}, {3, 55.0, 0.5}};
+  r.best_seed = 2;
+  r.figures = PnrFigures{"clk_i", 60.0, 300, 5280, 5, 6};
+  const PnrRecord back = pnr_record_from_json(to_json(r), "p.json");
+  CHECK(back.seeds == r.seeds);
+  REQUIRE(back.runs.size() == 3);
+  CHECK(back.runs[2].seed == 3);
+  CHECK(back.runs[2].fmax_mhz == 55.0);
+  CHECK(back.best_seed == 2);
+  REQUIRE(back.figures);
+  CHECK(back.figures->fmax_mhz == 60.0);
+  nlohmann::json j = to_json(r);
+  j["best_seed"] = 3;
+  CHECK_THROWS_WITH(pnr_record_from_json(j, "p.json"),
+                    "p.json: best_seed: expected the seed of the highest Fmax, 2, with "
+                    "figures.fmax_mhz its Fmax");
+  j = to_json(r);
+  j["figures"]["fmax_mhz"] = 55.0;
+  CHECK_THROWS_WITH(pnr_record_from_json(j, "p.json"),
+                    "p.json: best_seed: expected the seed of the highest Fmax, 2, with "
+                    "figures.fmax_mhz its Fmax");
+  j = to_json(r);
+  j["seeds"] = {1, 2};
+  CHECK_THROWS_WITH(pnr_record_from_json(j, "p.json"),
+                    "p.json: runs: expected one run per seed of seeds, in their order");
+  j["seeds"] = {2, 1};
+  CHECK_THROWS_WITH(pnr_record_from_json(j, "p.json"),
+                    "p.json: seeds: expected increasing seeds above 0, got 1");
+  // A design that does not fit has no runs.
+  r.runs.clear();
+  r.best_seed = 0;
+  r.figures.reset();
+  r.does_not_fit = "9 of 8 ICESTORM_DSP";
+  const PnrRecord no_fit = pnr_record_from_json(to_json(r), "p.json");
+  CHECK(no_fit.does_not_fit == "9 of 8 ICESTORM_DSP");
+  CHECK_FALSE(no_fit.figures);
+}
+
 TEST_CASE("the Pareto front keeps exactly the points nothing beats") {
   // (cost, error)
   const std::vector<std::pair<double, double>> p{{10, 0.03},   {12, 0.015}, {11, 0.03},
