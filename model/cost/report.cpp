@@ -30,6 +30,17 @@ constexpr double kGoalRel = 0.005;  // the issue's second goal: 0.5 % for every 
 constexpr int kGoalExtraCycles = 1;
 // Worst errors within 1 % of each other tie on the Pareto front.
 constexpr double kFrontTolerance = 0.01;
+// Every design swept takes a new input and gives a result on every clock:
+// the block and the pow unit are pipelined without a stall (the RTL stage
+// feeds them every code back to back), the stream wrapper moves one
+// transfer a clock while the sink is ready (docs/stream.md). So results per
+// second = Fmax.
+constexpr double kResultsPerClock = 1.0;
+// The costs the fronts are taken against: latency in ns, logic cells, and
+// throughput, of which more is better (the front takes it negated).
+enum Cost { kLatencyCost, kAreaCost, kThroughputCost, kCosts };
+// Their names in file and column names: pareto_rel_ns, front_abs_mps_up5k.csv.
+const char* cost_name(int c) { return c == kLatencyCost ? "ns" : c == kAreaCost ? "lc" : "mps"; }
 const std::array<double, 3> kStepLimits{0.01, 0.005, 0.001};
 const std::array<int, 5> kPlotFracs{12, 14, 16, 18, 20};
 
@@ -46,10 +57,12 @@ struct Row {
   std::array<std::optional<PnrFigures>, 2> pnr;  // by devices() index
   std::array<std::string, 2> no_fit;             // e.g. "9 of 8 ICESTORM_DSP"
   std::array<double, 2> pnr_seconds{};
+  std::array<std::vector<SeedRun>, 2> runs;  // each seed's Fmax
+  std::array<int, 2> best_seed{};
   std::optional<double> fixed_ns, double_ns;
   std::optional<double> vl_cycles, vl_golden;
-  // Pareto fronts the row is on: {rel, abs} x {ns, lc}, device ids.
-  std::array<std::array<std::string, 2>, 2> fronts;
+  // Pareto fronts the row is on: {rel, abs} x Cost, device ids.
+  std::array<std::array<std::string, kCosts>, 2> fronts;
 
   // A configuration that competes on accuracy and cost: the fronts, the
   // plots and the goals take these; the stream rows have a table of their own.
@@ -64,9 +77,16 @@ struct Row {
     if (!acc) return std::nullopt;
     return which == 0 ? acc->rel_1000.value : acc->abs.value;
   }
-  std::optional<double> cost(int which, size_t d) const {
-    if (which == 0) return latency_ns(d);
+  // Millions of results per second.
+  std::optional<double> throughput_mps(size_t d) const {
     if (!pnr[d]) return std::nullopt;
+    return pnr[d]->fmax_mhz * kResultsPerClock;
+  }
+  // Cost c, the less the better.
+  std::optional<double> cost(int which, size_t d) const {
+    if (which == kLatencyCost) return latency_ns(d);
+    if (!pnr[d]) return std::nullopt;
+    if (which == kThroughputCost) return -*throughput_mps(d);
     return static_cast<double>(pnr[d]->lc);
   }
 };
@@ -87,6 +107,20 @@ std::string opt(const std::optional<T>& v, F f) {
 }
 std::string csv_opt(const std::optional<double>& v) { return v ? sweep::csv_number(*v) : ""; }
 std::string csv_int(const std::optional<int>& v) { return v ? std::to_string(*v) : ""; }
+
+// "1,2,3" (sep ","), "1, 2, 3".
+std::string seed_list(const std::vector<int>& seeds, const char* sep) {
+  std::string s;
+  for (const int x : seeds) s += (s.empty() ? "" : sep) + std::to_string(x);
+  return s;
+}
+
+// "seed 1", "the best of seeds 1, 2, 3" (of nextpnr), "—" when none ran.
+std::string seeds_text(const std::vector<int>& seeds) {
+  if (seeds.empty()) return "—";
+  if (seeds.size() == 1) return "seed " + std::to_string(seeds[0]);
+  return "the best of seeds " + seed_list(seeds, ", ");
+}
 
 std::string at_n(const Worst& w) { return pct(w.value) + " (" + std::to_string(w.n) + ")"; }
 
@@ -136,7 +170,7 @@ std::map<std::string, double> bench_ns(const json& j, const std::string& file) {
 
 void mark_fronts(std::vector<Row>& rows) {
   for (int e = 0; e < 2; ++e)
-    for (int c = 0; c < 2; ++c)
+    for (int c = 0; c < kCosts; ++c)
       for (size_t d = 0; d < devices().size(); ++d) {
         std::vector<Row*> taken;
         std::vector<std::pair<double, double>> points;
@@ -172,12 +206,13 @@ std::string plot_range(const std::vector<double>& values) {
 std::string plot_vars(const std::vector<Row>& rows, const std::vector<std::string>& series,
                       const std::vector<int>& rtl_fracs) {
   // The values the Pareto plots show: every point of both devices.
-  std::vector<double> ns, lc, rel, abs;
+  std::vector<double> ns, lc, mps, rel, abs;
   for (size_t d = 0; d < devices().size(); ++d)
     for (const Row& r : rows) {
       if (!r.competes() || !r.acc || !r.pnr[d] || !r.latency) continue;
       ns.push_back(*r.latency_ns(d));
       lc.push_back(static_cast<double>(r.pnr[d]->lc));
+      mps.push_back(*r.throughput_mps(d));
       rel.push_back(r.acc->rel_1000.value);
       abs.push_back(r.acc->abs.value);
     }
@@ -187,9 +222,33 @@ std::string plot_vars(const std::vector<Row>& rows, const std::vector<std::strin
   v << "\"\nrtl_fracs = \" ";
   for (const int f : rtl_fracs) v << f << " ";
   v << "\"\nxrange_ns = \"" << plot_range(ns) << "\"\nxrange_lc = \"" << plot_range(lc)
-    << "\"\nyrange_rel = \"" << plot_range(rel) << "\"\nyrange_abs = \"" << plot_range(abs)
+    << "\"\nxrange_mps = \"" << plot_range(mps) << "\"\nyrange_rel = \"" << plot_range(rel) << "\"\nyrange_abs = \"" << plot_range(abs)
     << "\"\n";
   return v.str();
+}
+
+// The front of error e against cost c on device d as gnuplot reads it:
+// x (the cost; the throughput itself, not negated), y (the error) and the
+// point's label, cheapest first; one point off the axes when it is empty
+// (gnuplot refuses a file without data, and the plots leave it out): any
+// false then.
+std::string front_file(const std::vector<Row>& rows, int e, int c, size_t d, bool& any) {
+  std::vector<std::pair<std::pair<double, double>, std::string>> front;
+  for (const Row& r : rows)
+    if (r.competes() && on_front(r, e, c, d))
+      front.push_back({{*r.cost(c, d), *r.error(e)},
+                       r.id + (c == kAreaCost && devices()[d].dsp
+                                   ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)"
+                                   : "")});
+  std::sort(front.begin(), front.end());
+  std::ostringstream f;
+  f << "x,y,label\n";
+  for (const auto& [p, label] : front)
+    f << sweep::csv_number(c == kThroughputCost ? -p.first : p.first) << ","
+      << sweep::csv_number(p.second) << ",\"" << label << "\"\n";
+  if (front.empty()) f << "NaN,NaN,\"\"\n";
+  any = !front.empty();
+  return f.str();
 }
 
 // The files gnuplot reads, into dir.
@@ -204,47 +263,32 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
     // own colours in the plots.
     for (const bool pow_rows : {false, true}) {
       std::ostringstream pts;
-      pts << "id,latency_ns,lc,dsp,rel,abs,label\n";
+      pts << "id,latency_ns,lc,dsp,throughput_mps,rel,abs,label\n";
       bool any = false;
       for (const Row& r : rows) {
         if (!r.competes() || r.is_pow() != pow_rows || !r.acc || !r.pnr[d] || !r.latency) continue;
         const std::string label =
             r.id + (devices()[d].dsp ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)" : "");
         pts << r.id << "," << sweep::csv_number(*r.latency_ns(d)) << "," << r.pnr[d]->lc << ","
-            << r.pnr[d]->dsp << "," << sweep::csv_number(r.acc->rel_1000.value) << ","
+            << r.pnr[d]->dsp << "," << sweep::csv_number(*r.throughput_mps(d)) << ","
+            << sweep::csv_number(r.acc->rel_1000.value) << ","
             << sweep::csv_number(r.acc->abs.value) << ",\"" << label << "\"\n";
         any = true;
       }
       // gnuplot refuses a file without data: one point off the axes (and
       // the plots leave it out).
-      if (!any) pts << "none,NaN,NaN,0,NaN,NaN,\"\"\n";
+      if (!any) pts << "none,NaN,NaN,0,NaN,NaN,NaN,\"\"\n";
       files.emplace_back(std::string(pow_rows ? "points_pow_" : "points_") + dev + ".csv",
                          pts.str());
       if (any) series.push_back(files.back().first);
     }
     for (int e = 0; e < 2; ++e)
-      for (int c = 0; c < 2; ++c) {
-        // (cost, error) and the point's label, cheapest first.
-        std::vector<std::pair<std::pair<double, double>, std::string>> front;
-        for (const Row& r : rows)
-          if (r.competes() && on_front(r, e, c, d))
-            front.push_back(
-                {{*r.cost(c, d), *r.error(e)},
-                 r.id + (c == 1 && devices()[d].dsp ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)"
-                                                    : "")});
-        std::sort(front.begin(), front.end());
-        std::ostringstream f;
-        f << "x,y,label\n";
-        for (const auto& [p, label] : front)
-          f << sweep::csv_number(p.first) << "," << sweep::csv_number(p.second) << ",\"" << label
-            << "\"\n";
-        // gnuplot refuses a file without data: one point off the axes (and
-        // the plots leave it out).
-        if (front.empty()) f << "NaN,NaN,\"\"\n";
-        files.emplace_back(std::string("front_") + (e == 0 ? "rel" : "abs") + "_" +
-                               (c == 0 ? "ns" : "lc") + "_" + dev + ".csv",
-                           f.str());
-        if (!front.empty()) series.push_back(files.back().first);
+      for (int c = 0; c < kCosts; ++c) {
+        bool any = false;
+        files.emplace_back(std::string("front_") + (e == 0 ? "rel" : "abs") + "_" + cost_name(c) +
+                               "_" + dev + ".csv",
+                           front_file(rows, e, c, d, any));
+        if (any) series.push_back(files.back().first);
       }
   }
   // The steps the RTL's own outputs show, per configuration with k = 0.
@@ -431,6 +475,8 @@ Row stream_row(const HwConfig& c, const Row& block) {
   r.pnr = {};
   r.no_fit = {};
   r.pnr_seconds = {};
+  r.runs = {};
+  r.best_seed = {};
   r.vl_cycles.reset();
   r.vl_golden.reset();
   r.fixed_ns.reset();
@@ -472,37 +518,48 @@ std::string add_rtl_figures(Row& r, const HwConfig& c, const ReportOptions& o) {
   return "";
 }
 
+// The seeds of the place-and-route files read so far, and the first file:
+// every row must have the same, so that their Fmax compare like with like.
+struct SeedsSeen {
+  std::vector<int> seeds;
+  std::string file;
+};
+
 // The place-and-route figures of a configuration, per device that ran.
-void add_pnr_figures(Row& r, const HwConfig& c, const ReportOptions& o) {
+void add_pnr_figures(Row& r, const HwConfig& c, const ReportOptions& o, SeedsSeen& seen) {
   for (size_t d = 0; d < devices().size(); ++d) {
     const std::string pnr_file = o.work + "/pnr/" + c.id + "-" + devices()[d].id + ".json";
     if (!fs::exists(pnr_file)) continue;
-    const json j = read_json_file(pnr_file);
-    const HwConfig got = config_from_json(object_at(j, "config", pnr_file), pnr_file + ": config");
-    if (!got.same_block(c) || got.design != c.design || got.pow_id != c.pow_id)
+    const PnrRecord p = pnr_record_from_json(read_json_file(pnr_file), pnr_file);
+    if (!p.config.same_design(c))
       throw InputError(pnr_file + ": config: expected " + c.id + " as " + o.configs +
                        " defines it");
-    if (string_at(j, "device", pnr_file) != devices()[d].id)
+    if (p.device != devices()[d].id)
       throw InputError(pnr_file + ": device: expected " + devices()[d].id);
-    r.no_fit[d] = string_at(j, "does_not_fit", pnr_file);
-    if (r.no_fit[d].empty())
-      r.pnr[d] = pnr_from_json(object_at(j, "figures", pnr_file), pnr_file + ": figures");
-    r.pnr_seconds[d] =
-        number_at(j, "synth_seconds", pnr_file) + number_at(j, "pnr_seconds", pnr_file);
+    if (seen.file.empty()) seen = {p.seeds, pnr_file};
+    if (p.seeds != seen.seeds)
+      throw InputError(pnr_file + ": seeds: expected " + seed_list(seen.seeds, ",") + " as in " +
+                       seen.file + ", got " + seed_list(p.seeds, ","));
+    r.no_fit[d] = p.does_not_fit;
+    r.pnr[d] = p.figures;
+    r.runs[d] = p.runs;
+    r.best_seed[d] = p.best_seed;
+    r.pnr_seconds[d] = p.synth_seconds + p.pnr_seconds;
   }
 }
 
 // sweep.csv: every row, every column.
 std::string sweep_csv(const std::vector<Row>& rows, const std::optional<double>& ref_pow) {
   std::ostringstream csv;
-  csv << "id,kind,design,method,k,cos_frac,a_word,a_frac,out_bits,accuracy_source,n_count,rel_n512,"
-         "rel_n512_at,rel_n1000,rel_n1000_at,abs,abs_at,monotonic,rel_rounded_n512,"
-         "rel_rounded_n1000,latency_cycles";
+  csv << "id,kind,design,method,k,cos_frac,a_word,a_frac,out_bits,pipeline,out_reg,"
+         "accuracy_source,n_count,rel_n512,rel_n512_at,rel_n1000,rel_n1000_at,abs,abs_at,"
+         "monotonic,rel_rounded_n512,rel_rounded_n1000,latency_cycles";
   for (const Device& d : devices())
-    csv << "," << d.id << "_fmax_mhz," << d.id << "_latency_ns," << d.id << "_lc," << d.id
-        << "_dsp," << d.id << "_ram," << d.id << "_does_not_fit";
+    csv << "," << d.id << "_fmax_mhz," << d.id << "_fmax_seeds," << d.id << "_best_seed," << d.id
+        << "_latency_ns," << d.id << "_throughput_mps," << d.id << "_lc," << d.id << "_dsp,"
+        << d.id << "_ram," << d.id << "_does_not_fit";
   csv << ",sw_fixed_ns,sw_double_ns,sw_ref_pow_ns,verilator_cycles_per_s,golden_samples_per_s,"
-         "pareto_rel_ns,pareto_rel_lc,pareto_abs_ns,pareto_abs_lc\n";
+         "pareto_rel_ns,pareto_rel_lc,pareto_abs_ns,pareto_abs_lc,pareto_rel_mps,pareto_abs_mps\n";
   for (const Row& r : rows) {
     const bool quad = r.k >= 0;
     csv << r.id << "," << (r.is_config ? "hardware" : "method") << ","
@@ -510,7 +567,9 @@ std::string sweep_csv(const std::vector<Row>& rows, const std::optional<double>&
         << (quad ? std::to_string(r.k) : "") << "," << r.cfg.cos_frac << ","
         << (quad ? std::to_string(r.cfg.a_word) : "") << ","
         << (quad ? std::to_string(r.cfg.a_frac) : "") << "," << r.cfg.out_bits() << ","
-        << r.acc_source << ",";
+        << (r.is_config ? std::to_string(r.cfg.pipeline) : "") << ","
+        << (r.is_config ? std::to_string(r.cfg.out_reg ? 1 : 0) : "") << "," << r.acc_source
+        << ",";
     if (r.acc)
       csv << r.acc->ns.size() << "," << sweep::csv_number(r.acc->rel_512.value) << ","
           << r.acc->rel_512.n << "," << sweep::csv_number(r.acc->rel_1000.value) << ","
@@ -523,15 +582,21 @@ std::string sweep_csv(const std::vector<Row>& rows, const std::optional<double>&
     csv << "," << csv_int(r.latency);
     for (size_t d = 0; d < devices().size(); ++d) {
       const auto& p = r.pnr[d];
-      csv << "," << (p ? sweep::csv_number(p->fmax_mhz) : "") << "," << csv_opt(r.latency_ns(d))
-          << "," << (p ? std::to_string(p->lc) : "") << "," << (p ? std::to_string(p->dsp) : "")
+      std::string spread;
+      for (const SeedRun& s : r.runs[d])
+        spread += (spread.empty() ? "" : "/") + sweep::csv_number(s.fmax_mhz);
+      csv << "," << (p ? sweep::csv_number(p->fmax_mhz) : "") << "," << spread << ","
+          << (p ? std::to_string(r.best_seed[d]) : "") << "," << csv_opt(r.latency_ns(d)) << ","
+          << csv_opt(r.throughput_mps(d)) << "," << (p ? std::to_string(p->lc) : "") << "," << (p ? std::to_string(p->dsp) : "")
           << "," << (p ? std::to_string(p->ram) : "") << "," << r.no_fit[d];
     }
     csv << "," << csv_opt(r.fixed_ns) << "," << csv_opt(r.double_ns) << ","
         << csv_opt(r.fixed_ns || r.double_ns ? ref_pow : std::nullopt) << ","
         << csv_opt(r.vl_cycles) << "," << csv_opt(r.vl_golden);
+    // The fronts against throughput last: the older columns keep their places.
     for (int e = 0; e < 2; ++e)
-      for (int c = 0; c < 2; ++c) csv << "," << r.fronts[e][c];
+      for (const int c : {kLatencyCost, kAreaCost}) csv << "," << r.fronts[e][c];
+    for (int e = 0; e < 2; ++e) csv << "," << r.fronts[e][kThroughputCost];
     csv << "\n";
   }
   return csv.str();
@@ -539,7 +604,7 @@ std::string sweep_csv(const std::vector<Row>& rows, const std::optional<double>&
 
 // report.md's title, provenance and file list.
 void md_header(std::ostringstream& md, const ReportOptions& o, const std::string& bench_note,
-               const std::vector<Row>& rows) {
+               const std::vector<Row>& rows, const std::vector<int>& seeds) {
   bool partial_n = false;
   std::vector<int> some_ns;
   for (const Row& r : rows)
@@ -552,8 +617,13 @@ void md_header(std::ostringstream& md, const ReportOptions& o, const std::string
   if (partial_n)
     md << "**Quick run: the accuracy figures cover n = " << n_set(some_ns)
        << " only, not every n.**\n\n";
+  if (seeds.size() == 1)
+    md << "Place and route: nextpnr's seed " << seeds[0] << " for every row and device.\n\n";
+  if (seeds.size() > 1)
+    md << "Place and route: nextpnr's seeds " << seed_list(seeds, ", ")
+       << " for every row and device; Fmax is the best of them.\n\n";
   md << "Files: `sweep.csv` (every row and column below, and more), `precision.csv`, "
-        "`pareto_latency.png`, `pareto_area.png`, `precision.png`.\n\n";
+        "`pareto_latency.png`, `pareto_area.png`, `pareto_throughput.png`, `precision.png`.\n\n";
 }
 
 // One configuration's line of the hardware table.
@@ -561,9 +631,14 @@ void md_config_line(std::ostringstream& md, const Row& r) {
   const auto& hx = r.pnr[0];
   const auto& up = r.pnr[1];
   const auto mark = [&](size_t d) { return on_front(r, 0, 0, d) ? " ◆" : ""; };
+  // With more than one seed, the one that gave the Fmax: "56.7 (s2)".
   const auto fmax = [&](size_t d) {
     if (!r.no_fit[d].empty()) return "does not fit: " + short_resource(r.no_fit[d]);
-    return opt(r.pnr[d], [](const PnrFigures& p) { return num(p.fmax_mhz, "%.1f"); });
+    return opt(r.pnr[d], [](const PnrFigures& p) { return num(p.fmax_mhz, "%.1f"); }) +
+           (r.pnr[d] && r.runs[d].size() > 1 ? " (s" + std::to_string(r.best_seed[d]) + ")" : "");
+  };
+  const auto mps = [&](size_t d) {
+    return opt(r.throughput_mps(d), [](double v) { return num(v, "%.1f"); });
   };
   md << "| " << r.id << " | " << (r.k >= 0 ? std::to_string(r.k) : "—") << " | "
      << config_label(r.cfg) << " | "
@@ -574,8 +649,10 @@ void md_config_line(std::ostringstream& md, const Row& r) {
      << " | " << opt(r.acc, [](const RangeAccuracy& a) { return pct(a.rel_rounded_1000.value); })
      << " | " << *r.latency << " | " << fmax(0) << " | "
      << opt(r.latency_ns(0), [](double v) { return num(v, "%.1f"); }) << mark(0) << " | "
-     << opt(hx, [](const PnrFigures& p) { return std::to_string(p.lc); }) << " | " << fmax(1)
-     << " | " << opt(r.latency_ns(1), [](double v) { return num(v, "%.1f"); }) << mark(1) << " | "
+     << mps(0) << " | " << opt(hx, [](const PnrFigures& p) { return std::to_string(p.lc); })
+     << " | " << fmax(1) << " | "
+     << opt(r.latency_ns(1), [](double v) { return num(v, "%.1f"); }) << mark(1) << " | "
+     << mps(1) << " | "
      << opt(up,
             [](const PnrFigures& p) {
               return std::to_string(p.lc) + " + " + std::to_string(p.dsp);
@@ -591,19 +668,24 @@ void md_config_line(std::ostringstream& md, const Row& r) {
 }
 
 // The hardware table: the first n_configs rows.
-void md_configs(std::ostringstream& md, const std::vector<Row>& rows, size_t n_configs) {
+void md_configs(std::ostringstream& md, const std::vector<Row>& rows, size_t n_configs,
+                const std::vector<int>& seeds) {
   md << "## Hardware configurations\n\n"
      << "Accuracy over every cos code of every n (fixed point, the block's own output); "
         "**rel**: worst relative error where cos^n ≥ 0.56, (n) where; **abs**: worst absolute "
         "error over cos in [0, 1]; **rounded**: rel when the real cos is rounded to the "
         "input's code (the input's precision counted). Time: Fmax from nextpnr-ice40 (the "
-        "design in the timing harness, seed 1), latency in ns = cycles / Fmax. Area: logic cells "
-        "(LUT4 + flip-flop; the harness adds CosW + 12 flip-flops and a few LUTs), DSPs (UP5K), "
-        "4-kbit RAMs.\n\n"
+        "design in the timing harness), "
+     << seeds_text(seeds) << (seeds.size() > 1 ? " ((sN): the seed that gave it)" : "")
+     << "; latency in ns = cycles / Fmax; throughput in millions of results per second = "
+        "Fmax, since every design here takes an input and gives a result on every clock. "
+        "Area: logic cells (LUT4 + flip-flop; the harness adds CosW + 12 flip-flops and a few "
+        "LUTs), DSPs (UP5K), 4-kbit RAMs.\n\n"
      << "| config | k | cos / a / out bits | rel, n ≤ 512 | rel, n ≤ 1000 | abs | mono | "
-        "rounded, n ≤ 1000 | cycles | HX8K MHz | HX8K ns | HX8K LC | UP5K MHz | UP5K ns | "
-        "UP5K LC + DSP | RAM | figures from | Verilator Mcycles/s (÷ golden) |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "rounded, n ≤ 1000 | cycles | HX8K MHz | HX8K ns | HX8K Mres/s | HX8K LC | UP5K MHz | "
+        "UP5K ns | UP5K Mres/s | UP5K LC + DSP | RAM | figures from | Verilator Mcycles/s "
+        "(÷ golden) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < n_configs; ++i)
     if (rows[i].competes()) md_config_line(md, rows[i]);
   md << "\n◆: on the Pareto front of rel (n ≤ 1000) against latency in ns for that device. "
@@ -669,27 +751,33 @@ std::string front_list(const std::vector<Row>& rows, int e, int c, size_t d) {
     list +=
         (list.empty() ? "" : ", ") + r->id + " (" +
         (e == 0 ? pct(*r->error(e)) : num(*r->error(e))) + ", " +
-        (c == 0 ? num(*r->cost(c, d), "%.1f") + " ns"
-                : std::to_string(static_cast<int>(*r->cost(c, d))) + " LC" +
-                      (devices()[d].dsp ? " + " + std::to_string(r->pnr[d]->dsp) + " DSP" : "")) +
+        (c == kLatencyCost      ? num(*r->cost(c, d), "%.1f") + " ns"
+         : c == kThroughputCost ? num(*r->throughput_mps(d), "%.1f") + " Mres/s"
+                                : std::to_string(static_cast<int>(*r->cost(c, d))) + " LC" +
+                                      (devices()[d].dsp
+                                           ? " + " + std::to_string(r->pnr[d]->dsp) + " DSP"
+                                           : "")) +
         ")";
   return list;
 }
 
 void md_fronts(std::ostringstream& md, const std::vector<Row>& rows) {
   md << "\n## Pareto fronts\n\n"
-     << "Per device, against latency in ns and against logic cells (the UP5K's DSPs in "
-        "brackets). The fronts use the code-only errors, where fewer cos bits cost nothing; "
-        "the \"rounded\" column counts the input's precision. Worst errors within 1 % of each "
-        "other count as equal.\n\n"
+     << "Per device, against latency in ns, against logic cells (the UP5K's DSPs in "
+        "brackets) and against throughput (results per second, of which more is better). The "
+        "fronts use the code-only errors, where fewer cos bits cost nothing; the \"rounded\" "
+        "column counts the input's precision. Worst errors within 1 % of each other count as "
+        "equal.\n\n"
      << "![error against latency](pareto_latency.png)\n\n"
-     << "![error against area](pareto_area.png)\n\n";
+     << "![error against area](pareto_area.png)\n\n"
+     << "![error against throughput](pareto_throughput.png)\n\n";
+  const char* against[kCosts] = {"latency", "area", "throughput"};
   for (int e = 0; e < 2; ++e)
-    for (int c = 0; c < 2; ++c)
+    for (int c = 0; c < kCosts; ++c)
       for (size_t d = 0; d < devices().size(); ++d) {
         const std::string list = front_list(rows, e, c, d);
-        md << "- " << (e == 0 ? "rel" : "abs") << " against " << (c == 0 ? "latency" : "area")
-           << ", " << devices()[d].id << ": " << (list.empty() ? "—" : list) << "\n";
+        md << "- " << (e == 0 ? "rel" : "abs") << " against " << against[c] << ", "
+           << devices()[d].id << ": " << (list.empty() ? "—" : list) << "\n";
       }
 }
 
@@ -916,7 +1004,7 @@ void add_plots(const ReportOptions& o, const std::vector<Row>& rows,
   if (const std::string w = sweep::write_outputs(plot_work, plot_data(rows, outputs[2].second));
       !w.empty())
     throw InputError(w);
-  for (const char* name : {"pareto_latency", "pareto_area", "precision"}) {
+  for (const char* name : {"pareto_latency", "pareto_area", "pareto_throughput", "precision"}) {
     const std::string png = std::string(name) + ".png";
     if (const std::string w =
             sweep::plot_png(o.gnuplot, o.plot_dir + "/" + name + ".gp", plot_work, png);
@@ -941,6 +1029,7 @@ int write_report(const ReportOptions& o, std::string& error) {
     // The hardware configurations first, then the methods none of them is.
     std::vector<Row> rows;
     std::vector<bool> merged(methods.size(), false);
+    SeedsSeen seen;
     for (const HwConfig& c : configs) {
       if (c.design == Design::kStream) {
         // parse_configs put the block row of the same widths before it.
@@ -948,7 +1037,7 @@ int write_report(const ReportOptions& o, std::string& error) {
         const auto block = std::find_if(rows.begin(), rows.end(),
                                         [&](const Row& x) { return x.is_config && x.id == b->id; });
         Row r = stream_row(c, *block);
-        add_pnr_figures(r, c, o);
+        add_pnr_figures(r, c, o, seen);
         rows.push_back(std::move(r));
         continue;
       }
@@ -957,7 +1046,7 @@ int write_report(const ReportOptions& o, std::string& error) {
         error = differs;
         return 1;
       }
-      add_pnr_figures(r, c, o);
+      add_pnr_figures(r, c, o, seen);
       rows.push_back(std::move(r));
     }
     const size_t n_configs = rows.size();
@@ -966,8 +1055,8 @@ int write_report(const ReportOptions& o, std::string& error) {
     mark_fronts(rows);
 
     std::ostringstream md;
-    md_header(md, o, bench.note, rows);
-    md_configs(md, rows, n_configs);
+    md_header(md, o, bench.note, rows, seen.seeds);
+    md_configs(md, rows, n_configs, seen.seeds);
     md_streams(md, rows);
     md_fronts(md, rows);
     md_rival(md, rows);

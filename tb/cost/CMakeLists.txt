@@ -10,7 +10,8 @@ set(first_config ${BRDF_COST_FIRST_CONFIG})
 add_executable(cost_tests cost_test.cpp)
 target_link_libraries(cost_tests PRIVATE brdf_cost Catch2::Catch2WithMain)
 target_compile_definitions(cost_tests PRIVATE BRDF_COST_CONFIGS="${configs}"
-                           BRDF_COST_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
+                           BRDF_COST_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
+                           BRDF_COST_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/out/unit")
 catch_discover_tests(cost_tests TEST_PREFIX "cost.")
 
 set(expect ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake)

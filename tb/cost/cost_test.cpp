@@ -1,10 +1,12 @@
 // The cost sweep's own parts: the configurations file, the accuracy figures
 // against brdf::code_errors, the input-precision figures, the nextpnr report
-// parser and the Pareto front.
+// parser, the best of the seeds, the Pareto front and the report's columns.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "brdf/cli.h"
@@ -18,6 +20,7 @@
 #include "flow.h"
 #include "pareto.h"
 #include "precision.h"
+#include "report.h"
 #include "results.h"
 
 namespace {
@@ -452,4 +455,157 @@ TEST_CASE("the Pareto front keeps exactly the points nothing beats") {
   CHECK(pareto_front(q) == std::vector<bool>{true, true, true, false});
   CHECK(pareto_front(q, 0.01) == std::vector<bool>{true, false, true, false});
   CHECK(pareto_front({{1, 1}}) == std::vector<bool>{true});
+}
+
+namespace {
+
+// A work folder for brdf-cost report with known figures: four blocks of
+// k = 0..3 at the default widths (their accuracy from software.json), each
+// placed and routed at seeds 1, 2, 3 on both devices but the last, which has
+// no HX8K run. fmax[id] = {hx8k seeds, up5k seeds}.
+struct ReportFixture {
+  std::string work = BRDF_COST_TEST_WORK "/report";
+  std::string configs = work + "/configs.txt";
+  std::string out = work + "/out";
+};
+
+RangeAccuracy fixture_accuracy(double rel, double abs) {
+  RangeAccuracy a;
+  a.ns = {1, 1000};
+  a.rel_512 = {rel, 512};
+  a.rel_1000 = {rel, 1000};
+  a.abs = {abs, 1};
+  a.rel_rounded_512 = {2 * rel, 512};
+  a.rel_rounded_1000 = {2 * rel, 1000};
+  return a;
+}
+
+void write_pnr(const ReportFixture& f, const HwConfig& c, const std::string& device,
+               const std::vector<int>& seeds, const std::vector<double>& fmax) {
+  PnrRecord r;
+  r.config = c;
+  r.device = device;
+  r.freq_target_mhz = 100;
+  r.seeds = seeds;
+  for (size_t i = 0; i < seeds.size(); ++i) r.runs.push_back({seeds[i], fmax[i], 1.0});
+  r.best_seed = r.runs[best_run(r.runs)].seed;
+  r.figures = PnrFigures{"clk_i", r.runs[best_run(r.runs)].fmax_mhz, 300 + 100 * c.k, 5280, 5, 6};
+  REQUIRE(write_json(f.work + "/pnr/" + c.id + "-" + device + ".json", to_json(r)).empty());
+}
+
+ReportFixture write_fixture() {
+  ReportFixture f;
+  std::filesystem::remove_all(f.work);
+  std::filesystem::create_directories(f.work);
+  const std::string text = "a 0 16 24 14\nb 1 16 24 14\nc 2 16 24 14\nd 3 16 24 14\n";
+  std::ofstream(f.configs) << text;
+  const std::vector<std::pair<double, double>> errors{
+      {0.03, 0.28}, {0.015, 0.12}, {0.007, 0.05}, {0.0035, 0.025}};
+  nlohmann::json sw = {{"rows", nlohmann::json::array()}};
+  for (int k = 0; k < 4; ++k)
+    sw["rows"].push_back({{"id", quadratic_method_id(k)},
+                          {"name", "quadratic k" + std::to_string(k)},
+                          {"hardware", "a PROM"},
+                          {"k", k},
+                          {"accuracy", to_json(fixture_accuracy(errors[k].first, errors[k].second))}});
+  REQUIRE(write_json(f.work + "/software.json", sw).empty());
+  std::string error;
+  const std::vector<HwConfig> c = parse_configs(text, f.configs, error);
+  REQUIRE(c.size() == 4);
+  const std::vector<int> seeds{1, 2, 3};
+  write_pnr(f, c[0], "hx8k", seeds, {45, 44, 43});
+  write_pnr(f, c[1], "hx8k", seeds, {46, 46, 41});
+  write_pnr(f, c[2], "hx8k", seeds, {30, 31, 29});
+  write_pnr(f, c[0], "up5k", seeds, {55, 60, 58});
+  write_pnr(f, c[1], "up5k", seeds, {50, 48, 49});
+  write_pnr(f, c[2], "up5k", seeds, {52, 55, 55});
+  write_pnr(f, c[3], "up5k", seeds, {40, 38, 39});
+  return f;
+}
+
+int run_report(const ReportFixture& f, std::string& error) {
+  ReportOptions o;
+  o.work = f.work;
+  o.configs = f.configs;
+  o.out = f.out;
+  o.png = false;
+  return write_report(o, error);
+}
+
+// sweep.csv as column -> value, per row id.
+std::map<std::string, std::map<std::string, std::string>> read_sweep(const std::string& path) {
+  std::istringstream in(read_file(path));
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::istringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  std::map<std::string, std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    REQUIRE(cells.size() == header.size());
+    for (size_t i = 0; i < cells.size(); ++i) rows[cells[0]][header[i]] = cells[i];
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("the report gives each seed's Fmax, the throughput and its Pareto fronts") {
+  const ReportFixture f = write_fixture();
+  std::string error;
+  REQUIRE(run_report(f, error) == 0);
+  CHECK(error.empty());
+  auto rows = read_sweep(f.out + "/sweep.csv");
+  REQUIRE(rows.count("d"));
+  // The best seed's Fmax, every seed's, the winner (the first of equals).
+  CHECK(rows["a"]["up5k_fmax_mhz"] == "60");
+  CHECK(rows["a"]["up5k_fmax_seeds"] == "55/60/58");
+  CHECK(rows["a"]["up5k_best_seed"] == "2");
+  CHECK(rows["c"]["up5k_fmax_seeds"] == "52/55/55");
+  CHECK(rows["c"]["up5k_best_seed"] == "2");
+  CHECK(rows["b"]["hx8k_best_seed"] == "1");
+  CHECK(rows["d"]["hx8k_fmax_seeds"].empty());
+  CHECK(rows["d"]["hx8k_best_seed"].empty());
+  // Latency from the best Fmax; throughput = Fmax, one result a clock.
+  CHECK(rows["a"]["up5k_latency_ns"] == "66.6666667");
+  CHECK(rows["a"]["up5k_throughput_mps"] == "60");
+  CHECK(rows["c"]["hx8k_throughput_mps"] == "31");
+  CHECK(rows["d"]["hx8k_throughput_mps"].empty());
+  CHECK(rows["b"]["pipeline"] == "0");
+  CHECK(rows["b"]["out_reg"] == "0");
+  // Against throughput (more is better): on the UP5K c (55, 0.7 %) beats
+  // b (50, 1.5 %); on the HX8K b (46, 1.5 %) beats a (45, 3 %).
+  CHECK(rows["a"]["pareto_rel_mps"] == "up5k");
+  CHECK(rows["b"]["pareto_rel_mps"] == "hx8k");
+  CHECK(rows["c"]["pareto_rel_mps"] == "hx8k up5k");
+  CHECK(rows["d"]["pareto_rel_mps"] == "up5k");
+  CHECK(rows["b"]["pareto_abs_mps"] == "hx8k");
+  CHECK(rows["a"]["pareto_abs_mps"] == "up5k");
+  // Against latency every row is on the front of each device it ran on.
+  CHECK(rows["b"]["pareto_rel_ns"] == "hx8k up5k");
+  CHECK(rows["d"]["pareto_rel_ns"] == "up5k");
+  const std::string md = read_file(f.out + "/report.md");
+  CHECK(md.find("Place and route: nextpnr's seeds 1, 2, 3 for every row and device; Fmax is the "
+                "best of them.") != std::string::npos);
+  CHECK(md.find("(the design in the timing harness), the best of seeds 1, 2, 3 ((sN): the seed "
+                "that gave it)") != std::string::npos);
+  CHECK(md.find("| 60.0 (s2) | 66.7 ◆ | 60.0 |") != std::string::npos);
+  CHECK(md.find("- rel against throughput, hx8k: b (1.5 %, 46.0 Mres/s), c (0.7 %, 31.0 Mres/s)") !=
+        std::string::npos);
+
+  // Rows placed at other seeds do not compare: one line, exit 2.
+  std::string error2;
+  HwConfig d;
+  d.id = "d";
+  d.k = 3;
+  write_pnr(f, d, "up5k", {1}, {40});
+  CHECK(run_report(f, error2) == 2);
+  CHECK(error2 == f.work + "/pnr/d-up5k.json: seeds: expected 1,2,3 as in " + f.work +
+                      "/pnr/a-hx8k.json, got 1");
 }
