@@ -443,7 +443,7 @@ std::vector<Command> commands_with_numbers() {
 #endif
 #ifdef BRDF_TOOL_COST
   c.push_back({"brdf-cost", BRDF_TOOL_COST, {"software"}, {"--threads"}});
-  c.push_back({"brdf-cost", BRDF_TOOL_COST, {"pnr"}, {"--freq", "--seed"}});
+  c.push_back({"brdf-cost", BRDF_TOOL_COST, {"pnr"}, {"--freq"}});
   c.push_back({"brdf-cost", BRDF_TOOL_COST, {"report"}, {"--seconds"}});
 #endif
 #ifdef BRDF_TOOL_COST_RTL_PAPER
@@ -533,6 +533,15 @@ TEST_CASE("numbers: values split by the tool refuse a sign, a blank and garbage"
   const Command render{"brdf-render", BRDF_TOOL_RENDER, {}, {}};
   for (const char* v : {" 64x64", "64x64x", "-64x64", "64x+64"})
     check_bad_number(render, "--size", v, {kTiny});
+#ifdef BRDF_TOOL_COST
+  // brdf-cost pnr's --seeds, a list as --n-list is.
+  const Command pnr{"brdf-cost", BRDF_TOOL_COST, {"pnr"}, {}};
+  for (const auto& [v, item] : std::vector<std::pair<std::string, std::string>>{
+           {"1, 2", "' 2'"}, {" 1", "' 1'"}, {"1,2x", "'2x'"}, {"-1", "'-1'"}, {"+1", "'+1'"},
+           {"99999999999999999999", "'99999999999999999999'"}})
+    check_bad_number(pnr, "--seeds", v,
+                     {"--config", "paper", "--device", "up5k", "--work", "@OUT@/w"}, item);
+#endif
 }
 
 // Every --help ends with the exit statuses.
