@@ -1,10 +1,12 @@
 // The cost sweep's own parts: the configurations file, the accuracy figures
 // against brdf::code_errors, the input-precision figures, the nextpnr report
-// parser and the Pareto front.
+// parser, the best of the seeds, the Pareto front and the report's columns.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <utility>
 
@@ -19,6 +21,7 @@
 #include "flow.h"
 #include "pareto.h"
 #include "precision.h"
+#include "report.h"
 #include "results.h"
 
 namespace {
@@ -67,17 +70,18 @@ TEST_CASE("configs.txt errors name the line and the field") {
   const std::pair<const char*, const char*> cases[] = {
       {"# only a comment\n", "c.txt: expected at least one configuration"},
       {"a 0 16 24\n",
-       "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design]', got 'a 0 16 24'"},
+       "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
+       "[outreg=0|1]', got 'a 0 16 24'"},
       {"a 0 16 24 14 stream x\n",
-       "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design]', got 'a 0 16 24 "
-       "14 stream x'"},
+       "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
+       "[outreg=0|1]', got 'a 0 16 24 14 stream x'"},
       {"a 0 16 24 14 9\n", "c.txt: line 1: design: expected block or stream, got '9'"},
       {"a 0 16 24 14\ns 1 16 24 14 stream\n",
-       "c.txt: line 2: design: a stream row needs a block row of the same squarings and widths "
-       "before it"},
+       "c.txt: line 2: design: a stream row needs a block row of the same squarings, widths and "
+       "pipeline before it"},
       {"s 0 16 24 14 stream\na 0 16 24 14\n",
-       "c.txt: line 1: design: a stream row needs a block row of the same squarings and widths "
-       "before it"},
+       "c.txt: line 1: design: a stream row needs a block row of the same squarings, widths and "
+       "pipeline before it"},
       {"a 0 18 24 14\ns 0 18 24 14 stream\n",
        "c.txt: line 2: design: brdf_stream has the default widths only (16 24 14), got 18 24 14"},
       {"a 0 16 24 14\n\nb 4 16 24 14\n", "c.txt: line 3: squarings: expected 0..3, got 4"},
@@ -86,6 +90,8 @@ TEST_CASE("configs.txt errors name the line and the field") {
       {"a 0 16 24 14\na 1 16 24 14\n", "c.txt: line 2: id: 'a' is defined twice"},
       {"a 0 20 30 20\n",
        "c.txt: line 1: a_word: the product a (c^2 - c) needs 70 bits, more than 64"},
+      {"a 0 18 24 14 pipeline=1\n",
+       "c.txt: line 1: pipeline: the pipelined block has the default widths only (16 24 14)"},
   };
   for (const auto& [text, expected] : cases) {
     CAPTURE(text);
@@ -126,6 +132,77 @@ TEST_CASE("a stream row is the block of the same widths, placed and routed in it
   j["design"] = "pipe";
   CHECK_THROWS_WITH(config_from_json(j, "f.json: config"),
                     "f.json: config.design: expected block, stream or pow, got 'pipe'");
+}
+
+TEST_CASE("pipeline= and outreg= set the RTL's Pipeline and OutReg, checked") {
+  std::string error;
+  const std::vector<HwConfig> c = parse_configs(
+      "a 0 16 24 14\n"
+      "p 1 16 24 14 pipeline=1\n"
+      "q 1 16 24 14 block pipeline=0\n"
+      "s 1 16 24 14 stream pipeline=1 outreg=1\n"
+      "t 1 16 24 14 stream outreg=0 pipeline=1\n"
+      "u 1 16 24 14 stream\n",
+      "c.txt", error);
+  REQUIRE(error.empty());
+  REQUIRE(c.size() == 6);
+  CHECK((c[0].pipeline == 0 && !c[0].out_reg));
+  CHECK((c[1].pipeline == 1 && !c[1].out_reg && c[1].design == Design::kBlock));
+  CHECK((c[2].pipeline == 0 && c[2].design == Design::kBlock));
+  CHECK((c[3].pipeline == 1 && c[3].out_reg && c[3].design == Design::kStream));
+  CHECK((c[4].pipeline == 1 && !c[4].out_reg));
+  CHECK((c[5].pipeline == 0 && !c[5].out_reg));
+  // A stream row's block is the one of the same pipeline.
+  CHECK(block_of(c, c[3]) == &c[1]);
+  CHECK(block_of(c, c[5]) == &c[2]);
+  CHECK_FALSE(c[1].same_block(c[2]));
+  CHECK_FALSE(c[3].same_design(c[4]));
+  CHECK(c[3].same_design(c[3]));
+  // The latencies: format.h's of (k, pipeline), and one more edge for the
+  // stream's registered source port.
+  CHECK(c[2].latency() == fmt::latency(1));
+  CHECK(c[1].latency() == fmt::latency(1, 1));
+  CHECK(c[1].latency() == 11);
+  CHECK(c[3].latency() == 12);
+  CHECK(c[4].latency() == 11);
+  // JSON keeps both.
+  const HwConfig back = config_from_json(to_json(c[3]), "x");
+  CHECK(back.pipeline == 1);
+  CHECK(back.out_reg);
+  CHECK(back.same_design(c[3]));
+  nlohmann::json j = to_json(c[1]);
+  j["out_reg"] = true;
+  CHECK_THROWS_WITH(config_from_json(j, "f.json: config"),
+                    "f.json: config: outreg: a parameter of brdf_stream, for a stream row only");
+  j = to_json(c[1]);
+  j.erase("pipeline");
+  CHECK_THROWS_WITH(config_from_json(j, "f.json: config"),
+                    "f.json: config.pipeline: expected an integer, missing");
+
+  CHECK(parse_error("a 0 16 24 14 pipeline=x\n") ==
+        "c.txt: line 1: pipeline: expected 0..1, got 'x'");
+  CHECK(parse_error("a 0 16 24 14 pipeline=-1\n") ==
+        "c.txt: line 1: pipeline: expected 0..1, got '-1'");
+  CHECK(parse_error("a 0 16 24 14 pipeline=2\n") ==
+        "c.txt: line 1: pipeline: expected 0..1, got '2'");
+  CHECK(parse_error("a 0 16 24 14 pipeline=\n") == "c.txt: line 1: pipeline: expected 0..1, got ''");
+  CHECK(parse_error("a 0 16 24 14 pipeline=1 pipeline=2\n") ==
+        "c.txt: line 1: pipeline: given twice");
+  CHECK(parse_error("a 0 16 24 14\ns 0 16 24 14 stream outreg=2\n") ==
+        "c.txt: line 2: outreg: expected 0 or 1, got '2'");
+  CHECK(parse_error("a 0 16 24 14 outreg=1\n") ==
+        "c.txt: line 1: outreg: a parameter of brdf_stream, for a stream row only");
+  CHECK(parse_error("a 0 16 24 14 depth=3\n") ==
+        "c.txt: line 1: key: expected pipeline=P or outreg=0|1, got 'depth=3'");
+  CHECK(parse_error("a 0 16 24 14 pipeline=1 stream\n") ==
+        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
+        "[outreg=0|1]', got 'a 0 16 24 14 pipeline=1 stream'");
+  CHECK(parse_error("a 0 16 24 14\np pow lin5 pipeline=1\n") ==
+        "c.txt: line 2: expected 'id pow POW_ID', got 'p pow lin5 pipeline=1'");
+  // A stream row of pipeline 1 needs a block row of pipeline 1.
+  CHECK(parse_error("a 0 16 24 14\ns 0 16 24 14 stream pipeline=1\n") ==
+        "c.txt: line 2: design: a stream row needs a block row of the same squarings, widths and "
+        "pipeline before it");
 }
 
 TEST_CASE("a pow row names a configuration of the pow unit, with its own latency") {
@@ -305,7 +382,74 @@ TEST_CASE("a design too large for the device is told apart from a failed tool") 
 TEST_CASE("first_error_line finds the tool's ERROR line") {
   CHECK(first_error_line("Info: x\nERROR: no such module\nERROR: second\n") ==
         "ERROR: no such module");
-  CHECK(first_error_line("Warning: x\n").empty());
+  CHECK(first_error_line("Info: x\nh.v:0: ERROR: Can't find object for defparam `Pipeline`!\n") ==
+        "h.v:0: ERROR: Can't find object for defparam `Pipeline`!");
+  CHECK(first_error_line("Warning: x\nInfo: no ERROR: here\n").empty());
+}
+
+TEST_CASE("the best of the seeds is the highest Fmax, the first of equals") {
+  CHECK(best_run({{1, 50.0, 0}, {2, 60.0, 0}, {3, 55.0, 0}}) == 1);
+  CHECK(best_run({{1, 56.7, 0}, {2, 52.9, 0}, {3, 56.7, 0}}) == 0);
+  CHECK(best_run({{7, 40.0, 0}}) == 0);
+  CHECK(default_seeds() == std::vector<int>{1, 2, 3});
+  std::string error;
+  CHECK(brdf::cli::parse_increasing_list("1,2,3", 1, kSeedMax, "--seeds", "seeds", error) ==
+        std::vector<int>{1, 2, 3});
+  CHECK(error.empty());
+  // (the list, the item the message names)
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {"", ""}, {"0", "0"}, {"2,1", "1"}, {"1,1", "1"}, {"1,x", "x"}, {"1,", ""},
+      {"2147483648", "2147483648"}};
+  for (const auto& [list, item] : bad) {
+    error.clear();
+    CHECK(brdf::cli::parse_increasing_list(list, 1, kSeedMax, "--seeds", "seeds", error).empty());
+    CHECK(error == "--seeds: expected increasing seeds in 1..2147483647 separated by commas, got '" +
+                       item + "'");
+  }
+}
+
+TEST_CASE("a place-and-route file keeps every seed's Fmax and is checked on reading") {
+  PnrRecord r;
+  r.config.id = "a";
+  r.device = "up5k";
+  r.freq_target_mhz = 100;
+  r.seeds = {1, 2, 3};
+  r.runs = {{1, 50.0, 0.5}, {2, 60.0, 0.5}, {3, 55.0, 0.5}};
+  r.best_seed = 2;
+  r.figures = PnrFigures{"clk_i", 60.0, 300, 5280, 5, 6};
+  const PnrRecord back = pnr_record_from_json(to_json(r), "p.json");
+  CHECK(back.seeds == r.seeds);
+  REQUIRE(back.runs.size() == 3);
+  CHECK(back.runs[2].seed == 3);
+  CHECK(back.runs[2].fmax_mhz == 55.0);
+  CHECK(back.best_seed == 2);
+  REQUIRE(back.figures);
+  CHECK(back.figures->fmax_mhz == 60.0);
+  nlohmann::json j = to_json(r);
+  j["best_seed"] = 3;
+  CHECK_THROWS_WITH(pnr_record_from_json(j, "p.json"),
+                    "p.json: best_seed: expected the seed of the highest Fmax, 2, with "
+                    "figures.fmax_mhz its Fmax");
+  j = to_json(r);
+  j["figures"]["fmax_mhz"] = 55.0;
+  CHECK_THROWS_WITH(pnr_record_from_json(j, "p.json"),
+                    "p.json: best_seed: expected the seed of the highest Fmax, 2, with "
+                    "figures.fmax_mhz its Fmax");
+  j = to_json(r);
+  j["seeds"] = {1, 2};
+  CHECK_THROWS_WITH(pnr_record_from_json(j, "p.json"),
+                    "p.json: runs: expected one run per seed of seeds, in their order");
+  j["seeds"] = {2, 1};
+  CHECK_THROWS_WITH(pnr_record_from_json(j, "p.json"),
+                    "p.json: seeds: expected increasing seeds above 0, got 1");
+  // A design that does not fit has no runs.
+  r.runs.clear();
+  r.best_seed = 0;
+  r.figures.reset();
+  r.does_not_fit = "9 of 8 ICESTORM_DSP";
+  const PnrRecord no_fit = pnr_record_from_json(to_json(r), "p.json");
+  CHECK(no_fit.does_not_fit == "9 of 8 ICESTORM_DSP");
+  CHECK_FALSE(no_fit.figures);
 }
 
 TEST_CASE("the Pareto front keeps exactly the points nothing beats") {
@@ -322,4 +466,157 @@ TEST_CASE("the Pareto front keeps exactly the points nothing beats") {
   CHECK(pareto_front(q) == std::vector<bool>{true, true, true, false});
   CHECK(pareto_front(q, 0.01) == std::vector<bool>{true, false, true, false});
   CHECK(pareto_front({{1, 1}}) == std::vector<bool>{true});
+}
+
+namespace {
+
+// A work folder for brdf-cost report with known figures: four blocks of
+// k = 0..3 at the default widths (their accuracy from software.json), each
+// placed and routed at seeds 1, 2, 3 on both devices but the last, which has
+// no HX8K run. fmax[id] = {hx8k seeds, up5k seeds}.
+struct ReportFixture {
+  std::string work = BRDF_COST_TEST_WORK "/report";
+  std::string configs = work + "/configs.txt";
+  std::string out = work + "/out";
+};
+
+RangeAccuracy fixture_accuracy(double rel, double abs) {
+  RangeAccuracy a;
+  a.ns = {1, 1000};
+  a.rel_512 = {rel, 512};
+  a.rel_1000 = {rel, 1000};
+  a.abs = {abs, 1};
+  a.rel_rounded_512 = {2 * rel, 512};
+  a.rel_rounded_1000 = {2 * rel, 1000};
+  return a;
+}
+
+void write_pnr(const ReportFixture& f, const HwConfig& c, const std::string& device,
+               const std::vector<int>& seeds, const std::vector<double>& fmax) {
+  PnrRecord r;
+  r.config = c;
+  r.device = device;
+  r.freq_target_mhz = 100;
+  r.seeds = seeds;
+  for (size_t i = 0; i < seeds.size(); ++i) r.runs.push_back({seeds[i], fmax[i], 1.0});
+  r.best_seed = r.runs[best_run(r.runs)].seed;
+  r.figures = PnrFigures{"clk_i", r.runs[best_run(r.runs)].fmax_mhz, 300 + 100 * c.k, 5280, 5, 6};
+  REQUIRE(write_json(f.work + "/pnr/" + c.id + "-" + device + ".json", to_json(r)).empty());
+}
+
+ReportFixture write_fixture() {
+  ReportFixture f;
+  std::filesystem::remove_all(f.work);
+  std::filesystem::create_directories(f.work);
+  const std::string text = "a 0 16 24 14\nb 1 16 24 14\nc 2 16 24 14\nd 3 16 24 14\n";
+  std::ofstream(f.configs) << text;
+  const std::vector<std::pair<double, double>> errors{
+      {0.03, 0.28}, {0.015, 0.12}, {0.007, 0.05}, {0.0035, 0.025}};
+  nlohmann::json sw = {{"rows", nlohmann::json::array()}};
+  for (int k = 0; k < 4; ++k)
+    sw["rows"].push_back({{"id", quadratic_method_id(k)},
+                          {"name", "quadratic k" + std::to_string(k)},
+                          {"hardware", "a PROM"},
+                          {"k", k},
+                          {"accuracy", to_json(fixture_accuracy(errors[k].first, errors[k].second))}});
+  REQUIRE(write_json(f.work + "/software.json", sw).empty());
+  std::string error;
+  const std::vector<HwConfig> c = parse_configs(text, f.configs, error);
+  REQUIRE(c.size() == 4);
+  const std::vector<int> seeds{1, 2, 3};
+  write_pnr(f, c[0], "hx8k", seeds, {45, 44, 43});
+  write_pnr(f, c[1], "hx8k", seeds, {46, 46, 41});
+  write_pnr(f, c[2], "hx8k", seeds, {30, 31, 29});
+  write_pnr(f, c[0], "up5k", seeds, {55, 60, 58});
+  write_pnr(f, c[1], "up5k", seeds, {50, 48, 49});
+  write_pnr(f, c[2], "up5k", seeds, {52, 55, 55});
+  write_pnr(f, c[3], "up5k", seeds, {40, 38, 39});
+  return f;
+}
+
+int run_report(const ReportFixture& f, std::string& error) {
+  ReportOptions o;
+  o.work = f.work;
+  o.configs = f.configs;
+  o.out = f.out;
+  o.png = false;
+  return write_report(o, error);
+}
+
+// sweep.csv as column -> value, per row id.
+std::map<std::string, std::map<std::string, std::string>> read_sweep(const std::string& path) {
+  std::istringstream in(read_file(path));
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::istringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  std::map<std::string, std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    REQUIRE(cells.size() == header.size());
+    for (size_t i = 0; i < cells.size(); ++i) rows[cells[0]][header[i]] = cells[i];
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("the report gives each seed's Fmax, the throughput and its Pareto fronts") {
+  const ReportFixture f = write_fixture();
+  std::string error;
+  REQUIRE(run_report(f, error) == 0);
+  CHECK(error.empty());
+  auto rows = read_sweep(f.out + "/sweep.csv");
+  REQUIRE(rows.count("d"));
+  // The best seed's Fmax, every seed's, the winner (the first of equals).
+  CHECK(rows["a"]["up5k_fmax_mhz"] == "60");
+  CHECK(rows["a"]["up5k_fmax_seeds"] == "55/60/58");
+  CHECK(rows["a"]["up5k_best_seed"] == "2");
+  CHECK(rows["c"]["up5k_fmax_seeds"] == "52/55/55");
+  CHECK(rows["c"]["up5k_best_seed"] == "2");
+  CHECK(rows["b"]["hx8k_best_seed"] == "1");
+  CHECK(rows["d"]["hx8k_fmax_seeds"].empty());
+  CHECK(rows["d"]["hx8k_best_seed"].empty());
+  // Latency from the best Fmax; throughput = Fmax, one result a clock.
+  CHECK(rows["a"]["up5k_latency_ns"] == "66.6666667");
+  CHECK(rows["a"]["up5k_throughput_mps"] == "60");
+  CHECK(rows["c"]["hx8k_throughput_mps"] == "31");
+  CHECK(rows["d"]["hx8k_throughput_mps"].empty());
+  CHECK(rows["b"]["pipeline"] == "0");
+  CHECK(rows["b"]["out_reg"] == "0");
+  // Against throughput (more is better): on the UP5K c (55, 0.7 %) beats
+  // b (50, 1.5 %); on the HX8K b (46, 1.5 %) beats a (45, 3 %).
+  CHECK(rows["a"]["pareto_rel_mps"] == "up5k");
+  CHECK(rows["b"]["pareto_rel_mps"] == "hx8k");
+  CHECK(rows["c"]["pareto_rel_mps"] == "hx8k up5k");
+  CHECK(rows["d"]["pareto_rel_mps"] == "up5k");
+  CHECK(rows["b"]["pareto_abs_mps"] == "hx8k");
+  CHECK(rows["a"]["pareto_abs_mps"] == "up5k");
+  // Against latency every row is on the front of each device it ran on.
+  CHECK(rows["b"]["pareto_rel_ns"] == "hx8k up5k");
+  CHECK(rows["d"]["pareto_rel_ns"] == "up5k");
+  const std::string md = read_file(f.out + "/report.md");
+  CHECK(md.find("Place and route: nextpnr's seeds 1, 2, 3 for every row and device; Fmax is the "
+                "best of them.") != std::string::npos);
+  CHECK(md.find("(the design in the timing harness), the best of seeds 1, 2, 3 ((sN): the seed "
+                "that gave it)") != std::string::npos);
+  CHECK(md.find("| 60.0 (s2) | 66.7 ◆ | 60.0 |") != std::string::npos);
+  CHECK(md.find("- rel against throughput, hx8k: b (1.5 %, 46.0 Mres/s), c (0.7 %, 31.0 Mres/s)") !=
+        std::string::npos);
+
+  // Rows placed at other seeds do not compare: one line, exit 2.
+  std::string error2;
+  HwConfig d;
+  d.id = "d";
+  d.k = 3;
+  write_pnr(f, d, "up5k", {1}, {40});
+  CHECK(run_report(f, error2) == 2);
+  CHECK(error2 == f.work + "/pnr/d-up5k.json: seeds: expected 1,2,3 as in " + f.work +
+                      "/pnr/a-hx8k.json, got 1");
 }
