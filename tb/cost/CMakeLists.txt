@@ -247,7 +247,7 @@ add_test(NAME cost.param_rtl_setup
   COMMAND ${CMAKE_COMMAND} -DSRC=${param_rtl} -DINCLUDE=${BRDF_RTL_DIR}/brdf_format.vh
           -DOUT=${work}/param_rtl -P ${CMAKE_CURRENT_SOURCE_DIR}/make_param_rtl.cmake)
 set_tests_properties(cost.param_rtl_setup PROPERTIES FIXTURES_SETUP brdf_cost_param_rtl)
-foreach(row pipe2 stream2)
+foreach(row pipe1 stream1)
   add_test(NAME cost.pnr_passes_parameters_${row}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=brdf-cost pnr: ${row} on up5k: fmax 50\\.00 MHz"
             -P ${expect} -- ${cost} pnr --configs ${CMAKE_CURRENT_SOURCE_DIR}/testdata/param_configs.txt

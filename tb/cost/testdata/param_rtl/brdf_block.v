@@ -1,11 +1,11 @@
 // A stand-in for rtl/brdf_block.v with the Pipeline parameter, for the
 // checks that the timing harness hands it on (cost.harness_passes_*,
 // cost.pnr_passes_*): the block's ports, and elaboration stops, naming the
-// rule, unless Pipeline is `EXPECT_PIPELINE (2 unless defined).
+// rule, unless Pipeline is `EXPECT_PIPELINE (1 unless defined).
 `default_nettype none
 `include "brdf_format.vh"
 `ifndef EXPECT_PIPELINE
-`define EXPECT_PIPELINE 2
+`define EXPECT_PIPELINE 1
 `endif
 
 module brdf_block #(

@@ -2,11 +2,11 @@
 // for the checks that the timing harness hands them on
 // (cost.harness_passes_*, cost.pnr_passes_*): the wrapper's ports, and
 // elaboration stops, naming the rule, unless Pipeline is `EXPECT_PIPELINE
-// and OutReg `EXPECT_OUT_REG (2 and 1 unless defined).
+// and OutReg `EXPECT_OUT_REG (1 and 1 unless defined).
 `default_nettype none
 `include "brdf_format.vh"
 `ifndef EXPECT_PIPELINE
-`define EXPECT_PIPELINE 2
+`define EXPECT_PIPELINE 1
 `endif
 `ifndef EXPECT_OUT_REG
 `define EXPECT_OUT_REG 1
