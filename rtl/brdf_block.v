@@ -53,11 +53,11 @@ module brdf_block #(
   // without squarings traces exactly the paper's signals, in either style.
   /* verilator tracing_off */
   parameter integer Squarings = 0,              // squaring stages, 0 .. 3
+  // 0: the paper's block; 1: registers inside the arithmetic (see above).
+  parameter integer Pipeline  = 0,
   // "file": the PROM reads PromFile; "case": the PROM is the module
   // brdf_prom_case of rom/a_coeffs*.v (that of this Squarings), no file.
-  parameter         PromStyle = "file",
-  // 0: the paper's block; 1: registers inside the arithmetic (see above).
-  parameter integer Pipeline  = 0
+  parameter         PromStyle = "file"
   /* verilator tracing_on */
 ) (
   input  wire            clk_i,

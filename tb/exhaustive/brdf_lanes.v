@@ -17,11 +17,7 @@ module brdf_lanes #(
 );
 
   for (genvar l = 0; l < Lanes; l++) begin : g_lane
-    brdf_block #(
-      .Squarings (Squarings),
-      .PromStyle (PromStyle),
-      .Pipeline  (Pipeline)
-    ) block (
+    brdf_block #(.Squarings (Squarings), .PromStyle (PromStyle), .Pipeline (Pipeline)) block (
       .clk_i       (clk_i),
       .rst_ni      (rst_ni),
       .in_valid_i  (in_valid_i[l]),
