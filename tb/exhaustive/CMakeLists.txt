@@ -25,7 +25,7 @@ set(BRDF_EXHAUSTIVE_CASE_LANES ${case_lanes_default} CACHE STRING
 # costs three more Verilated models (scripts/bench turns them on).
 option(BRDF_EXHAUSTIVE_CASE_ALL_K "brdf-exhaustive: the case-ROM lanes of every k, not only k = 0" OFF)
 option(BRDF_EXHAUSTIVE_PIPELINED_ALL_K
-       "brdf-exhaustive: the pipelined block's lanes of every k, not only k = 0 and 3" OFF)
+       "brdf-exhaustive: the pipelined block's lanes of every k, not only k = 0" OFF)
 target_compile_definitions(brdf-exhaustive PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}"
                            BRDF_LANES=${BRDF_EXHAUSTIVE_LANES}
                            BRDF_CASE_LANES=${BRDF_EXHAUSTIVE_CASE_LANES}
@@ -64,9 +64,9 @@ foreach(k 0 1 2 3)
     target_link_libraries(brdf-exhaustive PRIVATE ${lib})
   endforeach()
   # The pipelined block's lanes (--pipeline 1, docs/pipeline.md), file PROM:
-  # k = 0 and 3 by default (about 8 and 13 s each on two threads, several
-  # times the paper's block), every k with BRDF_EXHAUSTIVE_PIPELINED_ALL_K.
-  if((k EQUAL 1 OR k EQUAL 2) AND NOT BRDF_EXHAUSTIVE_PIPELINED_ALL_K)
+  # k = 0 by default (about 8 s on two threads, six times the paper's block,
+  # 13 s for k = 3), every k with BRDF_EXHAUSTIVE_PIPELINED_ALL_K.
+  if(k GREATER 0 AND NOT BRDF_EXHAUSTIVE_PIPELINED_ALL_K)
     continue()
   endif()
   set(lib brdf_lanes_p1_k${k})
@@ -114,9 +114,9 @@ foreach(k 0 1 2 3)
             -P ${expect} -- $<TARGET_FILE:brdf-exhaustive> --threads 2 ${all_n_args} --prom ${image}
   )
   set_tests_properties(${name} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE COST 3)
-  # The same proof of the pipelined block (docs/pipeline.md): k = 0 and 3,
-  # every k with BRDF_EXHAUSTIVE_PIPELINED_ALL_K.
-  if(k EQUAL 0 OR k EQUAL 3 OR BRDF_EXHAUSTIVE_PIPELINED_ALL_K)
+  # The same proof of the pipelined block (docs/pipeline.md): k = 0, every
+  # k with BRDF_EXHAUSTIVE_PIPELINED_ALL_K.
+  if(k EQUAL 0 OR BRDF_EXHAUSTIVE_PIPELINED_ALL_K)
     add_test(NAME exhaustive_all_codes_p1_k${k}
       COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
               "-DEXPECT_REGEX=${k} squarings, equal to ${table};RTL: ${BRDF_EXHAUSTIVE_LANES} lanes of brdf_block Pipeline = 1, file PROM;: ${all_n_regex} 262144 cos codes\\), all equal"

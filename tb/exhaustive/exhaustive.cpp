@@ -48,8 +48,8 @@
 #if BRDF_PIPELINED_ALL_K
 #include "Vbrdf_lanes_p1_k1.h"
 #include "Vbrdf_lanes_p1_k2.h"
-#endif
 #include "Vbrdf_lanes_p1_k3.h"
+#endif
 #include "brdf/cli.h"
 #include "brdf/datapath.h"
 #include "brdf/fixed.h"
@@ -281,8 +281,7 @@ void run_block(Shared& sh, Job& job) {
                              Vbrdf_lanes_p1_k3, kLanes, 1>(sh.squarings, lanes);
 #else
       if (sh.squarings == 0) return lanes(ModelOf<Vbrdf_lanes_p1_k0, fmt::latency(0, 1), kLanes>{});
-      if (sh.squarings == 3) return lanes(ModelOf<Vbrdf_lanes_p1_k3, fmt::latency(3, 1), kLanes>{});
-      job.refused = "--pipeline 1: this build has the pipelined lanes of k = 0 and 3 only "
+      job.refused = "--pipeline 1: this build has the pipelined lanes of k = 0 only "
                     "(BRDF_EXHAUSTIVE_PIPELINED_ALL_K=ON builds every k)";
       return;
 #endif
