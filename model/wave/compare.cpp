@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace brdf::wave {
 namespace {
@@ -36,13 +38,24 @@ std::string canonical_name(const std::string& name) {
   return out;
 }
 
-// Name below the scope -> var, for the vars under `scope`.
+// Name below the scope -> var, for the vars under `scope`. Vars whose
+// canonical names coincide (the pipelined block's g_pipe.add1.c_i and the
+// paper's add1.c_i) keep the names they have: one would otherwise hide the
+// other, the first declared, and declaration order would matter.
 std::map<std::string, const Var*> keyed(const Waveform& w, const std::string& scope) {
-  std::map<std::string, const Var*> out;
   const std::string prefix = scope.empty() ? "" : scope + ".";
+  std::vector<std::pair<std::string, const Var*>> below;
+  std::map<std::string, int> uses;
   for (const Var& v : w.vars)
-    if (v.name.compare(0, prefix.size(), prefix) == 0 && v.name.size() > prefix.size())
-      out.emplace(canonical_name(v.name.substr(prefix.size())), &v);
+    if (v.name.compare(0, prefix.size(), prefix) == 0 && v.name.size() > prefix.size()) {
+      below.emplace_back(v.name.substr(prefix.size()), &v);
+      ++uses[canonical_name(below.back().first)];
+    }
+  std::map<std::string, const Var*> out;
+  for (const auto& [name, v] : below) {
+    const std::string key = canonical_name(name);
+    out.emplace(uses[key] > 1 ? name : key, v);
+  }
   return out;
 }
 

@@ -356,6 +356,28 @@ TEST_CASE("compare reads the RTL's generate blocks under the SystemC model's nam
         std::vector<std::string>{"top.g_st[x].clk_i", "top.g_st[x].data", "top.g_st[x].g_flag"});
 }
 
+TEST_CASE("compare keeps the names of signals that the generate blocks would merge") {
+  // blk.flag beside a block g_pipe holding a flag of its own (both read as
+  // blk.flag, one always 1): each is matched by the name it has, whichever
+  // is declared first.
+  auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  const std::string block = "$scope module g_pipe $end\n$var reg 1 $ flag $end\n$upscope $end\n";
+  const std::string flag = "$var reg 1 # flag $end\n";
+  std::string rtl = replaced(kSmall, "0#\n$end", "0#\n1$\n$end");
+  const std::string after = replaced(rtl, "$upscope $end\n$upscope", block + "$upscope $end\n$upscope");
+  const std::string before = replaced(rtl, flag, block + flag);
+  const CompareResult r = compare(parsed(after), parsed(before), {});
+  CHECK(r.same());
+  CHECK(r.compared == 5);
+  // Against a file without the block, the block's flag alone is missing.
+  const CompareResult d = compare(parsed(after), parsed(kSmall), {});
+  CHECK(d.only_a == std::vector<std::string>{"top.blk.g_pipe.flag"});
+  CHECK(d.differences.size() == 1);
+}
+
 TEST_CASE("compare refuses files without a clock, and differing widths differ") {
   const Waveform a = parsed("$var wire 1 a v $end $enddefinitions $end\n#0\n1a\n");
   const CompareResult r = compare(a, a, {});
