@@ -3,6 +3,7 @@
 # stream wrapper around it (BrdfStream).
 add_library(brdf_sc
   brdf_sc/brdf_block.cpp
+  brdf_sc/brdf_block_pipe.cpp
   brdf_sc/brdf_stream.cpp
 )
 target_include_directories(brdf_sc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -63,20 +63,21 @@ using Spec = sc_dt::sc_uint<fmt::kOutBits>;      // CLAMP, squarers: UQ1.16
 using Square = sc_dt::sc_uint<kSquareBits>;      // a squarer's y^2, UQ2.32
 
 // A part with one output register: comb() stores the next value with
-// set_next(), tick() loads it, reset() clears both to 0.
+// set_next(), tick() loads it, reset() clears both to 0 (T{}: a register
+// of several fields, as the pipelined block's, clears every one).
 template <typename T>
 class RegisterPart : public sc_core::sc_module {
  public:
   explicit RegisterPart(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
   void tick() { q_ = d_; }
-  void reset() { d_ = q_ = 0; }
+  void reset() { d_ = q_ = T{}; }
   T q() const { return q_; }
 
  protected:
   void set_next(T d) { d_ = d; }
 
  private:
-  T d_ = 0, q_ = 0;
+  T d_{}, q_{};
 };
 
 // RG1: the exponent n (addresses the PROM directly) and the range flag.
@@ -223,7 +224,8 @@ class Squarer : public RegisterPart<Spec> {
 };
 
 // The pipeline copies that travel beside the datapath (valid, range flag,
-// RG2, j): N registers in a row, out() is the last.
+// RG2, j; in the pipelined block also the PROM word and n_loaded, and a
+// squaring stage's y): N registers in a row, out() is the last.
 template <typename T, int N>
 class Delay : public sc_core::sc_module {
   static_assert(N >= 1);
