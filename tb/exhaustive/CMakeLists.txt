@@ -178,6 +178,24 @@ foreach(k 0 1 2 3)
   )
   set_tests_properties(sc_exhaustive_k${k} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 endforeach()
+# The pipelined block's own parts (--pipeline 1), sized as sc_exhaustive_k0:
+# every code of the k = 0 image, which holds the whole quadratic path. Its
+# squaring stages equal the paper's squarers at every y, j and stage (a
+# unit test, sc_model.the pipelined squaring stage ...), which
+# sc_exhaustive_k1..k3 prove. Its parts take about four times as long as
+# the paper's: about 5 s on two threads.
+add_test(NAME sc_exhaustive_p1_k0
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=k=0 pipeline=1 [^ ]+: ${all_n_regex} 262144 cos codes\\), all equal"
+          -P ${expect} -- $<TARGET_FILE:brdf-sc-exhaustive> --threads 2 --pipeline 1 ${sc_n_args}
+          ${BRDF_ROM_DIR}/a_coeffs.hex
+)
+set_tests_properties(sc_exhaustive_p1_k0 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+add_test(NAME sc_exhaustive_bad_pipeline
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--pipeline: Value 2 not in range 0 to 1"
+          -DEXPECT_STDERR_LINES=1
+          -P ${expect} -- $<TARGET_FILE:brdf-sc-exhaustive> --pipeline 2
+)
 add_test(NAME sc_exhaustive_bad_image
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=missing\\.(json|hex): cannot read"
           -DEXPECT_STDERR_LINES=1

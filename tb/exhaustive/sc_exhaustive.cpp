@@ -1,6 +1,7 @@
 // brdf-sc-exhaustive: the SystemC model's datapath against the golden one at
 // every (n, cos) input code, for every image given (default: the committed
-// images of k = 0 .. 3, 2^28 codes each).
+// images of k = 0 .. 3, 2^28 codes each), for the paper's block or, with
+// --pipeline 1, the pipelined one (its own parts, the same results).
 //
 // The SystemC side is BrdfBlock::evaluate: the parts' eval()s that the
 // model's SC_METHOD calls, chained without the kernel, so that 2^30 samples
@@ -55,7 +56,8 @@ brdf::sc::BrdfBlock::Result golden(const brdf::LoadedProm& img, uint32_t n, uint
 
 // One image: the model against the golden datapath over n in [lo, hi] and
 // every cos code. Returns the exit status.
-int check_image(const std::string& path, uint32_t lo, uint32_t hi, unsigned threads) {
+int check_image(const std::string& path, int pipeline, uint32_t lo, uint32_t hi,
+                unsigned threads) {
   const brdf::LoadedProm img = brdf::load_checked_prom(path);
   if (!img.error.empty()) {
     std::fprintf(stderr, "%s: %s\n", kTool, img.error.c_str());
@@ -63,7 +65,8 @@ int check_image(const std::string& path, uint32_t lo, uint32_t hi, unsigned thre
   }
   std::optional<brdf::sc::BrdfBlock> model;
   try {
-    model.emplace(("sc_k" + std::to_string(img.squarings)).c_str(), img);
+    model.emplace(("sc_p" + std::to_string(pipeline) + "_k" + std::to_string(img.squarings)).c_str(),
+                  img, pipeline);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "%s: %s: %s\n", kTool, path.c_str(), e.what());
     return 2;
@@ -84,12 +87,15 @@ int check_image(const std::string& path, uint32_t lo, uint32_t hi, unsigned thre
     return true;
   });
   const double sc_s = seconds_since(t0);
+  // The configuration: k, and the pipeline where it is not the paper's.
+  const std::string config =
+      "k=" + std::to_string(img.squarings) + (pipeline == 0 ? "" : " pipeline=" + std::to_string(pipeline));
   for (const auto& m : found) {
     if (!m) continue;
     std::fprintf(stderr,
-                 "%s: %s: mismatch at k=%d n=%u cos=0x%05x: systemc spec=0x%05x range_err=%d, "
+                 "%s: %s: mismatch at %s n=%u cos=0x%05x: systemc spec=0x%05x range_err=%d, "
                  "golden spec=0x%05x range_err=%d\n",
-                 kTool, path.c_str(), img.squarings, m->n, m->cos, m->sc.spec, m->sc.range_err,
+                 kTool, path.c_str(), config.c_str(), m->n, m->cos, m->sc.spec, m->sc.range_err,
                  m->golden.spec, m->golden.range_err);
     return 1;
   }
@@ -106,9 +112,9 @@ int check_image(const std::string& path, uint32_t lo, uint32_t hi, unsigned thre
   const double golden_s = seconds_since(t1);
   const uint64_t vectors = uint64_t{hi - lo + 1} * kCosCodes;
   std::printf(
-      "%s: k=%d %s: %llu vectors (n %u..%u x %u cos codes), all equal; systemc + golden %.2f s, "
+      "%s: %s %s: %llu vectors (n %u..%u x %u cos codes), all equal; systemc + golden %.2f s, "
       "golden alone %.2f s (checksum %08x), ratio %.1f\n",
-      kTool, img.squarings, path.c_str(), static_cast<unsigned long long>(vectors), lo, hi,
+      kTool, config.c_str(), path.c_str(), static_cast<unsigned long long>(vectors), lo, hi,
       kCosCodes, sc_s, golden_s, checksum.load(), sc_s / golden_s);
   return 0;
 }
@@ -122,9 +128,15 @@ int sc_main(int argc, char** argv) {
   for (int k = 0; k <= fmt::kMaxSquarings; ++k)
     images.push_back(std::string(BRDF_ROM_DIR) + "/" + brdf::prom_basename(k) + ".hex");
   unsigned threads = 2;
+  int pipeline = 0;
   uint32_t n_lo = 0, n_hi = fmt::kPromDepth - 1;
   app.add_option("images", images, "PROM images (default: the committed ones, k = 0..3)");
   brdf::cli::add_threads(app, threads, "worker threads");
+  app.add_option("--pipeline", pipeline,
+                 "the block's Pipeline, 0 (the paper's) or 1 (registers inside the arithmetic, "
+                 "docs/pipeline.md)")
+      ->check(brdf::cli::Range(0, fmt::kMaxPipeline))
+      ->capture_default_str();
   app.add_option("--n-lo", n_lo, "first n code")->check(brdf::cli::Range(0, fmt::kPromDepth - 1));
   app.add_option("--n-hi", n_hi, "last n code")->check(brdf::cli::Range(0, fmt::kPromDepth - 1));
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
@@ -133,7 +145,7 @@ int sc_main(int argc, char** argv) {
     return 2;
   }
   for (const std::string& path : images)
-    if (const int rc = check_image(path, n_lo, n_hi, threads); rc != 0) return rc;
+    if (const int rc = check_image(path, pipeline, n_lo, n_hi, threads); rc != 0) return rc;
   return 0;
 }
 

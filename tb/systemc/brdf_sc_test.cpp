@@ -420,6 +420,29 @@ TEST_CASE("reset clears every stage of the pipelined block at once") {
   CHECK(h.spec.read() == 0);
 }
 
+// The pipelined squaring stage (both halves: y'^2 in pieces, joined and
+// rounded) against the paper's squarer, at every y of 0 .. 1.0, every j and
+// every stage: with sc_exhaustive_p1_k0, which proves the quadratic path,
+// and sc_exhaustive_k1..k3, which prove the paper's squarers, the proof of
+// the pipelined block's every k.
+TEST_CASE("the pipelined squaring stage equals the paper's at every y, j and stage") {
+  for (int stage = 1; stage <= fmt::kMaxSquarings; ++stage) {
+    const std::string name = std::to_string(stage);
+    const brdf::sc::Squarer paper(("paper" + name).c_str(), stage);
+    const brdf::sc::SplitSquarer piped(("piped" + name).c_str(), stage);
+    int differ = 0, squared = 0;
+    for (uint32_t j = 0; j <= fmt::kMaxSquarings; ++j)
+      for (uint32_t y = 0; y <= fmt::kOutOne; ++y) {
+        const brdf::sc::Spec want = paper.eval(y, j);
+        differ += piped.eval(y, j) != want;
+        squared += want != y;
+      }
+    INFO("stage " << stage);
+    CHECK(differ == 0);
+    CHECK(squared > 60000);  // the stages that square did
+  }
+}
+
 TEST_CASE("the block refuses a pipeline other than 0 or 1") {
   CHECK_THROWS_WITH(BrdfBlock("dut", committed_image(), 2), "pipeline 2; expected 0..1");
 }
