@@ -113,21 +113,37 @@ foreach(k 1 2 3)
     ${script} --squarings ${k} --stimulus resets --seed 3 --cycles 20000)
 endforeach()
 # The pipelined block (--pipeline 1, docs/pipeline.md), every k: latency
-# 9 + 2k, the same results. RTL and golden (the SystemC model follows).
+# 9 + 2k, the same results; the RTL, the SystemC model and the golden
+# reference, each with Pipeline = 1.
 foreach(k 0 1 2 3)
-  lockstep_test(lockstep_p1_k${k}_all 0 "models rtl,;mismatches 0;cycles 200[0-9][0-9][0-9] "
-    ${script} --pipeline 1 --models rtl --squarings ${k} --stimulus all --seed 11 --cycles 200000)
+  lockstep_test(lockstep_p1_k${k}_all 0 "models both,;mismatches 0;cycles 200[0-9][0-9][0-9] "
+    ${script} --pipeline 1 --squarings ${k} --stimulus all --seed 11 --cycles 200000)
   lockstep_test(lockstep_p1_k${k}_reset_mid_stream 0
-    "mismatches 0;cycles 200[0-9][0-9] \\([0-9][0-9][0-9]+ in reset\\)"
-    ${script} --pipeline 1 --models rtl --squarings ${k} --stimulus resets --seed 3 --cycles 20000)
+    "models both,;mismatches 0;cycles 200[0-9][0-9] \\([0-9][0-9][0-9]+ in reset\\)"
+    ${script} --pipeline 1 --squarings ${k} --stimulus resets --seed 3 --cycles 20000)
 endforeach()
-# The checker bites on the pipelined block: an output LSB and a valid flag
-# of the RTL, and a reset it misses, each at its cycle.
-lockstep_test(lockstep_p1_fault_rtl_lsb 1 "mismatch at cycle 100 in rtl"
-  ${script} --pipeline 1 --models rtl --stimulus directed --fault rtl:lsb:100)
+# The checker bites on the pipelined block, in either model with the other
+# agreeing: an output LSB, a valid and a range flag as the checker sees
+# them, a bit of a(500) (seen at cycle 36 + 9 - 1), and a reset missed (k =
+# 2: first seen at cycle 206 + 13 - 1, the inputs of the reset's cycle taken
+# as a sample).
+lockstep_test(lockstep_p1_fault_rtl_lsb 1 "mismatch at cycle 100 in rtl[^ ];sc: +${ok}"
+  ${script} --pipeline 1 --stimulus directed --fault rtl:lsb:100)
+lockstep_test(lockstep_p1_fault_sc_lsb 1 "mismatch at cycle 100 in sc[^ ];rtl: +${ok}"
+  ${script} --pipeline 1 --stimulus directed --fault sc:lsb:100)
+lockstep_test(lockstep_p1_fault_sc_valid 1 "mismatch at cycle 150 in sc[^ ];rtl: +${ok}"
+  ${script} --pipeline 1 --stimulus directed --fault sc:valid:150)
+lockstep_test(lockstep_p1_fault_sc_range 1 "mismatch at cycle 60 in sc[^ ];rtl: +${ok}"
+  ${script} --pipeline 1 --stimulus directed --fault sc:range:60)
+lockstep_test(lockstep_p1_fault_sc_prom 1
+  "mismatch at cycle 44 in sc[^ ];stimulus: cycle 36 rst_n=1 in_valid=1 n=500 cos=0x0ffff;rtl: +${ok}"
+  ${script} --pipeline 1 --stimulus directed --fault sc:prom:500:20)
 lockstep_test(lockstep_p1_k2_fault_rtl_reset 1
-  "mismatch at cycle 218 in rtl[^ ];none since the reset sampled at cycle 206"
-  ${script} --pipeline 1 --models rtl --squarings 2 --stimulus directed --fault rtl:reset:206)
+  "mismatch at cycle 218 in rtl[^ ];none since the reset sampled at cycle 206;sc: +${ok}"
+  ${script} --pipeline 1 --squarings 2 --stimulus directed --fault rtl:reset:206)
+lockstep_test(lockstep_p1_k2_fault_sc_reset 1
+  "mismatch at cycle 218 in sc[^ ];none since the reset sampled at cycle 206;rtl: +${ok}"
+  ${script} --pipeline 1 --squarings 2 --stimulus directed --fault sc:reset:206)
 lockstep_test(lockstep_bad_pipeline 2 "--pipeline: expected 0\\.\\.1, got 2"
   -DEXPECT_STDERR_LINES=1 ${script} --pipeline 2)
 

@@ -354,7 +354,7 @@ RunResult simulate(const Options& opt, const LoadedProm& image, const std::vecto
   std::unique_ptr<RtlBlock> rtl_model;
   sc_core::sc_trace_file* sc_file = nullptr;
   if (with_sc) {
-    sc_model = std::make_unique<sc::BrdfBlock>("sc", image_of(Model::kSc));
+    sc_model = std::make_unique<sc::BrdfBlock>("sc", image_of(Model::kSc), opt.pipeline);
     bench.attach(*sc_model, Model::kSc, faults_of(Model::kSc, false));
     if (sc_out) {
       sc_file = sc_core::sc_create_vcd_trace_file(sc_out->writer_stem().c_str());
@@ -407,8 +407,8 @@ void add_options(brdf::cli::App& app, Options& opt) {
                  "SystemC model and the golden reference with that many stages")
       ->capture_default_str();
   app.add_option("--pipeline", opt.pipeline,
-                 "the block's Pipeline, 0 or 1 (docs/pipeline.md): the RTL built with it, the "
-                 "SystemC model and the golden reference with its latency; the same results")
+                 "the block's Pipeline, 0 or 1 (docs/pipeline.md): the RTL and the SystemC "
+                 "model built with it, the golden reference with its latency; the same results")
       ->capture_default_str();
   app.add_option("--prom", opt.prom,
                  "$readmemh PROM image (default: rom/a_coeffs.hex, rom/a_coeffs_kK.hex with "
@@ -588,11 +588,6 @@ int run(int argc, char** argv) {
   if (const int rc = load_image(opt, image); rc != 0) return rc;
   if (opt.pipeline != 0 && opt.stream) {
     std::fprintf(stderr, "%s: --pipeline: the stream wrapper has the paper's block only\n", kProg);
-    return 2;
-  }
-  if (opt.pipeline != 0 && opt.with_sc()) {
-    std::fprintf(stderr, "%s: --pipeline: the SystemC model has the paper's block only; use "
-                 "--models rtl\n", kProg);
     return 2;
   }
   if (opt.stream) {
