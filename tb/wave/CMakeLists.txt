@@ -21,51 +21,53 @@ function(wave_test name rc regex)
 endfunction()
 set(run -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --)
 
-wave_test(wave_generate 0 "mismatches 0;waveform of rtl: ;waveform of sc: "
-  ${run} $<TARGET_FILE:brdf-lockstep> --stimulus wave --seed 1
-  --trace-rtl ${out}/rtl.vcd --trace-sc ${out}/sc.vcd)
-set_tests_properties(wave_generate PROPERTIES FIXTURES_SETUP wave_out)
+# One configuration of the block (brdf-lockstep's further arguments): its
+# run of that stimulus writes both waveforms (wave_generate<suffix>); the
+# whole waveform, every signal of each model, equals its golden
+# (golden/rtl<suffix>.vcd, sc<suffix>.vcd), and the two models agree on the
+# `shared` signals the SystemC model shows, all of its own, the RTL having
+# `only_rtl` more.
+function(wave_configuration suffix cycles shared only_rtl)
+  wave_test(wave_generate${suffix} 0 "mismatches 0;waveform of rtl: ;waveform of sc: "
+    ${run} $<TARGET_FILE:brdf-lockstep> ${ARGN} --stimulus wave --seed 1
+    --trace-rtl ${out}/rtl${suffix}.vcd --trace-sc ${out}/sc${suffix}.vcd)
+  set_tests_properties(wave_generate${suffix} PROPERTIES FIXTURES_SETUP wave_out${suffix})
+  foreach(model rtl sc)
+    wave_test(wave_${model}_matches_golden${suffix} 0 "same: [0-9]+ signals equal over ${cycles} cycles"
+      ${run} ${vcddiff} ${golden}/${model}${suffix}.vcd ${out}/${model}${suffix}.vcd)
+  endforeach()
+  wave_test(wave_rtl_matches_sc${suffix} 0
+    "same: ${shared} signals equal over ${cycles} cycles; ${only_rtl} only in A, 0 only in B"
+    ${run} ${vcddiff} ${out}/rtl${suffix}.vcd ${out}/sc${suffix}.vcd ${models})
+  set_tests_properties(wave_rtl_matches_golden${suffix} wave_sc_matches_golden${suffix}
+                       wave_rtl_matches_sc${suffix} PROPERTIES FIXTURES_REQUIRED wave_out${suffix})
+endfunction()
 
-# The whole waveform, every signal of each model, against its golden.
-wave_test(wave_rtl_matches_golden 0 "same: [0-9]+ signals equal over 100 cycles"
-  ${run} ${vcddiff} ${golden}/rtl.vcd ${out}/rtl.vcd)
-wave_test(wave_sc_matches_golden 0 "same: [0-9]+ signals equal over 100 cycles"
-  ${run} ${vcddiff} ${golden}/sc.vcd ${out}/sc.vcd)
-# The SystemC model names all of its 60 signals as the RTL does.
-wave_test(wave_rtl_matches_sc 0 "same: 60 signals equal over 100 cycles; 59 only in A, 0 only in B"
-  ${run} ${vcddiff} ${out}/rtl.vcd ${out}/sc.vcd ${models})
-set_tests_properties(wave_rtl_matches_golden wave_sc_matches_golden wave_rtl_matches_sc
-                     PROPERTIES FIXTURES_REQUIRED wave_out)
-
-# The same per squarings count K = 1..3 (golden/rtl_k<K>.vcd, sc_k<K>.vcd):
-# both models with the squaring stages sq1 .. sq<K>, same names as the RTL.
-set(shared_k1 74)
-set(shared_k2 87)
-set(shared_k3 100)
-set(only_rtl_k1 69)
-set(only_rtl_k2 79)
-set(only_rtl_k3 89)
-foreach(k 1 2 3)
-  math(EXPR cycles "100 + ${k}")
-  wave_test(wave_generate_k${k} 0 "mismatches 0;waveform of rtl: ;waveform of sc: "
-    ${run} $<TARGET_FILE:brdf-lockstep> --squarings ${k} --stimulus wave --seed 1
-    --trace-rtl ${out}/rtl_k${k}.vcd --trace-sc ${out}/sc_k${k}.vcd)
-  set_tests_properties(wave_generate_k${k} PROPERTIES FIXTURES_SETUP wave_out_k${k})
-  wave_test(wave_rtl_matches_golden_k${k} 0 "same: [0-9]+ signals equal over ${cycles} cycles"
-    ${run} ${vcddiff} ${golden}/rtl_k${k}.vcd ${out}/rtl_k${k}.vcd)
-  wave_test(wave_sc_matches_golden_k${k} 0 "same: [0-9]+ signals equal over ${cycles} cycles"
-    ${run} ${vcddiff} ${golden}/sc_k${k}.vcd ${out}/sc_k${k}.vcd)
-  wave_test(wave_rtl_matches_sc_k${k} 0
-    "same: ${shared_k${k}} signals equal over ${cycles} cycles; ${only_rtl_k${k}} only in A, 0 only in B"
-    ${run} ${vcddiff} ${out}/rtl_k${k}.vcd ${out}/sc_k${k}.vcd ${models})
-  set_tests_properties(wave_rtl_matches_golden_k${k} wave_sc_matches_golden_k${k}
-                       wave_rtl_matches_sc_k${k} PROPERTIES FIXTURES_REQUIRED wave_out_k${k})
-endforeach()
+# The paper's block: 100 cycles, the SystemC model's 60 signals.
+wave_configuration("" 100 60 59)
+# Per squarings count K = 1..3: both models with the squaring stages
+# sq1 .. sq<K>, same names as the RTL, one cycle more each.
+wave_configuration(_k1 101 74 69 --squarings 1)
+wave_configuration(_k2 102 87 79 --squarings 2)
+wave_configuration(_k3 103 100 89 --squarings 3)
+# The pipelined block (Pipeline = 1, k = 0, latency 9): the SystemC model
+# also traces g_pipe's registers and wires under the RTL's names.
+wave_configuration(_p1 105 189 254 --pipeline 1)
 # The k = 2 golden against the k = 3 run: the extra stage is caught.
 wave_test(wave_bites_squarings 1
   "sq3\\.square\\.j_i: cycle 0: only in [^ ]*rtl_k3\\.vcd;different: [0-9]+ of [0-9]+ signals differ"
   ${run} ${vcddiff} ${golden}/rtl_k2.vcd ${out}/rtl_k3.vcd)
 set_tests_properties(wave_bites_squarings PROPERTIES FIXTURES_REQUIRED "wave_out_k3")
+
+# Each model's pipelined golden against its run of the paper's block: the
+# pipelined path is caught, and the five cycles more.
+wave_test(wave_bites_pipeline 1
+  "a_line: cycle 0: only in [^ ]*rtl_p1\\.vcd;cycles: 105 in [^ ]*rtl_p1\\.vcd, 100 in [^ ]*rtl\\.vcd;different: [0-9]+ of [0-9]+ signals differ"
+  ${run} ${vcddiff} ${golden}/rtl_p1.vcd ${out}/rtl.vcd)
+wave_test(wave_bites_pipeline_sc 1
+  "add1\\.e_o: cycle 0: only in [^ ]*sc_p1\\.vcd;cycles: 105 in [^ ]*sc_p1\\.vcd, 100 in [^ ]*sc\\.vcd;different: [0-9]+ of [0-9]+ signals differ"
+  ${run} ${vcddiff} ${golden}/sc_p1.vcd ${out}/sc.vcd)
+set_tests_properties(wave_bites_pipeline wave_bites_pipeline_sc PROPERTIES FIXTURES_REQUIRED wave_out)
 
 # FST, Verilator's own format (the VCD above is converted from it).
 wave_test(wave_generate_fst 0 "mismatches 0;waveform of rtl: "
