@@ -88,27 +88,51 @@ function(brdf_sc_mutant_library id)
   target_link_libraries(brdf_sc_${id} PUBLIC brdf_systemc brdf_io)
 endfunction()
 
+# A SystemC mutant that the exhaustive SystemC check must kill, on the
+# image and n codes of its further arguments.
+function(sc_exhaustive_mutant id regex)
+  brdf_sc_mutant_library(${id})
+  add_executable(mutant-${id} ${CMAKE_SOURCE_DIR}/tb/exhaustive/sc_exhaustive.cpp)
+  target_compile_definitions(mutant-${id} PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
+  target_link_libraries(mutant-${id} PRIVATE brdf_sc_${id} brdf_common)
+  add_test(NAME mutation.${id}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=${regex}"
+            -P ${expect} -- $<TARGET_FILE:mutant-${id}> ${ARGN})
+endfunction()
+
+# A SystemC mutant that one test case of the model's unit tests must kill,
+# failing `failed` assertions (Catch2's exit code). The tests' objects are
+# those of brdf_sc_tests: a mutation in brdf_block*.cpp, which they do not
+# include, reaches them through the library.
+function(sc_unit_mutant id test_case failed regex)
+  brdf_sc_mutant_library(${id})
+  add_executable(mutant-${id} $<TARGET_OBJECTS:brdf_sc_test_objects>)
+  target_link_libraries(mutant-${id} PRIVATE brdf_sc_${id} Catch2::Catch2WithMain)
+  add_test(NAME mutation.${id}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=${failed} "-DEXPECT_REGEX=${regex}"
+            -P ${expect} -- $<TARGET_FILE:mutant-${id}> "${test_case}")
+endfunction()
+
 # CLAMP without its clamp: the exhaustive SystemC check.
-brdf_sc_mutant_library(sc_clamp_removed)
-add_executable(mutant-sc_clamp_removed ${CMAKE_SOURCE_DIR}/tb/exhaustive/sc_exhaustive.cpp)
-target_compile_definitions(mutant-sc_clamp_removed PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
-target_link_libraries(mutant-sc_clamp_removed PRIVATE brdf_sc_sc_clamp_removed brdf_common)
-add_test(NAME mutation.sc_clamp_removed
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=mismatch at k=0 n=[0-9]+ cos=0x"
-          -P ${expect} -- $<TARGET_FILE:mutant-sc_clamp_removed> --n-lo 1000 --n-hi 1000
-          ${BRDF_ROM_DIR}/a_coeffs.hex)
+sc_exhaustive_mutant(sc_clamp_removed "mismatch at k=0 n=[0-9]+ cos=0x"
+                     --n-lo 1000 --n-hi 1000 ${BRDF_ROM_DIR}/a_coeffs.hex)
 
 # out_valid one cycle early: the model's unit test of the pipeline stages
-# fails both checks of out_valid (Catch2 exits with the failed assertions).
-# The mutation is in brdf_block.cpp, which the test does not include: the
-# test's objects are those of brdf_sc_tests.
-brdf_sc_mutant_library(sc_valid_delay)
-add_executable(mutant-sc_valid_delay $<TARGET_OBJECTS:brdf_sc_test_objects>)
-target_link_libraries(mutant-sc_valid_delay PRIVATE brdf_sc_sc_valid_delay Catch2::Catch2WithMain)
-add_test(NAME mutation.sc_valid_delay
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
-          "-DEXPECT_REGEX=CHECK_FALSE\\( h.out_valid.read\\(\\) \\);test cases: +1 \\| +0 passed \\| +1 failed"
-          -P ${expect} -- $<TARGET_FILE:mutant-sc_valid_delay> "one sample moves one stage per rising edge")
+# fails both checks of out_valid.
+sc_unit_mutant(sc_valid_delay "one sample moves one stage per rising edge" 2
+  "CHECK_FALSE\\( h.out_valid.read\\(\\) \\);test cases: +1 \\| +0 passed \\| +1 failed")
+
+# The pipelined block's ADD2 chunks without their carry in of 1: the
+# exhaustive check of the pipelined block, at n = 1000.
+sc_exhaustive_mutant(sc_p1_chunk_carry_in "mismatch at k=0 pipeline=1 n=1000 cos=0x"
+                     --pipeline 1 --n-lo 1000 --n-hi 1000 ${BRDF_ROM_DIR}/a_coeffs.hex)
+
+# The pipelined block's range flag of n without n_loaded: the flag of RG1's
+# reset value, n = 0, comes out after a reset, in each of the four k, where
+# the unit test of the latency has every n in range. The datapath alone, and
+# so the exhaustive check, cannot show it.
+sc_unit_mutant(sc_p1_n_loaded "the pipelined block puts a sample out after 9 + 2k edges for every k" 4
+  "CHECK\\( range_errs\\[k\\] == 0 \\);test cases: +1 \\| +0 passed \\| +1 failed")
 
 # The pow unit's mutant netlist (tb/mutation/rtl_mutants.sh --config lin5, the
 # sample of scripts/mutate): it is drawn, with every part's mutants, both

@@ -247,18 +247,21 @@ TEST_CASE("reset clears every stage at once, without a clock edge") {
 
 // The pipelined block (Pipeline = 1): four of them, k = 0 .. 3, on one
 // clock. One valid sample, then bubbles: each block's out_valid is high for
-// exactly one cycle, after 9 + 2k edges, with the golden result.
-TEST_CASE("the pipelined block puts a sample out after 9 + 2k edges, for every k") {
+// exactly one cycle, after 9 + 2k edges, with the golden result. Every n is
+// in range: range_err stays low throughout, the cycles after the reset
+// included (RG1's reset value 0 is no sample).
+TEST_CASE("the pipelined block puts a sample out after 9 + 2k edges for every k") {
   std::vector<brdf::LoadedProm> images;
   for (int k = 0; k <= fmt::kMaxSquarings; ++k) images.push_back(committed_image(k));
   Harness h(images[0], 1);
   for (int k = 1; k <= fmt::kMaxSquarings; ++k) h.add("p1_k" + std::to_string(k), images[k], 1);
   std::vector<BrdfBlock*> blocks{&h.dut};
-  std::vector<sc_core::sc_signal<bool>*> valid{&h.out_valid};
+  std::vector<sc_core::sc_signal<bool>*> valid{&h.out_valid}, range{&h.range_err};
   std::vector<SpecSignal*> spec{&h.spec};
   for (const auto& u : h.units) {
     blocks.push_back(&u->block);
     valid.push_back(&u->out_valid);
+    range.push_back(&u->range_err);
     spec.push_back(&u->spec);
   }
   h.rst_n.write(false);
@@ -267,12 +270,13 @@ TEST_CASE("the pipelined block puts a sample out after 9 + 2k edges, for every k
 
   const uint32_t n = 1000, cos = 0x0fff0;
   h.drive(true, n, cos);
-  std::vector<int> at(blocks.size(), 0), pulses(blocks.size(), 0);
+  std::vector<int> at(blocks.size(), 0), pulses(blocks.size(), 0), range_errs(blocks.size(), 0);
   std::vector<uint32_t> got(blocks.size(), 0);
   for (int edge = 1; edge <= fmt::kLatencyMax + 3; ++edge) {
     h.edge();
     h.drive(false, 3, 0x3ffff);  // bubbles, with other data
     for (size_t k = 0; k < blocks.size(); ++k) {
+      range_errs[k] += range[k]->read();
       if (!valid[k]->read()) continue;
       at[k] = edge;
       ++pulses[k];
@@ -286,6 +290,7 @@ TEST_CASE("the pipelined block puts a sample out after 9 + 2k edges, for every k
     CHECK(pulses[k] == 1);
     CHECK(at[k] == 9 + 2 * k);
     CHECK(got[k] == fixed::spec_squarings(k, images[k].words[n], cos));
+    CHECK(range_errs[k] == 0);
   }
   CHECK(got[3] != got[0]);  // the stages did square
 }
@@ -294,7 +299,7 @@ TEST_CASE("the pipelined block puts a sample out after 9 + 2k edges, for every k
 // class of n (out of range, the ends, the middle) and of cos (negative, 0,
 // the LSBs, 1.0 and above), back to back, with bubbles. Sample i is
 // sampled at edge i; each block shows its result latency - 1 edges later.
-TEST_CASE("the pipelined block gives the paper's results, cycle for cycle after its latency") {
+TEST_CASE("the pipelined block gives the paper's results cycle for cycle after its latency") {
   Harness h(committed_image(0), 1);
   h.add("p0_k0", committed_image(0), 0);
   for (int k = 1; k <= fmt::kMaxSquarings; ++k) {
@@ -425,7 +430,7 @@ TEST_CASE("reset clears every stage of the pipelined block at once") {
 // every stage: with sc_exhaustive_p1_k0, which proves the quadratic path,
 // and sc_exhaustive_k1..k3, which prove the paper's squarers, the proof of
 // the pipelined block's every k.
-TEST_CASE("the pipelined squaring stage equals the paper's at every y, j and stage") {
+TEST_CASE("the pipelined squaring stage equals the paper's at every y and j of every stage") {
   for (int stage = 1; stage <= fmt::kMaxSquarings; ++stage) {
     const std::string name = std::to_string(stage);
     const brdf::sc::Squarer paper(("paper" + name).c_str(), stage);
