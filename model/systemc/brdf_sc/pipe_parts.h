@@ -4,7 +4,7 @@
 // each eval() the part's combinational function written from its RTL file
 // (rtl/brdf_one_minus.v .. brdf_square_join.v), each register part loading
 // its eval() every cycle. Another arithmetic than the paper's parts, with
-// the same output bits: c (1 - c) instead of c - c^2, products in pieces,
+// the same output bits: c (1 - c) instead of c^2 - c, products in pieces,
 // ADD2 as a carry-save pair added in chunks of at most 10 bits.
 #pragma once
 
