@@ -34,8 +34,8 @@ struct PipeStageValues {
   uint32_t e_q2;       // 1 - c
   uint32_t m_lo_q3, m_hi_q3;
   uint32_t m_q4;  // c (1 - c)
-  uint32_t p00, p01, p10, p11;  // p_q5
-  uint64_t sum, carry;          // sum_carry_q6
+  uint32_t p00, p01, p10, p11;  // p00_q5 .. p11_q5
+  uint64_t sum, carry;          // sum_q6, carry_q6
   uint64_t chunks_q7;
   uint64_t candidates_q8;
   uint32_t j[kJCopiesMax];  // j after stages 5 .. 8 + 2 squarings

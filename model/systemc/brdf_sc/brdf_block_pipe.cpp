@@ -148,9 +148,6 @@ void fill_add2(TracedPipe& t, const Mul2Pieces& p_q5, C c_q5, const CarrySave& q
   t.carry_d = d6.carry;
   t.sum_q = q6.sum;
   t.carry_q = q6.carry;
-  using Pair = decltype(t.sum_carry_q6);
-  t.sum_carry_d = packed<Pair>({{t.sum_d, kProdBits}, {t.carry_d, kProdBits}});
-  t.sum_carry_q6 = packed<Pair>({{t.sum_q, kProdBits}, {t.carry_q, kProdBits}});
   t.chunks_d = traced(Add2Chunks::eval(q6));
   t.chunks_q = traced(q7);
   t.candidates_d = traced(Add2Resolve::eval(q7));
@@ -199,17 +196,13 @@ void BrdfBlock::update_traced_pipe(const StageValues& v) {
   t.m_d = MulJoin<fmt::kCosFrac>::eval(mul1_split_.q());
   t.m_kept = static_cast<uint32_t>(Mul1Join::eval(mul1_split_.q()));
   t.m_q4 = p.m_q4;
-  // Stage 5: MUL2's pieces, one register.
+  // Stage 5: MUL2's pieces, a register each.
   const Mul2Pieces d = Mul2Split::eval(Prom::a_field(a_line_.q(1)), mul1_join_.q());
   const uint64_t pd[4] = {d.p00, d.p01, d.p10, d.p11}, pq[4] = {p.p00, p.p01, p.p10, p.p11};
-  constexpr int kLow = kPieceLowBits, kHigh = kPieceHighBits;
   for (int i = 0; i < 4; ++i) {
     t.p_d[i] = static_cast<uint32_t>(pd[i]);
     t.p_q[i] = static_cast<uint32_t>(pq[i]);
   }
-  using Pieces = decltype(t.p_q5);
-  t.p_d_packed = packed<Pieces>({{pd[0], kLow}, {pd[1], kHigh}, {pd[2], kLow}, {pd[3], kHigh}});
-  t.p_q5 = packed<Pieces>({{pq[0], kLow}, {pq[1], kHigh}, {pq[2], kLow}, {pq[3], kHigh}});
   fill_add2(t, mul2_split_.q(), c_line_.q(3), add2_csa_.q(), add2_chunks_.q(), add2_resolve_.q());
   update_traced_squares(v);
 }
@@ -291,11 +284,10 @@ void trace_products(const Tracer& tr, const TracedPipe& t) {
   for (int i = 0; i < 4; ++i) {
     const int bits = i % 2 == 0 ? kPieceLowBits : kPieceHighBits;
     const std::string name = piece[i];
-    tr.u32(t.p_d[i], bits, {g + name + "_d", g + "mul2." + name + "_o"});
-    tr.u32(t.p_q[i], bits, {g + "add2." + name + "_i"});
+    tr.u32(t.p_d[i], bits, {g + name + "_d", g + "mul2." + name + "_o", g + name + "_q.d_i"});
+    tr.u32(t.p_q[i], bits,
+           {g + name + "_q5", g + name + "_q.q_o", g + name + "_q.q", g + "add2." + name + "_i"});
   }
-  tr.wide(t.p_d_packed, {g + "p_q.d_i"});
-  tr.wide(t.p_q5, {g + "p_q5", g + "p_q.q_o", g + "p_q.q"});
 }
 
 // Stages 6 .. 9: ADD2's carry-save pair, its chunks, the candidates, the
@@ -305,12 +297,11 @@ void trace_add2(const Tracer& tr, const TracedPipe& t) {
   tr.u64(t.w, kProdBits, {g + "add2.w"});
   tr.u64(t.s1, kProdBits, {g + "add2.s1"});
   tr.u64(t.k1, kProdBits, {g + "add2.k1"});
-  tr.u64(t.sum_d, kProdBits, {g + "sum_d", g + "add2.sum_o"});
-  tr.u64(t.carry_d, kProdBits, {g + "carry_d", g + "add2.carry_o"});
-  tr.wide(t.sum_carry_d, {g + "sum_carry_q.d_i"});
-  tr.wide(t.sum_carry_q6, {g + "sum_carry_q6", g + "sum_carry_q.q_o", g + "sum_carry_q.q"});
-  tr.u64(t.sum_q, kProdBits, {g + "add2_chunks.sum_i"});
-  tr.u64(t.carry_q, kProdBits, {g + "add2_chunks.carry_i"});
+  tr.u64(t.sum_d, kProdBits, {g + "sum_d", g + "add2.sum_o", g + "sum_q.d_i"});
+  tr.u64(t.carry_d, kProdBits, {g + "carry_d", g + "add2.carry_o", g + "carry_q.d_i"});
+  tr.u64(t.sum_q, kProdBits, {g + "sum_q6", g + "sum_q.q_o", g + "sum_q.q", g + "add2_chunks.sum_i"});
+  tr.u64(t.carry_q, kProdBits,
+         {g + "carry_q6", g + "carry_q.q_o", g + "carry_q.q", g + "add2_chunks.carry_i"});
   tr.flag(t.chunks_d.l0_carry, {g + "l0_carry", g + "add2_chunks.l0_carry_o"});
   tr.flag(t.chunks_q.l0_carry, {g + "add2_resolve.l0_carry_i"});
   for (int f = 0; f < 7; ++f) {

@@ -116,7 +116,7 @@ class Mul1Join : public RegisterPart<M> {
   void comb(const ProductPieces<fmt::kCosFrac>& p) { set_next(eval(p)); }
 };
 
-// MUL2 (brdf_mul2_split.v) in four pieces and their register p_q5:
+// MUL2 (brdf_mul2_split.v) in four pieces and their registers p00_q5 .. p11_q5:
 // a = a_hi 2^H + a_lo, m = m_hi 2^16 + m_lo, pij = a_i m_j.
 inline constexpr int kAHalf = kAWordBits / 2;                 // H
 inline constexpr int kMLow = 16;                              // m_lo's bits
@@ -145,7 +145,7 @@ class Mul2Split : public RegisterPart<Mul2Pieces> {
   void comb(AWord a, M m) { set_next(eval(a, m)); }
 };
 
-// ADD2's carry-save pair (brdf_add2_csa.v) and its register sum_carry_q6:
+// ADD2's carry-save pair (brdf_add2_csa.v) and its registers sum_q6, carry_q6:
 // sum + carry = c 2^S + 2^(S-1) - a c (1 - c) mod 2^ProdW, the paper's ADD2
 // output bit for bit. -P = ~X + ~Y + ~Z + 3, X = p11 2^(H+16) + p00 (no
 // overlap), Y = p10 2^H, Z = p01 2^16; two rows of full adders reduce

@@ -39,10 +39,8 @@ struct TracedPipe {
   uint32_t m_lo_d = 0, m_lo_q3 = 0, m_hi_d = 0, m_hi_q3 = 0, m_kept = 0, m_q4 = 0;
   uint64_t m_d = 0;
   uint32_t p_d[4] = {}, p_q[4] = {};  // p00, p01, p10, p11
-  sc_dt::sc_biguint<kPieceBits> p_d_packed, p_q5;
   // Stages 6 .. 9.
   uint64_t w = 0, s1 = 0, k1 = 0, sum_d = 0, carry_d = 0, sum_q = 0, carry_q = 0;
-  sc_dt::sc_biguint<2 * kProdBits> sum_carry_d, sum_carry_q6;
   TracedChunks chunks_d, chunks_q;
   TracedCandidates candidates_d, candidates_q;
   uint32_t bits = 0, spec_in = 0;
