@@ -179,30 +179,33 @@ TEST_CASE("pipeline= and outreg= set the RTL's Pipeline and OutReg, checked") {
   CHECK_THROWS_WITH(config_from_json(j, "f.json: config"),
                     "f.json: config.pipeline: expected an integer, missing");
 
-  CHECK(parse_error("a 0 16 24 14 pipeline=x\n") ==
-        "c.txt: line 1: pipeline: expected 0..1, got 'x'");
-  CHECK(parse_error("a 0 16 24 14 pipeline=-1\n") ==
-        "c.txt: line 1: pipeline: expected 0..1, got '-1'");
-  CHECK(parse_error("a 0 16 24 14 pipeline=2\n") ==
-        "c.txt: line 1: pipeline: expected 0..1, got '2'");
-  CHECK(parse_error("a 0 16 24 14 pipeline=\n") == "c.txt: line 1: pipeline: expected 0..1, got ''");
-  CHECK(parse_error("a 0 16 24 14 pipeline=1 pipeline=2\n") ==
-        "c.txt: line 1: pipeline: given twice");
-  CHECK(parse_error("a 0 16 24 14\ns 0 16 24 14 stream outreg=2\n") ==
-        "c.txt: line 2: outreg: expected 0 or 1, got '2'");
-  CHECK(parse_error("a 0 16 24 14 outreg=1\n") ==
-        "c.txt: line 1: outreg: a parameter of brdf_stream, for a stream row only");
-  CHECK(parse_error("a 0 16 24 14 depth=3\n") ==
-        "c.txt: line 1: key: expected pipeline=P or outreg=0|1, got 'depth=3'");
-  CHECK(parse_error("a 0 16 24 14 pipeline=1 stream\n") ==
-        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
-        "[outreg=0|1]', got 'a 0 16 24 14 pipeline=1 stream'");
-  CHECK(parse_error("a 0 16 24 14\np pow lin5 pipeline=1\n") ==
-        "c.txt: line 2: expected 'id pow POW_ID', got 'p pow lin5 pipeline=1'");
-  // A stream row of pipeline 1 needs a block row of pipeline 1.
-  CHECK(parse_error("a 0 16 24 14\ns 0 16 24 14 stream pipeline=1\n") ==
-        "c.txt: line 2: design: a stream row needs a block row of the same squarings, widths and "
-        "pipeline before it");
+  // (configs.txt text, the error it gives)
+  const std::pair<const char*, const char*> cases[] = {
+      {"a 0 16 24 14 pipeline=x\n", "c.txt: line 1: pipeline: expected 0..1, got 'x'"},
+      {"a 0 16 24 14 pipeline=-1\n", "c.txt: line 1: pipeline: expected 0..1, got '-1'"},
+      {"a 0 16 24 14 pipeline=2\n", "c.txt: line 1: pipeline: expected 0..1, got '2'"},
+      {"a 0 16 24 14 pipeline=\n", "c.txt: line 1: pipeline: expected 0..1, got ''"},
+      {"a 0 16 24 14 pipeline=1 pipeline=2\n", "c.txt: line 1: pipeline: given twice"},
+      {"a 0 16 24 14\ns 0 16 24 14 stream outreg=2\n",
+       "c.txt: line 2: outreg: expected 0 or 1, got '2'"},
+      {"a 0 16 24 14 outreg=1\n",
+       "c.txt: line 1: outreg: a parameter of brdf_stream, for a stream row only"},
+      {"a 0 16 24 14 depth=3\n",
+       "c.txt: line 1: key: expected pipeline=P or outreg=0|1, got 'depth=3'"},
+      {"a 0 16 24 14 pipeline=1 stream\n",
+       "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
+       "[outreg=0|1]', got 'a 0 16 24 14 pipeline=1 stream'"},
+      {"a 0 16 24 14\np pow lin5 pipeline=1\n",
+       "c.txt: line 2: expected 'id pow POW_ID', got 'p pow lin5 pipeline=1'"},
+      // A stream row of pipeline 1 needs a block row of pipeline 1.
+      {"a 0 16 24 14\ns 0 16 24 14 stream pipeline=1\n",
+       "c.txt: line 2: design: a stream row needs a block row of the same squarings, widths and "
+       "pipeline before it"},
+  };
+  for (const auto& [text, expected] : cases) {
+    CAPTURE(text);
+    CHECK(parse_error(text) == expected);
+  }
 }
 
 TEST_CASE("a pow row names a configuration of the pow unit, with its own latency") {
