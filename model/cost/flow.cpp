@@ -77,7 +77,28 @@ struct Harness {
 Harness set_up_harness(const HwConfig& c, const FlowOptions& o) {
   Harness h;
   h.files = {(std::filesystem::path(o.harness).parent_path() / kShellFile).string(), o.harness};
-  std::vector<std::pair<std::string, std::string>> images;
+  const HarnessParams p = harness_params(c, o.work);
+  if (!p.error.empty()) {
+    h.error = p.error;
+    return h;
+  }
+  h.params = p.params;
+  for (const std::string& f : h.files) {
+    if (!plain_path(f)) {
+      h.error = f + ": a path with white space, quotes or ';' cannot be passed to Yosys";
+      return h;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.work, ec);
+  h.error = write_files_atomically(p.images);
+  return h;
+}
+
+}  // namespace
+
+HarnessParams harness_params(const HwConfig& c, const std::string& work) {
+  HarnessParams h;
   std::ostringstream params;
   params << " -set Design \"" << design_name(c.design) << "\"";
   if (c.design == Design::kPow) {
@@ -87,20 +108,20 @@ Harness set_up_harness(const HwConfig& c, const FlowOptions& o) {
       return h;
     }
     const pow::PowTables t = pow::pow_tables(*pc);
-    const std::string log2 = o.work + "/" + c.id + "_log2.hex";
-    const std::string exp2 = o.work + "/" + c.id + "_exp2.hex";
-    images = {{log2, pow::table_hex(pow::log2_fields(*pc), t.log2)},
-              {exp2, pow::table_hex(pow::exp2_fields(*pc), t.exp2)}};
+    const std::string log2 = work + "/" + c.id + "_log2.hex";
+    const std::string exp2 = work + "/" + c.id + "_exp2.hex";
+    h.images = {{log2, pow::table_hex(pow::log2_fields(*pc), t.log2)},
+                {exp2, pow::table_hex(pow::exp2_fields(*pc), t.exp2)}};
     params << " -set Degree " << pc->degree << " -set Log2Index " << pc->log2_index
            << " -set Log2Frac " << pc->log2_frac << " -set Exp2InFrac " << pc->exp2_in_frac
            << " -set Exp2Index " << pc->exp2_index << " -set Exp2Frac " << pc->exp2_frac
            << " -set Log2File \"" << log2 << "\" -set Exp2File \"" << exp2 << "\"";
   } else {
-    const std::string hex = o.work + "/" + c.id + ".hex";
+    const std::string hex = work + "/" + c.id + ".hex";
     const PromFormat f = c.prom_format();
     const std::vector<uint32_t> words = prom_table_squarings(c.k, f);
     const PromFormat word_format{squarings_word_bits(c.k, f), f.frac_bits};
-    images = {{hex, prom_hex(words, word_format)}};
+    h.images = {{hex, prom_hex(words, word_format)}};
     // The stream wrapper has the default widths only (parse_configs checks
     // it, and the harness stops elaboration otherwise).
     params << " -set CosW " << c.cos_bits() << " -set AW " << c.a_word << " -set AFrac "
@@ -111,19 +132,8 @@ Harness set_up_harness(const HwConfig& c, const FlowOptions& o) {
     if (c.out_reg) params << " -set OutReg 1";
   }
   h.params = params.str();
-  for (const std::string& f : h.files) {
-    if (!plain_path(f)) {
-      h.error = f + ": a path with white space, quotes or ';' cannot be passed to Yosys";
-      return h;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(o.work, ec);
-  h.error = write_files_atomically(images);
   return h;
 }
-
-}  // namespace
 
 const std::vector<Device>& devices() {
   static const std::vector<Device> d{{"hx8k", "ct256", false}, {"up5k", "sg48", true}};

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "brdf/cli.h"
@@ -81,6 +82,18 @@ struct FlowResult {
   double synth_seconds = 0.0, pnr_seconds = 0.0;  // pnr: every seed's
   std::string error;  // one line when both pnr and does_not_fit are empty
 };
+
+// The arguments of Yosys' chparam on the harness's top for c's design
+// (` -set Design "block" -set CosW 18 ...`; Pipeline and OutReg only when
+// they are not 0), and the image files they name in work, (path, text), for
+// run_flow to write. Nothing is written here; error set for an unknown pow
+// configuration.
+struct HarnessParams {
+  std::string params;
+  std::vector<std::pair<std::string, std::string>> images;
+  std::string error;
+};
+HarnessParams harness_params(const HwConfig& c, const std::string& work);
 
 // Writes <work>/<id>.hex (the configuration's PROM image; a pow row's two
 // tables, <id>_log2.hex and <id>_exp2.hex), then runs Yosys once and nextpnr

@@ -43,6 +43,24 @@ std::string parse_error(const std::string& text) {
   return error;
 }
 
+// Rows without the keys pipeline= and outreg=, with either or both, in
+// either order: a, p, q, s, t, u, v.
+std::vector<HwConfig> key_rows() {
+  std::string error;
+  const std::vector<HwConfig> c = parse_configs(
+      "a 0 16 24 14\n"
+      "p 1 16 24 14 pipeline=1\n"
+      "q 1 16 24 14 block pipeline=0\n"
+      "s 1 16 24 14 stream pipeline=1 outreg=1\n"
+      "t 1 16 24 14 stream outreg=0 pipeline=1\n"
+      "u 1 16 24 14 stream\n"
+      "v 1 16 24 14 stream outreg=1\n",
+      "c.txt", error);
+  REQUIRE(error.empty());
+  REQUIRE(c.size() == 7);
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("the committed configs.txt parses, the paper first") {
@@ -135,23 +153,14 @@ TEST_CASE("a stream row is the block of the same widths, placed and routed in it
 }
 
 TEST_CASE("pipeline= and outreg= set the RTL's Pipeline and OutReg, checked") {
-  std::string error;
-  const std::vector<HwConfig> c = parse_configs(
-      "a 0 16 24 14\n"
-      "p 1 16 24 14 pipeline=1\n"
-      "q 1 16 24 14 block pipeline=0\n"
-      "s 1 16 24 14 stream pipeline=1 outreg=1\n"
-      "t 1 16 24 14 stream outreg=0 pipeline=1\n"
-      "u 1 16 24 14 stream\n",
-      "c.txt", error);
-  REQUIRE(error.empty());
-  REQUIRE(c.size() == 6);
+  const std::vector<HwConfig> c = key_rows();
   CHECK((c[0].pipeline == 0 && !c[0].out_reg));
   CHECK((c[1].pipeline == 1 && !c[1].out_reg && c[1].design == Design::kBlock));
   CHECK((c[2].pipeline == 0 && c[2].design == Design::kBlock));
   CHECK((c[3].pipeline == 1 && c[3].out_reg && c[3].design == Design::kStream));
   CHECK((c[4].pipeline == 1 && !c[4].out_reg));
   CHECK((c[5].pipeline == 0 && !c[5].out_reg));
+  CHECK((c[6].pipeline == 0 && c[6].out_reg && c[6].design == Design::kStream));
   // A stream row's block is the one of the same pipeline.
   CHECK(block_of(c, c[3]) == &c[1]);
   CHECK(block_of(c, c[5]) == &c[2]);
@@ -205,6 +214,30 @@ TEST_CASE("pipeline= and outreg= set the RTL's Pipeline and OutReg, checked") {
   for (const auto& [text, expected] : cases) {
     CAPTURE(text);
     CHECK(parse_error(text) == expected);
+  }
+}
+
+TEST_CASE("Yosys sets the harness's Pipeline and OutReg exactly when the row does") {
+  const std::vector<HwConfig> c = key_rows();
+  const std::string k0 = " -set CosW 18 -set AW 24 -set AFrac 14 -set OutW 17 -set Squarings 0";
+  const std::string k1 = " -set CosW 18 -set AW 24 -set AFrac 14 -set OutW 17 -set Squarings 1";
+  const std::string block = " -set Design \"block\"", stream = " -set Design \"stream\"";
+  const std::string expected[] = {
+      block + k0 + " -set PromFile \"w/a.hex\"",
+      block + k1 + " -set PromFile \"w/p.hex\" -set Pipeline 1",
+      block + k1 + " -set PromFile \"w/q.hex\"",
+      stream + k1 + " -set PromFile \"w/s.hex\" -set Pipeline 1 -set OutReg 1",
+      stream + k1 + " -set PromFile \"w/t.hex\" -set Pipeline 1",
+      stream + k1 + " -set PromFile \"w/u.hex\"",
+      stream + k1 + " -set PromFile \"w/v.hex\" -set OutReg 1",
+  };
+  for (size_t i = 0; i < c.size(); ++i) {
+    CAPTURE(c[i].id);
+    const HarnessParams h = harness_params(c[i], "w");
+    CHECK(h.error.empty());
+    CHECK(h.params == expected[i]);
+    REQUIRE(h.images.size() == 1);
+    CHECK(h.images[0].first == "w/" + c[i].id + ".hex");
   }
 }
 
