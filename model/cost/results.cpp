@@ -182,6 +182,22 @@ PnrFigures pnr_from_json(const json& j, const std::string& where) {
   return f;
 }
 
+PnrRecord pnr_record(const HwConfig& c, const Device& d, const FlowOptions& o,
+                     const FlowResult& r) {
+  const bool fits = r.does_not_fit.empty();
+  // PnrRecord's members in order.
+  return {c,
+          d.id,
+          o.freq_mhz,
+          o.seeds,
+          fits ? r.runs : std::vector<SeedRun>{},
+          fits ? r.best_seed : 0,
+          r.pnr,
+          r.does_not_fit,
+          r.synth_seconds,
+          r.pnr_seconds};
+}
+
 json to_json(const PnrRecord& r) {
   json runs = json::array();
   for (const SeedRun& s : r.runs)

@@ -50,6 +50,9 @@ struct PnrRecord {
   std::string does_not_fit;
   double synth_seconds = 0.0, pnr_seconds = 0.0;
 };
+// The record of run_flow's result for c on d: no runs and best seed 0
+// when it does not fit.
+PnrRecord pnr_record(const HwConfig& c, const Device& d, const FlowOptions& o, const FlowResult& r);
 nlohmann::json to_json(const PnrRecord& r);
 // Checks what a run implies: the runs' seeds are those asked for, the best
 // seed is the run of the highest Fmax (best_run) and its Fmax the figures'.

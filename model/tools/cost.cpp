@@ -147,19 +147,9 @@ int run_pnr(const Options& o) {
                 r.does_not_fit.c_str());
   }
   if (o.pnr_out.empty()) return 0;
-  cost::PnrRecord rec;
-  rec.config = *c;
-  rec.device = d->id;
-  rec.freq_target_mhz = o.flow.freq_mhz;
-  rec.seeds = o.flow.seeds;
-  rec.runs = r.runs;
-  rec.best_seed = r.best_seed;
-  rec.figures = r.pnr;
-  rec.does_not_fit = r.does_not_fit;
-  rec.synth_seconds = r.synth_seconds;
-  rec.pnr_seconds = r.pnr_seconds;
-  if (!r.does_not_fit.empty()) rec.runs.clear(), rec.best_seed = 0;
-  if (const std::string why = cost::write_json(o.pnr_out, cost::to_json(rec)); !why.empty())
+  if (const std::string why =
+          cost::write_json(o.pnr_out, cost::to_json(cost::pnr_record(*c, *d, o.flow, r)));
+      !why.empty())
     return fail(2, why);
   return 0;
 }

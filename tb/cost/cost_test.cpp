@@ -488,6 +488,45 @@ TEST_CASE("a place-and-route file keeps every seed's Fmax and is checked on read
   CHECK_FALSE(no_fit.figures);
 }
 
+TEST_CASE("brdf-cost pnr records run_flow's result, without runs when it does not fit") {
+  HwConfig c;
+  c.id = "a";
+  FlowOptions o;
+  o.freq_mhz = 90;
+  o.seeds = {1, 2};
+  FlowResult r;
+  r.pnr = PnrFigures{"clk_i", 60.0, 300, 5280, 5, 6};
+  r.runs = {{1, 50.0, 0.5}, {2, 60.0, 0.25}};
+  r.best_seed = 2;
+  r.synth_seconds = 3.0;
+  r.pnr_seconds = 0.75;
+  const PnrRecord p = pnr_record(c, *find_device("up5k"), o, r);
+  CHECK(p.config.id == "a");
+  CHECK(p.device == "up5k");
+  CHECK(p.freq_target_mhz == 90.0);
+  CHECK(p.seeds == std::vector<int>{1, 2});
+  REQUIRE(p.runs.size() == 2);
+  CHECK((p.runs[1].seed == 2 && p.runs[1].fmax_mhz == 60.0 && p.runs[1].seconds == 0.25));
+  CHECK(p.best_seed == 2);
+  REQUIRE(p.figures);
+  CHECK(p.figures->lc == 300);
+  CHECK(p.does_not_fit.empty());
+  CHECK(p.synth_seconds == 3.0);
+  CHECK(p.pnr_seconds == 0.75);
+  // A design that does not fit after a seed placed: the file has no runs.
+  r.pnr.reset();
+  r.runs.resize(1);
+  r.best_seed = 1;
+  r.does_not_fit = "9 of 8 ICESTORM_DSP";
+  const PnrRecord no_fit = pnr_record(c, *find_device("hx8k"), o, r);
+  CHECK(no_fit.device == "hx8k");
+  CHECK(no_fit.runs.empty());
+  CHECK(no_fit.best_seed == 0);
+  CHECK_FALSE(no_fit.figures);
+  CHECK(no_fit.does_not_fit == "9 of 8 ICESTORM_DSP");
+  CHECK(pnr_record_from_json(to_json(no_fit), "p.json").does_not_fit == "9 of 8 ICESTORM_DSP");
+}
+
 TEST_CASE("the Pareto front keeps exactly the points nothing beats") {
   // (cost, error)
   const std::vector<std::pair<double, double>> p{{10, 0.03},   {12, 0.015}, {11, 0.03},
