@@ -41,13 +41,11 @@ foreach(line IN LISTS config_lines)
   string(REGEX REPLACE "#.*" "" line "${line}")
   string(REGEX MATCHALL "[^ \t]+" f "${line}")
   # The keys (pipeline=P, outreg=0|1; brdf-cost checks them) apart from the
-  # columns.
+  # columns; the last pipeline= (".*" first).
   set(pipeline 0)
-  foreach(field IN LISTS f)
-    if(field MATCHES "^pipeline=(.*)$")
-      set(pipeline ${CMAKE_MATCH_1})
-    endif()
-  endforeach()
+  if(line MATCHES ".*[ \t]pipeline=([^ \t]*)")
+    set(pipeline ${CMAKE_MATCH_1})
+  endif()
   list(FILTER f EXCLUDE REGEX "=")
   list(LENGTH f nf)
   # A pow row, "id pow POW_ID": the Verilated brdf_pow of that configuration.
