@@ -193,15 +193,25 @@ set(harness_lint verilator --lint-only -Wall -I${BRDF_RTL_DIR} --top-module brdf
     ${harness} ${BRDF_COST_HARNESS_SHELL})
 set(block_sources ${rtl_sources})
 set(stream_sources ${rtl_sources} ${BRDF_RTL_DIR}/brdf_stream.v)
+# The same with Pipeline and OutReg set: each branch of the harness that
+# hands them on (the stream wrapper hands its Pipeline to its block).
+set(block_variants "" _pipeline)
+set(stream_variants "" _pipeline _out_reg _pipeline_out_reg)
+set(variant_ "")
+set(variant_pipeline -GPipeline=1)
+set(variant_out_reg -GOutReg=1)
+set(variant_pipeline_out_reg -GPipeline=1 -GOutReg=1)
 foreach(k 0 3)
   set(image ${BRDF_ROM_DIR}/a_coeffs_k${k}.hex)
   if(k EQUAL 0)
     set(image ${BRDF_ROM_DIR}/a_coeffs.hex)
   endif()
   foreach(design block stream)
-    add_test(NAME cost.harness_lint_${design}_k${k}
-      COMMAND ${harness_lint} -GDesign=\"${design}\" -GSquarings=${k} -GPromFile=\"${image}\"
-              ${${design}_sources})
+    foreach(variant IN LISTS ${design}_variants)
+      add_test(NAME cost.harness_lint_${design}${variant}_k${k}
+        COMMAND ${harness_lint} -GDesign=\"${design}\" -GSquarings=${k} -GPromFile=\"${image}\"
+                ${variant${variant}} ${${design}_sources})
+    endforeach()
   endforeach()
 endforeach()
 add_test(NAME cost.harness_lint_pow COMMAND ${harness_lint} -GDesign=\"pow\" ${pow_rtl_sources})
@@ -216,56 +226,44 @@ add_test(NAME cost.harness_refuses_stream_widths
           "-DEXPECT_REGEX=module: 'brdf_timing_harness_stream_has_the_default_widths_only'"
           -P ${expect} -- ${harness_lint} -GDesign=\"stream\" -GAFrac=8
           -GPromFile=\"${BRDF_ROM_DIR}/a_coeffs.hex\" ${stream_sources})
-# The harness hands Pipeline and OutReg on when they are not 0: stand-ins of
-# the block and the wrapper with those parameters (testdata/param_rtl) stop
-# elaboration unless they get the values EXPECT_PIPELINE and EXPECT_OUT_REG
-# name. (The lint tests above show that with both 0 the RTL, which has
-# neither, gets neither.)
-set(param_rtl ${CMAKE_CURRENT_SOURCE_DIR}/testdata/param_rtl)
-set(param_lint verilator --lint-only -I${BRDF_RTL_DIR} --top-module brdf_timing_harness
-    ${harness} ${BRDF_COST_HARNESS_SHELL})
-# cost_harness_passes(<name> <design> <pipeline> <out_reg> [-G...]): the
-# harness with those -G parameters gives the stand-in those values.
-function(cost_harness_passes name design pipeline out_reg)
+# The harness hands Pipeline and OutReg on: a value the RTL refuses stops
+# elaboration by the RTL's own rule, the block's for Pipeline (through the
+# stream wrapper too), the wrapper's for OutReg; a value not handed on
+# would lint clean. Each branch of the harness that sets them, and each of
+# the two in the branch that sets both.
+# cost_harness_passes(<name> <design> <rule> -G...): stops naming <rule>.
+function(cost_harness_passes name design rule)
   add_test(NAME cost.harness_passes_${name}
-    COMMAND ${param_lint} -GDesign=\"${design}\" ${ARGN} +define+EXPECT_PIPELINE=${pipeline}
-            +define+EXPECT_OUT_REG=${out_reg} ${param_rtl}/brdf_${design}.v)
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=module: '${rule}'"
+            -P ${expect} -- ${harness_lint} -GDesign=\"${design}\"
+            -GPromFile=\"${BRDF_ROM_DIR}/a_coeffs.hex\" ${ARGN} ${${design}_sources})
 endfunction()
-cost_harness_passes(block_pipeline block 2 0 -GPipeline=2)
-cost_harness_passes(stream_pipeline stream 3 0 -GPipeline=3)
-cost_harness_passes(stream_out_reg stream 0 1 -GOutReg=1)
-cost_harness_passes(stream_both stream 3 1 -GPipeline=3 -GOutReg=1)
-# The stand-in itself catches a value not handed on.
-add_test(NAME cost.harness_stand_in_catches_missing_pipeline
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
-          "-DEXPECT_REGEX=module: 'brdf_stream_stub_Pipeline_is_not_EXPECT_PIPELINE'"
-          -P ${expect} -- ${param_lint} -GDesign=\"stream\" -GOutReg=1 +define+EXPECT_PIPELINE=2
-          +define+EXPECT_OUT_REG=1 ${param_rtl}/brdf_stream.v)
+set(pipeline_rule brdf_block_Pipeline_must_be_0_or_1)
+set(out_reg_rule brdf_stream_OutReg_must_be_0_or_1)
+cost_harness_passes(block_pipeline block ${pipeline_rule} -GPipeline=2)
+cost_harness_passes(stream_pipeline stream ${pipeline_rule} -GPipeline=2)
+cost_harness_passes(stream_out_reg stream ${out_reg_rule} -GOutReg=2)
+cost_harness_passes(stream_both_pipeline stream ${pipeline_rule} -GPipeline=2 -GOutReg=1)
+cost_harness_passes(stream_both_out_reg stream ${out_reg_rule} -GPipeline=1 -GOutReg=2)
 # The same through brdf-cost pnr and Yosys, from the keys of a
-# configurations file (testdata/param_configs.txt) to the stand-ins.
-add_test(NAME cost.param_rtl_setup
-  COMMAND ${CMAKE_COMMAND} -DSRC=${param_rtl} -DINCLUDE=${BRDF_RTL_DIR}/brdf_format.vh
-          -DOUT=${work}/param_rtl -P ${CMAKE_CURRENT_SOURCE_DIR}/make_param_rtl.cmake)
-set_tests_properties(cost.param_rtl_setup PROPERTIES FIXTURES_SETUP brdf_cost_param_rtl)
-foreach(row pipe1 stream1)
-  add_test(NAME cost.pnr_passes_parameters_${row}
-    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=brdf-cost pnr: ${row} on up5k: fmax 50\\.00 MHz"
-            -P ${expect} -- ${cost} pnr --configs ${CMAKE_CURRENT_SOURCE_DIR}/testdata/param_configs.txt
-            --config ${row} --device up5k --work ${work}/param_${row} --rtl-dir ${work}/param_rtl
-            --seeds 1 --nextpnr ${fake_nextpnr})
-  set_tests_properties(cost.pnr_passes_parameters_${row} PROPERTIES
-                       FIXTURES_REQUIRED brdf_cost_param_rtl)
-endforeach()
-# The stand-ins refuse a row without the keys: the test above can fail.
-add_test(NAME cost.pnr_stand_in_catches_missing_pipeline
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
-          "-DEXPECT_REGEX=^brdf-cost: yosys failed \\(exit 1\\) for base on up5k: .*brdf_block_stub_Pipeline_is_not_EXPECT_PIPELINE"
-          -DEXPECT_STDERR_LINES=1
+# configurations file (testdata/param_configs.txt) to the RTL: the stream
+# row with both keys, with a stand-in nextpnr; Yosys' log must show the
+# wrapper elaborated with OutReg 1 and its block with Pipeline 1 (the rows'
+# chparam arguments themselves are checked by cost_tests).
+add_test(NAME cost.pnr_passes_parameters
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=brdf-cost pnr: stream1 on up5k: fmax 50\\.00 MHz, 10 cycles"
           -P ${expect} -- ${cost} pnr --configs ${CMAKE_CURRENT_SOURCE_DIR}/testdata/param_configs.txt
-          --config base --device up5k --work ${work}/param_base --rtl-dir ${work}/param_rtl
-          --seeds 1 --nextpnr ${fake_nextpnr})
-set_tests_properties(cost.pnr_stand_in_catches_missing_pipeline PROPERTIES
-                     FIXTURES_REQUIRED brdf_cost_param_rtl)
+          --config stream1 --device up5k --work ${work}/param --seeds 1 --nextpnr ${fake_nextpnr})
+set_tests_properties(cost.pnr_passes_parameters PROPERTIES FIXTURES_SETUP brdf_cost_param COST 6)
+# (Yosys lists a derived module's parameters below the line naming it, one
+# a line: the regexes cannot match another module's.)
+add_test(NAME cost.pnr_passes_parameters_to_yosys
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=module `\\\\brdf_stream'\\. (Parameter [^ ]+ = [^ ]+ )*Parameter \\\\OutReg = 1 ;module `\\\\brdf_block'\\. (Parameter [^ ]+ = [^ ]+ )*Parameter \\\\Pipeline = 1 "
+          -P ${expect} -- ${CMAKE_COMMAND} -E cat ${work}/param/stream1-up5k.yosys.log)
+set_tests_properties(cost.pnr_passes_parameters_to_yosys PROPERTIES
+                     FIXTURES_REQUIRED brdf_cost_param)
 add_test(NAME cost.help
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=parse-report" -P ${expect} -- ${cost} --help)
 add_test(NAME cost.software_refuses_bad_n
