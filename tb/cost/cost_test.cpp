@@ -43,6 +43,24 @@ std::string parse_error(const std::string& text) {
   return error;
 }
 
+// Rows without the keys pipeline= and outreg=, with either or both, in
+// either order: a, p, q, s, t, u, v.
+std::vector<HwConfig> key_rows() {
+  std::string error;
+  const std::vector<HwConfig> c = parse_configs(
+      "a 0 16 24 14\n"
+      "p 1 16 24 14 pipeline=1\n"
+      "q 1 16 24 14 block pipeline=0\n"
+      "s 1 16 24 14 stream pipeline=1 outreg=1\n"
+      "t 1 16 24 14 stream outreg=0 pipeline=1\n"
+      "u 1 16 24 14 stream\n"
+      "v 1 16 24 14 stream outreg=1\n",
+      "c.txt", error);
+  REQUIRE(error.empty());
+  REQUIRE(c.size() == 7);
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("the committed configs.txt parses, the paper first") {
@@ -135,23 +153,14 @@ TEST_CASE("a stream row is the block of the same widths, placed and routed in it
 }
 
 TEST_CASE("pipeline= and outreg= set the RTL's Pipeline and OutReg, checked") {
-  std::string error;
-  const std::vector<HwConfig> c = parse_configs(
-      "a 0 16 24 14\n"
-      "p 1 16 24 14 pipeline=1\n"
-      "q 1 16 24 14 block pipeline=0\n"
-      "s 1 16 24 14 stream pipeline=1 outreg=1\n"
-      "t 1 16 24 14 stream outreg=0 pipeline=1\n"
-      "u 1 16 24 14 stream\n",
-      "c.txt", error);
-  REQUIRE(error.empty());
-  REQUIRE(c.size() == 6);
+  const std::vector<HwConfig> c = key_rows();
   CHECK((c[0].pipeline == 0 && !c[0].out_reg));
   CHECK((c[1].pipeline == 1 && !c[1].out_reg && c[1].design == Design::kBlock));
   CHECK((c[2].pipeline == 0 && c[2].design == Design::kBlock));
   CHECK((c[3].pipeline == 1 && c[3].out_reg && c[3].design == Design::kStream));
   CHECK((c[4].pipeline == 1 && !c[4].out_reg));
   CHECK((c[5].pipeline == 0 && !c[5].out_reg));
+  CHECK((c[6].pipeline == 0 && c[6].out_reg && c[6].design == Design::kStream));
   // A stream row's block is the one of the same pipeline.
   CHECK(block_of(c, c[3]) == &c[1]);
   CHECK(block_of(c, c[5]) == &c[2]);
@@ -179,30 +188,57 @@ TEST_CASE("pipeline= and outreg= set the RTL's Pipeline and OutReg, checked") {
   CHECK_THROWS_WITH(config_from_json(j, "f.json: config"),
                     "f.json: config.pipeline: expected an integer, missing");
 
-  CHECK(parse_error("a 0 16 24 14 pipeline=x\n") ==
-        "c.txt: line 1: pipeline: expected 0..1, got 'x'");
-  CHECK(parse_error("a 0 16 24 14 pipeline=-1\n") ==
-        "c.txt: line 1: pipeline: expected 0..1, got '-1'");
-  CHECK(parse_error("a 0 16 24 14 pipeline=2\n") ==
-        "c.txt: line 1: pipeline: expected 0..1, got '2'");
-  CHECK(parse_error("a 0 16 24 14 pipeline=\n") == "c.txt: line 1: pipeline: expected 0..1, got ''");
-  CHECK(parse_error("a 0 16 24 14 pipeline=1 pipeline=2\n") ==
-        "c.txt: line 1: pipeline: given twice");
-  CHECK(parse_error("a 0 16 24 14\ns 0 16 24 14 stream outreg=2\n") ==
-        "c.txt: line 2: outreg: expected 0 or 1, got '2'");
-  CHECK(parse_error("a 0 16 24 14 outreg=1\n") ==
-        "c.txt: line 1: outreg: a parameter of brdf_stream, for a stream row only");
-  CHECK(parse_error("a 0 16 24 14 depth=3\n") ==
-        "c.txt: line 1: key: expected pipeline=P or outreg=0|1, got 'depth=3'");
-  CHECK(parse_error("a 0 16 24 14 pipeline=1 stream\n") ==
-        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
-        "[outreg=0|1]', got 'a 0 16 24 14 pipeline=1 stream'");
-  CHECK(parse_error("a 0 16 24 14\np pow lin5 pipeline=1\n") ==
-        "c.txt: line 2: expected 'id pow POW_ID', got 'p pow lin5 pipeline=1'");
-  // A stream row of pipeline 1 needs a block row of pipeline 1.
-  CHECK(parse_error("a 0 16 24 14\ns 0 16 24 14 stream pipeline=1\n") ==
-        "c.txt: line 2: design: a stream row needs a block row of the same squarings, widths and "
-        "pipeline before it");
+  // (configs.txt text, the error it gives)
+  const std::pair<const char*, const char*> cases[] = {
+      {"a 0 16 24 14 pipeline=x\n", "c.txt: line 1: pipeline: expected 0..1, got 'x'"},
+      {"a 0 16 24 14 pipeline=-1\n", "c.txt: line 1: pipeline: expected 0..1, got '-1'"},
+      {"a 0 16 24 14 pipeline=2\n", "c.txt: line 1: pipeline: expected 0..1, got '2'"},
+      {"a 0 16 24 14 pipeline=\n", "c.txt: line 1: pipeline: expected 0..1, got ''"},
+      {"a 0 16 24 14 pipeline=1 pipeline=2\n", "c.txt: line 1: pipeline: given twice"},
+      {"a 0 16 24 14\ns 0 16 24 14 stream outreg=2\n",
+       "c.txt: line 2: outreg: expected 0 or 1, got '2'"},
+      {"a 0 16 24 14 outreg=1\n",
+       "c.txt: line 1: outreg: a parameter of brdf_stream, for a stream row only"},
+      {"a 0 16 24 14 depth=3\n",
+       "c.txt: line 1: key: expected pipeline=P or outreg=0|1, got 'depth=3'"},
+      {"a 0 16 24 14 pipeline=1 stream\n",
+       "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
+       "[outreg=0|1]', got 'a 0 16 24 14 pipeline=1 stream'"},
+      {"a 0 16 24 14\np pow lin5 pipeline=1\n",
+       "c.txt: line 2: expected 'id pow POW_ID', got 'p pow lin5 pipeline=1'"},
+      // A stream row of pipeline 1 needs a block row of pipeline 1.
+      {"a 0 16 24 14\ns 0 16 24 14 stream pipeline=1\n",
+       "c.txt: line 2: design: a stream row needs a block row of the same squarings, widths and "
+       "pipeline before it"},
+  };
+  for (const auto& [text, expected] : cases) {
+    CAPTURE(text);
+    CHECK(parse_error(text) == expected);
+  }
+}
+
+TEST_CASE("Yosys sets the harness's Pipeline and OutReg exactly when the row does") {
+  const std::vector<HwConfig> c = key_rows();
+  const std::string k0 = " -set CosW 18 -set AW 24 -set AFrac 14 -set OutW 17 -set Squarings 0";
+  const std::string k1 = " -set CosW 18 -set AW 24 -set AFrac 14 -set OutW 17 -set Squarings 1";
+  const std::string block = " -set Design \"block\"", stream = " -set Design \"stream\"";
+  const std::string expected[] = {
+      block + k0 + " -set PromFile \"w/a.hex\"",
+      block + k1 + " -set PromFile \"w/p.hex\" -set Pipeline 1",
+      block + k1 + " -set PromFile \"w/q.hex\"",
+      stream + k1 + " -set PromFile \"w/s.hex\" -set Pipeline 1 -set OutReg 1",
+      stream + k1 + " -set PromFile \"w/t.hex\" -set Pipeline 1",
+      stream + k1 + " -set PromFile \"w/u.hex\"",
+      stream + k1 + " -set PromFile \"w/v.hex\" -set OutReg 1",
+  };
+  for (size_t i = 0; i < c.size(); ++i) {
+    CAPTURE(c[i].id);
+    const HarnessParams h = harness_params(c[i], "w");
+    CHECK(h.error.empty());
+    CHECK(h.params == expected[i]);
+    REQUIRE(h.images.size() == 1);
+    CHECK(h.images[0].first == "w/" + c[i].id + ".hex");
+  }
 }
 
 TEST_CASE("a pow row names a configuration of the pow unit, with its own latency") {
@@ -450,6 +486,45 @@ TEST_CASE("a place-and-route file keeps every seed's Fmax and is checked on read
   const PnrRecord no_fit = pnr_record_from_json(to_json(r), "p.json");
   CHECK(no_fit.does_not_fit == "9 of 8 ICESTORM_DSP");
   CHECK_FALSE(no_fit.figures);
+}
+
+TEST_CASE("brdf-cost pnr records run_flow's result, without runs when it does not fit") {
+  HwConfig c;
+  c.id = "a";
+  FlowOptions o;
+  o.freq_mhz = 90;
+  o.seeds = {1, 2};
+  FlowResult r;
+  r.pnr = PnrFigures{"clk_i", 60.0, 300, 5280, 5, 6};
+  r.runs = {{1, 50.0, 0.5}, {2, 60.0, 0.25}};
+  r.best_seed = 2;
+  r.synth_seconds = 3.0;
+  r.pnr_seconds = 0.75;
+  const PnrRecord p = pnr_record(c, *find_device("up5k"), o, r);
+  CHECK(p.config.id == "a");
+  CHECK(p.device == "up5k");
+  CHECK(p.freq_target_mhz == 90.0);
+  CHECK(p.seeds == std::vector<int>{1, 2});
+  REQUIRE(p.runs.size() == 2);
+  CHECK((p.runs[1].seed == 2 && p.runs[1].fmax_mhz == 60.0 && p.runs[1].seconds == 0.25));
+  CHECK(p.best_seed == 2);
+  REQUIRE(p.figures);
+  CHECK(p.figures->lc == 300);
+  CHECK(p.does_not_fit.empty());
+  CHECK(p.synth_seconds == 3.0);
+  CHECK(p.pnr_seconds == 0.75);
+  // A design that does not fit after a seed placed: the file has no runs.
+  r.pnr.reset();
+  r.runs.resize(1);
+  r.best_seed = 1;
+  r.does_not_fit = "9 of 8 ICESTORM_DSP";
+  const PnrRecord no_fit = pnr_record(c, *find_device("hx8k"), o, r);
+  CHECK(no_fit.device == "hx8k");
+  CHECK(no_fit.runs.empty());
+  CHECK(no_fit.best_seed == 0);
+  CHECK_FALSE(no_fit.figures);
+  CHECK(no_fit.does_not_fit == "9 of 8 ICESTORM_DSP");
+  CHECK(pnr_record_from_json(to_json(no_fit), "p.json").does_not_fit == "9 of 8 ICESTORM_DSP");
 }
 
 TEST_CASE("the Pareto front keeps exactly the points nothing beats") {
