@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include "brdf/cli.h"
@@ -649,33 +650,29 @@ TEST_CASE("the report gives each seed's Fmax, the throughput and its Pareto fron
   CHECK(error.empty());
   auto rows = read_sweep(f.out + "/sweep.csv");
   REQUIRE(rows.count("d"));
-  // The best seed's Fmax, every seed's, the winner (the first of equals).
-  CHECK(rows["a"]["up5k_fmax_mhz"] == "60");
-  CHECK(rows["a"]["up5k_fmax_seeds"] == "55/60/58");
-  CHECK(rows["a"]["up5k_best_seed"] == "2");
-  CHECK(rows["c"]["up5k_fmax_seeds"] == "52/55/55");
-  CHECK(rows["c"]["up5k_best_seed"] == "2");
-  CHECK(rows["b"]["hx8k_best_seed"] == "1");
-  CHECK(rows["d"]["hx8k_fmax_seeds"].empty());
-  CHECK(rows["d"]["hx8k_best_seed"].empty());
-  // Latency from the best Fmax; throughput = Fmax, one result a clock.
-  CHECK(rows["a"]["up5k_latency_ns"] == "66.6666667");
-  CHECK(rows["a"]["up5k_throughput_mps"] == "60");
-  CHECK(rows["c"]["hx8k_throughput_mps"] == "31");
-  CHECK(rows["d"]["hx8k_throughput_mps"].empty());
-  CHECK(rows["b"]["pipeline"] == "0");
-  CHECK(rows["b"]["out_reg"] == "0");
-  // Against throughput (more is better): on the UP5K c (55, 0.7 %) beats
-  // b (50, 1.5 %); on the HX8K b (46, 1.5 %) beats a (45, 3 %).
-  CHECK(rows["a"]["pareto_rel_mps"] == "up5k");
-  CHECK(rows["b"]["pareto_rel_mps"] == "hx8k");
-  CHECK(rows["c"]["pareto_rel_mps"] == "hx8k up5k");
-  CHECK(rows["d"]["pareto_rel_mps"] == "up5k");
-  CHECK(rows["b"]["pareto_abs_mps"] == "hx8k");
-  CHECK(rows["a"]["pareto_abs_mps"] == "up5k");
-  // Against latency every row is on the front of each device it ran on.
-  CHECK(rows["b"]["pareto_rel_ns"] == "hx8k up5k");
-  CHECK(rows["d"]["pareto_rel_ns"] == "up5k");
+  // (row, column, the cell it must hold)
+  const std::tuple<const char*, const char*, const char*> cells[] = {
+      // The best seed's Fmax, every seed's, the winner (the first of equals).
+      {"a", "up5k_fmax_mhz", "60"}, {"a", "up5k_fmax_seeds", "55/60/58"},
+      {"a", "up5k_best_seed", "2"}, {"c", "up5k_fmax_seeds", "52/55/55"},
+      {"c", "up5k_best_seed", "2"}, {"b", "hx8k_best_seed", "1"},
+      {"d", "hx8k_fmax_seeds", ""}, {"d", "hx8k_best_seed", ""},
+      // Latency from the best Fmax; throughput = Fmax, one result a clock.
+      {"a", "up5k_latency_ns", "66.6666667"}, {"a", "up5k_throughput_mps", "60"},
+      {"c", "hx8k_throughput_mps", "31"}, {"d", "hx8k_throughput_mps", ""},
+      {"b", "pipeline", "0"}, {"b", "out_reg", "0"},
+      // Against throughput (more is better): on the UP5K c (55, 0.7 %) beats
+      // b (50, 1.5 %); on the HX8K b (46, 1.5 %) beats a (45, 3 %).
+      {"a", "pareto_rel_mps", "up5k"}, {"b", "pareto_rel_mps", "hx8k"},
+      {"c", "pareto_rel_mps", "hx8k up5k"}, {"d", "pareto_rel_mps", "up5k"},
+      {"b", "pareto_abs_mps", "hx8k"}, {"a", "pareto_abs_mps", "up5k"},
+      // Against latency every row is on the front of each device it ran on.
+      {"b", "pareto_rel_ns", "hx8k up5k"}, {"d", "pareto_rel_ns", "up5k"},
+  };
+  for (const auto& [row, column, cell] : cells) {
+    CAPTURE(row, column);
+    CHECK(rows[row][column] == cell);
+  }
   const std::string md = read_file(f.out + "/report.md");
   CHECK(md.find("Place and route: nextpnr's seeds 1, 2, 3 for every row and device; Fmax is the "
                 "best of them.") != std::string::npos);

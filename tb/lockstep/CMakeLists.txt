@@ -129,23 +129,35 @@ endforeach()
 # them, a bit of a(500) (seen at cycle 36 + 9 - 1), and a reset missed (k =
 # 2: first seen at cycle 206 + 13 - 1, the inputs of the reset's cycle taken
 # as a sample).
-lockstep_test(lockstep_p1_fault_rtl_lsb 1 "mismatch at cycle 100 in rtl[^ ];sc: +${ok}"
-  ${script} --pipeline 1 --stimulus directed --fault rtl:lsb:100)
-lockstep_test(lockstep_p1_fault_sc_lsb 1 "mismatch at cycle 100 in sc[^ ];rtl: +${ok}"
-  ${script} --pipeline 1 --stimulus directed --fault sc:lsb:100)
-lockstep_test(lockstep_p1_fault_sc_valid 1 "mismatch at cycle 150 in sc[^ ];rtl: +${ok}"
-  ${script} --pipeline 1 --stimulus directed --fault sc:valid:150)
-lockstep_test(lockstep_p1_fault_sc_range 1 "mismatch at cycle 60 in sc[^ ];rtl: +${ok}"
-  ${script} --pipeline 1 --stimulus directed --fault sc:range:60)
-lockstep_test(lockstep_p1_fault_sc_prom 1
-  "mismatch at cycle 44 in sc[^ ];stimulus: cycle 36 rst_n=1 in_valid=1 n=500 cos=0x0ffff;rtl: +${ok}"
-  ${script} --pipeline 1 --stimulus directed --fault sc:prom:500:20)
-lockstep_test(lockstep_p1_k2_fault_rtl_reset 1
-  "mismatch at cycle 218 in rtl[^ ];none since the reset sampled at cycle 206;sc: +${ok}"
-  ${script} --pipeline 1 --squarings 2 --stimulus directed --fault rtl:reset:206)
-lockstep_test(lockstep_p1_k2_fault_sc_reset 1
-  "mismatch at cycle 218 in sc[^ ];none since the reset sampled at cycle 206;rtl: +${ok}"
-  ${script} --pipeline 1 --squarings 2 --stimulus directed --fault sc:reset:206)
+# (name | the fault | the cycle of the mismatch | the model | the other |
+# the stimulus line expected, if any); k = 2 for the resets.
+set(p1_faults
+  "rtl_lsb|rtl:lsb:100|100|rtl|sc|"
+  "sc_lsb|sc:lsb:100|100|sc|rtl|"
+  "sc_valid|sc:valid:150|150|sc|rtl|"
+  "sc_range|sc:range:60|60|sc|rtl|"
+  "sc_prom|sc:prom:500:20|44|sc|rtl|stimulus: cycle 36 rst_n=1 in_valid=1 n=500 cos=0x0ffff"
+  "k2_rtl_reset|rtl:reset:206|218|rtl|sc|none since the reset sampled at cycle 206"
+  "k2_sc_reset|sc:reset:206|218|sc|rtl|none since the reset sampled at cycle 206")
+foreach(fault IN LISTS p1_faults)
+  string(REPLACE "|" ";" f "${fault}")
+  list(GET f 0 name)
+  list(GET f 1 what)
+  list(GET f 2 cycle)
+  list(GET f 3 model)
+  list(GET f 4 other)
+  list(GET f 5 line)
+  set(k_args)
+  if(name MATCHES "^k2_")
+    set(k_args --squarings 2)
+  endif()
+  set(regex "mismatch at cycle ${cycle} in ${model}[^ ];${other}: +${ok}")
+  if(line)
+    set(regex "mismatch at cycle ${cycle} in ${model}[^ ];${line};${other}: +${ok}")
+  endif()
+  lockstep_test(lockstep_p1_fault_${name} 1 "${regex}"
+    ${script} --pipeline 1 ${k_args} --stimulus directed --fault ${what})
+endforeach()
 lockstep_test(lockstep_bad_pipeline 2 "--pipeline: expected 0\\.\\.1, got 2"
   -DEXPECT_STDERR_LINES=1 ${script} --pipeline 2)
 

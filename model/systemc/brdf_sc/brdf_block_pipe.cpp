@@ -141,13 +141,11 @@ TracedCandidates traced(const Candidates& c) {
 void fill_add2(TracedPipe& t, const Mul2Pieces& p_q5, C c_q5, const CarrySave& q6, const Chunks& q7,
                const Candidates& q8) {
   const CarrySave row1 = Add2Csa::row1(p_q5), d6 = Add2Csa::eval(p_q5, c_q5);
+  const auto pair = [](const CarrySave& v) { return TracedPipe::Pair{v.sum, v.carry}; };
   t.w = Add2Csa::w(c_q5);
-  t.s1 = row1.sum;
-  t.k1 = row1.carry;
-  t.sum_d = d6.sum;
-  t.carry_d = d6.carry;
-  t.sum_q = q6.sum;
-  t.carry_q = q6.carry;
+  t.row1 = pair(row1);
+  t.d6 = pair(d6);
+  t.q6 = pair(q6);
   t.chunks_d = traced(Add2Chunks::eval(q6));
   t.chunks_q = traced(q7);
   t.candidates_d = traced(Add2Resolve::eval(q7));
@@ -295,12 +293,12 @@ void trace_products(const Tracer& tr, const TracedPipe& t) {
 void trace_add2(const Tracer& tr, const TracedPipe& t) {
   const std::string g = "g_pipe.";
   tr.u64(t.w, kProdBits, {g + "add2.w"});
-  tr.u64(t.s1, kProdBits, {g + "add2.s1"});
-  tr.u64(t.k1, kProdBits, {g + "add2.k1"});
-  tr.u64(t.sum_d, kProdBits, {g + "sum_d", g + "add2.sum_o", g + "sum_q.d_i"});
-  tr.u64(t.carry_d, kProdBits, {g + "carry_d", g + "add2.carry_o", g + "carry_q.d_i"});
-  tr.u64(t.sum_q, kProdBits, {g + "sum_q6", g + "sum_q.q_o", g + "sum_q.q", g + "add2_chunks.sum_i"});
-  tr.u64(t.carry_q, kProdBits,
+  tr.u64(t.row1.sum, kProdBits, {g + "add2.s1"});
+  tr.u64(t.row1.carry, kProdBits, {g + "add2.k1"});
+  tr.u64(t.d6.sum, kProdBits, {g + "sum_d", g + "add2.sum_o", g + "sum_q.d_i"});
+  tr.u64(t.d6.carry, kProdBits, {g + "carry_d", g + "add2.carry_o", g + "carry_q.d_i"});
+  tr.u64(t.q6.sum, kProdBits, {g + "sum_q6", g + "sum_q.q_o", g + "sum_q.q", g + "add2_chunks.sum_i"});
+  tr.u64(t.q6.carry, kProdBits,
          {g + "carry_q6", g + "carry_q.q_o", g + "carry_q.q", g + "add2_chunks.carry_i"});
   tr.flag(t.chunks_d.l0_carry, {g + "l0_carry", g + "add2_chunks.l0_carry_o"});
   tr.flag(t.chunks_q.l0_carry, {g + "add2_resolve.l0_carry_i"});

@@ -40,7 +40,13 @@ struct TracedPipe {
   uint64_t m_d = 0;
   uint32_t p_d[4] = {}, p_q[4] = {};  // p00, p01, p10, p11
   // Stages 6 .. 9.
-  uint64_t w = 0, s1 = 0, k1 = 0, sum_d = 0, carry_d = 0, sum_q = 0, carry_q = 0;
+  // ADD2's w, its first row of full adders (s1, k1), its pair and the
+  // pair's registers.
+  struct Pair {
+    uint64_t sum = 0, carry = 0;
+  };
+  uint64_t w = 0;
+  Pair row1, d6, q6;
   TracedChunks chunks_d, chunks_q;
   TracedCandidates candidates_d, candidates_q;
   uint32_t bits = 0, spec_in = 0;
