@@ -74,7 +74,10 @@ foreach(k 0 1 2 3)
   brdf_verilate_block(${lib} PREFIX V${lib} TOP brdf_lanes SQUARINGS ${k}
     SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/brdf_lanes.v
     VERILATOR_ARGS -I${CMAKE_CURRENT_SOURCE_DIR} -GLanes=${BRDF_EXHAUSTIVE_LANES} -GPipeline=1
-                   --x-assign fast --x-initial fast)
+                   --x-assign fast --x-initial fast
+                   # Every module inlined: Verilator 5.006 leaks the name of a block
+                   # it keeps as a class of its own (LeakSanitizer).
+                   --inline-mult 0)
   target_link_libraries(brdf-exhaustive PRIVATE ${lib})
 endforeach()
 
