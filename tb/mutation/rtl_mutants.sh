@@ -7,18 +7,25 @@
 # brdf_mutant_select() (tb/mutation/mutant_select.cpp, environment
 # variable BRDF_MUTANT), or +brdf_mutant=N under Icarus.
 #
-#   tb/mutation/rtl_mutants.sh --squarings K --count N --seed S --out DIR
+#   tb/mutation/rtl_mutants.sh --squarings K [--pipeline P] --count N --seed S --out DIR
 #   tb/mutation/rtl_mutants.sh --config ID --count N --seed S --out DIR
 #
-# --squarings K (0 .. 3): brdf_block with Squarings = K and its image
-# rom/a_coeffs[_kK].hex; the sources are rtl/*.v. Writes to DIR:
-#   brdf_block_mutants_kK.v  the netlist with all mutants (write_verilog -noattr)
-#   brdf_block_kK.v          the wrapper: module brdf_block, original ports
-#   mutants_kK.ys            the mutate commands applied, one per mutant
-#   mutants_kK.csv           id,part,kind,description,yosys_command
-#   mutants_kK_src.txt       the src tags of the design (mutate -s)
-# The parts: each source file under brdf_block (MUL1 inside a squaring
-# stage is part square), and block (brdf_block's own registers).
+# --squarings K (0 .. 3): brdf_block with Squarings = K, Pipeline = P (0,
+# the default: the paper's block; 1: the pipelined one, docs/pipeline.md)
+# and its image rom/a_coeffs[_kK].hex; the sources are rtl/*.v. Writes to
+# DIR (X: kK, or p1_kK with --pipeline 1; ids rtl_X_NN):
+#   brdf_block_mutants_X.v   the netlist with all mutants (write_verilog -noattr)
+#   brdf_block_X.v           the wrapper: module brdf_block, original ports
+#   mutants_X.ys             the mutate commands applied, one per mutant
+#   mutants_X.csv            id,part,kind,description,yosys_command
+#   mutants_X_src.txt        the src tags of the design (mutate -s)
+# The parts: each source file under brdf_block, a cell counting to the
+# innermost file it is in (but anything inside a squaring stage's
+# brdf_square.v is part square), and block (brdf_block's own logic). Those
+# of Pipeline = 1 are its path's: rg1, rg2, prom, then one_minus, mul_split,
+# mul_join, chunk_add, mul2_split, add2_csa, add2_chunks, add2_resolve,
+# spec_select, square_join (Squarings > 0), delay (the stage registers) and
+# block; the paper's arithmetic is unused there, and elaborated away.
 #
 # --config ID: the log2/exp2 pow unit (rtl/brdf_pow.v, docs/pow.md), the
 # files of rtl/brdf_pow.f, with the configuration's parameters
@@ -39,31 +46,35 @@
 # parts, so every part is given at least 2: the block's from a `mutate
 # -list` of the part's own cells when the design-wide list has fewer, the
 # pow unit's from a design-wide list long enough to hold them. The total
-# stays N (at least 2 per part).
+# stays N, or 2 per part if that is more.
 set -euo pipefail
 
 prog=rtl_mutants.sh
 die() { echo "$prog: $*" >&2; exit 1; }
-usage() { die "usage: $prog (--squarings 0..3 | --config ID) --count N --seed S --out DIR"; }
+synopsis="(--squarings 0..3 [--pipeline 0..1] | --config ID) --count N --seed S --out DIR"
+usage() { die "usage: $prog $synopsis"; }
 
-k='' id='' count='' seed='' out=''
+k='' pipeline='' id='' count='' seed='' out=''
 while [ $# -gt 0 ]; do
   case $1 in
-    --squarings|--config|--count|--seed|--out)
+    --squarings|--pipeline|--config|--count|--seed|--out)
       [ $# -ge 2 ] || usage
       case $1 in
-        --squarings) k=$2 ;; --config) id=$2 ;; --count) count=$2 ;; --seed) seed=$2 ;; --out) out=$2 ;;
+        --squarings) k=$2 ;; --pipeline) pipeline=$2 ;; --config) id=$2 ;; --count) count=$2 ;;
+        --seed) seed=$2 ;; --out) out=$2 ;;
       esac
       shift 2 ;;
-    -h|--help) echo "usage: $prog (--squarings 0..3 | --config ID) --count N --seed S --out DIR"; exit 0 ;;
-    *) die "unknown argument '$1' (usage: (--squarings 0..3 | --config ID) --count N --seed S --out DIR)" ;;
+    -h|--help) echo "usage: $prog $synopsis"; exit 0 ;;
+    *) die "unknown argument '$1' (usage: $synopsis)" ;;
   esac
 done
 [ -n "$k$id" ] && [ -n "$count" ] && [ -n "$seed" ] && [ -n "$out" ] || usage
 [ -z "$k" ] || [ -z "$id" ] || die "--squarings and --config: expected one of them"
 if [ -n "$k" ]; then
   [[ $k =~ ^[0-3]$ ]] || die "--squarings: expected 0..3, got '$k'"
+  [[ ${pipeline:=0} =~ ^[01]$ ]] || die "--pipeline: expected 0..1, got '$pipeline'"
 else
+  [ -z "$pipeline" ] || die "--pipeline: brdf_block's parameter, expected with --squarings"
   [[ $id =~ ^[A-Za-z0-9_]+$ ]] || die "--config: expected a configuration id, got '$id'"
 fi
 # mutsel is 8 bits wide, 0 the unmutated design.
@@ -91,14 +102,24 @@ if [ -n "$k" ]; then
   images=("prom_a" "$prom")
   sources=$(cd "$root" && echo rtl/*.v)
   chparams="-set Squarings $k -set PromFile \"$prom\""
-  parts="rg1 rg2 prom mul1 add1 mul2 add2 clamp"
-  [ "$k" -eq 0 ] || parts="$parts square"
+  if [ "$pipeline" -eq 0 ]; then
+    parts="rg1 rg2 prom mul1 add1 mul2 add2 clamp"
+    [ "$k" -eq 0 ] || parts="$parts square"
+    x=k$k label=Squarings=$k
+  else
+    chparams="$chparams -set Pipeline 1"
+    parts="rg1 rg2 prom one_minus mul_split mul_join chunk_add mul2_split add2_csa add2_chunks"
+    parts="$parts add2_resolve spec_select"
+    [ "$k" -eq 0 ] || parts="$parts square_join"
+    parts="$parts delay"
+    x=p1_k$k label="Pipeline=1 Squarings=$k"
+  fi
   parts="$parts block"
   list_count=$((count + 20))
   part_lists=yes
-  label=Squarings=$k csv_prefix=rtl_k$k tmp_name=.rtl_mutants_k$k
-  ys=mutants_k$k.ys csv=mutants_k$k.csv src=mutants_k${k}_src.txt
-  wrapper=brdf_block_k$k.v netlist=brdf_block_mutants_k$k.v
+  csv_prefix=rtl_$x tmp_name=.rtl_mutants_$x
+  ys=mutants_$x.ys csv=mutants_$x.csv src=mutants_${x}_src.txt
+  wrapper=brdf_block_$x.v netlist=brdf_block_mutants_$x.v
 else
   unit=pow
   module=brdf_pow
@@ -165,25 +186,41 @@ ys prepare "$tmp/prepare.ys"
 
 # Cell table: name, type, part, source location.
 if [ "$unit" = block ]; then
+  # Which part instantiates which (brdf_mul_join.v: brdf_chunk_add, ...),
+  # from the sources' instance lines, as "outer:inner" pairs.
+  nests=$(cd "$root" && for f in $sources; do
+    p=${f##*/brdf_} p=${p%.v}
+    [ "$p" = block ] || sed -n -E "s/^ *brdf_([a-z0-9_]+)( |\$).*/$p:\1/p" "$f"
+  done | sort -u | paste -sd ' ')
   # The src tags of a flattened cell name brdf_block.v (the instance) and
-  # its part's file, in no set order; MUL1 inside a squaring stage names
-  # brdf_square.v too and is part square. No file but brdf_block.v:
-  # brdf_block's own registers, block. The location: the innermost file's.
-  awk '
+  # its part's file, and the files of the parts around it, in no set order:
+  # the part is the innermost file, the one that instantiates none of the
+  # others, but MUL1 inside a squaring stage names brdf_square.v too and is
+  # part square. No file but brdf_block.v: brdf_block's own logic, block.
+  # The location: the innermost file's.
+  awk -v nests="$nests" '
+    BEGIN { n = split(nests, a, " "); for (i = 1; i <= n; i++) nest[a[i]] = 1 }
     $1 == "attribute" && $2 == "\\src" { src = $3; gsub(/"/, "", src); next }
     $1 == "cell" {
       name = $3; sub(/^\\/, "", name)
-      n = split(src, tag, "|"); part = ""; ploc = nloc = bloc = ""
+      n = split(src, tag, "|"); delete in_file; inner = loc = bloc = ""
       for (i = 1; i <= n; i++) {
         f = tag[i]; sub(/:.*/, "", f); sub(/.*\//, "", f); sub(/^brdf_/, "", f); sub(/\.v$/, "", f)
-        if (f != "block" && (part == "" || f == "square")) part = f
+        if (f != "block") in_file[f] = 1
       }
-      if (part == "") part = "block"
+      for (f in in_file) {
+        innermost = 1
+        for (g in in_file) if ((f ":" g) in nest) innermost = 0
+        if (innermost) inner = f
+      }
+      part = ("square" in in_file) ? "square" : inner != "" ? inner : "block"
       for (i = 1; i <= n; i++) {  # own line: the innermost file
         l = tag[i]; sub(/.*\//, "", l); sub(/\.[0-9]+-.*$/, "", l)
-        if (l ~ "^brdf_" part "\\.v:") ploc = l; else if (l ~ /^brdf_block\.v:/) bloc = l; else nloc = l
+        if (inner != "" && l ~ "^brdf_" inner "\\.v:") loc = l; else if (l ~ /^brdf_block\.v:/) bloc = l
       }
-      print name "\t" $2 "\t" part "\t" (nloc != "" ? nloc : ploc != "" ? ploc : bloc)
+      # Line 0: Yosys gives an indexed select (a[i]) no line; the file, then.
+      if (loc ~ /:0$/) sub(/:0$/, "", loc)
+      print name "\t" $2 "\t" part "\t" (loc != "" ? loc : bloc)
     }
     $1 != "attribute" { src = "" }
   ' "$tmp/base.il" >"$tmp/cells.tsv"
@@ -237,7 +274,11 @@ done
       case $p in
         block)  sel='c:* a:src=*|* %d' ;;
         square) sel='c:* a:src=*/brdf_square.v:* %i' ;;
-        *)      sel="c:* a:src=*/brdf_$p.v:* %i a:src=*/brdf_square.v:* %d" ;;
+        *)      sel="c:* a:src=*/brdf_$p.v:* %i a:src=*/brdf_square.v:* %d"
+                # Less the cells of the parts inside it.
+                for pair in $nests; do
+                  [ "${pair%%:*}" != "$p" ] || sel="$sel a:src=*/brdf_${pair#*:}.v:* %d"
+                done ;;
       esac
       echo "mutate -list 6 -seed $seed -o $tmp/part_$p.lst $sel t:\$meminit* %d w:* %u"
     done
@@ -349,7 +390,7 @@ for p in clk_i rst_ni in_valid_i n_i cos_i out_valid_o spec_o range_err_o mutsel
 done
 if [ "$unit" = block ]; then
   cat >"$tmp/$wrapper" <<EOF
-// Generated by tb/mutation/rtl_mutants.sh --squarings $k --count $count --seed $seed:
+// Generated by tb/mutation/rtl_mutants.sh --squarings $k --pipeline $pipeline --count $count --seed $seed:
 // brdf_block with its $total Yosys mutants ($csv) baked in. The
 // mutant is BRDF_MUTANT, read once through DPI (tb/mutation/mutant_select.cpp),
 // or +brdf_mutant=N under Icarus; 0 is the unmutated design.
@@ -363,7 +404,8 @@ module brdf_block #(
   parameter         PromFile  = "",
   parameter         PromStyle = "file",
   /* verilator lint_on UNUSEDPARAM */
-  parameter integer Squarings = $k
+  parameter integer Squarings = $k,
+  parameter integer Pipeline  = $pipeline
 ) (
 EOF
 else
@@ -416,10 +458,11 @@ if [ "$unit" = block ]; then
 
   localparam integer Mutants = $total;
 
-  // The netlist is of Squarings = $k only: another value instantiates a module
-  // that does not exist, an error (Verilator takes \$error here as a warning).
-  if (Squarings != $k) begin : squarings_mismatch
-    brdf_block_k${k}_is_for_squarings_$k u_error ();
+  // The netlist is of Squarings = $k and Pipeline = $pipeline only: other values
+  // instantiate a module that does not exist, an error (Verilator takes
+  // \$error here as a warning).
+  if (Squarings != $k || Pipeline != $pipeline) begin : parameters_mismatch
+    brdf_block_${x}_is_for_squarings_${k}_pipeline_$pipeline u_error ();
   end
 
 EOF
