@@ -177,13 +177,18 @@ function(brdf_verilate_block target)
   endif()
   get_property(sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
   # The mutation run (scripts/mutate, docs/mutation.md) builds the shared
-  # blocks (brdf_rtl_k<K>) and the exhaustive run's lanes of the "file"
-  # PROM (brdf_lanes_k<K>) with Yosys netlists of mutants in place of the
-  # RTL, for the k it has netlists of; BRDF_MUTANT selects a mutant at run
-  # time (0: none).
-  set(mutant_netlist ${BRDF_RTL_MUTANTS}/brdf_block_k${ARG_SQUARINGS}.v)
-  if(BRDF_RTL_MUTANTS AND EXISTS ${mutant_netlist} AND target MATCHES "^brdf_(rtl|lanes)_k[0-3]$")
-    set(sources ${mutant_netlist} ${BRDF_RTL_MUTANTS}/brdf_block_mutants_k${ARG_SQUARINGS}.v)
+  # blocks (brdf_rtl_k<K>, brdf_rtl_p1_k<K>) and the exhaustive run's lanes
+  # of the "file" PROM (brdf_lanes_k<K>, brdf_lanes_p1_k<K>) with Yosys
+  # netlists of mutants in place of the RTL, for the configurations it has
+  # netlists of (brdf_block[_p1]_k<K>.v); BRDF_MUTANT selects a mutant at
+  # run time (0: none).
+  set(config k${ARG_SQUARINGS})
+  if(ARG_PIPELINE)
+    set(config p1_${config})
+  endif()
+  set(mutant_netlist ${BRDF_RTL_MUTANTS}/brdf_block_${config}.v)
+  if(BRDF_RTL_MUTANTS AND EXISTS ${mutant_netlist} AND target MATCHES "^brdf_(rtl|lanes)_${config}$")
+    set(sources ${mutant_netlist} ${BRDF_RTL_MUTANTS}/brdf_block_mutants_${config}.v)
     # The registers range_plant.vlt names are flattened away.
     list(FILTER ARG_SOURCES EXCLUDE REGEX "\\.vlt$")
     list(APPEND ARG_VERILATOR_ARGS -Wno-fatal -Wno-lint -Wno-style)

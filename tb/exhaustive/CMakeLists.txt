@@ -71,9 +71,9 @@ foreach(k 0 1 2 3)
   endif()
   set(lib brdf_lanes_p1_k${k})
   add_library(${lib} STATIC)
-  brdf_verilate_block(${lib} PREFIX V${lib} TOP brdf_lanes SQUARINGS ${k}
+  brdf_verilate_block(${lib} PREFIX V${lib} TOP brdf_lanes SQUARINGS ${k} PIPELINE 1
     SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/brdf_lanes.v
-    VERILATOR_ARGS -I${CMAKE_CURRENT_SOURCE_DIR} -GLanes=${BRDF_EXHAUSTIVE_LANES} -GPipeline=1
+    VERILATOR_ARGS -I${CMAKE_CURRENT_SOURCE_DIR} -GLanes=${BRDF_EXHAUSTIVE_LANES}
                    --x-assign fast --x-initial fast)
   target_link_libraries(brdf-exhaustive PRIVATE ${lib})
 endforeach()
