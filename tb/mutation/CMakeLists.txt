@@ -131,7 +131,9 @@ endif()
 # Three RTL mutants of Yosys's mutate pass (the paper's block, seed 1), in
 # three parts, run under Icarus against the Verilated RTL on the stimulus of
 # icarus_matches_verilator: each must differ. Mutant 0, the netlist without
-# a mutation, must match it.
+# a mutation, must match it. The sample follows the RTL's structure
+# (docs/mutation.md), so mutation.rtl_k0_sample checks that each number is
+# still the mutant its test names.
 set(rtl_mutants_dir ${CMAKE_CURRENT_BINARY_DIR}/rtl_k0)
 set(rtl_mutants_netlist ${rtl_mutants_dir}/brdf_block_k0.v ${rtl_mutants_dir}/brdf_block_mutants_k0.v)
 get_property(rtl_sources GLOBAL PROPERTY BRDF_RTL_SOURCES)
@@ -143,6 +145,8 @@ add_custom_command(OUTPUT ${rtl_mutants_netlist}
   VERBATIM)
 add_custom_target(rtl_mutants_k0 ALL DEPENDS ${rtl_mutants_netlist})
 string(REPLACE ";" "|" netlist_arg "${rtl_mutants_netlist}")
+set(sample_regex)
+# rtl_mutant_test(<name> <mutant> [<part,kind>]): part and kind as the CSV has them.
 function(rtl_mutant_test name mutant)
   set(run -DVECTORS=$<TARGET_FILE:brdf-vectors> -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP}
       -DROM_DIR=${BRDF_ROM_DIR} -DRTL_DIR=${BRDF_RTL_DIR}
@@ -157,9 +161,14 @@ function(rtl_mutant_test name mutant)
     add_test(NAME mutation.${name}
       COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=Icarus '[^']+', Verilator '[^']+'"
               -P ${expect} -- ${CMAKE_COMMAND} ${run})
+    string(REGEX REPLACE "^(.)$" "0\\1" number ${mutant})
+    set(sample_regex ${sample_regex} "rtl_k0_${number},${ARGV2}," PARENT_SCOPE)
   endif()
 endfunction()
 rtl_mutant_test(rtl_k0_none 0)
-rtl_mutant_test(rtl_k0_01_rg2_inverted_bit 1)
-rtl_mutant_test(rtl_k0_11_rg1_range_flag_inverted 11)
-rtl_mutant_test(rtl_k0_20_clamp_bit_stuck_at_0 20)
+rtl_mutant_test(rtl_k0_01_rg2_inverted_bit 1 rg2,inv)
+rtl_mutant_test(rtl_k0_10_rg1_range_flag_inverted 10 rg1,inv)
+rtl_mutant_test(rtl_k0_18_clamp_bits_xored 18 clamp,cnot1)
+add_test(NAME mutation.rtl_k0_sample
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=${sample_regex}"
+          -P ${expect} -- ${CMAKE_COMMAND} -E cat ${rtl_mutants_dir}/mutants_k0.csv)
