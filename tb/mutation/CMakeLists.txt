@@ -121,6 +121,22 @@ if(BRDF_SYNTH)
     COMMAND verilator --lint-only -Wno-fatal -Wno-lint -Wno-style --top-module brdf_pow_lin5
             ${pow_mutants_dir}/brdf_pow_lin5.v ${pow_mutants_dir}/brdf_pow_mutants_lin5.v)
   set_tests_properties(mutation.rtl_pow_lin5_netlist_lint PROPERTIES FIXTURES_REQUIRED brdf_pow_mutants)
+
+  # The same of the pipelined block (--pipeline 1 --squarings 0, the sample
+  # of scripts/mutate): every part of its path drawn, the image checked,
+  # and Verilator reads the netlist and its wrapper as brdf_rtl_p1_k0 does.
+  set(p1_mutants_dir ${CMAKE_CURRENT_BINARY_DIR}/rtl_p1_k0)
+  add_test(NAME mutation.rtl_p1_k0_netlist
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+            "-DEXPECT_REGEX=Pipeline=1 Squarings=0: 28 mutants in [^ ]+/brdf_block_mutants_p1_k0.v \\(.*add2_resolve:2.*chunk_add:2"
+            -P ${expect} -- ${CMAKE_CURRENT_SOURCE_DIR}/rtl_mutants.sh --squarings 0 --pipeline 1
+            --count 20 --seed 1 --out ${p1_mutants_dir})
+  set_tests_properties(mutation.rtl_p1_k0_netlist PROPERTIES FIXTURES_SETUP brdf_p1_mutants)
+  add_test(NAME mutation.rtl_p1_k0_netlist_lint
+    COMMAND verilator --lint-only -Wno-fatal -Wno-lint -Wno-style --top-module brdf_block
+            -GPipeline=1 ${p1_mutants_dir}/brdf_block_p1_k0.v
+            ${p1_mutants_dir}/brdf_block_mutants_p1_k0.v)
+  set_tests_properties(mutation.rtl_p1_k0_netlist_lint PROPERTIES FIXTURES_REQUIRED brdf_p1_mutants)
 endif()
 
 # The RTL mutants need Yosys (for the netlists) and Icarus.
