@@ -323,8 +323,8 @@ module brdf_block #(
       .clk_i (clk_i), .rst_ni (rst_ni), .d_i (m_d[DIFF_W-1:0]), .q_o (m_q4)
     );
 
-    // Stage 5, MUL2: a c (1 - c) in four pieces. (Registers of at most 64
-    // bits each: wider ones cost the Verilated model several times over.)
+    // Stage 5, MUL2: a c (1 - c) in four pieces, a register each: each a
+    // waveform signal of its own, and one Verilator word (at most 64 bits).
     wire [27:0] p00_d, p00_q5, p10_d, p10_q5;
     wire [26:0] p01_d, p01_q5, p11_d, p11_q5;
     brdf_mul2_split #(.AW (AW), .MW (DIFF_W)) mul2 (
