@@ -108,28 +108,31 @@ module brdf_stream #(
   );
 
   // The FIFO: Slots words, slot i in slots[i * WordW +: WordW]. It offers
-  // its head or, empty, the block's result as it comes; fifo_ready says
-  // that an offer would be taken on this edge (by the sink, or into the
-  // output register), fifo_take that one is. A result from the block is
-  // written unless it is taken at once; the head is read away when taken.
+  // its head or, empty, the block's result as it comes; fifo_take says
+  // that the offer is taken on this edge (by the sink, or into the output
+  // register). Every result from the block
+  // is written, and the head is read away when taken: a result taken at
+  // once is written and read away on the same edge (both slots advance),
+  // so that the slots' write enable depends on blk_valid alone, not on the
+  // sink (on the UP5K a clock enable through m_ready_i cost 18.8 ns).
   wire               fifo_empty = (fill_q == {CntW{1'b0}});
   wire [WordW-1:0]   blk_word   = {blk_range_err, blk_spec};
   wire [WordW*Slots-1:0] slots;
   wire [WordW-1:0]   head_word  = slots[rd_slot_q * WordW +: WordW];
   wire               fifo_valid = ~fifo_empty | blk_valid;
   wire [WordW-1:0]   fifo_word  = fifo_empty ? blk_word : head_word;
-  wire               fifo_ready, fifo_take;
+  wire               fifo_take;
   wire [WordW-1:0]   out_word;  // {m_range_err_o, m_spec_o}
   wire               deliver = m_valid_o & m_ready_i;
 
   if (OutReg == 0) begin : g_fall_through
-    assign fifo_ready = m_ready_i;
     assign fifo_take  = deliver;
     assign m_valid_o  = fifo_valid;
     assign out_word   = fifo_word;
   end else if (OutReg == 1) begin : g_out_reg
     reg             valid_q;
     reg [WordW-1:0] word_q;
+    wire            fifo_ready;
 
     // Free, or emptied by this edge's transfer. It loads then whether the
     // offer is valid or not: its enable needs no FIFO state.
@@ -155,8 +158,8 @@ module brdf_stream #(
 
   assign {m_range_err_o, m_spec_o} = out_word;
 
-  wire push = blk_valid & ~(fifo_empty & fifo_ready);
-  wire pop  = fifo_take & ~fifo_empty;
+  wire push = blk_valid;
+  wire pop  = fifo_take;
 
   genvar i;
   for (i = 0; i < Slots; i = i + 1) begin : g_slot

@@ -82,7 +82,7 @@ endif()
 # (a/b: either; which one the solver's first trace breaks depends on the
 # model, and both are the fault's symptom)
 set(faults
-  "stream_valid_drops|brdf_stream.v|blk_valid & ~(fifo_empty & fifo_ready)|blk_valid & ~fifo_empty|stream|12|valid_holds/data_holds"
+  "stream_valid_drops|brdf_stream.v|wire push = blk_valid|wire push = blk_valid & ~fifo_empty|stream|12|valid_holds/data_holds"
   "stream_skipped_slot|brdf_stream.v|(wr_slot_q == LAST_SLOT)|(wr_slot_q == LAST_SLOT - 1'b1)|stream|14|data_holds/bit_exact"
   "stream_latency_off_by_one|brdf_stream.v|Latency = Pipeline == 0 ? `BRDF_LATENCY + Squarings|Latency = Pipeline == 0 ? `BRDF_LATENCY + Squarings - 1|stream|12|ready_follows"
   "stream_out_reg_not_held|brdf_stream.v|end else if (fifo_ready) begin|end else begin|stream_out_reg|12|valid_holds/data_holds"
