@@ -30,3 +30,4 @@ rtl/brdf_add2_resolve.v
 rtl/brdf_spec_select.v
 rtl/brdf_square_join.v
 rtl/brdf_delay.v
+rtl/brdf_range_flag.v

@@ -275,10 +275,10 @@ module brdf_block #(
     // paper's: the comparison of n_i in stage 1 sits behind the input
     // routing, 17 ns on the UP5K (docs/pipeline.md). n_loaded: n_q holds a
     // sample, not its reset value (whose flag is 0, as RG1's).
-    localparam [NW-1:0] N_MIN = `BRDF_N_MIN;
-    localparam [NW-1:0] N_MAX = `BRDF_N_MAX;
-    wire               n_loaded;
-    wire               range_err_n = n_loaded && ((n_q < N_MIN) || (n_q > N_MAX));
+    wire               n_loaded, range_err_n;
+    brdf_range_flag #(
+      .NW (NW)
+    ) range_flag (.n_i (n_q), .loaded_i (n_loaded), .range_err_o (range_err_n));
     // The lines: after stage s, bits (s - 2) W +: W (c: stages 2 .. 5, the
     // word: 3 and 4, the flags: 2 .. 8).
     wire [4*RG2_W-1:0] c_line;

@@ -91,7 +91,7 @@ set(faults
   "block_latency_off_by_one|brdf_block.v|assign valid_in     = valid_q3|assign valid_in     = valid_q2|block|6|reset_zero"
   "block_range_off_by_one|brdf_rg1.v|(n_i > N_MAX)|(n_i > N_MAX + 1'b1)|block|6|range_delay"
   "block_p1_latency_off_by_one|brdf_block.v|assign valid_in     = valid_line[6]|assign valid_in     = valid_line[5]|block_p1|11|reset_zero"
-  "block_p1_range_off_by_one|brdf_block.v|(n_q > N_MAX)|(n_q > N_MAX + 1'b1)|block_p1|11|range_delay"
+  "block_p1_range_off_by_one|brdf_range_flag.v|above(n_i, N_MAX)|above(n_i, N_MAX + 1'b1)|block_p1|11|range_delay"
   "block_no_clamp|brdf_clamp.v|is_neg ? {OutW{1'b0}} : sum_i[SHIFT +: OutW]|sum_i[SHIFT +: OutW]|block|6|at_most_one"
   "datapath_no_rounding|brdf_add2.v|c_i, 1'b1,|c_i, 1'b0,|datapath|6|datapath"
   "datapath_diff_unsigned|brdf_mul2.v|{(1 + AW){diff_i[DiffW-1]}}|{(1 + AW){1'b0}}|datapath|6|datapath"

@@ -22,7 +22,8 @@
 # The parts: each source file under brdf_block, a cell counting to the
 # innermost file it is in (but anything inside a squaring stage's
 # brdf_square.v is part square), and block (brdf_block's own logic). Those
-# of Pipeline = 1 are its path's: rg1, rg2, prom, then one_minus, mul_split,
+# of Pipeline = 1 are its path's: rg1, rg2, prom, range_flag (n's flag
+# from RG1's register), then one_minus, mul_split,
 # mul_join, chunk_add, mul2_split, add2_csa, add2_chunks, add2_resolve,
 # spec_select, square_join (Squarings > 0), delay (the stage registers) and
 # block; the paper's arithmetic is unused there, and elaborated away.
@@ -108,7 +109,7 @@ if [ -n "$k" ]; then
     x=k$k label=Squarings=$k
   else
     chparams="$chparams -set Pipeline 1"
-    parts="rg1 rg2 prom one_minus mul_split mul_join chunk_add mul2_split add2_csa add2_chunks"
+    parts="rg1 rg2 prom range_flag one_minus mul_split mul_join chunk_add mul2_split add2_csa add2_chunks"
     parts="$parts add2_resolve spec_select"
     [ "$k" -eq 0 ] || parts="$parts square_join"
     parts="$parts delay"
