@@ -465,12 +465,13 @@ Row config_row(const HwConfig& c, const std::vector<Row>& methods, std::vector<b
 }
 
 // A stream row: the figures of its block row (the wrapper passes the
-// block's results bit for bit, in the block's latency when it is empty),
-// and place and route of its own.
+// block's results bit for bit, in the block's latency when it is empty,
+// one edge more with OutReg = 1), and place and route of its own.
 Row stream_row(const HwConfig& c, const Row& block) {
   Row r = block;
   r.id = c.id;
   r.cfg = c;
+  r.latency = c.latency();
   r.name = block.name + " in brdf_stream";
   r.pnr = {};
   r.no_fit = {};

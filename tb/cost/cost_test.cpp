@@ -584,7 +584,8 @@ ReportFixture write_fixture() {
   ReportFixture f;
   std::filesystem::remove_all(f.work);
   std::filesystem::create_directories(f.work);
-  const std::string text = "a 0 16 24 14\nb 1 16 24 14\nc 2 16 24 14\nd 3 16 24 14\n";
+  const std::string text =
+      "a 0 16 24 14\nb 1 16 24 14\nc 2 16 24 14\nd 3 16 24 14\ne 0 16 24 14 stream outreg=1\n";
   std::ofstream(f.configs) << text;
   const std::vector<std::pair<double, double>> errors{
       {0.03, 0.28}, {0.015, 0.12}, {0.007, 0.05}, {0.0035, 0.025}};
@@ -598,7 +599,7 @@ ReportFixture write_fixture() {
   REQUIRE(write_json(f.work + "/software.json", sw).empty());
   std::string error;
   const std::vector<HwConfig> c = parse_configs(text, f.configs, error);
-  REQUIRE(c.size() == 4);
+  REQUIRE(c.size() == 5);
   const std::vector<int> seeds{1, 2, 3};
   write_pnr(f, c[0], "hx8k", seeds, {45, 44, 43});
   write_pnr(f, c[1], "hx8k", seeds, {46, 46, 41});
@@ -607,6 +608,7 @@ ReportFixture write_fixture() {
   write_pnr(f, c[1], "up5k", seeds, {50, 48, 49});
   write_pnr(f, c[2], "up5k", seeds, {52, 55, 55});
   write_pnr(f, c[3], "up5k", seeds, {40, 38, 39});
+  write_pnr(f, c[4], "up5k", seeds, {50, 49, 48});
   return f;
 }
 
@@ -661,6 +663,9 @@ TEST_CASE("the report gives each seed's Fmax, the throughput and its Pareto fron
       {"a", "up5k_latency_ns", "66.6666667"}, {"a", "up5k_throughput_mps", "60"},
       {"c", "hx8k_throughput_mps", "31"}, {"d", "hx8k_throughput_mps", ""},
       {"b", "pipeline", "0"}, {"b", "out_reg", "0"},
+      // A stream row with OutReg = 1: its block's latency and one edge more.
+      {"a", "latency_cycles", "4"}, {"e", "latency_cycles", "5"},
+      {"e", "up5k_latency_ns", "100"}, {"e", "out_reg", "1"},
       // Against throughput (more is better): on the UP5K c (55, 0.7 %) beats
       // b (50, 1.5 %); on the HX8K b (46, 1.5 %) beats a (45, 3 %).
       {"a", "pareto_rel_mps", "up5k"}, {"b", "pareto_rel_mps", "hx8k"},
