@@ -1,19 +1,31 @@
 #include "cull.h"
 
+#include <algorithm>
+
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 
 namespace brdf::render {
 
 int32_t zero_threshold(uint32_t a_word, int a_frac) {
-  auto spec = [&](int32_t c) { return fixed::spec(a_word, static_cast<uint32_t>(c), a_frac); };
+  return zero_threshold([&](uint32_t c) { return fixed::spec(a_word, c, a_frac); });
+}
+
+int32_t zero_threshold(const std::function<uint32_t(uint32_t cos_bits)>& spec) {
   // spec(0) == 0 and spec(kCosOne) == kOutOne; keep spec(lo) == 0 < spec(hi).
   int32_t lo = 0, hi = fmt::kCosOne;
   while (hi - lo > 1) {
     const int32_t mid = lo + (hi - lo) / 2;
-    (spec(mid) == 0 ? lo : hi) = mid;
+    (spec(static_cast<uint32_t>(mid)) == 0 ? lo : hi) = mid;
   }
   return lo;
+}
+
+int32_t material_threshold(const BlockConfig& config, int n, int offset) {
+  if (!config.monotonic) return kNoThreshold;
+  const auto nn = static_cast<uint32_t>(n);
+  const int32_t c0 = zero_threshold([&](uint32_t c) { return config.golden(nn, c); });
+  return std::min(c0 + offset, fmt::kCosOne);
 }
 
 Selection select_fragments(const Scene& scene, const Casting& casting, bool exact, bool cull,

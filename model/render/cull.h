@@ -3,8 +3,11 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
+#include "brdf/format.h"
+#include "config.h"
 #include "engines.h"
 #include "scene.h"
 #include "trace.h"
@@ -16,6 +19,16 @@ namespace brdf::render {
 // every code by the exhaustive tests), so every code <= c0 gives 0: a
 // fragment there needs no simulation. Found by bisection on fixed::spec.
 int32_t zero_threshold(uint32_t a_word, int a_frac);
+// The same for any datapath spec(cos_bits) of one n that is monotonic in
+// cos, with spec(0) == 0 < spec(kCosOne): the squarings, the pow units.
+int32_t zero_threshold(const std::function<uint32_t(uint32_t cos_bits)>& spec);
+
+// A material's c0 under config: zero_threshold of the configuration's golden
+// function for n, plus offset (test only), at most kCosOne; kNoThreshold
+// when spec is not proven monotonic in cos for it (then no lit fragment is
+// culled).
+inline constexpr int32_t kNoThreshold = -(int32_t{1} << fmt::kCosBits);
+int32_t material_threshold(const BlockConfig& config, int n, int offset);
 
 // Which fragments go to the engine, and why the others do not.
 struct Selection {

@@ -24,4 +24,14 @@ EngineRun run_golden(const std::vector<Sample>& samples, const LoadedProm& image
   return r;
 }
 
+EngineRun run_golden(const std::vector<Sample>& samples, const BlockConfig& config) {
+  const auto t0 = std::chrono::steady_clock::now();
+  EngineRun r;
+  r.spec.resize(samples.size());
+  for (size_t i = 0; i < samples.size(); ++i)
+    r.spec[i] = config.golden(samples[i].n, samples[i].cos_bits);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
 }  // namespace brdf::render

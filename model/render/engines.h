@@ -9,6 +9,7 @@
 
 #include "brdf/format.h"
 #include "brdf/prom_image.h"
+#include "config.h"
 
 namespace brdf::render {
 
@@ -35,18 +36,21 @@ struct EngineRun {
 };
 
 EngineRun run_golden(const std::vector<Sample>& samples, const LoadedProm& image);
+// The configuration's golden function (the block of its k, or a pow unit).
+EngineRun run_golden(const std::vector<Sample>& samples, const BlockConfig& config);
 
 // brdf::sc::BrdfBlock under an sc_clock, one sample per cycle back to back,
 // each result taken kLatency cycles later. Elaborates SystemC, so call it at
 // most once per process, from sc_main; with no samples it elaborates nothing.
-// wave_vcd: when not empty, a VCD of the block's ports (a name ending in .vcd).
+// The block's squarings k are the image's (its manifest), its latency
+// fmt::latency(k). wave_vcd: when not empty, a VCD of the block's ports (a name ending in .vcd).
 EngineRun run_systemc(const std::vector<Sample>& samples, const LoadedProm& image,
                       const std::string& wave_vcd);
 
-// The Verilated RTL (--cc), driven from a plain loop; the same protocol.
-// Its PROM is the $readmemh image below, fixed when Verilating.
-EngineRun run_rtl(const std::vector<Sample>& samples);
-// The PROM image the RTL reads: every engine is given the same.
-std::string rtl_prom_file();
+// The Verilated RTL (--cc) of the configuration, driven from a plain loop;
+// the same protocol. The block of its k (brdf_rtl_k<K>) reads the image
+// config.prom_path at run time, a pow unit (brdf_render_pow_<id>) its two
+// tables.
+EngineRun run_rtl(const std::vector<Sample>& samples, const BlockConfig& config);
 
 }  // namespace brdf::render

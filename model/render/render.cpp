@@ -31,8 +31,11 @@ double since(Clock::time_point t0) {
 }
 
 bool bit_exact(Engine e) { return e != Engine::kExact; }
-bool runs(Engine chosen, Engine e) {
-  return chosen == e || (chosen == Engine::kAll && e != Engine::kExact);
+// Whether engine e runs for these options: all is every bit-exact engine
+// the configuration has (a pow unit has no SystemC model).
+bool runs(const Options& opt, Engine e) {
+  if (e == Engine::kSystemc && !opt.pow.empty()) return false;
+  return opt.engine == e || (opt.engine == Engine::kAll && e != Engine::kExact);
 }
 
 int bad_input(const std::string& line) {
@@ -91,9 +94,10 @@ std::string check_request(const Options& opt, Scene& scene) {
     scene.height = opt.height;
   }
   for (const Fault& f : opt.faults) {
-    if (!runs(opt.engine, f.engine))
+    if (!runs(opt, f.engine))
       return "--fault " + f.text + ": engine " + engine_name(f.engine) +
-             " does not run with --engine " + engine_name(opt.engine);
+             " does not run with --engine " + engine_name(opt.engine) +
+             (opt.pow.empty() ? "" : " --pow " + opt.pow);
     if (f.x >= scene.width || f.y >= scene.height)
       return "--fault " + f.text + ": pixel outside the " + std::to_string(scene.width) + "x" +
              std::to_string(scene.height) + " image";
@@ -101,8 +105,11 @@ std::string check_request(const Options& opt, Scene& scene) {
       return "--fault " + f.text + ": the scene has " + std::to_string(scene.lights.size()) +
              " lights";
   }
+  if (opt.engine == Engine::kSystemc && !opt.pow.empty())
+    return "--engine systemc: the pow units have no SystemC model (--pow " + opt.pow +
+           "); expected golden, rtl or all";
   if (!opt.wave.empty()) {
-    if (!runs(opt.engine, Engine::kSystemc))
+    if (!runs(opt, Engine::kSystemc))
       return "--wave " + opt.wave +
              ": only the systemc engine writes waveforms (--engine systemc or all)";
     if (!ends_with(opt.wave, ".vcd") || opt.wave.size() <= 4)
@@ -114,25 +121,16 @@ std::string check_request(const Options& opt, Scene& scene) {
   return "";
 }
 
-// The PROM image every bit-exact engine reads, and each material's c0;
-// "" or what is wrong with the image.
-std::string load_prom(const Options& opt, const Scene& scene, LoadedProm& image,
-                      std::vector<int32_t>& thresholds) {
+// The configuration every bit-exact engine models and each material's c0
+// (the lowest code, below every other, where culling is off); "" or what
+// is wrong with the options or the image.
+std::string load_block_config(const Options& opt, const Scene& scene, BlockConfig& config,
+                              std::vector<int32_t>& thresholds) {
   thresholds.assign(scene.materials.size(), 0);
-  if (!bit_exact(opt.engine)) return "";
-  const std::string prom = rtl_prom_file();
-  image = load_checked_prom(prom);
-  if (!image.error.empty()) return image.error;
-  // The RTL's widths are fixed when it is Verilated, from format.h.
-  if (image.format.word_bits != fmt::kAWordDefault || image.format.frac_bits != fmt::kAFracDefault)
-    return prom + ": word_bits " + std::to_string(image.format.word_bits) + ", frac_bits " +
-           std::to_string(image.format.frac_bits) + "; expected " +
-           std::to_string(fmt::kAWordDefault) + " and " + std::to_string(fmt::kAFracDefault);
+  if (const std::string why = load_config(opt.prom, opt.squarings, opt.pow, config); !why.empty())
+    return why;
   for (size_t m = 0; m < scene.materials.size(); ++m)
-    thresholds[m] =
-        std::min(zero_threshold(image.words[scene.materials[m].n], image.format.frac_bits) +
-                     opt.test_cull_offset,
-                 fmt::kCosOne);
+    thresholds[m] = material_threshold(config, scene.materials[m].n, opt.test_cull_offset);
   return "";
 }
 
@@ -159,17 +157,27 @@ bool simulating(Engine e) {
   return e == Engine::kSystemc || e == Engine::kRtl || e == Engine::kAll;
 }
 
+// What the configuration is, for the report.
+std::string config_kind(const BlockConfig& c) {
+  const std::string latency = ", latency " + std::to_string(c.latency());
+  if (c.pow) return std::string("pow unit ") + c.pow_config.id + latency;
+  return "block, squarings " + std::to_string(c.squarings) + latency + ", PROM " + c.prom_path;
+}
+
 // The scene, the casting and the culling, before the engines run.
-void print_scene(const Options& opt, const Scene& scene, const Casting& casting,
-                 const Selection& sel, const std::vector<int32_t>& thresholds) {
+void print_scene(const Options& opt, const BlockConfig& config, const Scene& scene,
+                 const Casting& casting, const Selection& sel,
+                 const std::vector<int32_t>& thresholds) {
   const int64_t total = static_cast<int64_t>(casting.fragments.size());
   const int64_t evaluated = static_cast<int64_t>(sel.samples.size());
   const char* what = simulating(opt.engine) ? "simulated" : "evaluated";
   const int64_t pixels = int64_t{scene.width} * scene.height;
   std::printf(
-      "%s: scene %s, %dx%d, lights %zu, materials %zu, objects %zu, engine %s, culling %s\n", kProg,
-      opt.scene.c_str(), scene.width, scene.height, scene.lights.size(), scene.materials.size(),
-      scene.objects.size(), engine_name(opt.engine), opt.cull ? "on" : "off");
+      "%s: scene %s, %dx%d, lights %zu, materials %zu, objects %zu, engine %s, configuration %s "
+      "(%s), culling %s\n",
+      kProg, opt.scene.c_str(), scene.width, scene.height, scene.lights.size(),
+      scene.materials.size(), scene.objects.size(), engine_name(opt.engine), config.name.c_str(),
+      config_kind(config).c_str(), opt.cull ? "on" : "off");
   std::printf("pixels %" PRId64 ": hit %" PRId64 ", missed %" PRId64 "\n", pixels,
               casting.pixels_hit, pixels - casting.pixels_hit);
   if (opt.cull)
@@ -183,7 +191,11 @@ void print_scene(const Options& opt, const Scene& scene, const Casting& casting,
                 total, what, evaluated, casting.back_facing, casting.shadowed);
   std::printf("cos evaluations: phong %" PRId64 ", blinn %" PRId64 "\n", casting.cos_phong,
               casting.cos_blinn);
-  if (bit_exact(opt.engine)) {
+  if (bit_exact(opt.engine) && !config.monotonic) {
+    std::printf(
+        "zero thresholds: none (spec is not proven monotonic in cos for this image: every lit "
+        "fragment is simulated)\n");
+  } else if (bit_exact(opt.engine)) {
     std::string line = "zero thresholds c0 (largest cos code with spec 0):";
     for (size_t m = 0; m < scene.materials.size(); ++m) {
       char buf[160];
@@ -243,25 +255,32 @@ struct Engines {
 
 // With --engine all: the first sample on which the engines differ,
 // reported; false if they agree on all.
-bool engines_differ(const Scene& scene, const Casting& casting, const Selection& sel,
-                    const Engines& en) {
+bool engines_differ(const Options& opt, const Scene& scene, const Casting& casting,
+                    const Selection& sel, const Engines& en) {
+  const bool with_systemc = runs(opt, Engine::kSystemc);
   for (size_t i = 0; i < sel.samples.size(); ++i) {
-    if (en.golden.spec[i] == en.systemc.spec[i] && en.golden.spec[i] == en.rtl.spec[i]) continue;
+    const uint32_t g = en.golden.spec[i], r = en.rtl.spec[i];
+    const uint32_t sc = with_systemc ? en.systemc.spec[i] : g;
+    if (g == sc && g == r) continue;
     const Fragment& f = casting.fragments[sel.fragment_of[i]];
     const uint32_t bits = sel.samples[i].cos_bits;
     // The odd one out, when two agree.
-    const uint32_t g = en.golden.spec[i], sc = en.systemc.spec[i], r = en.rtl.spec[i];
-    const char* who = g == sc   ? "rtl differs"
-                      : g == r  ? "systemc differs"
-                      : sc == r ? "golden differs"
-                                : "all three differ";
+    const char* who = !with_systemc ? "golden and rtl differ"
+                      : g == sc     ? "rtl differs"
+                      : g == r      ? "systemc differs"
+                      : sc == r     ? "golden differs"
+                                    : "all three differ";
+    char codes[96];
+    if (with_systemc)
+      std::snprintf(codes, sizeof codes, "golden %u, systemc %u, rtl %u", g, sc, r);
+    else
+      std::snprintf(codes, sizeof codes, "golden %u, rtl %u", g, r);
     std::fprintf(stderr,
                  "%s: engines differ at pixel (%u, %u) light %u (%s; simulated fragment %zu "
-                 "(from 0) of %zu, material %s, n %u, cos code %d = %.6f): golden %u, "
-                 "systemc %u, rtl %u\n",
+                 "(from 0) of %zu, material %s, n %u, cos code %d = %.6f): %s\n",
                  kProg, f.pixel % scene.width, f.pixel / scene.width, f.light, who, i,
                  sel.samples.size(), scene.materials[f.material].name.c_str(), sel.samples[i].n,
-                 cos_code(bits), static_cast<double>(cos_code(bits)) / fmt::kCosOne, g, sc, r);
+                 cos_code(bits), static_cast<double>(cos_code(bits)) / fmt::kCosOne, codes);
     return true;
   }
   return false;
@@ -270,7 +289,7 @@ bool engines_differ(const Scene& scene, const Casting& casting, const Selection&
 // Runs the chosen engines on the selected samples, faults applied; 0, or 1
 // when an engine fails or they differ (reported, the waveform kept).
 int run_engines(const Options& opt, const Scene& scene, const Casting& casting,
-                const Selection& sel, const LoadedProm& image, const FaultSamples& faults,
+                const Selection& sel, const BlockConfig& config, const FaultSamples& faults,
                 PendingWave& wave, Engines& en, std::vector<Stage>& stages) {
   const auto t_sim = Clock::now();
   if (opt.engine == Engine::kExact) {
@@ -287,16 +306,17 @@ int run_engines(const Options& opt, const Scene& scene, const Casting& casting,
     stages.push_back({"engines (not run)", 0.0});
     return 0;
   }
-  if (runs(opt.engine, Engine::kGolden)) en.golden = run_golden(sel.samples, image);
+  if (runs(opt, Engine::kGolden)) en.golden = run_golden(sel.samples, config);
   // SystemC on this thread (its kernel is global), the RTL beside it.
   std::thread rtl_thread;
-  if (runs(opt.engine, Engine::kRtl))
-    rtl_thread = std::thread([&] { en.rtl = run_rtl(sel.samples); });
-  if (runs(opt.engine, Engine::kSystemc)) en.systemc = run_systemc(sel.samples, image, opt.wave);
+  if (runs(opt, Engine::kRtl))
+    rtl_thread = std::thread([&] { en.rtl = run_rtl(sel.samples, config); });
+  if (runs(opt, Engine::kSystemc))
+    en.systemc = run_systemc(sel.samples, config.image, opt.wave);
   wave.set(en.systemc.wave_tmp);
   if (rtl_thread.joinable()) rtl_thread.join();
   for (Engine e : {Engine::kGolden, Engine::kSystemc, Engine::kRtl}) {
-    if (!runs(opt.engine, e)) continue;
+    if (!runs(opt, e)) continue;
     const EngineRun& r = en.of(e);
     stages.push_back({engine_name(e), r.seconds});
     if (!r.error.empty()) {
@@ -307,7 +327,7 @@ int run_engines(const Options& opt, const Scene& scene, const Casting& casting,
   }
   if (simulating(opt.engine)) stages.push_back({"simulation (wall)", since(t_sim)});
   for (const auto& [e, i] : faults) en.of(e).spec[i] ^= 1u;
-  if (opt.engine == Engine::kAll && engines_differ(scene, casting, sel, en)) {
+  if (opt.engine == Engine::kAll && engines_differ(opt, scene, casting, sel, en)) {
     wave.publish();
     return 1;
   }
@@ -429,15 +449,18 @@ void print_results(const Options& opt, const Scene& scene, const Casting& castin
   if (simulating(opt.engine)) {
     if (evaluated == 0)
       std::printf("cycles: 0 (no fragment needs the block: nothing simulated)\n");
-    else if (opt.engine == Engine::kAll)
+    else if (opt.engine == Engine::kAll && runs(opt, Engine::kSystemc))
       std::printf("cycles: systemc %" PRIu64 ", rtl %" PRIu64 "\n", en.systemc.cycles,
                   en.rtl.cycles);
+    else if (opt.engine == Engine::kAll)
+      std::printf("cycles: rtl %" PRIu64 "\n", en.rtl.cycles);
     else
       std::printf("cycles: %s %" PRIu64 "\n", engine_name(opt.engine),
                   opt.engine == Engine::kSystemc ? en.systemc.cycles : en.rtl.cycles);
   }
   if (opt.engine == Engine::kAll && evaluated > 0)
-    std::printf("engines: golden, systemc and rtl agree on all %" PRId64 " simulated fragments\n",
+    std::printf("engines: %s agree on all %" PRId64 " simulated fragments\n",
+                runs(opt, Engine::kSystemc) ? "golden, systemc and rtl" : "golden and rtl",
                 evaluated);
   if (!bit_exact(opt.engine)) return;
   if (s.worst_fragment < 0) {
@@ -508,9 +531,9 @@ int render(const Options& opt) {
   stages.push_back({"parse", since(t0)});
 
   t0 = Clock::now();
-  LoadedProm image;
+  BlockConfig config;
   std::vector<int32_t> thresholds;
-  if (const std::string why = load_prom(opt, scene, image, thresholds); !why.empty())
+  if (const std::string why = load_block_config(opt, scene, config, thresholds); !why.empty())
     return bad_input(why);
   stages.push_back({"setup", since(t0)});
 
@@ -526,11 +549,11 @@ int render(const Options& opt) {
   FaultSamples faults;
   if (const std::string why = find_fault_samples(opt, scene, casting, sel, faults); !why.empty())
     return bad_input(why);
-  print_scene(opt, scene, casting, sel, thresholds);
+  print_scene(opt, config, scene, casting, sel, thresholds);
 
   PendingWave wave(opt.wave);
   Engines engines;
-  if (const int rc = run_engines(opt, scene, casting, sel, image, faults, wave, engines, stages))
+  if (const int rc = run_engines(opt, scene, casting, sel, config, faults, wave, engines, stages))
     return rc;
 
   t0 = Clock::now();

@@ -40,6 +40,12 @@ struct Options {
   // fragments the block does not give 0 (proves the identity check bites).
   int test_cull_offset = 0;
   std::vector<Fault> faults;
+  // The configuration the bit-exact engines model (docs/render.md): the
+  // block with squarings k (-1: not given, the paper's k = 0), a user's
+  // PROM image, or a pow unit.
+  int squarings = -1;
+  std::string prom;
+  std::string pow;
 };
 
 // Renders as the options say and prints the report on stdout. Returns the

@@ -1,31 +1,32 @@
 // The Verilated RTL driven from a plain C++ loop: no SystemC kernel, two
 // eval() per clock (Verilator sees a rising edge only after a falling one).
+// The block of each k is its own class (brdf_rtl_k<K>), as is the pow unit
+// of each configuration (brdf_render_pow_<id>, render_pow_models.h).
 #include <chrono>
+#include <stdexcept>
 
 #include "Vbrdf_block.h"
+#include "Vbrdf_block_k1.h"
+#include "Vbrdf_block_k2.h"
+#include "Vbrdf_block_k3.h"
+#include "brdf/of_squarings.h"
 #include "brdf/verilated_block.h"
+#include "brdf/verilated_pow.h"
 #include "engines.h"
+#include "render_pow_models.h"
 
 namespace brdf::render {
+namespace {
 
-std::string rtl_prom_file() { return BRDF_RENDER_PROM_FILE; }
-
-EngineRun run_rtl(const std::vector<Sample>& samples) {
-  EngineRun r;
-  if (samples.empty()) return r;
-  const auto t0 = std::chrono::steady_clock::now();
-  // The image render.cpp checked (brdf::load_checked_prom) for every engine.
-  verilated::VerilatedBlock<Vbrdf_block> block(verilated::PromImage::of_file(rtl_prom_file()),
-                                               "rtl");
-  Vbrdf_block& m = block.top();
+// One sample a clock, back to back, from a model out of reset (cycles
+// counts the reset edge); the sample driven before rising edge k is on the
+// outputs after edge k + latency - 1.
+template <typename Model>
+void stream(Model& m, const std::vector<Sample>& samples, size_t latency, EngineRun& r) {
   r.spec.resize(samples.size());
-  block.reset();
   r.cycles = 1;
-
-  // The sample driven before rising edge k is on the outputs after edge
-  // k + kLatency - 1.
   const size_t count = samples.size();
-  const size_t edges = count + fmt::kLatency - 1;
+  const size_t edges = count + latency - 1;
   for (size_t k = 0; k < edges; ++k) {
     const bool valid = k < count;
     m.in_valid_i = valid;
@@ -34,8 +35,8 @@ EngineRun run_rtl(const std::vector<Sample>& samples) {
     m.clk_i = 1;
     m.eval();
     ++r.cycles;
-    if (k + 1 >= static_cast<size_t>(fmt::kLatency)) {
-      const size_t j = k + 1 - fmt::kLatency;
+    if (k + 1 >= latency) {
+      const size_t j = k + 1 - latency;
       if (!m.out_valid_o || m.range_err_o) {
         r.error = "rtl: sample " + std::to_string(j) + ": out_valid " +
                   std::to_string(m.out_valid_o) + ", range_err " + std::to_string(m.range_err_o) +
@@ -47,6 +48,54 @@ EngineRun run_rtl(const std::vector<Sample>& samples) {
     m.clk_i = 0;
     m.eval();
   }
+}
+
+// The block of the image's k; its image named at run time.
+void run_block(const std::vector<Sample>& samples, const BlockConfig& config, EngineRun& r) {
+  verilated::with_class_of_squarings<Vbrdf_block, Vbrdf_block_k1, Vbrdf_block_k2,
+                                     Vbrdf_block_k3>(config.squarings, [&](auto tag) {
+    using Model = typename decltype(tag)::type;
+    // The image load_config checked (brdf::load_checked_prom) for every engine.
+    verilated::VerilatedBlock<Model> block(verilated::PromImage::of_file(config.prom_path), "rtl");
+    block.reset();
+    stream(block.top(), samples, static_cast<size_t>(config.latency()), r);
+  });
+}
+
+// A pow unit: its two ROMs each ask for their table at the first evaluation.
+template <typename Model>
+void run_pow_model(const std::vector<Sample>& samples, const BlockConfig& config, EngineRun& r) {
+  VerilatedContext context;
+  Model m(&context, "rtl");
+  const verilated::PromImage log2 = verilated::PromImage::of_file(config.pow_tables.log2_path);
+  const verilated::PromImage exp2 = verilated::PromImage::of_file(config.pow_tables.exp2_path);
+  verilated::start_model(m, [&](const char* scope) {
+    const verilated::PowRom rom = verilated::pow_rom_of_scope(scope);
+    return rom.table == verilated::PowTable::kLog2 ? log2.path() : exp2.path();
+  });
+  stream(m, samples, static_cast<size_t>(config.latency()), r);
+  m.final();
+}
+
+void run_pow(const std::vector<Sample>& samples, const BlockConfig& config, EngineRun& r) {
+  const std::string id = config.pow_config.id;
+#define BRDF_RENDER_RUN_POW(ID)                              \
+  if (id == #ID) return run_pow_model<Vbrdf_pow_##ID>(samples, config, r);
+  BRDF_RENDER_POW_MODELS(BRDF_RENDER_RUN_POW)
+#undef BRDF_RENDER_RUN_POW
+  throw std::invalid_argument("rtl: no Verilated pow unit '" + id + "'");
+}
+
+}  // namespace
+
+EngineRun run_rtl(const std::vector<Sample>& samples, const BlockConfig& config) {
+  EngineRun r;
+  if (samples.empty()) return r;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (config.pow)
+    run_pow(samples, config, r);
+  else
+    run_block(samples, config, r);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

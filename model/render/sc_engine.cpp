@@ -29,7 +29,11 @@ class Streamer : public sc_core::sc_module {
   SC_HAS_PROCESS(Streamer);
   Streamer(const sc_core::sc_module_name& name, const std::vector<Sample>& samples,
            const LoadedProm& image, EngineRun& out)
-      : sc_core::sc_module(name), samples_(samples), out_(out), block_("block", image) {
+      : sc_core::sc_module(name),
+        samples_(samples),
+        out_(out),
+        block_("block", image),
+        latency_(static_cast<size_t>(fmt::latency(image.squarings))) {
     block_.clk(clk);
     block_.rst_n(rst_n);
     block_.in_valid(in_valid);
@@ -47,12 +51,12 @@ class Streamer : public sc_core::sc_module {
  private:
   // Falling edge k follows rising edge k (edge 0 is the reset). The sample
   // driven here is sampled at rising edge k + 1 and shown after rising edge
-  // k + kLatency, i.e. read at falling edge k + kLatency.
+  // k + latency, i.e. read at falling edge k + latency.
   void on_falling_edge() {
     ++out_.cycles;  // rising edges so far
     const size_t k = edge_++;
-    if (k >= static_cast<size_t>(fmt::kLatency)) {
-      const size_t j = k - fmt::kLatency;
+    if (k >= latency_) {
+      const size_t j = k - latency_;
       if (!out_valid.read() || range_err.read()) {
         out_.error = "systemc: sample " + std::to_string(j) + ": out_valid " +
                      std::to_string(out_valid.read()) + ", range_err " +
@@ -77,6 +81,7 @@ class Streamer : public sc_core::sc_module {
   const std::vector<Sample>& samples_;
   EngineRun& out_;
   sc::BrdfBlock block_;
+  const size_t latency_;
   size_t edge_ = 0;
 };
 

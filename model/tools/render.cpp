@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "brdf/cli.h"
+#include "brdf/format.h"
 #include "render.h"
 
 namespace {
@@ -38,6 +39,16 @@ int run(int argc, char** argv) {
   app.add_option("--size", size, "WxH: override the scene's image size");
   app.add_option("--wave", opt.wave,
                  "write a VCD of the SystemC engine's ports (name ending .vcd)");
+  app.add_option("--squarings", opt.squarings,
+                 "K: the block with K squaring stages, 0 (the paper's) .. 3, and its committed "
+                 "PROM image rom/a_coeffs_kK.hex")
+      ->check(brdf::cli::Range(0, brdf::fmt::kMaxSquarings));
+  app.add_option("--prom", opt.prom,
+                 "FILE.hex: the block's PROM image, checked against its manifest FILE.json (its "
+                 "squarings from there)");
+  app.add_option("--pow", opt.pow,
+                 "ID: the log2/exp2 pow unit of that configuration (docs/pow.md) in place of the "
+                 "block; engines golden, rtl or all");
   brdf::cli::add_threads(app, opt.threads, "threads for ray casting");
   app.add_option("--test-cull-offset", opt.test_cull_offset,
                  "test only: add CODES to every zero threshold c0 (culls too much)")

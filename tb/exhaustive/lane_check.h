@@ -92,32 +92,8 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The model's first evaluation (clock low, out of reset, inputs 0), which
-// runs its initial blocks: each ROM that reads an image asks
-// image_of_scope(its scope) for the file ("" for none). Then one clock of
-// reset. The number of ROMs that asked.
-template <typename Model, typename ImageOfScope>
-int start_model(Model& m, ImageOfScope&& image_of_scope) {
-  m.clk_i = 0;
-  m.rst_ni = 1;
-  int asked = 0;
-  {
-    const verilated::detail::ImageOffer offer([&](const char* scope) {
-      ++asked;
-      return image_of_scope(scope);
-    });
-    m.eval();
-  }
-  m.rst_ni = 0;
-  m.eval();
-  m.clk_i = 1;
-  m.eval();
-  m.clk_i = 0;
-  m.eval();
-  m.rst_ni = 1;
-  m.eval();
-  return asked;
-}
+// The model's first evaluation and one clock of reset (brdf/verilated_block.h).
+using verilated::start_model;
 
 // Checks a lanes model that holds kUnits = kConfigs x kLanes units (unit u:
 // configuration u / kLanes, lane u % kLanes), out of reset, for

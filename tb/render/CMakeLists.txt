@@ -90,6 +90,62 @@ add_test(NAME render.cull_identity_catches_bad_threshold
           "-DPLANT=--test-cull-offset;300" -DEXPECT_DIFFERENT=ON
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
 
+# Every configuration (docs/render.md): the block with k squaring stages
+# and the pow units, culled with the thresholds of their own golden
+# function, give the same image and spec digest as without culling, with
+# every engine agreeing (64x64).
+set(render_configs "k1|--squarings|1" "k2|--squarings|2" "k3|--squarings|3"
+                   "prom_k2|--prom|${BRDF_ROM_DIR}/a_coeffs_k2.hex")
+get_property(render_pow_ids GLOBAL PROPERTY BRDF_POW_CONFIGS)
+foreach(id IN LISTS render_pow_ids)
+  list(APPEND render_configs "${id}|--pow|${id}")
+endforeach()
+foreach(entry IN LISTS render_configs)
+  string(REPLACE "|" ";" entry "${entry}")
+  list(POP_FRONT entry name)
+  add_test(NAME render.cull_identity.config_${name}
+    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render>
+            -DSCENE=${render_scenes}/default.json -DDIR=${render_work}/cull_identity.config_${name}
+            -DSIZE=64x64 "-DCONFIG=${entry}" "-DEXPECT_REGEX=zero thresholds c0 .*agree on all"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+endforeach()
+# A user's image that is not a committed one: spec is not proven monotonic
+# for it, so no lit fragment is culled (and golden, SystemC and the RTL read
+# the same changed word).
+add_test(NAME render.cull_identity.config_user_prom_unproven
+  COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render>
+          -DSCENE=${render_scenes}/default.json -DDIR=${render_work}/cull_identity.user_prom
+          -DSIZE=64x64 -DMAKE_PROM=${BRDF_ROM_DIR}/a_coeffs_k2.hex
+          "-DCONFIG=--prom;${render_work}/cull_identity.user_prom/user.hex"
+          "-DEXPECT_REGEX=squarings 2.*zero thresholds: none"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+# ... and the identity check bites there too: thresholds 300 codes too high
+# under squarings 2 and the pow unit lin5.
+foreach(entry "k2|--squarings|2" "lin5|--pow|lin5")
+  string(REPLACE "|" ";" entry "${entry}")
+  list(POP_FRONT entry name)
+  add_test(NAME render.cull_identity_catches_bad_threshold_${name}
+    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render>
+            -DSCENE=${render_scenes}/default.json -DDIR=${render_work}/cull_identity_bad_${name}
+            -DSIZE=64x64 "-DCONFIG=${entry}" "-DPLANT=--test-cull-offset;300" -DEXPECT_DIFFERENT=ON
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+endforeach()
+
+# `all` bites in other configurations: squarings 2 and 3 (golden, SystemC
+# and RTL of that k) and a pow unit (golden and RTL, no SystemC model).
+render_test(all_catches_rtl_fault_k2 RC 1 STDERR_LINES 1
+  REGEX "engines differ at pixel \\(10, 26\\) light 0 \\(rtl differs; simulated fragment 100 \\(from 0\\) of 2684, material red, n 10, cos code 64700 = 0\\.987244\\): golden 57681, systemc 57681, rtl 57680\n"
+  ARGS ${render_scenes}/default.json --size 64x64 --engine all --squarings 2 -o @DIR@/default.png
+       --fault rtl:10:26:0)
+render_test(all_catches_systemc_fault_k3 RC 1 STDERR_LINES 1
+  REGEX "at pixel \\(10, 26\\) light 0 \\(systemc differs; .*golden 57623, systemc 57622, rtl 57623\n"
+  ARGS ${render_scenes}/default.json --size 64x64 --engine all --squarings 3 -o @DIR@/default.png
+       --fault systemc:10:26:0)
+render_test(all_catches_golden_fault_quad4 RC 1 STDERR_LINES 1
+  REGEX "at pixel \\(10, 26\\) light 0 \\(golden and rtl differ; simulated fragment 726 \\(from 0\\) of 3922, .*\\): golden 57641, rtl 57640\n"
+  ARGS ${render_scenes}/default.json --size 64x64 --engine all --pow quad4 -o @DIR@/default.png
+       --fault golden:10:26:0)
+
 # Bad input: exit 2, one line naming the file and the field, nothing written.
 set(bad_cases
   "malformed|malformed\\.json: malformed JSON: parse error at line 4, column 10: syntax error while parsing object - unexpected string literal"
@@ -142,6 +198,29 @@ render_test(bad.wave_without_systemc RC 2 STDERR_LINES 1
 render_test(bad.fault_not_simulated RC 2 STDERR_LINES 1
   REGEX "--fault rtl:0:0:0: that fragment does not go to the engine \\(the pixel hits nothing\\)"
   ARGS ${render_tests}/tiny.json --engine all -o @DIR@/out.png --fault rtl:0:0:0)
+render_test(bad.pow_systemc RC 2 STDERR_LINES 1
+  REGEX "--engine systemc: the pow units have no SystemC model \\(--pow lin5\\); expected golden, rtl or all\n"
+  ARGS ${render_tests}/tiny.json --engine systemc --pow lin5 -o @DIR@/out.png)
+render_test(bad.pow_fault_systemc RC 2 STDERR_LINES 1
+  REGEX "--fault systemc:0:1:0: engine systemc does not run with --engine all --pow lin5\n"
+  ARGS ${render_tests}/tiny.json --engine all --pow lin5 -o @DIR@/out.png --fault systemc:0:1:0)
+render_test(bad.pow_unknown RC 2 STDERR_LINES 1
+  REGEX "--pow lin9: no such configuration; expected one of lin5, quad4, quad6\n"
+  ARGS ${render_tests}/tiny.json --pow lin9 -o @DIR@/out.png)
+render_test(bad.pow_with_squarings RC 2 STDERR_LINES 1
+  REGEX "--pow lin5: a pow unit has no PROM image and no squarings"
+  ARGS ${render_tests}/tiny.json --pow lin5 --squarings 1 -o @DIR@/out.png)
+render_test(bad.squarings_range RC 2 STDERR_LINES 1 REGEX "--squarings: Value 4 not in range 0 to 3"
+  ARGS ${render_tests}/tiny.json --squarings 4 -o @DIR@/out.png)
+render_test(bad.prom_squarings_differ RC 2 STDERR_LINES 1
+  REGEX "--prom [^ ]*a_coeffs_k2\\.hex: its manifest says squarings 2; --squarings 1 expected the same\n"
+  ARGS ${render_tests}/tiny.json --prom ${BRDF_ROM_DIR}/a_coeffs_k2.hex --squarings 1 -o @DIR@/out.png)
+render_test(bad.prom_missing RC 2 STDERR_LINES 1
+  REGEX "--prom [^ ]*no_such\\.hex: cannot read"
+  ARGS ${render_tests}/tiny.json --prom ${render_tests}/no_such.hex -o @DIR@/out.png)
+render_test(bad.prom_no_manifest RC 2 STDERR_LINES 1
+  REGEX "--prom [^ ]*lin5_log2\\.json: cannot read"
+  ARGS ${render_tests}/tiny.json --prom ${BRDF_ROM_DIR}/pow/lin5_log2.hex -o @DIR@/out.png)
 render_test(bad.fault_engine_not_run RC 2 STDERR_LINES 1
   REGEX "--fault rtl:0:1:0: engine rtl does not run with --engine golden"
   ARGS ${render_tests}/tiny.json --engine golden -o @DIR@/out.png --fault rtl:0:1:0)

@@ -1,12 +1,41 @@
 # cmake -DRENDER=<brdf-render> -DSCENE=<json> -DDIR=<dir> -DSIZE=<WxH> [-DPLANT=<args>]
-#       [-DEXPECT_DIFFERENT=ON] -P cull_identity.cmake
+#       [-DEXPECT_DIFFERENT=ON] [-DCONFIG=<args>] [-DEXPECT_REGEX=<regex>]
+#       [-DMAKE_PROM=<hex>] -P cull_identity.cmake
 # Renders the scene through --engine all with and without culling and fails
 # unless the two PNG files are identical byte for byte, the spec digests
 # (every fragment's specular code as shading used it) are equal, and culling
 # simulated fewer fragments. PLANT adds arguments to the culled run only;
 # with EXPECT_DIFFERENT the digests must differ instead (a planted fault).
+# CONFIG (--squarings K, --pow ID, --prom FILE) goes to both runs, and each
+# report must match EXPECT_REGEX. MAKE_PROM: a user's image, DIR/user.hex,
+# made from that committed image with the a field of n = 10 one LSB higher,
+# its manifest DIR/user.json the committed one with the hex file's SHA-256
+# replaced; CONFIG then names it.
 file(REMOVE_RECURSE "${DIR}")
 file(MAKE_DIRECTORY "${DIR}")
+if(MAKE_PROM)
+  file(STRINGS ${MAKE_PROM} words)
+  list(GET words 10 word)
+  math(EXPR word "0x${word} + 1" OUTPUT_FORMAT HEXADECIMAL)
+  string(REGEX REPLACE "^0x" "" word "${word}")
+  string(LENGTH "${word}" len)
+  list(GET words 0 first)
+  string(LENGTH "${first}" want)
+  while(len LESS want)
+    string(PREPEND word "0")
+    math(EXPR len "${len} + 1")
+  endwhile()
+  list(REMOVE_AT words 10)
+  list(INSERT words 10 ${word})
+  list(JOIN words "\n" text)
+  file(WRITE ${DIR}/user.hex "${text}\n")
+  file(SHA256 ${MAKE_PROM} old_sha)
+  file(SHA256 ${DIR}/user.hex new_sha)
+  string(REGEX REPLACE "\\.hex$" ".json" manifest ${MAKE_PROM})
+  file(READ ${manifest} json)
+  string(REPLACE "${old_sha}" "${new_sha}" json "${json}")
+  file(WRITE ${DIR}/user.json "${json}")
+endif()
 foreach(mode cull nocull)
   set(args)
   if(mode STREQUAL "nocull")
@@ -15,7 +44,7 @@ foreach(mode cull nocull)
     set(args ${PLANT})
   endif()
   execute_process(COMMAND ${RENDER} ${SCENE} --engine all --size ${SIZE} -o ${DIR}/${mode}.png
-                          ${args}
+                          ${CONFIG} ${args}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   message("${out}${err}")
   if(NOT rc EQUAL 0)
@@ -25,6 +54,9 @@ foreach(mode cull nocull)
     message(FATAL_ERROR "${mode}: no spec digest in the report")
   endif()
   set(digest_${mode} ${CMAKE_MATCH_1})
+  if(DEFINED EXPECT_REGEX AND NOT out MATCHES "${EXPECT_REGEX}")
+    message(FATAL_ERROR "${mode}: the report does not match '${EXPECT_REGEX}'")
+  endif()
   if(NOT out MATCHES "fragments [0-9]+: simulated ([0-9]+),")
     message(FATAL_ERROR "${mode}: no simulated count in the report")
   endif()
