@@ -6,7 +6,7 @@ find_package(PNG REQUIRED)
 
 # Scene parsing, ray casting, culling, the golden engine and PNG encoding:
 # everything but the simulators, so that unit tests need no SystemC kernel.
-add_library(brdf_render STATIC scene.cpp trace.cpp cull.cpp engines.cpp image.cpp config.cpp)
+add_library(brdf_render STATIC scene.cpp trace.cpp cull.cpp engines.cpp image.cpp config.cpp metrics.cpp)
 target_include_directories(brdf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(brdf_render PUBLIC brdf_golden brdf_io PRIVATE brdf_common nlohmann_json::nlohmann_json
                       PNG::PNG Threads::Threads)

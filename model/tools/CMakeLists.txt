@@ -8,6 +8,8 @@ target_link_libraries(brdf-accuracy PRIVATE brdf_golden brdf_common)
 if(BRDF_RENDER)
   add_executable(brdf-render render.cpp)
   target_link_libraries(brdf-render PRIVATE brdf_render_engines brdf_common)
+  add_executable(brdf-image-metrics image_metrics.cpp)
+  target_link_libraries(brdf-image-metrics PRIVATE brdf_render brdf_common)
 endif()
 
 add_executable(brdf-figures figures.cpp)

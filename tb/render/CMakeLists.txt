@@ -4,7 +4,7 @@
 if(NOT BRDF_RENDER)
   return()
 endif()
-add_executable(brdf_render_tests test/render_test.cpp)
+add_executable(brdf_render_tests test/render_test.cpp test/metrics_test.cpp)
 target_link_libraries(brdf_render_tests PRIVATE brdf_render Catch2::Catch2WithMain)
 catch_discover_tests(brdf_render_tests TEST_PREFIX "render.")
 
@@ -145,6 +145,21 @@ render_test(all_catches_golden_fault_quad4 RC 1 STDERR_LINES 1
   REGEX "at pixel \\(10, 26\\) light 0 \\(golden and rtl differ; simulated fragment 726 \\(from 0\\) of 3922, .*\\): golden 57641, rtl 57640\n"
   ARGS ${render_scenes}/default.json --size 64x64 --engine all --pow quad4 -o @DIR@/default.png
        --fault golden:10:26:0)
+
+# The sheet's SSIM and PSNR (model/render/metrics.h) against scikit-image's
+# structural_similarity and peak_signal_noise_ratio (Debian's
+# python3-skimage, seen by /usr/bin/python3) to 1e-4 on a rendered 64x64
+# fixture; and the check bites: an SSIM 0.001 off is caught.
+set(ssim_check_args -DRENDER=$<TARGET_FILE:brdf-render> -DMETRICS=$<TARGET_FILE:brdf-image-metrics>
+    -DPYTHON=/usr/bin/python3 -DSCENE=${render_scenes}/default.json
+    -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/ssim_check.py)
+add_test(NAME render.ssim_agrees_with_skimage
+  COMMAND ${CMAKE_COMMAND} ${ssim_check_args} -DDIR=${render_work}/ssim_agrees
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/ssim_check.cmake)
+add_test(NAME render.ssim_check_catches_wrong_ssim
+  COMMAND ${CMAKE_COMMAND} ${ssim_check_args} -DDIR=${render_work}/ssim_wrong
+          "-DPLANT=--test-ssim-offset;0.001" -DEXPECT_RC=1
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/ssim_check.cmake)
 
 # Bad input: exit 2, one line naming the file and the field, nothing written.
 set(bad_cases
