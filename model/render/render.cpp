@@ -19,6 +19,7 @@
 #include "brdf/shading.h"
 #include "brdf/temp_files.h"
 #include "image.h"
+#include "sheet.h"
 
 namespace brdf::render {
 namespace {
@@ -514,6 +515,41 @@ std::string parse_fault(const std::string& text, Fault& out) {
   return {};
 }
 
+std::string load_request(const Options& opt, Scene& scene) {
+  ParsedScene parsed = load_scene(opt.scene);
+  if (!parsed.scene) return parsed.error;
+  scene = std::move(*parsed.scene);
+  return check_request(opt, scene);
+}
+
+Frame render_frame(const Options& opt, const BlockConfig& config, const Scene& scene,
+                   const Casting& casting) {
+  Options o = opt;
+  o.heatmap = "sheet";  // any name: shade() then colours the heat map
+  Frame f;
+  std::vector<int32_t> thresholds(scene.materials.size(), 0);
+  if (bit_exact(o.engine))
+    for (size_t m = 0; m < scene.materials.size(); ++m)
+      thresholds[m] = material_threshold(config, scene.materials[m].n, o.test_cull_offset);
+  const Selection sel =
+      select_fragments(scene, casting, o.engine == Engine::kExact, o.cull, thresholds);
+  PendingWave wave("");
+  Engines en;
+  std::vector<Stage> stages;
+  if (run_engines(o, scene, casting, sel, config, {}, wave, en, stages) != 0) {
+    f.error = "the engines failed";
+    return f;
+  }
+  Shading s = shade(o, scene, casting, sel, en);
+  f.img = std::move(s.img);
+  f.heat = std::move(s.heat);
+  f.spec = std::move(s.spec);
+  f.worst = s.worst;
+  f.mean = s.lit > 0 ? s.error_sum / static_cast<double>(s.lit) : 0.0;
+  f.evaluated = static_cast<int64_t>(sel.samples.size());
+  return f;
+}
+
 int render(const Options& opt) {
   const auto t_start = Clock::now();
   std::vector<Stage> stages;
@@ -521,10 +557,9 @@ int render(const Options& opt) {
   // Parse and check everything before any work, so that bad input costs
   // nothing and writes nothing.
   auto t0 = Clock::now();
-  ParsedScene parsed = load_scene(opt.scene);
-  if (!parsed.scene) return bad_input(parsed.error);
-  Scene scene = std::move(*parsed.scene);
-  if (const std::string why = check_request(opt, scene); !why.empty()) return bad_input(why);
+  if (!opt.compare.empty()) return render_sheet(opt);
+  Scene scene;
+  if (const std::string why = load_request(opt, scene); !why.empty()) return bad_input(why);
   const std::string output = opt.output.empty() ? base_name_png(opt.scene) : opt.output;
   if (const std::string why = check_writable({output, opt.heatmap, opt.wave}); !why.empty())
     return bad_input(why);

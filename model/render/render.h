@@ -8,6 +8,7 @@
 
 #include "cull.h"
 #include "engines.h"
+#include "image.h"
 #include "scene.h"
 #include "trace.h"
 
@@ -46,11 +47,31 @@ struct Options {
   int squarings = -1;
   std::string prom;
   std::string pow;
+  // The contact sheet (sheet.h): the exact image and one per configuration
+  // named here, with a CSV of the same figures when csv is not empty.
+  std::vector<std::string> compare;
+  std::string csv;
 };
 
 // Renders as the options say and prints the report on stdout. Returns the
 // exit code: 0 done, 1 the engines differ or one misbehaved (stderr says
 // where), 2 bad input (one line on stderr; nothing written).
 int render(const Options& options);
+
+// For the sheet, which casts a scene once and renders it through several
+// configurations. The scene of the options, parsed and checked with their
+// overrides; "" or the bad-input line.
+std::string load_request(const Options& opt, Scene& scene);
+// One frame of the casting through the options' engine (exact, golden or
+// rtl) under config (ignored by exact), with its heat map.
+struct Frame {
+  Image8 img, heat;
+  std::vector<double> spec;  // per fragment, as shading used it
+  double worst = 0.0, mean = 0.0;  // |spec - cos^n| over the lit fragments
+  int64_t evaluated = 0;           // fragments the engine saw
+  std::string error;               // the engine misbehaved (printed)
+};
+Frame render_frame(const Options& opt, const BlockConfig& config, const Scene& scene,
+                   const Casting& casting);
 
 }  // namespace brdf::render

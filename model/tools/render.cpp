@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "brdf/cli.h"
+#include "brdf/fields.h"
 #include "brdf/format.h"
 #include "render.h"
 
@@ -49,6 +50,12 @@ int run(int argc, char** argv) {
   app.add_option("--pow", opt.pow,
                  "ID: the log2/exp2 pow unit of that configuration (docs/pow.md) in place of the "
                  "block; engines golden, rtl or all");
+  std::string compare;
+  app.add_option("--compare", compare,
+                 "LIST: the contact sheet to -o: the exact image and one per configuration of "
+                 "LIST (paper, k1, k2, k3 or a pow id, separated by commas), each beside its heat "
+                 "map and captioned with its figures (docs/render.md)");
+  app.add_option("--csv", opt.csv, "with --compare: also a CSV of the sheet's figures");
   brdf::cli::add_threads(app, opt.threads, "threads for ray casting");
   app.add_option("--test-cull-offset", opt.test_cull_offset,
                  "test only: add CODES to every zero threshold c0 (culls too much)")
@@ -71,6 +78,19 @@ int run(int argc, char** argv) {
                    size.c_str());
       return 2;
     }
+  }
+  if (!compare.empty()) {
+    opt.compare = brdf::cli::split_fields(compare, ',');
+    for (const std::string& name : opt.compare)
+      if (name.empty()) {
+        std::fprintf(stderr, "%s: --compare %s: expected names separated by commas, no empty one\n",
+                     kProg, compare.c_str());
+        return 2;
+      }
+  } else if (!opt.csv.empty()) {
+    std::fprintf(stderr, "%s: --csv %s: only the sheet writes a CSV (--compare)\n", kProg,
+                 opt.csv.c_str());
+    return 2;
   }
   for (const std::string& text : faults) {
     brdf::render::Fault f{};

@@ -161,6 +161,26 @@ add_test(NAME render.ssim_check_catches_wrong_ssim
           "-DPLANT=--test-ssim-offset;0.001" -DEXPECT_RC=1
           -P ${CMAKE_CURRENT_SOURCE_DIR}/ssim_check.cmake)
 
+# The contact sheet: each row's figures are those of its configuration's
+# single run (PSNR and SSIM by brdf-image-metrics, the errors and the
+# fragments simulated from the report, the latencies from the datapath
+# description and the cost sweep); and that check catches a row whose
+# figures are another configuration's.
+set(sheet_check_args -DRENDER=$<TARGET_FILE:brdf-render> -DMETRICS=$<TARGET_FILE:brdf-image-metrics>
+    -DPYTHON=/usr/bin/python3 -DSCENE=${render_scenes}/default.json -DROOT=${CMAKE_SOURCE_DIR}
+    -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/sheet_check.py -DLIST=paper,k2,lin5)
+add_test(NAME render.sheet_matches_single_runs
+  COMMAND ${CMAKE_COMMAND} ${sheet_check_args} -DDIR=${render_work}/sheet_matches
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/sheet_check.cmake)
+add_test(NAME render.sheet_check_catches_wrong_row
+  COMMAND ${CMAKE_COMMAND} ${sheet_check_args} -DDIR=${render_work}/sheet_wrong_row -DPLANT=k2=k1
+          -DEXPECT_RC=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/sheet_check.cmake)
+render_test(sheet_report RC 0 FILES sheet.png
+  REGEX "sheet of scene [^\n]*, 64x64, 6528 fragments, engine rtl, against exact\n"
+        "k3 \\(block, squarings 3\\); image: +psnr [0-9.]+ db, ssim 0\\.[0-9]+; specular: .*; simulated [0-9]+ of 6528 fragments; latency 7 cycles: [0-9.]+ ns hx8k"
+        "quad6 \\(pow unit\\);.*latency 10 cycles"
+  ARGS ${render_scenes}/default.json --size 64x64 --compare k3,quad6 --engine rtl -o @DIR@/sheet.png)
+
 # Bad input: exit 2, one line naming the file and the field, nothing written.
 set(bad_cases
   "malformed|malformed\\.json: malformed JSON: parse error at line 4, column 10: syntax error while parsing object - unexpected string literal"
@@ -236,6 +256,26 @@ render_test(bad.prom_missing RC 2 STDERR_LINES 1
 render_test(bad.prom_no_manifest RC 2 STDERR_LINES 1
   REGEX "--prom [^ ]*lin5_log2\\.json: cannot read"
   ARGS ${render_tests}/tiny.json --prom ${BRDF_ROM_DIR}/pow/lin5_log2.hex -o @DIR@/out.png)
+render_test(bad.compare_unknown RC 2 STDERR_LINES 1
+  REGEX "--compare: no configuration 'k4'; expected paper, k1, k2, k3, lin5, quad4, quad6\n"
+  ARGS ${render_tests}/tiny.json --compare paper,k4 -o @DIR@/out.png --csv @DIR@/out.csv)
+render_test(bad.compare_empty_name RC 2 STDERR_LINES 1
+  REGEX "--compare paper,,k1: expected names separated by commas, no empty one\n"
+  ARGS ${render_tests}/tiny.json --compare paper,,k1 -o @DIR@/out.png)
+render_test(bad.compare_engine_all RC 2 STDERR_LINES 1
+  REGEX "--compare: expected --engine golden or rtl, got all"
+  ARGS ${render_scenes}/default.json --compare paper --engine all -o @DIR@/out.png)
+render_test(bad.compare_with_pow RC 2 STDERR_LINES 1
+  REGEX "--compare: the list names the configurations; expected no --squarings, --prom or --pow"
+  ARGS ${render_scenes}/default.json --compare paper --pow lin5 -o @DIR@/out.png)
+render_test(bad.compare_no_output RC 2 STDERR_LINES 1 REGEX "--compare: expected -o SHEET\\.png\n"
+  ARGS ${render_scenes}/default.json --compare paper)
+render_test(bad.compare_too_small RC 2 STDERR_LINES 1
+  REGEX "--compare: the SSIM window needs images of at least 11x11 pixels, got 2x2\n"
+  ARGS ${render_tests}/tiny.json --compare paper -o @DIR@/out.png --csv @DIR@/out.csv)
+render_test(bad.csv_without_compare RC 2 STDERR_LINES 1
+  REGEX "--csv [^ ]*out\\.csv: only the sheet writes a CSV \\(--compare\\)\n"
+  ARGS ${render_tests}/tiny.json -o @DIR@/out.png --csv @DIR@/out.csv)
 render_test(bad.fault_engine_not_run RC 2 STDERR_LINES 1
   REGEX "--fault rtl:0:1:0: engine rtl does not run with --engine golden"
   ARGS ${render_tests}/tiny.json --engine golden -o @DIR@/out.png --fault rtl:0:1:0)
