@@ -181,6 +181,29 @@ render_test(sheet_report RC 0 FILES sheet.png
         "quad6 \\(pow unit\\);.*latency 10 cycles"
   ARGS ${render_scenes}/default.json --size 64x64 --compare k3,quad6 --engine rtl -o @DIR@/sheet.png)
 
+# The README's sheet (docs/figures/sheet.png, sheet.csv; scripts/sheet) is
+# a fresh render of its sheet.args, byte for byte; and the check bites on a
+# copy whose CSV has one figure changed.
+set(sheet_dir ${CMAKE_SOURCE_DIR}/docs/figures)
+set(sheet_script ${CMAKE_COMMAND} -E env BRDF_RENDER_BIN=$<TARGET_FILE:brdf-render>
+    ${CMAKE_SOURCE_DIR}/scripts/sheet --check)
+add_test(NAME render.committed_sheet_fresh
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=sheet\\.png and sheet\\.csv are a fresh render"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${sheet_script})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${sheet_dir}/sheet.csv)
+file(READ ${sheet_dir}/sheet.csv sheet_csv_text)
+string(REGEX REPLACE "\n(paper,block,0,paper,[0-9]+)\\." "\n\\1.9" bad_sheet_csv "${sheet_csv_text}")
+if(bad_sheet_csv STREQUAL sheet_csv_text)
+  message(FATAL_ERROR "${sheet_dir}/sheet.csv: no paper row to plant a fault in")
+endif()
+set(bad_sheet_dir ${CMAKE_CURRENT_BINARY_DIR}/sheet_bad)
+file(WRITE ${bad_sheet_dir}/sheet.csv "${bad_sheet_csv}")
+file(COPY ${sheet_dir}/sheet.args ${sheet_dir}/sheet.png DESTINATION ${bad_sheet_dir})
+add_test(NAME render.committed_sheet_check_bites
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 -DEXPECT_STDERR_LINES=1
+          "-DEXPECT_REGEX=sheet_bad/sheet\\.csv differs from a fresh render"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${sheet_script} ${bad_sheet_dir})
+
 # Bad input: exit 2, one line naming the file and the field, nothing written.
 set(bad_cases
   "malformed|malformed\\.json: malformed JSON: parse error at line 4, column 10: syntax error while parsing object - unexpected string literal"
