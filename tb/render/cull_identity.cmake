@@ -10,7 +10,8 @@
 # report must match EXPECT_REGEX. MAKE_PROM: a user's image, DIR/user.hex,
 # made from that committed image with the a field of n = 10 one LSB higher,
 # its manifest DIR/user.json the committed one with the hex file's SHA-256
-# replaced; CONFIG then names it.
+# replaced; CONFIG then names it, and its digest must differ from the
+# committed image's.
 file(REMOVE_RECURSE "${DIR}")
 file(MAKE_DIRECTORY "${DIR}")
 if(MAKE_PROM)
@@ -62,6 +63,18 @@ foreach(mode cull nocull)
   endif()
   set(simulated_${mode} ${CMAKE_MATCH_1})
 endforeach()
+if(MAKE_PROM)
+  # The changed word reaches the image: the committed image gives another digest.
+  execute_process(COMMAND ${RENDER} ${SCENE} --engine all --size ${SIZE} -o ${DIR}/committed.png
+                          --prom ${MAKE_PROM}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "spec digest: ([0-9a-f]+)")
+    message(FATAL_ERROR "the committed image: exit code ${rc}, no spec digest: ${err}")
+  endif()
+  if(CMAKE_MATCH_1 STREQUAL digest_cull)
+    message(FATAL_ERROR "the changed image gives the committed image's digest ${digest_cull}")
+  endif()
+endif()
 if(EXPECT_DIFFERENT)
   if(digest_cull STREQUAL digest_nocull)
     message(FATAL_ERROR "expected the planted fault to change the spec digest")
