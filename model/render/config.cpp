@@ -20,11 +20,12 @@ std::string load_block(const std::string& path, const std::string& option, Block
   out.prom_path = path;
   out.image = load_checked_prom(path);
   if (!out.image.error.empty()) return option + out.image.error;
-  if (out.image.format.word_bits != fmt::kAWordDefault || out.image.format.frac_bits != fmt::kAFracDefault)
+  if (out.image.format.word_bits != fmt::kAWordDefault ||
+      out.image.format.frac_bits != fmt::kAFracDefault)
     return option + path + ": word_bits " + std::to_string(out.image.format.word_bits) +
            ", frac_bits " + std::to_string(out.image.format.frac_bits) + "; expected " +
-           std::to_string(fmt::kAWordDefault) + " and " +
-           std::to_string(fmt::kAFracDefault) + " (the widths the RTL is built with)";
+           std::to_string(fmt::kAWordDefault) + " and " + std::to_string(fmt::kAFracDefault) +
+           " (the widths the RTL is built with)";
   out.squarings = out.image.squarings;
   return "";
 }
@@ -33,7 +34,8 @@ std::string load_pow(const std::string& id, BlockConfig& out) {
   const pow::PowConfig* cfg = pow::find_pow_config(id);
   if (!cfg) {
     std::string ids;
-    for (const pow::PowConfig& c : pow::pow_configs()) ids += std::string(ids.empty() ? "" : ", ") + c.id;
+    for (const pow::PowConfig& c : pow::pow_configs())
+      ids += std::string(ids.empty() ? "" : ", ") + c.id;
     return "--pow " + id + ": no such configuration; expected one of " + ids;
   }
   out.pow = true;
@@ -74,7 +76,8 @@ std::string load_config(const std::string& prom, int squarings, const std::strin
                         BlockConfig& out) {
   if (!pow_id.empty()) {
     if (!prom.empty() || squarings >= 0)
-      return "--pow " + pow_id + ": a pow unit has no PROM image and no squarings (--prom, "
+      return "--pow " + pow_id +
+             ": a pow unit has no PROM image and no squarings (--prom, "
              "--squarings)";
     return load_pow(pow_id, out);
   }
@@ -97,7 +100,8 @@ std::string load_config(const std::string& prom, int squarings, const std::strin
 
 std::string load_named_config(const std::string& name, BlockConfig& out) {
   for (int k = 0; k <= fmt::kMaxSquarings; ++k)
-    if (name == config_name(k) || name == "k" + std::to_string(k)) return load_config("", k, "", out);
+    if (name == config_name(k) || name == "k" + std::to_string(k))
+      return load_config("", k, "", out);
   if (pow::find_pow_config(name)) return load_config("", -1, name, out);
   std::string ids = "paper, k1, k2, k3";
   for (const pow::PowConfig& c : pow::pow_configs()) ids += std::string(", ") + c.id;

@@ -75,8 +75,8 @@ const Glyph* find_glyph(char c) {
 
 bool font_has(char c) { return find_glyph(c) != nullptr; }
 
-void draw_text(Image8& img, int x, int y, const std::string& text, const std::array<uint8_t, 3>& color,
-               int scale) {
+void draw_text(Image8& img, int x, int y, const std::string& text,
+               const std::array<uint8_t, 3>& color, int scale) {
   for (const char ch : text) {
     const Glyph* g = find_glyph(ch);
     for (int row = 0; g && row < kGlyphHeight; ++row)

@@ -18,7 +18,7 @@ bool font_has(char c);
 
 // text at (x, y), its top left corner, each font pixel a scale x scale
 // square; what falls outside the image is clipped.
-void draw_text(Image8& img, int x, int y, const std::string& text, const std::array<uint8_t, 3>& color,
-               int scale = 1);
+void draw_text(Image8& img, int x, int y, const std::string& text,
+               const std::array<uint8_t, 3>& color, int scale = 1);
 
 }  // namespace brdf::render

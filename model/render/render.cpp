@@ -312,8 +312,7 @@ int run_engines(const Options& opt, const Scene& scene, const Casting& casting,
   std::thread rtl_thread;
   if (runs(opt, Engine::kRtl))
     rtl_thread = std::thread([&] { en.rtl = run_rtl(sel.samples, config); });
-  if (runs(opt, Engine::kSystemc))
-    en.systemc = run_systemc(sel.samples, config.image, opt.wave);
+  if (runs(opt, Engine::kSystemc)) en.systemc = run_systemc(sel.samples, config.image, opt.wave);
   wave.set(en.systemc.wave_tmp);
   if (rtl_thread.joinable()) rtl_thread.join();
   for (Engine e : {Engine::kGolden, Engine::kSystemc, Engine::kRtl}) {

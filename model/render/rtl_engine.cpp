@@ -52,14 +52,15 @@ void stream(Model& m, const std::vector<Sample>& samples, size_t latency, Engine
 
 // The block of the image's k; its image named at run time.
 void run_block(const std::vector<Sample>& samples, const BlockConfig& config, EngineRun& r) {
-  verilated::with_class_of_squarings<Vbrdf_block, Vbrdf_block_k1, Vbrdf_block_k2,
-                                     Vbrdf_block_k3>(config.squarings, [&](auto tag) {
-    using Model = typename decltype(tag)::type;
-    // The image load_config checked (brdf::load_checked_prom) for every engine.
-    verilated::VerilatedBlock<Model> block(verilated::PromImage::of_file(config.prom_path), "rtl");
-    block.reset();
-    stream(block.top(), samples, static_cast<size_t>(config.latency()), r);
-  });
+  verilated::with_class_of_squarings<Vbrdf_block, Vbrdf_block_k1, Vbrdf_block_k2, Vbrdf_block_k3>(
+      config.squarings, [&](auto tag) {
+        using Model = typename decltype(tag)::type;
+        // The image load_config checked (brdf::load_checked_prom) for every engine.
+        verilated::VerilatedBlock<Model> block(verilated::PromImage::of_file(config.prom_path),
+                                               "rtl");
+        block.reset();
+        stream(block.top(), samples, static_cast<size_t>(config.latency()), r);
+      });
 }
 
 // A pow unit: its two ROMs each ask for their table at the first evaluation.
@@ -79,7 +80,7 @@ void run_pow_model(const std::vector<Sample>& samples, const BlockConfig& config
 
 void run_pow(const std::vector<Sample>& samples, const BlockConfig& config, EngineRun& r) {
   const std::string id = config.pow_config.id;
-#define BRDF_RENDER_RUN_POW(ID)                              \
+#define BRDF_RENDER_RUN_POW(ID) \
   if (id == #ID) return run_pow_model<Vbrdf_pow_##ID>(samples, config, r);
   BRDF_RENDER_POW_MODELS(BRDF_RENDER_RUN_POW)
 #undef BRDF_RENDER_RUN_POW

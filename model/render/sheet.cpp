@@ -203,8 +203,9 @@ std::string read_sweep(const std::string& path, const std::vector<std::string>& 
   out.assign(ids.size(), SweepRow{});
   for (std::string line; std::getline(in, line);) {
     const std::vector<std::string> f = cli::split_fields(line, ',');
-    if (f.size() != names.size()) return path + ": a row of " + std::to_string(f.size()) +
-                                          " fields; expected " + std::to_string(names.size());
+    if (f.size() != names.size())
+      return path + ": a row of " + std::to_string(f.size()) + " fields; expected " +
+             std::to_string(names.size());
     for (size_t i = 0; i < ids.size(); ++i) {
       if (ids[i].empty() || f[col[0]] != ids[i]) continue;
       out[i] = SweepRow{true, std::atoi(f[col[1]].c_str()), f[col[2]], f[col[3]]};
@@ -247,7 +248,8 @@ int render_sheet(const Options& opt) {
   }
   std::string png_error;
   std::vector<std::pair<std::string, std::string>> files;
-  files.emplace_back(opt.output, encode_png(compose(opt, scene, exact, rows, fragments), png_error));
+  files.emplace_back(opt.output,
+                     encode_png(compose(opt, scene, exact, rows, fragments), png_error));
   if (!png_error.empty()) return bad_input(opt.output + ": " + png_error);
   if (!opt.csv.empty()) files.emplace_back(opt.csv, csv_text(rows, fragments));
   if (const std::string why = write_files_atomically(files); !why.empty()) return bad_input(why);

@@ -39,8 +39,8 @@ int run(int argc, char** argv) {
   if (a.width != b.width || a.height != b.height)
     return brdf::cli::fail(kProg, 2,
                            image + ": " + std::to_string(b.width) + "x" + std::to_string(b.height) +
-                               "; expected the reference's size " + std::to_string(a.width) +
-                               "x" + std::to_string(a.height));
+                               "; expected the reference's size " + std::to_string(a.width) + "x" +
+                               std::to_string(a.height));
   if (a.width < 11 || a.height < 11)
     return brdf::cli::fail(kProg, 2, reference + ": expected an image of at least 11x11 pixels");
   const brdf::render::Plane pa = brdf::render::plane_of(a), pb = brdf::render::plane_of(b);

@@ -2,6 +2,8 @@
 //
 // An sc_main program, since the systemc engine elaborates SystemC; the
 // kernel starts only when that engine runs, and at most once.
+#include "render.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -11,7 +13,6 @@
 #include "brdf/cli.h"
 #include "brdf/fields.h"
 #include "brdf/format.h"
-#include "render.h"
 
 namespace {
 

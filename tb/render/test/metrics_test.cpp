@@ -1,10 +1,10 @@
 // The sheet's metrics (model/render/metrics.h) on cases worked by hand;
 // render.ssim_agrees_with_skimage checks SSIM on real images.
+#include "metrics.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
-
-#include "metrics.h"
 
 namespace br = brdf::render;
 
