@@ -4,7 +4,7 @@
 if(NOT BRDF_RENDER)
   return()
 endif()
-add_executable(brdf_render_tests test/render_test.cpp)
+add_executable(brdf_render_tests test/render_test.cpp test/metrics_test.cpp)
 target_link_libraries(brdf_render_tests PRIVATE brdf_render Catch2::Catch2WithMain)
 catch_discover_tests(brdf_render_tests TEST_PREFIX "render.")
 
@@ -90,6 +90,120 @@ add_test(NAME render.cull_identity_catches_bad_threshold
           "-DPLANT=--test-cull-offset;300" -DEXPECT_DIFFERENT=ON
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
 
+# Every configuration (docs/render.md): the block with k squaring stages
+# and the pow units, culled with the thresholds of their own golden
+# function, give the same image and spec digest as without culling, with
+# every engine agreeing (64x64).
+set(render_configs "k1|--squarings|1" "k2|--squarings|2" "k3|--squarings|3"
+                   "prom_k2|--prom|${BRDF_ROM_DIR}/a_coeffs_k2.hex")
+get_property(render_pow_ids GLOBAL PROPERTY BRDF_POW_CONFIGS)
+foreach(id IN LISTS render_pow_ids)
+  list(APPEND render_configs "${id}|--pow|${id}")
+endforeach()
+foreach(entry IN LISTS render_configs)
+  string(REPLACE "|" ";" entry "${entry}")
+  list(POP_FRONT entry name)
+  add_test(NAME render.cull_identity.config_${name}
+    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render>
+            -DSCENE=${render_scenes}/default.json -DDIR=${render_work}/cull_identity.config_${name}
+            -DSIZE=64x64 "-DCONFIG=${entry}" "-DEXPECT_REGEX=zero thresholds c0 .*agree on all"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+endforeach()
+# A user's image that is not a committed one: spec is not proven monotonic
+# for it, so no lit fragment is culled (and golden, SystemC and the RTL read
+# the same changed word).
+add_test(NAME render.cull_identity.config_user_prom_unproven
+  COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render>
+          -DSCENE=${render_scenes}/default.json -DDIR=${render_work}/cull_identity.user_prom
+          -DSIZE=64x64 -DMAKE_PROM=${BRDF_ROM_DIR}/a_coeffs_k2.hex
+          "-DCONFIG=--prom;${render_work}/cull_identity.user_prom/user.hex"
+          "-DEXPECT_REGEX=squarings 2.*zero thresholds: none"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+# ... and the identity check bites there too: thresholds 300 codes too high
+# under squarings 2 and the pow unit lin5.
+foreach(entry "k2|--squarings|2" "lin5|--pow|lin5")
+  string(REPLACE "|" ";" entry "${entry}")
+  list(POP_FRONT entry name)
+  add_test(NAME render.cull_identity_catches_bad_threshold_${name}
+    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render>
+            -DSCENE=${render_scenes}/default.json -DDIR=${render_work}/cull_identity_bad_${name}
+            -DSIZE=64x64 "-DCONFIG=${entry}" "-DPLANT=--test-cull-offset;300" -DEXPECT_DIFFERENT=ON
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+endforeach()
+
+# `all` bites in other configurations: squarings 2 and 3 (golden, SystemC
+# and RTL of that k) and a pow unit (golden and RTL, no SystemC model).
+render_test(all_catches_rtl_fault_k2 RC 1 STDERR_LINES 1
+  REGEX "engines differ at pixel \\(10, 26\\) light 0 \\(rtl differs; simulated fragment 100 \\(from 0\\) of 2684, material red, n 10, cos code 64700 = 0\\.987244\\): golden 57681, systemc 57681, rtl 57680\n"
+  ARGS ${render_scenes}/default.json --size 64x64 --engine all --squarings 2 -o @DIR@/default.png
+       --fault rtl:10:26:0)
+render_test(all_catches_systemc_fault_k3 RC 1 STDERR_LINES 1
+  REGEX "at pixel \\(10, 26\\) light 0 \\(systemc differs; .*golden 57623, systemc 57622, rtl 57623\n"
+  ARGS ${render_scenes}/default.json --size 64x64 --engine all --squarings 3 -o @DIR@/default.png
+       --fault systemc:10:26:0)
+render_test(all_catches_golden_fault_quad4 RC 1 STDERR_LINES 1
+  REGEX "at pixel \\(10, 26\\) light 0 \\(golden and rtl differ; simulated fragment 726 \\(from 0\\) of 3922, .*\\): golden 57641, rtl 57640\n"
+  ARGS ${render_scenes}/default.json --size 64x64 --engine all --pow quad4 -o @DIR@/default.png
+       --fault golden:10:26:0)
+
+# The sheet's SSIM and PSNR (model/render/metrics.h) against scikit-image's
+# structural_similarity and peak_signal_noise_ratio (Debian's
+# python3-skimage, seen by /usr/bin/python3) to 1e-4 on a rendered 64x64
+# fixture; and the check bites: an SSIM 0.001 off is caught.
+set(ssim_check_args -DRENDER=$<TARGET_FILE:brdf-render> -DMETRICS=$<TARGET_FILE:brdf-image-metrics>
+    -DPYTHON=/usr/bin/python3 -DSCENE=${render_scenes}/default.json
+    -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/ssim_check.py)
+add_test(NAME render.ssim_agrees_with_skimage
+  COMMAND ${CMAKE_COMMAND} ${ssim_check_args} -DDIR=${render_work}/ssim_agrees
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/ssim_check.cmake)
+add_test(NAME render.ssim_check_catches_wrong_ssim
+  COMMAND ${CMAKE_COMMAND} ${ssim_check_args} -DDIR=${render_work}/ssim_wrong
+          "-DPLANT=--test-ssim-offset;0.001" -DEXPECT_RC=1
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/ssim_check.cmake)
+
+# The contact sheet: each row's figures are those of its configuration's
+# single run (PSNR and SSIM by brdf-image-metrics, the errors and the
+# fragments simulated from the report, the latencies from the datapath
+# description and the cost sweep); and that check catches a row whose
+# figures are another configuration's.
+set(sheet_check_args -DRENDER=$<TARGET_FILE:brdf-render> -DMETRICS=$<TARGET_FILE:brdf-image-metrics>
+    -DPYTHON=/usr/bin/python3 -DSCENE=${render_scenes}/default.json -DROOT=${CMAKE_SOURCE_DIR}
+    -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/sheet_check.py -DLIST=paper,k2,lin5)
+add_test(NAME render.sheet_matches_single_runs
+  COMMAND ${CMAKE_COMMAND} ${sheet_check_args} -DDIR=${render_work}/sheet_matches
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/sheet_check.cmake)
+add_test(NAME render.sheet_check_catches_wrong_row
+  COMMAND ${CMAKE_COMMAND} ${sheet_check_args} -DDIR=${render_work}/sheet_wrong_row -DPLANT=k2=k1
+          -DEXPECT_RC=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/sheet_check.cmake)
+render_test(sheet_report RC 0 FILES sheet.png
+  REGEX "sheet of scene [^\n]*, 64x64, 6528 fragments, engine rtl, against exact\n"
+        "k3 \\(block, squarings 3\\); image: +psnr [0-9.]+ db, ssim 0\\.[0-9]+; specular: .*; simulated [0-9]+ of 6528 fragments; latency 7 cycles: [0-9.]+ ns hx8k"
+        "quad6 \\(pow unit\\);.*latency 10 cycles"
+  ARGS ${render_scenes}/default.json --size 64x64 --compare k3,quad6 --engine rtl -o @DIR@/sheet.png)
+
+# The README's sheet (docs/figures/sheet.png, sheet.csv; scripts/sheet) is
+# a fresh render of its sheet.args, byte for byte; and the check bites on a
+# copy whose CSV has one figure changed.
+set(sheet_dir ${CMAKE_SOURCE_DIR}/docs/figures)
+set(sheet_script ${CMAKE_COMMAND} -E env BRDF_RENDER_BIN=$<TARGET_FILE:brdf-render>
+    ${CMAKE_SOURCE_DIR}/scripts/sheet --check)
+add_test(NAME render.committed_sheet_fresh
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=sheet\\.png and sheet\\.csv are a fresh render"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${sheet_script})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${sheet_dir}/sheet.csv)
+file(READ ${sheet_dir}/sheet.csv sheet_csv_text)
+string(REGEX REPLACE "\n(paper,block,0,paper,[0-9]+)\\." "\n\\1.9" bad_sheet_csv "${sheet_csv_text}")
+if(bad_sheet_csv STREQUAL sheet_csv_text)
+  message(FATAL_ERROR "${sheet_dir}/sheet.csv: no paper row to plant a fault in")
+endif()
+set(bad_sheet_dir ${CMAKE_CURRENT_BINARY_DIR}/sheet_bad)
+file(WRITE ${bad_sheet_dir}/sheet.csv "${bad_sheet_csv}")
+file(COPY ${sheet_dir}/sheet.args ${sheet_dir}/sheet.png DESTINATION ${bad_sheet_dir})
+add_test(NAME render.committed_sheet_check_bites
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 -DEXPECT_STDERR_LINES=1
+          "-DEXPECT_REGEX=sheet_bad/sheet\\.csv differs from a fresh render"
+          -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${sheet_script} ${bad_sheet_dir})
+
 # Bad input: exit 2, one line naming the file and the field, nothing written.
 set(bad_cases
   "malformed|malformed\\.json: malformed JSON: parse error at line 4, column 10: syntax error while parsing object - unexpected string literal"
@@ -142,6 +256,49 @@ render_test(bad.wave_without_systemc RC 2 STDERR_LINES 1
 render_test(bad.fault_not_simulated RC 2 STDERR_LINES 1
   REGEX "--fault rtl:0:0:0: that fragment does not go to the engine \\(the pixel hits nothing\\)"
   ARGS ${render_tests}/tiny.json --engine all -o @DIR@/out.png --fault rtl:0:0:0)
+render_test(bad.pow_systemc RC 2 STDERR_LINES 1
+  REGEX "--engine systemc: the pow units have no SystemC model \\(--pow lin5\\); expected golden, rtl or all\n"
+  ARGS ${render_tests}/tiny.json --engine systemc --pow lin5 -o @DIR@/out.png)
+render_test(bad.pow_fault_systemc RC 2 STDERR_LINES 1
+  REGEX "--fault systemc:0:1:0: engine systemc does not run with --engine all --pow lin5\n"
+  ARGS ${render_tests}/tiny.json --engine all --pow lin5 -o @DIR@/out.png --fault systemc:0:1:0)
+render_test(bad.pow_unknown RC 2 STDERR_LINES 1
+  REGEX "--pow lin9: no such configuration; expected one of lin5, quad4, quad6\n"
+  ARGS ${render_tests}/tiny.json --pow lin9 -o @DIR@/out.png)
+render_test(bad.pow_with_squarings RC 2 STDERR_LINES 1
+  REGEX "--pow lin5: a pow unit has no PROM image and no squarings"
+  ARGS ${render_tests}/tiny.json --pow lin5 --squarings 1 -o @DIR@/out.png)
+render_test(bad.squarings_range RC 2 STDERR_LINES 1 REGEX "--squarings: Value 4 not in range 0 to 3"
+  ARGS ${render_tests}/tiny.json --squarings 4 -o @DIR@/out.png)
+render_test(bad.prom_squarings_differ RC 2 STDERR_LINES 1
+  REGEX "--prom [^ ]*a_coeffs_k2\\.hex: its manifest says squarings 2; --squarings 1 expected the same\n"
+  ARGS ${render_tests}/tiny.json --prom ${BRDF_ROM_DIR}/a_coeffs_k2.hex --squarings 1 -o @DIR@/out.png)
+render_test(bad.prom_missing RC 2 STDERR_LINES 1
+  REGEX "--prom [^ ]*no_such\\.hex: cannot read"
+  ARGS ${render_tests}/tiny.json --prom ${render_tests}/no_such.hex -o @DIR@/out.png)
+render_test(bad.prom_no_manifest RC 2 STDERR_LINES 1
+  REGEX "--prom [^ ]*lin5_log2\\.json: cannot read"
+  ARGS ${render_tests}/tiny.json --prom ${BRDF_ROM_DIR}/pow/lin5_log2.hex -o @DIR@/out.png)
+render_test(bad.compare_unknown RC 2 STDERR_LINES 1
+  REGEX "--compare: no configuration 'k4'; expected paper, k1, k2, k3, lin5, quad4, quad6\n"
+  ARGS ${render_tests}/tiny.json --compare paper,k4 -o @DIR@/out.png --csv @DIR@/out.csv)
+render_test(bad.compare_empty_name RC 2 STDERR_LINES 1
+  REGEX "--compare paper,,k1: expected names separated by commas, no empty one\n"
+  ARGS ${render_tests}/tiny.json --compare paper,,k1 -o @DIR@/out.png)
+render_test(bad.compare_engine_all RC 2 STDERR_LINES 1
+  REGEX "--compare: expected --engine golden or rtl, got all"
+  ARGS ${render_scenes}/default.json --compare paper --engine all -o @DIR@/out.png)
+render_test(bad.compare_with_pow RC 2 STDERR_LINES 1
+  REGEX "--compare: the list names the configurations; expected no --squarings, --prom or --pow"
+  ARGS ${render_scenes}/default.json --compare paper --pow lin5 -o @DIR@/out.png)
+render_test(bad.compare_no_output RC 2 STDERR_LINES 1 REGEX "--compare: expected -o SHEET\\.png\n"
+  ARGS ${render_scenes}/default.json --compare paper)
+render_test(bad.compare_too_small RC 2 STDERR_LINES 1
+  REGEX "--compare: the SSIM window needs images of at least 11x11 pixels, got 2x2\n"
+  ARGS ${render_tests}/tiny.json --compare paper -o @DIR@/out.png --csv @DIR@/out.csv)
+render_test(bad.csv_without_compare RC 2 STDERR_LINES 1
+  REGEX "--csv [^ ]*out\\.csv: only the sheet writes a CSV \\(--compare\\)\n"
+  ARGS ${render_tests}/tiny.json -o @DIR@/out.png --csv @DIR@/out.csv)
 render_test(bad.fault_engine_not_run RC 2 STDERR_LINES 1
   REGEX "--fault rtl:0:1:0: engine rtl does not run with --engine golden"
   ARGS ${render_tests}/tiny.json --engine golden -o @DIR@/out.png --fault rtl:0:1:0)
