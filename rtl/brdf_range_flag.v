@@ -1,24 +1,24 @@
 // The pipelined block's range flag of n (docs/pipeline.md): n outside
-// NMin .. NMax, once `loaded_i` says that n_i holds a sample. Compared bit
-// by bit, not with < and >: Yosys maps those to a carry chain, which
-// behind RG1's register set the UP5K's clock (13.7 ns); as plain logic
-// abc finds a tree of a few LUTs.
+// BRDF_N_MIN .. BRDF_N_MAX, once `loaded_i` says that n_i holds a
+// sample (RG1's reset value raises no flag).
+//
+// Compared bit by bit, not with < and >: Yosys maps those to a carry
+// chain, which behind RG1's register set the UP5K's clock (13.7 ns); as
+// plain logic abc finds a tree of a few LUTs.
 `default_nettype none
 `include "brdf_format.vh"
 
 module brdf_range_flag #(
-  parameter integer NW   = `BRDF_N_BITS,
-  parameter integer NMin = `BRDF_N_MIN,
-  parameter integer NMax = `BRDF_N_MAX
+  parameter integer NW = `BRDF_N_BITS
 ) (
   input  wire [NW-1:0] n_i,
-  input  wire          loaded_i,
+  input  wire          loaded_i,  // n_i holds a sample
   output wire          range_err_o
 );
 
-  // NMin and NMax as NW-bit codes, so the comparisons are of equal width.
-  localparam [NW-1:0] N_MIN = NMin[NW-1:0];
-  localparam [NW-1:0] N_MAX = NMax[NW-1:0];
+  // The limits of brdf_format.vh as NW-bit codes, of n_i's width.
+  localparam [NW-1:0] N_MIN = `BRDF_N_MIN;
+  localparam [NW-1:0] N_MAX = `BRDF_N_MAX;
 
   // v > limit and v < limit, from the least significant bit up: above the
   // bits seen so far, bit b decides where it differs from the limit's.

@@ -663,9 +663,6 @@ TEST_CASE("the report gives each seed's Fmax, the throughput and its Pareto fron
       {"a", "up5k_latency_ns", "66.6666667"}, {"a", "up5k_throughput_mps", "60"},
       {"c", "hx8k_throughput_mps", "31"}, {"d", "hx8k_throughput_mps", ""},
       {"b", "pipeline", "0"}, {"b", "out_reg", "0"},
-      // A stream row with OutReg = 1: its block's latency and one edge more.
-      {"a", "latency_cycles", "4"}, {"e", "latency_cycles", "5"},
-      {"e", "up5k_latency_ns", "100"}, {"e", "out_reg", "1"},
       // Against throughput (more is better): on the UP5K c (55, 0.7 %) beats
       // b (50, 1.5 %); on the HX8K b (46, 1.5 %) beats a (45, 3 %).
       {"a", "pareto_rel_mps", "up5k"}, {"b", "pareto_rel_mps", "hx8k"},
@@ -678,6 +675,10 @@ TEST_CASE("the report gives each seed's Fmax, the throughput and its Pareto fron
     CAPTURE(row, column);
     CHECK(rows[row][column] == cell);
   }
+  // A stream row with OutReg = 1: its block's latency and one edge more.
+  CHECK(rows["a"]["latency_cycles"] == "4");
+  CHECK((rows["e"]["latency_cycles"] == "5" && rows["e"]["out_reg"] == "1"));
+  CHECK(rows["e"]["up5k_latency_ns"] == "100");
   const std::string md = read_file(f.out + "/report.md");
   CHECK(md.find("Place and route: nextpnr's seeds 1, 2, 3 for every row and device; Fmax is the "
                 "best of them.") != std::string::npos);
