@@ -24,6 +24,10 @@ Selection select_fragments(const Scene& scene, const Casting& casting, bool exac
   s.fragment_of.reserve(frags.size());
   for (size_t i = 0; i < frags.size(); ++i) {
     const Fragment& f = frags[i];
+    if (!scene.materials[f.material].specular_term) {
+      s.no_specular += f.lit || !cull;
+      continue;
+    }
     const uint32_t bits = f.has_cos ? quantize_cos(f.cos) : 0;
     bool needed = true;
     if (cull) {

@@ -22,12 +22,16 @@ struct Selection {
   std::vector<Sample> samples;        // in fragment order
   std::vector<uint32_t> fragment_of;  // sample index -> fragment index, ascending
   int64_t below_threshold = 0;        // lit, but the engine is known to give 0
+  // Of a material without a specular term: never sent, culling or not
+  // (with culling the lit ones; without, all).
+  int64_t no_specular = 0;
 };
 
 // With cull, a bit-exact engine sees only the lit fragments whose cos code is
 // above their material's c0 (thresholds, one per material), the exact engine
 // only the lit ones with cos > 0; without it every fragment goes to the
-// engine, and shading ignores the results of those that are not lit.
+// engine, and shading ignores the results of those that are not lit. A
+// material without a specular term never reaches the engine.
 Selection select_fragments(const Scene& scene, const Casting& casting, bool exact, bool cull,
                            const std::vector<int32_t>& thresholds);
 

@@ -170,17 +170,25 @@ void print_scene(const Options& opt, const Scene& scene, const Casting& casting,
       "%s: scene %s, %dx%d, lights %zu, materials %zu, objects %zu, engine %s, culling %s\n", kProg,
       opt.scene.c_str(), scene.width, scene.height, scene.lights.size(), scene.materials.size(),
       scene.objects.size(), engine_name(opt.engine), opt.cull ? "on" : "off");
+  if (!scene.meshes.empty()) {
+    size_t triangles = 0;
+    for (const Mesh& m : scene.meshes) triangles += m.triangles();
+    std::printf("meshes %zu: triangles %zu\n", scene.meshes.size(), triangles);
+  }
   std::printf("pixels %" PRId64 ": hit %" PRId64 ", missed %" PRId64 "\n", pixels,
               casting.pixels_hit, pixels - casting.pixels_hit);
   if (opt.cull)
     std::printf("fragments %" PRId64 ": %s %" PRId64 ", skipped %" PRId64 " (back-facing %" PRId64
-                ", shadowed %" PRId64 ", below threshold %" PRId64 ")\n",
+                ", shadowed %" PRId64 ", below threshold %" PRId64 ", no specular term %" PRId64
+                ")\n",
                 total, what, evaluated, total - evaluated, casting.back_facing, casting.shadowed,
-                sel.below_threshold);
+                sel.below_threshold, sel.no_specular);
   else
-    std::printf("fragments %" PRId64 ": %s %" PRId64 ", skipped 0 (no culling; back-facing %" PRId64
-                ", shadowed %" PRId64 ")\n",
-                total, what, evaluated, casting.back_facing, casting.shadowed);
+    std::printf("fragments %" PRId64 ": %s %" PRId64 ", skipped %" PRId64
+                " (no culling; back-facing %" PRId64 ", shadowed %" PRId64
+                ", no specular term %" PRId64 ")\n",
+                total, what, evaluated, sel.no_specular, casting.back_facing, casting.shadowed,
+                sel.no_specular);
   std::printf("cos evaluations: phong %" PRId64 ", blinn %" PRId64 "\n", casting.cos_phong,
               casting.cos_blinn);
   if (bit_exact(opt.engine)) {
@@ -369,7 +377,7 @@ Shading shade(const Options& opt, const Scene& scene, const Casting& casting, co
         const Light& l = scene.lights[f.light];
         for (int k = 0; k < 3; ++k)
           c[k] += l.color[k] * (m.diffuse[k] * f.n_dot_l + m.specular[k] * s.spec[fi]);
-        if (pixel_error.empty()) continue;
+        if (pixel_error.empty() || !m.specular_term) continue;
         const double err = std::fabs(s.spec[fi] - ideal_spec(f.cos, m.n));
         ++s.lit;
         s.error_sum += err;
@@ -501,6 +509,7 @@ int render(const Options& opt) {
   ParsedScene parsed = load_scene(opt.scene);
   if (!parsed.scene) return bad_input(parsed.error);
   Scene scene = std::move(*parsed.scene);
+  for (const std::string& w : parsed.warnings) std::fprintf(stderr, "%s: warning: %s\n", kProg, w.c_str());
   if (const std::string why = check_request(opt, scene); !why.empty()) return bad_input(why);
   const std::string output = opt.output.empty() ? base_name_png(opt.scene) : opt.output;
   if (const std::string why = check_writable({output, opt.heatmap, opt.wave}); !why.empty())

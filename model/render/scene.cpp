@@ -185,6 +185,13 @@ Light parse_light(const Json& j, const std::string& path) {
   return l;
 }
 
+CosModel cos_model(const Json& j, const std::string& path) {
+  const std::string model = text(j, path);
+  if (model == "phong") return CosModel::kPhong;
+  if (model == "blinn") return CosModel::kBlinn;
+  fail(path, "expected \"phong\" or \"blinn\", got " + quoted(model));
+}
+
 Material parse_material(const std::string& name, const Json& j, const std::string& path) {
   expect_object(j, path);
   check_keys(j, path, {"diffuse", "specular", "n", "model"});
@@ -197,20 +204,115 @@ Material parse_material(const std::string& name, const Json& j, const std::strin
     fail(join(path, "n"), "expected an integer " + std::to_string(fmt::kNMin) + ".." +
                               std::to_string(fmt::kNMax) + ", got " + std::to_string(n));
   m.n = static_cast<int>(n);
-  const std::string model = text(require(j, path, "model"), join(path, "model"));
-  if (model == "phong")
-    m.model = CosModel::kPhong;
-  else if (model == "blinn")
-    m.model = CosModel::kBlinn;
-  else
-    fail(join(path, "model"), "expected \"phong\" or \"blinn\", got " + quoted(model));
+  m.model = cos_model(require(j, path, "model"), join(path, "model"));
+  m.specular_term = !(m.specular[0] == 0.0 && m.specular[1] == 0.0 && m.specular[2] == 0.0);
   return m;
 }
 
+Transform parse_transform(const Json& j, const std::string& path) {
+  expect_object(j, path);
+  check_keys(j, path, {"translate", "scale", "rotate_deg"});
+  Transform t;
+  if (j.contains("translate")) t.translate = point(j["translate"], join(path, "translate"));
+  if (j.contains("rotate_deg"))
+    t.rotate_deg = vec3(j["rotate_deg"], join(path, "rotate_deg"), -360.0, 360.0,
+                        "degrees in [-360, 360]");
+  if (j.contains("scale")) {
+    const std::string p = join(path, "scale");
+    if (j["scale"].is_number()) {
+      const double k = number(j["scale"], p);
+      t.scale = {k, k, k};
+    } else {
+      t.scale = vec3(j["scale"], p, 0.0, kMaxCoord, "a factor in (0, 1e6]");
+    }
+    for (double k : t.scale)
+      if (!(k > 0.0 && k <= kMaxCoord)) fail(p, "expected a factor in (0, 1e6], got " + num(k));
+  }
+  return t;
+}
+
+// Where the scene's meshes are read from, and how many triangles they hold.
+struct MeshContext {
+  std::string folder;  // of the scene file
+  int64_t triangles = 0;
+  std::vector<std::string> warnings;
+};
+
+// The mesh's materials appended to the scene's (unless overridden), each
+// with the model "models" gives it (Phong by default).
+void add_mesh_materials(const Json& j, const std::string& path, Mesh& mesh, Scene& s) {
+  std::map<std::string, CosModel> models;
+  if (j.contains("models")) {
+    const std::string mp = join(path, "models");
+    expect_object(j["models"], mp);
+    for (const auto& item : j["models"].items()) {
+      const bool known = std::any_of(mesh.materials.begin(), mesh.materials.end(),
+                                     [&](const MeshMaterial& m) { return m.name == item.key(); });
+      if (!known) fail(join(mp, item.key()), "no such material in " + mesh.file);
+      models[item.key()] = cos_model(item.value(), join(mp, item.key()));
+    }
+  }
+  if (s.materials.size() + mesh.materials.size() > static_cast<size_t>(kMaxMaterials))
+    fail(join(path, "file"), "expected at most " + std::to_string(kMaxMaterials) +
+                                 " materials in the scene, meshes' included");
+  const int32_t base = static_cast<int32_t>(s.materials.size());
+  const size_t slash = mesh.file.rfind('/');
+  const std::string stem = slash == std::string::npos ? mesh.file : mesh.file.substr(slash + 1);
+  for (const MeshMaterial& m : mesh.materials) {
+    const auto it = models.find(m.name);
+    s.materials.push_back(Material{stem + "/" + m.name, m.diffuse, m.specular, m.n,
+                                   it == models.end() ? CosModel::kPhong : it->second,
+                                   m.specular_term});
+  }
+  for (int32_t& m : mesh.material) m += base;
+}
+
+Object parse_mesh_object(const Json& j, const std::string& path,
+                         const std::map<std::string, int>& material_index, MeshContext& ctx,
+                         Scene& s) {
+  check_keys(j, path, {"type", "file", "transform", "material", "models"}, "a mesh");
+  const std::string file = text(require(j, path, "file"), join(path, "file"));
+  if (file.empty()) fail(join(path, "file"), "expected a file name");
+  const Transform t = j.contains("transform")
+                          ? parse_transform(j["transform"], join(path, "transform"))
+                          : Transform{};
+  LoadedMesh loaded = load_mesh(file[0] == '/' ? file : ctx.folder + file, t);
+  if (!loaded.mesh) fail(join(path, "file"), loaded.error);
+  Mesh& mesh = *loaded.mesh;
+  for (float x : mesh.positions)
+    if (!(std::fabs(x) <= kMaxCoord))
+      fail(join(path, "transform"), "puts a vertex outside +-1e6");
+  ctx.triangles += static_cast<int64_t>(mesh.triangles());
+  if (ctx.triangles > kMaxSceneTriangles)
+    fail(join(path, "file"), "the scene's meshes hold " + std::to_string(ctx.triangles) +
+                                 " triangles; expected at most " +
+                                 std::to_string(kMaxSceneTriangles));
+  Object o{};
+  o.type = Object::Type::kMesh;
+  if (j.contains("material")) {
+    if (j.contains("models"))
+      fail(join(path, "models"), "not with \"material\" (the override has its own model)");
+    const std::string mat = text(j["material"], join(path, "material"));
+    const auto it = material_index.find(mat);
+    if (it == material_index.end())
+      fail(join(path, "material"), "unknown material " + quoted(mat));
+    std::fill(mesh.material.begin(), mesh.material.end(), it->second);
+  } else {
+    for (std::string& w : loaded.warnings) ctx.warnings.push_back(std::move(w));
+    add_mesh_materials(j, path, mesh, s);
+  }
+  o.material = mesh.material.empty() ? 0 : mesh.material[0];
+  o.mesh = static_cast<int>(s.meshes.size());
+  s.meshes.push_back(std::move(mesh));
+  return o;
+}
+
 Object parse_object(const Json& j, const std::string& path,
-                    const std::map<std::string, int>& material_index) {
+                    const std::map<std::string, int>& material_index, MeshContext& ctx,
+                    Scene& scene) {
   expect_object(j, path);
   const std::string type = text(require(j, path, "type"), join(path, "type"));
+  if (type == "mesh") return parse_mesh_object(j, path, material_index, ctx, scene);
   Object o{};
   if (type == "sphere") {
     check_keys(j, path, {"type", "center", "radius", "material"}, "a sphere");
@@ -225,7 +327,7 @@ Object parse_object(const Json& j, const std::string& path,
     o.point = point(require(j, path, "point"), join(path, "point"));
     o.normal = direction(require(j, path, "normal"), join(path, "normal"));
   } else {
-    fail(join(path, "type"), "expected \"sphere\" or \"plane\", got " + quoted(type));
+    fail(join(path, "type"), "expected \"sphere\", \"plane\" or \"mesh\", got " + quoted(type));
   }
   const std::string mat = text(require(j, path, "material"), join(path, "material"));
   const auto it = material_index.find(mat);
@@ -234,7 +336,7 @@ Object parse_object(const Json& j, const std::string& path,
   return o;
 }
 
-Scene parse_root(const Json& root) {
+Scene parse_root(const Json& root, MeshContext& meshes) {
   expect_object(root, "");
   check_keys(root, "",
              {"image", "camera", "lights", "materials", "objects", "ambient", "background"});
@@ -274,8 +376,8 @@ Scene parse_root(const Json& root) {
   if (objects.size() > static_cast<size_t>(kMaxObjects))
     fail("objects", "expected at most " + std::to_string(kMaxObjects) + " objects");
   for (size_t i = 0; i < objects.size(); ++i)
-    s.objects.push_back(
-        parse_object(objects[i], "objects[" + std::to_string(i) + "]", material_index));
+    s.objects.push_back(parse_object(objects[i], "objects[" + std::to_string(i) + "]",
+                                     material_index, meshes, s));
 
   s.ambient = root.contains("ambient") ? unit_color(root["ambient"], "ambient") : kDefaultAmbient;
   s.background = root.contains("background") ? unit_color(root["background"], "background")
@@ -404,7 +506,7 @@ ParsedScene parse_scene(const std::string& text, const std::string& file) {
       return tracker.event(ev, parsed);
     });
   } catch (const BadField& b) {
-    return {std::nullopt, one_line(where(file, b.path) + b.what)};
+    return {std::nullopt, one_line(where(file, b.path) + b.what), {}};
   } catch (const nlohmann::json::exception& e) {
     // Drop the library's "[json.exception.parse_error.101] " tag.
     std::string what = e.what();
@@ -421,23 +523,80 @@ ParsedScene parse_scene(const std::string& text, const std::string& file) {
               one_line(file + ": line " + std::to_string(last_line(text)) +
                        ": malformed JSON: unexpected end of input" +
                        (text.empty() ? " (an empty file)"
-                                     : " (cut short: a value is not complete)"))};
-    return {std::nullopt, one_line(where(file, tracker.path()) + "malformed JSON: " + what)};
+                                     : " (cut short: a value is not complete)")), {}};
+    return {std::nullopt, one_line(where(file, tracker.path()) + "malformed JSON: " + what), {}};
   }
   try {
-    return {parse_root(root), {}};
+    MeshContext meshes{folder_of(file), 0, {}};
+    Scene scene = parse_root(root, meshes);
+    return {std::move(scene), {}, std::move(meshes.warnings)};
   } catch (const BadField& b) {
-    return {std::nullopt, one_line(where(file, b.path) + b.what)};
+    return {std::nullopt, one_line(where(file, b.path) + b.what), {}};
   }
 }
 
 ParsedScene load_scene(const std::string& path) {
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".obj") == 0) return mesh_scene(path);
   std::ifstream in(path, std::ios::binary);
-  if (!in) return {std::nullopt, path + ": cannot read (" + std::strerror(errno) + ")"};
+  if (!in) return {std::nullopt, path + ": cannot read (" + std::strerror(errno) + ")", {}};
   std::ostringstream os;
   os << in.rdbuf();
-  if (in.bad()) return {std::nullopt, path + ": cannot read (" + std::strerror(errno) + ")"};
+  if (in.bad()) return {std::nullopt, path + ": cannot read (" + std::strerror(errno) + ")", {}};
   return parse_scene(os.str(), path);
+}
+
+}  // namespace brdf::render
+
+namespace brdf::render {
+namespace {
+
+// The camera on the bounding sphere of the mesh's vertices, looking at its
+// centre from the front right, above; the whole sphere in view.
+Camera framing_camera(const Mesh& m) {
+  Vec3 lo{kMaxCoord, kMaxCoord, kMaxCoord}, hi{-kMaxCoord, -kMaxCoord, -kMaxCoord};
+  for (size_t i = 0; i + 2 < m.positions.size(); i += 3)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], static_cast<double>(m.positions[i + k]));
+      hi[k] = std::max(hi[k], static_cast<double>(m.positions[i + k]));
+    }
+  if (m.positions.empty()) lo = hi = Vec3{0.0, 0.0, 0.0};
+  const Vec3 c{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+  const double r = std::max(1e-3, norm(sub(hi, lo)) / 2);
+  constexpr double kFov = 40.0;
+  const double dist = 1.1 * r / std::sin(kFov / 2 * 3.14159265358979323846 / 180);
+  const Vec3 dir{0.45, 0.35, 0.82};  // unit length within 1e-3
+  const double d = dist / norm(dir);
+  return Camera{{c[0] + d * dir[0], c[1] + d * dir[1], c[2] + d * dir[2]}, c, {0, 1, 0}, kFov};
+}
+
+}  // namespace
+
+ParsedScene mesh_scene(const std::string& obj_path) {
+  LoadedMesh loaded = load_mesh(obj_path, Transform{});
+  if (!loaded.mesh) return {std::nullopt, one_line(loaded.error), {}};
+  Scene s;
+  s.width = s.height = 512;
+  s.camera = framing_camera(*loaded.mesh);
+  const Vec3 eye = s.camera.position;
+  s.lights.push_back(Light{Light::Type::kDirectional, {-0.5, -1.0, -0.7}, {}, {0.8, 0.8, 0.78}});
+  const Vec3 c = s.camera.look_at;
+  s.lights.push_back(Light{Light::Type::kPoint,
+                           {},
+                           {c[0] + 1.2 * (eye[0] - c[0]) - (eye[2] - c[2]),
+                            c[1] + 2.0 * (eye[1] - c[1]), c[2] + 1.2 * (eye[2] - c[2])},
+                           {0.5, 0.52, 0.6}});
+  for (const MeshMaterial& m : loaded.mesh->materials)
+    s.materials.push_back(Material{m.name, m.diffuse, m.specular, m.n, CosModel::kPhong,
+                                   m.specular_term});
+  Object o{};
+  o.type = Object::Type::kMesh;
+  o.material = loaded.mesh->material.empty() ? 0 : loaded.mesh->material[0];
+  o.mesh = 0;
+  s.objects.push_back(o);
+  s.meshes.push_back(std::move(*loaded.mesh));
+  s.ambient = kDefaultAmbient;
+  s.background = kDefaultBackground;
+  return {std::move(s), {}, std::move(loaded.warnings)};
 }
 
 }  // namespace brdf::render

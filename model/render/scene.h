@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "brdf/shading.h"
+#include "mesh.h"
 
 namespace brdf::render {
 
@@ -43,14 +44,18 @@ struct Material {
   Rgb diffuse, specular;
   int n;  // specular exponent, fmt::kNMin .. fmt::kNMax
   CosModel model;
+  // false: no specular term (specular colour 0, or an MTL illum of 0 or 1);
+  // the block is never run for this material's fragments.
+  bool specular_term = true;
 };
 
 struct Object {
-  enum class Type { kSphere, kPlane } type;
+  enum class Type { kSphere, kPlane, kMesh } type;
   Vec3 center;  // sphere
   double radius;
   Vec3 point, normal;  // plane
-  int material;        // index into Scene::materials
+  int material;        // index into Scene::materials; a mesh's first
+  int mesh = -1;       // index into Scene::meshes, whose triangles name their materials
 };
 
 struct Scene {
@@ -59,6 +64,8 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Material> materials;  // in the order of their names
   std::vector<Object> objects;
+  // Triangle materials index Scene::materials.
+  std::vector<Mesh> meshes;
   Rgb ambient;     // optional key, multiplies each material's diffuse colour
   Rgb background;  // optional key, the colour of pixels that hit nothing
 };
@@ -70,14 +77,20 @@ inline constexpr Rgb kDefaultBackground{0.0, 0.0, 0.0};
 struct ParsedScene {
   std::optional<Scene> scene;
   std::string error;  // one line: "FILE: FIELD: what was expected", when !scene
+  std::vector<std::string> warnings;  // one line each (an MTL's Ns clamped)
 };
 
 // Parses JSON text; file names the source in messages. Rejects malformed JSON,
 // duplicate, unknown and missing keys, values of the wrong type or out of
 // range, an unknown material or model and degenerate geometry.
 ParsedScene parse_scene(const std::string& text, const std::string& file);
-// Reads and parses the file.
+// Reads and parses the file; mesh files are relative to its folder. A file
+// ending in .obj is one mesh under an automatic camera and two lights
+// (mesh_scene).
 ParsedScene load_scene(const std::string& path);
+// The scene of a lone OBJ file: the camera frames its bounding box, two
+// default lights, 512x512.
+ParsedScene mesh_scene(const std::string& obj_path);
 
 // Checks an image size (from the scene or the command line) against the
 // limits with the scene's light count; empty when it is fine, else why.

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "brdf/parallel.h"
+#include "bvh.h"
 
 namespace brdf::render {
 namespace {
@@ -24,25 +25,6 @@ Vec3 normalize(const Vec3& v) {
   const double m = std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
   const Vec3 s = mul(v, 1.0 / m);
   return mul(s, 1.0 / std::sqrt(dot(s, s)));
-}
-
-// Nearest t > t_min along the unit direction d, or kInf.
-double hit_t(const Object& o, const Vec3& origin, const Vec3& d, double t_min) {
-  if (o.type == Object::Type::kSphere) {
-    const Vec3 oc = sub(origin, o.center);
-    const double b = dot(oc, d);
-    const double c = dot(oc, oc) - o.radius * o.radius;
-    const double disc = b * b - c;
-    if (disc < 0.0) return kInf;
-    const double s = std::sqrt(disc);
-    if (-b - s > t_min) return -b - s;
-    if (-b + s > t_min) return -b + s;
-    return kInf;
-  }
-  const double denom = dot(d, o.normal);
-  if (denom == 0.0) return kInf;
-  const double t = dot(sub(o.point, origin), o.normal) / denom;
-  return t > t_min ? t : kInf;
 }
 
 // The scene with unit plane normals, and the camera's basis.
@@ -65,13 +47,13 @@ Prepared prepare(const Scene& s) {
   return p;
 }
 
-bool occluded(const Prepared& p, const Vec3& origin, const Vec3& d, double t_max) {
-  for (const Object& o : p.objects)
-    if (hit_t(o, origin, d, 0.0) < t_max) return true;
-  return false;
-}
+// Shadow rays leave a triangle further off than a sphere or plane: Embree
+// intersects triangles in float.
+constexpr double kAnalyticOffset = 1e-9;
+constexpr double kMeshOffset = 1e-5;
 
-void cast_rows(const Prepared& p, bool cos_for_all, int y0, int y1, Casting& out) {
+void cast_rows(const Prepared& p, const Bvh& bvh, bool cos_for_all, int y0, int y1,
+               Casting& out) {
   const Scene& s = p.scene;
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < s.width; ++x) {
@@ -79,27 +61,24 @@ void cast_rows(const Prepared& p, bool cos_for_all, int y0, int y1, Casting& out
       const double sx = (2.0 * (x + 0.5) / s.width - 1.0) * p.half_w;
       const double sy = (1.0 - 2.0 * (y + 0.5) / s.height) * p.half_h;
       const Vec3 d = normalize(add(p.forward, add(mul(p.right, sx), mul(p.up, sy))));
-      double t = kInf;
-      const Object* hit = nullptr;
-      for (const Object& o : p.objects) {
-        const double ti = hit_t(o, p.eye, d, 0.0);
-        if (ti < t) t = ti, hit = &o;
-      }
-      if (!hit) continue;
-      out.pixel_material[pixel] = hit->material;
+      Bvh::Hit hit;
+      if (!bvh.nearest(p.eye, d, hit)) continue;
+      out.pixel_material[pixel] = hit.material;
       ++out.pixels_hit;
-      const Vec3 point = add(p.eye, mul(d, t));
-      Vec3 normal = hit->type == Object::Type::kSphere
-                        ? mul(sub(point, hit->center), 1.0 / hit->radius)
-                        : hit->normal;
-      // Planes are two-sided, and a camera inside a sphere sees its inside.
-      if (dot(normal, d) > 0.0) normal = mul(normal, -1.0);
+      const Vec3 point = add(p.eye, mul(d, hit.t));
+      // Planes and triangles are two-sided, and a camera inside a sphere
+      // sees its inside: the surface is turned towards the viewer.
+      const bool flip = dot(hit.geometric, d) > 0.0;
+      const Vec3 geometric = flip ? mul(hit.geometric, -1.0) : hit.geometric;
+      const Vec3 normal = flip ? mul(hit.shading, -1.0) : hit.shading;
       const Vec3 view = mul(d, -1.0);
       // Shadow rays leave just off the surface, so that it does not shadow itself.
       const double scale =
           std::max({1.0, std::fabs(point[0]), std::fabs(point[1]), std::fabs(point[2])});
-      const Vec3 origin = add(point, mul(normal, 1e-9 * scale));
-      const Material& m = s.materials[hit->material];
+      const bool mesh = p.objects[hit.object].type == Object::Type::kMesh;
+      const Vec3 origin =
+          add(point, mul(geometric, (mesh ? kMeshOffset : kAnalyticOffset) * scale));
+      const Material& m = s.materials[hit.material];
       for (size_t li = 0; li < s.lights.size(); ++li) {
         const Light& light = s.lights[li];
         Vec3 l;
@@ -113,7 +92,7 @@ void cast_rows(const Prepared& p, bool cos_for_all, int y0, int y1, Casting& out
         }
         Fragment f{pixel,
                    static_cast<uint16_t>(li),
-                   static_cast<uint16_t>(hit->material),
+                   static_cast<uint16_t>(hit.material),
                    false,
                    false,
                    false,
@@ -122,11 +101,13 @@ void cast_rows(const Prepared& p, bool cos_for_all, int y0, int y1, Casting& out
         f.faces_light = f.n_dot_l > 0.0;
         if (!f.faces_light)
           ++out.back_facing;
-        else if (occluded(p, origin, l, t_max))
+        else if (bvh.occluded(origin, l, t_max))
           ++out.shadowed;
         else
           f.lit = true;
-        if (f.lit || cos_for_all) {
+        // A material without a specular term needs no cos: the block is
+        // never run for it.
+        if ((f.lit || cos_for_all) && m.specular_term) {
           f.has_cos = true;
           if (m.model == CosModel::kPhong) {
             f.cos = cos_phong(normal, l, view);
@@ -146,6 +127,7 @@ void cast_rows(const Prepared& p, bool cos_for_all, int y0, int y1, Casting& out
 
 Casting cast(const Scene& scene, bool cos_for_all, int threads) {
   const Prepared p = prepare(scene);
+  const Bvh bvh(scene, p.objects);
   const size_t pixels = static_cast<size_t>(scene.width) * scene.height;
   threads = std::clamp(threads, 1, scene.height);
   // Each thread casts a band of rows into its own Casting; the bands are
@@ -156,7 +138,7 @@ Casting cast(const Scene& scene, bool cos_for_all, int threads) {
     parts[i].fragments.reserve(pixels * scene.lights.size() / threads);
     const int y0 = scene.height * static_cast<int>(i) / threads;
     const int y1 = scene.height * (static_cast<int>(i) + 1) / threads;
-    cast_rows(p, cos_for_all, y0, y1, parts[i]);
+    cast_rows(p, bvh, cos_for_all, y0, y1, parts[i]);
   });
 
   Casting out = std::move(parts[0]);

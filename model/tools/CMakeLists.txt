@@ -8,6 +8,8 @@ target_link_libraries(brdf-accuracy PRIVATE brdf_golden brdf_common)
 if(BRDF_RENDER)
   add_executable(brdf-render render.cpp)
   target_link_libraries(brdf-render PRIVATE brdf_render_engines brdf_common)
+  add_executable(brdf-meshgen meshgen.cpp)
+  target_link_libraries(brdf-meshgen PRIVATE brdf_render brdf_io brdf_common)
 endif()
 
 add_executable(brdf-figures figures.cpp)

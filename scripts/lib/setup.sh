@@ -9,7 +9,7 @@ BRDF_BUILD=${BRDF_ROOT}/build
 brdf_packages=(
   cmake ninja-build g++ clang libclang-rt-14-dev pkg-config
   verilator libsystemc-dev catch2 nlohmann-json3-dev libcli11-dev
-  libbenchmark-dev libpng-dev srecord yosys iverilog gtkwave
+  libbenchmark-dev libpng-dev libtinyobjloader-dev libembree-dev srecord yosys iverilog gtkwave
   nextpnr-ice40 fpga-icestorm gnuplot-nox python3-yaml z3
   slurm-wlm munge
 )

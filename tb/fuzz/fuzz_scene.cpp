@@ -45,7 +45,8 @@ const brdf::LoadedProm& image() {
   return *p;
 }
 
-void check_casting(const render::Scene& s, const render::Casting& c) {
+// all: cos was asked for every fragment (no culling), not only the lit.
+void check_casting(const render::Scene& s, const render::Casting& c, bool all) {
   const size_t pixels = static_cast<size_t>(s.width) * s.height;
   if (c.pixel_material.size() != pixels) fail("pixel_material size");
   for (int32_t m : c.pixel_material)
@@ -54,7 +55,9 @@ void check_casting(const render::Scene& s, const render::Casting& c) {
     if (f.pixel >= pixels || f.light >= s.lights.size() || f.material >= s.materials.size())
       fail("fragment index");
     if (c.pixel_material[f.pixel] != f.material) fail("fragment material");
-    if (f.lit && (!f.faces_light || !f.has_cos)) fail("lit fragment without cos");
+    if (f.lit && !f.faces_light) fail("lit fragment not facing its light");
+    if (f.has_cos != (s.materials[f.material].specular_term && (f.lit || all)))
+      fail("cos computed where it is not due, or missing where it is");
     if (f.has_cos && !(std::isfinite(f.cos) && f.cos >= -1.0 && f.cos <= 1.0))
       fail("cos outside [-1, 1]:", std::to_string(f.cos));
     if (f.faces_light && !(std::isfinite(f.n_dot_l) && f.n_dot_l > 0.0))
@@ -83,7 +86,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const render::Material& m : s.materials)
     if (m.n < fmt::kNMin || m.n > fmt::kNMax) fail("accepted n", std::to_string(m.n));
   for (const render::Object& o : s.objects)
-    if (o.material < 0 || o.material >= static_cast<int>(s.materials.size()))
+    if (o.type == render::Object::Type::kMesh
+            ? o.mesh < 0 || o.mesh >= static_cast<int>(s.meshes.size())
+            : o.material < 0 || o.material >= static_cast<int>(s.materials.size()))
       fail("object material index");
 
   s.width = std::min(s.width, kSide);
@@ -95,13 +100,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // As brdf-render: cos of the lit fragments only with culling, of all without.
   const render::Casting culled = render::cast(s, false, 1);
   const render::Casting all = render::cast(s, true, 1);
-  check_casting(s, culled);
-  check_casting(s, all);
+  check_casting(s, culled, false);
+  check_casting(s, all, true);
   if (culled.fragments.size() != all.fragments.size()) fail("fragment count depends on culling");
 
   const render::Selection sel_c = render::select_fragments(s, culled, false, true, thresholds);
   const render::Selection sel_a = render::select_fragments(s, all, false, false, thresholds);
-  if (sel_a.samples.size() != all.fragments.size()) fail("no culling, yet fragments dropped");
+  // Without culling only the fragments of materials without a specular term stay out.
+  int64_t no_term = 0;
+  for (const render::Fragment& f : all.fragments) no_term += !s.materials[f.material].specular_term;
+  if (sel_a.no_specular != no_term ||
+      sel_a.samples.size() + static_cast<size_t>(no_term) != all.fragments.size())
+    fail("no culling, yet fragments dropped");
   const render::EngineRun run_c = render::run_golden(sel_c.samples, image());
   const render::EngineRun run_a = render::run_golden(sel_a.samples, image());
   if (run_c.spec.size() != sel_c.samples.size() || run_a.spec.size() != sel_a.samples.size())
@@ -111,18 +121,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         smp.cos_bits >> fmt::kCosBits != 0)
       fail("sample outside the block's inputs");
 
-  size_t k = 0;  // walks sel_c.fragment_of, ascending
+  size_t k = 0, ka = 0;  // walk sel_c.fragment_of and sel_a.fragment_of, ascending
   for (size_t fi = 0; fi < all.fragments.size(); ++fi) {
     while (k < sel_c.fragment_of.size() && sel_c.fragment_of[k] < fi) ++k;
+    while (ka < sel_a.fragment_of.size() && sel_a.fragment_of[ka] < fi) ++ka;
     const bool selected = k < sel_c.fragment_of.size() && sel_c.fragment_of[k] == fi;
+    const bool sent = ka < sel_a.fragment_of.size() && sel_a.fragment_of[ka] == fi;
     if (!all.fragments[fi].lit) {
       if (selected) fail("culling kept a fragment that is not lit");
       continue;
     }
     const uint32_t with_cull = selected ? run_c.spec[k] : 0;
-    if (with_cull != run_a.spec[fi])
+    const uint32_t without = sent ? run_a.spec[ka] : 0;
+    if (with_cull != without)
       fail("culling changed a specular code at fragment", std::to_string(fi));
-    if (run_a.spec[fi] > static_cast<uint32_t>(fmt::kOutOne)) fail("spec above 1.0");
+    if (without > static_cast<uint32_t>(fmt::kOutOne)) fail("spec above 1.0");
   }
   return 0;
 }

@@ -33,14 +33,14 @@ render_test(cli_help RC 0 REGEX "Usage: .*--engine" ARGS --help)
 # light 2, and light 3 gives a negative cos. 2 samples + kLatency = 6 cycles.
 render_test(tiny_counts RC 0 FILES tiny.png
   REGEX "pixels 4: hit 2, missed 2\n"
-        "fragments 8: simulated 2, skipped 6 \\(back-facing 2, shadowed 2, below threshold 2\\)"
+        "fragments 8: simulated 2, skipped 6 \\(back-facing 2, shadowed 2, below threshold 2, no specular term 0\\)"
         "cos evaluations: phong 4, blinn 0\n" "cycles: systemc 6, rtl 6\n"
         "agree on all 2 simulated fragments"
   ARGS ${render_tests}/tiny.json --engine all -o @DIR@/tiny.png)
 
 # Every lit fragment lies below c0(1000): no engine runs, no cycle is simulated.
 render_test(no_lit_specular_no_simulation RC 0 FILES dark.png
-  REGEX "fragments 4096: simulated 0, skipped 4096 \\(back-facing 0, shadowed 0, below threshold 4096\\)"
+  REGEX "fragments 4096: simulated 0, skipped 4096 \\(back-facing 0, shadowed 0, below threshold 4096, no specular term 0\\)"
         "cycles: 0 \\(no fragment needs the block: nothing simulated\\)" "engines \\(not run\\)"
   ARGS ${render_tests}/dark.json --engine all -o @DIR@/dark.png)
 
