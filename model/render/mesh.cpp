@@ -137,13 +137,15 @@ void check_mtl(const std::string& text, std::map<std::string, MtlEntry>& out) {
 
 // What the OBJ check found: the counts, and the MTL files read.
 struct ObjInfo {
+  MeshLimits limits;
   int64_t v = 0, vt = 0, vn = 0, triangles = 0;
   std::map<std::string, std::string> mtl_text;  // by the name mtllib gave
   std::map<std::string, MtlEntry> materials;    // of every MTL file
 };
 
 // One index of a face corner: 1..count, or -count..-1 from the end.
-void check_index(const std::string& s, int64_t count, size_t line, const char* what) {
+void check_index(const std::string& s, int64_t count, size_t line, const char* what,
+                 const char* plural) {
   const bool neg = !s.empty() && s[0] == '-';
   const std::string digits = neg ? s.substr(1) : s;
   if (digits.empty() || digits.size() > 10 ||
@@ -152,7 +154,7 @@ void check_index(const std::string& s, int64_t count, size_t line, const char* w
   const int64_t i = std::stoll(digits);
   if (i == 0 || i > count)
     fail(line, std::string("bad ") + what + " index " + s + ": " + std::to_string(count) + " " +
-                   what + (count == 1 ? "" : "s") + " defined so far");
+                   (count == 1 ? what : plural) + " defined so far");
 }
 
 void check_face(const std::vector<std::string>& t, size_t line, ObjInfo& info) {
@@ -162,29 +164,31 @@ void check_face(const std::vector<std::string>& t, size_t line, ObjInfo& info) {
     const std::string& c = t[i];
     const size_t s1 = c.find('/');
     const size_t s2 = s1 == std::string::npos ? s1 : c.find('/', s1 + 1);
-    check_index(c.substr(0, s1), info.v, line, "vertex");
+    check_index(c.substr(0, s1), info.v, line, "vertex", "vertices");
     if (s1 == std::string::npos) continue;
     const std::string vt = c.substr(s1 + 1, s2 == std::string::npos ? s2 : s2 - s1 - 1);
-    if (!vt.empty()) check_index(vt, info.vt, line, "texture coordinate");
-    if (s2 != std::string::npos) check_index(c.substr(s2 + 1), info.vn, line, "normal");
+    if (!vt.empty()) check_index(vt, info.vt, line, "texture coordinate", "texture coordinates");
+    if (s2 != std::string::npos) check_index(c.substr(s2 + 1), info.vn, line, "normal", "normals");
   }
   info.triangles += static_cast<int64_t>(t.size()) - 3;
-  if (info.triangles > kMaxMeshTriangles)
-    fail(line, "more than " + std::to_string(kMaxMeshTriangles) + " triangles (the limit)");
+  if (info.triangles > info.limits.triangles)
+    fail(line, "more than " + std::to_string(info.limits.triangles) + " triangles (the limit)");
 }
 
 void check_vertex(const std::vector<std::string>& t, size_t line, ObjInfo& info) {
-  for (double x : numbers(t, line, {3, 4, 6, 7}, "a vertex"))
-    if (std::fabs(x) > kMaxCoord) fail(line, "expected a coordinate within +-1e6, got " + t[1]);
-  if (++info.v > kMaxMeshVertices)
-    fail(line, "more than " + std::to_string(kMaxMeshVertices) + " vertices (the limit)");
+  const std::vector<double> x = numbers(t, line, {3, 4, 6, 7}, "a vertex");
+  for (size_t i = 0; i < 3; ++i)
+    if (std::fabs(x[i]) > kMaxCoord)
+      fail(line, "expected a coordinate within +-1e6, got " + t[i + 1]);
+  if (++info.v > info.limits.vertices)
+    fail(line, "more than " + std::to_string(info.limits.vertices) + " vertices (the limit)");
 }
 
 void check_normal(const std::vector<std::string>& t, size_t line, ObjInfo& info) {
   const std::vector<double> n = numbers(t, line, {3}, "a normal");
   if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0) fail(line, "expected a non-zero normal");
-  if (++info.vn > kMaxMeshVertices)
-    fail(line, "more than " + std::to_string(kMaxMeshVertices) + " normals (the limit)");
+  if (++info.vn > info.limits.vertices)
+    fail(line, "more than " + std::to_string(info.limits.vertices) + " normals (the limit)");
 }
 
 // The MTL file named by mtllib: read and checked; its errors name it.
@@ -198,7 +202,7 @@ void read_mtllib(const std::vector<std::string>& t, size_t line, const TextReade
     check_mtl(text, info.materials);
   } catch (const BadLine& b) {
     mtl_error = t[1] + ": line " + std::to_string(b.line) + ": " + b.what;
-    throw;
+    fail(line, "");  // the OBJ's line of the mtllib
   }
   info.mtl_text[t[1]] = text;
 }
@@ -360,8 +364,10 @@ MeshMaterial default_mesh_material() {
 }
 
 LoadedMesh parse_mesh(const std::string& obj_text, const std::string& obj_file,
-                      const TextReader& read_mtl, const Transform& transform) {
+                      const TextReader& read_mtl, const Transform& transform,
+                      const MeshLimits& limits) {
   ObjInfo info;
+  info.limits = limits;
   std::string mtl_error;
   const std::string folder = folder_of(obj_file);
   try {

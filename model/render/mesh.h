@@ -61,9 +61,16 @@ struct LoadedMesh {
 // false and why not when it cannot.
 using TextReader = std::function<bool(const std::string& name, std::string& text, std::string& why)>;
 
+// The limits of one file (the tests lower them).
+struct MeshLimits {
+  int64_t vertices = kMaxMeshVertices;  // and as many normals
+  int64_t triangles = kMaxMeshTriangles;
+};
+
 // Checks and reads OBJ text; obj_file names it in messages.
 LoadedMesh parse_mesh(const std::string& obj_text, const std::string& obj_file,
-                      const TextReader& read_mtl, const Transform& transform);
+                      const TextReader& read_mtl, const Transform& transform,
+                      const MeshLimits& limits = {});
 // The folder of a path, with its trailing '/' ("" for a bare name).
 std::string folder_of(const std::string& path);
 

@@ -4,7 +4,7 @@
 if(NOT BRDF_RENDER)
   return()
 endif()
-add_executable(brdf_render_tests test/render_test.cpp)
+add_executable(brdf_render_tests test/render_test.cpp test/mesh_test.cpp)
 target_link_libraries(brdf_render_tests PRIVATE brdf_render Catch2::Catch2WithMain)
 catch_discover_tests(brdf_render_tests TEST_PREFIX "render.")
 
@@ -39,6 +39,43 @@ render_test(tiny_counts RC 0 FILES tiny.png
   ARGS ${render_tests}/tiny.json --engine all -o @DIR@/tiny.png)
 
 # Every lit fragment lies below c0(1000): no engine runs, no cycle is simulated.
+# The tiny scene with its floor a mesh (tests/meshes/quad.obj, one quad):
+# the same hand-checked counts, and the same image as the plane gives.
+render_test(tiny_mesh_counts RC 0 FILES tiny_mesh.png
+  REGEX "meshes 1: triangles 2\n" "pixels 4: hit 2, missed 2\n"
+        "fragments 8: simulated 2, skipped 6 \\(back-facing 2, shadowed 2, below threshold 2, no specular term 0\\)"
+        "cycles: systemc 6, rtl 6\n"
+  ARGS ${render_tests}/tiny_mesh.json --engine all -o @DIR@/tiny_mesh.png)
+# Its MTL material (illum 1) has no specular term: the 4 lit fragments (the 2
+# of light 0 and the 2 below threshold of light 3) never reach the block.
+render_test(tiny_mesh_no_specular RC 0 FILES tiny.png
+  REGEX "fragments 8: simulated 0, skipped 8 \\(back-facing 2, shadowed 2, below threshold 0, no specular term 4\\)"
+        "cos evaluations: phong 0, blinn 0\n" "cycles: 0 \\(no fragment needs the block"
+  ARGS ${render_tests}/tiny_mesh_no_specular.json --engine all -o @DIR@/tiny.png)
+# Without culling, too.
+render_test(tiny_mesh_no_specular_no_cull RC 0 FILES tiny.png
+  REGEX "fragments 8: simulated 0, skipped 8 \\(no culling; back-facing 2, shadowed 2, no specular term 8\\)"
+  ARGS ${render_tests}/tiny_mesh_no_specular.json --engine all --no-cull -o @DIR@/tiny.png)
+add_test(NAME render.mesh_floor_same_image
+  COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render> -DSCENE=${render_tests}/tiny.json
+          -DOTHER=${render_tests}/tiny_mesh.json -DDIR=${render_work}/mesh_floor_same_image
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_image.cmake)
+# ... and the comparison bites: without the specular term the image differs.
+add_test(NAME render.mesh_floor_same_image_catches_difference
+  COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render> -DSCENE=${render_tests}/tiny.json
+          -DOTHER=${render_tests}/tiny_mesh_no_specular.json -DEXPECT_DIFFERENT=ON
+          -DDIR=${render_work}/mesh_floor_same_image_bad -P ${CMAKE_CURRENT_SOURCE_DIR}/same_image.cmake)
+# A lone OBJ file renders under the framing camera and two lights.
+render_test(obj_alone RC 0 FILES sphere.png
+  REGEX "scene [^ ]*sphere\\.obj, 64x64, lights 2, materials 1, objects 1" "meshes 1: triangles 320\n"
+        "engines: golden, systemc and rtl agree on all [1-9][0-9]* simulated fragments"
+  ARGS ${render_scenes}/meshes/sphere.obj --size 64x64 --engine all -o @DIR@/sphere.png)
+# Ns 5000 is clamped to 1000 with one warning line naming file, material and value.
+render_test(ns_clamped RC 0 STDERR_LINES 1 FILES clamp.png
+  REGEX "brdf-render: warning: [^ ]*tests/meshes/clamp\\.obj: material hot: Ns 5000 outside 1\\.\\.1000, clamped to 1000\n"
+        "zero thresholds c0 [^\n]*: hot n 1000 c0 65452 "
+  ARGS ${render_tests}/meshes/clamp.obj --size 32x32 -o @DIR@/clamp.png)
+
 render_test(no_lit_specular_no_simulation RC 0 FILES dark.png
   REGEX "fragments 4096: simulated 0, skipped 4096 \\(back-facing 0, shadowed 0, below threshold 4096, no specular term 0\\)"
         "cycles: 0 \\(no fragment needs the block: nothing simulated\\)" "engines \\(not run\\)"
@@ -70,6 +107,29 @@ render_test(all_catches_golden_fault RC 1 STDERR_LINES 1
   REGEX "at pixel \\(20, 50\\) light 0 \\(golden differs; .*golden 48063, systemc 48062, rtl 48062\n"
   ARGS ${render_scenes}/default.json --size 128x128 --engine all -o @DIR@/default.png
        --fault golden:20:50:0)
+
+# The generated meshes of the shipped scenes are committed; each must be
+# what brdf-meshgen writes now (these arguments are how they were made).
+set(generated_meshes
+  "knot|torus-knot --segments 128 --sides 12 --mtllib knot.mtl --materials rough,satin,glossy,mirror,chalk"
+  "sphere|icosphere --subdivisions 2 --mtllib sphere.mtl --materials porcelain"
+  "facets|icosphere --subdivisions 1 --flat")
+function(mesh_generated_test name obj args)
+  add_test(NAME render.${name}
+    COMMAND ${CMAKE_COMMAND} -DMESHGEN=$<TARGET_FILE:brdf-meshgen> "-DARGS=${args}"
+            -DCOMMITTED=${render_scenes}/meshes/${obj}.obj -DDIR=${render_work}/${name} ${ARGN}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_generated.cmake)
+endfunction()
+foreach(entry IN LISTS generated_meshes)
+  string(REPLACE "|" ";" entry "${entry}")
+  list(GET entry 0 obj)
+  list(GET entry 1 args)
+  mesh_generated_test(mesh_generated.${obj} ${obj} "${args}")
+endforeach()
+# ... and the comparison bites: one side fewer around the knot's tube.
+mesh_generated_test(mesh_generated_catches_change knot
+  "torus-knot --segments 128 --sides 11 --mtllib knot.mtl --materials rough,satin,glossy,mirror,chalk"
+  -DEXPECT_DIFFERENT=ON)
 
 # Culling changes nothing: every shipped scene, through all three engines,
 # with and without it, gives the same PNG bytes and the same specular code
@@ -116,15 +176,40 @@ set(bad_cases
   "nan|nan\\.json: lights\\[2\\]\\.position\\[1\\]: malformed JSON: .*invalid literal"
   "inf|inf\\.json: camera\\.position\\[1\\]: malformed JSON: number overflow parsing '1e400'"
   "negative_inf|negative_inf\\.json: lights\\[0\\]\\.color\\[1\\]: malformed JSON: number overflow parsing '-1e999'"
+  "mesh_in_scene|mesh_in_scene\\.json: objects\\[0\\]\\.file: [^ ]*tests/bad/meshes/bad_index\\.obj: line 6: bad vertex index 5: 4 vertices defined so far\n"
+  "mesh_missing_file|mesh_missing_file\\.json: objects\\[0\\]\\.file: [^ ]*tests/bad/meshes/no_such\\.obj: cannot read"
+  "mesh_scale_zero|mesh_scale_zero\\.json: objects\\[0\\]\\.transform\\.scale: expected a factor in \\(0, 1e6., got 0"
+  "mesh_transform_key|mesh_transform_key\\.json: objects\\[0\\]\\.transform\\.rotate: unknown key \\(expected translate, scale, rotate_deg\\)"
+  "mesh_model_unknown|mesh_model_unknown\\.json: objects\\[0\\]\\.models\\.gold: no such material in [^ ]*quad\\.obj"
 )
-foreach(case IN LISTS bad_cases)
-  string(FIND "${case}" "|" bar)
-  string(SUBSTRING "${case}" 0 ${bar} name)
-  math(EXPR from "${bar} + 1")
-  string(SUBSTRING "${case}" ${from} -1 regex)
-  render_test(bad.${name} RC 2 STDERR_LINES 1 REGEX "^brdf-render: [^\n]*tests/bad/${regex}"
-    ARGS ${render_tests}/bad/${name}.json --engine all -o @DIR@/out.png --heatmap @DIR@/heat.png)
-endforeach()
+# render_bad_cases(PREFIX FOLDER EXT "NAME|REGEX"...): bad.PREFIXNAME runs
+# FOLDER/NAME.EXT (under tests/) and expects REGEX after the folder.
+function(render_bad_cases prefix folder ext)
+  foreach(case IN LISTS ARGN)
+    string(FIND "${case}" "|" bar)
+    string(SUBSTRING "${case}" 0 ${bar} name)
+    math(EXPR from "${bar} + 1")
+    string(SUBSTRING "${case}" ${from} -1 regex)
+    render_test(bad.${prefix}${name} RC 2 STDERR_LINES 1
+      REGEX "^brdf-render: [^\n]*tests/${folder}/${regex}"
+      ARGS ${render_tests}/${folder}/${name}.${ext} --engine all -o @DIR@/out.png
+           --heatmap @DIR@/heat.png)
+  endforeach()
+endfunction()
+render_bad_cases("" bad json ${bad_cases})
+# A lone OBJ file: each class of malformed OBJ or MTL is one line naming the
+# file and its line.
+set(bad_obj_cases
+  "bad_index|bad_index\\.obj: line 6: bad vertex index 5: 4 vertices defined so far"
+  "nan|nan\\.obj: line 2: expected a number for a vertex, got 'NaN'"
+  "inf|inf\\.obj: line 3: expected a finite number for a vertex, got '-1e999'"
+  "short_face|short_face\\.obj: line 4: expected a face of at least 3 vertices, got 2"
+  "bad_number|bad_number\\.obj: line 2: expected a number for a vertex, got '0,5'"
+  "bad_mtl|bad_ns\\.mtl: line 5: expected a number for Ns, got 'high' \\(mtllib of [^ ]*bad_mtl\\.obj line 1\\)"
+  "missing_mtl|missing_mtl\\.obj: line 1: mtllib absent\\.mtl: cannot read"
+  "no_such|no_such\\.obj: cannot read"
+)
+render_bad_cases(obj_ bad/meshes obj ${bad_obj_cases})
 render_test(bad.missing_file RC 2 STDERR_LINES 1 REGEX "no_such\\.json: cannot read"
   ARGS ${render_tests}/no_such.json -o @DIR@/out.png)
 render_test(bad.size_zero RC 2 STDERR_LINES 1 REGEX "--size 0x64: expected a width and height"
