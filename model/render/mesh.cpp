@@ -273,7 +273,11 @@ std::vector<MeshMaterial> map_materials(const std::string& file,
                                         const ObjInfo& info, std::vector<std::string>& warnings) {
   std::vector<MeshMaterial> out;
   for (const tinyobj::material_t& m : in) {
-    const MtlEntry& e = info.materials.at(m.name);
+    // tinyobjloader adds a nameless material for an MTL file without
+    // newmtl; no face can use it (usemtl names are checked).
+    static const MtlEntry kNone;
+    const auto it = info.materials.find(m.name);
+    const MtlEntry& e = it == info.materials.end() ? kNone : it->second;
     MeshMaterial mm;
     mm.name = m.name;
     mm.diffuse = {m.diffuse[0], m.diffuse[1], m.diffuse[2]};

@@ -571,12 +571,10 @@ Camera framing_camera(const Mesh& m) {
 
 }  // namespace
 
-ParsedScene mesh_scene(const std::string& obj_path) {
-  LoadedMesh loaded = load_mesh(obj_path, Transform{});
-  if (!loaded.mesh) return {std::nullopt, one_line(loaded.error), {}};
+Scene scene_of_mesh(Mesh mesh) {
   Scene s;
   s.width = s.height = 512;
-  s.camera = framing_camera(*loaded.mesh);
+  s.camera = framing_camera(mesh);
   const Vec3 eye = s.camera.position;
   s.lights.push_back(Light{Light::Type::kDirectional, {-0.5, -1.0, -0.7}, {}, {0.8, 0.8, 0.78}});
   const Vec3 c = s.camera.look_at;
@@ -585,18 +583,24 @@ ParsedScene mesh_scene(const std::string& obj_path) {
                            {c[0] + 1.2 * (eye[0] - c[0]) - (eye[2] - c[2]),
                             c[1] + 2.0 * (eye[1] - c[1]), c[2] + 1.2 * (eye[2] - c[2])},
                            {0.5, 0.52, 0.6}});
-  for (const MeshMaterial& m : loaded.mesh->materials)
+  for (const MeshMaterial& m : mesh.materials)
     s.materials.push_back(Material{m.name, m.diffuse, m.specular, m.n, CosModel::kPhong,
                                    m.specular_term});
   Object o{};
   o.type = Object::Type::kMesh;
-  o.material = loaded.mesh->material.empty() ? 0 : loaded.mesh->material[0];
+  o.material = mesh.material.empty() ? 0 : mesh.material[0];
   o.mesh = 0;
   s.objects.push_back(o);
-  s.meshes.push_back(std::move(*loaded.mesh));
+  s.meshes.push_back(std::move(mesh));
   s.ambient = kDefaultAmbient;
   s.background = kDefaultBackground;
-  return {std::move(s), {}, std::move(loaded.warnings)};
+  return s;
+}
+
+ParsedScene mesh_scene(const std::string& obj_path) {
+  LoadedMesh loaded = load_mesh(obj_path, Transform{});
+  if (!loaded.mesh) return {std::nullopt, one_line(loaded.error), {}};
+  return {scene_of_mesh(std::move(*loaded.mesh)), {}, std::move(loaded.warnings)};
 }
 
 }  // namespace brdf::render

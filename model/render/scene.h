@@ -91,6 +91,8 @@ ParsedScene load_scene(const std::string& path);
 // The scene of a lone OBJ file: the camera frames its bounding box, two
 // default lights, 512x512.
 ParsedScene mesh_scene(const std::string& obj_path);
+// The same scene around a mesh already read.
+Scene scene_of_mesh(Mesh mesh);
 
 // Checks an image size (from the scene or the command line) against the
 // limits with the scene's light count; empty when it is fine, else why.

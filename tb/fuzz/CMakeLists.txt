@@ -46,13 +46,20 @@ set(fuzz_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 set(fuzz_open ${CMAKE_CURRENT_SOURCE_DIR}/open)
 
 # brdf_fuzz_target(NAME SOURCES ... [LIBS ...] [DEPENDS ...]
-#                   [SEEDS dir...]):
+#                   [SEEDS dir...] [TIME_SHARE K]):
 # the executable fuzz_NAME, fed from corpus/NAME and the SEEDS folders (inputs
 # the project keeps elsewhere, not copied here), the ctest fuzz.NAME.replay
 # over those and regressions/NAME, and fuzz.NAME.open over open/NAME.
-# scripts/fuzz reads the seed folders from fuzz_seeds/NAME in the build tree.
+# scripts/fuzz reads the seed folders from fuzz_seeds/NAME in the build tree,
+# and from fuzz_share/NAME the K of a target that fuzzes for 1/K of the time
+# given (targets that split one target's budget).
 function(brdf_fuzz_target name)
-  cmake_parse_arguments(F "" "" "SOURCES;LIBS;DEPENDS;SEEDS" ${ARGN})
+  cmake_parse_arguments(F "" "TIME_SHARE" "SOURCES;LIBS;DEPENDS;SEEDS" ${ARGN})
+  if(F_TIME_SHARE)
+    file(WRITE ${CMAKE_BINARY_DIR}/fuzz_share/${name} "${F_TIME_SHARE}\n")
+  else()
+    file(REMOVE ${CMAKE_BINARY_DIR}/fuzz_share/${name})
+  endif()
   set(target fuzz_${name})
   if(BRDF_FUZZ)
     add_executable(${target} ${F_SOURCES})
@@ -95,8 +102,12 @@ endfunction()
 brdf_fuzz_target(prom SOURCES fuzz_prom.cpp LIBS nlohmann_json::nlohmann_json)
 if(TARGET brdf_render)
   set(render_tests ${CMAKE_SOURCE_DIR}/tb/render/tests)
-  brdf_fuzz_target(scene SOURCES fuzz_scene.cpp LIBS brdf_render
+  # The two readers of scenes share one reader's fuzzing time (TIME_SHARE).
+  brdf_fuzz_target(scene SOURCES fuzz_scene.cpp LIBS brdf_render TIME_SHARE 2
     SEEDS ${CMAKE_SOURCE_DIR}/model/render/scenes ${render_tests} ${render_tests}/bad)
+  brdf_fuzz_target(mesh SOURCES fuzz_mesh.cpp LIBS brdf_render TIME_SHARE 2
+    SEEDS ${CMAKE_SOURCE_DIR}/model/render/scenes/meshes ${render_tests}/meshes
+          ${render_tests}/bad/meshes)
 endif()
 brdf_fuzz_target(wave SOURCES fuzz_wave.cpp LIBS brdf_wave)
 

@@ -18,6 +18,7 @@
 #include "brdf/format.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
+#include "casting_check.h"
 #include "cull.h"
 #include "engines.h"
 #include "scene.h"
@@ -43,26 +44,6 @@ const brdf::LoadedProm& image() {
     return img;
   }();
   return *p;
-}
-
-// all: cos was asked for every fragment (no culling), not only the lit.
-void check_casting(const render::Scene& s, const render::Casting& c, bool all) {
-  const size_t pixels = static_cast<size_t>(s.width) * s.height;
-  if (c.pixel_material.size() != pixels) fail("pixel_material size");
-  for (int32_t m : c.pixel_material)
-    if (m < -1 || m >= static_cast<int32_t>(s.materials.size())) fail("pixel material index");
-  for (const render::Fragment& f : c.fragments) {
-    if (f.pixel >= pixels || f.light >= s.lights.size() || f.material >= s.materials.size())
-      fail("fragment index");
-    if (c.pixel_material[f.pixel] != f.material) fail("fragment material");
-    if (f.lit && !f.faces_light) fail("lit fragment not facing its light");
-    if (f.has_cos != (s.materials[f.material].specular_term && (f.lit || all)))
-      fail("cos computed where it is not due, or missing where it is");
-    if (f.has_cos && !(std::isfinite(f.cos) && f.cos >= -1.0 && f.cos <= 1.0))
-      fail("cos outside [-1, 1]:", std::to_string(f.cos));
-    if (f.faces_light && !(std::isfinite(f.n_dot_l) && f.n_dot_l > 0.0))
-      fail("n_dot_l of a fragment facing its light:", std::to_string(f.n_dot_l));
-  }
 }
 
 }  // namespace
@@ -100,8 +81,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // As brdf-render: cos of the lit fragments only with culling, of all without.
   const render::Casting culled = render::cast(s, false, 1);
   const render::Casting all = render::cast(s, true, 1);
-  check_casting(s, culled, false);
-  check_casting(s, all, true);
+  for (const auto& [c, every] : {std::pair{&culled, false}, std::pair{&all, true}})
+    if (const std::string why = casting_fault(s, *c, every); !why.empty()) fail(why.c_str());
   if (culled.fragments.size() != all.fragments.size()) fail("fragment count depends on culling");
 
   const render::Selection sel_c = render::select_fragments(s, culled, false, true, thresholds);
