@@ -8,7 +8,7 @@ find_package(tinyobjloader REQUIRED)
 
 # Scene parsing, ray casting, culling, the golden engine and PNG encoding:
 # everything but the simulators, so that unit tests need no SystemC kernel.
-add_library(brdf_render STATIC scene.cpp mesh.cpp meshgen.cpp bvh.cpp trace.cpp cull.cpp engines.cpp image.cpp)
+add_library(brdf_render STATIC scene.cpp mesh.cpp meshgen.cpp bvh.cpp bare_cast.cpp trace.cpp cull.cpp engines.cpp image.cpp)
 target_include_directories(brdf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(brdf_render PUBLIC brdf_golden brdf_io embree PRIVATE
                       tinyobjloader::tinyobjloader brdf_common nlohmann_json::nlohmann_json

@@ -178,6 +178,8 @@ Bvh::Bvh(const Scene& scene, const std::vector<Object>& objects) : s_(scene), ob
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw std::runtime_error("Embree: no device");
   scene_ = rtcNewScene(device_);
+  // Watertight: no ray slips between two triangles of a mesh.
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   analytic_ = new Analytic{&objects_, {}, 0.0f};
   for (size_t i = 0; i < objects_.size(); ++i)
     if (objects_[i].type != Object::Type::kMesh) analytic_->ids.push_back(static_cast<int>(i));

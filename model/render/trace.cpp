@@ -27,23 +27,17 @@ Vec3 normalize(const Vec3& v) {
   return mul(s, 1.0 / std::sqrt(dot(s, s)));
 }
 
-// The scene with unit plane normals, and the camera's basis.
+// The scene with unit plane normals, and the camera's rays.
 struct Prepared {
   const Scene& scene;
   std::vector<Object> objects;
-  Vec3 eye, forward, right, up;
-  double half_w, half_h;  // tan(fov/2) times the aspect ratio, and tan(fov/2)
+  PrimaryRays rays;
 };
 
 Prepared prepare(const Scene& s) {
-  Prepared p{s, s.objects, s.camera.position, {}, {}, {}, 0, 0};
+  Prepared p{s, s.objects, PrimaryRays(s)};
   for (Object& o : p.objects)
     if (o.type == Object::Type::kPlane) o.normal = normalize(o.normal);
-  p.forward = normalize(sub(s.camera.look_at, s.camera.position));
-  p.right = normalize(cross(p.forward, s.camera.up));
-  p.up = cross(p.right, p.forward);
-  p.half_h = std::tan(s.camera.fov_deg * kPi / 360.0);
-  p.half_w = p.half_h * s.width / s.height;
   return p;
 }
 
@@ -58,14 +52,12 @@ void cast_rows(const Prepared& p, const Bvh& bvh, bool cos_for_all, int y0, int 
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const uint32_t pixel = static_cast<uint32_t>(y) * s.width + x;
-      const double sx = (2.0 * (x + 0.5) / s.width - 1.0) * p.half_w;
-      const double sy = (1.0 - 2.0 * (y + 0.5) / s.height) * p.half_h;
-      const Vec3 d = normalize(add(p.forward, add(mul(p.right, sx), mul(p.up, sy))));
+      const Vec3 d = p.rays.direction(x, y);
       Bvh::Hit hit;
-      if (!bvh.nearest(p.eye, d, hit)) continue;
+      if (!bvh.nearest(p.rays.eye(), d, hit)) continue;
       out.pixel_material[pixel] = hit.material;
       ++out.pixels_hit;
-      const Vec3 point = add(p.eye, mul(d, hit.t));
+      const Vec3 point = add(p.rays.eye(), mul(d, hit.t));
       // Planes and triangles are two-sided, and a camera inside a sphere
       // sees its inside: the surface is turned towards the viewer.
       const bool flip = dot(hit.geometric, d) > 0.0;
@@ -124,6 +116,21 @@ void cast_rows(const Prepared& p, const Bvh& bvh, bool cos_for_all, int y0, int 
 }
 
 }  // namespace
+
+PrimaryRays::PrimaryRays(const Scene& s)
+    : width_(s.width), height_(s.height), eye_(s.camera.position) {
+  forward_ = normalize(sub(s.camera.look_at, s.camera.position));
+  right_ = normalize(cross(forward_, s.camera.up));
+  up_ = cross(right_, forward_);
+  half_h_ = std::tan(s.camera.fov_deg * kPi / 360.0);
+  half_w_ = half_h_ * s.width / s.height;
+}
+
+Vec3 PrimaryRays::direction(int x, int y) const {
+  const double sx = (2.0 * (x + 0.5) / width_ - 1.0) * half_w_;
+  const double sy = (1.0 - 2.0 * (y + 0.5) / height_) * half_h_;
+  return normalize(add(forward_, add(mul(right_, sx), mul(up_, sy))));
+}
 
 Casting cast(const Scene& scene, bool cos_for_all, int threads) {
   const Prepared p = prepare(scene);

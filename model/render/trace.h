@@ -31,6 +31,19 @@ struct Casting {
   int64_t cos_blinn = 0;
 };
 
+// The camera's rays: one through the centre of each pixel.
+class PrimaryRays {
+ public:
+  explicit PrimaryRays(const Scene& scene);
+  const Vec3& eye() const { return eye_; }
+  Vec3 direction(int x, int y) const;  // of unit length
+
+ private:
+  int width_, height_;
+  Vec3 eye_, forward_, right_, up_;
+  double half_w_, half_h_;  // tan(fov/2) times the aspect ratio, and tan(fov/2)
+};
+
 // cos_for_all: also compute cos for the fragments that are not lit (they go
 // through the engine when culling is off); otherwise only for lit ones.
 // threads: rows are split among this many threads (1 or more).

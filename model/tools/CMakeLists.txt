@@ -10,6 +10,8 @@ if(BRDF_RENDER)
   target_link_libraries(brdf-render PRIVATE brdf_render_engines brdf_common)
   add_executable(brdf-meshgen meshgen.cpp)
   target_link_libraries(brdf-meshgen PRIVATE brdf_render brdf_io brdf_common)
+  add_executable(brdf-castbench castbench.cpp)
+  target_link_libraries(brdf-castbench PRIVATE brdf_render brdf_common)
 endif()
 
 add_executable(brdf-figures figures.cpp)

@@ -11,7 +11,7 @@ brdf_packages=(
   verilator libsystemc-dev catch2 nlohmann-json3-dev libcli11-dev
   libbenchmark-dev libpng-dev libtinyobjloader-dev libembree-dev srecord yosys iverilog gtkwave
   nextpnr-ice40 fpga-icestorm gnuplot-nox python3-yaml z3
-  slurm-wlm munge
+  slurm-wlm munge time
 )
 
 brdf_install_missing() {
