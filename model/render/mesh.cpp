@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -407,6 +408,16 @@ LoadedMesh load_mesh(const std::string& path, const Transform& transform) {
     std::ifstream in(file, std::ios::binary);
     if (!in) {
       why = std::string("cannot read (") + std::strerror(errno) + ")";
+      return false;
+    }
+    // Not a device or a pipe that never ends, nor more than the limit.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) {
+      why = "not a regular file";
+      return false;
+    }
+    if (const auto bytes = std::filesystem::file_size(file, ec); !ec && bytes > kMaxMeshFileBytes) {
+      why = std::to_string(bytes) + " bytes; expected at most " + std::to_string(kMaxMeshFileBytes);
       return false;
     }
     std::ostringstream os;

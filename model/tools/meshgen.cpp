@@ -52,6 +52,10 @@ int main(int argc, char** argv) {
                    kProg, materials.c_str());
       return 2;
     }
+  if (const std::string why = brdf::check_writable({output}); !why.empty()) {
+    std::fprintf(stderr, "%s: %s\n", kProg, why.c_str());
+    return 2;
+  }
   const std::string text = shape == "icosphere"
                                ? brdf::render::icosphere_obj(subdivisions, opt)
                                : brdf::render::torus_knot_obj(p, q, segments, sides, opt);

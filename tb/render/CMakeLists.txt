@@ -208,6 +208,7 @@ set(bad_obj_cases
   "bad_mtl|bad_ns\\.mtl: line 5: expected a number for Ns, got 'high' \\(mtllib of [^ ]*bad_mtl\\.obj line 1\\)"
   "missing_mtl|missing_mtl\\.obj: line 1: mtllib absent\\.mtl: cannot read"
   "no_such|no_such\\.obj: cannot read"
+  "folder|folder\\.obj: not a regular file"
 )
 render_bad_cases(obj_ bad/meshes obj ${bad_obj_cases})
 render_test(bad.missing_file RC 2 STDERR_LINES 1 REGEX "no_such\\.json: cannot read"
