@@ -24,7 +24,8 @@ int run(int argc, char** argv) {
       "Renders a JSON scene (docs/render.md) to a PNG image: ray casting in double, the specular "
       "term of each lit fragment through the chosen engine."};
   app.exit_codes("0 done, 1 the engines differ (printed), 2 bad usage or input.");
-  app.add_option("scene", opt.scene, "scene file (JSON)")->required();
+  app.add_option("scene", opt.scene, "scene file (JSON), or an OBJ file to render alone")
+      ->required();
   app.add_option("--engine", engine,
                  "exact (pow in double), golden (the bit-exact model), systemc, rtl (Verilated) or "
                  "all (golden, systemc and rtl, compared at every fragment)")
