@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "brdf/format.h"
 
@@ -29,11 +30,21 @@ struct BadLine {
 
 [[noreturn]] void fail(size_t line, const std::string& what) { throw BadLine{line, what}; }
 
-std::vector<std::string> tokens(const std::string& line) {
-  std::vector<std::string> out;
-  std::istringstream in(line);
-  for (std::string t; in >> t;) out.push_back(t);
-  return out;
+bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+// Splits a line at blanks into t, reused from line to line (a million-line
+// file is read at the speed of its text, not of a stream per line).
+void split(std::string_view line, std::vector<std::string>& t) {
+  size_t n = 0, i = 0;
+  for (;;) {
+    while (i < line.size() && blank(line[i])) ++i;
+    if (i == line.size()) break;
+    const size_t from = i;
+    while (i < line.size() && !blank(line[i])) ++i;
+    if (n == t.size()) t.emplace_back();
+    t[n++].assign(line.data() + from, i - from);
+  }
+  t.resize(n);
 }
 
 // A decimal number: [+-] digits [. digits] [e [+-] digits], at least one
@@ -79,15 +90,24 @@ std::vector<double> numbers(const std::vector<std::string>& t, size_t line,
 // Calls each(line number, tokens) for every line with a statement.
 template <class F>
 void for_each_statement(const std::string& text, F each) {
-  std::istringstream in(text);
+  std::vector<std::string> t;
   size_t n = 0;
-  for (std::string line; std::getline(in, line);) {
+  for (size_t pos = 0; pos < text.size();) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
     ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::vector<std::string> t = tokens(line);
+    split(std::string_view(text).substr(pos, end - pos), t);
+    pos = end + 1;
     if (t.empty() || t[0][0] == '#') continue;
     each(n, t);
   }
+}
+
+// A message of tinyobjloader's on one line.
+std::string one_line_of(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '.')) text.pop_back();
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text.empty() ? "cannot be read" : text;
 }
 
 // What the MTL check keeps of each material beyond what tinyobjloader reads.
@@ -145,32 +165,43 @@ struct ObjInfo {
 };
 
 // One index of a face corner: 1..count, or -count..-1 from the end.
-void check_index(const std::string& s, int64_t count, size_t line, const char* what,
+void check_index(std::string_view s, int64_t count, size_t line, const char* what,
                  const char* plural) {
-  const bool neg = !s.empty() && s[0] == '-';
-  const std::string digits = neg ? s.substr(1) : s;
-  if (digits.empty() || digits.size() > 10 ||
-      digits.find_first_not_of("0123456789") != std::string::npos)
-    fail(line, std::string("expected an integer ") + what + " index, got '" + s + "'");
-  const int64_t i = std::stoll(digits);
+  const std::string_view digits = !s.empty() && s[0] == '-' ? s.substr(1) : s;
+  int64_t i = 0;
+  bool ok = !digits.empty() && digits.size() <= 10;
+  for (const char c : digits) {
+    ok &= c >= '0' && c <= '9';
+    i = 10 * i + (c - '0');
+  }
+  if (!ok)
+    fail(line, std::string("expected an integer ") + what + " index, got '" + std::string(s) + "'");
   if (i == 0 || i > count)
-    fail(line, std::string("bad ") + what + " index " + s + ": " + std::to_string(count) + " " +
-                   (count == 1 ? what : plural) + " defined so far");
+    fail(line, std::string("bad ") + what + " index " + std::string(s) + ": " +
+                   std::to_string(count) + " " + (count == 1 ? what : plural) + " defined so far");
+}
+
+// The corners of a face (or of a line or point, which are not drawn but
+// must be as readable): v, v/vt, v//vn or v/vt/vn.
+void check_corners(const std::vector<std::string>& t, size_t line, ObjInfo& info) {
+  for (size_t i = 1; i < t.size(); ++i) {
+    const std::string_view c = t[i];
+    const size_t s1 = c.find('/');
+    const size_t s2 = s1 == std::string_view::npos ? s1 : c.find('/', s1 + 1);
+    check_index(c.substr(0, s1), info.v, line, "vertex", "vertices");
+    if (s1 == std::string_view::npos) continue;
+    const std::string_view vt =
+        c.substr(s1 + 1, s2 == std::string_view::npos ? s2 : s2 - s1 - 1);
+    if (!vt.empty()) check_index(vt, info.vt, line, "texture coordinate", "texture coordinates");
+    if (s2 != std::string_view::npos)
+      check_index(c.substr(s2 + 1), info.vn, line, "normal", "normals");
+  }
 }
 
 void check_face(const std::vector<std::string>& t, size_t line, ObjInfo& info) {
   if (t.size() < 4)
     fail(line, "expected a face of at least 3 vertices, got " + std::to_string(t.size() - 1));
-  for (size_t i = 1; i < t.size(); ++i) {
-    const std::string& c = t[i];
-    const size_t s1 = c.find('/');
-    const size_t s2 = s1 == std::string::npos ? s1 : c.find('/', s1 + 1);
-    check_index(c.substr(0, s1), info.v, line, "vertex", "vertices");
-    if (s1 == std::string::npos) continue;
-    const std::string vt = c.substr(s1 + 1, s2 == std::string::npos ? s2 : s2 - s1 - 1);
-    if (!vt.empty()) check_index(vt, info.vt, line, "texture coordinate", "texture coordinates");
-    if (s2 != std::string::npos) check_index(c.substr(s2 + 1), info.vn, line, "normal", "normals");
-  }
+  check_corners(t, line, info);
   info.triangles += static_cast<int64_t>(t.size()) - 3;
   if (info.triangles > info.limits.triangles)
     fail(line, "more than " + std::to_string(info.limits.triangles) + " triangles (the limit)");
@@ -209,7 +240,7 @@ void read_mtllib(const std::vector<std::string>& t, size_t line, const TextReade
 }
 
 bool ignored_obj(const std::string& k) {
-  static const std::set<std::string> ignored{"o", "g", "s", "l", "p", "vp"};
+  static const std::set<std::string> ignored{"o", "g", "s", "vp"};
   return ignored.count(k) != 0;
 }
 
@@ -226,6 +257,12 @@ void check_obj(const std::string& text, const TextReader& read, ObjInfo& info,
       ++info.vt;
     } else if (k == "f") {
       check_face(t, line, info);
+    } else if (k == "l" || k == "p") {
+      // Not drawn; checked since tinyobjloader reads them.
+      const size_t least = k == "l" ? 2 : 1;
+      if (t.size() < least + 1)
+        fail(line, "expected at least " + std::to_string(least) + " vertices after '" + k + "'");
+      check_corners(t, line, info);
     } else if (k == "mtllib") {
       read_mtllib(t, line, read, info, mtl_error);
     } else if (k == "usemtl") {
@@ -391,7 +428,7 @@ LoadedMesh parse_mesh(const std::string& obj_text, const std::string& obj_file,
   std::istringstream in(obj_text);
   CheckedMtlReader reader(info.mtl_text);
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &reader, true))
-    return {std::nullopt, obj_file + ": " + (err.empty() ? "cannot be read" : err), {}};
+    return {std::nullopt, obj_file + ": tinyobjloader: " + one_line_of(err), {}};
   LoadedMesh out;
   Mesh m;
   m.file = obj_file;

@@ -211,6 +211,13 @@ set(bad_obj_cases
   "folder|folder\\.obj: not a regular file"
 )
 render_bad_cases(obj_ bad/meshes obj ${bad_obj_cases})
+# Over the size limit, at the real limit: one face of 2^22 + 3 corners is
+# 2^22 + 1 triangles (written here, 8 MB, not committed).
+string(REPEAT " 1" 4194307 corners)
+file(WRITE ${render_work}/over_limit/over.obj "v 0 0 0\nv 1 0 0\nv 0 1 0\nf${corners}\n")
+render_test(bad.obj_over_limit RC 2 STDERR_LINES 1
+  REGEX "^brdf-render: [^\n]*over_limit/over\\.obj: line 4: more than 4194304 triangles \\(the limit\\)\n"
+  ARGS ${render_work}/over_limit/over.obj -o @DIR@/out.png)
 render_test(bad.missing_file RC 2 STDERR_LINES 1 REGEX "no_such\\.json: cannot read"
   ARGS ${render_tests}/no_such.json -o @DIR@/out.png)
 render_test(bad.size_zero RC 2 STDERR_LINES 1 REGEX "--size 0x64: expected a width and height"

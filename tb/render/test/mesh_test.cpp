@@ -52,6 +52,11 @@ TEST_CASE("mesh: every malformed OBJ is one line naming the file and the line") 
   CHECK(error_of(t + "f 1 2 -4\n") ==
         "dir/m.obj: line 4: bad vertex index -4: 3 vertices defined so far");
   CHECK(error_of(t + "f 1 2\n") == "dir/m.obj: line 4: expected a face of at least 3 vertices, got 2");
+  // Lines and points are not drawn, but checked as tinyobjloader reads them.
+  CHECK(error_of(t + "l -\n") == "dir/m.obj: line 4: expected at least 2 vertices after 'l'");
+  CHECK(error_of(t + "l 1 9\n") == "dir/m.obj: line 4: bad vertex index 9: 3 vertices defined so far");
+  CHECK(error_of(t + "p 0\n") == "dir/m.obj: line 4: bad vertex index 0: 3 vertices defined so far");
+  CHECK(parse(t + "l 1 2 3\np 1\n").mesh);
   CHECK(error_of(t + "vn 0 0 1\nf 1//1 2//2 3//1\n") ==
         "dir/m.obj: line 5: bad normal index 2: 1 normal defined so far");
   CHECK(error_of(t + "f 1/x 2 3\n") ==
