@@ -170,9 +170,9 @@ void check_index(std::string_view s, int64_t count, size_t line, const char* wha
   const std::string_view digits = !s.empty() && s[0] == '-' ? s.substr(1) : s;
   int64_t i = 0;
   bool ok = !digits.empty() && digits.size() <= 10;
-  for (const char c : digits) {
-    ok &= c >= '0' && c <= '9';
-    i = 10 * i + (c - '0');
+  for (size_t k = 0; ok && k < digits.size(); ++k) {
+    ok = digits[k] >= '0' && digits[k] <= '9';
+    i = 10 * i + (digits[k] - '0');  // at most 10 digits: no overflow
   }
   if (!ok)
     fail(line, std::string("expected an integer ") + what + " index, got '" + std::string(s) + "'");
@@ -218,7 +218,14 @@ void check_vertex(const std::vector<std::string>& t, size_t line, ObjInfo& info)
 
 void check_normal(const std::vector<std::string>& t, size_t line, ObjInfo& info) {
   const std::vector<double> n = numbers(t, line, {3}, "a normal");
-  if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0) fail(line, "expected a non-zero normal");
+  // As read, in float: a component beyond float's range is no number, and
+  // one below it is 0.
+  for (size_t i = 0; i < 3; ++i)
+    if (!(std::fabs(n[i]) <= 1e30))
+      fail(line, "expected a normal component within +-1e30, got " + t[i + 1]);
+  if (static_cast<float>(n[0]) == 0.0f && static_cast<float>(n[1]) == 0.0f &&
+      static_cast<float>(n[2]) == 0.0f)
+    fail(line, "expected a non-zero normal");
   if (++info.vn > info.limits.vertices)
     fail(line, "more than " + std::to_string(info.limits.vertices) + " normals (the limit)");
 }
@@ -360,8 +367,11 @@ void transform_into(const tinyobj::attrib_t& a, const Transform& t, Mesh& m) {
   }
   m.normals.resize(a.normals.size());
   for (size_t i = 0; i + 2 < a.normals.size(); i += 3) {
-    const Vec3 n = apply(r, {a.normals[i] / t.scale[0], a.normals[i + 1] / t.scale[1],
-                             a.normals[i + 2] / t.scale[2]});
+    Vec3 n = apply(r, {a.normals[i] / t.scale[0], a.normals[i + 1] / t.scale[1],
+                       a.normals[i + 2] / t.scale[2]});
+    // By the largest component first: a tiny normal's squares would underflow.
+    const double big = std::max({std::fabs(n[0]), std::fabs(n[1]), std::fabs(n[2])});
+    for (double& x : n) x /= big;
     const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     for (int k = 0; k < 3; ++k) m.normals[i + k] = static_cast<float>(n[k] / len);
   }

@@ -69,6 +69,9 @@ TEST_CASE("mesh: every malformed OBJ is one line naming the file and the line") 
   CHECK(error_of("v 1 2\n") == "dir/m.obj: line 1: expected 3 or 4 or 6 or 7 numbers after 'v', got 2");
   CHECK(error_of("v 2e6 0 0\n") == "dir/m.obj: line 1: expected a coordinate within +-1e6, got 2e6");
   CHECK(error_of("vn 0 0 0\n") == "dir/m.obj: line 1: expected a non-zero normal");
+  CHECK(error_of("vn 0 1e-300 0\n") == "dir/m.obj: line 1: expected a non-zero normal");
+  CHECK(error_of("vn 0 1e39 0\n") ==
+        "dir/m.obj: line 1: expected a normal component within +-1e30, got 1e39");
   CHECK(error_of("# comment\r\nbevel on\r\n") == "dir/m.obj: line 2: unknown OBJ statement 'bevel'");
   CHECK(error_of(t + "usemtl gold\n") ==
         "dir/m.obj: line 4: usemtl gold: no such material in the MTL files read so far");
