@@ -160,6 +160,9 @@ void check_mtl(const std::string& text, std::map<std::string, MtlEntry>& out) {
 struct ObjInfo {
   MeshLimits limits;
   int64_t v = 0, vt = 0, vn = 0, triangles = 0;
+  // The coordinates as the check read them, in double: tinyobjloader's own
+  // number parser is laxer (0e9999 gives it NaN), so these are the ones used.
+  std::vector<double> positions, normals;
   std::map<std::string, std::string> mtl_text;  // by the name mtllib gave
   std::map<std::string, MtlEntry> materials;    // of every MTL file
 };
@@ -212,20 +215,18 @@ void check_vertex(const std::vector<std::string>& t, size_t line, ObjInfo& info)
   for (size_t i = 0; i < 3; ++i)
     if (std::fabs(x[i]) > kMaxCoord)
       fail(line, "expected a coordinate within +-1e6, got " + t[i + 1]);
+  info.positions.insert(info.positions.end(), x.begin(), x.begin() + 3);
   if (++info.v > info.limits.vertices)
     fail(line, "more than " + std::to_string(info.limits.vertices) + " vertices (the limit)");
 }
 
 void check_normal(const std::vector<std::string>& t, size_t line, ObjInfo& info) {
   const std::vector<double> n = numbers(t, line, {3}, "a normal");
-  // As read, in float: a component beyond float's range is no number, and
-  // one below it is 0.
   for (size_t i = 0; i < 3; ++i)
     if (!(std::fabs(n[i]) <= 1e30))
       fail(line, "expected a normal component within +-1e30, got " + t[i + 1]);
-  if (static_cast<float>(n[0]) == 0.0f && static_cast<float>(n[1]) == 0.0f &&
-      static_cast<float>(n[2]) == 0.0f)
-    fail(line, "expected a non-zero normal");
+  if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0) fail(line, "expected a non-zero normal");
+  info.normals.insert(info.normals.end(), n.begin(), n.end());
   if (++info.vn > info.limits.vertices)
     fail(line, "more than " + std::to_string(info.limits.vertices) + " normals (the limit)");
 }
@@ -357,12 +358,12 @@ Mat3 rotation(const Vec3& deg) {
 }
 
 // Positions and normals through the transform, in double, then stored as float.
-void transform_into(const tinyobj::attrib_t& a, const Transform& t, Mesh& m) {
+void transform_into(const ObjInfo& a, const Transform& t, Mesh& m) {
   const Mat3 r = rotation(t.rotate_deg);
-  m.positions.resize(a.vertices.size());
-  for (size_t i = 0; i + 2 < a.vertices.size(); i += 3) {
-    const Vec3 p = apply(r, {a.vertices[i] * t.scale[0], a.vertices[i + 1] * t.scale[1],
-                             a.vertices[i + 2] * t.scale[2]});
+  m.positions.resize(a.positions.size());
+  for (size_t i = 0; i + 2 < a.positions.size(); i += 3) {
+    const Vec3 p = apply(r, {a.positions[i] * t.scale[0], a.positions[i + 1] * t.scale[1],
+                             a.positions[i + 2] * t.scale[2]});
     for (int k = 0; k < 3; ++k) m.positions[i + k] = static_cast<float>(p[k] + t.translate[k]);
   }
   m.normals.resize(a.normals.size());
@@ -443,7 +444,15 @@ LoadedMesh parse_mesh(const std::string& obj_text, const std::string& obj_file,
   Mesh m;
   m.file = obj_file;
   m.materials = map_materials(obj_file, materials, info, out.warnings);
-  transform_into(attrib, transform, m);
+  if (attrib.vertices.size() != info.positions.size() ||
+      attrib.normals.size() != info.normals.size())
+    return {std::nullopt,
+            obj_file + ": tinyobjloader read " + std::to_string(attrib.vertices.size() / 3) +
+                " vertices and " + std::to_string(attrib.normals.size() / 3) +
+                " normals, the line check " + std::to_string(info.v) + " and " +
+                std::to_string(info.vn),
+            {}};
+  transform_into(info, transform, m);
   collect_triangles(shapes, m);
   out.mesh = std::move(m);
   return out;

@@ -69,7 +69,6 @@ TEST_CASE("mesh: every malformed OBJ is one line naming the file and the line") 
   CHECK(error_of("v 1 2\n") == "dir/m.obj: line 1: expected 3 or 4 or 6 or 7 numbers after 'v', got 2");
   CHECK(error_of("v 2e6 0 0\n") == "dir/m.obj: line 1: expected a coordinate within +-1e6, got 2e6");
   CHECK(error_of("vn 0 0 0\n") == "dir/m.obj: line 1: expected a non-zero normal");
-  CHECK(error_of("vn 0 1e-300 0\n") == "dir/m.obj: line 1: expected a non-zero normal");
   CHECK(error_of("vn 0 1e39 0\n") ==
         "dir/m.obj: line 1: expected a normal component within +-1e30, got 1e39");
   CHECK(error_of("# comment\r\nbevel on\r\n") == "dir/m.obj: line 2: unknown OBJ statement 'bevel'");
@@ -159,6 +158,14 @@ TEST_CASE("mesh: polygons are triangulated; normals where every corner has one")
   REQUIRE(m.mesh->materials.size() == 1);
   CHECK(m.mesh->materials[0].name == "default");
   CHECK(m.mesh->material == std::vector<int32_t>{0, 0, 0, 0});
+}
+
+TEST_CASE("mesh: coordinates are the line check's, in double") {
+  // tinyobjloader alone reads 0e9999 as NaN and 1e-300 as 0 (in float).
+  const br::LoadedMesh m = parse("v 0 0 0e9999\nv 1 0 0\nv 0 1 0\nvn 0 1e-300 0\nf 1//1 2//1 3//1\n");
+  REQUIRE(m.mesh);
+  CHECK(m.mesh->positions == std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+  CHECK(m.mesh->normals == std::vector<float>{0, 1, 0});
 }
 
 TEST_CASE("mesh: the transform scales, rotates about x, y, z, then translates") {
