@@ -96,6 +96,7 @@ BareCast bare_cast(const Scene& s, int threads) {
   auto t0 = Clock::now();
   RTCDevice device = rtcNewDevice(nullptr);
   RTCScene scene = rtcNewScene(device);
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);  // as the renderer builds it
   for (const Mesh& m : s.meshes) {
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
