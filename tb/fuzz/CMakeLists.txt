@@ -169,7 +169,8 @@ if(robust_ok AND NOT BRDF_FUZZ)
     add_dependencies(cli_robust_tests brdf-${t})
   endforeach()
   # Tools of optional parts: their cases where they are built.
-  foreach(t IN ITEMS vcdedit sc-exhaustive pow-exhaustive stability cost cost-rtl-paper)
+  foreach(t IN ITEMS vcdedit sc-exhaustive pow-exhaustive stability cost cost-rtl-paper meshgen
+                     castbench)
     if(TARGET brdf-${t})
       string(TOUPPER ${t} T)
       string(REPLACE "-" "_" T ${T})

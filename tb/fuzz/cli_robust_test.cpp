@@ -480,6 +480,12 @@ std::vector<Command> commands_with_numbers() {
 #ifdef BRDF_TOOL_COST_RTL_PAPER
   c.push_back({"brdf-cost-rtl-paper", BRDF_TOOL_COST_RTL_PAPER, {}, {"--bench-seconds"}});
 #endif
+#ifdef BRDF_TOOL_MESHGEN
+  c.push_back({"brdf-meshgen", BRDF_TOOL_MESHGEN, {}, {"--subdivisions", "--segments", "--sides"}});
+#endif
+#ifdef BRDF_TOOL_CASTBENCH
+  c.push_back({"brdf-castbench", BRDF_TOOL_CASTBENCH, {}, {"--threads"}});
+#endif
   return c;
 }
 
