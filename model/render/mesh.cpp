@@ -204,6 +204,9 @@ void check_corners(const std::vector<std::string>& t, size_t line, ObjInfo& info
 void check_face(const std::vector<std::string>& t, size_t line, ObjInfo& info) {
   if (t.size() < 4)
     fail(line, "expected a face of at least 3 vertices, got " + std::to_string(t.size() - 1));
+  if (t.size() - 1 > static_cast<size_t>(kMaxFaceCorners))
+    fail(line, "expected a face of at most " + std::to_string(kMaxFaceCorners) +
+                   " vertices (the limit), got " + std::to_string(t.size() - 1));
   check_corners(t, line, info);
   info.triangles += static_cast<int64_t>(t.size()) - 3;
   if (info.triangles > info.limits.triangles)

@@ -19,6 +19,9 @@ inline constexpr int64_t kMaxMeshVertices = int64_t{1} << 22;
 inline constexpr int64_t kMaxMeshTriangles = int64_t{1} << 22;
 inline constexpr int64_t kMaxSceneTriangles = int64_t{1} << 22;
 inline constexpr int kMaxMeshMaterials = 256;
+// Corners of one face: tinyobjloader splits a polygon by ear clipping, whose
+// time grows with the square of its corners.
+inline constexpr int kMaxFaceCorners = 64;
 inline constexpr uint64_t kMaxMeshFileBytes = uint64_t{1} << 30;  // an OBJ or MTL file
 
 // Where a mesh goes: x' = translate + Rz Ry Rx (scale * x), rotations in

@@ -234,6 +234,7 @@ Transform parse_transform(const Json& j, const std::string& path) {
 // Where the scene's meshes are read from, and how many triangles they hold.
 struct MeshContext {
   std::string folder;  // of the scene file
+  int64_t max_triangles;
   int64_t triangles = 0;
   std::vector<std::string> warnings;
 };
@@ -283,10 +284,10 @@ Object parse_mesh_object(const Json& j, const std::string& path,
     if (!(std::fabs(x) <= kMaxCoord))
       fail(join(path, "transform"), "puts a vertex outside +-1e6");
   ctx.triangles += static_cast<int64_t>(mesh.triangles());
-  if (ctx.triangles > kMaxSceneTriangles)
+  if (ctx.triangles > ctx.max_triangles)
     fail(join(path, "file"), "the scene's meshes hold " + std::to_string(ctx.triangles) +
                                  " triangles; expected at most " +
-                                 std::to_string(kMaxSceneTriangles));
+                                 std::to_string(ctx.max_triangles));
   Object o{};
   o.type = Object::Type::kMesh;
   if (j.contains("material")) {
@@ -498,7 +499,8 @@ std::string check_image_size(int64_t width, int64_t height, size_t lights) {
   return {};
 }
 
-ParsedScene parse_scene(const std::string& text, const std::string& file) {
+ParsedScene parse_scene(const std::string& text, const std::string& file,
+                        int64_t max_triangles) {
   PathTracker tracker;
   Json root;
   try {
@@ -527,7 +529,7 @@ ParsedScene parse_scene(const std::string& text, const std::string& file) {
     return {std::nullopt, one_line(where(file, tracker.path()) + "malformed JSON: " + what), {}};
   }
   try {
-    MeshContext meshes{folder_of(file), 0, {}};
+    MeshContext meshes{folder_of(file), max_triangles, 0, {}};
     Scene scene = parse_root(root, meshes);
     return {std::move(scene), {}, std::move(meshes.warnings)};
   } catch (const BadField& b) {

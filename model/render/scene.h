@@ -83,7 +83,9 @@ struct ParsedScene {
 // Parses JSON text; file names the source in messages. Rejects malformed JSON,
 // duplicate, unknown and missing keys, values of the wrong type or out of
 // range, an unknown material or model and degenerate geometry.
-ParsedScene parse_scene(const std::string& text, const std::string& file);
+// max_triangles: of all meshes together (the tests lower it).
+ParsedScene parse_scene(const std::string& text, const std::string& file,
+                        int64_t max_triangles = kMaxSceneTriangles);
 // Reads and parses the file; mesh files are relative to its folder. A file
 // ending in .obj is one mesh under an automatic camera and two lights
 // (mesh_scene).

@@ -6,6 +6,8 @@ if(NOT BRDF_RENDER)
 endif()
 add_executable(brdf_render_tests test/render_test.cpp test/mesh_test.cpp)
 target_link_libraries(brdf_render_tests PRIVATE brdf_render Catch2::Catch2WithMain)
+target_compile_definitions(brdf_render_tests PRIVATE
+  BRDF_RENDER_TEST_MESHES="${CMAKE_CURRENT_SOURCE_DIR}/tests/meshes")
 catch_discover_tests(brdf_render_tests TEST_PREFIX "render.")
 
 # Command-line tests. Each runs brdf-render in a fresh directory of its own,
@@ -211,12 +213,14 @@ set(bad_obj_cases
   "folder|folder\\.obj: not a regular file"
 )
 render_bad_cases(obj_ bad/meshes obj ${bad_obj_cases})
-# Over the size limit, at the real limit: one face of 2^22 + 3 corners is
-# 2^22 + 1 triangles (written here, 8 MB, not committed).
-string(REPEAT " 1" 4194307 corners)
-file(WRITE ${render_work}/over_limit/over.obj "v 0 0 0\nv 1 0 0\nv 0 1 0\nf${corners}\n")
+# Over the size limit, at the real limit: 67 651 faces of 64 corners (62
+# triangles each) pass 2^22 triangles at the last (written here, 9 MB, not
+# committed).
+string(REPEAT " 1" 64 corners)
+string(REPEAT "f${corners}\n" 67651 faces)
+file(WRITE ${render_work}/over_limit/over.obj "v 0 0 0\nv 1 0 0\nv 0 1 0\n${faces}")
 render_test(bad.obj_over_limit RC 2 STDERR_LINES 1
-  REGEX "^brdf-render: [^\n]*over_limit/over\\.obj: line 4: more than 4194304 triangles \\(the limit\\)\n"
+  REGEX "^brdf-render: [^\n]*over_limit/over\\.obj: line 67654: more than 4194304 triangles \\(the limit\\)\n"
   ARGS ${render_work}/over_limit/over.obj -o @DIR@/out.png)
 render_test(bad.missing_file RC 2 STDERR_LINES 1 REGEX "no_such\\.json: cannot read"
   ARGS ${render_tests}/no_such.json -o @DIR@/out.png)

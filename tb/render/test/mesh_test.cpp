@@ -111,6 +111,28 @@ TEST_CASE("mesh: a file over the size limits is refused at the line that passes 
   CHECK(parse(std::string(kTriangle) + "f 1 2 3 1\n", {}, {}, small).mesh);
 }
 
+TEST_CASE("mesh: a face of more corners than the limit is refused") {
+  std::string face = "f";
+  for (int i = 0; i < br::kMaxFaceCorners; ++i) face += " " + std::to_string(i % 3 + 1);
+  CHECK(parse(std::string(kTriangle) + face + "\n").mesh);
+  CHECK(error_of(std::string(kTriangle) + face + " 1\n") ==
+        "dir/m.obj: line 4: expected a face of at most 64 vertices (the limit), got 65");
+}
+
+TEST_CASE("mesh: the scene's meshes together keep the scene's triangle limit") {
+  // Two quads of 2 triangles: 4 against a limit lowered to 3.
+  const std::string scene = std::string(R"({
+    "image": {"width": 4, "height": 4},
+    "camera": {"position": [0, 5, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 40},
+    "lights": [], "materials": {},
+    "objects": [{"type": "mesh", "file": "quad.obj"}, {"type": "mesh", "file": "quad.obj"}]})");
+  const std::string file = std::string(BRDF_RENDER_TEST_MESHES) + "/scene.json";
+  CHECK(br::parse_scene(scene, file, 4).scene);
+  const br::ParsedScene p = br::parse_scene(scene, file, 3);
+  REQUIRE(!p.scene);
+  CHECK(p.error == file + ": objects[1].file: the scene's meshes hold 4 triangles; expected at most 3");
+}
+
 TEST_CASE("mesh: Ns gives n rounded, clamped with one warning per material") {
   const std::string mtl =
       "newmtl low\nKs 1 1 1\nNs 0.2\nnewmtl mid\nKs 1 1 1\nNs 250.5\nnewmtl high\nKs 1 1 1\n"
