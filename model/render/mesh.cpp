@@ -30,7 +30,8 @@ struct BadLine {
 
 [[noreturn]] void fail(size_t line, const std::string& what) { throw BadLine{line, what}; }
 
-bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+// Blanks as tinyobjloader sees them, so that both split a line alike.
+bool blank(char c) { return c == ' ' || c == '\t'; }
 
 // Splits a line at blanks into t, reused from line to line (a million-line
 // file is read at the speed of its text, not of a stream per line).
@@ -96,7 +97,9 @@ void for_each_statement(const std::string& text, F each) {
     size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
     ++n;
-    split(std::string_view(text).substr(pos, end - pos), t);
+    std::string_view line = std::string_view(text).substr(pos, end - pos);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF
+    split(line, t);
     pos = end + 1;
     if (t.empty() || t[0][0] == '#') continue;
     each(n, t);

@@ -72,6 +72,8 @@ TEST_CASE("mesh: every malformed OBJ is one line naming the file and the line") 
   CHECK(error_of("vn 0 1e39 0\n") ==
         "dir/m.obj: line 1: expected a normal component within +-1e30, got 1e39");
   CHECK(error_of("# comment\r\nbevel on\r\n") == "dir/m.obj: line 2: unknown OBJ statement 'bevel'");
+  // Blanks are spaces and tabs only, as tinyobjloader reads them.
+  CHECK(error_of("v\f0 0 0\n") == "dir/m.obj: line 1: unknown OBJ statement 'v\f0'");
   CHECK(error_of(t + "usemtl gold\n") ==
         "dir/m.obj: line 4: usemtl gold: no such material in the MTL files read so far");
   CHECK(error_of("mtllib none.mtl\n") ==
