@@ -509,7 +509,6 @@ int render(const Options& opt) {
   ParsedScene parsed = load_scene(opt.scene);
   if (!parsed.scene) return bad_input(parsed.error);
   Scene scene = std::move(*parsed.scene);
-  for (const std::string& w : parsed.warnings) std::fprintf(stderr, "%s: warning: %s\n", kProg, w.c_str());
   if (const std::string why = check_request(opt, scene); !why.empty()) return bad_input(why);
   const std::string output = opt.output.empty() ? base_name_png(opt.scene) : opt.output;
   if (const std::string why = check_writable({output, opt.heatmap, opt.wave}); !why.empty())
@@ -535,6 +534,9 @@ int render(const Options& opt) {
   FaultSamples faults;
   if (const std::string why = find_fault_samples(opt, scene, casting, sel, faults); !why.empty())
     return bad_input(why);
+  // Warnings once the input is known good: bad input stays one line.
+  for (const std::string& w : parsed.warnings)
+    std::fprintf(stderr, "%s: warning: %s\n", kProg, w.c_str());
   print_scene(opt, scene, casting, sel, thresholds);
 
   PendingWave wave(opt.wave);

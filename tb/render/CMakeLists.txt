@@ -72,6 +72,9 @@ render_test(obj_alone RC 0 FILES sphere.png
   REGEX "scene [^ ]*sphere\\.obj, 64x64, lights 2, materials 1, objects 1" "meshes 1: triangles 320\n"
         "engines: golden, systemc and rtl agree on all [1-9][0-9]* simulated fragments"
   ARGS ${render_scenes}/meshes/sphere.obj --size 64x64 --engine all -o @DIR@/sphere.png)
+# Bad input stays one line, without the warning that good input would get.
+render_test(bad.ns_clamped_size RC 2 STDERR_LINES 1 REGEX "--size 5000x64: expected a width"
+  ARGS ${render_tests}/meshes/clamp.obj --size 5000x64 -o @DIR@/clamp.png)
 # Ns 5000 is clamped to 1000 with one warning line naming file, material and value.
 render_test(ns_clamped RC 0 STDERR_LINES 1 FILES clamp.png
   REGEX "brdf-render: warning: [^ ]*tests/meshes/clamp\\.obj: material hot: Ns 5000 outside 1\\.\\.1000, clamped to 1000\n"
