@@ -185,6 +185,8 @@ set(bad_cases
   "mesh_missing_file|mesh_missing_file\\.json: objects\\[0\\]\\.file: [^ ]*tests/bad/meshes/no_such\\.obj: cannot read"
   "mesh_scale_zero|mesh_scale_zero\\.json: objects\\[0\\]\\.transform\\.scale: expected a factor in \\(0, 1e6., got 0"
   "mesh_transform_key|mesh_transform_key\\.json: objects\\[0\\]\\.transform\\.rotate: unknown key \\(expected translate, scale, rotate_deg\\)"
+  "mesh_unknown_material|mesh_unknown_material\\.json: objects\\[0\\]\\.material: unknown material \"gold\""
+  "mesh_models_with_material|mesh_models_with_material\\.json: objects\\[0\\]\\.models: not with \"material\""
   "mesh_model_unknown|mesh_model_unknown\\.json: objects\\[0\\]\\.models\\.gold: no such material in [^ ]*quad\\.obj"
 )
 # render_bad_cases(PREFIX FOLDER EXT "NAME|REGEX"...): bad.PREFIXNAME runs
