@@ -114,11 +114,10 @@ render_test(all_catches_golden_fault RC 1 STDERR_LINES 1
        --fault golden:20:50:0)
 
 # The generated meshes of the shipped scenes are committed; each must be
-# what brdf-meshgen writes now (these arguments are how they were made).
-set(generated_meshes
-  "knot|torus-knot --segments 128 --sides 12 --mtllib knot.mtl --materials rough,satin,glossy,mirror,chalk"
-  "sphere|icosphere --subdivisions 2 --mtllib sphere.mtl --materials porcelain"
-  "facets|icosphere --subdivisions 1 --flat")
+# what brdf-meshgen writes now with the arguments that made it
+# (scenes/meshes/generated.txt).
+file(STRINGS ${render_scenes}/meshes/generated.txt generated_meshes REGEX "^[^#]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${render_scenes}/meshes/generated.txt)
 function(mesh_generated_test name obj args)
   add_test(NAME render.${name}
     COMMAND ${CMAKE_COMMAND} -DMESHGEN=$<TARGET_FILE:brdf-meshgen> "-DARGS=${args}"
@@ -126,9 +125,10 @@ function(mesh_generated_test name obj args)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_generated.cmake)
 endfunction()
 foreach(entry IN LISTS generated_meshes)
-  string(REPLACE "|" ";" entry "${entry}")
-  list(GET entry 0 obj)
-  list(GET entry 1 args)
+  string(FIND "${entry}" " " blank)
+  string(SUBSTRING "${entry}" 0 ${blank} obj)
+  string(SUBSTRING "${entry}" ${blank} -1 args)
+  string(STRIP "${args}" args)
   mesh_generated_test(mesh_generated.${obj} ${obj} "${args}")
 endforeach()
 # ... and the comparison bites: one side fewer around the knot's tube.
