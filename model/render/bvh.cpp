@@ -291,7 +291,32 @@ bool Bvh::nearest(const Vec3& origin, const Vec3& dir, Hit& hit) const {
     u = rh.hit.u, v = rh.hit.v;
   }
   hit.shading = interpolated_normal(m, hit.prim, u, v, hit.geometric);
+  hit.u = u;
+  hit.v = v;
   return true;
+}
+
+// Hanika's fix of the shadow terminator ("Hacking the Shadow Terminator",
+// Ray Tracing Gems II): p' = p - sum_i w_i min(0, (p - A_i).n_i) n_i.
+Vec3 Bvh::shadow_point(const Hit& hit, const Vec3& p, bool flipped) const {
+  const Object& o = objects_[hit.object];
+  if (o.type != Object::Type::kMesh) return p;
+  const Mesh& m = s_.meshes[o.mesh];
+  if (m.normal_index[3 * hit.prim] < 0) return p;
+  const double u = std::clamp(hit.u, 0.0, 1.0), v = std::clamp(hit.v, 0.0, 1.0 - u);
+  const double w[3] = {1.0 - u - v, u, v};
+  const double sign = flipped ? -1.0 : 1.0;
+  Vec3 out = p;
+  for (int c = 0; c < 3; ++c) {
+    Vec3 a, n;
+    for (int k = 0; k < 3; ++k) {
+      a[k] = m.positions[3 * m.indices[3 * hit.prim + c] + k];
+      n[k] = sign * m.normals[3 * m.normal_index[3 * hit.prim + c] + k];
+    }
+    const double below = std::min(0.0, dot(sub(p, a), n));
+    for (int k = 0; k < 3; ++k) out[k] -= w[c] * below * n[k];
+  }
+  return out;
 }
 
 bool Bvh::occluded(const Vec3& origin, const Vec3& dir, double t_max) const {

@@ -30,9 +30,15 @@ class Bvh {
     Vec3 geometric;     // unit normal of the surface (sphere, plane, triangle), not oriented
     Vec3 shading;       // unit normal to shade with (interpolated on meshes with normals)
     int material = -1;  // index into Scene::materials
+    double u = 0.0, v = 0.0;  // barycentrics on the triangle
   };
   // The nearest hit with t > 0 along the unit direction; false if none.
   bool nearest(const Vec3& origin, const Vec3& dir, Hit& hit) const;
+  // Where the shadow rays of a hit at p start, before their offset: on a
+  // smooth triangle, p moved out of the shadow of its own flat facet
+  // (towards the tangent planes of its vertex normals, on the side the
+  // viewer sees: flipped, when the normals face away from it); else p.
+  Vec3 shadow_point(const Hit& hit, const Vec3& p, bool flipped) const;
   // Whether any object lies at t in (0, t_max) (t_max may be infinite).
   bool occluded(const Vec3& origin, const Vec3& dir, double t_max) const;
 

@@ -68,8 +68,8 @@ void cast_rows(const Prepared& p, const Bvh& bvh, bool cos_for_all, int y0, int 
       const double scale =
           std::max({1.0, std::fabs(point[0]), std::fabs(point[1]), std::fabs(point[2])});
       const bool mesh = p.objects[hit.object].type == Object::Type::kMesh;
-      const Vec3 origin =
-          add(point, mul(geometric, (mesh ? kMeshOffset : kAnalyticOffset) * scale));
+      const Vec3 origin = add(bvh.shadow_point(hit, point, flip),
+                              mul(geometric, (mesh ? kMeshOffset : kAnalyticOffset) * scale));
       const Material& m = s.materials[hit.material];
       for (size_t li = 0; li < s.lights.size(); ++li) {
         const Light& light = s.lights[li];

@@ -272,6 +272,33 @@ TEST_CASE("mesh: one Embree scene; distances and normals in double") {
   CHECK_FALSE(bvh.occluded(o2, {0, 0, 1}, 1e300));
 }
 
+TEST_CASE("mesh: shadow rays of a smooth triangle leave from above its vertices' tangent planes") {
+  // Every normal (0, 0.6, 0.8): only vertex 2's tangent plane lies above the
+  // hit (0, 0, 0), by (p - A2).n = -0.6, weighted 0.5: p' = p + 0.3 n.
+  const br::Scene s = ray_scene(std::string(kTriangle) + "vn 0 0.6 0.8\nf 1//1 2//1 3//1\n");
+  const br::Bvh bvh(s, s.objects);
+  br::Bvh::Hit h;
+  REQUIRE(bvh.nearest({0, 0, 5}, {0, 0, -1}, h));
+  CHECK(h.u == 0.25);
+  CHECK(h.v == 0.5);
+  const brdf::Vec3 p = bvh.shadow_point(h, {0, 0, 0}, false);
+  CHECK(p[0] == 0.0);
+  CHECK(p[1] == Approx(0.18).epsilon(1e-6));
+  CHECK(p[2] == Approx(0.24).epsilon(1e-6));
+  // Seen from the other side the normals turn, and so does the shift: the
+  // tangent planes of vertices 0 and 1 lie below, by 0.6 each.
+  const brdf::Vec3 q = bvh.shadow_point(h, {0, 0, 0}, true);
+  CHECK(q[1] == Approx(-(0.25 + 0.25) * 0.6 * 0.6).epsilon(1e-6));
+  CHECK(q[2] == Approx(-(0.25 + 0.25) * 0.6 * 0.8).epsilon(1e-6));
+  // A flat triangle (no normals) and a sphere: the point itself.
+  const br::Scene flat = ray_scene(std::string(kTriangle) + "f 1 2 3\n");
+  const br::Bvh flat_bvh(flat, flat.objects);
+  REQUIRE(flat_bvh.nearest({0, 0, 5}, {0, 0, -1}, h));
+  CHECK((flat_bvh.shadow_point(h, {0, 0, 0}, false) == brdf::Vec3{0, 0, 0}));
+  REQUIRE(flat_bvh.nearest({3, 0.1, 5}, {0, 0, -1}, h));
+  CHECK((flat_bvh.shadow_point(h, {1, 2, 3}, false) == brdf::Vec3{1, 2, 3}));
+}
+
 TEST_CASE("mesh: generated meshes have the triangles they promise") {
   br::MeshGenOptions opt;
   opt.materials = {"a", "b", "c"};
