@@ -37,7 +37,8 @@ void shadow_rays(RTCScene scene, const Scene& s, const RTCRayHit& rh, BareCast& 
   float n[3] = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
   const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   const float facing = n[0] * rh.ray.dir_x + n[1] * rh.ray.dir_y + n[2] * rh.ray.dir_z;
-  float p[3] = {rh.ray.org_x + rh.ray.dir_x * rh.ray.tfar, rh.ray.org_y + rh.ray.dir_y * rh.ray.tfar,
+  float p[3] = {rh.ray.org_x + rh.ray.dir_x * rh.ray.tfar,
+                rh.ray.org_y + rh.ray.dir_y * rh.ray.tfar,
                 rh.ray.org_z + rh.ray.dir_z * rh.ray.tfar};
   const float scale = std::max({1.0f, std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2])});
   for (int k = 0; k < 3; ++k) {
@@ -102,8 +103,8 @@ BareCast bare_cast(const Scene& s, int threads) {
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
         g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, m.positions.size() / 3));
     std::memcpy(v, m.positions.data(), m.positions.size() * sizeof(float));
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices.data(),
-                               0, 12, m.triangles());
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices.data(), 0,
+                               12, m.triangles());
     rtcCommitGeometry(g);
     rtcAttachGeometry(scene, g);
     rtcReleaseGeometry(g);

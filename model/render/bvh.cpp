@@ -133,7 +133,8 @@ void analytic_occluded(const RTCOccludedFunctionNArguments* a) {
   const auto* ctx = reinterpret_cast<const RayContext*>(a->context);
   const auto* g = static_cast<const Bvh::Analytic*>(a->geometryUserPtr);
   const double t = hit_analytic((*g->objects)[g->ids[a->primID]], ctx->origin, ctx->dir, 0.0);
-  if (t < ctx->t_max) reinterpret_cast<RTCRay*>(a->ray)->tfar = -std::numeric_limits<float>::infinity();
+  if (t < ctx->t_max)
+    reinterpret_cast<RTCRay*>(a->ray)->tfar = -std::numeric_limits<float>::infinity();
 }
 
 // The largest coordinate magnitude of the scene, at least 1.
@@ -166,8 +167,8 @@ RTCGeometry triangle_geometry(RTCDevice device, const Mesh& m) {
   auto* v = static_cast<float*>(
       rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, nv));
   if (v) std::memcpy(v, m.positions.data(), m.positions.size() * sizeof(float));
-  rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices.data(), 0,
-                             12, m.triangles());
+  rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices.data(), 0, 12,
+                             m.triangles());
   rtcCommitGeometry(g);
   return g;
 }
@@ -220,8 +221,8 @@ namespace {
 
 // The triangle's distance and barycentrics in double (Moller-Trumbore) on
 // the vertices Embree holds; false if it is degenerate along the ray.
-bool triangle_hit(const Mesh& m, uint32_t prim, const Vec3& o, const Vec3& d, double& t,
-                  double& u, double& v, Vec3& ng) {
+bool triangle_hit(const Mesh& m, uint32_t prim, const Vec3& o, const Vec3& d, double& t, double& u,
+                  double& v, Vec3& ng) {
   Vec3 p[3];
   for (int c = 0; c < 3; ++c)
     for (int k = 0; k < 3; ++k) p[c][k] = m.positions[3 * m.indices[3 * prim + c] + k];

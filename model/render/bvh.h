@@ -24,12 +24,12 @@ class Bvh {
   Bvh& operator=(const Bvh&) = delete;
 
   struct Hit {
-    int object = -1;    // index into the objects
-    uint32_t prim = 0;  // the triangle, for a mesh
-    double t = 0.0;     // along the unit direction
-    Vec3 geometric;     // unit normal of the surface (sphere, plane, triangle), not oriented
-    Vec3 shading;       // unit normal to shade with (interpolated on meshes with normals)
-    int material = -1;  // index into Scene::materials
+    int object = -1;          // index into the objects
+    uint32_t prim = 0;        // the triangle, for a mesh
+    double t = 0.0;           // along the unit direction
+    Vec3 geometric;           // unit normal of the surface (sphere, plane, triangle), not oriented
+    Vec3 shading;             // unit normal to shade with (interpolated on meshes with normals)
+    int material = -1;        // index into Scene::materials
     double u = 0.0, v = 0.0;  // barycentrics on the triangle
   };
   // The nearest hit with t > 0 along the unit direction; false if none.

@@ -121,9 +121,9 @@ struct MtlEntry {
 
 // Statements ignored: textures and optics the renderer does not model.
 bool ignored_mtl(const std::string& k) {
-  static const std::set<std::string> ignored{"Ka", "Ke", "Tf", "d", "Tr", "Ni", "sharpness",
-                                             "Pr", "Pm", "Ps", "Pc", "Pcr", "aniso", "anisor",
-                                             "bump", "disp", "decal", "refl", "norm"};
+  static const std::set<std::string> ignored{
+      "Ka", "Ke",  "Tf",    "d",      "Tr",   "Ni",   "sharpness", "Pr",   "Pm",  "Ps",
+      "Pc", "Pcr", "aniso", "anisor", "bump", "disp", "decal",     "refl", "norm"};
   return ignored.count(k) != 0 || k.rfind("map_", 0) == 0;
 }
 
@@ -196,8 +196,7 @@ void check_corners(const std::vector<std::string>& t, size_t line, ObjInfo& info
     const size_t s2 = s1 == std::string_view::npos ? s1 : c.find('/', s1 + 1);
     check_index(c.substr(0, s1), info.v, line, "vertex", "vertices");
     if (s1 == std::string_view::npos) continue;
-    const std::string_view vt =
-        c.substr(s1 + 1, s2 == std::string_view::npos ? s2 : s2 - s1 - 1);
+    const std::string_view vt = c.substr(s1 + 1, s2 == std::string_view::npos ? s2 : s2 - s1 - 1);
     if (!vt.empty()) check_index(vt, info.vt, line, "texture coordinate", "texture coordinates");
     if (s2 != std::string_view::npos)
       check_index(c.substr(s2 + 1), info.vn, line, "normal", "normals");
@@ -294,8 +293,7 @@ class CheckedMtlReader : public tinyobj::MaterialReader {
  public:
   explicit CheckedMtlReader(const std::map<std::string, std::string>& texts) : texts_(texts) {}
   bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
-                  std::map<std::string, int>* index, std::string* warn,
-                  std::string* err) override {
+                  std::map<std::string, int>* index, std::string* warn, std::string* err) override {
     const auto it = texts_.find(name);
     if (it == texts_.end()) return false;
     std::istringstream in(it->second);

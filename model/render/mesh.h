@@ -42,11 +42,11 @@ struct MeshMaterial {
 
 struct Mesh {
   std::string file;
-  std::vector<float> positions;       // x, y, z per vertex, transformed
-  std::vector<float> normals;         // x, y, z per normal, transformed, unit length
-  std::vector<uint32_t> indices;      // 3 per triangle, into positions
-  std::vector<int32_t> normal_index;  // 3 per triangle, into normals; -1: the face normal
-  std::vector<int32_t> material;      // per triangle, into materials
+  std::vector<float> positions;         // x, y, z per vertex, transformed
+  std::vector<float> normals;           // x, y, z per normal, transformed, unit length
+  std::vector<uint32_t> indices;        // 3 per triangle, into positions
+  std::vector<int32_t> normal_index;    // 3 per triangle, into normals; -1: the face normal
+  std::vector<int32_t> material;        // per triangle, into materials
   std::vector<MeshMaterial> materials;  // those of the MTL files; the last is kDefaultMaterial
                                         // when a face has none
   size_t triangles() const { return material.size(); }
@@ -63,7 +63,8 @@ struct LoadedMesh {
 
 // Gives the text of a file named by mtllib (relative to the OBJ's folder);
 // false and why not when it cannot.
-using TextReader = std::function<bool(const std::string& name, std::string& text, std::string& why)>;
+using TextReader =
+    std::function<bool(const std::string& name, std::string& text, std::string& why)>;
 
 // The limits of one file (the tests lower them).
 struct MeshLimits {

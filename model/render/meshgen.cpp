@@ -70,13 +70,22 @@ int band_of(double x, size_t bands) {
 std::string icosphere_obj(int subdivisions, const MeshGenOptions& opt) {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
   Builder b;
-  for (const P3& p : std::vector<P3>{{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
-                                     {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
-                                     {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}})
+  for (const P3& p : std::vector<P3>{{-1, g, 0},
+                                     {1, g, 0},
+                                     {-1, -g, 0},
+                                     {1, -g, 0},
+                                     {0, -1, g},
+                                     {0, 1, g},
+                                     {0, -1, -g},
+                                     {0, 1, -g},
+                                     {g, 0, -1},
+                                     {g, 0, 1},
+                                     {-g, 0, -1},
+                                     {-g, 0, 1}})
     b.v.push_back(unit(p));
-  b.f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+  b.f = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
          {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-         {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+         {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (int s = 0; s < subdivisions; ++s) {
     std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
     auto midpoint = [&](uint32_t a, uint32_t c) {
@@ -120,7 +129,8 @@ std::string torus_knot_obj(int p, int q, int segments, int sides, const MeshGenO
     const P3 c = curve(t), a = curve(t - dt), e = curve(t + dt);
     const P3 tangent = unit({e[0] - a[0], e[1] - a[1], e[2] - a[2]});
     // Towards the centre of curvature: the frame never twists through zero.
-    const P3 normal = unit({a[0] + e[0] - 2 * c[0], a[1] + e[1] - 2 * c[1], a[2] + e[2] - 2 * c[2]});
+    const P3 normal =
+        unit({a[0] + e[0] - 2 * c[0], a[1] + e[1] - 2 * c[1], a[2] + e[2] - 2 * c[2]});
     const P3 binormal = cross(tangent, normal);
     for (int j = 0; j < sides; ++j) {
       const double phi = 2.0 * kPi * j / sides;

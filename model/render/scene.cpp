@@ -215,8 +215,8 @@ Transform parse_transform(const Json& j, const std::string& path) {
   Transform t;
   if (j.contains("translate")) t.translate = point(j["translate"], join(path, "translate"));
   if (j.contains("rotate_deg"))
-    t.rotate_deg = vec3(j["rotate_deg"], join(path, "rotate_deg"), -360.0, 360.0,
-                        "degrees in [-360, 360]");
+    t.rotate_deg =
+        vec3(j["rotate_deg"], join(path, "rotate_deg"), -360.0, 360.0, "degrees in [-360, 360]");
   if (j.contains("scale")) {
     const std::string p = join(path, "scale");
     if (j["scale"].is_number()) {
@@ -281,8 +281,7 @@ Object parse_mesh_object(const Json& j, const std::string& path,
   if (!loaded.mesh) fail(join(path, "file"), loaded.error);
   Mesh& mesh = *loaded.mesh;
   for (float x : mesh.positions)
-    if (!(std::fabs(x) <= kMaxCoord))
-      fail(join(path, "transform"), "puts a vertex outside +-1e6");
+    if (!(std::fabs(x) <= kMaxCoord)) fail(join(path, "transform"), "puts a vertex outside +-1e6");
   ctx.triangles += static_cast<int64_t>(mesh.triangles());
   if (ctx.triangles > ctx.max_triangles)
     fail(join(path, "file"), "the scene's meshes hold " + std::to_string(ctx.triangles) +
@@ -295,8 +294,7 @@ Object parse_mesh_object(const Json& j, const std::string& path,
       fail(join(path, "models"), "not with \"material\" (the override has its own model)");
     const std::string mat = text(j["material"], join(path, "material"));
     const auto it = material_index.find(mat);
-    if (it == material_index.end())
-      fail(join(path, "material"), "unknown material " + quoted(mat));
+    if (it == material_index.end()) fail(join(path, "material"), "unknown material " + quoted(mat));
     std::fill(mesh.material.begin(), mesh.material.end(), it->second);
   } else {
     for (std::string& w : loaded.warnings) ctx.warnings.push_back(std::move(w));
@@ -377,8 +375,8 @@ Scene parse_root(const Json& root, MeshContext& meshes) {
   if (objects.size() > static_cast<size_t>(kMaxObjects))
     fail("objects", "expected at most " + std::to_string(kMaxObjects) + " objects");
   for (size_t i = 0; i < objects.size(); ++i)
-    s.objects.push_back(parse_object(objects[i], "objects[" + std::to_string(i) + "]",
-                                     material_index, meshes, s));
+    s.objects.push_back(
+        parse_object(objects[i], "objects[" + std::to_string(i) + "]", material_index, meshes, s));
 
   s.ambient = root.contains("ambient") ? unit_color(root["ambient"], "ambient") : kDefaultAmbient;
   s.background = root.contains("background") ? unit_color(root["background"], "background")
@@ -499,8 +497,7 @@ std::string check_image_size(int64_t width, int64_t height, size_t lights) {
   return {};
 }
 
-ParsedScene parse_scene(const std::string& text, const std::string& file,
-                        int64_t max_triangles) {
+ParsedScene parse_scene(const std::string& text, const std::string& file, int64_t max_triangles) {
   PathTracker tracker;
   Json root;
   try {
@@ -521,11 +518,12 @@ ParsedScene parse_scene(const std::string& text, const std::string& file,
     // the last key the parser saw.
     if (const auto* pe = dynamic_cast<const nlohmann::json::parse_error*>(&e);
         pe != nullptr && pe->byte > text.size())
-      return {std::nullopt,
-              one_line(file + ": line " + std::to_string(last_line(text)) +
-                       ": malformed JSON: unexpected end of input" +
-                       (text.empty() ? " (an empty file)"
-                                     : " (cut short: a value is not complete)")), {}};
+      return {
+          std::nullopt,
+          one_line(file + ": line " + std::to_string(last_line(text)) +
+                   ": malformed JSON: unexpected end of input" +
+                   (text.empty() ? " (an empty file)" : " (cut short: a value is not complete)")),
+          {}};
     return {std::nullopt, one_line(where(file, tracker.path()) + "malformed JSON: " + what), {}};
   }
   try {
@@ -586,8 +584,8 @@ Scene scene_of_mesh(Mesh mesh) {
                             c[1] + 2.0 * (eye[1] - c[1]), c[2] + 1.2 * (eye[2] - c[2])},
                            {0.5, 0.52, 0.6}});
   for (const MeshMaterial& m : mesh.materials)
-    s.materials.push_back(Material{m.name, m.diffuse, m.specular, m.n, CosModel::kPhong,
-                                   m.specular_term});
+    s.materials.push_back(
+        Material{m.name, m.diffuse, m.specular, m.n, CosModel::kPhong, m.specular_term});
   Object o{};
   o.type = Object::Type::kMesh;
   o.material = mesh.material.empty() ? 0 : mesh.material[0];

@@ -46,8 +46,7 @@ Prepared prepare(const Scene& s) {
 constexpr double kAnalyticOffset = 1e-9;
 constexpr double kMeshOffset = 1e-5;
 
-void cast_rows(const Prepared& p, const Bvh& bvh, bool cos_for_all, int y0, int y1,
-               Casting& out) {
+void cast_rows(const Prepared& p, const Bvh& bvh, bool cos_for_all, int y0, int y1, Casting& out) {
   const Scene& s = p.scene;
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < s.width; ++x) {

@@ -50,15 +50,17 @@ int main(int argc, char** argv) {
       c = brdf::render::cast(s, false, threads);
       renderer = std::min(renderer, seconds_since(t0));
     }
-    std::printf("bare Embree: build %.3f s, rays %.3f s (%lld primary, %lld hits, %lld shadow, "
-                "%lld occluded)\n",
-                bare.build_seconds, bare.ray_seconds, static_cast<long long>(bare.primary),
-                static_cast<long long>(bare.hits), static_cast<long long>(bare.shadow),
-                static_cast<long long>(bare.occluded));
+    std::printf(
+        "bare Embree: build %.3f s, rays %.3f s (%lld primary, %lld hits, %lld shadow, "
+        "%lld occluded)\n",
+        bare.build_seconds, bare.ray_seconds, static_cast<long long>(bare.primary),
+        static_cast<long long>(bare.hits), static_cast<long long>(bare.shadow),
+        static_cast<long long>(bare.occluded));
     std::printf("renderer: ray casting %.3f s (%lld hits, %zu fragments, %lld shadowed)\n",
                 renderer, static_cast<long long>(c.pixels_hit), c.fragments.size(),
                 static_cast<long long>(c.shadowed));
-    std::printf("ratio: %.2f x the bare loop (%.3f s); best of 3 runs each\n", renderer / yardstick, yardstick);
+    std::printf("ratio: %.2f x the bare loop (%.3f s); best of 3 runs each\n", renderer / yardstick,
+                yardstick);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", kProg, e.what());
     return 2;

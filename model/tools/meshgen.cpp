@@ -1,5 +1,7 @@
 // brdf-meshgen: writes a mesh the project makes itself as an OBJ file
 // (docs/render.md, "Meshes"): an icosphere or a torus knot.
+#include "meshgen.h"
+
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -7,7 +9,6 @@
 #include "brdf/cli.h"
 #include "brdf/fields.h"
 #include "brdf/prom_image.h"
-#include "meshgen.h"
 
 namespace {
 
@@ -29,9 +30,11 @@ int main(int argc, char** argv) {
   app.add_option("--subdivisions", subdivisions, "icosphere: 20 * 4^S triangles")
       ->check(brdf::cli::Range(0, 8))
       ->capture_default_str();
-  app.add_option("--p", p, "torus knot: turns about the axis")->check(brdf::cli::Range(1, 16))
+  app.add_option("--p", p, "torus knot: turns about the axis")
+      ->check(brdf::cli::Range(1, 16))
       ->capture_default_str();
-  app.add_option("--q", q, "torus knot: turns through the hole")->check(brdf::cli::Range(1, 16))
+  app.add_option("--q", q, "torus knot: turns through the hole")
+      ->check(brdf::cli::Range(1, 16))
       ->capture_default_str();
   app.add_option("--segments", segments, "torus knot: rings along the curve")
       ->check(brdf::cli::Range(3, 1 << 14))

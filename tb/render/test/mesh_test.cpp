@@ -1,6 +1,8 @@
 // Unit tests of the meshes: the OBJ/MTL check and its messages, the
 // material rules, the transform, triangle hits in double, and the one
 // Embree scene for spheres, planes and triangles.
+#include "mesh.h"
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -9,7 +11,6 @@
 
 #include "bvh.h"
 #include "cull.h"
-#include "mesh.h"
 #include "meshgen.h"
 #include "scene.h"
 #include "trace.h"
@@ -51,11 +52,14 @@ TEST_CASE("mesh: every malformed OBJ is one line naming the file and the line") 
         "dir/m.obj: line 4: bad vertex index 0: 3 vertices defined so far");
   CHECK(error_of(t + "f 1 2 -4\n") ==
         "dir/m.obj: line 4: bad vertex index -4: 3 vertices defined so far");
-  CHECK(error_of(t + "f 1 2\n") == "dir/m.obj: line 4: expected a face of at least 3 vertices, got 2");
+  CHECK(error_of(t + "f 1 2\n") ==
+        "dir/m.obj: line 4: expected a face of at least 3 vertices, got 2");
   // Lines and points are not drawn, but checked as tinyobjloader reads them.
   CHECK(error_of(t + "l -\n") == "dir/m.obj: line 4: expected at least 2 vertices after 'l'");
-  CHECK(error_of(t + "l 1 9\n") == "dir/m.obj: line 4: bad vertex index 9: 3 vertices defined so far");
-  CHECK(error_of(t + "p 0\n") == "dir/m.obj: line 4: bad vertex index 0: 3 vertices defined so far");
+  CHECK(error_of(t + "l 1 9\n") ==
+        "dir/m.obj: line 4: bad vertex index 9: 3 vertices defined so far");
+  CHECK(error_of(t + "p 0\n") ==
+        "dir/m.obj: line 4: bad vertex index 0: 3 vertices defined so far");
   CHECK(parse(t + "l 1 2 3\np 1\n").mesh);
   CHECK(error_of(t + "vn 0 0 1\nf 1//1 2//2 3//1\n") ==
         "dir/m.obj: line 5: bad normal index 2: 1 normal defined so far");
@@ -65,13 +69,17 @@ TEST_CASE("mesh: every malformed OBJ is one line naming the file and the line") 
   CHECK(error_of("v 0 0 inf\n") == "dir/m.obj: line 1: expected a number for a vertex, got 'inf'");
   CHECK(error_of("\n\nv 1e999 0 0\n") ==
         "dir/m.obj: line 3: expected a finite number for a vertex, got '1e999'");
-  CHECK(error_of("v 1.0.0 0 0\n") == "dir/m.obj: line 1: expected a number for a vertex, got '1.0.0'");
-  CHECK(error_of("v 1 2\n") == "dir/m.obj: line 1: expected 3 or 4 or 6 or 7 numbers after 'v', got 2");
-  CHECK(error_of("v 2e6 0 0\n") == "dir/m.obj: line 1: expected a coordinate within +-1e6, got 2e6");
+  CHECK(error_of("v 1.0.0 0 0\n") ==
+        "dir/m.obj: line 1: expected a number for a vertex, got '1.0.0'");
+  CHECK(error_of("v 1 2\n") ==
+        "dir/m.obj: line 1: expected 3 or 4 or 6 or 7 numbers after 'v', got 2");
+  CHECK(error_of("v 2e6 0 0\n") ==
+        "dir/m.obj: line 1: expected a coordinate within +-1e6, got 2e6");
   CHECK(error_of("vn 0 0 0\n") == "dir/m.obj: line 1: expected a non-zero normal");
   CHECK(error_of("vn 0 1e39 0\n") ==
         "dir/m.obj: line 1: expected a normal component within +-1e30, got 1e39");
-  CHECK(error_of("# comment\r\nbevel on\r\n") == "dir/m.obj: line 2: unknown OBJ statement 'bevel'");
+  CHECK(error_of("# comment\r\nbevel on\r\n") ==
+        "dir/m.obj: line 2: unknown OBJ statement 'bevel'");
   // Blanks are spaces and tabs only, as tinyobjloader reads them.
   CHECK(error_of("v\f0 0 0\n") == "dir/m.obj: line 1: unknown OBJ statement 'v\f0'");
   CHECK(error_of(t + "usemtl gold\n") ==
@@ -87,7 +95,8 @@ TEST_CASE("mesh: every malformed MTL is one line naming the MTL file and its lin
   const std::string at = " (mtllib of dir/m.obj line 2)";
   CHECK(mtl_error("newmtl a\nNs shiny\n") ==
         "dir/a.mtl: line 2: expected a number for Ns, got 'shiny'" + at);
-  CHECK(mtl_error("newmtl a\nNs nan\n") == "dir/a.mtl: line 2: expected a number for Ns, got 'nan'" + at);
+  CHECK(mtl_error("newmtl a\nNs nan\n") ==
+        "dir/a.mtl: line 2: expected a number for Ns, got 'nan'" + at);
   CHECK(mtl_error("newmtl a\nNs 1e400\n") ==
         "dir/a.mtl: line 2: expected a finite number for Ns, got '1e400'" + at);
   CHECK(mtl_error("newmtl a\nKd 0.5 1.5 0\n") ==
@@ -97,8 +106,10 @@ TEST_CASE("mesh: every malformed MTL is one line naming the MTL file and its lin
   CHECK(mtl_error("Kd 1 1 1\n") == "dir/a.mtl: line 1: expected 'newmtl' before 'Kd'" + at);
   CHECK(mtl_error("newmtl a\nillum 2.5\n") ==
         "dir/a.mtl: line 2: expected an integer 0..10 for illum, got '2.5'" + at);
-  CHECK(mtl_error("newmtl a\n\nnewmtl a\n") == "dir/a.mtl: line 3: material 'a' defined twice" + at);
-  CHECK(mtl_error("newmtl a\nshine 3\n") == "dir/a.mtl: line 2: unknown MTL statement 'shine'" + at);
+  CHECK(mtl_error("newmtl a\n\nnewmtl a\n") ==
+        "dir/a.mtl: line 3: material 'a' defined twice" + at);
+  CHECK(mtl_error("newmtl a\nshine 3\n") ==
+        "dir/a.mtl: line 2: unknown MTL statement 'shine'" + at);
 }
 
 TEST_CASE("mesh: a file over the size limits is refused at the line that passes them") {
@@ -132,7 +143,8 @@ TEST_CASE("mesh: the scene's meshes together keep the scene's triangle limit") {
   CHECK(br::parse_scene(scene, file, 4).scene);
   const br::ParsedScene p = br::parse_scene(scene, file, 3);
   REQUIRE(!p.scene);
-  CHECK(p.error == file + ": objects[1].file: the scene's meshes hold 4 triangles; expected at most 3");
+  CHECK(p.error ==
+        file + ": objects[1].file: the scene's meshes hold 4 triangles; expected at most 3");
 }
 
 TEST_CASE("mesh: Ns gives n rounded, clamped with one warning per material") {
@@ -160,8 +172,8 @@ TEST_CASE("mesh: illum 0 or 1, or Ks = 0, leave out the specular term") {
       "newmtl plain\nKs 0.5 0.5 0.5\nillum 2\nnewmtl lit0\nKs 0.5 0.5 0.5\nillum 0\n"
       "newmtl lit1\nKs 0.5 0.5 0.5\nillum 1\nnewmtl dark\nKs 0 0 0\nillum 2\n"
       "newmtl unset\nKs 0.5 0.5 0.5\n";
-  const br::LoadedMesh m = parse("mtllib a.mtl\n" + std::string(kTriangle) + "usemtl plain\nf 1 2 3\n",
-                                 {{"a.mtl", mtl}});
+  const br::LoadedMesh m = parse(
+      "mtllib a.mtl\n" + std::string(kTriangle) + "usemtl plain\nf 1 2 3\n", {{"a.mtl", mtl}});
   REQUIRE(m.mesh);
   REQUIRE(m.mesh->materials.size() == 5);
   CHECK(m.mesh->materials[0].specular_term);
@@ -186,7 +198,8 @@ TEST_CASE("mesh: polygons are triangulated; normals where every corner has one")
 
 TEST_CASE("mesh: coordinates are the line check's, in double") {
   // tinyobjloader alone reads 0e9999 as NaN and 1e-300 as 0 (in float).
-  const br::LoadedMesh m = parse("v 0 0 0e9999\nv 1 0 0\nv 0 1 0\nvn 0 1e-300 0\nf 1//1 2//1 3//1\n");
+  const br::LoadedMesh m =
+      parse("v 0 0 0e9999\nv 1 0 0\nv 0 1 0\nvn 0 1e-300 0\nf 1//1 2//1 3//1\n");
   REQUIRE(m.mesh);
   CHECK(m.mesh->positions == std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
   CHECK(m.mesh->normals == std::vector<float>{0, 1, 0});
@@ -216,8 +229,8 @@ br::Scene ray_scene(const std::string& obj) {
   br::Scene s{};
   s.width = s.height = 1;
   s.camera = br::Camera{{0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 45};
-  s.materials.push_back(br::Material{"m", {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5}, 10,
-                                     br::CosModel::kPhong, true});
+  s.materials.push_back(
+      br::Material{"m", {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5}, 10, br::CosModel::kPhong, true});
   br::LoadedMesh m = parse(obj);
   REQUIRE(m.mesh);
   for (int32_t& i : m.mesh->material) i = 0;
@@ -241,8 +254,8 @@ br::Scene ray_scene(const std::string& obj) {
 
 TEST_CASE("mesh: one Embree scene; distances and normals in double") {
   // n2 tilts 45 degrees towards +y; at the centre (u, v) = (0.25, 0.5).
-  const br::Scene s = ray_scene(std::string(kTriangle) +
-                                "vn 0 0 1\nvn 0 0 1\nvn 0 1 1\nf 1//1 2//2 3//3\n");
+  const br::Scene s =
+      ray_scene(std::string(kTriangle) + "vn 0 0 1\nvn 0 0 1\nvn 0 1 1\nf 1//1 2//2 3//3\n");
   const br::Bvh bvh(s, s.objects);
   br::Bvh::Hit h;
   REQUIRE(bvh.nearest({0, 0, 5}, {0, 0, -1}, h));
