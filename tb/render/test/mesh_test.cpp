@@ -184,7 +184,7 @@ TEST_CASE("mesh: illum 0 or 1, or Ks = 0, leave out the specular term") {
   CHECK(m.mesh->materials[4].n == 1);         // no Ns: 1
 }
 
-TEST_CASE("mesh: polygons are triangulated; normals where every corner has one") {
+TEST_CASE("mesh: polygons are triangulated, normals kept where every corner has one") {
   const br::LoadedMesh m = parse(
       "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\nf 1 2 3\nf 1//1 2 3\n");
   REQUIRE(m.mesh);
@@ -252,7 +252,7 @@ br::Scene ray_scene(const std::string& obj) {
 
 }  // namespace
 
-TEST_CASE("mesh: one Embree scene; distances and normals in double") {
+TEST_CASE("mesh: one Embree scene, distances and normals in double") {
   // n2 tilts 45 degrees towards +y; at the centre (u, v) = (0.25, 0.5).
   const br::Scene s =
       ray_scene(std::string(kTriangle) + "vn 0 0 1\nvn 0 0 1\nvn 0 1 1\nf 1//1 2//2 3//3\n");
