@@ -3,12 +3,16 @@ if(NOT BRDF_RENDER)
   return()
 endif()
 find_package(PNG REQUIRED)
+find_package(embree 3.13 REQUIRED)
+find_package(tinyobjloader REQUIRED)
 
 # Scene parsing, ray casting, culling, the golden engine and PNG encoding:
 # everything but the simulators, so that unit tests need no SystemC kernel.
-add_library(brdf_render STATIC scene.cpp trace.cpp cull.cpp engines.cpp image.cpp config.cpp metrics.cpp font.cpp)
+add_library(brdf_render STATIC scene.cpp mesh.cpp meshgen.cpp bvh.cpp bare_cast.cpp trace.cpp cull.cpp
+                               engines.cpp image.cpp config.cpp metrics.cpp font.cpp)
 target_include_directories(brdf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brdf_render PUBLIC brdf_golden brdf_io PRIVATE brdf_common nlohmann_json::nlohmann_json
+target_link_libraries(brdf_render PUBLIC brdf_golden brdf_io embree PRIVATE
+                      tinyobjloader::tinyobjloader brdf_common nlohmann_json::nlohmann_json
                       PNG::PNG Threads::Threads)
 target_compile_definitions(brdf_render PRIVATE BRDF_RENDER_ROM_DIR="${BRDF_ROM_DIR}")
 

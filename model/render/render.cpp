@@ -179,17 +179,25 @@ void print_scene(const Options& opt, const BlockConfig& config, const Scene& sce
       kProg, opt.scene.c_str(), scene.width, scene.height, scene.lights.size(),
       scene.materials.size(), scene.objects.size(), engine_name(opt.engine), config.name.c_str(),
       config_kind(config).c_str(), opt.cull ? "on" : "off");
+  if (!scene.meshes.empty()) {
+    size_t triangles = 0;
+    for (const Mesh& m : scene.meshes) triangles += m.triangles();
+    std::printf("meshes %zu: triangles %zu\n", scene.meshes.size(), triangles);
+  }
   std::printf("pixels %" PRId64 ": hit %" PRId64 ", missed %" PRId64 "\n", pixels,
               casting.pixels_hit, pixels - casting.pixels_hit);
   if (opt.cull)
     std::printf("fragments %" PRId64 ": %s %" PRId64 ", skipped %" PRId64 " (back-facing %" PRId64
-                ", shadowed %" PRId64 ", below threshold %" PRId64 ")\n",
+                ", shadowed %" PRId64 ", below threshold %" PRId64 ", no specular term %" PRId64
+                ")\n",
                 total, what, evaluated, total - evaluated, casting.back_facing, casting.shadowed,
-                sel.below_threshold);
+                sel.below_threshold, sel.no_specular);
   else
-    std::printf("fragments %" PRId64 ": %s %" PRId64 ", skipped 0 (no culling; back-facing %" PRId64
-                ", shadowed %" PRId64 ")\n",
-                total, what, evaluated, casting.back_facing, casting.shadowed);
+    std::printf("fragments %" PRId64 ": %s %" PRId64 ", skipped %" PRId64
+                " (no culling; back-facing %" PRId64 ", shadowed %" PRId64
+                ", no specular term %" PRId64 ")\n",
+                total, what, evaluated, sel.no_specular, casting.back_facing, casting.shadowed,
+                sel.no_specular);
   std::printf("cos evaluations: phong %" PRId64 ", blinn %" PRId64 "\n", casting.cos_phong,
               casting.cos_blinn);
   if (bit_exact(opt.engine) && !config.monotonic) {
@@ -389,7 +397,7 @@ Shading shade(const Options& opt, const Scene& scene, const Casting& casting, co
         const Light& l = scene.lights[f.light];
         for (int k = 0; k < 3; ++k)
           c[k] += l.color[k] * (m.diffuse[k] * f.n_dot_l + m.specular[k] * s.spec[fi]);
-        if (pixel_error.empty()) continue;
+        if (pixel_error.empty() || !m.specular_term) continue;
         const double err = std::fabs(s.spec[fi] - ideal_spec(f.cos, m.n));
         ++s.lit;
         s.error_sum += err;
@@ -514,11 +522,16 @@ std::string parse_fault(const std::string& text, Fault& out) {
   return {};
 }
 
-std::string load_request(const Options& opt, Scene& scene) {
+std::string load_request(const Options& opt, Scene& scene, std::vector<std::string>& warnings) {
   ParsedScene parsed = load_scene(opt.scene);
   if (!parsed.scene) return parsed.error;
   scene = std::move(*parsed.scene);
+  warnings = std::move(parsed.warnings);
   return check_request(opt, scene);
+}
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::fprintf(stderr, "%s: warning: %s\n", kProg, w.c_str());
 }
 
 Frame render_frame(const Options& opt, const BlockConfig& config, const Scene& scene,
@@ -558,7 +571,9 @@ int render(const Options& opt) {
   auto t0 = Clock::now();
   if (!opt.compare.empty()) return render_sheet(opt);
   Scene scene;
-  if (const std::string why = load_request(opt, scene); !why.empty()) return bad_input(why);
+  std::vector<std::string> warnings;
+  if (const std::string why = load_request(opt, scene, warnings); !why.empty())
+    return bad_input(why);
   const std::string output = opt.output.empty() ? base_name_png(opt.scene) : opt.output;
   if (const std::string why = check_writable({output, opt.heatmap, opt.wave}); !why.empty())
     return bad_input(why);
@@ -583,6 +598,7 @@ int render(const Options& opt) {
   FaultSamples faults;
   if (const std::string why = find_fault_samples(opt, scene, casting, sel, faults); !why.empty())
     return bad_input(why);
+  print_warnings(warnings);
   print_scene(opt, config, scene, casting, sel, thresholds);
 
   PendingWave wave(opt.wave);

@@ -61,7 +61,10 @@ int render(const Options& options);
 // For the sheet, which casts a scene once and renders it through several
 // configurations. The scene of the options, parsed and checked with their
 // overrides; "" or the bad-input line.
-std::string load_request(const Options& opt, Scene& scene);
+std::string load_request(const Options& opt, Scene& scene, std::vector<std::string>& warnings);
+// The scene's warnings (an MTL's Ns clamped) on stderr, one line each: once
+// every input is known good, so that bad input stays one line.
+void print_warnings(const std::vector<std::string>& warnings);
 // One frame of the casting through the options' engine (exact, golden or
 // rtl) under config (ignored by exact), with its heat map.
 struct Frame {

@@ -219,12 +219,15 @@ int render_sheet(const Options& opt) {
   std::vector<Row> rows;
   if (const std::string why = load_rows(opt, rows); !why.empty()) return bad_input(why);
   Scene scene;
-  if (const std::string why = load_request(opt, scene); !why.empty()) return bad_input(why);
+  std::vector<std::string> warnings;
+  if (const std::string why = load_request(opt, scene, warnings); !why.empty())
+    return bad_input(why);
   if (scene.width < 11 || scene.height < 11)
     return bad_input("--compare: the SSIM window needs images of at least 11x11 pixels, got " +
                      std::to_string(scene.width) + "x" + std::to_string(scene.height));
   if (const std::string why = check_writable({opt.output, opt.csv}); !why.empty())
     return bad_input(why);
+  print_warnings(warnings);
 
   const Casting casting = cast(scene, !opt.cull, opt.threads);
   const auto fragments = static_cast<int64_t>(casting.fragments.size());
