@@ -114,11 +114,11 @@ BareCast bare_cast(const Scene& s, int threads) {
 
   t0 = Clock::now();
   const PrimaryRays rays(s);
-  threads = std::clamp(threads, 1, s.height);
-  std::vector<BareCast> parts(threads);
-  parallel_for(parts.size(), static_cast<unsigned>(threads), [&](size_t i) {
-    cast_band(scene, s, rays, s.height * static_cast<int>(i) / threads,
-              s.height * (static_cast<int>(i) + 1) / threads, parts[i]);
+  const int bands = std::clamp(kBandsPerThread * threads, 1, s.height);
+  std::vector<BareCast> parts(bands);
+  parallel_for(parts.size(), static_cast<unsigned>(std::max(threads, 1)), [&](size_t i) {
+    cast_band(scene, s, rays, s.height * static_cast<int>(i) / bands,
+              s.height * (static_cast<int>(i) + 1) / bands, parts[i]);
   });
   out.ray_seconds = since(t0);
   for (const BareCast& p : parts) {

@@ -46,7 +46,10 @@ Prepared prepare(const Scene& s) {
 constexpr double kAnalyticOffset = 1e-9;
 constexpr double kMeshOffset = 1e-5;
 
-void cast_rows(const Prepared& p, const Bvh& bvh, bool cos_for_all, int y0, int y1, Casting& out) {
+// Rows y0 .. y1 - 1 into out (its fragments and counts) and into
+// pixel_material, the whole image's, of which they write their rows only.
+void cast_rows(const Prepared& p, const Bvh& bvh, bool cos_for_all, int y0, int y1, Casting& out,
+               std::vector<int32_t>& pixel_material) {
   const Scene& s = p.scene;
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < s.width; ++x) {
@@ -54,7 +57,7 @@ void cast_rows(const Prepared& p, const Bvh& bvh, bool cos_for_all, int y0, int 
       const Vec3 d = p.rays.direction(x, y);
       Bvh::Hit hit;
       if (!bvh.nearest(p.rays.eye(), d, hit)) continue;
-      out.pixel_material[pixel] = hit.material;
+      pixel_material[pixel] = hit.material;
       ++out.pixels_hit;
       const Vec3 point = add(p.rays.eye(), mul(d, hit.t));
       // Planes and triangles are two-sided, and a camera inside a sphere
@@ -135,30 +138,30 @@ Casting cast(const Scene& scene, bool cos_for_all, int threads) {
   const Prepared p = prepare(scene);
   const Bvh bvh(scene, p.objects);
   const size_t pixels = static_cast<size_t>(scene.width) * scene.height;
-  threads = std::clamp(threads, 1, scene.height);
-  // Each thread casts a band of rows into its own Casting; the bands are
+  Casting out;
+  out.pixel_material.assign(pixels, -1);
+  // Bands of rows, a few per thread, taken as the threads come free (a
+  // mesh's rows cost more than the sky's); each band's fragments apart,
   // joined in row order, so the result does not depend on the thread count.
-  std::vector<Casting> parts(threads);
-  parallel_for(parts.size(), static_cast<unsigned>(threads), [&](size_t i) {
-    parts[i].pixel_material.assign(pixels, -1);
-    parts[i].fragments.reserve(pixels * scene.lights.size() / threads);
-    const int y0 = scene.height * static_cast<int>(i) / threads;
-    const int y1 = scene.height * (static_cast<int>(i) + 1) / threads;
-    cast_rows(p, bvh, cos_for_all, y0, y1, parts[i]);
+  const int bands = std::clamp(kBandsPerThread * threads, 1, scene.height);
+  std::vector<Casting> parts(bands);
+  parallel_for(parts.size(), static_cast<unsigned>(std::max(threads, 1)), [&](size_t i) {
+    const int y0 = scene.height * static_cast<int>(i) / bands;
+    const int y1 = scene.height * (static_cast<int>(i) + 1) / bands;
+    parts[i].fragments.reserve(static_cast<size_t>(y1 - y0) * scene.width * scene.lights.size());
+    cast_rows(p, bvh, cos_for_all, y0, y1, parts[i], out.pixel_material);
   });
 
-  Casting out = std::move(parts[0]);
-  for (int i = 1; i < threads; ++i) {
-    const int y0 = scene.height * i / threads, y1 = scene.height * (i + 1) / threads;
-    std::copy(parts[i].pixel_material.begin() + static_cast<size_t>(y0) * scene.width,
-              parts[i].pixel_material.begin() + static_cast<size_t>(y1) * scene.width,
-              out.pixel_material.begin() + static_cast<size_t>(y0) * scene.width);
-    out.fragments.insert(out.fragments.end(), parts[i].fragments.begin(), parts[i].fragments.end());
-    out.pixels_hit += parts[i].pixels_hit;
-    out.back_facing += parts[i].back_facing;
-    out.shadowed += parts[i].shadowed;
-    out.cos_phong += parts[i].cos_phong;
-    out.cos_blinn += parts[i].cos_blinn;
+  size_t fragments = 0;
+  for (const Casting& part : parts) fragments += part.fragments.size();
+  out.fragments.reserve(fragments);
+  for (const Casting& part : parts) {
+    out.fragments.insert(out.fragments.end(), part.fragments.begin(), part.fragments.end());
+    out.pixels_hit += part.pixels_hit;
+    out.back_facing += part.back_facing;
+    out.shadowed += part.shadowed;
+    out.cos_phong += part.cos_phong;
+    out.cos_blinn += part.cos_blinn;
   }
   return out;
 }

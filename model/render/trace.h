@@ -21,6 +21,11 @@ struct Fragment {
   double cos;         // cos(gamma) by the material's formula, in [-1, 1]
 };
 
+// Ray casting splits the image into this many bands of rows per thread,
+// handed out as threads come free: the renderer and the bare Embree loop
+// it is measured against (bare_cast.h) alike.
+inline constexpr int kBandsPerThread = 16;
+
 struct Casting {
   std::vector<int32_t> pixel_material;  // per pixel: material index, -1 where nothing is hit
   std::vector<Fragment> fragments;      // pixel-major, then light order
