@@ -13,4 +13,5 @@
 `define BRDF_LATENCY 4
 `define BRDF_LATENCY_PIPELINED 9
 `define BRDF_SQUARING_EDGES_PIPELINED 2
+`define BRDF_LATENCY_OF(K, P) ((P) == 0 ? 4 + 1 * (K) : 9 + 2 * (K))
 `endif

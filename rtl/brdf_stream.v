@@ -64,9 +64,7 @@ module brdf_stream #(
 
   localparam integer OutW    = `BRDF_OUT_BITS;
   // The block's latency (model/golden/brdf/format.h's fmt::latency).
-  localparam integer Latency = Pipeline == 0 ? `BRDF_LATENCY + Squarings
-                                             : `BRDF_LATENCY_PIPELINED +
-                                               `BRDF_SQUARING_EDGES_PIPELINED * Squarings;
+  localparam integer Latency = `BRDF_LATENCY_OF(Squarings, Pipeline);
   localparam integer Slots   = Latency + 1;          // FIFO entries
   localparam integer Depth   = Slots + OutReg;       // credits
   localparam integer PtrW    = $clog2(Slots);        // a FIFO slot

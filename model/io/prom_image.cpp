@@ -403,6 +403,15 @@ std::string verilog_format_header() {
       "`define BRDF_FORMAT_VH\n";
   for (const auto& [name, value] : macros)
     out += std::string("`define BRDF_") + name + " " + std::to_string(value) + "\n";
+  // fmt::latency(K, P) for the RTL's parameters: one definition of the
+  // block's latency for its users (the stream wrapper, the formal bench).
+  std::string latency_of;
+  for (int p = 0; p < fmt::kMaxPipeline; ++p)
+    latency_of += "(P) == " + std::to_string(p) + " ? " + std::to_string(fmt::kQuadStages[p]) +
+                  " + " + std::to_string(fmt::kSquaringStages[p]) + " * (K) : ";
+  latency_of += std::to_string(fmt::kQuadStages[fmt::kMaxPipeline]) + " + " +
+                std::to_string(fmt::kSquaringStages[fmt::kMaxPipeline]) + " * (K)";
+  out += "`define BRDF_LATENCY_OF(K, P) (" + latency_of + ")\n";
   out += "`endif\n";
   return out;
 }

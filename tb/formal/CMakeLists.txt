@@ -82,9 +82,9 @@ endif()
 # (a/b: either; which one the solver's first trace breaks depends on the
 # model, and both are the fault's symptom)
 set(faults
-  "stream_valid_drops|brdf_stream.v|wire push = blk_valid|wire push = blk_valid & ~fifo_empty|stream|12|valid_holds/data_holds"
+  "stream_valid_drops|brdf_stream.v|wire push = blk_valid|wire push = blk_valid & ~(fifo_empty & ~fifo_take)|stream|12|valid_holds/data_holds"
   "stream_skipped_slot|brdf_stream.v|(wr_slot_q == LAST_SLOT)|(wr_slot_q == LAST_SLOT - 1'b1)|stream|14|data_holds/bit_exact"
-  "stream_latency_off_by_one|brdf_stream.v|Latency = Pipeline == 0 ? `BRDF_LATENCY + Squarings|Latency = Pipeline == 0 ? `BRDF_LATENCY + Squarings - 1|stream|12|ready_follows"
+  "stream_latency_off_by_one|brdf_stream.v|Latency = `BRDF_LATENCY_OF(Squarings, Pipeline)|Latency = `BRDF_LATENCY_OF(Squarings, Pipeline) - 1|stream|12|ready_follows"
   "stream_out_reg_not_held|brdf_stream.v|end else if (fifo_ready) begin|end else begin|stream_out_reg|12|valid_holds/data_holds"
   "stream_out_reg_no_credit|brdf_stream.v|integer Depth   = Slots + OutReg|integer Depth   = Slots|stream_out_reg|12|ready_follows"
   "stream_out_reg_skips_fifo|brdf_stream.v|word_q  <= fifo_word|word_q  <= blk_word|stream_out_reg|12|bit_exact"

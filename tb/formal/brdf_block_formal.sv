@@ -27,9 +27,7 @@ module brdf_block_formal #(
   input wire [`BRDF_COS_BITS-1:0]  cos_i
 );
 
-  localparam integer Latency = Pipeline == 0 ? `BRDF_LATENCY + Squarings
-                                             : `BRDF_LATENCY_PIPELINED +
-                                               `BRDF_SQUARING_EDGES_PIPELINED * Squarings;
+  localparam integer Latency = `BRDF_LATENCY_OF(Squarings, Pipeline);
   localparam integer OutW    = `BRDF_OUT_BITS;
   localparam [OutW-1:0] ONE  = 1 << `BRDF_COS_FRAC;
   localparam [`BRDF_N_BITS-1:0] N_MIN = `BRDF_N_MIN;
