@@ -18,6 +18,7 @@
 #include "brdf/process.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
+#include "brdf/stopwatch.h"
 
 namespace brdf::cost {
 
@@ -35,10 +36,6 @@ std::string read_text(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // Yosys' command language splits at white space and takes quotes literally
@@ -265,7 +262,7 @@ std::string synthesize(const Harness& h, const Device& d, const FlowOptions& o,
   std::string error;
   const int rc =
       run_command({o.yosys, "-q", "-l", yosys_log, "-p", ys.str()}, base + ".yosys.out", error);
-  seconds = seconds_since(t0);
+  seconds = brdf::seconds_since(t0);
   if (rc == 0) return {};
   if (rc < 0) return error;
   const std::string line = first_error_line(read_text(yosys_log) + read_text(base + ".yosys.out"));
@@ -358,7 +355,7 @@ FlowResult run_flow(const HwConfig& c, const Device& d, const FlowOptions& o) {
   for (const int seed : o.seeds) {
     const auto t0 = std::chrono::steady_clock::now();
     std::optional<PnrFigures> f = place_and_route(d, o, seed, base, what, result);
-    const double seconds = seconds_since(t0);
+    const double seconds = brdf::seconds_since(t0);
     result.pnr_seconds += seconds;
     if (!f) return result;  // does not fit, or an error
     result.runs.push_back({seed, f->fmax_mhz, seconds});

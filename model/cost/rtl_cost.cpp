@@ -31,6 +31,7 @@
 #include "brdf/parallel.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
+#include "brdf/stopwatch.h"
 #include "brdf/verilated_block.h"
 #include "code_accuracy.h"
 #include "config.h"
@@ -47,10 +48,6 @@ const std::string kTool = std::string("brdf-cost-rtl-") + BRDF_COST_ID;
 constexpr int kK = BRDF_COST_K;
 
 int fail(int rc, const std::string& what) { return brdf::cli::fail(kTool, rc, what); }
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 HwConfig compiled_config() {
   HwConfig c;
@@ -147,7 +144,7 @@ void build_proms(const HwConfig& cfg, std::vector<uint32_t>& words,
     golden_words = brdf::prom_table_squarings(plan);
   }
   std::fprintf(stderr, "%s: PROM of k = %d, %d-bit a, in %.1f s\n", kTool.c_str(), cfg.k,
-               cfg.a_word, seconds_since(t0));
+               cfg.a_word, brdf::seconds_since(t0));
 }
 
 // At UQ1.16, the first code where the RTL's output differs from the golden

@@ -11,6 +11,7 @@
 #include "brdf/methods.h"
 #include "brdf/parallel.h"
 #include "brdf/squarings.h"
+#include "brdf/stopwatch.h"
 #include "brdf/worst.h"
 #include "plot.h"
 
@@ -20,10 +21,6 @@ namespace {
 
 constexpr int kSplitN = 512;  // the paper's range ends here
 constexpr int kPerNDigits = 6;
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 struct PerN {
   ErrorFigures dbl;
@@ -75,7 +72,7 @@ std::vector<SquaringsPlan> fit_plans(const MethodsOptions& o) {
   std::vector<SquaringsPlan> plans;
   for (int k = 0; k <= kMaxSquarings; ++k) plans.push_back(plan_squarings(k, fits));
   std::fprintf(stderr, "%s: fitted a for %zu n x %d j in %.1f s\n", o.tool.c_str(), o.ns.size(),
-               kMaxSquarings + 1, seconds_since(t0));
+               kMaxSquarings + 1, brdf::seconds_since(t0));
   return plans;
 }
 
@@ -96,7 +93,7 @@ void measure(const MethodsOptions& o, Sweep& s) {
     const int d = ++done;
     if (d % 100 == 0 || d == static_cast<int>(o.ns.size()))
       std::fprintf(stderr, "%s: %d of %zu n, %zu methods, every cos code, %.1f s\n", o.tool.c_str(),
-                   d, o.ns.size(), s.methods.size(), seconds_since(t1));
+                   d, o.ns.size(), s.methods.size(), brdf::seconds_since(t1));
   });
 }
 

@@ -8,16 +8,13 @@
 
 #include "bare_cast.h"
 #include "brdf/cli.h"
+#include "brdf/stopwatch.h"
 #include "scene.h"
 #include "trace.h"
 
 namespace {
 
 constexpr const char* kProg = "brdf-castbench";
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 
@@ -48,7 +45,7 @@ int main(int argc, char** argv) {
         bare = b, yardstick = b.build_seconds + b.ray_seconds;
       const auto t0 = std::chrono::steady_clock::now();
       c = brdf::render::cast(s, false, threads);
-      renderer = std::min(renderer, seconds_since(t0));
+      renderer = std::min(renderer, brdf::seconds_since(t0));
     }
     std::printf(
         "bare Embree: build %.3f s, rays %.3f s (%lld primary, %lld hits, %lld shadow, "

@@ -20,6 +20,7 @@
 
 #include "brdf/cli.h"
 #include "brdf/prom_image.h"
+#include "brdf/stopwatch.h"
 #include "config.h"
 #include "flow.h"
 #include "report.h"
@@ -40,10 +41,6 @@ std::string read_text(const std::string& path, bool& ok) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // Every subcommand's options.
@@ -99,7 +96,7 @@ int run_software(const Options& o) {
       cost::software_accuracy(o.ns, o.threads, [&](int done, int total) {
         if (done % 100 == 0 || done == total)
           std::fprintf(stderr, "%s software: %d of %d n, every method and cos code, %.1f s\n",
-                       kTool, done, total, seconds_since(t0));
+                       kTool, done, total, brdf::seconds_since(t0));
       });
   nlohmann::json j = {{"tool", "brdf-cost software"}, {"rows", nlohmann::json::array()}};
   for (const cost::MethodRow& r : rows) {

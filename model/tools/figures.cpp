@@ -34,6 +34,7 @@
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
 #include "brdf/shading.h"
+#include "brdf/stopwatch.h"
 #include "plot.h"
 #include "rtl_sweep.h"
 
@@ -52,10 +53,6 @@ constexpr int kFig2Points = 600;
 constexpr double kPi = 3.14159265358979323846;
 
 int fail(int rc, const std::string& what) { return brdf::cli::fail(kTool, rc, what); }
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::vector<uint32_t> all_codes() {
   std::vector<uint32_t> codes;
@@ -128,7 +125,7 @@ std::optional<std::string> fig3(brdf::sweep::RtlSweep& rtl, const std::vector<ui
     claim.take(n, g.rel_double, rel_rtl);
     if (n % 128 == 0 || n == kFig3NHi)
       std::printf("%s: fig3: n %d..%d of %d..%d through the RTL, %.1f s\n", kTool, kFig3NLo, n,
-                  kFig3NLo, kFig3NHi, seconds_since(t0));
+                  kFig3NLo, kFig3NHi, brdf::seconds_since(t0));
     std::fflush(stdout);
   }
   std::printf("%s: fig3: %d n, the RTL equals the golden model at every one\n", kTool,

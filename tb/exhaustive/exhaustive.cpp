@@ -483,7 +483,7 @@ int run_jobs(Shared& sh, std::vector<Job>& jobs, std::optional<brdf::wave::Trace
              const std::string& trace, Timing& timing) {
   const auto t0 = std::chrono::steady_clock::now();
   brdf::parallel_for(jobs.size(), jobs.size(), [&](size_t i) { run_block(sh, jobs[i]); });
-  const double rtl_s = seconds_since(t0);
+  const double rtl_s = brdf::seconds_since(t0);
   if (trace_out) {
     if (const std::string err = trace_out->finish(); !err.empty()) return usage_error(err);
     std::printf("%s: waveform %s\n", kTool, trace.c_str());
@@ -510,7 +510,7 @@ int run_jobs(Shared& sh, std::vector<Job>& jobs, std::optional<brdf::wave::Trace
   std::vector<uint32_t> sums(jobs.size());
   brdf::parallel_for(jobs.size(), jobs.size(),
                      [&](size_t i) { sums[i] = run_golden(sh, jobs[i].n_lo, jobs[i].n_hi); });
-  const double golden_s = seconds_since(t1);
+  const double golden_s = brdf::seconds_since(t1);
   uint32_t checksum = 0;
   for (uint32_t s : sums) checksum += s;
 

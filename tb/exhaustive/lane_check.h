@@ -16,6 +16,7 @@
 
 #include "brdf/cli.h"
 #include "brdf/format.h"
+#include "brdf/stopwatch.h"
 #include "brdf/verilated_block.h"
 
 namespace brdf::exhaustive {
@@ -86,10 +87,6 @@ inline std::string parse_n_range(const std::string& text, uint32_t& n_lo, uint32
   n_lo = static_cast<uint32_t>(r->first);
   n_hi = static_cast<uint32_t>(r->second);
   return {};
-}
-
-inline double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // The model's first evaluation and one clock of reset (brdf/verilated_block.h).

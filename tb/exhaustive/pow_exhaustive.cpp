@@ -366,7 +366,7 @@ void time_golden(const Shared& sh, const std::vector<Job>& jobs, double rtl_s) {
     brdf::parallel_for(jobs.size(), jobs.size(), [&](size_t i) {
       sums[i] = run_golden(sh.golden[k], jobs[i].n_lo, jobs[i].n_hi);
     });
-    const double s = seconds_since(t1);
+    const double s = brdf::seconds_since(t1);
     uint32_t checksum = 0;
     for (uint32_t x : sums) checksum += x;
     std::printf("%s: %s: golden alone %.2f s (checksum %08x)\n", kTool, kModelIds[k], s,
@@ -405,7 +405,7 @@ int main(int argc, char** argv) {
   std::vector<Job> jobs = split_jobs(n_lo, n_hi, o.threads);
   const auto t0 = std::chrono::steady_clock::now();
   brdf::parallel_for(jobs.size(), jobs.size(), [&](size_t i) { run_units(sh, jobs[i]); });
-  const double rtl_s = seconds_since(t0);
+  const double rtl_s = brdf::seconds_since(t0);
   for (const Job& j : jobs)
     if (!j.refused.empty()) return usage_error(j.refused);
   for (const Job& j : jobs) {

@@ -26,6 +26,7 @@
 #include "brdf/parallel.h"
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
+#include "brdf/stopwatch.h"
 #include "brdf_sc/brdf_block.h"
 
 #ifndef BRDF_ROM_DIR
@@ -45,10 +46,6 @@ struct Mismatch {
   uint32_t n = 0, cos = 0;
   brdf::sc::BrdfBlock::Result sc{}, golden{};
 };
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 brdf::sc::BrdfBlock::Result golden(const brdf::LoadedProm& img, uint32_t n, uint32_t cos) {
   return {fixed::spec_squarings(img.squarings, img.words[n], cos), fixed::range_error(n)};
@@ -86,7 +83,7 @@ int check_image(const std::string& path, int pipeline, uint32_t lo, uint32_t hi,
     }
     return true;
   });
-  const double sc_s = seconds_since(t0);
+  const double sc_s = brdf::seconds_since(t0);
   // The configuration: k, and the pipeline where it is not the paper's.
   const std::string config =
       "k=" + std::to_string(img.squarings) + (pipeline == 0 ? "" : " pipeline=" + std::to_string(pipeline));
@@ -109,7 +106,7 @@ int check_image(const std::string& path, int pipeline, uint32_t lo, uint32_t hi,
     for (uint32_t cos = 0; cos < kCosCodes; ++cos) sum += golden(img, n, cos).spec;
     checksum += sum;
   });
-  const double golden_s = seconds_since(t1);
+  const double golden_s = brdf::seconds_since(t1);
   const uint64_t vectors = uint64_t{hi - lo + 1} * kCosCodes;
   std::printf(
       "%s: %s %s: %llu vectors (n %u..%u x %u cos codes), all equal; systemc + golden %.2f s, "

@@ -26,7 +26,7 @@ endif()
 
 add_library(brdf_cli_run STATIC cli_run.cpp)
 target_include_directories(brdf_cli_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(brdf_cli_run PUBLIC brdf_io)
+target_link_libraries(brdf_cli_run PUBLIC brdf_io PRIVATE brdf_common)
 
 # Compiled once, linked into every target: the replay main (without
 # BRDF_FUZZ) and the command-line target's body (cli_fuzz.cpp, whose tool a

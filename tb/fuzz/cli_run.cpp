@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "brdf/prom_image.h"
+#include "brdf/stopwatch.h"
 
 extern char** environ;
 
@@ -26,10 +27,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // The child's environment: ours with spec.env applied. Built before fork(),
 // since only async-signal-safe calls may follow it in a threaded parent.
@@ -112,7 +109,7 @@ void collect_output(const ChildSpec& spec, pid_t pid, Clock::time_point t0, int 
   int open_fds = 2;
   double marker_at = -1;  // when the interrupt marker appeared
   while (open_fds > 0) {
-    const double now = since(t0);
+    const double now = brdf::seconds_since(t0);
     if (now > spec.timeout_s) {
       r.timed_out = true;
       kill_all(pid);
@@ -152,7 +149,7 @@ void reap_child(const ChildSpec& spec, pid_t pid, Clock::time_point t0, ChildRes
     const pid_t w = waitpid(pid, &status, r.timed_out ? 0 : WNOHANG);
     if (w == pid) break;
     if (w < 0 && errno != EINTR) break;
-    if (!r.timed_out && since(t0) > spec.timeout_s) {
+    if (!r.timed_out && brdf::seconds_since(t0) > spec.timeout_s) {
       r.timed_out = true;
       kill_all(pid);
     } else if (w == 0) {
@@ -160,7 +157,7 @@ void reap_child(const ChildSpec& spec, pid_t pid, Clock::time_point t0, ChildRes
     }
   }
   if (r.timed_out) kill(-pid, SIGKILL);  // anything left of the group
-  r.seconds = since(t0);
+  r.seconds = brdf::seconds_since(t0);
   if (!r.timed_out) {
     if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
