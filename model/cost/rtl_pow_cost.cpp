@@ -56,26 +56,8 @@ struct Tables {
 class PowRtl {
  public:
   explicit PowRtl(const Tables& tables) : top_(&context_, "TOP") {
-    const vl::PromImage log2 = vl::PromImage::of_text(tables.log2);
-    const vl::PromImage exp2 = vl::PromImage::of_text(tables.exp2);
-    int asked = 0;
-    {
-      const vl::detail::ImageOffer offer([&](const char* scope) {
-        const vl::PowRom rom = vl::pow_rom_of_scope(scope);
-        if (rom.table == vl::PowTable::kNone) return std::string();
-        ++asked;
-        return rom.table == vl::PowTable::kLog2 ? log2.path() : exp2.path();
-      });
-      top_.clk_i = 0;
-      top_.rst_ni = 1;
-      top_.eval();
-    }
-    if (asked != 2) throw std::runtime_error("the model's two ROMs did not each ask for a table");
-    top_.rst_ni = 0;
-    top_.eval();
-    tick();
-    top_.rst_ni = 1;
-    top_.eval();
+    vl::start_pow_unit(top_, vl::PromImage::of_text(tables.log2),
+                       vl::PromImage::of_text(tables.exp2));
   }
   PowRtl(const PowRtl&) = delete;
   PowRtl& operator=(const PowRtl&) = delete;

@@ -68,12 +68,8 @@ template <typename Model>
 void run_pow_model(const std::vector<Sample>& samples, const BlockConfig& config, EngineRun& r) {
   VerilatedContext context;
   Model m(&context, "rtl");
-  const verilated::PromImage log2 = verilated::PromImage::of_file(config.pow_tables.log2_path);
-  const verilated::PromImage exp2 = verilated::PromImage::of_file(config.pow_tables.exp2_path);
-  verilated::start_model(m, [&](const char* scope) {
-    const verilated::PowRom rom = verilated::pow_rom_of_scope(scope);
-    return rom.table == verilated::PowTable::kLog2 ? log2.path() : exp2.path();
-  });
+  verilated::start_pow_unit(m, verilated::PromImage::of_file(config.pow_tables.log2_path),
+                            verilated::PromImage::of_file(config.pow_tables.exp2_path));
   stream(m, samples, static_cast<size_t>(config.latency()), r);
   m.final();
 }

@@ -15,6 +15,10 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "verilated_block.h"
 
 namespace brdf::verilated {
 
@@ -34,6 +38,20 @@ inline PowRom pow_rom_of_scope(const char* scope) {
   else if (std::strstr(scope, ".exp2.") != nullptr)
     rom.table = PowTable::kExp2;
   return rom;
+}
+
+// One unit (not the lanes) started as start_model starts a block, its two
+// ROMs given log2 and exp2. Throws unless each asked for its table.
+template <typename Model>
+void start_pow_unit(Model& m, const PromImage& log2, const PromImage& exp2) {
+  int tables = 0;
+  start_model(m, [&](const char* scope) {
+    const PowRom rom = pow_rom_of_scope(scope);
+    if (rom.table == PowTable::kNone) return std::string();
+    ++tables;
+    return rom.table == PowTable::kLog2 ? log2.path() : exp2.path();
+  });
+  if (tables != 2) throw std::runtime_error("the model's two ROMs did not each ask for a table");
 }
 
 }  // namespace brdf::verilated
