@@ -6,21 +6,18 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
 #include "brdf/parallel.h"
+#include "brdf/stopwatch.h"
+#include "bvh.h"
 #include "trace.h"
 
 namespace brdf::render {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 RTCRay ray(const float o[3], const float d[3], float tfar) {
   RTCRay r{};
   r.org_x = o[0], r.org_y = o[1], r.org_z = o[2];
@@ -99,18 +96,12 @@ BareCast bare_cast(const Scene& s, int threads) {
   RTCScene scene = rtcNewScene(device);
   rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);  // as the renderer builds it
   for (const Mesh& m : s.meshes) {
-    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, m.positions.size() / 3));
-    std::memcpy(v, m.positions.data(), m.positions.size() * sizeof(float));
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices.data(), 0,
-                               12, m.triangles());
-    rtcCommitGeometry(g);
+    RTCGeometry g = triangle_geometry(device, m);
     rtcAttachGeometry(scene, g);
     rtcReleaseGeometry(g);
   }
   rtcCommitScene(scene);
-  out.build_seconds = since(t0);
+  out.build_seconds = brdf::seconds_since(t0);
 
   t0 = Clock::now();
   const PrimaryRays rays(s);
@@ -120,7 +111,7 @@ BareCast bare_cast(const Scene& s, int threads) {
     cast_band(scene, s, rays, s.height * static_cast<int>(i) / bands,
               s.height * (static_cast<int>(i) + 1) / bands, parts[i]);
   });
-  out.ray_seconds = since(t0);
+  out.ray_seconds = brdf::seconds_since(t0);
   for (const BareCast& p : parts) {
     out.primary += p.primary;
     out.shadow += p.shadow;

@@ -160,6 +160,8 @@ void check(RTCDevice device, const char* what) {
                              std::to_string(static_cast<int>(e)) + ")");
 }
 
+}  // namespace
+
 RTCGeometry triangle_geometry(RTCDevice device, const Mesh& m) {
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   const size_t nv = m.positions.size() / 3;
@@ -172,8 +174,6 @@ RTCGeometry triangle_geometry(RTCDevice device, const Mesh& m) {
   rtcCommitGeometry(g);
   return g;
 }
-
-}  // namespace
 
 Bvh::Bvh(const Scene& scene, const std::vector<Object>& objects) : s_(scene), objects_(objects) {
   device_ = rtcNewDevice(nullptr);

@@ -56,6 +56,10 @@ class Bvh {
   Analytic* analytic_ = nullptr;
 };
 
+// A mesh as an Embree triangle geometry, committed (its vertices copied,
+// its indices shared): the renderer's and the bare loop's (bare_cast.h).
+RTCGeometry triangle_geometry(RTCDevice device, const Mesh& m);
+
 // Nearest t > t_min of a sphere or plane along the unit direction d, in
 // double, or infinity.
 double hit_analytic(const Object& o, const Vec3& origin, const Vec3& d, double t_min);

@@ -28,6 +28,13 @@ int32_t material_threshold(const BlockConfig& config, int n, int offset) {
   return std::min(c0 + offset, fmt::kCosOne);
 }
 
+std::vector<int32_t> material_thresholds(const BlockConfig& config, const Scene& scene, int offset) {
+  std::vector<int32_t> t;
+  t.reserve(scene.materials.size());
+  for (const Material& m : scene.materials) t.push_back(material_threshold(config, m.n, offset));
+  return t;
+}
+
 Selection select_fragments(const Scene& scene, const Casting& casting, bool exact, bool cull,
                            const std::vector<int32_t>& thresholds) {
   Selection s;

@@ -29,6 +29,8 @@ int32_t zero_threshold(const std::function<uint32_t(uint32_t cos_bits)>& spec);
 // culled).
 inline constexpr int32_t kNoThreshold = -(int32_t{1} << fmt::kCosBits);
 int32_t material_threshold(const BlockConfig& config, int n, int offset);
+// material_threshold of each of the scene's materials, in their order.
+std::vector<int32_t> material_thresholds(const BlockConfig& config, const Scene& scene, int offset);
 
 // Which fragments go to the engine, and why the others do not.
 struct Selection {

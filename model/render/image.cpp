@@ -50,4 +50,25 @@ std::string encode_png(const Image8& image, std::string& error) {
   return bytes;
 }
 
+Image8 decode_png_file(const std::string& path, std::string& error) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  Image8 img;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) {
+    error = path + ": cannot read a PNG image (" + png.message + ")";
+    png_image_free(&png);
+    return {};
+  }
+  png.format = PNG_FORMAT_RGB;
+  img.width = static_cast<int>(png.width);
+  img.height = static_cast<int>(png.height);
+  img.rgb.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, img.rgb.data(), 0, nullptr)) {
+    error = path + ": cannot decode the PNG image (" + png.message + ")";
+    png_image_free(&png);
+    return {};
+  }
+  return img;
+}
+
 }  // namespace brdf::render

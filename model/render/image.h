@@ -1,4 +1,5 @@
-// Pixels to PNG: sRGB encoding, the error colour scale and the encoder.
+// Pixels to PNG and back: sRGB encoding, the error colour scale, the
+// encoder and the decoder.
 #pragma once
 
 #include <array>
@@ -23,5 +24,9 @@ std::array<uint8_t, 3> heat_color(double t);
 // The PNG file of the image (libpng's simplified API); empty on failure,
 // with the reason in error.
 std::string encode_png(const Image8& image, std::string& error);
+
+// The 8-bit RGB image of a PNG file; empty on failure, with the reason
+// (naming the file) in error.
+Image8 decode_png_file(const std::string& path, std::string& error);
 
 }  // namespace brdf::render

@@ -13,7 +13,6 @@
 // scikit-image to 1e-4.
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "image.h"
@@ -35,9 +34,5 @@ double psnr(const Plane& a, const Plane& b, double peak);
 
 // The mean SSIM above; planes of the same shape, at least 11x11.
 double ssim(const Plane& a, const Plane& b, double data_range);
-
-// The 8-bit RGB image of a PNG file; empty on failure, with the reason
-// (naming the file) in error.
-Image8 decode_png_file(const std::string& path, std::string& error);
 
 }  // namespace brdf::render

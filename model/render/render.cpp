@@ -17,6 +17,7 @@
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
 #include "brdf/shading.h"
+#include "brdf/stopwatch.h"
 #include "brdf/temp_files.h"
 #include "image.h"
 #include "sheet.h"
@@ -27,21 +28,12 @@ namespace {
 constexpr const char* kProg = "brdf-render";
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 bool bit_exact(Engine e) { return e != Engine::kExact; }
 // Whether engine e runs for these options: all is every bit-exact engine
 // the configuration has (a pow unit has no SystemC model).
 bool runs(const Options& opt, Engine e) {
   if (e == Engine::kSystemc && !opt.pow.empty()) return false;
   return opt.engine == e || (opt.engine == Engine::kAll && e != Engine::kExact);
-}
-
-int bad_input(const std::string& line) {
-  std::fprintf(stderr, "%s: %s\n", kProg, line.c_str());
-  return 2;
 }
 
 std::string base_name_png(const std::string& path) {
@@ -130,8 +122,7 @@ std::string load_block_config(const Options& opt, const Scene& scene, BlockConfi
   thresholds.assign(scene.materials.size(), 0);
   if (const std::string why = load_config(opt.prom, opt.squarings, opt.pow, config); !why.empty())
     return why;
-  for (size_t m = 0; m < scene.materials.size(); ++m)
-    thresholds[m] = material_threshold(config, scene.materials[m].n, opt.test_cull_offset);
+  thresholds = material_thresholds(config, scene, opt.test_cull_offset);
   return "";
 }
 
@@ -306,7 +297,7 @@ int run_engines(const Options& opt, const Scene& scene, const Casting& casting,
     en.exact.resize(sel.samples.size());
     for (size_t i = 0; i < sel.samples.size(); ++i)
       en.exact[i] = ideal_spec(casting.fragments[sel.fragment_of[i]].cos, sel.samples[i].n);
-    stages.push_back({"exact", since(t0)});
+    stages.push_back({"exact", brdf::seconds_since(t0)});
     return 0;
   }
   if (sel.samples.empty()) {
@@ -333,7 +324,7 @@ int run_engines(const Options& opt, const Scene& scene, const Casting& casting,
       return 1;
     }
   }
-  if (simulating(opt.engine)) stages.push_back({"simulation (wall)", since(t_sim)});
+  if (simulating(opt.engine)) stages.push_back({"simulation (wall)", brdf::seconds_since(t_sim)});
   for (const auto& [e, i] : faults) en.of(e).spec[i] ^= 1u;
   if (opt.engine == Engine::kAll && engines_differ(opt, scene, casting, sel, en)) {
     wave.publish();
@@ -522,6 +513,11 @@ std::string parse_fault(const std::string& text, Fault& out) {
   return {};
 }
 
+int bad_input(const std::string& line) {
+  std::fprintf(stderr, "%s: %s\n", kProg, line.c_str());
+  return 2;
+}
+
 std::string load_request(const Options& opt, Scene& scene, std::vector<std::string>& warnings) {
   ParsedScene parsed = load_scene(opt.scene);
   if (!parsed.scene) return parsed.error;
@@ -539,10 +535,10 @@ Frame render_frame(const Options& opt, const BlockConfig& config, const Scene& s
   Options o = opt;
   o.heatmap = "sheet";  // any name: shade() then colours the heat map
   Frame f;
-  std::vector<int32_t> thresholds(scene.materials.size(), 0);
-  if (bit_exact(o.engine))
-    for (size_t m = 0; m < scene.materials.size(); ++m)
-      thresholds[m] = material_threshold(config, scene.materials[m].n, o.test_cull_offset);
+  // The exact engine culls by cos > 0 alone: no thresholds.
+  const std::vector<int32_t> thresholds =
+      bit_exact(o.engine) ? material_thresholds(config, scene, o.test_cull_offset)
+                          : std::vector<int32_t>(scene.materials.size(), 0);
   const Selection sel =
       select_fragments(scene, casting, o.engine == Engine::kExact, o.cull, thresholds);
   PendingWave wave("");
@@ -577,23 +573,23 @@ int render(const Options& opt) {
   const std::string output = opt.output.empty() ? base_name_png(opt.scene) : opt.output;
   if (const std::string why = check_writable({output, opt.heatmap, opt.wave}); !why.empty())
     return bad_input(why);
-  stages.push_back({"parse", since(t0)});
+  stages.push_back({"parse", brdf::seconds_since(t0)});
 
   t0 = Clock::now();
   BlockConfig config;
   std::vector<int32_t> thresholds;
   if (const std::string why = load_block_config(opt, scene, config, thresholds); !why.empty())
     return bad_input(why);
-  stages.push_back({"setup", since(t0)});
+  stages.push_back({"setup", brdf::seconds_since(t0)});
 
   t0 = Clock::now();
   const Casting casting = cast(scene, !opt.cull, opt.threads);
-  stages.push_back({"ray casting", since(t0)});
+  stages.push_back({"ray casting", brdf::seconds_since(t0)});
 
   t0 = Clock::now();
   const Selection sel =
       select_fragments(scene, casting, opt.engine == Engine::kExact, opt.cull, thresholds);
-  stages.push_back({"culling", since(t0)});
+  stages.push_back({"culling", brdf::seconds_since(t0)});
 
   FaultSamples faults;
   if (const std::string why = find_fault_samples(opt, scene, casting, sel, faults); !why.empty())
@@ -608,17 +604,17 @@ int render(const Options& opt) {
 
   t0 = Clock::now();
   const Shading shading = shade(opt, scene, casting, sel, engines);
-  stages.push_back({"shading", since(t0)});
+  stages.push_back({"shading", brdf::seconds_since(t0)});
   const std::string digest = spec_digest(shading);
 
   t0 = Clock::now();
   if (const std::string why = write_images(opt, output, shading, wave); !why.empty())
     return bad_input(why);
-  stages.push_back({"png", since(t0)});
+  stages.push_back({"png", brdf::seconds_since(t0)});
 
   print_results(opt, scene, casting, sel, engines, shading);
   std::printf("spec digest: %s\n", digest.c_str());
-  std::printf("%s\n", stages_line(stages, since(t_start)).c_str());
+  std::printf("%s\n", stages_line(stages, brdf::seconds_since(t_start)).c_str());
   std::printf("image: %s\n", output.c_str());
   if (!opt.heatmap.empty())
     std::printf(

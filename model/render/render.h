@@ -58,6 +58,9 @@ struct Options {
 // where), 2 bad input (one line on stderr; nothing written).
 int render(const Options& options);
 
+// Bad input: the line on stderr after the program's name; exit code 2.
+int bad_input(const std::string& line);
+
 // For the sheet, which casts a scene once and renders it through several
 // configurations. The scene of the options, parsed and checked with their
 // overrides; "" or the bad-input line.

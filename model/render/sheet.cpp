@@ -18,11 +18,6 @@ namespace {
 
 constexpr const char* kProg = "brdf-render";
 
-int bad_input(const std::string& line) {
-  std::fprintf(stderr, "%s: %s\n", kProg, line.c_str());
-  return 2;
-}
-
 // What the sheet refuses: options that name one configuration or one image.
 std::string check_sheet_options(const Options& opt) {
   if (opt.engine != Engine::kGolden && opt.engine != Engine::kRtl)
@@ -131,12 +126,7 @@ Image8 compose(const Options& opt, const Scene& scene, const Frame& exact,
   return sheet;
 }
 
-std::string csv_number(double v) {
-  if (std::isinf(v)) return "inf";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string csv_number(double v) { return fixed_text(v, "%.9g"); }
 
 std::string csv_text(const std::vector<Row>& rows, int64_t fragments) {
   std::string out =

@@ -139,21 +139,31 @@ mesh_generated_test(mesh_generated_catches_change knot
 # Culling changes nothing: every shipped scene, through all three engines,
 # with and without it, gives the same PNG bytes and the same specular code
 # at every fragment.
+# cull_identity_test(NAME SCENE SIZE [-DVAR=VALUE ...]): render.NAME runs
+# cull_identity.cmake on SCENE at SIZE in its own folder, with those options.
+# (An option's value may be a list: each is taken whole from ARGV<i>.)
+function(cull_identity_test name scene size)
+  set(options)
+  foreach(i RANGE 3 ${ARGC})
+    if(i LESS ARGC)
+      string(REPLACE ";" "\\;" option "${ARGV${i}}")
+      list(APPEND options "${option}")
+    endif()
+  endforeach()
+  add_test(NAME render.${name}
+    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render> -DSCENE=${scene}
+            -DDIR=${render_work}/${name} -DSIZE=${size} ${options}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+endfunction()
 file(GLOB shipped_scenes CONFIGURE_DEPENDS ${render_scenes}/*.json)
 foreach(scene IN LISTS shipped_scenes)
   get_filename_component(name ${scene} NAME_WE)
-  add_test(NAME render.cull_identity.${name}
-    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render> -DSCENE=${scene}
-            -DDIR=${render_work}/cull_identity.${name} -DSIZE=128x128
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+  cull_identity_test(cull_identity.${name} ${scene} 128x128)
 endforeach()
 # ... and the check bites: thresholds 300 codes too high cull fragments the
 # block does not map to 0.
-add_test(NAME render.cull_identity_catches_bad_threshold
-  COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render> -DSCENE=${render_scenes}/default.json
-          -DDIR=${render_work}/cull_identity_bad_threshold -DSIZE=128x128
-          "-DPLANT=--test-cull-offset;300" -DEXPECT_DIFFERENT=ON
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+cull_identity_test(cull_identity_catches_bad_threshold ${render_scenes}/default.json 128x128
+  "-DPLANT=--test-cull-offset;300" -DEXPECT_DIFFERENT=ON)
 
 # Every configuration (docs/render.md): the block with k squaring stages
 # and the pow units, culled with the thresholds of their own golden
@@ -168,32 +178,23 @@ endforeach()
 foreach(entry IN LISTS render_configs)
   string(REPLACE "|" ";" entry "${entry}")
   list(POP_FRONT entry name)
-  add_test(NAME render.cull_identity.config_${name}
-    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render>
-            -DSCENE=${render_scenes}/default.json -DDIR=${render_work}/cull_identity.config_${name}
-            -DSIZE=64x64 "-DCONFIG=${entry}" "-DEXPECT_REGEX=zero thresholds c0 .*agree on all"
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+  cull_identity_test(cull_identity.config_${name} ${render_scenes}/default.json 64x64
+    "-DCONFIG=${entry}" "-DEXPECT_REGEX=zero thresholds c0 .*agree on all")
 endforeach()
 # A user's image that is not a committed one: spec is not proven monotonic
 # for it, so no lit fragment is culled (and golden, SystemC and the RTL read
 # the same changed word).
-add_test(NAME render.cull_identity.config_user_prom_unproven
-  COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render>
-          -DSCENE=${render_scenes}/default.json -DDIR=${render_work}/cull_identity.user_prom
-          -DSIZE=64x64 -DMAKE_PROM=${BRDF_ROM_DIR}/a_coeffs_k2.hex
-          "-DCONFIG=--prom;${render_work}/cull_identity.user_prom/user.hex"
-          "-DEXPECT_REGEX=squarings 2.*zero thresholds: none"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+cull_identity_test(cull_identity.config_user_prom_unproven ${render_scenes}/default.json 64x64
+  -DMAKE_PROM=${BRDF_ROM_DIR}/a_coeffs_k2.hex
+  "-DCONFIG=--prom;${render_work}/cull_identity.config_user_prom_unproven/user.hex"
+  "-DEXPECT_REGEX=squarings 2.*zero thresholds: none")
 # ... and the identity check bites there too: thresholds 300 codes too high
 # under squarings 2 and the pow unit lin5.
 foreach(entry "k2|--squarings|2" "lin5|--pow|lin5")
   string(REPLACE "|" ";" entry "${entry}")
   list(POP_FRONT entry name)
-  add_test(NAME render.cull_identity_catches_bad_threshold_${name}
-    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:brdf-render>
-            -DSCENE=${render_scenes}/default.json -DDIR=${render_work}/cull_identity_bad_${name}
-            -DSIZE=64x64 "-DCONFIG=${entry}" "-DPLANT=--test-cull-offset;300" -DEXPECT_DIFFERENT=ON
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cull_identity.cmake)
+  cull_identity_test(cull_identity_catches_bad_threshold_${name} ${render_scenes}/default.json
+    64x64 "-DCONFIG=${entry}" "-DPLANT=--test-cull-offset;300" -DEXPECT_DIFFERENT=ON)
 endforeach()
 
 # `all` bites in other configurations: squarings 2 and 3 (golden, SystemC
