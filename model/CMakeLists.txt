@@ -12,6 +12,7 @@ add_library(brdf_golden
   golden/error_sweep.cpp
   golden/squarings.cpp
   golden/pow_unit.cpp
+  golden/seg_unit.cpp
 )
 target_include_directories(brdf_golden PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/golden>
                                                 $<INSTALL_INTERFACE:include>)
@@ -31,7 +32,7 @@ target_link_libraries(brdf_methods PUBLIC brdf_golden)
 
 # PROM image files: the image set in five formats, its JSON manifest with
 # SHA-256, the checked loader, and atomic writes of output files.
-add_library(brdf_io io/prom_image.cpp io/pow_image.cpp io/datapath.cpp io/sha256.cpp io/temp_files.cpp)
+add_library(brdf_io io/prom_image.cpp io/pow_image.cpp io/seg_image.cpp io/datapath.cpp io/sha256.cpp io/temp_files.cpp)
 target_include_directories(brdf_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io>
                                             $<INSTALL_INTERFACE:include>)
 target_link_libraries(brdf_io PUBLIC brdf_golden PRIVATE nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 #include "brdf/format.h"
 #include "brdf/pow_unit.h"
 #include "brdf/prom_image.h"
+#include "brdf/seg_image.h"
 #include "brdf/squarings.h"
 
 namespace brdf {
@@ -35,11 +36,17 @@ std::vector<Datapath::Configuration> pow_configurations() {
   return all;
 }
 
+std::vector<Datapath::Configuration> seg_configurations() {
+  const std::string base = std::string("rom/seg/") + seg::kConfigId;
+  return {{seg::kConfigId, seg::kLatency, {base + ".hex", base + ".json"}}};
+}
+
 std::vector<Datapath> make_datapaths() {
   return {
       {"block", "brdf_block", "rtl/brdf_block.f", "Squarings", squarings_configurations(1)},
       {"stream", "brdf_stream", "rtl/brdf_stream.f", "Squarings", squarings_configurations(0)},
       {"pow", "brdf_pow", "rtl/brdf_pow.f", "Config", pow_configurations()},
+      {"seg", "brdf_seg", "rtl/brdf_seg.f", "Config", seg_configurations()},
   };
 }
 
@@ -76,6 +83,13 @@ DatapathGolden golden_of(const Datapath& d, const std::string& configuration) {
     const auto unit = std::make_shared<pow::PowEvaluator>(cfg, pow::pow_tables(cfg));
     return [unit](uint32_t n_bits, uint32_t cos_bits) {
       const pow::PowResult r = (*unit)(n_bits, cos_bits);
+      return DatapathResult{r.spec, r.range_err};
+    };
+  }
+  if (d.id == "seg") {
+    const auto table = std::make_shared<std::vector<uint64_t>>(seg::seg_table());
+    return [table](uint32_t n_bits, uint32_t cos_bits) {
+      const seg::SegResult r = seg::seg_unit(*table, n_bits, cos_bits);
       return DatapathResult{r.spec, r.range_err};
     };
   }

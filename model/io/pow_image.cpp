@@ -61,6 +61,8 @@ ordered_json table_entry(const TableFields& tf, const std::string& name, const s
   return t;
 }
 
+}  // namespace
+
 std::optional<std::string> read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
@@ -69,9 +71,8 @@ std::optional<std::string> read_file(const std::string& path) {
   return s.str();
 }
 
-// One image: its words, or why not.
-std::string parse_table(const std::string& path, const std::string& text, const TableFields& tf,
-                        std::vector<uint64_t>& words) {
+std::string parse_hex_image(const std::string& path, const std::string& text, int word_bits,
+                            size_t depth, const char* per_line, std::vector<uint64_t>& words) {
   words.clear();
   size_t line_no = 0;
   for (size_t start = 0; start < text.size();) {
@@ -80,30 +81,32 @@ std::string parse_table(const std::string& path, const std::string& text, const 
       return path + ": line " + std::to_string(line_no + 1) + ": no final newline";
     const std::string line = text.substr(start, end - start);
     ++line_no;
-    if (line.size() != static_cast<size_t>(hex_digits(tf.word_bits())) ||
+    if (line.size() != static_cast<size_t>(hex_digits(word_bits)) ||
         line.find_first_not_of("0123456789abcdef") != std::string::npos)
       return path + ": line " + std::to_string(line_no) + ": expected " +
-             std::to_string(hex_digits(tf.word_bits())) + " lowercase hex digits, got '" + line +
+             std::to_string(hex_digits(word_bits)) + " lowercase hex digits, got '" + line +
              "'";
     const uint64_t w = std::stoull(line, nullptr, 16);
-    if (tf.word_bits() < 64 && (w >> tf.word_bits()) != 0)
+    if (word_bits < 64 && (w >> word_bits) != 0)
       return path + ": line " + std::to_string(line_no) + ": word " + line + " wider than " +
-             std::to_string(tf.word_bits()) + " bits";
+             std::to_string(word_bits) + " bits";
     words.push_back(w);
     start = end + 1;
   }
-  if (words.size() != static_cast<size_t>(tf.depth()))
+  if (words.size() != depth)
     return path + ": " + std::to_string(words.size()) + " lines; expected exactly " +
-           std::to_string(tf.depth()) + " (one word per segment)";
+           std::to_string(depth) + " (" + per_line + ")";
   return {};
 }
 
-}  // namespace
+std::string hex_image(const std::vector<uint64_t>& words, int word_bits) {
+  std::string out;
+  for (uint64_t w : words) out += hex_word(w, hex_digits(word_bits)) + "\n";
+  return out;
+}
 
 std::string table_hex(const TableFields& tf, const std::vector<uint64_t>& words) {
-  std::string out;
-  for (uint64_t w : words) out += hex_word(w, hex_digits(tf.word_bits())) + "\n";
-  return out;
+  return hex_image(words, tf.word_bits());
 }
 
 std::vector<std::pair<std::string, std::string>> pow_image_set(const PowConfig& cfg) {
@@ -172,7 +175,9 @@ LoadedPowTables load_checked_pow_tables(const PowConfig& cfg, const std::string&
                 " table's $readmemh image";
       return r;
     }
-    if (std::string why = parse_table(path, *text, tf, words); !why.empty()) {
+    if (std::string why = parse_hex_image(path, *text, tf.word_bits(), tf.depth(),
+                                          "one word per segment", words);
+        !why.empty()) {
       r.error = std::move(why);
       return r;
     }

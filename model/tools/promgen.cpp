@@ -18,6 +18,7 @@
 #include "brdf/format.h"
 #include "brdf/pow_image.h"
 #include "brdf/pow_unit.h"
+#include "brdf/seg_image.h"
 #include "brdf/prom.h"
 #include "brdf/datapath.h"
 #include "brdf/prom_image.h"
@@ -95,6 +96,17 @@ int write_pow_tables(const std::string& pow_id, const std::string& out_dir, bool
   return write_all(files, quiet);
 }
 
+// --seg: the segmented quadratic's PROM (docs/seg.md).
+int write_seg_table(const std::string& out_dir, bool quiet) {
+  if (!is_directory(out_dir)) return fail("--out-dir: " + out_dir + " is not an existing directory");
+  if (const std::string why = brdf::seg::check_seg_table(brdf::seg::seg_table()); !why.empty())
+    return fail(why);
+  std::vector<std::pair<std::string, std::string>> files;
+  for (auto& [name, contents] : brdf::seg::seg_image_set())
+    files.emplace_back(out_dir + "/" + name, std::move(contents));
+  return write_all(files, quiet);
+}
+
 int main(int argc, char** argv) {
   std::string out_dir = ".";
   std::string basename;
@@ -104,6 +116,7 @@ int main(int argc, char** argv) {
   std::string header_path, datapaths_path;
   bool quiet = false;
   std::string pow_id;
+  bool seg = false;
 
   brdf::cli::App app{
       "Writes the PROM image set of a(n), the coefficient of the specular term\n"
@@ -138,9 +151,13 @@ int main(int argc, char** argv) {
                  "Instead: the tables of the log2/exp2 pow unit's configuration ID "
                  "(ID_log2.hex, ID_exp2.hex, ID.json), or of all and configs.txt (docs/pow.md)");
 
+  app.add_flag("--seg", seg,
+               "Instead: the segmented quadratic's PROM (seg8.hex, seg8.v, seg8.json; docs/seg.md)");
+
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
 
   if (!pow_id.empty()) return write_pow_tables(pow_id, out_dir, quiet);
+  if (seg) return write_seg_table(out_dir, quiet);
 
   if (const std::string bad = brdf::check_squarings_format(squarings, format); !bad.empty()) {
     // The check names the field ("frac_bits: ..."); say the option.

@@ -23,7 +23,7 @@ struct DatapathResult {
 using DatapathGolden = std::function<DatapathResult(uint32_t n_bits, uint32_t cos_bits)>;
 
 struct Datapath {
-  std::string id;         // "block", "stream", "pow"
+  std::string id;         // "block", "stream", "pow", "seg"
   std::string top;        // the RTL's top module
   std::string file_list;  // its RTL, paths from the repository root
   std::string parameter;  // the RTL parameter that picks a configuration

@@ -8,6 +8,7 @@
 // same bytes.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +16,16 @@
 #include "brdf/pow_unit.h"
 
 namespace brdf::pow {
+
+// A file's bytes; nullopt (errno set) when it cannot be read.
+std::optional<std::string> read_file(const std::string& path);
+// A $readmemh image of word_bits-bit words, one a line, (word_bits + 3) / 4
+// lowercase hex digits; and its parse, exactly depth words, or one line
+// naming the file, the line and what was expected (per_line: what a line
+// is, for the message).
+std::string hex_image(const std::vector<uint64_t>& words, int word_bits);
+std::string parse_hex_image(const std::string& path, const std::string& text, int word_bits,
+                            size_t depth, const char* per_line, std::vector<uint64_t>& words);
 
 // One table's image text.
 std::string table_hex(const TableFields& tf, const std::vector<uint64_t>& words);

@@ -57,6 +57,11 @@ std::string prom_bin(const std::vector<uint32_t>& words, const PromFormat& f, in
 // statement with every address; brdf_prom's Style "case" instantiates it.
 std::string prom_verilog(const std::vector<uint32_t>& words, const PromFormat& f,
                          int squarings = 0);
+// The same module for any table: 2^addr_bits words (fewer: the rest
+// undefined), data_bits wide, after the header (comment lines, each ending
+// in a newline).
+std::string case_rom_verilog(const std::vector<uint64_t>& words, int addr_bits, int data_bits,
+                             const std::string& header);
 
 struct ImageFile {
   ImageFormat format;
