@@ -1,6 +1,6 @@
 # Regenerates every committed image set (k = 0..3), the pow unit's tables
-# (rom/pow/) and the Verilog header into WORK_DIR and fails when any
-# committed copy differs, or rom/pow/ holds a file the generator no longer
+# (rom/pow/), the segmented quadratic's PROM (rom/seg/) and the Verilog header into WORK_DIR and fails when any
+# committed copy differs, or rom/pow/ or rom/seg/ holds a file the generator no longer
 # writes (OpenTitan's check-generated).
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
@@ -20,27 +20,37 @@ foreach(k 1 2 3)
     message(FATAL_ERROR "brdf-promgen --squarings ${k} failed (${rc}): ${err}")
   endif()
 endforeach()
-# The pow unit's tables, manifests and index, rom/pow/* (docs/pow.md).
-file(MAKE_DIRECTORY ${WORK_DIR}/pow)
-execute_process(
-  COMMAND ${PROMGEN} --pow all --out-dir ${WORK_DIR}/pow --quiet
-  RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "brdf-promgen --pow all failed (${rc}): ${err}")
-endif()
+# The pow unit's tables, manifests and index, rom/pow/* (docs/pow.md), and
+# the segmented quadratic's PROM, rom/seg/* (docs/seg.md): each folder holds
+# exactly what the generator writes.
 set(stale "")
-file(GLOB fresh_pow RELATIVE ${WORK_DIR}/pow ${WORK_DIR}/pow/*)
-file(GLOB committed_pow RELATIVE ${ROM_DIR}/pow ${ROM_DIR}/pow/*)
-foreach(name IN LISTS fresh_pow committed_pow)
-  if(NOT EXISTS ${ROM_DIR}/pow/${name} OR NOT EXISTS ${WORK_DIR}/pow/${name})
-    list(APPEND stale rom/pow/${name})
-    continue()
+foreach(unit pow seg)
+  file(MAKE_DIRECTORY ${WORK_DIR}/${unit})
+  if(unit STREQUAL "pow")
+    set(args --pow all)
+  else()
+    set(args --seg)
   endif()
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/pow/${name} ${ROM_DIR}/pow/${name}
-    RESULT_VARIABLE diff)
-  if(NOT diff EQUAL 0)
-    list(APPEND stale rom/pow/${name})
+  execute_process(
+    COMMAND ${PROMGEN} ${args} --out-dir ${WORK_DIR}/${unit} --quiet
+    RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "brdf-promgen ${args} failed (${rc}): ${err}")
   endif()
+  file(GLOB fresh RELATIVE ${WORK_DIR}/${unit} ${WORK_DIR}/${unit}/*)
+  file(GLOB committed RELATIVE ${ROM_DIR}/${unit} ${ROM_DIR}/${unit}/*)
+  foreach(name IN LISTS fresh committed)
+    if(NOT EXISTS ${ROM_DIR}/${unit}/${name} OR NOT EXISTS ${WORK_DIR}/${unit}/${name})
+      list(APPEND stale rom/${unit}/${name})
+      continue()
+    endif()
+    execute_process(
+      COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/${unit}/${name} ${ROM_DIR}/${unit}/${name}
+      RESULT_VARIABLE diff)
+    if(NOT diff EQUAL 0)
+      list(APPEND stale rom/${unit}/${name})
+    endif()
+  endforeach()
 endforeach()
 list(REMOVE_DUPLICATES stale)
 foreach(base a_coeffs a_coeffs_k1 a_coeffs_k2 a_coeffs_k3)

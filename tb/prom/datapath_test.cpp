@@ -14,6 +14,7 @@
 #include "brdf/fixed.h"
 #include "brdf/format.h"
 #include "brdf/pow_unit.h"
+#include "brdf/seg_unit.h"
 #include "brdf/squarings.h"
 
 namespace {
@@ -36,7 +37,7 @@ std::vector<std::string> listed_sources(const fs::path& list) {
 }  // namespace
 
 TEST_CASE("datapaths: each file list names its top's file and only existing files") {
-  REQUIRE(brdf::datapaths().size() == 3);
+  REQUIRE(brdf::datapaths().size() == 4);
   for (const brdf::Datapath& d : brdf::datapaths()) {
     INFO(d.id << ": " << d.file_list);
     REQUIRE(fs::is_regular_file(kRoot / d.file_list));
@@ -57,7 +58,7 @@ TEST_CASE("datapaths: each configuration's images exist") {
     }
 }
 
-TEST_CASE("datapaths: the latencies are the formats' and the pow unit's") {
+TEST_CASE("datapaths: the latencies are the formats', the pow unit's and the segmented quadratic's") {
   // The block in both Pipeline settings, the stream wrapper with the paper's.
   for (const auto& [id, max_pipeline] : {std::pair{"block", 1}, std::pair{"stream", 0}}) {
     const brdf::Datapath& d = brdf::find_datapath(id);
@@ -73,6 +74,7 @@ TEST_CASE("datapaths: the latencies are the formats' and the pow unit's") {
   REQUIRE(pow.configurations.size() == brdf::pow::pow_configs().size());
   for (const brdf::pow::PowConfig& c : brdf::pow::pow_configs())
     CHECK(pow.configuration(c.id).latency == c.latency);
+  CHECK(brdf::find_datapath("seg").configuration("seg8").latency == brdf::seg::kLatency);
 }
 
 TEST_CASE("datapaths: each configuration's golden model is its own") {
@@ -109,7 +111,7 @@ TEST_CASE("datapaths: each configuration's golden model is its own") {
 
 TEST_CASE("datapaths: an unknown datapath or configuration is refused by name") {
   CHECK_THROWS_WITH(brdf::find_datapath("fast"),
-                    "no datapath 'fast'; expected one of block stream pow");
+                    "no datapath 'fast'; expected one of block stream pow seg");
   CHECK_THROWS_WITH(brdf::find_datapath("block").configuration("4"),
                     "block: no configuration Squarings = '4'");
   CHECK_THROWS_WITH(brdf::golden_of(brdf::find_datapath("pow"), "lin9"),
