@@ -151,9 +151,10 @@ add_test(NAME rtl_lint_refuses_other_prom_style
 # library.
 set(check_list -DRTL_DIR=${BRDF_RTL_DIR} -DROOT=${CMAKE_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_file_list.cmake)
-# The pow unit's own files (brdf_pow*.v) are in neither of the block's lists;
-# brdf_pow.f names them and the parts it shares with the block.
-set(not_pow "-DEXCLUDE_REGEX=^brdf_pow.*\\.v$")
+# The pow unit's own files (brdf_pow*.v) and the segmented quadratic's
+# (brdf_seg*.v) are in neither of the block's lists; brdf_pow.f and
+# brdf_seg.f name them and the parts each shares with the block.
+set(not_pow "-DEXCLUDE_REGEX=^brdf_(pow|seg).*\\.v$")
 set(block_only -DEXCLUDE=brdf_stream.v ${not_pow})
 add_test(NAME rtl_file_list_complete
   COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_block.f ${block_only} ${check_list})
@@ -163,9 +164,23 @@ add_test(NAME rtl_file_list_stream_complete
 # The block's own parts: those of the paper's datapath and of the pipelined one.
 set(pow_only "-DEXCLUDE=brdf_block.v,brdf_mul1.v,brdf_add1.v,brdf_mul2.v,brdf_add2.v,brdf_clamp.v,brdf_square.v,brdf_stream.v,brdf_one_minus.v,brdf_mul_split.v,brdf_mul_join.v,brdf_chunk_add.v,brdf_mul2_split.v,brdf_add2_csa.v,brdf_add2_chunks.v,brdf_add2_resolve.v,brdf_spec_select.v,brdf_square_join.v,brdf_delay.v,brdf_range_flag.v")
 add_test(NAME rtl_file_list_pow_complete
-  COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_pow.f ${pow_only} ${check_list})
+  COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_pow.f ${pow_only}
+          "-DEXCLUDE_REGEX=^brdf_seg.*\\.v$" ${check_list})
+# The segmented quadratic: its own parts and those it shares with the block
+# (RG1, RG2, 1 - c, the PROM); every other .v left out.
+file(GLOB rtl_sources RELATIVE ${BRDF_RTL_DIR} ${BRDF_RTL_DIR}/*.v)
+set(not_seg "")
+foreach(name IN LISTS rtl_sources)
+  if(NOT name MATCHES "^brdf_seg.*\\.v$" AND NOT name MATCHES "^brdf_(rg1|rg2|one_minus|prom)\\.v$")
+    list(APPEND not_seg ${name})
+  endif()
+endforeach()
+string(REPLACE ";" "," not_seg "${not_seg}")
+add_test(NAME rtl_file_list_seg_complete
+  COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_seg.f -DEXCLUDE=${not_seg} ${check_list})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${BRDF_RTL_DIR}/brdf_block.f ${BRDF_RTL_DIR}/brdf_stream.f ${BRDF_RTL_DIR}/brdf_pow.f)
+             ${BRDF_RTL_DIR}/brdf_block.f ${BRDF_RTL_DIR}/brdf_stream.f ${BRDF_RTL_DIR}/brdf_pow.f
+             ${BRDF_RTL_DIR}/brdf_seg.f)
 # file_list_refused(<test> <short> <text> <regex> <check args>...): the
 # check refuses the list <text>, written as <short>.f, saying
 # "<short>.f: <regex>".
@@ -189,6 +204,8 @@ endfunction()
 # without brdf_clamp.v, a stream list without brdf_stream.v or without its
 # library, and a block list with brdf_stream.v.
 file_list_check_bites(rtl_file_list_check_bites_pow brdf_pow.f brdf_pow_interp.v pow_short ${pow_only})
+file_list_check_bites(rtl_file_list_check_bites_seg brdf_seg.f brdf_seg_mul2.v seg_short
+                      -DEXCLUDE=${not_seg})
 file_list_check_bites(rtl_file_list_check_bites brdf_block.f brdf_clamp.v short_list ${block_only})
 file_list_check_bites(rtl_file_list_check_bites_stream brdf_stream.f brdf_stream.v stream_short ${stream_only})
 file(READ ${BRDF_RTL_DIR}/brdf_stream.f stream_list)
