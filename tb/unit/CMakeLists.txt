@@ -5,11 +5,14 @@ add_executable(golden_tests
   fixed_test.cpp
   squarings_test.cpp
   pow_unit_test.cpp
+  seg_unit_test.cpp
 )
 target_link_libraries(golden_tests PRIVATE brdf_golden Catch2::Catch2WithMain brdf_quadmath)
-# The pow unit's whole-unit test takes 3 n instead of 11 under the sanitizers
+# The pow unit's whole-unit test takes 3 n instead of 11 under the sanitizers,
+# and the segmented quadratic's every 37th n instead of every n
 # (the same code paths; its time counts twice in CI).
-target_compile_definitions(golden_tests PRIVATE BRDF_POW_QUICK=$<BOOL:${BRDF_SANITIZE}>)
+target_compile_definitions(golden_tests PRIVATE BRDF_POW_QUICK=$<BOOL:${BRDF_SANITIZE}>
+                                                 BRDF_SEG_QUICK=$<BOOL:${BRDF_SANITIZE}>)
 catch_discover_tests(golden_tests TEST_PREFIX "golden.")
 
 # brdf-accuracy --pow (docs/pow.md) refuses a configuration it does not
