@@ -3,7 +3,8 @@
 // figure) and the worst absolute error over cos in [0, 1], for the double
 // model with the exact a(n) and for the bit-exact datapath with its PROM.
 // --pow ID (or all) prints the same figures for the log2/exp2 pow unit
-// (docs/pow.md) over every cos code of every n, with its error bound.
+// (docs/pow.md) over every cos code of every n, with its error bound; --seg
+// those of the segmented quadratic (docs/seg.md).
 #include "brdf/accuracy.h"
 
 #include <algorithm>
@@ -19,10 +20,16 @@
 #include "brdf/parallel.h"
 #include "brdf/pow_unit.h"
 #include "brdf/prom.h"
+#include "brdf/seg_unit.h"
 
 constexpr const char* kTool = "brdf-accuracy";
 
 namespace {
+
+// The ranges of n of the README's tables.
+const std::vector<std::pair<int, int>> kRanges = {{1, 1},     {2, 2},     {3, 8},
+                                                  {9, 64},    {65, 256},  {257, 512},
+                                                  {513, 1000}, {2, 512},  {1, 1000}};
 
 // One n of a pow configuration: the accuracy figures over every cos code,
 // the largest |spec - t^n 2^16| in LSBs and the bound there.
@@ -85,12 +92,54 @@ int print_pow(const std::string& which, double ordinate, unsigned threads) {
   return 0;
 }
 
+// --seg: the segmented quadratic (docs/seg.md) per range of n, its real
+// model (the PROM's coefficients in real arithmetic) beside the bit-exact
+// unit over every cos code. Exit 1 if the unit is not monotonic somewhere.
+int print_seg(double ordinate, unsigned threads) {
+  const std::vector<uint64_t> table = brdf::seg::seg_table();
+  std::vector<brdf::ErrorFigures> real(brdf::fmt::kNMax + 1);
+  std::vector<brdf::CodeFigures> fixed(brdf::fmt::kNMax + 1);
+  brdf::parallel_for(brdf::fmt::kNMax, threads, [&](size_t i) {
+    const int n = static_cast<int>(i) + 1;
+    real[n] = brdf::approximation_errors(
+        [&](double t) { return brdf::seg::seg_real(table, n, t); }, n, ordinate);
+    fixed[n] = brdf::code_errors(
+        brdf::ideal_at_codes(n),
+        [&](uint32_t c) { return brdf::seg::seg_spec(table, static_cast<uint32_t>(n), c); },
+        nullptr, ordinate);
+  });
+  std::printf("The segmented quadratic (docs/seg.md): real model and every cos code 0..1.0\n");
+  std::printf("rel: worst relative error where cos^n >= %.2f; abs: worst absolute error\n\n",
+              ordinate);
+  std::printf("%-11s | %-21s %-21s | %-21s %-21s\n", "n", "real rel (at n)", "real abs (at n)",
+              "fixed rel (at n)", "fixed abs (at n)");
+  bool monotonic = true;
+  for (const auto& [lo, hi] : kRanges) {
+    double rr = 0, ra = 0, fr = 0, fa = 0;
+    int rr_n = lo, ra_n = lo, fr_n = lo, fa_n = lo;
+    for (int n = lo; n <= hi; ++n) {
+      if (real[n].worst_rel > rr) rr = real[n].worst_rel, rr_n = n;
+      if (real[n].worst_abs > ra) ra = real[n].worst_abs, ra_n = n;
+      if (fixed[n].errors.worst_rel > fr) fr = fixed[n].errors.worst_rel, fr_n = n;
+      if (fixed[n].errors.worst_abs > fa) fa = fixed[n].errors.worst_abs, fa_n = n;
+      monotonic = monotonic && fixed[n].monotonic;
+    }
+    char label[32];
+    std::snprintf(label, sizeof label, lo == hi ? "%d" : "%d..%d", lo, hi);
+    std::printf("%-11s | %8.4f %% (%4d)      %8.5f (%4d)       | %8.4f %% (%4d)      %8.5f (%4d)\n",
+                label, 100 * rr, rr_n, ra, ra_n, 100 * fr, fr_n, fa, fa_n);
+  }
+  std::printf("\nmonotonic in cos at every code of every n: %s\n", monotonic ? "yes" : "NO");
+  return monotonic ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   brdf::cli::App app{"Accuracy summary of the quadratic BRDF approximation"};
   app.exit_codes(
-      "0 done, 1 with --pow: a configuration not monotonic or above its bound, 2 bad usage.");
+      "0 done, 1 with --pow: a configuration not monotonic or above its bound, with --seg: not "
+      "monotonic, 2 bad usage.");
   brdf::PromFormat format;
   double ordinate = brdf::kPaperOrdinate;
   app.add_option("--ordinate", ordinate, "relative error counted where cos^n >= this")
@@ -102,23 +151,24 @@ int main(int argc, char** argv) {
   app.add_option("--pow", pow_id,
                  "instead: the log2/exp2 pow unit's figures, configuration ID or all (exit 1 "
                  "if one is not monotonic or exceeds its bound)");
-  brdf::cli::add_threads(app, threads, "worker threads for --pow");
+  bool seg = false;
+  app.add_flag("--seg", seg,
+               "instead: the segmented quadratic's figures (docs/seg.md; exit 1 if not monotonic)");
+  brdf::cli::add_threads(app, threads, "worker threads for --pow and --seg");
   if (const auto rc = brdf::cli::parse(app, argc, argv, kTool)) return *rc;
   if (!pow_id.empty()) return print_pow(pow_id, ordinate, threads);
+  if (seg) return print_seg(ordinate, threads);
   if (const std::string why = brdf::check_prom_format(format); !why.empty())
     return brdf::cli::fail(kTool, 2, why);
   const std::vector<uint32_t> prom = brdf::prom_table(format);
 
-  const std::vector<std::pair<int, int>> ranges = {{1, 1},     {2, 2},     {3, 8},
-                                                   {9, 64},    {65, 256},  {257, 512},
-                                                   {513, 1000}, {2, 512},  {1, 1000}};
   std::printf("Worst relative error where cos^n >= %.2f, worst absolute error over cos in [0, 1]\n",
               ordinate);
   std::printf("double: exact a(n); fixed: PROM UQ%d.%d, every cos code 0..1.0, output UQ1.%d\n\n",
               format.word_bits - format.frac_bits, format.frac_bits, brdf::fmt::kOutFrac);
   std::printf("%-11s | %-21s %-21s | %-21s %-21s\n", "n", "double rel (at n)", "double abs (at n)",
               "fixed rel (at n)", "fixed abs (at n)");
-  for (const auto& [lo, hi] : ranges) {
+  for (const auto& [lo, hi] : kRanges) {
     const brdf::RangeFigures d = brdf::double_range_errors(lo, hi, ordinate);
     const brdf::RangeFigures f = brdf::fixed_range_errors(lo, hi, prom, format.frac_bits, ordinate);
     char label[32];
