@@ -46,3 +46,8 @@ target_link_libraries(brdf-vcddiff PRIVATE brdf_wave brdf_common)
 # Deliberate edits of a waveform, for the waveform checks.
 add_executable(brdf-vcdedit vcdedit.cpp)
 target_link_libraries(brdf-vcdedit PRIVATE brdf_wave brdf_common)
+
+# The certified error bound of the segmented quadratic (docs/seg.md).
+add_executable(brdf-seg-bound seg_bound.cpp)
+target_link_libraries(brdf-seg-bound PRIVATE brdf_io brdf_common)
+target_compile_definitions(brdf-seg-bound PRIVATE BRDF_SEG_ROM_DIR="${BRDF_ROM_DIR}/seg")
