@@ -10,7 +10,7 @@ brdf_packages=(
   cmake ninja-build g++ clang libclang-rt-14-dev pkg-config
   verilator libsystemc-dev catch2 nlohmann-json3-dev libcli11-dev
   libbenchmark-dev libpng-dev libtinyobjloader-dev libembree-dev srecord yosys iverilog gtkwave
-  nextpnr-ice40 fpga-icestorm gnuplot-nox python3-yaml python3-skimage z3
+  nextpnr-ice40 fpga-icestorm gnuplot-nox python3-yaml python3-skimage z3 sollya
   slurm-wlm munge time
 )
 
