@@ -263,7 +263,7 @@ constexpr const char* kHeader =
 // A bound in decimal, 7 significant digits, never below x.
 std::string up_text(double x) {
   char buf[32];
-  for (double y = x * (1 + 1e-6);; y *= 1 + 1e-6) {
+  for (double y = x;; y *= 1 + 1e-6) {
     std::snprintf(buf, sizeof buf, "%.6e", y);
     if (std::strtod(buf, nullptr) >= x) return buf;
   }

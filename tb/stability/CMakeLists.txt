@@ -58,6 +58,44 @@ add_test(NAME stability.rtl_range_check_bites_squarer_k1
           "-DEXPECT_REGEX=Assertion failed in TOP\\.brdf_block: CLAMP spec_q = 0x1ffff above 1\\.0;Assertion failed in TOP\\.brdf_block\\.g_sq\\[1\\]: sq1 square\\.sq_half = 0x[0-9a-f]+, top bit set;rtl, k=1: a range check of the RTL failed"
           ${expect} ${stability} --plant-range spec_q --plant-k 1)
 
+# The segmented quadratic's certified bound (docs/seg.md, "The certified
+# bound"): the committed docs/seg/bound.csv holds Sollya's bound of the real
+# model for every n (scripts/certify, a minute); here Sollya runs live on a
+# few n and the CSV's rows agree, every n's bound is at least the real
+# model's error sampled densely in double and the datapath's exhaustive
+# error lies within bound + gap, and a bound lowered below the sampled error
+# fails the check.
+find_program(BRDF_SOLLYA sollya)
+set(seg_bound $<TARGET_FILE:brdf-seg-bound>)
+set(seg_csv ${CMAKE_SOURCE_DIR}/docs/seg/bound.csv)
+add_test(NAME stability.seg_bound_sollya_live
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=every n 1\\.\\.1000: certified >= the real model's sampled error.*, 6 n agree with Sollya"
+          ${expect} ${CMAKE_COMMAND} -DTOOL=${seg_bound} -DSOLLYA=${BRDF_SOLLYA}
+          -DN_LIST=1,2,3,63,64,1000 -DCSV=${seg_csv} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/seg_bound
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/seg_bound_live.cmake)
+add_test(NAME stability.seg_bound_csv_consistent
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=every n 1\\.\\.1000: certified >= the real model's sampled error \\(by at most [0-9.e-]+ %\\), the datapath's error within certified \\+ gap"
+          ${expect} ${seg_bound} check --csv ${seg_csv})
+# n = 1000's certified_abs (the tail's f(7.5), 5.3767e-4) lowered below it.
+set(seg_planted ${CMAKE_CURRENT_BINARY_DIR}/seg_bound_planted.csv)
+add_test(NAME stability.seg_bound_plant_lowered
+  COMMAND ${CMAKE_COMMAND} -DCSV=${seg_csv} -DOUT=${seg_planted} -DN=1000 -DABS=5.3e-04
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/seg_bound_plant.cmake)
+set_tests_properties(stability.seg_bound_plant_lowered PROPERTIES
+  FIXTURES_SETUP brdf_seg_bound_planted)
+add_test(NAME stability.seg_bound_catches_a_lowered_bound
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+          "-DEXPECT_REGEX=n 1000: certified_abs 5\\.300000e-04 below the real model's sampled error 5\\.37[0-9]*e-04;check failed at 1 n"
+          ${expect} ${seg_bound} check --csv ${seg_planted})
+set_tests_properties(stability.seg_bound_catches_a_lowered_bound PROPERTIES
+  FIXTURES_REQUIRED brdf_seg_bound_planted)
+add_test(NAME stability.seg_bound_bad_csv
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+          "-DEXPECT_REGEX=brdf-seg-bound: [^ ]*README\\.md:1: expected the header 'n,certified_abs,"
+          -DEXPECT_STDERR_LINES=1 ${expect} ${seg_bound} check --csv ${CMAKE_SOURCE_DIR}/README.md)
+
 # The same checks under Icarus: forced registers raise their $error by name;
 # the clean cycles before raise none.
 if(NOT BRDF_ICARUS)
