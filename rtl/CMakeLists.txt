@@ -57,6 +57,13 @@ function(brdf_pow_parameters id var)
   set(${var} ${args} PARENT_SCOPE)
 endfunction()
 
+# The segmented quadratic (docs/seg.md): its sources from its own list,
+# brdf_seg.f, its one configuration's image and case ROM from rom/seg/.
+brdf_rtl_sources(${BRDF_DATAPATH_seg_FILE_LIST} BRDF_SEG_RTL_SOURCES)
+set(BRDF_SEG_HEX ${BRDF_ROM_DIR}/seg/seg8.hex)
+set(BRDF_SEG_CASE_ROM ${BRDF_ROM_DIR}/seg/seg8.v)
+set_property(GLOBAL PROPERTY BRDF_SEG_CASE_ROM ${BRDF_SEG_CASE_ROM})
+
 if(NOT BRDF_SYNTH)
   return()
 endif()

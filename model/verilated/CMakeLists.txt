@@ -62,13 +62,13 @@ endif()
 # brdf_verilate_with_runtime(<target> [TRACE_FST] PREFIX <class> TOP <module>
 #                            SOURCES <file>... VERILATOR_ARGS <arg>...)
 # What every Verilated model of the build shares (brdf_verilate_block,
-# brdf_verilate_pow): verilate() at -O3 (-O1 sanitized), the one runtime
-# in place of the copy verilate() adds, the generated C++'s flags, and
-# BRDF_PROM_RUN_TIME_IMAGE: every PROM then takes the image its driver names
-# at run time through brdf_prom's DPI import (brdf/verilated_block.cpp
-# defines the function), and brdf_block needs no PromFile. A user's own
-# Verilator build leaves the macro out, so it needs no such function and
-# names its image with PromFile.
+# brdf_verilate_pow, brdf_verilate_seg): verilate() at -O3 (-O1
+# sanitized), the one runtime in place of the copy verilate() adds, the
+# generated C++'s flags, and BRDF_PROM_RUN_TIME_IMAGE: every PROM then
+# takes the image its driver names at run time through brdf_prom's DPI
+# import (brdf/verilated_block.cpp defines the function), and brdf_block
+# needs no PromFile. A user's own Verilator build leaves the macro out, so
+# it needs no such function and names its image with PromFile.
 function(brdf_verilate_with_runtime target)
   cmake_parse_arguments(ARG "TRACE_FST" "PREFIX;TOP" "SOURCES;VERILATOR_ARGS" ${ARGN})
   set(trace)
@@ -288,3 +288,59 @@ function(brdf_verilate_pow target)
     SOURCES ${ARG_SOURCES} ${sources}
     VERILATOR_ARGS -I${BRDF_RTL_DIR} ${params} ${ARG_VERILATOR_ARGS})
 endfunction()
+
+# brdf_arg_defaults(<NAME> <value> ...): in a function that parsed its
+# arguments with the prefix ARG, ARG_<NAME> = <value> for each not given.
+macro(brdf_arg_defaults)
+  set(_brdf_pairs ${ARGN})
+  while(_brdf_pairs)
+    list(POP_FRONT _brdf_pairs _brdf_name _brdf_value)
+    if(NOT ARG_${_brdf_name})
+      set(ARG_${_brdf_name} ${_brdf_value})
+    endif()
+  endwhile()
+endmacro()
+
+# brdf_verilate_seg(<target>
+#                   [PREFIX <class>]            default Vbrdf_seg
+#                   [TOP <module>]              default brdf_seg; another top
+#                                               instantiates it (SOURCES)
+#                   [PROM_STYLE file|case]      default file; case adds the
+#                                               case ROM rom/seg/seg8.v
+#                   [TRACE_FST]
+#                   [SOURCES <file>...]         extra .v files
+#                   [VERILATOR_ARGS <arg>...])
+#
+# Adds the Verilated segmented quadratic (rtl/brdf_seg.f, docs/seg.md,
+# configuration seg8 of model/golden/brdf/seg_unit.h) to <target>, with no
+# PromFile: as brdf_block's, the driver (brdf/verilated_block.h: one
+# VerilatedBlock<class>, the ports are the block's) names the image at run
+# time through brdf_prom's DPI import, e.g. PromImage::of_file of the checked
+# rom/seg/seg8.hex (brdf::seg::load_checked_seg_table), or of_text of a
+# planted fault's words.
+function(brdf_verilate_seg target)
+  # TRACE_FST, the one flag, is passed on as it came.
+  cmake_parse_arguments(ARG "" "PREFIX;TOP;PROM_STYLE" "SOURCES;VERILATOR_ARGS" ${ARGN})
+  set(trace ${ARG_UNPARSED_ARGUMENTS})
+  if(trace AND NOT trace STREQUAL "TRACE_FST")
+    message(FATAL_ERROR "brdf_verilate_seg: unexpected arguments: ${trace}")
+  endif()
+  brdf_arg_defaults(PREFIX Vbrdf_seg TOP brdf_seg PROM_STYLE file)
+  set(style_args)
+  if(ARG_PROM_STYLE STREQUAL "case")
+    get_property(case_rom GLOBAL PROPERTY BRDF_SEG_CASE_ROM)
+    list(APPEND ARG_SOURCES ${case_rom})
+    set(style_args -GPromStyle=\"case\")
+  elseif(NOT ARG_PROM_STYLE STREQUAL "file")
+    message(FATAL_ERROR "brdf_verilate_seg: PROM_STYLE: expected file or case, got '${ARG_PROM_STYLE}'")
+  endif()
+  get_property(seg_sources GLOBAL PROPERTY BRDF_SEG_RTL_SOURCES)
+  brdf_verilate_with_runtime(${target} ${trace} PREFIX ${ARG_PREFIX} TOP ${ARG_TOP}
+    SOURCES ${ARG_SOURCES} ${seg_sources}
+    VERILATOR_ARGS -I${BRDF_RTL_DIR} ${style_args} ${ARG_VERILATOR_ARGS})
+endfunction()
+
+# The segmented quadratic Verilated once, as a library, for every bench that
+# drives one unit (the lockstep, the vectors): class Vbrdf_seg, FST tracing.
+add_library(brdf_seg_rtl STATIC)
+brdf_verilate_seg(brdf_seg_rtl TRACE_FST)
