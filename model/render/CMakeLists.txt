@@ -24,7 +24,8 @@ target_link_libraries(brdf_render_engines PRIVATE brdf_common PUBLIC brdf_render
 # The RTL: the block of each k (brdf_rtl_k<K>), which reads the image every
 # engine is given at run time, and a pow unit of each configuration with
 # its committed tables (class Vbrdf_pow_<id>, render_pow_models.h).
-target_link_libraries(brdf_render_engines PUBLIC brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3)
+target_link_libraries(brdf_render_engines PUBLIC brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3
+                                                  brdf_seg_rtl)
 get_property(render_pow_configs GLOBAL PROPERTY BRDF_POW_CONFIGS)
 set(render_pow_includes)
 set(render_pow_list)

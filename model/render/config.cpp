@@ -52,28 +52,48 @@ std::string load_pow(const std::string& id, BlockConfig& out) {
   return "";
 }
 
+std::string load_seg(BlockConfig& out) {
+  out.seg = true;
+  out.name = seg::kConfigId;
+  out.seg_table = seg::load_checked_seg_table(rom_dir() + "/seg");
+  if (!out.seg_table.error.empty()) return "--seg: " + out.seg_table.error;
+  if (out.seg_table.words != seg::seg_table())
+    return "--seg: " + out.seg_table.path + ": the PROM differs from seg_table()";
+  out.monotonic = true;  // docs/seg.md: by construction, and every code of every n
+  return "";
+}
+
 }  // namespace
 
 std::string rom_dir() { return BRDF_RENDER_ROM_DIR; }
 
 int BlockConfig::latency() const {
   if (pow) return find_datapath("pow").configuration(pow_config.id).latency;
+  if (seg) return find_datapath("seg").configuration(seg::kConfigId).latency;
   return find_datapath("block").configuration(block_configuration(squarings, 0)).latency;
 }
 
 uint32_t BlockConfig::golden(uint32_t n, uint32_t cos_bits) const {
   if (pow) return (*pow_golden)(n, cos_bits).spec;
+  if (seg) return seg::seg_unit(seg_table.words, n, cos_bits).spec;
   return fixed::spec_squarings(squarings, image.words[n], cos_bits, image.format.word_bits,
                                image.format.frac_bits);
 }
 
 std::string BlockConfig::sweep_id() const {
   if (pow) return std::string("pow_") + pow_config.id;
+  if (seg) return seg::kConfigId;
   return prom_path == committed_prom(squarings) ? config_name(squarings) : "";
 }
 
 std::string load_config(const std::string& prom, int squarings, const std::string& pow_id,
-                        BlockConfig& out) {
+                        bool seg, BlockConfig& out) {
+  if (seg) {
+    if (!prom.empty() || squarings >= 0 || !pow_id.empty())
+      return "--seg: the segmented quadratic has its own PROM and no squarings (--prom, "
+             "--squarings, --pow)";
+    return load_seg(out);
+  }
   if (!pow_id.empty()) {
     if (!prom.empty() || squarings >= 0)
       return "--pow " + pow_id +
@@ -101,10 +121,12 @@ std::string load_config(const std::string& prom, int squarings, const std::strin
 std::string load_named_config(const std::string& name, BlockConfig& out) {
   for (int k = 0; k <= fmt::kMaxSquarings; ++k)
     if (name == config_name(k) || name == "k" + std::to_string(k))
-      return load_config("", k, "", out);
-  if (pow::find_pow_config(name)) return load_config("", -1, name, out);
+      return load_config("", k, "", false, out);
+  if (pow::find_pow_config(name)) return load_config("", -1, name, false, out);
+  if (name == seg::kConfigId) return load_config("", -1, "", true, out);
   std::string ids = "paper, k1, k2, k3";
   for (const pow::PowConfig& c : pow::pow_configs()) ids += std::string(", ") + c.id;
+  ids += std::string(", ") + seg::kConfigId;
   return "--compare: no configuration '" + name + "'; expected " + ids;
 }
 

@@ -30,9 +30,11 @@ constexpr const char* kProg = "brdf-render";
 using Clock = std::chrono::steady_clock;
 bool bit_exact(Engine e) { return e != Engine::kExact; }
 // Whether engine e runs for these options: all is every bit-exact engine
-// the configuration has (a pow unit has no SystemC model).
+// the configuration has (a pow unit and the segmented quadratic have no
+// SystemC engine here).
+bool has_systemc(const Options& opt) { return opt.pow.empty() && !opt.seg; }
 bool runs(const Options& opt, Engine e) {
-  if (e == Engine::kSystemc && !opt.pow.empty()) return false;
+  if (e == Engine::kSystemc && !has_systemc(opt)) return false;
   return opt.engine == e || (opt.engine == Engine::kAll && e != Engine::kExact);
 }
 
@@ -90,7 +92,7 @@ std::string check_request(const Options& opt, Scene& scene) {
     if (!runs(opt, f.engine))
       return "--fault " + f.text + ": engine " + engine_name(f.engine) +
              " does not run with --engine " + engine_name(opt.engine) +
-             (opt.pow.empty() ? "" : " --pow " + opt.pow);
+             (opt.pow.empty() ? "" : " --pow " + opt.pow) + (opt.seg ? " --seg" : "");
     if (f.x >= scene.width || f.y >= scene.height)
       return "--fault " + f.text + ": pixel outside the " + std::to_string(scene.width) + "x" +
              std::to_string(scene.height) + " image";
@@ -98,9 +100,11 @@ std::string check_request(const Options& opt, Scene& scene) {
       return "--fault " + f.text + ": the scene has " + std::to_string(scene.lights.size()) +
              " lights";
   }
-  if (opt.engine == Engine::kSystemc && !opt.pow.empty())
-    return "--engine systemc: the pow units have no SystemC model (--pow " + opt.pow +
-           "); expected golden, rtl or all";
+  if (opt.engine == Engine::kSystemc && !has_systemc(opt))
+    return opt.seg ? std::string("--engine systemc: no SystemC engine for the segmented quadratic "
+                                 "(--seg); expected golden, rtl or all")
+                   : "--engine systemc: the pow units have no SystemC model (--pow " + opt.pow +
+                         "); expected golden, rtl or all";
   if (!opt.wave.empty()) {
     if (!runs(opt, Engine::kSystemc))
       return "--wave " + opt.wave +
@@ -120,7 +124,7 @@ std::string check_request(const Options& opt, Scene& scene) {
 std::string load_block_config(const Options& opt, const Scene& scene, BlockConfig& config,
                               std::vector<int32_t>& thresholds) {
   thresholds.assign(scene.materials.size(), 0);
-  if (const std::string why = load_config(opt.prom, opt.squarings, opt.pow, config); !why.empty())
+  if (const std::string why = load_config(opt.prom, opt.squarings, opt.pow, opt.seg, config); !why.empty())
     return why;
   thresholds = material_thresholds(config, scene, opt.test_cull_offset);
   return "";
@@ -153,6 +157,7 @@ bool simulating(Engine e) {
 std::string config_kind(const BlockConfig& c) {
   const std::string latency = ", latency " + std::to_string(c.latency());
   if (c.pow) return std::string("pow unit ") + c.pow_config.id + latency;
+  if (c.seg) return std::string("segmented quadratic ") + c.name + latency + ", PROM " + c.seg_table.path;
   return "block, squarings " + std::to_string(c.squarings) + latency + ", PROM " + c.prom_path;
 }
 

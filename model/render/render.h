@@ -43,10 +43,11 @@ struct Options {
   std::vector<Fault> faults;
   // The configuration the bit-exact engines model (docs/render.md): the
   // block with squarings k (-1: not given, the paper's k = 0), a user's
-  // PROM image, or a pow unit.
+  // PROM image, a pow unit, or the segmented quadratic.
   int squarings = -1;
   std::string prom;
   std::string pow;
+  bool seg = false;
   // The contact sheet (sheet.h): the exact image and one per configuration
   // named here, with a CSV of the same figures when csv is not empty.
   std::vector<std::string> compare;

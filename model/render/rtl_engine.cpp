@@ -9,6 +9,7 @@
 #include "Vbrdf_block_k1.h"
 #include "Vbrdf_block_k2.h"
 #include "Vbrdf_block_k3.h"
+#include "Vbrdf_seg.h"
 #include "brdf/of_squarings.h"
 #include "brdf/verilated_block.h"
 #include "brdf/verilated_pow.h"
@@ -83,6 +84,17 @@ void run_pow(const std::vector<Sample>& samples, const BlockConfig& config, Engi
   throw std::invalid_argument("rtl: no Verilated pow unit '" + id + "'");
 }
 
+// The segmented quadratic: its one PROM asks for the checked image.
+void run_seg(const std::vector<Sample>& samples, const BlockConfig& config, EngineRun& r) {
+  VerilatedContext context;
+  Vbrdf_seg m(&context, "rtl");
+  const verilated::PromImage prom = verilated::PromImage::of_file(config.seg_table.path);
+  if (verilated::start_model(m, [&](const char*) { return prom.path(); }) != 1)
+    throw std::runtime_error("rtl: the segmented quadratic's PROM did not ask for its image");
+  stream(m, samples, static_cast<size_t>(config.latency()), r);
+  m.final();
+}
+
 }  // namespace
 
 EngineRun run_rtl(const std::vector<Sample>& samples, const BlockConfig& config) {
@@ -91,6 +103,8 @@ EngineRun run_rtl(const std::vector<Sample>& samples, const BlockConfig& config)
   const auto t0 = std::chrono::steady_clock::now();
   if (config.pow)
     run_pow(samples, config, r);
+  else if (config.seg)
+    run_seg(samples, config, r);
   else
     run_block(samples, config, r);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

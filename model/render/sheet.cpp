@@ -23,9 +23,9 @@ std::string check_sheet_options(const Options& opt) {
   if (opt.engine != Engine::kGolden && opt.engine != Engine::kRtl)
     return std::string("--compare: expected --engine golden or rtl, got ") +
            engine_name(opt.engine) + " (--engine all checks one configuration at a time)";
-  if (opt.squarings >= 0 || !opt.prom.empty() || !opt.pow.empty())
-    return "--compare: the list names the configurations; expected no --squarings, --prom or "
-           "--pow beside it";
+  if (opt.squarings >= 0 || !opt.prom.empty() || !opt.pow.empty() || opt.seg)
+    return "--compare: the list names the configurations; expected no --squarings, --prom, "
+           "--pow or --seg beside it";
   if (!opt.heatmap.empty() || !opt.wave.empty() || !opt.faults.empty())
     return "--compare: the sheet holds the heat maps; expected no --heatmap, --wave or --fault";
   if (opt.output.empty()) return "--compare: expected -o SHEET.png";
@@ -67,7 +67,9 @@ std::string ns_text(const std::string& ns, const char* device) {
 
 std::vector<std::string> caption(const Row& r, int64_t fragments) {
   const BlockConfig& c = r.config;
-  const std::string kind = c.pow ? "pow unit" : "block, squarings " + std::to_string(c.squarings);
+  const std::string kind = c.pow   ? "pow unit"
+                           : c.seg ? "segmented quadratic"
+                                   : "block, squarings " + std::to_string(c.squarings);
   const std::string latency =
       r.sweep.found ? ns_text(r.sweep.hx8k_ns, "hx8k") + ", " + ns_text(r.sweep.up5k_ns, "up5k")
                     : "not in the cost sweep";
@@ -135,8 +137,8 @@ std::string csv_text(const std::vector<Row>& rows, int64_t fragments) {
       "up5k_latency_ns\n";
   for (const Row& r : rows) {
     const BlockConfig& c = r.config;
-    out += c.name + "," + (c.pow ? "pow" : "block") + "," +
-           (c.pow ? "" : std::to_string(c.squarings)) + "," + c.sweep_id() + "," +
+    out += c.name + "," + (c.pow ? "pow" : c.seg ? "seg" : "block") + "," +
+           (c.pow || c.seg ? "" : std::to_string(c.squarings)) + "," + c.sweep_id() + "," +
            csv_number(r.psnr) + "," + csv_number(r.ssim) + "," + csv_number(r.spec_psnr) + "," +
            csv_number(r.spec_ssim) + "," + csv_number(r.frame.worst) + "," +
            csv_number(r.frame.mean) + "," + std::to_string(r.frame.evaluated) + "," +

@@ -52,10 +52,13 @@ int run(int argc, char** argv) {
   app.add_option("--pow", opt.pow,
                  "ID: the log2/exp2 pow unit of that configuration (docs/pow.md) in place of the "
                  "block; engines golden, rtl or all");
+  app.add_flag("--seg", opt.seg,
+               "the segmented quadratic seg8 (docs/seg.md) in place of the block; engines golden, "
+               "rtl or all");
   std::string compare;
   app.add_option("--compare", compare,
                  "LIST: the contact sheet to -o: the exact image and one per configuration of "
-                 "LIST (paper, k1, k2, k3 or a pow id, separated by commas), each beside its heat "
+                 "LIST (paper, k1, k2, k3, a pow id or seg8, separated by commas), each beside its heat "
                  "map and captioned with its figures (docs/render.md)");
   app.add_option("--csv", opt.csv, "with --compare: also a CSV of the sheet's figures");
   brdf::cli::add_threads(app, opt.threads, "threads for ray casting");

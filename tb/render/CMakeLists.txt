@@ -175,6 +175,7 @@ get_property(render_pow_ids GLOBAL PROPERTY BRDF_POW_CONFIGS)
 foreach(id IN LISTS render_pow_ids)
   list(APPEND render_configs "${id}|--pow|${id}")
 endforeach()
+list(APPEND render_configs "seg8|--seg")
 foreach(entry IN LISTS render_configs)
   string(REPLACE "|" ";" entry "${entry}")
   list(POP_FRONT entry name)
@@ -207,6 +208,10 @@ render_test(all_catches_systemc_fault_k3 RC 1 STDERR_LINES 1
   REGEX "at pixel \\(10, 26\\) light 0 \\(systemc differs; .*golden 57623, systemc 57622, rtl 57623\n"
   ARGS ${render_scenes}/default.json --size 64x64 --engine all --squarings 3 -o @DIR@/default.png
        --fault systemc:10:26:0)
+render_test(all_catches_rtl_fault_seg8 RC 1 STDERR_LINES 1
+  REGEX "at pixel \\(10, 26\\) light 0 \\(golden and rtl differ; simulated fragment 461 \\(from 0\\) of 3436, .*\\): golden 57651, rtl 57650\n"
+  ARGS ${render_scenes}/default.json --size 64x64 --engine all --seg -o @DIR@/default.png
+       --fault rtl:10:26:0)
 render_test(all_catches_golden_fault_quad4 RC 1 STDERR_LINES 1
   REGEX "at pixel \\(10, 26\\) light 0 \\(golden and rtl differ; simulated fragment 726 \\(from 0\\) of 3922, .*\\): golden 57641, rtl 57640\n"
   ARGS ${render_scenes}/default.json --size 64x64 --engine all --pow quad4 -o @DIR@/default.png
@@ -368,6 +373,12 @@ render_test(bad.pow_fault_systemc RC 2 STDERR_LINES 1
 render_test(bad.pow_unknown RC 2 STDERR_LINES 1
   REGEX "--pow lin9: no such configuration; expected one of lin5, quad4, quad6\n"
   ARGS ${render_tests}/tiny.json --pow lin9 -o @DIR@/out.png)
+render_test(bad.seg_with_pow RC 2 STDERR_LINES 1
+  REGEX "--seg: the segmented quadratic has its own PROM and no squarings \\(--prom, --squarings, --pow\\)\n"
+  ARGS ${render_tests}/tiny.json --seg --pow lin5 -o @DIR@/out.png)
+render_test(bad.seg_systemc RC 2 STDERR_LINES 1
+  REGEX "--engine systemc: no SystemC engine for the segmented quadratic \\(--seg\\); expected golden, rtl or all\n"
+  ARGS ${render_tests}/tiny.json --seg --engine systemc -o @DIR@/out.png)
 render_test(bad.pow_with_squarings RC 2 STDERR_LINES 1
   REGEX "--pow lin5: a pow unit has no PROM image and no squarings"
   ARGS ${render_tests}/tiny.json --pow lin5 --squarings 1 -o @DIR@/out.png)
@@ -383,7 +394,7 @@ render_test(bad.prom_no_manifest RC 2 STDERR_LINES 1
   REGEX "--prom [^ ]*lin5_log2\\.json: cannot read"
   ARGS ${render_tests}/tiny.json --prom ${BRDF_ROM_DIR}/pow/lin5_log2.hex -o @DIR@/out.png)
 render_test(bad.compare_unknown RC 2 STDERR_LINES 1
-  REGEX "--compare: no configuration 'k4'; expected paper, k1, k2, k3, lin5, quad4, quad6\n"
+  REGEX "--compare: no configuration 'k4'; expected paper, k1, k2, k3, lin5, quad4, quad6, seg8\n"
   ARGS ${render_tests}/tiny.json --compare paper,k4 -o @DIR@/out.png --csv @DIR@/out.csv)
 render_test(bad.compare_empty_name RC 2 STDERR_LINES 1
   REGEX "--compare paper,,k1: expected names separated by commas, no empty one\n"
@@ -392,7 +403,7 @@ render_test(bad.compare_engine_all RC 2 STDERR_LINES 1
   REGEX "--compare: expected --engine golden or rtl, got all"
   ARGS ${render_scenes}/default.json --compare paper --engine all -o @DIR@/out.png)
 render_test(bad.compare_with_pow RC 2 STDERR_LINES 1
-  REGEX "--compare: the list names the configurations; expected no --squarings, --prom or --pow"
+  REGEX "--compare: the list names the configurations; expected no --squarings, --prom, --pow or --seg"
   ARGS ${render_scenes}/default.json --compare paper --pow lin5 -o @DIR@/out.png)
 render_test(bad.compare_no_output RC 2 STDERR_LINES 1 REGEX "--compare: expected -o SHEET\\.png\n"
   ARGS ${render_scenes}/default.json --compare paper)
