@@ -4,8 +4,8 @@
 // specification is model/golden/brdf/seg_unit.h, which also fits the PROM
 // (rom/seg/seg8.hex, brdf-promgen --seg).
 //
-//   edge 1  rg1: n, range flag                rg2: c = saturate(cos)
-//   edge 2  addr: x = n (1 - c), segment, v;  the PROM word read at
+//   edge 1  rg: n mapped to 1..1000, range flag; s = 1 - saturate(cos)
+//   edge 2  addr: x = n s, segment, v;  the PROM word read at
 //           set(n) * 8 + segment; zero and one flags
 //   edge 3  mul1: qm = (Bm << 13) - A v       UQ1.31 (the slope's magnitude)
 //   edge 4  mul2: P = (C << 28) - qm v + 2^29, spec = clamp(P >> 30, 0, 1.0),
@@ -69,25 +69,20 @@ module brdf_seg #(
     brdf_seg_addr_needs_8_segments_64_sets_3_group_bits bad_format ();
   end
 
-  // Edge 1: RG1, RG2
+  // Edge 1: RG, n' and 1 - c
   wire [NW-1:0]    n_q;
+  wire [RG2_W-1:0] s_q;
   wire             range_err_q1;
-  wire [RG2_W-1:0] c_q;
   reg              valid_q1;
 
-  brdf_rg1 rg1 (
+  brdf_seg_rg rg (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),
     .n_i         (n_i),
+    .cos_i       (cos_i),
     .n_o         (n_q),
+    .s_o         (s_q),
     .range_err_o (range_err_q1)
-  );
-
-  brdf_rg2 rg2 (
-    .clk_i  (clk_i),
-    .rst_ni (rst_ni),
-    .cos_i  (cos_i),
-    .c_o    (c_q)
   );
 
   // Edge 2: ADDR and the PROM read
@@ -100,7 +95,7 @@ module brdf_seg #(
 
   brdf_seg_addr addr (
     .n_i    (n_q),
-    .c_i    (c_q),
+    .s_i    (s_q),
     .addr_o (addr_d),
     .v_o    (v_d),
     .zero_o (zero_d),

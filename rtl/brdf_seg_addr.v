@@ -1,8 +1,9 @@
 // ADDR of the segmented quadratic (docs/seg.md; model/golden/brdf/seg_unit.h,
-// address_stage): from RG1's n and RG2's c, the PROM address of n's set and
-// u's segment, v = u - U_segment, and the flags that force the result.
+// address_stage): from RG's n' (1..1000) and s = 1 - c, the PROM address of
+// n's set and u's segment, v = u - U_segment, and the flags that force the
+// result.
 //
-//   n' = n mapped to 1..1000;  s = 1.0 - c;  x = n' (s mod 2^16) = u 2^16
+//   x = n' (s mod 2^16) = u 2^16
 //   segment = #{i in 1..7 : x >= U_i}, the boundaries U_i multiples of 1/8
 //   (x >= K_i << 13: a compare of x's top bits with a constant)
 //   v = ((x - U_segment) >> 1) mod 2^16: x's low bits below the boundary
@@ -26,16 +27,14 @@ module brdf_seg_addr #(
   localparam integer SEGW  = `BRDF_SEG_SEG_BITS,
   localparam integer AddrW = SETW + SEGW
 ) (
-  input  wire [NW-1:0]    n_i,     // RG1: n as presented
-  input  wire [CW-1:0]    c_i,     // RG2: cos saturated, UQ1.16
+  input  wire [NW-1:0]    n_i,     // RG: n' in 1..1000
+  input  wire [CW-1:0]    s_i,     // RG: 1 - c, UQ1.16
   output wire [AddrW-1:0] addr_o,
   output wire [VW-1:0]    v_o,     // UQ1.15
   output wire             zero_o,
   output wire             one_o
 );
 
-  localparam [NW-1:0] N_MIN = `BRDF_N_MIN;
-  localparam [NW-1:0] N_MAX = `BRDF_N_MAX;
   localparam [TW-1:0] K1 = `BRDF_SEG_BOUNDARY_1;
   localparam [TW-1:0] K2 = `BRDF_SEG_BOUNDARY_2;
   localparam [TW-1:0] K3 = `BRDF_SEG_BOUNDARY_3;
@@ -47,26 +46,14 @@ module brdf_seg_addr #(
   // v's bits above x's low KS bits: every segment is at most 2.0 wide.
   localparam integer VHW = VW + `BRDF_SEG_V_SHIFT - KS;
 
-  reg  [NW-1:0] n_map;
-  always @* begin
-    if (n_i < N_MIN)      n_map = N_MIN;
-    else if (n_i > N_MAX) n_map = N_MAX;
-    else                  n_map = n_i;
-  end
-
-  wire [CW-1:0] s;
-  brdf_one_minus one_minus (
-    .c_i (c_i),
-    .e_o (s)
-  );
-
-  wire [XW-1:0] x   = n_map * s[SW-1:0];
+  wire [XW-1:0] x   = n_i * s_i[SW-1:0];
   wire [TW-1:0] top = x[XW-1:KS];
 
-  // The boundaries rise, so the count of those reached is the segment.
-  wire [SEGW-1:0] seg = {2'b0, top >= K1} + {2'b0, top >= K2} + {2'b0, top >= K3} +
-                        {2'b0, top >= K4} + {2'b0, top >= K5} + {2'b0, top >= K6} +
-                        {2'b0, top >= K7};
+  // The boundaries rise, so the boundaries reached are a thermometer code
+  // and the segment is its count, read off without an adder.
+  wire [7:1] t = {top >= K7, top >= K6, top >= K5, top >= K4, top >= K3, top >= K2, top >= K1};
+  wire [SEGW-1:0] seg = {t[4], t[6] | (t[2] & ~t[4]),
+                         t[7] | (t[5] & ~t[6]) | (t[3] & ~t[4]) | (t[1] & ~t[2])};
   reg  [TW-1:0] k_seg;
   always @* begin
     case (seg)
@@ -87,17 +74,17 @@ module brdf_seg_addr #(
   // for 64 exact sets and 3 group bits; brdf_seg stops on other formats.
   reg [SETW-1:0] set_id;
   always @* begin
-    if (n_map[9])      set_id = {4'b1011, n_map[8:6]};  // 64 + 24 + m
-    else if (n_map[8]) set_id = {4'b1010, n_map[7:5]};  // 64 + 16 + m
-    else if (n_map[7]) set_id = {4'b1001, n_map[6:4]};  // 64 +  8 + m
-    else if (n_map[6]) set_id = {4'b1000, n_map[5:3]};  // 64 +  0 + m
-    else               set_id = n_map[SETW-1:0];
+    if (n_i[9])      set_id = {4'b1011, n_i[8:6]};  // 64 + 24 + m
+    else if (n_i[8]) set_id = {4'b1010, n_i[7:5]};  // 64 + 16 + m
+    else if (n_i[7]) set_id = {4'b1001, n_i[6:4]};  // 64 +  8 + m
+    else if (n_i[6]) set_id = {4'b1000, n_i[5:3]};  // 64 +  0 + m
+    else               set_id = n_i[SETW-1:0];
   end
 
   assign addr_o = {set_id, seg};
   assign v_o    = {v_hi, x[KS-1:`BRDF_SEG_V_SHIFT]};
-  assign zero_o = s[CW-1] || top >= K8;
-  assign one_o  = ~|s;
+  assign zero_o = s_i[CW-1] || top >= K8;
+  assign one_o  = ~|s_i;
 
   // The top bits of top_rel beyond v, and x's lowest bit, are dropped.
   wire unused_bits = ^{top_rel[TW-1:VHW], x[`BRDF_SEG_V_SHIFT-1:0]};
