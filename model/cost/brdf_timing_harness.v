@@ -11,15 +11,18 @@
 //             one bit wider on each side
 //   "pow"     brdf_pow, the log2/exp2 pow unit, with its precision and its
 //             two tables as parameters; the block's ports
+//   "seg"     brdf_seg, the segmented quadratic (its one configuration,
+//             seg8), with its PROM image as PromFile; the block's ports
 //
-// The shell is one module, so that the three designs are measured in the
+// The shell is one module, so that the four designs are measured in the
 // same surroundings and its logic is written once; the designs differ only
-// in their instance below. The block and the pow unit have the same ports,
+// in their instance below. The block, the pow unit and the segmented
+// quadratic have the same ports,
 // the stream wrapper the same data ports under other names and one more
 // handshake on each side: the inputs are taken from the shell as
 // {valid, [m_ready], n, cos}, the outputs given to it as
 // {[s_ready], valid, range_err, spec}. The parameters of the designs not
-// picked are ignored. A Design other than these three, or a stream with
+// picked are ignored. A Design other than these four, or a stream with
 // other than the default widths, stops elaboration (a missing module naming
 // the rule, as brdf_block does for its PROM image).
 //
@@ -35,13 +38,14 @@
 `include "brdf_format.vh"
 
 module brdf_timing_harness #(
-  parameter         Design     = "block",  // "block", "stream" or "pow"
+  parameter         Design     = "block",  // "block", "stream", "pow" or "seg"
   // The widths of the block and the pow unit (NW, CosW, OutW); the
   // stream wrapper has the defaults only.
   parameter integer NW         = `BRDF_N_BITS,
   parameter integer CosW       = `BRDF_COS_BITS,
   parameter integer OutW       = `BRDF_OUT_BITS,
-  // The block's PROM and squarings (also the stream wrapper's).
+  // The block's PROM and squarings (also the stream wrapper's); PromFile is
+  // also the segmented quadratic's PROM image.
   parameter integer AW         = `BRDF_A_WORD,
   parameter integer AFrac      = `BRDF_A_FRAC,
   parameter integer Squarings  = 0,
@@ -70,6 +74,7 @@ module brdf_timing_harness #(
   localparam         STREAM = Design == "stream";
   localparam         BLOCK  = Design == "block";
   localparam         POW    = Design == "pow";
+  localparam         SEG    = Design == "seg";
   /* verilator lint_on WIDTH */
 
   localparam integer HS    = STREAM ? 1 : 0;      // the stream's extra handshake bits
@@ -164,8 +169,14 @@ module brdf_timing_harness #(
         `BRDF_TIMING_STREAM_PORTS
       );
     /* verilator lint_on PINNOTFOUND */
+    // Last in the chain, so that every other instance keeps its name.
+    end else if (SEG) begin : g_seg
+      assign outs = {out_valid, range_err, spec};
+      brdf_seg #(.PromFile (PromFile)) dut (
+        `BRDF_TIMING_BLOCK_PORTS
+      );
     end else begin : g_design
-      brdf_timing_harness_Design_must_be_block_stream_or_pow bad_design ();
+      brdf_timing_harness_Design_must_be_block_stream_pow_or_seg bad_design ();
     end
   end
 

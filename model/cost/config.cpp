@@ -6,6 +6,7 @@
 
 #include "brdf/cli.h"
 #include "brdf/pow_unit.h"
+#include "brdf/seg_unit.h"
 #include "brdf/squarings.h"
 
 namespace brdf::cost {
@@ -21,7 +22,13 @@ constexpr int kProductBitsMax = 64;
 }  // namespace
 
 const char* design_name(Design d) {
-  return d == Design::kStream ? "stream" : d == Design::kPow ? "pow" : "block";
+  switch (d) {
+    case Design::kStream: return "stream";
+    case Design::kPow: return "pow";
+    case Design::kSeg: return "seg";
+    case Design::kBlock: break;
+  }
+  return "block";
 }
 
 int HwConfig::latency() const {
@@ -29,6 +36,7 @@ int HwConfig::latency() const {
     const pow::PowConfig* p = pow::find_pow_config(pow_id);
     return p ? p->latency : 0;
   }
+  if (design == Design::kSeg) return seg::kLatency;
   // The project's one definition of latency (format.h); a stream row's
   // registered source port (OutReg = 1) adds one edge to its block's.
   return fmt::latency(k, pipeline) + (design == Design::kStream && out_reg ? 1 : 0);
@@ -55,6 +63,8 @@ std::string check_config(const HwConfig& c) {
            std::to_string(c.pipeline);
   if (c.pipeline != 0 && c.design == Design::kPow)
     return "pipeline: a parameter of brdf_block and brdf_stream, not of the pow unit";
+  if (c.pipeline != 0 && c.design == Design::kSeg)
+    return "pipeline: a parameter of brdf_block and brdf_stream, not of the segmented quadratic";
   if (c.pipeline != 0 && (c.cos_frac != fmt::kCosFrac || c.a_word != fmt::kAWordDefault ||
                           c.a_frac != fmt::kAFracDefault))
     return "pipeline: the pipelined block has the default widths only (16 24 14)";
@@ -93,7 +103,14 @@ std::string read_key(const std::string& token, HwConfig& c, std::string& seen) {
 // The fields of one line after its id into c: empty, or what was expected.
 std::string read_fields(std::istringstream& fields, const std::string& line, HwConfig& c) {
   std::string second, extra;
-  if (std::istringstream(line) >> second >> second && second == "pow") {
+  // The second field names a pow or seg row.
+  if (!(std::istringstream(line) >> second >> second)) second.clear();
+  if (second == "seg") {
+    if (!(fields >> second) || (fields >> extra)) return "expected 'id seg', got '" + line + "'";
+    c.design = Design::kSeg;
+    return {};
+  }
+  if (second == "pow") {
     if (!(fields >> second >> c.pow_id) || (fields >> extra))
       return "expected 'id pow POW_ID', got '" + line + "'";
     c.design = Design::kPow;

@@ -1,7 +1,8 @@
 // The hardware configurations of the cost sweep (model/cost/configs.txt): the
 // block's width parameters, its number of squaring stages, and the design
-// placed and routed: the block alone, the block in its stream wrapper, or
-// the rival, the log2/exp2 pow unit (rtl/brdf_pow.v) of one precision.
+// placed and routed: the block alone, the block in its stream wrapper, the
+// rival, the log2/exp2 pow unit (rtl/brdf_pow.v) of one precision, or the
+// segmented quadratic (rtl/brdf_seg.v).
 #pragma once
 
 #include <string>
@@ -18,8 +19,11 @@ namespace brdf::cost {
 // are those of the block row of the same widths.
 // A pow row is the log2/exp2 unit of brdf::pow::pow_configs() named pow_id,
 // with the block's ports and its own latency: a rival on the same fronts.
-enum class Design { kBlock, kStream, kPow };
-const char* design_name(Design d);  // "block", "stream", "pow"
+// A seg row is the segmented quadratic of brdf/seg_unit.h (its one
+// configuration, seg::kConfigId's PROM), also with the block's ports and
+// its own latency: a third family on the fronts.
+enum class Design { kBlock, kStream, kPow, kSeg };
+const char* design_name(Design d);  // "block", "stream", "pow", "seg"
 
 struct HwConfig {
   std::string id;
@@ -68,7 +72,8 @@ std::string check_config(const HwConfig& c);
 // skipped): "id squarings cos_frac a_word a_frac [design] [pipeline=P]
 // [outreg=0|1]", design block (the default) or stream, outreg on a stream
 // row only; or "id pow POW_ID" for the pow unit of that configuration (k 0,
-// the default widths). The first must be a block, and every stream row
+// the default widths); or "id seg" for the segmented quadratic (k 0, the
+// default widths). The first must be a block, and every stream row
 // needs a block row of the same widths and pipeline before it. error:
 // "<file>: line <n>: <field>: expected ..., got ...".
 std::vector<HwConfig> parse_configs(const std::string& text, const std::string& file,

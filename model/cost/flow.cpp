@@ -17,6 +17,7 @@
 #include "brdf/pow_unit.h"
 #include "brdf/process.h"
 #include "brdf/prom_image.h"
+#include "brdf/seg_unit.h"
 #include "brdf/squarings.h"
 #include "brdf/stopwatch.h"
 
@@ -98,7 +99,13 @@ HarnessParams harness_params(const HwConfig& c, const std::string& work) {
   HarnessParams h;
   std::ostringstream params;
   params << " -set Design \"" << design_name(c.design) << "\"";
-  if (c.design == Design::kPow) {
+  if (c.design == Design::kSeg) {
+    // The segmented quadratic's PROM, as brdf-promgen --seg writes
+    // rom/seg/seg8.hex.
+    const std::string hex = work + "/" + c.id + ".hex";
+    h.images = {{hex, pow::hex_image(seg::seg_table(), seg::kWordBits)}};
+    params << " -set PromFile \"" << hex << "\"";
+  } else if (c.design == Design::kPow) {
     const pow::PowConfig* pc = pow::find_pow_config(c.pow_id);
     if (!pc) {
       h.error = c.id + ": no pow configuration '" + c.pow_id + "'";

@@ -119,8 +119,10 @@ HwConfig config_from_json(const json& j, const std::string& where) {
     c.design = Design::kStream;
   else if (design == "pow")
     c.design = Design::kPow, c.pow_id = string_at(j, "pow_id", where);
+  else if (design == "seg")
+    c.design = Design::kSeg;
   else if (design != "block")
-    throw InputError(where + ".design: expected block, stream or pow, got '" + design + "'");
+    throw InputError(where + ".design: expected block, stream, pow or seg, got '" + design + "'");
   c.pipeline = integer_at(j, "pipeline", where);
   c.out_reg = bool_at(j, "out_reg", where);
   if (const std::string why = check_config(c); !why.empty()) throw InputError(where + ": " + why);

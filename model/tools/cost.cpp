@@ -176,7 +176,7 @@ int run_report(Options& o) {
 brdf::cli::App* add_configs(brdf::cli::App& app, Options& o) {
   brdf::cli::App* cmd = app.add_subcommand("configs",
                                      "list the configurations: id k cos_frac "
-                                     "a_word a_frac design (block, stream or pow) "
+                                     "a_word a_frac design (block, stream, pow or seg) "
                                      "pipeline outreg");
   cmd->add_option("--configs", o.configs_file, "configurations file")->capture_default_str();
   return cmd;

@@ -11,6 +11,9 @@ add_executable(cost_tests cost_test.cpp)
 target_link_libraries(cost_tests PRIVATE brdf_cost Catch2::Catch2WithMain)
 target_compile_definitions(cost_tests PRIVATE BRDF_COST_CONFIGS="${configs}"
                            BRDF_COST_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
+                           BRDF_COST_SEG_HEX="${BRDF_ROM_DIR}/seg/seg8.hex"
+                           BRDF_COST_PLOT_DIR="${BRDF_COST_PLOT_DIR}"
+                           BRDF_COST_GNUPLOT="${BRDF_COST_GNUPLOT}"
                            BRDF_COST_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/out/unit")
 catch_discover_tests(cost_tests TEST_PREFIX "cost.")
 
@@ -215,11 +218,16 @@ foreach(k 0 3)
   endforeach()
 endforeach()
 add_test(NAME cost.harness_lint_pow COMMAND ${harness_lint} -GDesign=\"pow\" ${pow_rtl_sources})
+# The segmented quadratic, with its PROM image.
+get_property(seg_rtl_sources GLOBAL PROPERTY BRDF_SEG_RTL_SOURCES)
+add_test(NAME cost.harness_lint_seg
+  COMMAND ${harness_lint} -GDesign=\"seg\" -GPromFile=\"${BRDF_ROM_DIR}/seg/seg8.hex\"
+          ${seg_rtl_sources})
 # What the harness refuses stops elaboration by a missing module named after
 # the rule: a design it does not know, a stream wrapper of other widths.
 add_test(NAME cost.harness_refuses_unknown_design
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
-          "-DEXPECT_REGEX=module: 'brdf_timing_harness_Design_must_be_block_stream_or_pow'"
+          "-DEXPECT_REGEX=module: 'brdf_timing_harness_Design_must_be_block_stream_pow_or_seg'"
           -P ${expect} -- ${harness_lint} -GDesign=\"bogus\" ${block_sources})
 add_test(NAME cost.harness_refuses_stream_widths
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
