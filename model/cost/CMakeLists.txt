@@ -1,7 +1,7 @@
 # What accuracy costs in time: the configuration sweep (scripts/cost).
 #   brdf-cost            configurations, golden accuracy, place and route, report
 #                        (its main in tools/)
-#   brdf-cost-rtl-<id>   one Verilated build per line of configs.txt: latency,
+#   brdf-cost-rtl-<id>   one Verilated build per block, pow or seg line of configs.txt: latency,
 #                        accuracy from the RTL's output, Verilator cycles/s
 #   brdf-cost-bench      software ns per evaluation of every method (Google Benchmark)
 if(NOT BRDF_COST)
@@ -48,23 +48,31 @@ foreach(line IN LISTS config_lines)
   endif()
   list(FILTER f EXCLUDE REGEX "=")
   list(LENGTH f nf)
-  # A pow row, "id pow POW_ID": the Verilated brdf_pow of that configuration.
-  if(nf EQUAL 3)
+  # A rival's row: "id pow POW_ID", the Verilated brdf_pow of that
+  # configuration (rtl_pow_cost.cpp), or "id seg", the Verilated brdf_seg
+  # (rtl_seg_cost.cpp).
+  if(nf EQUAL 2 OR nf EQUAL 3)
     list(GET f 0 id)
     list(GET f 1 design)
-    list(GET f 2 pow_id)
-    if(NOT design STREQUAL "pow")
-      message(FATAL_ERROR "${configs}: expected 'id pow POW_ID', got '${line}'")
+    if(nf EQUAL 3 AND design STREQUAL "pow")
+      list(GET f 2 pow_id)
+    elseif(NOT (nf EQUAL 2 AND design STREQUAL "seg"))
+      message(FATAL_ERROR "${configs}: expected 'id pow POW_ID' or 'id seg', got '${line}'")
     endif()
     if(NOT BRDF_COST_ALL_CONFIGS)
       continue()
     endif()
     set(target brdf-cost-rtl-${id})
-    add_executable(${target} EXCLUDE_FROM_ALL rtl_pow_cost.cpp)
+    add_executable(${target} EXCLUDE_FROM_ALL rtl_${design}_cost.cpp)
     add_dependencies(brdf-cost-rtl-all ${target})
     target_link_libraries(${target} PRIVATE brdf_cost brdf_common brdf_io)
-    target_compile_definitions(${target} PRIVATE BRDF_COST_ID="${id}" BRDF_COST_POW_ID="${pow_id}")
-    brdf_verilate_pow(${target} CONFIG ${pow_id} PREFIX Vbrdf_pow)
+    target_compile_definitions(${target} PRIVATE BRDF_COST_ID="${id}")
+    if(design STREQUAL "pow")
+      target_compile_definitions(${target} PRIVATE BRDF_COST_POW_ID="${pow_id}")
+      brdf_verilate_pow(${target} CONFIG ${pow_id} PREFIX Vbrdf_pow)
+    else()
+      brdf_verilate_seg(${target} PREFIX Vbrdf_seg)
+    endif()
     continue()
   endif()
   if(NOT nf EQUAL 5 AND NOT nf EQUAL 6)
