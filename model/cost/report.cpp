@@ -13,6 +13,7 @@
 
 #include "brdf/pow_unit.h"
 #include "brdf/prom_image.h"
+#include "brdf/seg_unit.h"
 #include "config.h"
 #include "pareto.h"
 #include "plot.h"
@@ -31,7 +32,7 @@ constexpr int kGoalExtraCycles = 1;
 // Worst errors within 1 % of each other tie on the Pareto front.
 constexpr double kFrontTolerance = 0.01;
 // Every design swept takes a new input and gives a result on every clock:
-// the block and the pow unit are pipelined without a stall (the RTL stage
+// the block, the pow unit and the segmented quadratic are pipelined without a stall (the RTL stage
 // feeds them every code back to back), the stream wrapper moves one
 // transfer a clock while the sink is ready (docs/stream.md). So results per
 // second = Fmax.
@@ -68,7 +69,8 @@ struct Row {
   // plots and the goals take these; the stream rows have a table of their own.
   bool is_block() const { return is_config && cfg.design == Design::kBlock; }
   bool is_pow() const { return is_config && cfg.design == Design::kPow; }
-  bool competes() const { return is_block() || is_pow(); }
+  bool is_seg() const { return is_config && cfg.design == Design::kSeg; }
+  bool competes() const { return is_block() || is_pow() || is_seg(); }
   std::optional<double> latency_ns(size_t d) const {
     if (!latency || !pnr[d]) return std::nullopt;
     return *latency * 1000.0 / pnr[d]->fmax_mhz;
@@ -259,14 +261,15 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
   std::vector<int> rtl_fracs;
   for (size_t d = 0; d < devices().size(); ++d) {
     const std::string dev = devices()[d].id;
-    // The block's rows and the pow unit's, in files of their own: their
-    // own colours in the plots.
-    for (const bool pow_rows : {false, true}) {
+    // The block's rows, the pow unit's and the segmented quadratic's, in
+    // files of their own: their own colours in the plots.
+    for (const Design family : {Design::kBlock, Design::kPow, Design::kSeg}) {
       std::ostringstream pts;
       pts << "id,latency_ns,lc,dsp,throughput_mps,rel,abs,label\n";
       bool any = false;
       for (const Row& r : rows) {
-        if (!r.competes() || r.is_pow() != pow_rows || !r.acc || !r.pnr[d] || !r.latency) continue;
+        if (!r.competes() || r.cfg.design != family || !r.acc || !r.pnr[d] || !r.latency)
+          continue;
         const std::string label =
             r.id + (devices()[d].dsp ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)" : "");
         pts << r.id << "," << sweep::csv_number(*r.latency_ns(d)) << "," << r.pnr[d]->lc << ","
@@ -278,8 +281,10 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
       // gnuplot refuses a file without data: one point off the axes (and
       // the plots leave it out).
       if (!any) pts << "none,NaN,NaN,0,NaN,NaN,NaN,\"\"\n";
-      files.emplace_back(std::string(pow_rows ? "points_pow_" : "points_") + dev + ".csv",
-                         pts.str());
+      const std::string prefix = family == Design::kBlock
+                                     ? "points_"
+                                     : "points_" + std::string(design_name(family)) + "_";
+      files.emplace_back(prefix + dev + ".csv", pts.str());
       if (any) series.push_back(files.back().first);
     }
     for (int e = 0; e < 2; ++e)
@@ -358,6 +363,9 @@ std::string config_label(const HwConfig& c) {
            std::to_string(1 << p->log2_index) + " + " + std::to_string(1 << p->exp2_index) +
            " segments";
   }
+  if (c.design == Design::kSeg)
+    return "seg: " + std::to_string(seg::kSegments) + " segments, " + std::to_string(seg::kSets) +
+           " sets of n";
   const std::string params = parameters_text(c);
   return "SQ1." + std::to_string(c.cos_frac) + " / UQ" + std::to_string(c.a_word - c.a_frac) + "." +
          std::to_string(c.a_frac) + " / " + std::to_string(c.out_bits()) +
@@ -445,6 +453,14 @@ Row config_row(const HwConfig& c, const std::vector<Row>& methods, std::vector<b
     r.method_id = "exp2_log2_" + c.pow_id;
     r.name = "exp2(n log2 t) unit " + c.pow_id;
     r.hardware = "log2 and exp2 tables with interpolation, a multiplier by n (rtl/brdf_pow.v)";
+    return r;
+  }
+  if (c.design == Design::kSeg) {
+    // A third family: its figures are the RTL's, checked against seg_unit.
+    r.k = -1;
+    r.method_id = "seg_unit";
+    r.name = "segmented quadratic in n (1 - cos)";
+    r.hardware = "a PROM of quadratics per segment and set of n, two multipliers (rtl/brdf_seg.v)";
     return r;
   }
   r.name = c.k == 0 ? "quadratic"
@@ -782,101 +798,140 @@ void md_fronts(std::ostringstream& md, const std::vector<Row>& rows) {
       }
 }
 
-// The block's family against the pow unit, per device and cost: for each
-// accuracy target (every row's worst rel, n <= 1000), the cheapest block row
-// and the cheapest pow row that meet it; then in one sentence where the
-// block is the cheaper choice and from where the pow unit dominates.
-void md_rival(std::ostringstream& md, const std::vector<Row>& rows) {
-  std::vector<const Row*> blocks, pows;
-  for (const Row& r : rows) {
-    if (!r.acc || !r.latency) continue;
-    if (r.is_block()) blocks.push_back(&r);
-    if (r.is_pow()) pows.push_back(&r);
+// A family of designs in the comparison: the block's rows (any k and
+// widths), the pow unit's, the segmented quadratic's.
+struct Family {
+  std::string name;  // "block", "pow unit", "segmented quadratic"
+  std::string column;  // its columns' name: "block", "pow", "seg"
+  std::vector<const Row*> rows;
+};
+
+// The row of `family` cheapest in cost c on device d that meets the target
+// (worst rel, n <= 1000), or nullptr.
+const Row* cheapest_meeting(const Family& family, double target, int c, size_t d) {
+  const Row* best = nullptr;
+  for (const Row* r : family.rows)
+    if (*r->error(0) <= target && r->cost(c, d) && (!best || *r->cost(c, d) < *best->cost(c, d)))
+      best = r;
+  return best;
+}
+
+// "k2 129.9 ns", "pow_lin5 777 (4)" (logic cells, the UP5K's DSPs), "none".
+std::string rival_cost_text(const Row* r, int c, size_t d) {
+  if (!r) return "none";
+  if (c == 0) return r->id + " " + num(*r->cost(c, d), "%.1f") + " ns";
+  return r->id + " " + std::to_string(static_cast<int>(*r->cost(c, d))) +
+         (devices()[d].dsp ? " (" + std::to_string(r->pnr[d]->dsp) + ")" : "");
+}
+
+// The index of the family whose cheapest row meeting the target costs
+// least (the first of equals), or -1 when none meets it.
+int rival_winner(const std::vector<Family>& families, double target, int c, size_t d) {
+  int winner = -1;
+  const Row* best = nullptr;
+  for (size_t f = 0; f < families.size(); ++f) {
+    const Row* r = cheapest_meeting(families[f], target, c, d);
+    if (r && (!best || *r->cost(c, d) < *best->cost(c, d))) best = r, winner = static_cast<int>(f);
   }
-  if (pows.empty()) return;
-  md << "\n## The paper's block against the log2/exp2 pow unit\n\n"
-     << "For each accuracy target (worst rel, n ≤ 1000, the rows' own figures), the cheapest "
-        "block row (any k and widths) and the cheapest pow row that meet it, per device, in "
-        "latency and in logic cells (the UP5K's DSPs in brackets; rows that do not fit are "
-        "left out).\n\n";
-  std::vector<double> targets;
-  for (const Row* r : blocks) targets.push_back(*r->error(0));
-  for (const Row* r : pows) targets.push_back(*r->error(0));
-  std::sort(targets.begin(), targets.end(), std::greater<double>());
-  targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
-  const auto cheapest = [&](const std::vector<const Row*>& set, double target, int c,
-                            size_t d) -> const Row* {
-    const Row* best = nullptr;
-    for (const Row* r : set)
-      if (*r->error(0) <= target && r->cost(c, d) && (!best || *r->cost(c, d) < *best->cost(c, d)))
-        best = r;
-    return best;
-  };
-  const auto cost_text = [&](const Row* r, int c, size_t d) {
-    if (!r) return std::string("none");
-    if (c == 0) return r->id + " " + num(*r->cost(c, d), "%.1f") + " ns";
-    return r->id + " " + std::to_string(static_cast<int>(*r->cost(c, d))) +
-           (devices()[d].dsp ? " (" + std::to_string(r->pnr[d]->dsp) + ")" : "");
-  };
+  return winner;
+}
+
+// One table per cost: a target a line, the cheapest row of each family on
+// each device.
+void md_rival_tables(std::ostringstream& md, const std::vector<Family>& families,
+                     const std::vector<double>& targets) {
   for (int c = 0; c < 2; ++c) {
     md << "| target rel |";
-    for (const Device& dv : devices()) md << " " << dv.id << " block | " << dv.id << " pow |";
+    for (const Device& dv : devices())
+      for (const Family& f : families) md << " " << dv.id << " " << f.column << " |";
     md << " (" << (c == 0 ? "latency" : "logic cells") << ")\n|---|";
-    for (size_t d = 0; d < devices().size(); ++d) md << "---|---|";
+    for (size_t i = 0; i < devices().size() * families.size(); ++i) md << "---|";
     md << "\n";
     for (const double t : targets) {
       md << "| " << pct(t) << " |";
       for (size_t d = 0; d < devices().size(); ++d)
-        md << " " << cost_text(cheapest(blocks, t, c, d), c, d) << " | "
-           << cost_text(cheapest(pows, t, c, d), c, d) << " |";
+        for (const Family& f : families)
+          md << " " << rival_cost_text(cheapest_meeting(f, t, c, d), c, d) << " |";
       md << "\n";
     }
     md << "\n";
   }
-  // Who wins, target by target (loosest first), in runs: "from X to Y the
-  // block (its row at Y against the pow row at Y)", and so on.
-  for (size_t d = 0; d < devices().size(); ++d)
-    for (int c = 0; c < 2; ++c) {
-      std::vector<std::string> runs;
-      std::string run_winner;
-      double run_from = 0, run_to = 0;
-      const auto close_run = [&] {
-        if (run_winner.empty()) return;
-        const Row* b = cheapest(blocks, run_to, c, d);
-        const Row* p = cheapest(pows, run_to, c, d);
-        const std::string range = run_from == run_to
-                                      ? "at " + pct(run_to)
-                                      : "from " + pct(run_from) + " to " + pct(run_to);
-        std::string line = range + " the " + run_winner;
-        if (run_winner == "block")
-          line += " (" + cost_text(b, c, d) +
-                  (p ? " against " + cost_text(p, c, d) : std::string(", no pow row meets it")) +
-                  ")";
-        else if (run_winner == "pow unit")
-          line += " (" + cost_text(p, c, d) +
-                  (b ? " against " + cost_text(b, c, d) : std::string(", no block row meets it")) +
-                  ")";
-        runs.push_back(line);
-      };
-      for (const double t : targets) {
-        const Row* b = cheapest(blocks, t, c, d);
-        const Row* p = cheapest(pows, t, c, d);
-        const std::string winner = !b && !p                                         ? ""
-                                   : (b && (!p || *b->cost(c, d) < *p->cost(c, d))) ? "block"
-                                                                                    : "pow unit";
-        if (winner != run_winner) {
-          close_run();
-          run_winner = winner;
-          run_from = t;
-        }
-        run_to = t;
-      }
-      close_run();
-      md << "- **" << devices()[d].id << ", " << (c == 0 ? "latency" : "area") << "**, the "
-         << (c == 0 ? "faster" : "smaller") << " for a target of worst rel: ";
-      for (size_t i = 0; i < runs.size(); ++i) md << (i ? "; " : "") << runs[i];
-      md << (runs.empty() ? "no row has figures" : "") << ".\n";
+}
+
+// Who wins on device d in cost c, target by target (loosest first), in
+// runs: "from X to Y the block (its row at Y against the others' at Y)".
+std::string rival_runs(const std::vector<Family>& families, const std::vector<double>& targets,
+                       int c, size_t d) {
+  std::string text;
+  int run_winner = -1;
+  double run_from = 0, run_to = 0;
+  const auto close_run = [&] {
+    if (run_winner < 0) return;
+    std::string against;
+    for (size_t f = 0; f < families.size(); ++f) {
+      const Row* r = cheapest_meeting(families[f], run_to, c, d);
+      if (static_cast<int>(f) != run_winner && r)
+        against += (against.empty() ? " against " : " and ") + rival_cost_text(r, c, d);
     }
+    const Family& w = families[static_cast<size_t>(run_winner)];
+    text += (text.empty() ? "" : "; ") +
+            (run_from == run_to ? "at " + pct(run_to)
+                                : "from " + pct(run_from) + " to " + pct(run_to)) +
+            " the " + w.name + " (" +
+            rival_cost_text(cheapest_meeting(w, run_to, c, d), c, d) +
+            (against.empty() ? ", no other family's row meets it" : against) + ")";
+  };
+  for (const double t : targets) {
+    const int winner = rival_winner(families, t, c, d);
+    if (winner != run_winner) {
+      close_run();
+      run_winner = winner;
+      run_from = t;
+    }
+    run_to = t;
+  }
+  close_run();
+  return text.empty() ? "no row has figures" : text;
+}
+
+// The block's family against its rivals, the pow unit and the segmented
+// quadratic, per device and cost: for each accuracy target (every row's
+// worst rel, n <= 1000), the cheapest row of each family that meets it;
+// then in one sentence where each family is the cheaper choice.
+void md_rival(std::ostringstream& md, const std::vector<Row>& rows) {
+  std::vector<Family> families{{"block", "block", {}},
+                               {"pow unit", "pow", {}},
+                               {"segmented quadratic", "seg", {}}};
+  for (const Row& r : rows) {
+    if (!r.acc || !r.latency) continue;
+    if (r.is_block()) families[0].rows.push_back(&r);
+    if (r.is_pow()) families[1].rows.push_back(&r);
+    if (r.is_seg()) families[2].rows.push_back(&r);
+  }
+  const bool pows = !families[1].rows.empty(), segs = !families[2].rows.empty();
+  if (!pows && !segs) return;
+  // Only the families with rows.
+  families.erase(std::remove_if(families.begin() + 1, families.end(),
+                                [](const Family& f) { return f.rows.empty(); }),
+                 families.end());
+  md << "\n## The paper's block against "
+     << (pows ? std::string("the log2/exp2 pow unit") + (segs ? " and " : "") : "")
+     << (segs ? "the segmented quadratic" : "") << "\n\n"
+     << "For each accuracy target (worst rel, n ≤ 1000, the rows' own figures), the cheapest "
+        "row of each family (the block: any k and widths) that meets it, per device, in "
+        "latency and in logic cells (the UP5K's DSPs in brackets; rows that do not fit are "
+        "left out).\n\n";
+  std::vector<double> targets;
+  for (const Family& f : families)
+    for (const Row* r : f.rows) targets.push_back(*r->error(0));
+  std::sort(targets.begin(), targets.end(), std::greater<double>());
+  targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
+  md_rival_tables(md, families, targets);
+  for (size_t d = 0; d < devices().size(); ++d)
+    for (int c = 0; c < 2; ++c)
+      md << "- **" << devices()[d].id << ", " << (c == 0 ? "latency" : "area") << "**, the "
+         << (c == 0 ? "faster" : "smaller") << " for a target of worst rel: "
+         << rival_runs(families, targets, c, d) << ".\n";
 }
 
 // The goals against the paper's block (k = 0 at the default widths).

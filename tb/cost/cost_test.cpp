@@ -16,6 +16,7 @@
 #include "brdf/fixed.h"
 #include "brdf/methods.h"
 #include "brdf/pow_unit.h"
+#include "brdf/seg_unit.h"
 #include "brdf/prom.h"
 #include "code_accuracy.h"
 #include "config.h"
@@ -150,7 +151,7 @@ TEST_CASE("a stream row is the block of the same widths, placed and routed in it
   nlohmann::json j = to_json(c[0]);
   j["design"] = "pipe";
   CHECK_THROWS_WITH(config_from_json(j, "f.json: config"),
-                    "f.json: config.design: expected block, stream or pow, got 'pipe'");
+                    "f.json: config.design: expected block, stream, pow or seg, got 'pipe'");
 }
 
 TEST_CASE("pipeline= and outreg= set the RTL's Pipeline and OutReg, checked") {
@@ -270,6 +271,54 @@ TEST_CASE("a pow row names a configuration of the pow unit, with its own latency
     });
     CHECK(swept);
   }
+}
+
+TEST_CASE("a seg row is the segmented quadratic, with its own latency and PROM image") {
+  std::string error;
+  const std::vector<HwConfig> c = parse_configs("a 0 16 24 14\ns seg  # a comment\n", "c.txt", error);
+  REQUIRE(error.empty());
+  REQUIRE(c.size() == 2);
+  CHECK(c[1].design == Design::kSeg);
+  CHECK(std::string(design_name(c[1].design)) == "seg");
+  CHECK(c[1].latency() == brdf::seg::kLatency);
+  CHECK(c[1].latency() == 4);
+  CHECK(c[1].default_widths());
+  const HwConfig back = config_from_json(to_json(c[1]), "x");
+  CHECK(back.design == Design::kSeg);
+  CHECK(back.same_design(c[1]));
+  CHECK_FALSE(back.same_design(c[0]));
+  // (configs.txt text, the error it gives): one line each.
+  const std::pair<const char*, const char*> cases[] = {
+      {"a 0 16 24 14\nseg8 seg extra\n", "c.txt: line 2: expected 'id seg', got 'seg8 seg extra'"},
+      {"a 0 16 24 14\nseg8 seg pipeline=1\n",
+       "c.txt: line 2: expected 'id seg', got 'seg8 seg pipeline=1'"},
+      {"seg8 seg\n", "c.txt: line 1: design: the first configuration must be a block"},
+      {"a 0 16 24 14\ns seg\ns seg\n", "c.txt: line 3: id: 's' is defined twice"},
+      // A lone id is a block line short of its fields, whatever its name.
+      {"seg\n",
+       "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
+       "[outreg=0|1]', got 'seg'"},
+  };
+  for (const auto& [text, expected] : cases) {
+    CAPTURE(text);
+    CHECK(parse_error(text) == expected);
+  }
+  // The harness: Design "seg" and the PROM image, the same text as the
+  // committed rom/seg/seg8.hex.
+  const HarnessParams h = harness_params(c[1], "w");
+  CHECK(h.error.empty());
+  CHECK(h.params == " -set Design \"seg\" -set PromFile \"w/s.hex\"");
+  REQUIRE(h.images.size() == 1);
+  CHECK(h.images[0].first == "w/s.hex");
+  CHECK(h.images[0].second == read_file(BRDF_COST_SEG_HEX));
+  // The committed file has the row, not first (ctest's quick run stays the paper's).
+  const std::vector<HwConfig> committed =
+      parse_configs(read_file(BRDF_COST_CONFIGS), "configs.txt", error);
+  REQUIRE(error.empty());
+  const HwConfig* seg8 = find_config(committed, "seg8");
+  REQUIRE(seg8);
+  CHECK(seg8->design == Design::kSeg);
+  CHECK(committed[0].design == Design::kBlock);
 }
 
 TEST_CASE("an n list is increasing, within 1..1000, and its errors say so") {
@@ -698,3 +747,77 @@ TEST_CASE("the report gives each seed's Fmax, the throughput and its Pareto fron
   CHECK(error2 == f.work + "/pnr/d-up5k.json: seeds: expected 1,2,3 as in " + f.work +
                       "/pnr/a-hx8k.json, got 1");
 }
+
+namespace {
+
+// The RTL stage's file of a rival's row, with known figures.
+void write_rtl(const ReportFixture& f, const HwConfig& c, double rel, double abs) {
+  const nlohmann::json j = {{"tool", "brdf-cost-rtl"},
+                            {"config", to_json(c)},
+                            {"latency_cycles", c.latency()},
+                            {"golden_checked", true},
+                            {"accuracy", to_json(fixture_accuracy(rel, abs))},
+                            {"speed", nullptr}};
+  REQUIRE(write_json(f.work + "/rtl/" + c.id + ".json", j).empty());
+}
+
+}  // namespace
+
+TEST_CASE("the segmented quadratic is a family of its own: its points, its columns, its runs") {
+  ReportFixture f = write_fixture();
+  // The fixture's blocks a..d, a pow row and a seg row: on the UP5K the
+  // seg row (4 cycles at 50 MHz, 80 ns, 0.04 %) beats every block and the
+  // pow unit (10 cycles at 40 MHz, 250 ns, 0.5 %) from 1.5 % down; the
+  // paper's block (a, 66.7 ns) stays faster at 3 %.
+  const std::string text = read_file(f.configs) + "p pow lin5\ns seg\n";
+  std::ofstream(f.configs) << text;
+  std::string error;
+  const std::vector<HwConfig> c = parse_configs(text, f.configs, error);
+  REQUIRE(c.size() == 7);
+  const std::vector<int> seeds{1, 2, 3};
+  write_rtl(f, c[5], 0.005, 0.003);
+  write_rtl(f, c[6], 0.0004, 0.0013);
+  write_pnr(f, c[5], "up5k", seeds, {40, 39, 38});
+  write_pnr(f, c[6], "up5k", seeds, {48, 50, 49});
+  write_pnr(f, c[5], "hx8k", seeds, {70, 71, 72});
+  write_pnr(f, c[6], "hx8k", seeds, {40, 41, 42});
+  ReportOptions o;
+  o.work = f.work;
+  o.configs = f.configs;
+  o.out = f.out;
+  o.plot_dir = BRDF_COST_PLOT_DIR;
+  o.gnuplot = BRDF_COST_GNUPLOT;
+  REQUIRE(write_report(o, error) == 0);
+  CHECK(error.empty());
+  auto rows = read_sweep(f.out + "/sweep.csv");
+  CHECK(rows["s"]["design"] == "seg");
+  CHECK(rows["s"]["k"] == "");
+  CHECK(rows["s"]["latency_cycles"] == "4");
+  CHECK(rows["s"]["up5k_latency_ns"] == "80");
+  CHECK(rows["s"]["accuracy_source"] == "RTL = golden");
+  CHECK(rows["s"]["pareto_rel_ns"] == "hx8k up5k");
+  // Its own points file (its colour in the plots); the others keep theirs.
+  const std::string seg_points = read_file(f.work + "/plot/points_seg_up5k.csv");
+  CHECK(seg_points.find("\ns,80,") != std::string::npos);
+  CHECK(read_file(f.work + "/plot/points_up5k.csv").find("\ns,") == std::string::npos);
+  CHECK(read_file(f.work + "/plot/points_pow_up5k.csv").find("\np,250,") != std::string::npos);
+  CHECK(read_file(f.work + "/plot/plot_vars.gp").find(" points_seg_hx8k.csv ") != std::string::npos);
+  CHECK(std::filesystem::file_size(f.out + "/pareto_latency.png") > 0);
+  const std::string md = read_file(f.out + "/report.md");
+  CHECK(md.find("## The paper's block against the log2/exp2 pow unit and the segmented "
+                "quadratic") != std::string::npos);
+  CHECK(md.find("| target rel | hx8k block | hx8k pow | hx8k seg | up5k block | up5k pow | up5k "
+                "seg | (latency)") != std::string::npos);
+  CHECK(md.find("| 0.04 % | none | none | s 95.2 ns | none | none | s 80.0 ns |") !=
+        std::string::npos);
+  CHECK(md.find("- **up5k, latency**, the faster for a target of worst rel: at 3 % the block "
+                "(a 66.7 ns against p 250.0 ns and s 80.0 ns); from 1.5 % to 0.04 % the "
+                "segmented quadratic (s 80.0 ns, no other family's row meets it).\n") !=
+        std::string::npos);
+  // Equal costs: the first family, the block, then the pow unit.
+  CHECK(md.find("- **hx8k, area**, the smaller for a target of worst rel: at 3 % the block (a 300 "
+                "against p 300 and s 300); from 1.5 % to 0.5 % the pow unit (p 300 against s "
+                "300); from 0.35 % to 0.04 % the segmented quadratic") != std::string::npos);
+  CHECK(md.find("| s | — | seg: 8 segments, 96 sets of n |") != std::string::npos);
+}
+

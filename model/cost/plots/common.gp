@@ -12,6 +12,9 @@ up = "#1b9e77"
 # The log2/exp2 pow unit's points, beside the block's on each device.
 hx_pow = "#7570b3"
 up_pow = "#e7298a"
+# The segmented quadratic's, a third family.
+hx_seg = "#a6761d"
+up_seg = "#e6ab02"
 # datadir/plot_vars.gp, written with the CSV files, names the files that
 # hold points (series) and the ranges of the axes where all points have one
 # value (xrange_ns, xrange_lc, yrange_rel, yrange_abs; "[*:*]" otherwise),
