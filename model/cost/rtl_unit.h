@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -144,17 +145,27 @@ nlohmann::json measure_unit_speed(const Stage& s, double bench_seconds) {
           {"seconds_each", bench_seconds}};
 }
 
+// A stage's options of its own: add() puts them on the command line,
+// check() runs after parsing and before the work, "" or why they are bad
+// (exit 2).
+struct StageExtras {
+  std::function<void(cli::App&)> add;
+  std::function<std::string()> check;
+};
+
 // The whole stage of cfg: its command line (about: the --help text), the
 // latency, the accuracy, the speed, the JSON. The exit status.
 template <typename Stage>
 int run_unit_stage(const Stage& s, const HwConfig& cfg, const std::string& about, int argc,
-                   char** argv) {
+                   char** argv, const StageExtras& extras = {}) {
   cli::App app{about};
   RtlStageOptions o;
   add_rtl_stage_options(app, o);
+  if (extras.add) extras.add(app);
   if (const auto rc = cli::parse(app, argc, argv, s.tool)) return *rc;
-  if (const std::string why = check_rtl_stage_options(o); !why.empty())
-    return cli::fail(s.tool, 2, why);
+  std::string why = check_rtl_stage_options(o);
+  if (why.empty() && extras.check) why = extras.check();
+  if (!why.empty()) return cli::fail(s.tool, 2, why);
   return run_rtl_stage(
       s.tool, cfg, o, true, [&] { return s.make()->measure_latency(); },
       [&](int latency, RangeAccuracy& acc) { return measure_unit_accuracy(s, o, latency, acc); },

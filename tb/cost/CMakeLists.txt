@@ -81,6 +81,7 @@ endfunction()
 # The stream wrapper's row, and the pow unit's (its latency too).
 cost_pnr_first_row(stream "^[A-Za-z0-9_]+[ \t].*[ \t]stream[ \t]*$" "" 20)
 cost_pnr_first_row(pow "^[A-Za-z0-9_]+[ \t]+pow[ \t]" ", 10 cycles" 12)
+cost_pnr_first_row(seg "^[A-Za-z0-9_]+[ \t]+seg[ \t]*(#.*)?$" ", 4 cycles" 12)
 
 # A failed tool, a missing report, a malformed report: one line, exit 2.
 add_test(NAME cost.pnr_reports_failed_yosys
@@ -149,6 +150,29 @@ add_test(NAME cost.rtl_catches_prom_fault
           "-DEXPECT_REGEX=brdf-cost-rtl-${first_config}: at n=300, cos code [0-9]+ the RTL gives [0-9]+, the golden datapath [0-9]+"
           -P ${expect} -- $<TARGET_FILE:brdf-cost-rtl-${first_config}> --n-list 300
           --bench-seconds 0 --fault-prom 300:12)
+
+# The segmented quadratic's RTL stage catches a planted PROM fault against
+# seg::seg_unit (its Verilated build exists with BRDF_COST_ALL_CONFIGS),
+# and refuses a bad one in one line.
+file(STRINGS ${configs} seg_rows REGEX "^[A-Za-z0-9_]+[ \t]+seg[ \t]*(#.*)?$")
+set(seg_row none)
+if(seg_rows)
+  list(GET seg_rows 0 seg_row)
+  string(REGEX MATCH "^[A-Za-z0-9_]+" seg_row "${seg_row}")
+endif()
+if(TARGET brdf-cost-rtl-${seg_row})
+  # Word 648 is set 81 (n = 288..319), segment 0; bit 17 is half of its C.
+  add_test(NAME cost.rtl_seg_catches_prom_fault
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=brdf-cost-rtl-${seg_row}: at n=300, cos code [0-9]+ the RTL gives [0-9]+, the golden seg::seg_unit [0-9]+"
+            -P ${expect} -- $<TARGET_FILE:brdf-cost-rtl-${seg_row}> --n-list 300
+            --bench-seconds 0 --fault-prom 648:17)
+  add_test(NAME cost.rtl_seg_refuses_bad_fault
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+            "-DEXPECT_REGEX=^brdf-cost-rtl-${seg_row}: --fault-prom: expected ADDR:BIT, ADDR 0\\.\\.1023, BIT 0\\.\\.53, got '1:54'"
+            -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- $<TARGET_FILE:brdf-cost-rtl-${seg_row}> --fault-prom 1:54)
+endif()
 
 # The report: doctored stage files from the quick run.
 add_test(NAME cost.report_bad_work_setup

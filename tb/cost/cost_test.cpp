@@ -45,6 +45,24 @@ std::string parse_error(const std::string& text) {
   return error;
 }
 
+// A block row, then the line given: both parsed.
+std::vector<HwConfig> block_and_row(const std::string& line) {
+  std::string error;
+  std::vector<HwConfig> c = parse_configs("a 0 16 24 14\n" + line, "c.txt", error);
+  REQUIRE(error.empty());
+  REQUIRE(c.size() == 2);
+  return c;
+}
+
+// Each (configs.txt text, the one-line error it gives).
+template <size_t N>
+void check_parse_errors(const std::pair<const char*, const char*> (&cases)[N]) {
+  for (const auto& [text, expected] : cases) {
+    CAPTURE(text);
+    CHECK(parse_error(text) == expected);
+  }
+}
+
 // Rows without the keys pipeline= and outreg=, with either or both, in
 // either order: a, p, q, s, t, u, v.
 std::vector<HwConfig> key_rows() {
@@ -113,10 +131,7 @@ TEST_CASE("configs.txt errors name the line and the field") {
       {"a 0 18 24 14 pipeline=1\n",
        "c.txt: line 1: pipeline: the pipelined block has the default widths only (16 24 14)"},
   };
-  for (const auto& [text, expected] : cases) {
-    CAPTURE(text);
-    CHECK(parse_error(text) == expected);
-  }
+  check_parse_errors(cases);
   // The PROM format's own check: a(1000) = 786.4 needs 10 integer bits.
   CHECK(parse_error("a 0 16 20 12\n").rfind("c.txt: line 1: ", 0) == 0);
   CHECK(parse_error("a 0 16 20 12\n").size() > std::string("c.txt: line 1: ").size());
@@ -213,10 +228,7 @@ TEST_CASE("pipeline= and outreg= set the RTL's Pipeline and OutReg, checked") {
        "c.txt: line 2: design: a stream row needs a block row of the same squarings, widths and "
        "pipeline before it"},
   };
-  for (const auto& [text, expected] : cases) {
-    CAPTURE(text);
-    CHECK(parse_error(text) == expected);
-  }
+  check_parse_errors(cases);
 }
 
 TEST_CASE("Yosys sets the harness's Pipeline and OutReg exactly when the row does") {
@@ -245,9 +257,7 @@ TEST_CASE("Yosys sets the harness's Pipeline and OutReg exactly when the row doe
 
 TEST_CASE("a pow row names a configuration of the pow unit, with its own latency") {
   std::string error;
-  const std::vector<HwConfig> c = parse_configs("a 0 16 24 14\np pow lin5\n", "c.txt", error);
-  REQUIRE(error.empty());
-  REQUIRE(c.size() == 2);
+  const std::vector<HwConfig> c = block_and_row("p pow lin5\n");
   CHECK(c[1].design == Design::kPow);
   CHECK(c[1].pow_id == "lin5");
   CHECK(c[1].latency() == brdf::pow::find_pow_config("lin5")->latency);
@@ -275,9 +285,7 @@ TEST_CASE("a pow row names a configuration of the pow unit, with its own latency
 
 TEST_CASE("a seg row is the segmented quadratic, with its own latency and PROM image") {
   std::string error;
-  const std::vector<HwConfig> c = parse_configs("a 0 16 24 14\ns seg  # a comment\n", "c.txt", error);
-  REQUIRE(error.empty());
-  REQUIRE(c.size() == 2);
+  const std::vector<HwConfig> c = block_and_row("s seg  # a comment\n");
   CHECK(c[1].design == Design::kSeg);
   CHECK(std::string(design_name(c[1].design)) == "seg");
   CHECK(c[1].latency() == brdf::seg::kLatency);
@@ -299,10 +307,7 @@ TEST_CASE("a seg row is the segmented quadratic, with its own latency and PROM i
        "c.txt: line 1: expected 'id squarings cos_frac a_word a_frac [design] [pipeline=P] "
        "[outreg=0|1]', got 'seg'"},
   };
-  for (const auto& [text, expected] : cases) {
-    CAPTURE(text);
-    CHECK(parse_error(text) == expected);
-  }
+  check_parse_errors(cases);
   // The harness: Design "seg" and the PROM image, the same text as the
   // committed rom/seg/seg8.hex.
   const HarnessParams h = harness_params(c[1], "w");
