@@ -23,10 +23,14 @@ constexpr int kProductBitsMax = 64;
 
 const char* design_name(Design d) {
   switch (d) {
-    case Design::kStream: return "stream";
-    case Design::kPow: return "pow";
-    case Design::kSeg: return "seg";
-    case Design::kBlock: break;
+    case Design::kStream:
+      return "stream";
+    case Design::kPow:
+      return "pow";
+    case Design::kSeg:
+      return "seg";
+    case Design::kBlock:
+      break;
   }
   return "block";
 }

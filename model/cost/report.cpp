@@ -268,8 +268,7 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
       pts << "id,latency_ns,lc,dsp,throughput_mps,rel,abs,label\n";
       bool any = false;
       for (const Row& r : rows) {
-        if (!r.competes() || r.cfg.design != family || !r.acc || !r.pnr[d] || !r.latency)
-          continue;
+        if (!r.competes() || r.cfg.design != family || !r.acc || !r.pnr[d] || !r.latency) continue;
         const std::string label =
             r.id + (devices()[d].dsp ? " (" + std::to_string(r.pnr[d]->dsp) + " DSP)" : "");
         pts << r.id << "," << sweep::csv_number(*r.latency_ns(d)) << "," << r.pnr[d]->lc << ","
@@ -281,9 +280,8 @@ std::vector<std::pair<std::string, std::string>> plot_data(const std::vector<Row
       // gnuplot refuses a file without data: one point off the axes (and
       // the plots leave it out).
       if (!any) pts << "none,NaN,NaN,0,NaN,NaN,NaN,\"\"\n";
-      const std::string prefix = family == Design::kBlock
-                                     ? "points_"
-                                     : "points_" + std::string(design_name(family)) + "_";
+      const std::string prefix =
+          family == Design::kBlock ? "points_" : "points_" + std::string(design_name(family)) + "_";
       files.emplace_back(prefix + dev + ".csv", pts.str());
       if (any) series.push_back(files.back().first);
     }
@@ -801,7 +799,7 @@ void md_fronts(std::ostringstream& md, const std::vector<Row>& rows) {
 // A family of designs in the comparison: the block's rows (any k and
 // widths), the pow unit's, the segmented quadratic's.
 struct Family {
-  std::string name;  // "block", "pow unit", "segmented quadratic"
+  std::string name;    // "block", "pow unit", "segmented quadratic"
   std::string column;  // its columns' name: "block", "pow", "seg"
   std::vector<const Row*> rows;
 };
@@ -877,8 +875,7 @@ std::string rival_runs(const std::vector<Family>& families, const std::vector<do
     text += (text.empty() ? "" : "; ") +
             (run_from == run_to ? "at " + pct(run_to)
                                 : "from " + pct(run_from) + " to " + pct(run_to)) +
-            " the " + w.name + " (" +
-            rival_cost_text(cheapest_meeting(w, run_to, c, d), c, d) +
+            " the " + w.name + " (" + rival_cost_text(cheapest_meeting(w, run_to, c, d), c, d) +
             (against.empty() ? ", no other family's row meets it" : against) + ")";
   };
   for (const double t : targets) {
@@ -899,9 +896,8 @@ std::string rival_runs(const std::vector<Family>& families, const std::vector<do
 // worst rel, n <= 1000), the cheapest row of each family that meets it;
 // then in one sentence where each family is the cheaper choice.
 void md_rival(std::ostringstream& md, const std::vector<Row>& rows) {
-  std::vector<Family> families{{"block", "block", {}},
-                               {"pow unit", "pow", {}},
-                               {"segmented quadratic", "seg", {}}};
+  std::vector<Family> families{
+      {"block", "block", {}}, {"pow unit", "pow", {}}, {"segmented quadratic", "seg", {}}};
   for (const Row& r : rows) {
     if (!r.acc || !r.latency) continue;
     if (r.is_block()) families[0].rows.push_back(&r);
@@ -930,8 +926,8 @@ void md_rival(std::ostringstream& md, const std::vector<Row>& rows) {
   for (size_t d = 0; d < devices().size(); ++d)
     for (int c = 0; c < 2; ++c)
       md << "- **" << devices()[d].id << ", " << (c == 0 ? "latency" : "area") << "**, the "
-         << (c == 0 ? "faster" : "smaller") << " for a target of worst rel: "
-         << rival_runs(families, targets, c, d) << ".\n";
+         << (c == 0 ? "faster" : "smaller")
+         << " for a target of worst rel: " << rival_runs(families, targets, c, d) << ".\n";
 }
 
 // The goals against the paper's block (k = 0 at the default widths).

@@ -60,7 +60,8 @@ int main(int argc, char** argv) {
       [&](uint32_t n, uint32_t cos) { return golden(n, cos).spec; });
   return brdf::cost::run_unit_stage(
       stage, cfg,
-      "The cost sweep's configuration " + cfg.id + " in the Verilated RTL: the log2/exp2 pow unit " +
-          cfg.pow_id + ": latency, accuracy over every cos code of every n, Verilator cycles/s.",
+      "The cost sweep's configuration " + cfg.id +
+          " in the Verilated RTL: the log2/exp2 pow unit " + cfg.pow_id +
+          ": latency, accuracy over every cos code of every n, Verilator cycles/s.",
       argc, argv);
 }

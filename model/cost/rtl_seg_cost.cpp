@@ -55,7 +55,8 @@ int main(int argc, char** argv) {
       [&](uint32_t n, uint32_t cos) { return brdf::seg::seg_unit(table, n, cos).spec; });
   return brdf::cost::run_unit_stage(
       stage, cfg,
-      "The cost sweep's configuration " + cfg.id + " in the Verilated RTL: the segmented "
+      "The cost sweep's configuration " + cfg.id +
+          " in the Verilated RTL: the segmented "
           "quadratic: latency, accuracy over every cos code of every n, Verilator cycles/s.",
       argc, argv, extras);
 }

@@ -55,7 +55,8 @@ class UnitRtl {
     return brdf::cost::measure_latency(top_, [this] { tick(); });
   }
   std::vector<uint32_t> every_code(uint32_t n, int latency) {
-    return brdf::cost::every_code(top_, [this] { tick(); }, n, fmt::kCosFrac, latency);
+    return brdf::cost::every_code(
+        top_, [this] { tick(); }, n, fmt::kCosFrac, latency);
   }
   Top& top() { return top_; }
 
