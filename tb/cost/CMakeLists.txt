@@ -11,6 +11,9 @@ add_executable(cost_tests cost_test.cpp)
 target_link_libraries(cost_tests PRIVATE brdf_cost Catch2::Catch2WithMain)
 target_compile_definitions(cost_tests PRIVATE BRDF_COST_CONFIGS="${configs}"
                            BRDF_COST_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
+                           BRDF_COST_SEG_HEX="${BRDF_ROM_DIR}/seg/seg8.hex"
+                           BRDF_COST_PLOT_DIR="${BRDF_COST_PLOT_DIR}"
+                           BRDF_COST_GNUPLOT="${BRDF_COST_GNUPLOT}"
                            BRDF_COST_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/out/unit")
 catch_discover_tests(cost_tests TEST_PREFIX "cost.")
 
@@ -78,6 +81,7 @@ endfunction()
 # The stream wrapper's row, and the pow unit's (its latency too).
 cost_pnr_first_row(stream "^[A-Za-z0-9_]+[ \t].*[ \t]stream[ \t]*$" "" 20)
 cost_pnr_first_row(pow "^[A-Za-z0-9_]+[ \t]+pow[ \t]" ", 10 cycles" 12)
+cost_pnr_first_row(seg "^[A-Za-z0-9_]+[ \t]+seg[ \t]*(#.*)?$" ", 4 cycles" 12)
 
 # A failed tool, a missing report, a malformed report: one line, exit 2.
 add_test(NAME cost.pnr_reports_failed_yosys
@@ -147,6 +151,29 @@ add_test(NAME cost.rtl_catches_prom_fault
           -P ${expect} -- $<TARGET_FILE:brdf-cost-rtl-${first_config}> --n-list 300
           --bench-seconds 0 --fault-prom 300:12)
 
+# The segmented quadratic's RTL stage catches a planted PROM fault against
+# seg::seg_unit (its Verilated build exists with BRDF_COST_ALL_CONFIGS),
+# and refuses a bad one in one line.
+file(STRINGS ${configs} seg_rows REGEX "^[A-Za-z0-9_]+[ \t]+seg[ \t]*(#.*)?$")
+set(seg_row none)
+if(seg_rows)
+  list(GET seg_rows 0 seg_row)
+  string(REGEX MATCH "^[A-Za-z0-9_]+" seg_row "${seg_row}")
+endif()
+if(TARGET brdf-cost-rtl-${seg_row})
+  # Word 648 is set 81 (n = 288..319), segment 0; bit 17 is half of its C.
+  add_test(NAME cost.rtl_seg_catches_prom_fault
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=brdf-cost-rtl-${seg_row}: at n=300, cos code [0-9]+ the RTL gives [0-9]+, the golden seg::seg_unit [0-9]+"
+            -P ${expect} -- $<TARGET_FILE:brdf-cost-rtl-${seg_row}> --n-list 300
+            --bench-seconds 0 --fault-prom 648:17)
+  add_test(NAME cost.rtl_seg_refuses_bad_fault
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2
+            "-DEXPECT_REGEX=^brdf-cost-rtl-${seg_row}: --fault-prom: expected ADDR:BIT, ADDR 0\\.\\.1023, BIT 0\\.\\.53, got '1:54'"
+            -DEXPECT_STDERR_LINES=1
+            -P ${expect} -- $<TARGET_FILE:brdf-cost-rtl-${seg_row}> --fault-prom 1:54)
+endif()
+
 # The report: doctored stage files from the quick run.
 add_test(NAME cost.report_bad_work_setup
   COMMAND ${CMAKE_COMMAND} -DSRC=${work}/quick -DOUT=${work}/bad -DFIRST=${first_config}
@@ -215,11 +242,16 @@ foreach(k 0 3)
   endforeach()
 endforeach()
 add_test(NAME cost.harness_lint_pow COMMAND ${harness_lint} -GDesign=\"pow\" ${pow_rtl_sources})
+# The segmented quadratic, with its PROM image.
+get_property(seg_rtl_sources GLOBAL PROPERTY BRDF_SEG_RTL_SOURCES)
+add_test(NAME cost.harness_lint_seg
+  COMMAND ${harness_lint} -GDesign=\"seg\" -GPromFile=\"${BRDF_ROM_DIR}/seg/seg8.hex\"
+          ${seg_rtl_sources})
 # What the harness refuses stops elaboration by a missing module named after
 # the rule: a design it does not know, a stream wrapper of other widths.
 add_test(NAME cost.harness_refuses_unknown_design
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
-          "-DEXPECT_REGEX=module: 'brdf_timing_harness_Design_must_be_block_stream_or_pow'"
+          "-DEXPECT_REGEX=module: 'brdf_timing_harness_Design_must_be_block_stream_pow_or_seg'"
           -P ${expect} -- ${harness_lint} -GDesign=\"bogus\" ${block_sources})
 add_test(NAME cost.harness_refuses_stream_widths
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
