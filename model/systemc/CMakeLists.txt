@@ -1,10 +1,11 @@
 # The SystemC model of the block: the parts of the paper's Fig. 1 as modules,
 # joined by member-function calls from one SC_METHOD in the top; and the
-# stream wrapper around it (BrdfStream).
+# stream wrapper around it (BrdfStream); the segmented quadratic (BrdfSeg).
 add_library(brdf_sc
   brdf_sc/brdf_block.cpp
   brdf_sc/brdf_block_pipe.cpp
   brdf_sc/brdf_stream.cpp
+  brdf_sc/brdf_seg.cpp
 )
 target_include_directories(brdf_sc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                             $<INSTALL_INTERFACE:include>)

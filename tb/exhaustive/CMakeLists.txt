@@ -221,6 +221,28 @@ add_test(NAME sc_exhaustive_p1_k0
           ${BRDF_ROM_DIR}/a_coeffs.hex
 )
 set_tests_properties(sc_exhaustive_p1_k0 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+# The segmented quadratic (--seg, docs/seg.md): BrdfSeg's parts against
+# seg::seg_unit at every code of rom/seg's image (about 7 s on two
+# threads, the golden side's loop half of it); the LSB of C (2^-18) of set
+# 87's segment 2 (n = 480..511) flipped in the SystemC model's copy alone
+# is caught, at n = 480.
+add_test(NAME sc_exhaustive_seg
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
+          "-DEXPECT_REGEX=seg=seg8 [^ ]+seg8\\.hex: ${all_n_regex} 262144 cos codes\\), all equal"
+          -P ${expect} -- $<TARGET_FILE:brdf-sc-exhaustive> --threads 2 --seg ${sc_n_args}
+)
+set_tests_properties(sc_exhaustive_seg PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE COST 4)
+add_test(NAME sc_exhaustive_seg_catches_prom_fault
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 -DEXPECT_STDERR_LINES=1
+          "-DEXPECT_REGEX=seg8\\.hex: mismatch at seg=seg8 n=480 cos=0x[0-9a-f]+: systemc spec=0x[0-9a-f]+ range_err=0, golden"
+          -P ${expect} -- $<TARGET_FILE:brdf-sc-exhaustive> --seg --n-lo 480 --n-hi 520
+          --fault-prom 698:0
+)
+add_test(NAME sc_exhaustive_seg_bad_fault
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 -DEXPECT_STDERR_LINES=1
+          "-DEXPECT_REGEX=--fault-prom 698:54: expected ADDR:BIT, ADDR 0\\.\\.1023, BIT 0\\.\\.53"
+          -P ${expect} -- $<TARGET_FILE:brdf-sc-exhaustive> --seg --fault-prom 698:54
+)
 add_test(NAME sc_exhaustive_bad_pipeline
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_REGEX=--pipeline: Value 2 not in range 0 to 1"
           -DEXPECT_STDERR_LINES=1

@@ -2,7 +2,7 @@
 # elaborates SystemC, so each runs in its own process.
 # Compiled once: tb/mutation links the same objects to a
 # model built from mutated sources.
-add_library(brdf_sc_test_objects OBJECT brdf_sc_test.cpp)
+add_library(brdf_sc_test_objects OBJECT brdf_sc_test.cpp brdf_seg_test.cpp)
 target_compile_definitions(brdf_sc_test_objects PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
 target_link_libraries(brdf_sc_test_objects PRIVATE brdf_sc Catch2::Catch2)
 add_executable(brdf_sc_tests $<TARGET_OBJECTS:brdf_sc_test_objects>)
@@ -23,3 +23,18 @@ add_test(NAME sc_model.independence_check_bites
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=parts\\.h: includes brdf/squarings\\.h"
           -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
           ${CMAKE_COMMAND} -DSC_DIR=${planted} ${independent})
+# The segmented quadratic's formats header may be included, its functions
+# never called: a planted call of the golden ADDR, qualified, and one made
+# visible by a using-declaration, are caught.
+function(independence_bites name file text regex)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/planted_${name})
+  file(WRITE ${dir}/${file} "#include \"brdf/seg_unit.h\"\n${text}\n")
+  add_test(NAME sc_model.independence_check_bites_on_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=${regex}"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${CMAKE_COMMAND} -DSC_DIR=${dir} ${independent})
+endfunction()
+independence_bites(seg seg_parts.h "inline auto f() { return brdf::seg::address_stage(1, 2); }"
+  "seg_parts\\.h: uses the golden arithmetic \\(seg::address_stage")
+independence_bites(seg_using brdf_seg.cpp "using brdf::seg::mul2_stage;"
+  "brdf_seg\\.cpp: uses the golden arithmetic \\(using brdf::seg::")

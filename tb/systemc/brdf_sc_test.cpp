@@ -18,6 +18,7 @@
 #include "brdf/prom_image.h"
 #include "brdf/squarings.h"
 #include "brdf_sc/brdf_block.h"
+#include "clocked_harness.h"
 
 #ifndef BRDF_ROM_DIR
 #error "BRDF_ROM_DIR: the directory of the committed PROM images, set by CMake"
@@ -31,13 +32,14 @@ namespace fixed = brdf::fixed;
 
 // The committed image of k squaring stages.
 brdf::LoadedProm committed_image(int k = 0) {
-  brdf::LoadedProm image = brdf::load_checked_prom(BRDF_ROM_DIR "/" + brdf::prom_basename(k) + ".hex");
+  brdf::LoadedProm image =
+      brdf::load_checked_prom(BRDF_ROM_DIR "/" + brdf::prom_basename(k) + ".hex");
   REQUIRE(image.error.empty());
   REQUIRE(image.squarings == k);
   return image;
 }
 
-using SpecSignal = sc_core::sc_signal<sc_dt::sc_uint<fmt::kOutBits>>;
+using brdf::sc_test::SpecSignal;
 
 // A further block on a harness's clock and inputs, with outputs of its own.
 struct Unit {
@@ -51,14 +53,8 @@ struct Unit {
         block(name.c_str(), image, pipeline) {}
 };
 
-// The block on plain signals, clocked by hand: one call of edge() is one
-// rising edge followed by a falling one. add() puts more blocks beside it.
-struct Harness {
-  sc_core::sc_signal<bool> clk{"clk"}, rst_n{"rst_n"}, in_valid{"in_valid"};
-  sc_core::sc_signal<sc_dt::sc_uint<fmt::kNBits>> n{"n"};
-  sc_core::sc_signal<sc_dt::sc_uint<fmt::kCosBits>> cos{"cos"};
-  sc_core::sc_signal<bool> out_valid{"out_valid"}, range_err{"range_err"};
-  SpecSignal spec{"spec"};
+// The block on the harness's signals; add() puts more blocks beside it.
+struct Harness : brdf::sc_test::ClockedHarness {
   BrdfBlock dut;
   std::vector<std::unique_ptr<Unit>> units;
 
@@ -70,29 +66,6 @@ struct Harness {
     Unit& u = *units.back();
     bind(u.block, u.out_valid, u.spec, u.range_err);
     return u;
-  }
-  void bind(BrdfBlock& block, sc_core::sc_signal<bool>& valid, SpecSignal& result,
-            sc_core::sc_signal<bool>& range) {
-    block.clk(clk);
-    block.rst_n(rst_n);
-    block.in_valid(in_valid);
-    block.n(n);
-    block.cos(cos);
-    block.out_valid(valid);
-    block.spec(result);
-    block.range_err(range);
-  }
-  void settle() { sc_core::sc_start(1, sc_core::SC_NS); }
-  void edge() {
-    clk.write(true);
-    settle();
-    clk.write(false);
-    settle();
-  }
-  void drive(bool valid, uint32_t n_in, uint32_t cos_in) {
-    in_valid.write(valid);
-    n.write(n_in);
-    cos.write(cos_in);
   }
 };
 
@@ -316,7 +289,8 @@ TEST_CASE("the pipelined block gives the paper's results cycle for cycle after i
   // outs[b][e]: block b's outputs after edge e (b: the dut, then the units).
   std::vector<std::vector<Out>> outs(1 + h.units.size());
   auto record = [&] {
-    outs[0].push_back({h.out_valid.read(), h.range_err.read(), static_cast<uint32_t>(h.spec.read())});
+    outs[0].push_back(
+        {h.out_valid.read(), h.range_err.read(), static_cast<uint32_t>(h.spec.read())});
     for (size_t u = 0; u < h.units.size(); ++u)
       outs[u + 1].push_back({h.units[u]->out_valid.read(), h.units[u]->range_err.read(),
                              static_cast<uint32_t>(h.units[u]->spec.read())});
@@ -326,9 +300,8 @@ TEST_CASE("the pipelined block gives the paper's results cycle for cycle after i
   record();
   h.rst_n.write(true);
   const uint32_t ns[] = {0, 1, 2, 3, 500, 777, 999, 1000, 1001, 1023};
-  const uint32_t coses[] = {0x00000, 0x00001, 0x00002, 0x08000, 0x0c000, 0x0f000, 0x0ff00,
-                            0x0fff0, 0x0fffe, 0x0ffff, 0x10000, 0x10001, 0x1ffff, 0x20000,
-                            0x3ffff};
+  const uint32_t coses[] = {0x00000, 0x00001, 0x00002, 0x08000, 0x0c000, 0x0f000, 0x0ff00, 0x0fff0,
+                            0x0fffe, 0x0ffff, 0x10000, 0x10001, 0x1ffff, 0x20000, 0x3ffff};
   int samples = 0;
   for (const uint32_t n : ns)
     for (const uint32_t cos : coses) {
@@ -343,10 +316,9 @@ TEST_CASE("the pipelined block gives the paper's results cycle for cycle after i
     record();
   }
   // Sample i (1 .. samples) at edge i: its result after edge i + latency - 1.
-  const std::vector<BrdfBlock*> pairs[2] = {{&h.dut, &h.units[1]->block, &h.units[3]->block,
-                                             &h.units[5]->block},
-                                            {&h.units[0]->block, &h.units[2]->block,
-                                             &h.units[4]->block, &h.units[6]->block}};
+  const std::vector<BrdfBlock*> pairs[2] = {
+      {&h.dut, &h.units[1]->block, &h.units[3]->block, &h.units[5]->block},
+      {&h.units[0]->block, &h.units[2]->block, &h.units[4]->block, &h.units[6]->block}};
   int nonzero = 0;
   for (int k = 0; k <= fmt::kMaxSquarings; ++k) {
     const size_t piped = k == 0 ? 0 : 2 * k, paper = 2 * k + 1;
@@ -366,13 +338,23 @@ TEST_CASE("the pipelined block gives the paper's results cycle for cycle after i
 std::vector<std::pair<std::string, uint64_t>> pipelined_registers(const brdf::sc::StageValues& s,
                                                                   int latency, int k) {
   const brdf::sc::PipeStageValues& p = s.pipe;
-  std::vector<std::pair<std::string, uint64_t>> r = {
-      {"n_loaded", p.n_loaded}, {"e_q2", p.e_q2},   {"m_lo_q3", p.m_lo_q3},
-      {"m_hi_q3", p.m_hi_q3},   {"m_q4", p.m_q4},   {"p00", p.p00},
-      {"p01", p.p01},           {"p10", p.p10},     {"p11", p.p11},
-      {"sum", p.sum},           {"carry", p.carry}, {"chunks_q7", p.chunks_q7},
-      {"candidates_q8", p.candidates_q8},           {"spec_q", s.spec},
-      {"rg1", s.rg1},           {"rg2", s.rg2[0]},  {"prom_a", s.prom_a}};
+  std::vector<std::pair<std::string, uint64_t>> r = {{"n_loaded", p.n_loaded},
+                                                     {"e_q2", p.e_q2},
+                                                     {"m_lo_q3", p.m_lo_q3},
+                                                     {"m_hi_q3", p.m_hi_q3},
+                                                     {"m_q4", p.m_q4},
+                                                     {"p00", p.p00},
+                                                     {"p01", p.p01},
+                                                     {"p10", p.p10},
+                                                     {"p11", p.p11},
+                                                     {"sum", p.sum},
+                                                     {"carry", p.carry},
+                                                     {"chunks_q7", p.chunks_q7},
+                                                     {"candidates_q8", p.candidates_q8},
+                                                     {"spec_q", s.spec},
+                                                     {"rg1", s.rg1},
+                                                     {"rg2", s.rg2[0]},
+                                                     {"prom_a", s.prom_a}};
   for (int i = 0; i < 4; ++i) r.emplace_back("c_line[" + std::to_string(i) + "]", p.c_line[i]);
   for (int i = 0; i < 2; ++i) r.emplace_back("a_line[" + std::to_string(i) + "]", p.a_line[i]);
   for (int i = 0; i < brdf::sc::kJCopiesPipelined + 2 * k; ++i)
