@@ -10,6 +10,8 @@ target_link_libraries(brdf_lockstep_objects PUBLIC brdf_sc brdf_io brdf_wave brd
 # One Verilated class per Squarings (--squarings K picks one).
 target_link_libraries(brdf_lockstep_objects PUBLIC brdf_rtl_k0 brdf_rtl_k1 brdf_rtl_k2 brdf_rtl_k3
                       brdf_rtl_p1_k0 brdf_rtl_p1_k1 brdf_rtl_p1_k2 brdf_rtl_p1_k3)
+# And the segmented quadratic's (--seg).
+target_link_libraries(brdf_lockstep_objects PUBLIC brdf_seg_rtl)
 # And one of the stream wrapper per Squarings and OutReg (--stream, --out-reg).
 foreach(k 0 1 2 3)
   target_link_libraries(brdf_lockstep_objects PUBLIC brdf_stream_rtl_k${k}
@@ -130,34 +132,39 @@ endforeach()
 # 2: first seen at cycle 206 + 13 - 1, the inputs of the reset's cycle taken
 # as a sample).
 # (name | the fault | the cycle of the mismatch | the model | the other |
-# the stimulus line expected, if any); k = 2 for the resets.
+# the stimulus line expected, if any | further arguments); k = 2 for the
+# resets.
 set(p1_faults
-  "rtl_lsb|rtl:lsb:100|100|rtl|sc|"
-  "sc_lsb|sc:lsb:100|100|sc|rtl|"
-  "sc_valid|sc:valid:150|150|sc|rtl|"
-  "sc_range|sc:range:60|60|sc|rtl|"
-  "sc_prom|sc:prom:500:20|44|sc|rtl|stimulus: cycle 36 rst_n=1 in_valid=1 n=500 cos=0x0ffff"
-  "k2_rtl_reset|rtl:reset:206|218|rtl|sc|none since the reset sampled at cycle 206"
-  "k2_sc_reset|sc:reset:206|218|sc|rtl|none since the reset sampled at cycle 206")
-foreach(fault IN LISTS p1_faults)
-  string(REPLACE "|" ";" f "${fault}")
-  list(GET f 0 name)
-  list(GET f 1 what)
-  list(GET f 2 cycle)
-  list(GET f 3 model)
-  list(GET f 4 other)
-  list(GET f 5 line)
-  set(k_args)
-  if(name MATCHES "^k2_")
-    set(k_args --squarings 2)
-  endif()
-  set(regex "mismatch at cycle ${cycle} in ${model}[^ ];${other}: +${ok}")
-  if(line)
-    set(regex "mismatch at cycle ${cycle} in ${model}[^ ];${line};${other}: +${ok}")
-  endif()
-  lockstep_test(lockstep_p1_fault_${name} 1 "${regex}"
-    ${script} --pipeline 1 ${k_args} --stimulus directed --fault ${what})
-endforeach()
+  "rtl_lsb|rtl:lsb:100|100|rtl|sc||"
+  "sc_lsb|sc:lsb:100|100|sc|rtl||"
+  "sc_valid|sc:valid:150|150|sc|rtl||"
+  "sc_range|sc:range:60|60|sc|rtl||"
+  "sc_prom|sc:prom:500:20|44|sc|rtl|stimulus: cycle 36 rst_n=1 in_valid=1 n=500 cos=0x0ffff|"
+  "k2_rtl_reset|rtl:reset:206|218|rtl|sc|none since the reset sampled at cycle 206|--squarings 2"
+  "k2_sc_reset|sc:reset:206|218|sc|rtl|none since the reset sampled at cycle 206|--squarings 2")
+# Each entry of `faults` (the fields above): lockstep_<prefix>_fault_<name>
+# runs brdf-lockstep with the further arguments, ARGN and --fault, and
+# expects the mismatch at that cycle in that model, the other agreeing.
+function(lockstep_fault_tests prefix faults)
+  foreach(fault IN LISTS faults)
+    string(REPLACE "|" ";" f "${fault}")
+    list(GET f 0 name)
+    list(GET f 1 what)
+    list(GET f 2 cycle)
+    list(GET f 3 model)
+    list(GET f 4 other)
+    list(GET f 5 line)
+    list(GET f 6 extra)
+    separate_arguments(extra UNIX_COMMAND "${extra}")
+    set(regex "mismatch at cycle ${cycle} in ${model}[^ ];${other}: +${ok}")
+    if(line)
+      set(regex "mismatch at cycle ${cycle} in ${model}[^ ];${line};${other}: +${ok}")
+    endif()
+    lockstep_test(lockstep_${prefix}_fault_${name} 1 "${regex}"
+      ${script} ${ARGN} ${extra} --fault ${what})
+  endforeach()
+endfunction()
+lockstep_fault_tests(p1 "${p1_faults}" --pipeline 1 --stimulus directed)
 lockstep_test(lockstep_bad_pipeline 2 "--pipeline: expected 0\\.\\.1, got 2"
   -DEXPECT_STDERR_LINES=1 ${script} --pipeline 2)
 
@@ -183,6 +190,45 @@ lockstep_test(lockstep_bad_squarings_image 2
   -DEXPECT_STDERR_LINES=1 ${script} --prom ${BRDF_ROM_DIR}/a_coeffs_k2.hex)
 lockstep_test(lockstep_bad_squarings 2 "--squarings: expected 0\\.\\.3, got 4"
   -DEXPECT_STDERR_LINES=1 ${script} --squarings 4)
+
+# The segmented quadratic (--seg, docs/seg.md): the Verilated brdf_seg,
+# BrdfSeg and seg::seg_unit, latency 4, on the block's directed set (and
+# the segment boundaries of seven n), its random set and its reset-laden one.
+lockstep_test(lockstep_seg_directed 0
+  "segmented quadratic, stimulus directed \\(433 directed;mismatches 0;vectors 390, cycles 437 \\(5 in reset\\)"
+  ${script} --seg --stimulus directed --seed 1)
+lockstep_test(lockstep_seg_random 0 "segmented quadratic;mismatches 0;cycles 200004 "
+  ${script} --seg --stimulus random --seed 20240601 --cycles 200000)
+lockstep_test(lockstep_seg_reset_mid_stream 0
+  "segmented quadratic;mismatches 0;cycles 20004 \\([0-9][0-9][0-9]+ in reset\\)"
+  ${script} --seg --stimulus resets --seed 3 --cycles 20000)
+# The checker bites on it, in either model with the other agreeing: an
+# output LSB (in a bubble's result at cycle 102), a valid and a range flag
+# as the checker sees them, a missed reset, the LSB of C of set 87's
+# segment 0 (n = 500, first shown by cos = 1 - 1 LSB at cycle 36 + 3), and
+# bit 45 (in A) of set 92's segment 3 (n = 768..831) under random stimulus
+# (seed 7: n = 807 at cycle 1210), in each model's copy of the image.
+# (the fields of p1_faults above)
+set(directed "--stimulus directed")
+set(random "--stimulus random --seed 7 --cycles 200000")
+set(seg_faults
+  "sc_lsb|sc:lsb:100|100|sc|rtl||${directed}"
+  "rtl_lsb_in_bubble|rtl:lsb:102|102|rtl|sc|stimulus: cycle 99 rst_n=1 in_valid=0|${directed}"
+  "sc_valid|sc:valid:150|150|sc|rtl||${directed}"
+  "rtl_range|rtl:range:60|60|rtl|sc||${directed}"
+  "sc_reset|sc:reset:204|204|sc|rtl|none since the reset sampled at cycle 204|${directed}"
+  "rtl_reset|rtl:reset:204|204|rtl|sc|none since the reset sampled at cycle 204|${directed}"
+  "sc_prom|sc:prom:696:0|39|sc|rtl|stimulus: cycle 36 rst_n=1 in_valid=1 n=500 cos=0x0ffff|${directed}"
+  "rtl_prom|rtl:prom:696:0|39|rtl|sc|stimulus: cycle 36 rst_n=1 in_valid=1 n=500 cos=0x0ffff|${directed}"
+  "sc_prom_random|sc:prom:739:45|1213|sc|rtl|stimulus: cycle 1210 rst_n=1 in_valid=1 n=807 |${random}"
+  "rtl_prom_random|rtl:prom:739:45|1213|rtl|sc|stimulus: cycle 1210 rst_n=1 in_valid=1 n=807 |${random}")
+lockstep_fault_tests(seg "${seg_faults}" --seg)
+lockstep_test(lockstep_seg_bad_fault 2 "--fault rtl:prom:696:54: BIT: expected 0\\.\\.53"
+  -DEXPECT_STDERR_LINES=1 ${script} --seg --fault rtl:prom:696:54)
+lockstep_test(lockstep_seg_bad_options 2 "--seg: no --squarings, --pipeline, --stream or --manifest"
+  -DEXPECT_STDERR_LINES=1 ${script} --seg --squarings 1)
+lockstep_test(lockstep_seg_bad_image 2 "nonexistent/seg8\\.json: cannot read"
+  -DEXPECT_STDERR_LINES=1 ${script} --seg --prom ${CMAKE_CURRENT_BINARY_DIR}/nonexistent)
 
 # The stream wrapper (--stream, docs/stream.md): the Verilated brdf_stream,
 # the SystemC BrdfStream and the golden queue model under a random source and

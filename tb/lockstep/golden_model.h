@@ -3,6 +3,8 @@
 // block must show after that edge. A delay line of fmt::latency(k) entries of
 // brdf::fixed::spec_squarings stands for the pipeline: entry i is what stage
 // i + 1 holds, so latency needs no hand-counted offsets in the checker.
+// For the segmented quadratic (--seg) the line holds seg::seg_unit's
+// results instead, seg::kLatency entries.
 #pragma once
 
 #include <array>
@@ -12,6 +14,7 @@
 
 #include "brdf/fixed.h"
 #include "brdf/format.h"
+#include "brdf/seg_unit.h"
 #include "brdf/squarings.h"
 
 namespace brdf::lockstep {
@@ -56,6 +59,14 @@ class GoldenModel {
         a_word_bits_(a_word_bits),
         squarings_(squarings),
         latency_(fmt::latency(squarings, pipeline)) {}
+  // The segmented quadratic: seg_table the PROM words computed by
+  // seg::seg_table(), not read from the image under test.
+  explicit GoldenModel(std::vector<uint64_t> seg_table)
+      : a_frac_(0),
+        a_word_bits_(0),
+        squarings_(0),
+        latency_(seg::kLatency),
+        seg_table_(std::move(seg_table)) {}
 
   // in: what the rising edge of `cycle` sampled. Reset clears every stage to
   // zero outputs at once (asynchronous, all registers reset to 0).
@@ -70,9 +81,15 @@ class GoldenModel {
     head_ = head_ + 1 == latency_ ? 0 : head_ + 1;
     Prediction& p = line_[head_];
     p.out.valid = in.valid;
-    p.out.spec = fixed::spec_squarings(squarings_, table_[in.n & (fmt::kPromDepth - 1)], in.cos,
-                                       a_word_bits_, a_frac_);
-    p.out.range_err = fixed::range_error(in.n);
+    if (seg_table_.empty()) {
+      p.out.spec = fixed::spec_squarings(squarings_, table_[in.n & (fmt::kPromDepth - 1)], in.cos,
+                                         a_word_bits_, a_frac_);
+      p.out.range_err = fixed::range_error(in.n);
+    } else {
+      const seg::SegResult r = seg::seg_unit(seg_table_, in.n, in.cos);
+      p.out.spec = r.spec;
+      p.out.range_err = r.range_err;
+    }
     p.source = in;
     p.source_cycle = cycle;
     p.from_reset = false;
@@ -85,6 +102,7 @@ class GoldenModel {
  private:
   std::vector<uint32_t> table_;
   int a_frac_, a_word_bits_, squarings_, latency_;
+  std::vector<uint64_t> seg_table_;  // the segmented quadratic's; empty: the block's
   std::array<Prediction, fmt::kLatencyMax> line_{};
   int head_ = 0;
 };

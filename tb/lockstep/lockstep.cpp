@@ -12,6 +12,11 @@
 // --trace-rtl / --trace-sc write each model's waveform (docs/waveforms.md);
 // a failing run writes them too, complete up to the cycle that failed.
 //
+// --seg runs the segmented quadratic instead (docs/seg.md): the Verilated
+// brdf_seg, the SystemC BrdfSeg and seg::seg_unit behind the same delay
+// line, on the same stimuli (the directed set with the segment boundaries
+// added), the same checker and the same faults.
+//
 // --stream runs the stream wrapper instead: the Verilated brdf_stream, the
 // SystemC BrdfStream and a golden queue model of the handshake
 // (stream_bench.h, docs/stream.md).
@@ -36,9 +41,12 @@
 #include "brdf/format.h"
 #include "brdf/prom.h"
 #include "brdf/prom_image.h"
+#include "brdf/seg_image.h"
+#include "brdf/seg_unit.h"
 #include "brdf/squarings.h"
 #include "brdf/temp_files.h"
 #include "brdf_sc/brdf_block.h"
+#include "brdf_sc/brdf_seg.h"
 #include "golden_model.h"
 #include "rtl_block.h"
 #include "stimulus.h"
@@ -157,6 +165,12 @@ struct RunResult {
   uint64_t vectors = 0;
   uint64_t reset_cycles = 0;
   double seconds = 0;
+};
+
+// The segmented quadratic's PROM (--seg; else both empty): the image read,
+// which the models load, and the table the golden reference computes.
+struct SegProm {
+  std::vector<uint64_t> image, table;
 };
 
 class Bench : public sc_core::sc_module {
@@ -297,6 +311,7 @@ struct Options {
   std::string models = "both";
   bool bench = false;
   bool stream = false;
+  bool seg = false;
   int out_reg = 0;  // --stream: the wrapper's OutReg
   std::string vectors_out;
   std::vector<std::string> faults;
@@ -315,16 +330,17 @@ struct TraceRequest {
 // waveform that cannot be written leaves its reason in trace_error.
 // table: the golden reference's PROM words, computed (not read).
 RunResult simulate(const Options& opt, const LoadedProm& image, const std::vector<uint32_t>& table,
-                   const std::vector<Fault>& faults, bool with_sc, bool with_rtl,
-                   std::vector<Inputs> directed, uint64_t random_cycles,
+                   const SegProm& seg, const std::vector<Fault>& faults, bool with_sc,
+                   bool with_rtl, std::vector<Inputs> directed, uint64_t random_cycles,
                    const std::optional<TraceRequest>& rtl_trace,
                    const std::optional<TraceRequest>& sc_trace, std::string& trace_error) {
   const int reset_period =
       opt.stimulus == "resets" ? RandomStimulus::kOftenPeriodLog2 : RandomStimulus::kRarePeriodLog2;
   Bench bench("bench",
               Stimulus(std::move(directed), random_cycles, RandomStimulus(opt.seed, reset_period)),
-              GoldenModel(table, image.format.frac_bits, image.squarings, image.format.word_bits,
-                          opt.pipeline));
+              opt.seg ? GoldenModel(seg.table)
+                      : GoldenModel(table, image.format.frac_bits, image.squarings,
+                                    image.format.word_bits, opt.pipeline));
 
   auto faults_of = [&](Model m, bool prom) {
     std::vector<Fault> v;
@@ -335,6 +351,11 @@ RunResult simulate(const Options& opt, const LoadedProm& image, const std::vecto
   auto image_of = [&](Model m) {
     LoadedProm copy = image;
     for (const Fault& f : faults_of(m, true)) copy.words[f.address] ^= uint32_t{1} << f.bit;
+    return copy;
+  };
+  auto seg_image_of = [&](Model m) {
+    std::vector<uint64_t> copy = seg.image;
+    for (const Fault& f : faults_of(m, true)) copy[f.address] ^= uint64_t{1} << f.bit;
     return copy;
   };
 
@@ -348,22 +369,31 @@ RunResult simulate(const Options& opt, const LoadedProm& image, const std::vecto
     sc_out =
         std::make_unique<wave::TraceOutput>(sc_trace->path, sc_trace->format, wave::Format::kVcd);
 
-  std::unique_ptr<sc::BrdfBlock> sc_model;
+  std::unique_ptr<sc_core::sc_module> sc_model;
   std::unique_ptr<RtlBlock> rtl_model;
   sc_core::sc_trace_file* sc_file = nullptr;
-  if (with_sc) {
-    sc_model = std::make_unique<sc::BrdfBlock>("sc", image_of(Model::kSc), opt.pipeline);
-    bench.attach(*sc_model, Model::kSc, faults_of(Model::kSc, false));
+  // The SystemC model on the bench, traced under the RTL's top scope.
+  auto attach_sc = [&](auto model, const char* scope) {
+    bench.attach(*model, Model::kSc, faults_of(Model::kSc, false));
     if (sc_out) {
       sc_file = sc_core::sc_create_vcd_trace_file(sc_out->writer_stem().c_str());
       sc_file->set_time_unit(1, sc_core::SC_PS);
-      sc_model->trace(sc_file, "brdf_block");
+      model->trace(sc_file, scope);
     }
-  }
+    sc_model = std::move(model);
+  };
+  if (with_sc && opt.seg)
+    attach_sc(std::make_unique<sc::BrdfSeg>(
+                  "sc", seg::LoadedSegTable{seg_image_of(Model::kSc), opt.prom, ""}),
+              "brdf_seg");
+  else if (with_sc)
+    attach_sc(std::make_unique<sc::BrdfBlock>("sc", image_of(Model::kSc), opt.pipeline),
+              "brdf_block");
   if (with_rtl) {
-    rtl_model = std::make_unique<RtlBlock>("rtl", image_of(Model::kRtl).words,
-                                           rtl_out ? rtl_out->writer_path() : "", image.squarings,
-                                           opt.pipeline);
+    const std::string fst = rtl_out ? rtl_out->writer_path() : "";
+    rtl_model = opt.seg ? std::make_unique<RtlBlock>("rtl", seg_image_of(Model::kRtl), fst)
+                        : std::make_unique<RtlBlock>("rtl", image_of(Model::kRtl).words, fst,
+                                                     image.squarings, opt.pipeline);
     bench.attach(*rtl_model, Model::kRtl, faults_of(Model::kRtl, false));
   }
 
@@ -420,6 +450,10 @@ void add_options(brdf::cli::App& app, Options& opt) {
   app.add_flag("--bench", opt.bench,
                "also run the floor (clock, stimulus and checker, no models) in a child process "
                "first and print the ratio");
+  app.add_flag("--seg", opt.seg,
+               "the segmented quadratic instead of the block (docs/seg.md): the Verilated "
+               "brdf_seg, the SystemC BrdfSeg and seg::seg_unit, latency 4; --prom then names "
+               "the image's directory (default: rom/seg)");
   app.add_flag("--stream", opt.stream,
                "the stream wrapper instead of the block: the Verilated brdf_stream, the SystemC "
                "BrdfStream and a golden queue model, under a seeded random source and sink for "
@@ -493,8 +527,9 @@ int parse_faults(const Options& opt, const LoadedProm& image, std::vector<Fault>
   for (const std::string& text : opt.faults) {
     Fault f{};
     // A planted PROM fault may flip any bit of the word, j included.
-    const PromFormat word{squarings_word_bits(image.squarings, image.format),
-                          image.format.frac_bits};
+    const PromFormat word = opt.seg ? PromFormat{seg::kWordBits, 0}
+                                    : PromFormat{squarings_word_bits(image.squarings, image.format),
+                                                 image.format.frac_bits};
     if (const std::string why = parse_fault(text, word, f); !why.empty()) {
       std::fprintf(stderr, "%s: %s\n", kProg, why.c_str());
       return 2;
@@ -545,7 +580,7 @@ int check_traces(const Options& opt, std::optional<TraceRequest> (&traces)[2]) {
 // The floor (clock, stimulus and checker, no models) in a process of its
 // own, since SystemC elaborates only once; nullopt after saying why it failed.
 std::optional<RunResult> run_floor(const Options& opt, const LoadedProm& image,
-                                   const std::vector<uint32_t>& table,
+                                   const std::vector<uint32_t>& table, const SegProm& seg,
                                    const std::vector<Inputs>& directed, uint64_t random_cycles) {
   // The floor in a process of its own, since SystemC elaborates only once.
   int fds[2];
@@ -561,8 +596,8 @@ std::optional<RunResult> run_floor(const Options& opt, const LoadedProm& image,
   if (pid == 0) {
     close(fds[0]);
     std::string ignored;
-    const RunResult r =
-        simulate(opt, image, table, {}, false, false, directed, random_cycles, {}, {}, ignored);
+    const RunResult r = simulate(opt, image, table, seg, {}, false, false, directed, random_cycles,
+                                 {}, {}, ignored);
     const bool sent = write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
     _exit(sent ? 0 : 2);
   }
@@ -579,51 +614,52 @@ std::optional<RunResult> run_floor(const Options& opt, const LoadedProm& image,
   return r;
 }
 
-int run(int argc, char** argv) {
-  Options opt;
-  brdf::cli::App app{
-      "Three-way lockstep of the block: the SystemC model, the Verilated RTL and the golden "
-      "reference, compared on every clock cycle."};
-  app.exit_codes("0 all agree, 1 a mismatch (printed), 2 bad usage or input.");
-  add_options(app, opt);
-  if (const auto rc = brdf::cli::parse(app, argc, argv, kProg)) return *rc;
-  if (opt.out_reg != 0 && (opt.out_reg != 1 || !opt.stream)) {
-    std::fprintf(stderr, "%s: --out-reg: expected 0 or 1, with --stream; got %d%s\n", kProg,
-                 opt.out_reg, opt.stream ? "" : " without --stream");
+// --stream: the wrapper's bench, once its options are checked.
+int run_stream_bench(Options& opt, const LoadedProm& image) {
+  if (opt.bench || !opt.trace_rtl.empty() || !opt.trace_sc.empty()) {
+    std::fprintf(stderr, "%s: --stream: no --bench, --trace-rtl or --trace-sc\n", kProg);
     return 2;
   }
-  LoadedProm image;
-  if (const int rc = load_image(opt, image); rc != 0) return rc;
-  if (opt.pipeline != 0 && opt.stream) {
-    std::fprintf(stderr, "%s: --pipeline: the stream wrapper has the paper's block only\n", kProg);
+  if (!opt.vectors_out.empty() && !opt.with_rtl()) {
+    std::fprintf(stderr, "%s: --vectors-out: expected --models both or rtl (it records the RTL)\n",
+                 kProg);
     return 2;
   }
-  if (opt.stream) {
-    if (opt.bench || !opt.trace_rtl.empty() || !opt.trace_sc.empty()) {
-      std::fprintf(stderr, "%s: --stream: no --bench, --trace-rtl or --trace-sc\n", kProg);
-      return 2;
-    }
-    if (!opt.vectors_out.empty() && !opt.with_rtl()) {
-      std::fprintf(
-          stderr, "%s: --vectors-out: expected --models both or rtl (it records the RTL)\n", kProg);
-      return 2;
-    }
-    if (!opt.vectors_out.empty())
-      if (const std::string why = check_writable({opt.vectors_out + ".stim", opt.vectors_out + ".out"});
-          !why.empty())
-        return brdf::cli::fail(kProg, 2, why);
-    if (!opt.seed_given) opt.seed = std::random_device{}();
-    StreamConfig config;
-    config.seed = opt.seed;
-    config.cycles = opt.cycles;
-    config.with_sc = opt.with_sc();
-    config.with_rtl = opt.with_rtl();
-    config.out_reg = opt.out_reg == 1;
-    config.faults = opt.faults;
-    config.prom_path = opt.prom;
-    config.vectors_out = opt.vectors_out;
-    return run_stream(config, image, prom_table_squarings(image.squarings, image.format));
-  }
+  if (!opt.vectors_out.empty())
+    if (const std::string why =
+            check_writable({opt.vectors_out + ".stim", opt.vectors_out + ".out"});
+        !why.empty())
+      return brdf::cli::fail(kProg, 2, why);
+  if (!opt.seed_given) opt.seed = std::random_device{}();
+  StreamConfig config;
+  config.seed = opt.seed;
+  config.cycles = opt.cycles;
+  config.with_sc = opt.with_sc();
+  config.with_rtl = opt.with_rtl();
+  config.out_reg = opt.out_reg == 1;
+  config.faults = opt.faults;
+  config.prom_path = opt.prom;
+  config.vectors_out = opt.vectors_out;
+  return run_stream(config, image, prom_table_squarings(image.squarings, image.format));
+}
+
+// --seg: the image of --prom (a directory, default rom/seg), checked, and
+// the table the golden reference computes: 0, or 2 after saying why.
+int load_seg(Options& opt, SegProm& seg) {
+  if (opt.squarings != 0 || opt.pipeline != 0 || opt.stream || !opt.manifest.empty())
+    return brdf::cli::fail(kProg, 2,
+                           "--seg: no --squarings, --pipeline, --stream or --manifest (the "
+                           "image's directory holds its manifest)");
+  if (opt.prom.empty()) opt.prom = BRDF_ROM_DIR "/seg";
+  const seg::LoadedSegTable image = seg::load_checked_seg_table(opt.prom);
+  if (!image.error.empty()) return brdf::cli::fail(kProg, 2, image.error);
+  seg.image = image.words;
+  seg.table = seg::seg_table();
+  return 0;
+}
+
+// The block's (or, with --seg, the segmented quadratic's) lockstep.
+int run_lockstep(Options& opt, const LoadedProm& image, const SegProm& seg) {
   std::vector<Fault> faults;
   if (const int rc = parse_faults(opt, image, faults); rc != 0) return rc;
   std::optional<TraceRequest> traces[2];  // rtl, sc
@@ -638,20 +674,24 @@ int run(int argc, char** argv) {
   for (uint32_t& w : a_words) w = fixed::squarings_a(w, image.format.word_bits);
   if (opt.stimulus == "directed" || opt.stimulus == "all")
     directed = directed_vectors(a_words, image.format.frac_bits);
+  if (opt.seg && (opt.stimulus == "directed" || opt.stimulus == "all")) {
+    const std::vector<Inputs> edges = seg_boundary_vectors();
+    directed.insert(directed.end(), edges.begin(), edges.end());
+  }
   if (opt.stimulus == "wave") directed = wave_vectors(a_words, image.format.frac_bits);
   const uint64_t random_cycles =
       opt.stimulus == "directed" || opt.stimulus == "wave" ? 0 : opt.cycles;
-  std::printf("%s: stimulus %s (%zu directed + %" PRIu64 " random cycles), seed %" PRIu64
+  std::printf("%s: %sstimulus %s (%zu directed + %" PRIu64 " random cycles), seed %" PRIu64
               ", models %s, prom %s\n",
-              kProg, opt.stimulus.c_str(), directed.size(), random_cycles, opt.seed,
-              opt.models.c_str(), opt.prom.c_str());
+              kProg, opt.seg ? "segmented quadratic, " : "", opt.stimulus.c_str(), directed.size(),
+              random_cycles, opt.seed, opt.models.c_str(), opt.prom.c_str());
   std::fflush(stdout);
 
   std::optional<RunResult> floor;
-  if (opt.bench && !(floor = run_floor(opt, image, table, directed, random_cycles))) return 2;
+  if (opt.bench && !(floor = run_floor(opt, image, table, seg, directed, random_cycles))) return 2;
 
   std::string trace_error;
-  const RunResult r = simulate(opt, image, table, faults, with_sc, with_rtl, directed,
+  const RunResult r = simulate(opt, image, table, seg, faults, with_sc, with_rtl, directed,
                                random_cycles, traces[0], traces[1], trace_error);
   if (floor) print_run("floor (clock, stimulus, checker, no models)", *floor);
   print_run(("lockstep (" + std::string(with_sc && with_rtl ? "sc, rtl" : opt.models) + ", golden)")
@@ -669,6 +709,34 @@ int run(int argc, char** argv) {
     if (traces[i])
       std::printf("waveform of %s: %s\n", i == 0 ? "rtl" : "sc", traces[i]->path.c_str());
   return r.status;
+}
+
+int run(int argc, char** argv) {
+  Options opt;
+  brdf::cli::App app{
+      "Three-way lockstep of the block: the SystemC model, the Verilated RTL and the golden "
+      "reference, compared on every clock cycle."};
+  app.exit_codes("0 all agree, 1 a mismatch (printed), 2 bad usage or input.");
+  add_options(app, opt);
+  if (const auto rc = brdf::cli::parse(app, argc, argv, kProg)) return *rc;
+  if (opt.out_reg != 0 && (opt.out_reg != 1 || !opt.stream)) {
+    std::fprintf(stderr, "%s: --out-reg: expected 0 or 1, with --stream; got %d%s\n", kProg,
+                 opt.out_reg, opt.stream ? "" : " without --stream");
+    return 2;
+  }
+  LoadedProm image;  // --seg: the block's formats, for the directed set's codes
+  SegProm seg;
+  if (opt.seg) {
+    if (const int rc = load_seg(opt, seg); rc != 0) return rc;
+  } else if (const int rc = load_image(opt, image); rc != 0) {
+    return rc;
+  }
+  if (opt.pipeline != 0 && opt.stream) {
+    std::fprintf(stderr, "%s: --pipeline: the stream wrapper has the paper's block only\n", kProg);
+    return 2;
+  }
+  if (opt.stream) return run_stream_bench(opt, image);
+  return run_lockstep(opt, image, seg);
 }
 
 }  // namespace

@@ -9,12 +9,15 @@
 #include "Vbrdf_block_p1_k1.h"
 #include "Vbrdf_block_p1_k2.h"
 #include "Vbrdf_block_p1_k3.h"
+#include "Vbrdf_seg.h"
 #include "brdf/of_squarings.h"
 #include "brdf/verilated_block.h"
 
 #include "rtl_block.h"
 // clang-format on
 
+#include <cinttypes>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -54,15 +57,42 @@ std::unique_ptr<VerilatedBlock> make_block(const verilated::PromImage& image, in
                                       Vbrdf_block_k2, Vbrdf_block_k3>(squarings, image);
 }
 
+// The segmented quadratic's words as a $readmemh image, 14 hex digits a word.
+std::string seg_hex(const std::vector<uint64_t>& words) {
+  std::string text;
+  char line[24];
+  for (uint64_t w : words) {
+    std::snprintf(line, sizeof line, "%014" PRIx64 "\n", w);
+    text += line;
+  }
+  return text;
+}
+
+void check_depth(size_t words) {
+  if (words != static_cast<size_t>(fmt::kPromDepth))
+    throw std::invalid_argument("RTL PROM: expected " + std::to_string(fmt::kPromDepth) +
+                                " words, got " + std::to_string(words));
+}
+
 }  // namespace
 
 RtlBlock::RtlBlock(const sc_core::sc_module_name& name, const std::vector<uint32_t>& prom_words,
                    const std::string& fst_path, int squarings, int pipeline)
     : sc_core::sc_module(name) {
-  if (prom_words.size() != static_cast<size_t>(fmt::kPromDepth))
-    throw std::invalid_argument("RTL PROM: expected " + std::to_string(fmt::kPromDepth) +
-                                " words, got " + std::to_string(prom_words.size()));
+  check_depth(prom_words.size());
   top_ = make_block(verilated::PromImage::of_words(prom_words), squarings, pipeline);
+  start(fst_path);
+}
+
+RtlBlock::RtlBlock(const sc_core::sc_module_name& name, const std::vector<uint64_t>& seg_words,
+                   const std::string& fst_path)
+    : sc_core::sc_module(name) {
+  check_depth(seg_words.size());
+  top_ = std::make_unique<Verilated<Vbrdf_seg>>(verilated::PromImage::of_text(seg_hex(seg_words)));
+  start(fst_path);
+}
+
+void RtlBlock::start(const std::string& fst_path) {
   // Settle the model in reset, as the bench's rst_n starts low.
   top_->set_inputs(false, false, false, 0, 0);
   top_->eval();

@@ -60,12 +60,17 @@ class RtlBlock : public sc_core::sc_module, public sc::BlockPorts {
   // prom_words then hold j above a. pipeline: its Pipeline, 0 or 1.
   RtlBlock(const sc_core::sc_module_name& name, const std::vector<uint32_t>& prom_words,
            const std::string& fst_path = "", int squarings = 0, int pipeline = 0);
+  // The segmented quadratic (rtl/brdf_seg.v, class Vbrdf_seg, the same
+  // ports): seg_words its kPromDepth words of seg::kWordBits bits.
+  RtlBlock(const sc_core::sc_module_name& name, const std::vector<uint64_t>& seg_words,
+           const std::string& fst_path = "");
   ~RtlBlock() override;
 
   // Writes the last time step and closes the waveform (again: nothing).
   void close_trace();
 
  private:
+  void start(const std::string& fst_path);
   void step();
   void step_traced();
 

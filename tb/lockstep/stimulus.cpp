@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <initializer_list>
 
+#include "brdf/seg_unit.h"
+
 namespace brdf::lockstep {
 
 std::vector<int32_t> directed_cos_codes(uint32_t a_word, int a_frac) {
@@ -28,6 +30,20 @@ std::vector<int32_t> directed_cos_codes(uint32_t a_word, int a_frac) {
     }
   }
   return codes;
+}
+
+std::vector<Inputs> seg_boundary_vectors() {
+  std::vector<Inputs> list;
+  for (uint32_t n : {1u, 2u, 63u, 64u, 65u, 500u, 1000u})
+    for (int i = 1; i <= seg::kSegments; ++i) {
+      // The least s = 1 - c with n s at the boundary: x = U_i 2^16.
+      const uint32_t x = seg::kBoundaries[static_cast<size_t>(i)] << seg::kBoundaryShift;
+      const uint32_t s = (x + n - 1) / n;
+      if (s > static_cast<uint32_t>(fmt::kCosOne)) break;
+      const int32_t c = fmt::kCosOne - static_cast<int32_t>(s);
+      for (int32_t d : {-1, 0, 1}) list.push_back(Inputs{true, true, n, cos_bits(c + d)});
+    }
+  return list;
 }
 
 namespace {

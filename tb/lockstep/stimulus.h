@@ -23,6 +23,12 @@ std::vector<Inputs> directed_vectors(const std::vector<uint32_t>& prom_words, in
 // back and once with bubbles, a 1-cycle and a 3-cycle reset.
 std::vector<Inputs> wave_vectors(const std::vector<uint32_t>& prom_words, int a_frac);
 
+// The segmented quadratic's edges (brdf-lockstep --seg, after the directed
+// set): for n = 1, 2, 63, 64, 65, 500 and 1000, the cos code where u =
+// n (1 - cos) first reaches each boundary U_1 .. U_8 (docs/seg.md), and the
+// codes either side, back to back.
+std::vector<Inputs> seg_boundary_vectors();
+
 // cos codes (signed, SQ1.16) of the directed set for one n.
 std::vector<int32_t> directed_cos_codes(uint32_t a_word, int a_frac);
 
