@@ -26,8 +26,12 @@ set(run -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --)
 # whole waveform, every signal of each model, equals its golden
 # (golden/rtl<suffix>.vcd, sc<suffix>.vcd), and the two models agree on the
 # `shared` signals the SystemC model shows, all of its own, the RTL having
-# `only_rtl` more.
+# `only_rtl` more. With --seg among the arguments, the segmented
+# quadratic's top scope, brdf_seg.
 function(wave_configuration suffix cycles shared only_rtl)
+  if("--seg" IN_LIST ARGN)
+    set(models --scope-a TOP.brdf_seg --scope-b SystemC.brdf_seg --only-shared)
+  endif()
   wave_test(wave_generate${suffix} 0 "mismatches 0;waveform of rtl: ;waveform of sc: "
     ${run} $<TARGET_FILE:brdf-lockstep> ${ARGN} --stimulus wave --seed 1
     --trace-rtl ${out}/rtl${suffix}.vcd --trace-sc ${out}/sc${suffix}.vcd)
@@ -53,6 +57,9 @@ wave_configuration(_k3 103 100 89 --squarings 3)
 # The pipelined block (Pipeline = 1, k = 0, latency 9): the SystemC model
 # also traces g_pipe's registers and wires under the RTL's names.
 wave_configuration(_p1 105 205 282 --pipeline 1)
+# The segmented quadratic (--seg, latency 4): BrdfSeg traces its ports,
+# every register and the wires of ADDR and MUL2 under brdf_seg's names.
+wave_configuration(_seg 100 83 69 --seg)
 # The k = 2 golden against the k = 3 run: the extra stage is caught.
 wave_test(wave_bites_squarings 1
   "sq3\\.square\\.j_i: cycle 0: only in [^ ]*rtl_k3\\.vcd;different: [0-9]+ of [0-9]+ signals differ"
@@ -94,6 +101,20 @@ wave_test(wave_fault_run_waveforms 1
   ${run} ${vcddiff} ${out}/fault_sc.fst ${out}/fault_rtl.vcd
   --scope-a SystemC.brdf_block --scope-b TOP.brdf_block --only-shared)
 set_tests_properties(wave_fault_run_waveforms PROPERTIES FIXTURES_REQUIRED wave_fault)
+
+# The same for the segmented quadratic: with bit 2 of C of set 95's
+# segment 0 (n = 1000, cos just below 1.0) flipped in the SystemC model's
+# image, the PROM reads the wrong word from cycle 19 on and spec_o differs
+# at cycle 25, where the lockstep stops; the SystemC model's waveform holds
+# cycles 0..25 and differs from its golden where the word does.
+wave_test(wave_fault_run_seg 1 "mismatch at cycle 25 in sc;waveform of sc: "
+  ${run} $<TARGET_FILE:brdf-lockstep> --seg --stimulus wave --seed 1 --fault sc:prom:760:2
+  --trace-sc ${out}/fault_sc_seg.vcd)
+set_tests_properties(wave_fault_run_seg PROPERTIES FIXTURES_SETUP wave_fault_seg)
+wave_test(wave_fault_run_waveforms_seg 1
+  "83 signals over 26 cycles;prom\\.data_d: cycle 19, time 190 ns: expected 0x1ad75fb38c0000, got 0x1ad75fb38c0004;different: 14 of 83 signals differ \\(first at cycle 19\\)"
+  ${run} ${vcddiff} ${golden}/sc_seg.vcd ${out}/fault_sc_seg.vcd)
+set_tests_properties(wave_fault_run_waveforms_seg PROPERTIES FIXTURES_REQUIRED wave_fault_seg)
 
 # What the regression catches, and what it ignores: edits of the RTL golden
 # by brdf-vcdedit (make_edits.cmake), and bad files. The edits fix the
@@ -170,7 +191,14 @@ if(BRDF_PYTHON3)
   foreach(model rtl sc)
     wave_test(wave_gtkw_${model} 0 "brdf_block_${model}\\.gtkw: 29 signals, every one in"
       ${run} ${check_gtkw} ${gtkw}/brdf_block_${model}.gtkw ${out}/${model}.vcd)
+    wave_test(wave_gtkw_seg_${model} 0 "brdf_seg_${model}\\.gtkw: 44 signals, every one in"
+      ${run} ${check_gtkw} ${gtkw}/brdf_seg_${model}.gtkw ${out}/${model}_seg.vcd)
+    set_tests_properties(wave_gtkw_seg_${model} PROPERTIES FIXTURES_REQUIRED wave_out_seg)
   endforeach()
+  # The segmented quadratic's layout names no signal of the block's.
+  wave_test(wave_gtkw_seg_check_bites 1 "brdf_seg_rtl\\.gtkw: TOP\\.brdf_seg\\.clk_i: not in .*rtl\\.vcd"
+    -DEXPECT_STDERR_LINES=1 ${run} ${check_gtkw} ${gtkw}/brdf_seg_rtl.gtkw ${out}/rtl.vcd)
+  set_tests_properties(wave_gtkw_seg_check_bites PROPERTIES FIXTURES_REQUIRED wave_out)
   wave_test(wave_gtkw_check_bites 1 "brdf_block_sc\\.gtkw: SystemC\\.brdf_block\\.clk_i: not in .*rtl\\.vcd"
     -DEXPECT_STDERR_LINES=1 ${run} ${check_gtkw} ${gtkw}/brdf_block_sc.gtkw ${out}/rtl.vcd)
   set_tests_properties(wave_gtkw_rtl wave_gtkw_sc wave_gtkw_check_bites
@@ -179,6 +207,8 @@ endif()
 # scripts/waves refuses a bad argument before it builds anything.
 wave_test(wave_script_bad_model 2 "^waves: --model: expected rtl or sc, got 'x'"
   -DEXPECT_STDERR_LINES=1 ${run} ${CMAKE_SOURCE_DIR}/scripts/waves --model x)
+wave_test(wave_script_seg_refuses_squarings 2 "^waves: --seg: no --squarings"
+  -DEXPECT_STDERR_LINES=1 ${run} ${CMAKE_SOURCE_DIR}/scripts/waves --seg --squarings 1)
 # Where scripts/waves cannot open GTKWave (no display, or a gtkwave that
 # fails to start: fake_gtkwave/ prints a usage text and an error, exit 1),
 # it prints the waveform's path and the gtkwave command, and nothing of
