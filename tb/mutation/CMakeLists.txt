@@ -74,7 +74,7 @@ function(brdf_sc_mutant_library id)
   brdf_cpp_mutant(${id} root)
   # The block's sources, the mutated one in place of its original.
   set(block)
-  foreach(source brdf_block.cpp brdf_block_pipe.cpp)
+  foreach(source brdf_block.cpp brdf_block_pipe.cpp brdf_seg.cpp)
     if(EXISTS ${root}/model/systemc/brdf_sc/${source})
       list(APPEND block ${root}/model/systemc/brdf_sc/${source})
     else()
@@ -133,6 +133,52 @@ sc_exhaustive_mutant(sc_p1_chunk_carry_in "mismatch at k=0 pipeline=1 n=1000 cos
 # so the exhaustive check, cannot show it.
 sc_unit_mutant(sc_p1_n_loaded "the pipelined block puts a sample out after 9 + 2k edges for every k" 4
   "CHECK\\( range_errs\\[k\\] == 0 \\);test cases: +1 \\| +0 passed \\| +1 failed")
+
+# A mutant of the segmented quadratic's SystemC model (seg_parts.h or
+# brdf_seg.cpp, which no other part of the model includes): brdf_seg.cpp
+# compiled with it in an executable of its own, ahead of brdf_sc, whose own
+# brdf_seg.cpp.o, defining nothing else, is then never pulled; one file
+# compiled per mutant. `sources`: the rest of the executable.
+function(sc_seg_mutant id sources)
+  brdf_cpp_mutant(${id} root)
+  set(seg ${CMAKE_SOURCE_DIR}/model/systemc/brdf_sc/brdf_seg.cpp)
+  if(EXISTS ${root}/model/systemc/brdf_sc/brdf_seg.cpp)
+    set(seg ${root}/model/systemc/brdf_sc/brdf_seg.cpp)
+  endif()
+  add_executable(mutant-${id} ${seg} ${sources})
+  target_include_directories(mutant-${id} BEFORE PRIVATE ${root}/model/systemc)
+  target_compile_definitions(mutant-${id} PRIVATE BRDF_ROM_DIR="${BRDF_ROM_DIR}")
+  target_link_libraries(mutant-${id} PRIVATE brdf_sc brdf_io brdf_common)
+endfunction()
+# Killed by brdf-sc-exhaustive --seg, on the n codes of the further arguments.
+function(sc_seg_exhaustive_mutant id regex)
+  sc_seg_mutant(${id} ${CMAKE_SOURCE_DIR}/tb/exhaustive/sc_exhaustive.cpp)
+  add_test(NAME mutation.${id}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=${regex}"
+            -P ${expect} -- $<TARGET_FILE:mutant-${id}> --seg ${ARGN})
+endfunction()
+# Killed by one test case of the model's unit tests, failing `failed` assertions.
+function(sc_seg_unit_mutant id test_case failed regex)
+  sc_seg_mutant(${id} $<TARGET_OBJECTS:brdf_sc_test_objects>)
+  target_link_libraries(mutant-${id} PRIVATE Catch2::Catch2WithMain)
+  add_test(NAME mutation.${id}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=${failed} "-DEXPECT_REGEX=${regex}"
+            -P ${expect} -- $<TARGET_FILE:mutant-${id}> "${test_case}")
+endfunction()
+# The segmented quadratic's segment compare with > for >=: u exactly at a
+# boundary stays below it; the exhaustive check, at n = 3.
+sc_seg_exhaustive_mutant(sc_seg_compare "mismatch at seg=seg8 n=3 cos=0x00aab: systemc spec=0x0002e"
+                         --threads 1 --n-lo 1 --n-hi 8)
+# No one flag: with the committed image, whose C of every first segment is
+# 1.0, the datapath gives 1.0 at c = 1.0 all the same, and the exhaustive
+# check passes; the unit test of the flags, whose second model's PROM is
+# all zeros, fails both its checks at cos = 1.0 and above (4 assertions).
+sc_seg_unit_mutant(sc_seg_one_flag "the segmented quadratic's flags ride with their sample and force 0 and 1.0" 4
+  "all zeros;CHECK\\( m->evaluate\\(c\\.n, c\\.cos\\)\\.spec == c\\.spec \\);test cases: +1 \\| +0 passed \\| +1 failed")
+# c0_q3 kept through a reset: no output shows it before the next sample
+# (spec_q resets), the unit test of the reset does (2 assertions).
+sc_seg_unit_mutant(sc_seg_c0_reset "reset clears every register of the segmented quadratic at once\\, without a clock edge" 2
+  "CHECK\\( all_zero\\(h\\.dut\\.stages\\(\\)\\) \\);test cases: +1 \\| +0 passed \\| +1 failed")
 
 # The pow unit's mutant netlist (tb/mutation/rtl_mutants.sh --config lin5, the
 # sample of scripts/mutate): it is drawn, with every part's mutants, both

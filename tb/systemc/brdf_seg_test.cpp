@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <systemc>
 #include <vector>
@@ -34,12 +35,21 @@ seg::LoadedSegTable committed_seg() {
   return image;
 }
 
-// BrdfSeg on the harness's signals, reset once.
+// BrdfSeg on the harness's signals, and a second one (another image) on
+// them with outputs of its own; reset once.
 struct SegHarness : brdf::sc_test::ClockedHarness {
   BrdfSeg dut;
+  sc_core::sc_signal<bool> valid2{"valid2"}, range2{"range2"};
+  brdf::sc_test::SpecSignal spec2{"spec2"};
+  std::unique_ptr<BrdfSeg> dut2;
 
-  explicit SegHarness(const seg::LoadedSegTable& image) : dut("dut", image) {
+  explicit SegHarness(const seg::LoadedSegTable& image, const seg::LoadedSegTable* second = nullptr)
+      : dut("dut", image) {
     bind(dut, out_valid, spec, range_err);
+    if (second) {
+      dut2 = std::make_unique<BrdfSeg>("dut2", *second);
+      bind(*dut2, valid2, spec2, range2);
+    }
     rst_n.write(false);
     edge();
     rst_n.write(true);
@@ -159,10 +169,13 @@ TEST_CASE("reset clears every register of the segmented quadratic at once, witho
 }
 
 TEST_CASE("the segmented quadratic's flags ride with their sample and force 0 and 1.0") {
-  // Every word all ones: only the flags and the clamp decide the ends.
-  seg::LoadedSegTable ones = committed_seg();
+  // Every word all ones in one model, all zeros in a second beside it: the
+  // flags and the clamp alone decide the ends (all ones would give 1.0
+  // without the zero flag, all zeros 0 without the one flag).
+  seg::LoadedSegTable ones = committed_seg(), zeros = committed_seg();
   for (uint64_t& w : ones.words) w = (uint64_t{1} << seg::kWordBits) - 1;
-  SegHarness h(ones);
+  for (uint64_t& w : zeros.words) w = 0;
+  SegHarness h(ones, &zeros);
   struct Case {
     uint32_t n, cos, spec;
     bool range_err;
@@ -182,15 +195,20 @@ TEST_CASE("the segmented quadratic's flags ride with their sample and force 0 an
     h.edge();
     if (i + 1 < seg::kLatency) {
       CHECK_FALSE(h.out_valid.read());
+      CHECK_FALSE(h.valid2.read());
       continue;
     }
     const Case& c = cases[i + 1 - seg::kLatency];
     INFO("n " << c.n << " cos " << c.cos);
-    CHECK(h.out_valid.read());
-    CHECK(h.spec.read() == c.spec);
-    CHECK(h.range_err.read() == c.range_err);
-    CHECK(h.dut.evaluate(c.n, c.cos).spec == c.spec);
-    CHECK(h.dut.evaluate(c.n, c.cos).range_err == c.range_err);
+    for (const BrdfSeg* m : {&h.dut, h.dut2.get()}) {
+      const bool zero_prom = m == h.dut2.get();
+      INFO((zero_prom ? "all zeros" : "all ones"));
+      CHECK((zero_prom ? h.valid2 : h.out_valid).read());
+      CHECK((zero_prom ? h.spec2 : h.spec).read() == c.spec);
+      CHECK((zero_prom ? h.range2 : h.range_err).read() == c.range_err);
+      CHECK(m->evaluate(c.n, c.cos).spec == c.spec);
+      CHECK(m->evaluate(c.n, c.cos).range_err == c.range_err);
+    }
   }
 }
 
