@@ -3,6 +3,8 @@
 // clamp of n and 1 - c stay out of edge 2's path to the PROM:
 //   n_q = n mapped to 1..1000 (0 as 1, above 1000 as 1000), the range flag
 //   s_q = 1.0 - c, c = cos saturated to [0, 1.0] as brdf_rg2 saturates it
+// Every register resets to 0 but s_q, to 1.0: the c = 0 that brdf_rg2
+// resets to, so that the outputs are 0 after a reset as brdf_block's.
 `default_nettype none
 `include "brdf_format.vh"
 
@@ -43,7 +45,7 @@ module brdf_seg_rg #(
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       n_q         <= {NW{1'b0}};
-      s_q         <= {CW{1'b0}};
+      s_q         <= ONE;  // 1 - c of brdf_rg2's reset c = 0: the zero flag, spec 0
       range_err_q <= 1'b0;
     end else begin
       n_q         <= n_d;

@@ -63,7 +63,7 @@ seg::SegResult golden(const std::vector<uint64_t>& table, uint32_t n, uint32_t c
 
 // Every register of the stage values, false when one is not 0.
 bool all_zero(const SegStageValues& s) {
-  return s.n_q == 0 && !s.range_err_q1 && s.c_q == 0 && !s.valid_q1 && s.data_q == 0 &&
+  return s.n_q == 0 && !s.range_err_q1 && s.s_q == fmt::kCosOne && !s.valid_q1 && s.data_q == 0 &&
          s.v_q2 == 0 && !s.zero_q2 && !s.one_q2 && !s.valid_q2 && !s.range_err_q2 && s.qm_q3 == 0 &&
          s.v_q3 == 0 && s.c0_q3 == 0 && !s.zero_q3 && !s.one_q3 && !s.valid_q3 && !s.range_err_q3 &&
          s.spec_q == 0 && !s.valid_q4 && !s.range_err_q4;
@@ -108,7 +108,7 @@ TEST_CASE("a sample of the segmented quadratic moves one stage per edge and leav
   SegStageValues s = h.dut.stages();
   CHECK(s.valid_q1);
   CHECK(s.n_q == n);
-  CHECK(s.c_q == c);
+  CHECK(s.s_q == seg::one_minus(c));
   CHECK_FALSE(h.out_valid.read());
   h.edge();
   s = h.dut.stages();

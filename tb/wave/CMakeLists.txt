@@ -59,7 +59,7 @@ wave_configuration(_k3 103 100 89 --squarings 3)
 wave_configuration(_p1 105 205 282 --pipeline 1)
 # The segmented quadratic (--seg, latency 4): BrdfSeg traces its ports,
 # every register and the wires of ADDR and MUL2 under brdf_seg's names.
-wave_configuration(_seg 100 83 69 --seg)
+wave_configuration(_seg 100 74 74 --seg)
 # The k = 2 golden against the k = 3 run: the extra stage is caught.
 wave_test(wave_bites_squarings 1
   "sq3\\.square\\.j_i: cycle 0: only in [^ ]*rtl_k3\\.vcd;different: [0-9]+ of [0-9]+ signals differ"
@@ -112,7 +112,7 @@ wave_test(wave_fault_run_seg 1 "mismatch at cycle 25 in sc;waveform of sc: "
   --trace-sc ${out}/fault_sc_seg.vcd)
 set_tests_properties(wave_fault_run_seg PROPERTIES FIXTURES_SETUP wave_fault_seg)
 wave_test(wave_fault_run_waveforms_seg 1
-  "83 signals over 26 cycles;prom\\.data_d: cycle 19, time 190 ns: expected 0x1ad75fb38c0000, got 0x1ad75fb38c0004;different: 14 of 83 signals differ \\(first at cycle 19\\)"
+  "74 signals over 26 cycles;prom\\.data_d: cycle 19, time 190 ns: expected 0x1ad75fb38c0000, got 0x1ad75fb38c0004;different: 12 of 74 signals differ \\(first at cycle 19\\)"
   ${run} ${vcddiff} ${golden}/sc_seg.vcd ${out}/fault_sc_seg.vcd)
 set_tests_properties(wave_fault_run_waveforms_seg PROPERTIES FIXTURES_REQUIRED wave_fault_seg)
 
@@ -191,7 +191,7 @@ if(BRDF_PYTHON3)
   foreach(model rtl sc)
     wave_test(wave_gtkw_${model} 0 "brdf_block_${model}\\.gtkw: 29 signals, every one in"
       ${run} ${check_gtkw} ${gtkw}/brdf_block_${model}.gtkw ${out}/${model}.vcd)
-    wave_test(wave_gtkw_seg_${model} 0 "brdf_seg_${model}\\.gtkw: 44 signals, every one in"
+    wave_test(wave_gtkw_seg_${model} 0 "brdf_seg_${model}\\.gtkw: 42 signals, every one in"
       ${run} ${check_gtkw} ${gtkw}/brdf_seg_${model}.gtkw ${out}/${model}_seg.vcd)
     set_tests_properties(wave_gtkw_seg_${model} PROPERTIES FIXTURES_REQUIRED wave_out_seg)
   endforeach()

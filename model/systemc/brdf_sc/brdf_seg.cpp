@@ -11,14 +11,14 @@ namespace brdf::sc {
 struct BrdfSeg::Traced {
   SegStageValues q{};
   // ADDR (addr.*) and what it drives.
-  uint32_t n_map = 0, s = 0, x = 0, top = 0, seg = 0, k_seg = 0, top_rel = 0, v_hi = 0;
+  uint32_t x = 0, top = 0, seg = 0, k_seg = 0, top_rel = 0, v_hi = 0;
   uint32_t set_id = 0, addr_d = 0, v_d = 0;
   bool zero_d = false, one_d = false;
   uint64_t data_d = 0;
   // MUL1.
   uint32_t coef_c = 0, coef_bm = 0, coef_a = 0, qm_d = 0;
   // MUL2 (mul2.*).
-  uint64_t qv = 0, base = 0, p = 0;
+  uint64_t qv = 0;
   uint32_t y = 0, spec_d = 0;
 };
 
@@ -44,8 +44,7 @@ const std::vector<uint64_t>& checked_words(const seg::LoadedSegTable& image) {
 
 BrdfSeg::BrdfSeg(const sc_core::sc_module_name& name, const seg::LoadedSegTable& image)
     : sc_core::sc_module(name),
-      rg1_("rg1"),
-      rg2_("rg2"),
+      rg_("rg"),
       prom_("prom", checked_words(image)),
       mul1_("mul1"),
       mul2_("mul2"),
@@ -73,17 +72,16 @@ void BrdfSeg::step() {
     return;
   }
   // Every comb() reads only register outputs; tick_all() then loads all.
-  // Edge 1: RG1, RG2.
-  rg1_.comb(n.read());
-  rg2_.comb(CosCode(cos.read()));
+  // Edge 1: RG.
+  rg_.comb(n.read(), CosCode(cos.read()));
   valid_.comb(in_valid.read());
   // Edge 2: ADDR and the PROM read.
-  const SegAddressed ad = SegAddr::eval(rg1_.n_q(), rg2_.q());
+  const SegAddressed ad = SegAddr::eval(rg_.n_q(), rg_.s_q());
   prom_.comb(ad.address);
   v_.comb(ad.v);
   zero_.comb(ad.zero);
   one_.comb(ad.one);
-  range_.comb(rg1_.range_q());
+  range_.comb(rg_.range_q());
   // Edge 3: MUL1; C beside it.
   const SegWord word = prom_.q();
   mul1_.comb(SegProm::a_field(word), SegProm::bm_field(word), v_.q(0));
@@ -96,8 +94,7 @@ void BrdfSeg::step() {
 }
 
 void BrdfSeg::tick_all() {
-  rg1_.tick();
-  rg2_.tick();
+  rg_.tick();
   valid_.tick();
   prom_.tick();
   v_.tick();
@@ -110,8 +107,7 @@ void BrdfSeg::tick_all() {
 }
 
 void BrdfSeg::reset() {
-  rg1_.reset();
-  rg2_.reset();
+  rg_.reset();
   valid_.reset();
   prom_.reset();
   v_.reset();
@@ -131,7 +127,8 @@ void BrdfSeg::write_outputs() {
 
 BrdfSeg::Result BrdfSeg::evaluate(uint32_t n_code, uint32_t cos_bits) const {
   const NCode n_in = n_code;
-  const SegAddressed ad = SegAddr::eval(n_in, Rg2::eval(CosCode(cos_bits)));
+  const SegAddressed ad =
+      SegAddr::eval(SegMapN::eval(n_in), OneMinus::eval(Rg2::eval(CosCode(cos_bits))));
   const SegWord word = prom_.eval(ad.address);
   const SegQ qm = SegMul1::eval(SegProm::a_field(word), SegProm::bm_field(word), ad.v);
   const Spec y = SegMul2::eval(qm, ad.v, SegProm::c_field(word), ad.zero, ad.one);
@@ -140,9 +137,9 @@ BrdfSeg::Result BrdfSeg::evaluate(uint32_t n_code, uint32_t cos_bits) const {
 
 SegStageValues BrdfSeg::stages() const {
   SegStageValues s{};
-  s.n_q = static_cast<uint32_t>(rg1_.n_q());
-  s.range_err_q1 = rg1_.range_q();
-  s.c_q = static_cast<uint32_t>(rg2_.q());
+  s.n_q = static_cast<uint32_t>(rg_.n_q());
+  s.range_err_q1 = rg_.range_q();
+  s.s_q = static_cast<uint32_t>(rg_.s_q());
   s.valid_q1 = valid_.q(0);
   s.data_q = prom_.q().to_uint64();
   s.v_q2 = static_cast<uint32_t>(v_.q(0));
@@ -166,9 +163,7 @@ SegStageValues BrdfSeg::stages() const {
 void BrdfSeg::update_traced() {
   Traced& t = *traced_;
   t.q = stages();
-  const SegAddressed ad = SegAddr::eval(rg1_.n_q(), rg2_.q());
-  t.n_map = static_cast<uint32_t>(ad.n_map);
-  t.s = static_cast<uint32_t>(ad.s);
+  const SegAddressed ad = SegAddr::eval(rg_.n_q(), rg_.s_q());
   t.x = static_cast<uint32_t>(ad.x);
   t.top = static_cast<uint32_t>(ad.top);
   t.seg = static_cast<uint32_t>(ad.seg);
@@ -188,10 +183,7 @@ void BrdfSeg::update_traced() {
   t.qm_d = static_cast<uint32_t>(
       SegMul1::eval(SegProm::a_field(word), SegProm::bm_field(word), v_.q(0)));
   const SegMul2Wires w = SegMul2::wires(mul1_.q(), v_.q(1), c0_.out(), zero_.q(1), one_.q(1));
-  const uint64_t p_mask = (uint64_t{1} << segf::kPBits) - 1;
   t.qv = w.qv.to_uint64();
-  t.base = static_cast<uint64_t>(w.base.to_int64()) & p_mask;
-  t.p = static_cast<uint64_t>(w.p.to_int64()) & p_mask;
   t.y = static_cast<uint32_t>(static_cast<uint64_t>(w.y.to_int64()) &
                               ((uint64_t{1} << kSegYBits) - 1));
   t.spec_d = static_cast<uint32_t>(w.spec);
@@ -202,27 +194,25 @@ void BrdfSeg::trace(sc_core::sc_trace_file* tf, const std::string& scope) {
   update_traced();
   const Traced& t = *traced_;
   const std::string s = scope + ".";
-  for (const std::string& where : {s, s + "rg1.", s + "rg2.", s + "prom."}) {
+  for (const std::string& where : {s, s + "rg.", s + "prom."}) {
     sc_core::sc_trace(tf, clk, where + "clk_i");
     sc_core::sc_trace(tf, rst_n, where + "rst_ni");
   }
   sc_core::sc_trace(tf, in_valid, s + "in_valid_i");
-  for (const std::string& name : {s + "n_i", s + "rg1.n_i"}) sc_core::sc_trace(tf, n, name);
-  for (const std::string& name : {s + "cos_i", s + "rg2.cos_i"}) sc_core::sc_trace(tf, cos, name);
+  for (const std::string& name : {s + "n_i", s + "rg.n_i"}) sc_core::sc_trace(tf, n, name);
+  for (const std::string& name : {s + "cos_i", s + "rg.cos_i"}) sc_core::sc_trace(tf, cos, name);
   sc_core::sc_trace(tf, out_valid, s + "out_valid_o");
   sc_core::sc_trace(tf, spec, s + "spec_o");
   sc_core::sc_trace(tf, range_err, s + "range_err_o");
 
   const Tracer tr(tf, s);
   const SegStageValues& q = t.q;
-  // Edge 1: RG1, RG2.
-  tr.u32(q.n_q, fmt::kNBits, {"n_q", "rg1.n_o", "rg1.n_q", "addr.n_i"});
-  tr.flag(q.range_err_q1, {"range_err_q1", "rg1.range_err_o", "rg1.range_err_q"});
-  tr.u32(q.c_q, fmt::kRg2Bits, {"c_q", "rg2.c_o", "rg2.c_q", "addr.c_i", "addr.one_minus.c_i"});
+  // Edge 1: RG.
+  tr.u32(q.n_q, fmt::kNBits, {"n_q", "rg.n_o", "rg.n_q", "addr.n_i"});
+  tr.flag(q.range_err_q1, {"range_err_q1", "rg.range_err_o", "rg.range_err_q"});
+  tr.u32(q.s_q, fmt::kRg2Bits, {"s_q", "rg.s_o", "rg.s_q", "addr.s_i"});
   tr.flag(q.valid_q1, {"valid_q1"});
   // Edge 2: ADDR and the PROM read.
-  tr.u32(t.n_map, fmt::kNBits, {"addr.n_map"});
-  tr.u32(t.s, fmt::kRg2Bits, {"addr.s", "addr.one_minus.e_o"});
   tr.u32(t.x, segf::kXBits, {"addr.x"});
   tr.u32(t.top, kSegTopBits, {"addr.top"});
   tr.u32(t.seg, segf::kSegBits, {"addr.seg"});
@@ -255,9 +245,6 @@ void BrdfSeg::trace(sc_core::sc_trace_file* tf, const std::string& scope) {
   tr.flag(q.range_err_q3, {"range_err_q3"});
   // Edge 4: MUL2, the rounding and the clamp.
   tr.u64(t.qv, segf::kQBits + segf::kVBits, {"mul2.qv"});
-  tr.u64(t.qv, segf::kPBits, {"mul2.prod"});
-  tr.u64(t.base, segf::kPBits, {"mul2.base"});
-  tr.u64(t.p, segf::kPBits, {"mul2.p"});
   tr.u32(t.y, kSegYBits, {"mul2.y"});
   tr.u32(t.spec_d, fmt::kOutBits, {"spec_d", "mul2.spec_o"});
   tr.u32(q.spec_q, fmt::kOutBits, {"spec_q"});

@@ -21,7 +21,7 @@ namespace brdf::sc {
 struct SegStageValues {
   uint32_t n_q;
   bool range_err_q1;
-  uint32_t c_q;
+  uint32_t s_q;
   bool valid_q1;
   uint64_t data_q;  // prom.data_q, the word read
   uint32_t v_q2;
@@ -71,8 +71,7 @@ class BrdfSeg : public sc_core::sc_module, public BlockPorts {
   void write_outputs();
   void update_traced();
 
-  Rg1 rg1_;
-  Rg2 rg2_;
+  SegRg rg_;
   SegProm prom_;
   SegMul1 mul1_;
   SegMul2 mul2_;

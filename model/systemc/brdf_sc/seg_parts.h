@@ -1,9 +1,9 @@
 // The parts of the segmented quadratic (rtl/brdf_seg.v and its modules) in
 // the style of parts.h: SystemC datatypes of the RTL's widths, no
 // part-selects, each eval() the part's combinational function written from
-// its RTL file, each register loading every cycle. RG1 and RG2 are the
-// block's own parts (brdf_seg reuses brdf_rg1 and brdf_rg2), and so is
-// ADDR's 1 - c (brdf_one_minus: OneMinus::eval).
+// its RTL file, each register loading every cycle. RG (brdf_seg_rg) holds n
+// mapped to 1..1000 and 1 - c, with the block's saturation (Rg2::eval), 1 - c
+// (brdf_one_minus: OneMinus::eval) and range flag (Rg1::range_error).
 //
 // A second implementation: the widths and the boundaries come from
 // brdf/seg_unit.h's formats (its constants only), the words from the image
@@ -46,7 +46,7 @@ using SegQv = sc_dt::sc_uint<segf::kQBits + segf::kVBits>;  // qm v, exact
 using SegP = sc_dt::sc_int<segf::kPBits>;                   // P: SQ3.46
 using SegY = sc_dt::sc_int<kSegYBits>;                      // P >> 30
 
-// ADDR's n' (brdf_seg_addr's n_map): n limited to 1 .. 1000.
+// RG's n' (brdf_seg_rg's n_d): n limited to 1 .. 1000.
 struct SegMapN {
   static NCode eval(NCode n) {
     if (n < fmt::kNMin) return NCode(fmt::kNMin);
@@ -91,10 +91,37 @@ struct SegSetMap {
   }
 };
 
+// RG (brdf_seg_rg.v) and its registers n_q, s_q, range_err_q.
+class SegRg : public sc_core::sc_module {
+ public:
+  explicit SegRg(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {}
+  void comb(NCode n_in, CosCode cos) {
+    n_d_ = SegMapN::eval(n_in);
+    s_d_ = OneMinus::eval(Rg2::eval(cos));
+    range_d_ = Rg1::range_error(n_in);
+  }
+  void tick() {
+    n_q_ = n_d_;
+    s_q_ = s_d_;
+    range_q_ = range_d_;
+  }
+  void reset() {
+    n_d_ = n_q_ = 0;
+    s_d_ = s_q_ = C(fmt::kCosOne);  // 1 - c for c = 0, as the RTL's s_q resets
+    range_d_ = range_q_ = false;
+  }
+  NCode n_q() const { return n_q_; }
+  C s_q() const { return s_q_; }
+  bool range_q() const { return range_q_; }
+
+ private:
+  NCode n_d_ = 0, n_q_ = 0;
+  C s_d_ = 0, s_q_ = 0;
+  bool range_d_ = false, range_q_ = false;
+};
+
 // What ADDR gives the PROM and the next stage, and its inner wires (traced).
 struct SegAddressed {
-  NCode n_map = 0;
-  C s = 0;
   SegX x = 0;
   SegTop top = 0, start = 0, top_rel = 0;
   SegIndex seg = 0;
@@ -104,25 +131,23 @@ struct SegAddressed {
   bool zero = false, one = false;
 };
 
-// ADDR (brdf_seg_addr.v): from RG1's n and RG2's c, combinational.
+// ADDR (brdf_seg_addr.v): from RG's n' and s = 1 - c, combinational.
 struct SegAddr {
-  static SegAddressed eval(NCode n, C c) {
+  static SegAddressed eval(NCode n_map, C s) {
     SegAddressed a;
-    a.n_map = SegMapN::eval(n);
-    a.s = OneMinus::eval(c);
-    a.x = SegMultiplier::eval(a.n_map, a.s);
+    a.x = SegMultiplier::eval(n_map, s);
     a.top = SegTop(a.x >> segf::kBoundaryShift);
     a.seg = SegCompare::segment(a.top);
     a.start = SegCompare::start(a.seg);
     a.top_rel = SegTop(a.top - a.start);
-    a.set = SegSetMap::eval(a.n_map);
+    a.set = SegSetMap::eval(n_map);
     a.address = SegAddress((uint64_t{a.set} << segf::kSegBits) | uint64_t{a.seg});
     // v = {top_rel's low bits, x's bits kBoundaryShift - 1 .. kVShift}.
     const uint64_t low = uint64_t{a.x} & ((uint64_t{1} << segf::kBoundaryShift) - 1);
     a.v = SegV((uint64_t{SegVHigh(a.top_rel)} << (segf::kBoundaryShift - segf::kVShift)) |
                (low >> segf::kVShift));
-    a.zero = bit_of(a.s, fmt::kCosFrac) || SegCompare::tail(a.top);
-    a.one = a.s == 0;
+    a.zero = bit_of(s, fmt::kCosFrac) || SegCompare::tail(a.top);
+    a.one = s == 0;
     return a;
   }
 };
@@ -159,7 +184,6 @@ class SegMul1 : public RegisterPart<SegQ> {
 // MUL2's wires (brdf_seg_mul2.v), traced.
 struct SegMul2Wires {
   SegQv qv = 0;
-  SegP base = 0, p = 0;
   SegY y = 0;
   Spec spec = 0;
 };
@@ -173,9 +197,10 @@ class SegMul2 : public RegisterPart<Spec> {
   static SegMul2Wires wires(SegQ qm, SegV v, SegC c0, bool zero, bool one) {
     SegMul2Wires w;
     w.qv = SegQv(uint64_t{qm} * uint64_t{v});
-    w.base = SegP(int64_t(uint64_t{c0} << segf::kCShift));
-    w.p = SegP(w.base - SegP(int64_t(uint64_t{w.qv})) + SegP(int64_t{1} << (segf::kOutShift - 1)));
-    w.y = SegY(w.p >> segf::kOutShift);
+    const SegP base = SegP(int64_t(uint64_t{c0} << segf::kCShift));
+    const SegP p =
+        SegP(base - SegP(int64_t(uint64_t{w.qv})) + SegP(int64_t{1} << (segf::kOutShift - 1)));
+    w.y = SegY(p >> segf::kOutShift);
     const Spec one_out = Spec(fmt::kOutOne);
     if (one)
       w.spec = one_out;
