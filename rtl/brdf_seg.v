@@ -17,7 +17,8 @@
 // 1.0 at the ends and the clamp keeps spec in [0, 1.0] for any PROM word.
 //
 // Latency LATENCY = 4 clock edges, one result per clock. Every register
-// loads every cycle and resets asynchronously to 0, as brdf_block's.
+// loads every cycle and resets asynchronously to 0 (RG's s_q to 1.0, the
+// 1 - c of c = 0), as brdf_block's.
 `default_nettype none
 `include "brdf_format.vh"
 
