@@ -76,11 +76,7 @@ constexpr const char* kTool = "brdf-exhaustive";
 constexpr int kLanes = BRDF_LANES;
 constexpr int kCaseLanes = BRDF_CASE_LANES;
 
-struct Fault {
-  int address = 0;
-  int bit = 0;
-  int lane = 0;  // with the lanes: the one lane whose PROM copy has it
-};
+using Fault = LaneFault;
 
 enum class Driven { kLanesFile, kLanesCase, kSingleBlock, kLanesPipelined };
 
@@ -189,8 +185,7 @@ bool start_lanes(const Shared& sh, Model& m) {
     images.push_back(vl::PromImage::of_words(*sh.image, fault));
   }
   return start_model(m, [&images](const char* scope) {
-           const char* at = std::strstr(scope, "g_lane[");
-           const int lane = at != nullptr ? std::atoi(at + 7) : -1;
+           const int lane = lane_of_scope(scope);
            return lane >= 0 && lane < kLaneCount ? images[lane].path() : std::string();
          }) > 0;
 }
@@ -338,9 +333,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
                "every configuration in one run: the committed images of k = 0..3 (rom/), each "
                "over all codes, with each k's times and their sum");
   app.add_option("--manifest", o.manifest, "its JSON manifest (default: the image's .json)");
-  app.add_option(
-      "--n-range", o.n_range,
-      "n codes LO:HI, inclusive (default 0:" + std::to_string(fmt::kPromDepth - 1) + ")");
+  add_n_range(app, o.n_range);
   brdf::cli::Option* threads =
       brdf::cli::add_threads(app, o.threads, "worker threads, each with its own model");
   app.add_flag("--in-range-only", o.in_range_only,
@@ -449,14 +442,8 @@ int check_image(const std::string& prom, const std::string& manifest, brdf::Load
 
 // --fault-prom: 0, or 2 after saying why.
 int parse_fault(const std::string& text, int lane, int word_bits, std::optional<Fault>& fault) {
-  if (text.empty()) return 0;
-  const auto f = brdf::cli::parse_unsigned_pair(text, ':', INT32_MAX);
-  if (!f || f->first >= fmt::kPromDepth || f->second >= static_cast<uint64_t>(word_bits))
-    return usage_error("--fault-prom: expected ADDR:BIT with ADDR 0.." +
-                       std::to_string(fmt::kPromDepth - 1) + " and BIT 0.." +
-                       std::to_string(word_bits - 1) + ", got '" + text + "'");
-  fault = Fault{static_cast<int>(f->first), static_cast<int>(f->second), lane};
-  return 0;
+  const std::string why = parse_lane_fault(text, lane, fmt::kPromDepth, word_bits, fault);
+  return why.empty() ? 0 : usage_error(why);
 }
 
 std::vector<uint32_t> cos_codes_for(bool in_range_only) {

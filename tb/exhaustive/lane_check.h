@@ -10,6 +10,8 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
@@ -89,8 +91,77 @@ inline std::string parse_n_range(const std::string& text, uint32_t& n_lo, uint32
   return {};
 }
 
+// --n-range LO:HI, as every lanes tool takes it (parse_n_range reads it).
+inline void add_n_range(cli::App& app, std::string& n_range) {
+  app.add_option(
+      "--n-range", n_range,
+      "n codes LO:HI, inclusive (default 0:" + std::to_string(fmt::kPromDepth - 1) + ")");
+}
+
+// The options brdf-pow-exhaustive and brdf-seg-exhaustive share:
+// --check-trace (what it takes: trace_help), --threads, --fault-lane
+// (0..lanes - 1, the lane whose copy the option fault_option corrupts) and
+// --time-golden.
+struct LaneRunOptions {
+  std::string check_trace;
+  std::string n_range;
+  std::string fault_text;  // of the option fault_option
+  unsigned threads = 2;
+  int fault_lane = 0;
+  bool time_golden = false;
+
+  // With --check-trace, "" or the line that refuses the options a trace
+  // check does not take.
+  std::string trace_conflict(const std::string& fault_option) const {
+    if (check_trace.empty() || (fault_text.empty() && n_range.empty() && !time_golden)) return {};
+    return "--check-trace: checks a trace alone; drop " + fault_option +
+           ", --n-range and --time-golden";
+  }
+};
+inline void add_lane_run_options(cli::App& app, LaneRunOptions& o, int lanes,
+                                 const std::string& fault_option, const std::string& trace_help) {
+  app.add_option("--check-trace", o.check_trace,
+                 trace_help +
+                     " (trace_check.h), against the golden model, instead of running "
+                     "the RTL");
+  cli::add_threads(app, o.threads, "worker threads, each with its own model");
+  app.add_option("--fault-lane", o.fault_lane, "the lane whose copy " + fault_option + " corrupts")
+      ->capture_default_str()
+      ->check(cli::Range(0, lanes - 1));
+  app.add_flag("--time-golden", o.time_golden,
+               "then time the golden model(s) alone over the same codes, for the ratio");
+}
+
+// One flipped bit of one lane's copy of a PROM image: a planted fault.
+struct LaneFault {
+  int address = 0;
+  int bit = 0;
+  int lane = 0;  // with the lanes: the one lane whose PROM copy has it
+};
+
+// --fault-prom ADDR:BIT of an image of `depth` words of `word_bits` into
+// fault (untouched when text is empty): "" or the line that refuses it.
+inline std::string parse_lane_fault(const std::string& text, int lane, int depth, int word_bits,
+                                    std::optional<LaneFault>& fault) {
+  if (text.empty()) return {};
+  const auto f = cli::parse_unsigned_pair(text, ':', INT32_MAX);
+  if (!f || f->first >= static_cast<uint64_t>(depth) ||
+      f->second >= static_cast<uint64_t>(word_bits))
+    return "--fault-prom: expected ADDR:BIT with ADDR 0.." + std::to_string(depth - 1) +
+           " and BIT 0.." + std::to_string(word_bits - 1) + ", got '" + text + "'";
+  fault = LaneFault{static_cast<int>(f->first), static_cast<int>(f->second), lane};
+  return {};
+}
+
 // The model's first evaluation and one clock of reset (brdf/verilated_block.h).
 using verilated::start_model;
+
+// The lane of a unit's PROM from the DPI scope that asks: "g_lane[L]" in
+// every lanes model; -1 for none.
+inline int lane_of_scope(const char* scope) {
+  const char* at = std::strstr(scope, "g_lane[");
+  return at != nullptr ? std::atoi(at + 7) : -1;
+}
 
 // Checks a lanes model that holds kUnits = kConfigs x kLanes units (unit u:
 // configuration u / kLanes, lane u % kLanes), out of reset, for
@@ -111,8 +182,8 @@ void check_lanes(Model& m, const int (&latency)[kConfigs], const std::vector<uin
   constexpr int kUnits = kConfigs * kLanes;
   for (int k = 0; k < kConfigs; ++k)
     if (latency[k] < 1 || latency[k] > kRing) {
-      job.refused = "a latency of " + std::to_string(latency[k]) + ", expected 1.." +
-                    std::to_string(kRing);
+      job.refused =
+          "a latency of " + std::to_string(latency[k]) + ", expected 1.." + std::to_string(kRing);
       return;
     }
   // Arrays of their own, so that the compiler sees they alias nothing of

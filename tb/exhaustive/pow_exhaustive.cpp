@@ -27,7 +27,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +43,7 @@
 #include "brdf/verilated_pow.h"
 #include "lane_check.h"
 #include "pow_models.h"  // BRDF_POW_MODELS(X): X(id, index), the model's configurations
+#include "trace_check.h"
 
 namespace {
 
@@ -123,7 +123,8 @@ bool start_units(const Shared& sh, Vbrdf_pow_lanes& m) {
   start_model(m, [&](const char* scope) {
     const vl::PowRom rom = vl::pow_rom_of_scope(scope);
     const int k = config_of_scope(scope);
-    if (k < 0 || is_netlist(k) || rom.lane < 0 || rom.lane >= kLanes || rom.table == vl::PowTable::kNone)
+    if (k < 0 || is_netlist(k) || rom.lane < 0 || rom.lane >= kLanes ||
+        rom.table == vl::PowTable::kNone)
       return std::string();
     ++asked;
     const size_t u = static_cast<size_t>(k * kLanes + rom.lane);
@@ -175,14 +176,8 @@ uint32_t run_golden(const pw::PowEvaluator& golden, uint32_t n_lo, uint32_t n_hi
 
 int usage_error(const std::string& what) { return brdf::cli::fail(kTool, 2, what); }
 
-struct Options {
+struct Options : LaneRunOptions {
   std::string rom_dir = std::string(BRDF_ROM_DIR) + "/pow";
-  std::string check_trace;
-  std::string n_range;
-  unsigned threads = 2;
-  std::string fault_text;
-  int fault_lane = 0;
-  bool time_golden = false;
 };
 
 // Every word of the loaded tables equal to pow_tables(): 0, or 1 after saying which differs.
@@ -241,13 +236,8 @@ int parse_fault(const Options& o, const Shared& sh, std::optional<Fault>& fault)
   return 0;
 }
 
-// --check-trace ID:FILE: every line of a trace of brdf_pow_tb.v,
-//   rst_n in_valid n(hex) cos(hex) | out_valid range_err spec(hex)
-// (the inputs of an edge, the outputs after it), against configuration ID's
-// golden model. The outputs after the edge of line t are those of line
-// t - (latency - 1)'s inputs, or all 0 when a reset lies in between (or
-// the line is one of the first): rtl/brdf_pow.v's contract. 0 all equal,
-// 1 a mismatch, 2 bad usage or a malformed line.
+// --check-trace ID:FILE: a trace of tb/icarus/brdf_pow_tb.v against
+// configuration ID's golden model (trace_check.h).
 int check_trace(const Shared& sh, const std::string& text) {
   const size_t colon = text.find(':');
   const std::string id = text.substr(0, colon);
@@ -257,52 +247,9 @@ int check_trace(const Shared& sh, const std::string& text) {
   if (colon == std::string::npos || k < 0 || colon + 1 == text.size())
     return usage_error("--check-trace: expected ID:FILE with ID a configuration, got '" + text +
                        "'");
-  const std::string path = text.substr(colon + 1);
-  std::ifstream in(path);
-  if (!in) return usage_error(path + ": cannot read");
   const pw::PowEvaluator& golden = sh.golden[k];
-  const int latency = golden.config().latency;
-  struct Input {
-    uint32_t n, cos;
-    bool valid;
-  };
-  std::vector<Input> inputs;
-  long last_reset = -1;  // the line of the last edge in reset
-  std::string line;
-  for (long t = 0; std::getline(in, line); ++t) {
-    unsigned rst_n, valid, n, cos, out_valid, range_err, spec;
-    char tail;
-    if (std::sscanf(line.c_str(), "%1u %1u %3x %5x | %1u %1u %5x %c", &rst_n, &valid, &n, &cos,
-                    &out_valid, &range_err, &spec, &tail) != 7 ||
-        rst_n > 1 || valid > 1 || out_valid > 1 || range_err > 1 || n >= fmt::kPromDepth ||
-        cos >= kCosCodes || spec >= (1u << fmt::kOutBits))
-      return usage_error(path + ":" + std::to_string(t + 1) +
-                         ": expected 'rst_n in_valid n cos | out_valid range_err spec' (bits "
-                         "0 or 1, n, cos and spec in hex), got '" + line + "'");
-    inputs.push_back({n, cos, valid == 1});
-    if (rst_n == 0) last_reset = t;
-    const long from = t - (latency - 1);
-    uint32_t want = pack(0, false, false);
-    if (from >= 0 && from > last_reset) {
-      const Input& x = inputs[static_cast<size_t>(from)];
-      const pw::PowResult r = golden(x.n, x.cos);
-      want = pack(r.spec, r.range_err, x.valid);
-    }
-    const uint32_t got = pack(spec, range_err == 1, out_valid == 1);
-    if (got != want) {
-      std::fprintf(stderr, "%s: %s: %s:%ld: expected %s (%s), got %s\n", kTool, id.c_str(),
-                   path.c_str(), t + 1, describe(want).c_str(),
-                   from >= 0 && from > last_reset
-                       ? ("of line " + std::to_string(from + 1) + "'s inputs").c_str()
-                       : "a reset lies in between",
-                   describe(got).c_str());
-      return 1;
-    }
-  }
-  if (inputs.empty()) return usage_error(path + ": no edges");
-  std::printf("%s: %s: %zu edges of %s, every output equal to the golden model's at latency %d\n",
-              kTool, id.c_str(), inputs.size(), path.c_str(), latency);
-  return 0;
+  return check_trace_file(kTool, id, text.substr(colon + 1), golden.config().latency,
+                          [&golden](uint32_t n, uint32_t cos) { return golden(n, cos); });
 }
 
 }  // namespace
@@ -318,22 +265,14 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_option("--rom-dir", o.rom_dir,
                  "directory of the tables <id>_log2.hex, <id>_exp2.hex, <id>.json")
       ->capture_default_str();
-  app.add_option(
-      "--n-range", o.n_range,
-      "n codes LO:HI, inclusive (default 0:" + std::to_string(fmt::kPromDepth - 1) + ")");
-  brdf::cli::add_threads(app, o.threads, "worker threads, each with its own model");
+  add_n_range(app, o.n_range);
   app.add_option(
       "--fault-table", o.fault_text,
       "ID:TABLE:SEGMENT:BIT (TABLE log2 or exp2): flip that bit of one unit's copy of "
       "configuration ID's table after the check (shows that a corrupted word is caught)");
-  app.add_option("--fault-lane", o.fault_lane, "the lane whose copy --fault-table corrupts")
-      ->capture_default_str()
-      ->check(brdf::cli::Range(0, kLanes - 1));
-  app.add_option("--check-trace", o.check_trace,
-                 "ID:FILE: check a trace of brdf_pow_tb.v (another simulator's run of "
-                 "configuration ID) against its golden model, instead of running the RTL");
-  app.add_flag("--time-golden", o.time_golden,
-               "then time each golden model alone over the same codes, for the ratio");
+  add_lane_run_options(
+      app, o, kLanes, "--fault-table",
+      "ID:FILE: check a trace of brdf_pow_tb.v, another simulator's run of configuration ID");
   return brdf::cli::parse(app, argc, argv, kTool);
 }
 
@@ -369,8 +308,7 @@ void time_golden(const Shared& sh, const std::vector<Job>& jobs, double rtl_s) {
     const double s = brdf::seconds_since(t1);
     uint32_t checksum = 0;
     for (uint32_t x : sums) checksum += x;
-    std::printf("%s: %s: golden alone %.2f s (checksum %08x)\n", kTool, kModelIds[k], s,
-                checksum);
+    std::printf("%s: %s: golden alone %.2f s (checksum %08x)\n", kTool, kModelIds[k], s, checksum);
     golden_s += s;
   }
   std::printf("%s: golden alone, every configuration: %.2f s; RTL run / golden = %.1f\n", kTool,
@@ -388,9 +326,8 @@ int main(int argc, char** argv) {
   Shared sh;
   if (const int rc = load_configs(o, sh); rc != 0) return rc;
   if (!o.check_trace.empty()) {
-    if (!o.fault_text.empty() || !o.n_range.empty() || o.time_golden)
-      return usage_error("--check-trace: checks a trace alone; drop --fault-table, --n-range and "
-                         "--time-golden");
+    if (const std::string why = o.trace_conflict("--fault-table"); !why.empty())
+      return usage_error(why);
     return check_trace(sh, o.check_trace);
   }
   if (const int rc = parse_fault(o, sh, sh.fault); rc != 0) return rc;
