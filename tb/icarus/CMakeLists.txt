@@ -159,3 +159,29 @@ if(TARGET brdf-pow-exhaustive)
             -DEXPECT_STDERR_LINES=1 -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
             $<TARGET_FILE:brdf-pow-exhaustive> --check-trace lin5:${bad_trace})
 endif()
+
+# The segmented quadratic under Icarus against its golden model, with either
+# PROM style: 20000 edges of tb/icarus/brdf_seg_tb.v (the stimulus of
+# unit_trace.vh, as the pow unit's), each checked by brdf-seg-exhaustive
+# --check-trace at the latency (run_icarus.cmake, UNIT=seg).
+if(TARGET brdf-seg-exhaustive)
+  set(run_seg_icarus -DUNIT=seg -DFILE_LIST=${BRDF_DATAPATH_seg_FILE_LIST}
+      -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP} -DCHECK=$<TARGET_FILE:brdf-seg-exhaustive>
+      -DPROM=${BRDF_ROM_DIR}/seg/seg8.hex -DCASE_ROM=${BRDF_ROM_DIR}/seg/seg8.v)
+  foreach(style file case)
+    add_test(NAME icarus_seg_matches_golden_${style}
+      COMMAND ${CMAKE_COMMAND} ${run_seg_icarus} -DPROM_STYLE=${style}
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/seg_${style}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake)
+    set_tests_properties(icarus_seg_matches_golden_${style} PROPERTIES COST 3)
+  endforeach()
+  # The check bites: bit 17 of C (0.5) of segment 0 of the set of n =
+  # 512..575 (address 704; cos = 0x0ffff there) flipped in Icarus' image.
+  add_test(NAME icarus_seg_check_bites
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=brdf-seg-exhaustive: seg8: [^ ]+icarus\\.trace:[0-9]+: expected spec=0x[0-9a-f]+ range_err=. out_valid=. \\(of line [0-9]+'s inputs\\), got spec="
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${CMAKE_COMMAND} ${run_seg_icarus} -DPROM_FAULT=704:17
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/seg_fault
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_icarus.cmake)
+endif()

@@ -45,6 +45,14 @@
 #   --check-trace checks every line against the golden model, and every
 #   edge must be written.
 #
+# UNIT=seg (icarus_seg_matches_golden_<style>):
+#   cmake -DUNIT=seg -DIVERILOG=<iverilog> -DVVP=<vvp> -DCHECK=<brdf-seg-exhaustive>
+#         -DPROM=<rom/seg/seg8.hex> [-DPROM_STYLE=file|case] [-DCASE_ROM=<rom/seg/seg8.v>]
+#         [-DPROM_FAULT=<address>:<bit>] -DWORK_DIR=<dir> [-DSEED=<n>] [-DEDGES=<n>]
+#         -P run_icarus.cmake
+#   As pow, with tb/icarus/brdf_seg_tb.v and brdf-seg-exhaustive; PROM_STYLE
+#   case (CASE_ROM required) compiles the case ROM and reads no image.
+#
 # For every unit: FILE_LIST=<rtl/brdf_*.f>, its RTL as the datapath
 # description names it (rtl/datapaths.cmake: BRDF_DATAPATH_<unit>_FILE_LIST),
 # paths from SOURCE_DIR; RTL_SOURCES, where given, stands in its place.
@@ -65,8 +73,10 @@ elseif(UNIT STREQUAL "stream")
   set(required LOCKSTEP SQUARINGS PROM)
 elseif(UNIT STREQUAL "pow")
   set(required CHECK CONFIG ROM_DIR PARAMS)
+elseif(UNIT STREQUAL "seg")
+  set(required CHECK PROM)
 else()
-  message(FATAL_ERROR "run_icarus.cmake: UNIT: expected block, stream or pow, got '${UNIT}'")
+  message(FATAL_ERROR "run_icarus.cmake: UNIT: expected block, stream, pow or seg, got '${UNIT}'")
 endif()
 foreach(v IVERILOG VVP WORK_DIR FILE_LIST ${required})
   if(NOT DEFINED ${v})
@@ -185,8 +195,11 @@ else()
     set(EDGES 20000)
   endif()
   set(out_i "${WORK_DIR}/icarus.trace")
-  set(top brdf_pow_tb)
-  set(sources -c "${FILE_LIST}" tb/icarus/brdf_pow_tb.v)
+  set(top brdf_${UNIT}_tb)
+  set(sources -c "${FILE_LIST}" tb/icarus/${top}.v)
+  if(UNIT STREQUAL "seg" AND PROM_STYLE STREQUAL "case")
+    list(APPEND sources "${CASE_ROM}")
+  endif()
   set(plusargs "+out=${out_i}" "+seed=${SEED}" "+edges=${EDGES}")
   set(done_regex "PASS: ${EDGES} edges written")
   file(REMOVE "${out_i}" "${vvp_file}")
@@ -218,7 +231,14 @@ else()
     include("${CMAKE_CURRENT_LIST_DIR}/../cmake/prom_fault.cmake")
     brdf_prom_fault("${PROM}" "${PROM_FAULT}" "${WORK_DIR}" icarus_prom)
   endif()
-  set(icarus_params "-P${top}.PromFile=\"${icarus_prom}\"" "-P${top}.Squarings=${SQUARINGS}")
+  set(icarus_params "-P${top}.PromFile=\"${icarus_prom}\"")
+  if(UNIT STREQUAL "seg")
+    if(PROM_STYLE STREQUAL "case")
+      set(icarus_params "-P${top}.PromStyle=\"case\"")
+    endif()
+  else()
+    list(APPEND icarus_params "-P${top}.Squarings=${SQUARINGS}")
+  endif()
   if(UNIT STREQUAL "stream")
     list(APPEND icarus_params "-P${top}.OutReg=${ICARUS_OUT_REG}")
   endif()
@@ -232,10 +252,14 @@ if(NOT vvp_output MATCHES "${done_regex}")
   message(FATAL_ERROR "the Icarus run did not finish (see above)")
 endif()
 
-if(UNIT STREQUAL "pow")
-  run("brdf-pow-exhaustive --check-trace" "${CHECK}" --check-trace "${CONFIG}:${out_i}")
+if(UNIT STREQUAL "pow" OR UNIT STREQUAL "seg")
+  set(trace_arg "${out_i}")
+  if(UNIT STREQUAL "pow")
+    set(trace_arg "${CONFIG}:${out_i}")
+  endif()
+  run("${CHECK} --check-trace" "${CHECK}" --check-trace "${trace_arg}")
   if(NOT run_output MATCHES "${EDGES} edges of")
-    message(FATAL_ERROR "brdf-pow-exhaustive --check-trace did not check ${EDGES} edges")
+    message(FATAL_ERROR "${CHECK} --check-trace did not check ${EDGES} edges")
   endif()
 else()
   file(STRINGS "${stim}" stim_lines REGEX "^[^#]")
