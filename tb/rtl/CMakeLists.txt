@@ -123,6 +123,39 @@ if(pow_checks)
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endif()
 
+# The segmented quadratic (docs/seg.md) through its own list, with either
+# PROM style, and its refusals: no PromFile with the "file" PROM, and a
+# Config other than seg8, each stops elaboration naming the fault, in
+# Verilator, Icarus (below) and Yosys (further below). Plain build only, as
+# the pow unit's.
+# brdf_refusal_case(<"name;args;regex">): name, args (a command line's
+# words) and regex of one refusal test.
+macro(brdf_refusal_case case)
+  set(refusal "${case}")
+  list(GET refusal 0 name)
+  list(GET refusal 1 args)
+  list(GET refusal 2 regex)
+  separate_arguments(args)
+endmacro()
+set(seg_lint verilator --lint-only -Wall -f rtl/brdf_seg.f --top-module brdf_seg)
+set(seg_image -GPromFile=\"rom/seg/seg8.hex\")
+set(seg_no_image_regex "brdf_seg_PromFile_must_name_a_prom_image")
+set(seg_config_regex "brdf_seg_Config_must_be_seg8")
+if(NOT BRDF_SANITIZE)
+  add_test(NAME rtl_seg_lint COMMAND ${seg_lint} ${seg_image} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  add_test(NAME rtl_seg_lint_case_rom COMMAND ${seg_lint} rom/seg/seg8.v -GPromStyle=\"case\"
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  foreach(bad "no_prom_file;;${seg_no_image_regex}"
+              "other_config;${seg_image} -GConfig=\"seg4\";${seg_config_regex}"
+              "other_prom_style;${seg_image} -GPromStyle=\"rom\";brdf_prom_style_must_be_file_or_case")
+    brdf_refusal_case("${bad}")
+    add_test(NAME rtl_seg_lint_refuses_${name}
+      COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=Cannot find file containing module: '${regex}'"
+              -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake -- ${seg_lint} ${args}
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  endforeach()
+endif()
+
 # A Squarings the block does not have leaves the outputs undriven: refused.
 add_test(NAME rtl_lint_refuses_k4 COMMAND ${lint} -GSquarings=4 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(rtl_lint_refuses_k4 PROPERTIES WILL_FAIL TRUE)
@@ -258,6 +291,21 @@ if(BRDF_ICARUS)
             ${BRDF_IVERILOG} -g2012 -o ${CMAKE_CURRENT_BINARY_DIR}/no_prom_file.vvp
             -c rtl/brdf_block.f tb/icarus/brdf_block_tb.v
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # The segmented quadratic's list under Icarus: icarus_seg_matches_golden_*
+  # (tb/icarus) runs it; without PromFile, or with another Config, elaboration
+  # stops, naming the fault.
+  if(NOT BRDF_SANITIZE)
+    foreach(bad "no_prom_file;;${seg_no_image_regex}"
+                "other_config;-Pbrdf_seg.PromFile=\"rom/seg/seg8.hex\" -Pbrdf_seg.Config=\"seg4\";${seg_config_regex}")
+      brdf_refusal_case("${bad}")
+      add_test(NAME rtl_seg_icarus_refuses_${name}
+        COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=Unknown module type: ${regex}"
+                -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+                ${BRDF_IVERILOG} -g2012 -s brdf_seg ${args}
+                -o ${CMAKE_CURRENT_BINARY_DIR}/seg_${name}.vvp -c rtl/brdf_seg.f
+        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    endforeach()
+  endif()
   # The pow unit's list under Icarus: icarus_pow_matches_golden_<id>
   # (tb/icarus), which runs it against the golden model.
   # The stream wrapper's list compiles with a small bench, which runs a
@@ -379,6 +427,33 @@ add_test(NAME rtl_prom_style_equiv_bites
           -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
           ${CMAKE_COMMAND} -E env BRDF_ROM_V=${CMAKE_CURRENT_BINARY_DIR}/a_coeffs_bad_word.v ${equiv})
 set_tests_properties(rtl_prom_style_equiv_bites PROPERTIES COST 5)
+
+# The segmented quadratic under Yosys: elaborated with its image and Config
+# seg8 it passes hierarchy -check (rtl_seg_yosys_elaborates); without
+# PromFile, or with another Config (set with chparam on the deferred RTL),
+# hierarchy stops, naming the fault.
+if(NOT BRDF_SANITIZE)
+  get_property(seg_sources GLOBAL PROPERTY BRDF_SEG_RTL_SOURCES)
+  list(JOIN seg_sources " " seg_files)
+  set(seg_read "read_verilog -defer -I${BRDF_RTL_DIR} ${seg_files}")
+  set(seg_hierarchy "hierarchy -check -top brdf_seg")
+  add_test(NAME rtl_seg_yosys_elaborates
+    COMMAND ${BRDF_YOSYS} -q -p "${seg_read}"
+            -p "chparam -set PromFile \"${BRDF_ROM_DIR}/seg/seg8.hex\" -set Config \"seg8\" brdf_seg"
+            -p "${seg_hierarchy}")
+  add_test(NAME rtl_seg_yosys_refuses_no_prom_file
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=ERROR: Module `.${seg_no_image_regex}' referenced in module `.brdf_seg'"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${BRDF_YOSYS} -q -p "${seg_read}" -p "${seg_hierarchy}")
+  add_test(NAME rtl_seg_yosys_refuses_other_config
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+            "-DEXPECT_REGEX=ERROR: Module `.${seg_config_regex}' referenced in module `.brdf_seg'"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${BRDF_YOSYS} -q -p "${seg_read}"
+            -p "chparam -set PromFile \"${BRDF_ROM_DIR}/seg/seg8.hex\" -set Config \"seg4\" brdf_seg"
+            -p "${seg_hierarchy}")
+endif()
 
 # The pow unit through synth_ice40 and nextpnr: cost.pnr_pow_up5k (tb/cost),
 # the cost sweep's own flow, with check -assert.
