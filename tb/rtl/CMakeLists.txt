@@ -455,6 +455,29 @@ if(NOT BRDF_SANITIZE)
             -p "${seg_hierarchy}")
 endif()
 
+# The segmented quadratic's two PROM styles are one circuit too
+# (prom_style_equiv.tcl, BRDF_PROM_SET=seg8), and the proof fails on a case
+# ROM with one bit changed: bit 17 of C of address 704 (0x2c0).
+if(NOT BRDF_SANITIZE)
+  add_test(NAME rtl_seg_prom_style_equiv COMMAND ${CMAKE_COMMAND} -E env BRDF_PROM_SET=seg8 ${equiv})
+  file(READ ${BRDF_ROM_DIR}/seg/seg8.v seg_rom_text)
+  string(REGEX MATCH "10'h2c0: data_o = 54'h([0-9a-f]+);" seg_word "${seg_rom_text}")
+  if(NOT seg_word)
+    message(FATAL_ERROR "rom/seg/seg8.v: no word at address 10'h2c0 to plant a fault in")
+  endif()
+  math(EXPR seg_bad "0x${CMAKE_MATCH_1} ^ (1 << 17)" OUTPUT_FORMAT HEXADECIMAL)
+  string(REGEX REPLACE "^0x" "" seg_bad "${seg_bad}")
+  string(TOLOWER "${seg_bad}" seg_bad)
+  string(REPLACE "${seg_word}" "10'h2c0: data_o = 54'h${seg_bad};" seg_bad_rom "${seg_rom_text}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seg8_bad_word.v "${seg_bad_rom}")
+  add_test(NAME rtl_seg_prom_style_equiv_bites
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_REGEX=proof did fail"
+            -P ${CMAKE_SOURCE_DIR}/tb/cmake/expect.cmake --
+            ${CMAKE_COMMAND} -E env BRDF_PROM_SET=seg8
+            BRDF_ROM_V=${CMAKE_CURRENT_BINARY_DIR}/seg8_bad_word.v ${equiv})
+  set_tests_properties(rtl_seg_prom_style_equiv rtl_seg_prom_style_equiv_bites PROPERTIES COST 10)
+endif()
+
 # The pow unit through synth_ice40 and nextpnr: cost.pnr_pow_up5k (tb/cost),
 # the cost sweep's own flow, with check -assert.
 
