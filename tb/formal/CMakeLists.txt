@@ -30,7 +30,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BRDF_RTL_DIR}/b
 # minute of CPU (formal_datapath_wide, with BRDF_FORMAL_ALL_CONFIGS).
 # block_p1 is the pipelined block (Pipeline = 1, docs/pipeline.md), Latency
 # 9 + 2K: k = 0 about 5 s, k = 3 about 32 s of CPU (with the rest).
-set(configs block:0 block:3 block_p1:0 stream:0 stream:1 stream_out_reg:0 datapath:0)
+# seg is the segmented quadratic (brdf_seg, docs/seg.md) under the block's
+# properties, Latency 4: about 1 s.
+set(configs block:0 block:3 block_p1:0 seg:0 stream:0 stream:1 stream_out_reg:0 datapath:0)
 if(BRDF_FORMAL_ALL_CONFIGS)
   list(APPEND configs block:1 block:2 block_p1:1 block_p1:2 block_p1:3 stream:2 stream:3
        stream_out_reg:1 stream_out_reg:2 stream_out_reg:3)
@@ -50,7 +52,7 @@ foreach(config IN LISTS configs)
   string(REPLACE ":" ";" config ${config})
   list(GET config 0 proof)
   list(GET config 1 k)
-  if(proof STREQUAL block)
+  if(proof STREQUAL block OR proof STREQUAL seg)
     math(EXPR depth "5 + ${k}")
   elseif(proof STREQUAL block_p1)
     math(EXPR depth "10 + 2 * ${k}")
@@ -93,6 +95,12 @@ set(faults
   "block_p1_latency_off_by_one|brdf_block.v|assign valid_in     = valid_line[6]|assign valid_in     = valid_line[5]|block_p1|11|reset_zero"
   "block_p1_range_off_by_one|brdf_range_flag.v|above(n_i, N_MAX)|above(n_i, N_MAX + 1'b1)|block_p1|11|range_delay"
   "block_no_clamp|brdf_clamp.v|is_neg ? {OutW{1'b0}} : sum_i[SHIFT +: OutW]|sum_i[SHIFT +: OutW]|block|6|at_most_one"
+  "seg_latency_off_by_one|brdf_seg.v|assign out_valid_o = valid_q4|assign out_valid_o = valid_q3|seg|6|reset_zero"
+  "seg_range_dropped|brdf_seg.v|range_err_q2 <= range_err_q1|range_err_q2 <= 1'b0|seg|6|range_delay"
+  "seg_valid_not_reset|brdf_seg.v|valid_q1     <= 1'b0|valid_q1     <= in_valid_i|seg|6|reset_zero"
+  "seg_no_clamp|brdf_seg_mul2.v|ONE}) spec_o = ONE|ONE}) spec_o = y[OutW-1:0]|seg|6|at_most_one"
+  "seg_no_zero_flag|brdf_seg_mul2.v|else if (zero_i |else if (1'b0 |seg|6|reset_zero/zero_at_or_below_0"
+  "seg_no_one_flag|brdf_seg_mul2.v|if (one_i)|if (1'b0)|seg|6|one_at_or_above_1"
   "datapath_no_rounding|brdf_add2.v|c_i, 1'b1,|c_i, 1'b0,|datapath|6|datapath"
   "datapath_diff_unsigned|brdf_mul2.v|{(1 + AW){diff_i[DiffW-1]}}|{(1 + AW){1'b0}}|datapath|6|datapath"
 )

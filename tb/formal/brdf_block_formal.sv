@@ -1,7 +1,9 @@
 // The properties of brdf_block for yosys-smtbmc (tb/formal/prove.sh
-// --proof block; docs/stream.md, "Proofs"). The inputs, the reset included,
-// are free on every cycle; the PROM is left without an image, so its words
-// are any constants and the properties hold for every PROM content.
+// --proof block; docs/stream.md, "Proofs"), and of the segmented quadratic
+// brdf_seg, which has the block's ports and contract (Unit = "seg",
+// --proof seg; docs/seg.md). The inputs, the reset included, are free on
+// every cycle; the PROM is left without an image, so its words are any
+// constants and the properties hold for every PROM content.
 //
 //   - with no reset in the last Latency + 1 cycles, out_valid_o and
 //     range_err_o are in_valid_i and the range test of n_i (n < 1 or
@@ -10,13 +12,14 @@
 //   - otherwise (a reset among them) every output is 0;
 //   - spec_o never exceeds 1.0.
 //
-// The block is a pipeline without feedback: after Latency cycles its state
+// Either unit is a pipeline without feedback: after Latency cycles its state
 // is a function of the inputs, so k-induction of depth Latency + 2 closes
 // without any invariant of its registers.
 `default_nettype none
 `include "brdf_format.vh"
 
 module brdf_block_formal #(
+  parameter         Unit      = "block",  // or "seg": brdf_seg
   parameter integer Squarings = 0,
   parameter integer Pipeline  = 0   // the block's (docs/pipeline.md)
 ) (
@@ -27,21 +30,26 @@ module brdf_block_formal #(
   input wire [`BRDF_COS_BITS-1:0]  cos_i
 );
 
-  localparam integer Latency = `BRDF_LATENCY_OF(Squarings, Pipeline);
+  localparam integer Latency = Unit == "seg" ? `BRDF_SEG_LATENCY
+                                             : `BRDF_LATENCY_OF(Squarings, Pipeline);
   localparam integer OutW    = `BRDF_OUT_BITS;
   localparam [OutW-1:0] ONE  = 1 << `BRDF_COS_FRAC;
   localparam [`BRDF_N_BITS-1:0] N_MIN = `BRDF_N_MIN;
   localparam [`BRDF_N_BITS-1:0] N_MAX = `BRDF_N_MAX;
 
-  // The block's outputs, named as its ports: dut connects by name.
+  // The unit's outputs, named as its ports: dut connects by name.
   wire            out_valid_o;
   wire [OutW-1:0] spec_o;
   wire            range_err_o;
 
-  brdf_block #(
-    .Squarings (Squarings),
-    .Pipeline  (Pipeline)
-  ) dut (.*);
+  if (Unit == "seg") begin : g_seg
+    brdf_seg dut (.*);
+  end else begin : g_block
+    brdf_block #(
+      .Squarings (Squarings),
+      .Pipeline  (Pipeline)
+    ) dut (.*);
+  end
 
   // What each cycle's inputs should give, written from the interface
   // (README, "The block"), not from the RTL: SQ1.16 cos, <= 0 when the sign

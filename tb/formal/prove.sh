@@ -8,6 +8,8 @@
 #
 # NAME is one of:
 #   block   brdf_block under tb/formal/brdf_block_formal.sv (any PROM word)
+#   seg     brdf_seg, the segmented quadratic, under the same properties
+#           (brdf_block_formal.sv with Unit = "seg"; --squarings 0)
 #   stream  brdf_stream with tb/formal/brdf_stream_props.vh included into a
 #           copy of it made in DIR (the properties read its registers), its
 #           OutReg from --out-reg (default 0)
@@ -40,11 +42,12 @@ while [ $# -gt 0 ]; do
   esac
   shift 2
 done
-case $proof in block|stream|datapath) ;; *) die "--proof: expected block, stream or datapath" ;; esac
+case $proof in block|seg|stream|datapath) ;; *) die "--proof: expected block, seg, stream or datapath" ;; esac
 [[ $widths =~ ^([0-9]+),([0-9]+),([0-9]+)$ ]] || die "--widths: expected COSW,AW,AFRAC"
 cos_w=${BASH_REMATCH[1]} a_w=${BASH_REMATCH[2]} a_frac=${BASH_REMATCH[3]}
 [ "$proof" != datapath ] || [ "$a_w" -le 10 ] || die "--widths: AW must be at most 10 (n's bits)"
 [ "$proof" != datapath ] || [ "$k" = 0 ] || die "--proof datapath: expected --squarings 0" 
+[ "$proof" != seg ] || [ "$k" = 0 ] || die "--proof seg: expected --squarings 0"
 [[ $k =~ ^[0-3]$ ]] || die "--squarings: expected 0..3"
 [[ $out_reg =~ ^[01]$ ]] || die "--out-reg: expected 0 or 1"
 [[ $pipeline =~ ^[01]$ ]] || die "--pipeline: expected 0 or 1"
@@ -75,11 +78,11 @@ if [ -n "$mutate" ]; then
 fi
 sources=$(cd "$out" && ls rtl/brdf_*.v | grep -v brdf_stream.v | tr '\n' ' ')
 case $proof in
-  block)
+  block|seg)
     top=brdf_block_formal
     reads="read_verilog -formal -DSYNTHESIS -I rtl $sources
 read_verilog -formal -sv -DSYNTHESIS -I rtl -I formal formal/brdf_block_formal.sv"
-    params="chparam -set Squarings $k -set Pipeline $pipeline $top" ;;
+    params="chparam -set Unit \"$proof\" -set Squarings $k -set Pipeline $pipeline $top" ;;
   datapath)
     top=brdf_datapath_formal
     reads="read_verilog -formal -DSYNTHESIS -DBRDF_FORMAL_AW=$a_w -I rtl $sources formal/brdf_prom_case_formal.v
