@@ -15,7 +15,12 @@ module brdf_seg_tb;
 
 `include "tb/icarus/unit_trace.vh"
 
-  brdf_seg #(.PromFile (PromFile), .PromStyle (PromStyle)) dut (
+  // The unit's module: brdf_seg, or the mutation tests' netlist wrapper
+  // (-DBRDF_SEG_MODULE=brdf_seg_seg8, tb/mutation/rtl_mutants.sh).
+`ifndef BRDF_SEG_MODULE
+`define BRDF_SEG_MODULE brdf_seg
+`endif
+  `BRDF_SEG_MODULE #(.PromFile (PromFile), .PromStyle (PromStyle)) dut (
     .clk_i (clk), .rst_ni (rst_n), .in_valid_i (in_valid), .n_i (n), .cos_i (cos),
     .out_valid_o (out_valid), .spec_o (spec), .range_err_o (range_err)
   );

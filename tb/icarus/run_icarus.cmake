@@ -52,6 +52,8 @@
 #         -P run_icarus.cmake
 #   As pow, with tb/icarus/brdf_seg_tb.v and brdf-seg-exhaustive; PROM_STYLE
 #   case (CASE_ROM required) compiles the case ROM and reads no image.
+#   RTL_SOURCES (a|b, the mutation tests' netlist and its wrapper
+#   brdf_seg_seg8) in place of the list, and PLUSARGS to vvp, as for block.
 #
 # For every unit: FILE_LIST=<rtl/brdf_*.f>, its RTL as the datapath
 # description names it (rtl/datapaths.cmake: BRDF_DATAPATH_<unit>_FILE_LIST),
@@ -199,8 +201,12 @@ else()
   set(sources -c "${FILE_LIST}" tb/icarus/${top}.v)
   if(UNIT STREQUAL "seg" AND PROM_STYLE STREQUAL "case")
     list(APPEND sources "${CASE_ROM}")
+  elseif(UNIT STREQUAL "seg" AND DEFINED RTL_SOURCES)
+    # The mutation tests' netlist and its wrapper, brdf_seg_seg8, in place of the RTL.
+    string(REPLACE "|" ";" rtl_sources "${RTL_SOURCES}")
+    set(sources -I rtl -DBRDF_SEG_MODULE=brdf_seg_seg8 tb/icarus/${top}.v ${rtl_sources})
   endif()
-  set(plusargs "+out=${out_i}" "+seed=${SEED}" "+edges=${EDGES}")
+  set(plusargs "+out=${out_i}" "+seed=${SEED}" "+edges=${EDGES}" ${PLUSARGS})
   set(done_regex "PASS: ${EDGES} edges written")
   file(REMOVE "${out_i}" "${vvp_file}")
 endif()

@@ -138,18 +138,27 @@ sc_unit_mutant(sc_p1_n_loaded "the pipelined block puts a sample out after 9 + 2
 # sample of scripts/mutate): it is drawn, with every part's mutants, both
 # tables checked word for word in it, and Verilator reads the netlist and
 # its wrapper without an error. scripts/mutate runs its mutants.
-if(BRDF_SYNTH)
-  set(pow_mutants_dir ${CMAKE_CURRENT_BINARY_DIR}/rtl_pow_lin5)
-  add_test(NAME mutation.rtl_pow_lin5_netlist
+# rtl_netlist_tests(<id> <unit> <count> <regex>): mutation.rtl_<unit>_<id>_netlist
+# draws <count> mutants of configuration <id> (rtl_mutants.sh --config, seed
+# 1) into rtl_<unit>_<id>/, its output matching <regex> (fixture
+# brdf_<unit>_mutants), and mutation.rtl_<unit>_<id>_netlist_lint has
+# Verilator read the netlist and its wrapper brdf_<unit>_<id>.
+function(rtl_netlist_tests id unit count regex)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/rtl_${unit}_${id})
+  set(name mutation.rtl_${unit}_${id}_netlist)
+  add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-            "-DEXPECT_REGEX=lin5: 20 mutants in [^ ]+/brdf_pow_mutants_lin5.v \\(.*interp:2"
-            -P ${expect} -- ${CMAKE_CURRENT_SOURCE_DIR}/rtl_mutants.sh --config lin5 --count 20
-            --seed 1 --out ${pow_mutants_dir})
-  set_tests_properties(mutation.rtl_pow_lin5_netlist PROPERTIES FIXTURES_SETUP brdf_pow_mutants)
-  add_test(NAME mutation.rtl_pow_lin5_netlist_lint
-    COMMAND verilator --lint-only -Wno-fatal -Wno-lint -Wno-style --top-module brdf_pow_lin5
-            ${pow_mutants_dir}/brdf_pow_lin5.v ${pow_mutants_dir}/brdf_pow_mutants_lin5.v)
-  set_tests_properties(mutation.rtl_pow_lin5_netlist_lint PROPERTIES FIXTURES_REQUIRED brdf_pow_mutants)
+            "-DEXPECT_REGEX=${id}: ${count} mutants in [^ ]+/brdf_${unit}_mutants_${id}.v \\(${regex}"
+            -P ${expect} -- ${CMAKE_CURRENT_SOURCE_DIR}/rtl_mutants.sh --config ${id} --count ${count}
+            --seed 1 --out ${dir})
+  set_tests_properties(${name} PROPERTIES FIXTURES_SETUP brdf_${unit}_mutants)
+  add_test(NAME ${name}_lint
+    COMMAND verilator --lint-only -Wno-fatal -Wno-lint -Wno-style --top-module brdf_${unit}_${id}
+            ${dir}/brdf_${unit}_${id}.v ${dir}/brdf_${unit}_mutants_${id}.v)
+  set_tests_properties(${name}_lint PROPERTIES FIXTURES_REQUIRED brdf_${unit}_mutants)
+endfunction()
+if(BRDF_SYNTH)
+  rtl_netlist_tests(lin5 pow 20 ".*interp:2")
 
   # The same of the pipelined block (--pipeline 1 --squarings 0, the sample
   # of scripts/mutate): every part of its path drawn, the image checked,
@@ -217,3 +226,48 @@ rtl_mutant_test(rtl_k0_18_clamp_bits_xored 18 clamp,cnot1)
 add_test(NAME mutation.rtl_k0_sample
   COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=${sample_regex}"
           -P ${expect} -- ${CMAKE_COMMAND} -E cat ${rtl_mutants_dir}/mutants_k0.csv)
+
+# The same of the segmented quadratic (tb/mutation/rtl_mutants.sh --config
+# seg8, the sample of scripts/mutate: 24 mutants, every part): its netlist
+# is drawn with its image checked word for word and lints as the exhaustive
+# run's lanes read it, and three of its mutants, in three parts, run under
+# Icarus against the golden model (run_icarus.cmake, UNIT=seg; 2000 edges):
+# each must fail the check, mutant 0 must pass it, and
+# mutation.rtl_seg_seg8_sample checks that each number is still the mutant
+# its test names.
+if(TARGET brdf-seg-exhaustive)
+  rtl_netlist_tests(seg8 seg 24 ".*mul1:2")
+  set(seg_mutants_dir ${CMAKE_CURRENT_BINARY_DIR}/rtl_seg_seg8)
+  set(seg_netlist ${seg_mutants_dir}/brdf_seg_seg8.v ${seg_mutants_dir}/brdf_seg_mutants_seg8.v)
+  string(REPLACE ";" "|" seg_netlist_arg "${seg_netlist}")
+  set(seg_sample_regex)
+  set(seg_mutant_tests mutation.rtl_seg_seg8_netlist_lint)
+  foreach(case "none;0" "06_rg1_range_flag_stuck;6;rg1,const0" "08_addr_product_inverted;8;addr,inv"
+               "22_mul1_bits_xnored;22;mul1,cnot0")
+    list(GET case 0 name)
+    list(GET case 1 mutant)
+    set(run -DUNIT=seg -DFILE_LIST=${BRDF_DATAPATH_seg_FILE_LIST}
+        -DIVERILOG=${BRDF_IVERILOG} -DVVP=${BRDF_VVP} -DCHECK=$<TARGET_FILE:brdf-seg-exhaustive>
+        -DPROM=${BRDF_ROM_DIR}/seg/seg8.hex -DRTL_SOURCES=${seg_netlist_arg}
+        -DPLUSARGS=+brdf_mutant=${mutant} -DEDGES=2000
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rtl_seg_seg8_${name}
+        -P ${CMAKE_SOURCE_DIR}/tb/icarus/run_icarus.cmake)
+    if(mutant EQUAL 0)
+      add_test(NAME mutation.rtl_seg_seg8_${name} COMMAND ${CMAKE_COMMAND} ${run})
+    else()
+      add_test(NAME mutation.rtl_seg_seg8_${name}
+        COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1
+                "-DEXPECT_REGEX=brdf-seg-exhaustive: seg8: [^ ]+icarus\\.trace:[0-9]+: expected spec="
+                -P ${expect} -- ${CMAKE_COMMAND} ${run})
+      list(GET case 2 part_kind)
+      string(SUBSTRING "${name}" 0 2 number)
+      list(APPEND seg_sample_regex "rtl_seg_seg8_${number},${part_kind},")
+    endif()
+    list(APPEND seg_mutant_tests mutation.rtl_seg_seg8_${name})
+  endforeach()
+  add_test(NAME mutation.rtl_seg_seg8_sample
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0 "-DEXPECT_REGEX=${seg_sample_regex}"
+            -P ${expect} -- ${CMAKE_COMMAND} -E cat ${seg_mutants_dir}/seg_mutants_seg8.csv)
+  list(APPEND seg_mutant_tests mutation.rtl_seg_seg8_sample)
+  set_tests_properties(${seg_mutant_tests} PROPERTIES FIXTURES_REQUIRED brdf_seg_mutants)
+endif()

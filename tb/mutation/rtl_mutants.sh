@@ -9,6 +9,7 @@
 #
 #   tb/mutation/rtl_mutants.sh --squarings K [--pipeline P] --count N --seed S --out DIR
 #   tb/mutation/rtl_mutants.sh --config ID --count N --seed S --out DIR
+#   tb/mutation/rtl_mutants.sh --config seg8 --count N --seed S --out DIR
 #
 # --squarings K (0 .. 3): brdf_block with Squarings = K, Pipeline = P (0,
 # the default: the paper's block; 1: the pipelined one, docs/pipeline.md)
@@ -43,11 +44,19 @@
 # p_d and p_half), out (EXP2's final shift, rounding and live gate) and top
 # (brdf_pow's own registers, n's map, the valid and range flags).
 #
+# --config seg8: the segmented quadratic (rtl/brdf_seg.v, docs/seg.md), the
+# files of rtl/brdf_seg.f, with its image rom/seg/seg8.hex. Writes to DIR
+# the same files with seg for pow (brdf_seg_mutants_seg8.v, the wrapper
+# brdf_seg_seg8.v, seg_mutants_seg8.csv, ...; ids rtl_seg_seg8_NN). The
+# parts: rg1, rg2, addr (ADDR with its 1 - c), prom, mul1 (brdf_seg.v's
+# qm_d), mul2 (MUL2, the rounding and the clamp) and top (brdf_seg's own
+# registers).
+#
 # `mutate -list N` spreads the mutants over src tags and wires, not over the
 # parts, so every part is given at least 2: the block's from a `mutate
 # -list` of the part's own cells when the design-wide list has fewer, the
-# pow unit's from a design-wide list long enough to hold them. The total
-# stays N, or 2 per part if that is more.
+# pow unit's and the segmented quadratic's from a design-wide list long
+# enough to hold them. The total stays N, or 2 per part if that is more.
 set -euo pipefail
 
 prog=rtl_mutants.sh
@@ -89,6 +98,20 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 # pathok PATH: the paths go into Yosys command lines unquoted.
 pathok() { [[ $1 =~ ^[A-Za-z0-9_./+-]+$ ]] || die "path '$1' has characters Yosys commands cannot take"; }
 
+# A --config run's sources (those its file list names) and the names of
+# what it writes and of its ids, UNIT pow or seg.
+listed_sources() {
+  sources=$(cd "$root" && grep -E '^rtl/[A-Za-z0-9_]+\.v$' "rtl/brdf_$1.f" | paste -sd ' ')
+  [ -n "$sources" ] || die "rtl/brdf_$1.f lists no sources"
+}
+config_names() {
+  list_count=$((count * 30))
+  part_lists=no
+  label=$id csv_prefix=rtl_$1_$id tmp_name=.$1_mutants_$id
+  ys=$1_mutants_$id.ys csv=$1_mutants_$id.csv src=$1_mutants_${id}_src.txt
+  wrapper=brdf_$1_$id.v netlist=brdf_$1_mutants_$id.v
+}
+
 # The datapath's data: its top module, its sources and parameters, the
 # images (memory name, file) that must be in the netlist word for word, its
 # parts, how many mutants the design-wide list has, and the names of what
@@ -121,6 +144,16 @@ if [ -n "$k" ]; then
   csv_prefix=rtl_$x tmp_name=.rtl_mutants_$x
   ys=mutants_$x.ys csv=mutants_$x.csv src=mutants_${x}_src.txt
   wrapper=brdf_block_$x.v netlist=brdf_block_mutants_$x.v
+elif [ "$id" = seg8 ]; then
+  unit=seg
+  module=brdf_seg
+  prom=$root/rom/seg/seg8.hex
+  [ -r "$prom" ] || die "cannot read the PROM image $prom"
+  images=("prom" "$prom")
+  listed_sources seg
+  chparams="-set PromFile \"$prom\""
+  parts="rg1 rg2 addr prom mul1 mul2 top"
+  config_names seg
 else
   unit=pow
   module=brdf_pow
@@ -131,8 +164,7 @@ else
     [ -r "$f" ] || die "cannot read $f (configurations: rom/pow/configs.txt)"
   done
   images=("log2.rom" "$log2_hex" "exp2.rom" "$exp2_hex")
-  sources=$(cd "$root" && grep -E '^rtl/[A-Za-z0-9_]+\.v$' rtl/brdf_pow.f | paste -sd ' ')
-  [ -n "$sources" ] || die "rtl/brdf_pow.f lists no sources"
+  listed_sources pow
   # The rtl_parameters of the manifest: "Name": value lines, as -set pairs.
   params=$(awk '
     /"rtl_parameters" *: *\{/ { on = 1; next }
@@ -145,11 +177,7 @@ else
   while [ $# -ge 2 ]; do chparams="$chparams-set $1 $2 "; shift 2; done
   chparams="$chparams-set Log2File \"$log2_hex\" -set Exp2File \"$exp2_hex\""
   parts="rg1 rg2 norm log2 interp rom mul exp2 out top"
-  list_count=$((count * 30))
-  part_lists=no
-  label=$id csv_prefix=rtl_pow_$id tmp_name=.pow_mutants_$id
-  ys=pow_mutants_$id.ys csv=pow_mutants_$id.csv src=pow_mutants_${id}_src.txt
-  wrapper=brdf_pow_$id.v netlist=brdf_pow_mutants_$id.v
+  config_names pow
 fi
 
 pathok "$root"
@@ -226,16 +254,37 @@ if [ "$unit" = block ]; then
     $1 != "attribute" { src = "" }
   ' "$tmp/base.il" >"$tmp/cells.tsv"
 else
-  # The source lines of the parts that share a file with another: MUL and
-  # RND in brdf_pow.v, OUT in brdf_pow_exp2.v. The location: the innermost
-  # file's line.
-  lines_of() { grep -n -E "$2" "$root/rtl/$1" | cut -d: -f1 | paste -sd ' '; }
-  mul_lines=$(lines_of brdf_pow.v '^ *wire \[P_W-1:0\] p_(d|half) =')
-  out_lines=$(lines_of brdf_pow_exp2.v '(shifted|rounded) =|spec_d = ')
-  [ -n "$mul_lines" ] && [ -n "$out_lines" ] || die "cannot find MUL's or OUT's lines in the RTL"
-  awk -v mul="$mul_lines" -v outl="$out_lines" '
-    BEGIN { n = split(mul, a, " "); for (i = 1; i <= n; i++) ml[a[i]] = 1
-            n = split(outl, a, " "); for (i = 1; i <= n; i++) ol[a[i]] = 1 }
+  # The pow unit's and the segmented quadratic's parts, by the files a
+  # cell's src tags name: the first rule whose file is among them (the last
+  # rule, the top's file, takes the rest). A rule FILE=PART, or
+  # FILE=IN/OUT for a file that two parts share: IN where the cell's line
+  # there is one of FILE's lines in splits (FILE:L,L,...), else OUT. The
+  # location: that file's line.
+  lines_of() { grep -n -E "$2" "$root/rtl/$1" | cut -d: -f1 | paste -sd ','; }
+  if [ "$unit" = seg ]; then
+    # MUL1 shares brdf_seg.v with the registers; ADDR holds its 1 - c.
+    mul1_lines=$(lines_of brdf_seg.v '^ *wire \[QW-1:0\] +qm_d ')
+    [ -n "$mul1_lines" ] || die "cannot find MUL1's line in rtl/brdf_seg.v"
+    rules="one_minus=addr seg_addr=addr seg_mul2=mul2 prom=prom rg1=rg1 rg2=rg2 seg=mul1/top"
+    splits="seg:$mul1_lines"
+  else
+    # MUL and RND share brdf_pow.v, OUT brdf_pow_exp2.v.
+    mul_lines=$(lines_of brdf_pow.v '^ *wire \[P_W-1:0\] p_(d|half) =')
+    out_lines=$(lines_of brdf_pow_exp2.v '(shifted|rounded) =|spec_d = ')
+    [ -n "$mul_lines" ] && [ -n "$out_lines" ] || die "cannot find MUL's or OUT's lines in the RTL"
+    rules="pow_interp=interp prom=rom pow_norm=norm rg1=rg1 rg2=rg2 pow_log2=log2 pow_exp2=out/exp2"
+    rules="$rules pow=mul/top"
+    splits="pow:$mul_lines pow_exp2:$out_lines"
+  fi
+  awk -v rules="$rules" -v splits="$splits" '
+    BEGIN {
+      nr = split(rules, R, " ")
+      ns = split(splits, S, " ")
+      for (i = 1; i <= ns; i++) {
+        f = S[i]; sub(/:.*/, "", f); l = S[i]; sub(/^[^:]*:/, "", l)
+        m = split(l, L, ","); for (j = 1; j <= m; j++) in_split[f ":" L[j]] = 1
+      }
+    }
     $1 == "attribute" && $2 == "\\src" { src = $3; gsub(/"/, "", src); next }
     $1 == "cell" {
       name = $3; sub(/^\\/, "", name)
@@ -245,14 +294,11 @@ else
         l = tag[i]; sub(/^[^:]*:/, "", l); sub(/\..*/, "", l)
         has[f] = 1; line[f] = l
       }
-      if ("pow_interp" in has) { part = "interp"; f = "pow_interp" }
-      else if ("prom" in has) { part = "rom"; f = "prom" }
-      else if ("pow_norm" in has) { part = "norm"; f = "pow_norm" }
-      else if ("rg1" in has) { part = "rg1"; f = "rg1" }
-      else if ("rg2" in has) { part = "rg2"; f = "rg2" }
-      else if ("pow_log2" in has) { part = "log2"; f = "pow_log2" }
-      else if ("pow_exp2" in has) { f = "pow_exp2"; part = (line[f] in ol) ? "out" : "exp2" }
-      else { f = "pow"; part = (line[f] in ml) ? "mul" : "top" }
+      for (i = 1; i <= nr; i++) {
+        f = R[i]; sub(/=.*/, "", f); part = R[i]; sub(/^[^=]*=/, "", part)
+        if (i == nr || (f in has)) break
+      }
+      if (split(part, two, "/") == 2) part = ((f ":" line[f]) in in_split) ? two[1] : two[2]
       print name "\t" $2 "\t" part "\t" "brdf_" f ".v:" line[f]
     }
     $1 != "attribute" { src = "" }
@@ -361,23 +407,28 @@ ys apply "$tmp/apply.ys"
 } >"$net.lint" && mv "$net.lint" "$net"
 
 # Every image must be in the netlist word for word (not zeros, not x; Yosys
-# writes a word in hex or decimal, compared as numbers, exact below 2^53).
+# writes a word in hex, compared as digits, whatever its width, or in
+# decimal, compared as a number, exact below 2^53).
 set -- "${images[@]}"
 while [ $# -ge 2 ]; do
   awk -v t="$1" '
     function hexval(s,   i, v) { v = 0; s = tolower(s)
       for (i = 1; i <= length(s); i++) v = v * 16 + index("0123456789abcdef", substr(s, i, 1)) - 1
       return v }
+    function digits(s) { s = tolower(s); sub(/^0+/, "", s); return s }
     BEGIN { mem = t; gsub(/\./, "[.]", mem); mem = mem "[.](g_file[.])?mem \\[[0-9]+\\] = " }
-    FILENAME == ARGV[1] { img[n++] = hexval($1); next }
+    FILENAME == ARGV[1] { img[n++] = digits($1); next }
     $0 ~ mem {
       a = $0; sub(/.*mem \[/, "", a); sub(/\].*/, "", a)
       v = $0; sub(/.*= [0-9]+'"'"'/, "", v); sub(/;.*/, "", v)
-      got[a] = substr(v, 1, 1) == "h" ? hexval(substr(v, 2)) : substr(v, 2) + 0; m++
+      got[a] = substr(v, 1, 1) == "h" ? "h" digits(substr(v, 2)) : "d" substr(v, 2); m++
     }
     END {
       if (m != n) { print t ": netlist has " m + 0 " words, the image " n; exit 1 }
-      for (i = 0; i < n; i++) if (got[i] != img[i]) { print t ": word " i " differs from the image"; exit 1 }
+      for (i = 0; i < n; i++)
+        if (substr(got[i], 1, 1) == "h" ? substr(got[i], 2) != img[i] : substr(got[i], 2) + 0 != hexval(img[i])) {
+          print t ": word " i " differs from the image"; exit 1
+        }
     }' "$2" "$net" >"$tmp/rom.chk" || die "image check failed: $(cat "$tmp/rom.chk")"
   shift 2
 done
@@ -407,6 +458,26 @@ module brdf_block #(
   /* verilator lint_on UNUSEDPARAM */
   parameter integer Squarings = $k,
   parameter integer Pipeline  = $pipeline
+) (
+EOF
+elif [ "$unit" = seg ]; then
+  cat >"$tmp/$wrapper" <<EOF
+// Generated by tb/mutation/rtl_mutants.sh --config $id --count $count --seed $seed:
+// brdf_seg with its $total Yosys mutants ($csv) baked in, and its
+// image. The mutant is BRDF_MUTANT, read once through DPI
+// (tb/mutation/mutant_select.cpp), or +brdf_mutant=N under Icarus; 0 is the
+// unmutated design.
+\`default_nettype none
+
+/* verilator lint_off DECLFILENAME */
+/* verilator lint_off UNUSEDPARAM */
+module brdf_seg_$id #(
+  // brdf_seg's parameters: Config $id, or elaboration stops. The image
+  // rom/seg/seg8.hex is in the netlist; a PromFile given here is ignored, and
+  // so is PromStyle (the netlist's PROM is that of the "file" style).
+  parameter         Config    = "$id",
+  parameter         PromFile  = "",
+  parameter         PromStyle = "file"
 ) (
 EOF
 else
@@ -468,6 +539,12 @@ if [ "$unit" = block ]; then
 
 EOF
 else
+  # Other parameters than the configuration's instantiate a module that
+  # does not exist.
+  mismatch="${checks:-}" mismatch_module=brdf_pow_${id}_has_only_the_parameters_of_$id
+  if [ "$unit" = seg ]; then
+    mismatch="Config != \"$id\"" mismatch_module=brdf_seg_${id}_has_only_the_configuration_$id
+  fi
   cat >>"$tmp/$wrapper" <<EOF
 /* verilator lint_on UNUSEDPARAM */
 
@@ -477,8 +554,8 @@ else
 
   localparam integer Mutants = $total;
 
-  if ($checks) begin : parameters_mismatch
-    brdf_pow_${id}_has_only_the_parameters_of_$id u_error ();
+  if ($mismatch) begin : parameters_mismatch
+    $mismatch_module u_error ();
   end
 
 EOF
