@@ -98,7 +98,7 @@ set(faults
   "seg_latency_off_by_one|brdf_seg.v|assign out_valid_o = valid_q4|assign out_valid_o = valid_q3|seg|6|reset_zero"
   "seg_range_dropped|brdf_seg.v|range_err_q2 <= range_err_q1|range_err_q2 <= 1'b0|seg|6|range_delay"
   "seg_valid_not_reset|brdf_seg.v|valid_q1     <= 1'b0|valid_q1     <= in_valid_i|seg|6|reset_zero"
-  "seg_no_clamp|brdf_seg_mul2.v|ONE}) spec_o = ONE|ONE}) spec_o = y[OutW-1:0]|seg|6|at_most_one"
+  "seg_no_clamp|brdf_seg_mul2.v|(above_one)           spec_o = ONE|(above_one)           spec_o = y[OutW-1:0]|seg|6|at_most_one"
   "seg_no_zero_flag|brdf_seg_mul2.v|else if (zero_i |else if (1'b0 |seg|6|reset_zero/zero_at_or_below_0"
   "seg_no_one_flag|brdf_seg_mul2.v|if (one_i)|if (1'b0)|seg|6|one_at_or_above_1"
   "datapath_no_rounding|brdf_add2.v|c_i, 1'b1,|c_i, 1'b0,|datapath|6|datapath"

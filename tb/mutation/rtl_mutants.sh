@@ -48,7 +48,7 @@
 # files of rtl/brdf_seg.f, with its image rom/seg/seg8.hex. Writes to DIR
 # the same files with seg for pow (brdf_seg_mutants_seg8.v, the wrapper
 # brdf_seg_seg8.v, seg_mutants_seg8.csv, ...; ids rtl_seg_seg8_NN). The
-# parts: rg1, rg2, addr (ADDR with its 1 - c), prom, mul1 (brdf_seg.v's
+# parts: rg (RG with its 1 - c), addr (ADDR), prom, mul1 (brdf_seg.v's
 # qm_d), mul2 (MUL2, the rounding and the clamp) and top (brdf_seg's own
 # registers).
 #
@@ -152,7 +152,7 @@ elif [ "$id" = seg8 ]; then
   images=("prom" "$prom")
   listed_sources seg
   chparams="-set PromFile \"$prom\""
-  parts="rg1 rg2 addr prom mul1 mul2 top"
+  parts="rg addr prom mul1 mul2 top"
   config_names seg
 else
   unit=pow
@@ -262,10 +262,10 @@ else
   # location: that file's line.
   lines_of() { grep -n -E "$2" "$root/rtl/$1" | cut -d: -f1 | paste -sd ','; }
   if [ "$unit" = seg ]; then
-    # MUL1 shares brdf_seg.v with the registers; ADDR holds its 1 - c.
+    # MUL1 shares brdf_seg.v with the registers; RG holds its 1 - c.
     mul1_lines=$(lines_of brdf_seg.v '^ *wire \[QW-1:0\] +qm_d ')
     [ -n "$mul1_lines" ] || die "cannot find MUL1's line in rtl/brdf_seg.v"
-    rules="one_minus=addr seg_addr=addr seg_mul2=mul2 prom=prom rg1=rg1 rg2=rg2 seg=mul1/top"
+    rules="one_minus=rg seg_rg=rg seg_addr=addr seg_mul2=mul2 prom=prom seg=mul1/top"
     splits="seg:$mul1_lines"
   else
     # MUL and RND share brdf_pow.v, OUT brdf_pow_exp2.v.
