@@ -7,7 +7,10 @@
 //   L0 [9:0], L1 [19:10], L2 [S-1:20]   carry out only (L0: carry in 0)
 //   U0 [S+9:S], U1 [S+OutW-1:S+10]      sum and carry out
 //   U2 [ProdW-1:S+OutW]                 its top bit, the sign
-// brdf_add2_resolve picks the chunks' true carries a stage later.
+// Each carry out is kept as its complement, `fit` (the chunk's sum fits in
+// its bits), the top bit of the sum offset by 2^W: a LUT at the chain's
+// end into which the register packs (brdf_chunk_add). brdf_add2_resolve
+// picks the chunks' true carries a stage later.
 `default_nettype none
 `include "brdf_format.vh"
 
@@ -21,17 +24,17 @@ module brdf_add2_chunks #(
 ) (
   input  wire [ProdW-1:0] sum_i,
   input  wire [ProdW-1:0] carry_i,
-  output wire             l0_carry_o,      // carry out of L0
-  output wire [1:0]       l1_carry_o,      // of L1, [h] for a carry in of h
-  output wire [1:0]       l2_carry_o,      // of L2
-  output wire [10:0]      u0_sum0_o,       // U0 and its carry out, carry in 0
+  output wire             l0_fit_o,        // no carry out of L0
+  output wire [1:0]       l1_fit_o,        // of L1, [h] for a carry in of h
+  output wire [1:0]       l2_fit_o,        // of L2
+  output wire [10:0]      u0_sum0_o,       // U0 and its fit bit, carry in 0
   output wire [10:0]      u0_sum1_o,       // carry in 1
-  output wire [U1_W:0]    u1_sum0_o,       // U1 and its carry out
+  output wire [U1_W:0]    u1_sum0_o,       // U1 and its fit bit
   output wire [U1_W:0]    u1_sum1_o,
   output wire [1:0]       sign_o           // the top bit of U2, [h] for a carry in of h
 );
 
-  wire [10:0]     l0 = {1'b0, sum_i[9:0]} + {1'b0, carry_i[9:0]};
+  wire [10:0]     l0 = {1'b1, sum_i[9:0]} + {1'b0, carry_i[9:0]};
   wire [10:0]     l1_0, l1_1;
   wire [L2_W:0]   l2_0, l2_1;
   wire [U2_W:0]   u2_0, u2_1;
@@ -53,12 +56,12 @@ module brdf_add2_chunks #(
     .a_i (sum_i[ProdW-1:S+OutW]), .b_i (carry_i[ProdW-1:S+OutW]), .sum0_o (u2_0), .sum1_o (u2_1)
   );
 
-  assign l0_carry_o = l0[10];
-  assign l1_carry_o = {l1_1[10], l1_0[10]};
-  assign l2_carry_o = {l2_1[L2_W], l2_0[L2_W]};
-  assign sign_o     = {u2_1[U2_W - 1], u2_0[U2_W - 1]};
+  assign l0_fit_o = l0[10];
+  assign l1_fit_o = {l1_1[10], l1_0[10]};
+  assign l2_fit_o = {l2_1[L2_W], l2_0[L2_W]};
+  assign sign_o   = {u2_1[U2_W - 1], u2_0[U2_W - 1]};
 
-  // Below the carries: the low chunks' sums are not needed, U2 only for its
+  // Below the fit bits: the low chunks' sums are not needed, U2 only for its
   // top bit (the carry out of the sum's top bit is dropped, mod 2^ProdW).
   wire unused_bits = ^{l0[9:0], l1_0[9:0], l1_1[9:0], l2_0[L2_W-1:0], l2_1[L2_W-1:0],
                        u2_0[U2_W], u2_0[U2_W-2:0], u2_1[U2_W], u2_1[U2_W-2:0]};

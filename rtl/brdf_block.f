@@ -22,6 +22,8 @@ rtl/brdf_square.v
 rtl/brdf_one_minus.v
 rtl/brdf_mul_split.v
 rtl/brdf_mul_join.v
+rtl/brdf_join_chunks.v
+rtl/brdf_join_select.v
 rtl/brdf_chunk_add.v
 rtl/brdf_mul2_split.v
 rtl/brdf_add2_csa.v

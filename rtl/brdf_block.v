@@ -14,13 +14,16 @@
 //
 // Pipeline = 1 is the block at full speed (docs/pipeline.md): the same
 // output bits from registers placed inside the arithmetic, so that no
-// carry chain is longer than 10 bits and no multiplier wider than 16 x 12:
+// carry chain but ADD1's is longer than 10 bits, none has logic behind it
+// before its register, and no multiplier is wider than 16 x 12:
 //
 //   stage 1  rg1, rg2 as above
 //   stage 2  prom_a: a      e_q2: 1 - c                (ADD1 first)
 //   stage 3  m_lo_q3, m_hi_q3: c (1 - c) in two pieces  (MUL1)
-//   stage 4  m_q4: the pieces joined
-//   stage 5  p00_q5 .. p11_q5: a c (1 - c) in four pieces (MUL2)
+//   stage 4  m_low_q4, m_top0_q4, m_top1_q4: the pieces' sum in two chunks,
+//            the upper one for either carry in
+//   stage 5  p00_q5 .. p11_q5: the upper chunk picked, a c (1 - c) in four
+//            pieces (MUL2)
 //   stage 6  sum_q6, carry_q6: c + 1/2 LSB - a c (1 - c), carry-save (ADD2)
 //   stage 7  the chunks of that sum, for either carry in
 //   stage 8  the true carry into the output bits, both candidates
@@ -313,22 +316,36 @@ module brdf_block #(
     brdf_delay #(.W (28)) m_lo_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (m_lo_d), .q_o (m_lo_q3));
     brdf_delay #(.W (20)) m_hi_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (m_hi_d), .q_o (m_hi_q3));
 
-    // Stage 4: the pieces joined. m = c (1 - c) <= 1/4: 2f - 1 bits hold it.
-    wire [2*COS_FRAC-1:0] m_d;
-    wire [DIFF_W-1:0]     m_q4;
-    brdf_mul_join #(.F (COS_FRAC), .Split (12)) mul1_join (
-      .lo_i (m_lo_q3), .hi_i (m_hi_q3), .prod_o (m_d)
+    // Stage 4: the pieces' sum in two chunks, the upper one for either
+    // carry in (m = c (1 - c) <= 1/4: 2f - 1 bits hold it); stage 5 picks
+    // it in front of MUL2.
+    localparam integer M_LOW_W = 12 + 10, M_TOP_W = DIFF_W - M_LOW_W;
+    wire [M_LOW_W:0]   m_low_d, m_low_q4;
+    wire [M_TOP_W-1:0] m_top0_d, m_top0_q4, m_top1_d, m_top1_q4;
+    brdf_join_chunks #(.F (COS_FRAC), .Split (12), .PW (DIFF_W)) mul1_join (
+      .lo_i (m_lo_q3), .hi_i (m_hi_q3), .low_o (m_low_d), .top0_o (m_top0_d), .top1_o (m_top1_d)
     );
-    brdf_delay #(.W (DIFF_W)) m_q (
-      .clk_i (clk_i), .rst_ni (rst_ni), .d_i (m_d[DIFF_W-1:0]), .q_o (m_q4)
+    brdf_delay #(.W (M_LOW_W + 1)) m_low_q (
+      .clk_i (clk_i), .rst_ni (rst_ni), .d_i (m_low_d), .q_o (m_low_q4)
+    );
+    brdf_delay #(.W (M_TOP_W)) m_top0_q (
+      .clk_i (clk_i), .rst_ni (rst_ni), .d_i (m_top0_d), .q_o (m_top0_q4)
+    );
+    brdf_delay #(.W (M_TOP_W)) m_top1_q (
+      .clk_i (clk_i), .rst_ni (rst_ni), .d_i (m_top1_d), .q_o (m_top1_q4)
     );
 
-    // Stage 5, MUL2: a c (1 - c) in four pieces, a register each: each a
-    // waveform signal of its own, and one Verilator word (at most 64 bits).
+    // Stage 5, MUL2: m's upper chunk picked, then a c (1 - c) in four
+    // pieces, a register each: each a waveform signal of its own, and one
+    // word of the Verilated model (at most 64 bits).
+    wire [DIFF_W-1:0] m;
+    brdf_join_select #(.LowW (M_LOW_W), .TopW (M_TOP_W)) mul1_select (
+      .low_i (m_low_q4), .top0_i (m_top0_q4), .top1_i (m_top1_q4), .prod_o (m)
+    );
     wire [27:0] p00_d, p00_q5, p10_d, p10_q5;
     wire [26:0] p01_d, p01_q5, p11_d, p11_q5;
     brdf_mul2_split #(.AW (AW), .MW (DIFF_W)) mul2 (
-      .a_i (a_q4[AW-1:0]), .m_i (m_q4),
+      .a_i (a_q4[AW-1:0]), .m_i (m),
       .p00_o (p00_d), .p01_o (p01_d), .p10_o (p10_d), .p11_o (p11_d)
     );
     brdf_delay #(.W (28)) p00_q (.clk_i (clk_i), .rst_ni (rst_ni), .d_i (p00_d), .q_o (p00_q5));
@@ -349,20 +366,20 @@ module brdf_block #(
 
     // Stage 7: the pair's chunks, for either carry in, one register.
     localparam integer CHUNKS_W = 1 + 2 + 2 + 2 * 11 + 2 * (OutW - 9) + 2;
-    wire               l0_carry;
-    wire [1:0]         l1_carry, l2_carry, sign;
+    wire               l0_fit;
+    wire [1:0]         l1_fit, l2_fit, sign;
     wire [10:0]        u0_sum0, u0_sum1;
     wire [OutW-10:0]   u1_sum0, u1_sum1;
     wire [CHUNKS_W-1:0] chunks_q7;
     brdf_add2_chunks #(.ProdW (PROD_W), .S (AFrac + COS_FRAC), .OutW (OutW)) add2_chunks (
       .sum_i (sum_q6), .carry_i (carry_q6),
-      .l0_carry_o (l0_carry), .l1_carry_o (l1_carry), .l2_carry_o (l2_carry),
+      .l0_fit_o (l0_fit), .l1_fit_o (l1_fit), .l2_fit_o (l2_fit),
       .u0_sum0_o (u0_sum0), .u0_sum1_o (u0_sum1), .u1_sum0_o (u1_sum0), .u1_sum1_o (u1_sum1),
       .sign_o (sign)
     );
     brdf_delay #(.W (CHUNKS_W)) chunks_q (
       .clk_i (clk_i), .rst_ni (rst_ni),
-      .d_i ({sign, u1_sum1, u1_sum0, u0_sum1, u0_sum0, l2_carry, l1_carry, l0_carry}),
+      .d_i ({sign, u1_sum1, u1_sum0, u0_sum1, u0_sum0, l2_fit, l1_fit, l0_fit}),
       .q_o (chunks_q7)
     );
 
@@ -374,7 +391,7 @@ module brdf_block #(
     wire [OutW-1:0] bits0, bits1;
     wire [2*OutW+2:0] candidates_q8;  // {bits1, bits0, neg, carry}
     brdf_add2_resolve #(.OutW (OutW)) add2_resolve (
-      .l0_carry_i (chunks_q7[0]), .l1_carry_i (chunks_q7[2:1]), .l2_carry_i (chunks_q7[4:3]),
+      .l0_fit_i (chunks_q7[0]), .l1_fit_i (chunks_q7[2:1]), .l2_fit_i (chunks_q7[4:3]),
       .u0_sum0_i (chunks_q7[15:5]), .u0_sum1_i (chunks_q7[26:16]),
       .u1_sum0_i (chunks_q7[U1 +: U1_W]), .u1_sum1_i (chunks_q7[U1 + U1_W +: U1_W]),
       .sign_i (chunks_q7[CHUNKS_W-1 -: 2]),
@@ -395,7 +412,7 @@ module brdf_block #(
 
     // e = 1.0 has c = 0 (the product is 0 without e's top bit); the paper's
     // stage 3 and 4 values are unused here.
-    wire unused_bits = ^{m_d[2*COS_FRAC-1], e_q2[COS_FRAC], c_line[3*RG2_W-1:COS_FRAC],
+    wire unused_bits = ^{e_q2[COS_FRAC], c_line[3*RG2_W-1:COS_FRAC],
                          a_line[WORD_W-1:0], valid_line[5:0], range_err_line[5:0], valid_q3,
                          range_err_q3, spec_d, range_err_q1};
 
@@ -414,7 +431,7 @@ module brdf_block #(
     // The pipelined path's range (docs/stability.md): m = c (1 - c) within
     // 0 .. 1/4, so that 2f - 1 bits hold it.
     always @(posedge clk_i) begin
-      if (m_q4 > {1'b1, {(DIFF_W - 1){1'b0}}}) $error("MUL1 m_q4 = 0x%h above 1/4", m_q4);
+      if (m > {1'b1, {(DIFF_W - 1){1'b0}}}) $error("MUL1 m = 0x%h above 1/4", m);
     end
 `endif
   end

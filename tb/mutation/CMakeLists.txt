@@ -157,7 +157,7 @@ if(BRDF_SYNTH)
   set(p1_mutants_dir ${CMAKE_CURRENT_BINARY_DIR}/rtl_p1_k0)
   add_test(NAME mutation.rtl_p1_k0_netlist
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=0
-            "-DEXPECT_REGEX=Pipeline=1 Squarings=0: 30 mutants in [^ ]+/brdf_block_mutants_p1_k0.v \\(.*range_flag:2.*add2_resolve:2.*chunk_add:2"
+            "-DEXPECT_REGEX=Pipeline=1 Squarings=0: 32 mutants in [^ ]+/brdf_block_mutants_p1_k0.v \\(.*range_flag:2.*join_select:2.*join_chunks:2.*add2_resolve:2.*chunk_add:2"
             -P ${expect} -- ${CMAKE_CURRENT_SOURCE_DIR}/rtl_mutants.sh --squarings 0 --pipeline 1
             --count 20 --seed 1 --out ${p1_mutants_dir})
   set_tests_properties(mutation.rtl_p1_k0_netlist PROPERTIES FIXTURES_SETUP brdf_p1_mutants)

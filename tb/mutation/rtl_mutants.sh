@@ -23,10 +23,11 @@
 # innermost file it is in (but anything inside a squaring stage's
 # brdf_square.v is part square), and block (brdf_block's own logic). Those
 # of Pipeline = 1 are its path's: rg1, rg2, prom, range_flag (n's flag
-# from RG1's register), then one_minus, mul_split,
-# mul_join, chunk_add, mul2_split, add2_csa, add2_chunks, add2_resolve,
-# spec_select, square_join (Squarings > 0), delay (the stage registers) and
-# block; the paper's arithmetic is unused there, and elaborated away.
+# from RG1's register), then one_minus, mul_split, join_chunks,
+# join_select, chunk_add, mul2_split, add2_csa, add2_chunks, add2_resolve,
+# spec_select, square_join (Squarings > 0; its mul_join is join_chunks and
+# join_select), delay (the stage registers) and block; the paper's
+# arithmetic is unused there, and elaborated away.
 #
 # --config ID: the log2/exp2 pow unit (rtl/brdf_pow.v, docs/pow.md), the
 # files of rtl/brdf_pow.f, with the configuration's parameters
@@ -109,8 +110,8 @@ if [ -n "$k" ]; then
     x=k$k label=Squarings=$k
   else
     chparams="$chparams -set Pipeline 1"
-    parts="rg1 rg2 prom range_flag one_minus mul_split mul_join chunk_add mul2_split add2_csa add2_chunks"
-    parts="$parts add2_resolve spec_select"
+    parts="rg1 rg2 prom range_flag one_minus mul_split join_chunks join_select chunk_add mul2_split"
+    parts="$parts add2_csa add2_chunks add2_resolve spec_select"
     [ "$k" -eq 0 ] || parts="$parts square_join"
     parts="$parts delay"
     x=p1_k$k label="Pipeline=1 Squarings=$k"

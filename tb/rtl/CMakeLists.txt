@@ -161,7 +161,7 @@ set(stream_only -DLISTED=brdf_stream.v)
 add_test(NAME rtl_file_list_stream_complete
   COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_stream.f ${stream_only} ${check_list})
 # The block's own parts: those of the paper's datapath and of the pipelined one.
-set(pow_only "-DEXCLUDE=brdf_block.v,brdf_mul1.v,brdf_add1.v,brdf_mul2.v,brdf_add2.v,brdf_clamp.v,brdf_square.v,brdf_stream.v,brdf_one_minus.v,brdf_mul_split.v,brdf_mul_join.v,brdf_chunk_add.v,brdf_mul2_split.v,brdf_add2_csa.v,brdf_add2_chunks.v,brdf_add2_resolve.v,brdf_spec_select.v,brdf_square_join.v,brdf_delay.v,brdf_range_flag.v")
+set(pow_only "-DEXCLUDE=brdf_block.v,brdf_mul1.v,brdf_add1.v,brdf_mul2.v,brdf_add2.v,brdf_clamp.v,brdf_square.v,brdf_stream.v,brdf_one_minus.v,brdf_mul_split.v,brdf_mul_join.v,brdf_join_chunks.v,brdf_join_select.v,brdf_chunk_add.v,brdf_mul2_split.v,brdf_add2_csa.v,brdf_add2_chunks.v,brdf_add2_resolve.v,brdf_spec_select.v,brdf_square_join.v,brdf_delay.v,brdf_range_flag.v")
 add_test(NAME rtl_file_list_pow_complete
   COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_pow.f ${pow_only} ${check_list})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS

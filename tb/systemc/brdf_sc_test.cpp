@@ -368,7 +368,9 @@ std::vector<std::pair<std::string, uint64_t>> pipelined_registers(const brdf::sc
   const brdf::sc::PipeStageValues& p = s.pipe;
   std::vector<std::pair<std::string, uint64_t>> r = {
       {"n_loaded", p.n_loaded}, {"e_q2", p.e_q2},   {"m_lo_q3", p.m_lo_q3},
-      {"m_hi_q3", p.m_hi_q3},   {"m_q4", p.m_q4},   {"p00", p.p00},
+      {"m_hi_q3", p.m_hi_q3},   {"m_low_q4", p.m_low_q4},
+      {"m_top0_q4", p.m_top0_q4},                   {"m_top1_q4", p.m_top1_q4},
+      {"p00", p.p00},
       {"p01", p.p01},           {"p10", p.p10},     {"p11", p.p11},
       {"sum", p.sum},           {"carry", p.carry}, {"chunks_q7", p.chunks_q7},
       {"candidates_q8", p.candidates_q8},           {"spec_q", s.spec},
@@ -393,9 +395,10 @@ std::vector<std::pair<std::string, uint64_t>> pipelined_registers(const brdf::sc
 
 // Every register of the pipelined block (k = 3) holds a sample, not 0, and
 // falls to 0 when rst_n does, without a clock edge. The samples, all with n
-// out of range, have t near 1 (a result that squares), but the one in
-// stage 3: 1 - t is below 2^-12 there, and MUL1's upper piece 0, so
-// that one has t near 0.75.
+// out of range, have t near 1 (a result that squares), but the ones in
+// stages 3 and 4: 1 - t is below 2^-12 there, and MUL1's upper piece 0,
+// and t (1 - t) below 2^-10, and the upper chunk of its join 0 for a carry
+// in of 0, so those have t near 0.75.
 TEST_CASE("reset clears every stage of the pipelined block at once") {
   const int k = fmt::kMaxSquarings;
   Harness h(committed_image(k), 1);
@@ -403,8 +406,8 @@ TEST_CASE("reset clears every stage of the pipelined block at once") {
   const int latency = h.dut.latency();
   for (int i = 0; i < latency; ++i) {
     // Sample i sits in stage latency - i once all are in.
-    const bool in_stage_3 = latency - i == 3;
-    h.drive(true, 1001 + static_cast<uint32_t>(i), in_stage_3 ? 0x0c123u : 0x0fff0u + i);
+    const bool in_stage_3_or_4 = latency - i == 3 || latency - i == 4;
+    h.drive(true, 1001 + static_cast<uint32_t>(i), in_stage_3_or_4 ? 0x0c123u : 0x0fff0u + i);
     h.edge();
   }
   REQUIRE(h.out_valid.read());

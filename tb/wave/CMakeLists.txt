@@ -52,7 +52,7 @@ wave_configuration(_k2 102 87 79 --squarings 2)
 wave_configuration(_k3 103 100 89 --squarings 3)
 # The pipelined block (Pipeline = 1, k = 0, latency 9): the SystemC model
 # also traces g_pipe's registers and wires under the RTL's names.
-wave_configuration(_p1 105 205 282 --pipeline 1)
+wave_configuration(_p1 105 222 296 --pipeline 1)
 # The k = 2 golden against the k = 3 run: the extra stage is caught.
 wave_test(wave_bites_squarings 1
   "sq3\\.square\\.j_i: cycle 0: only in [^ ]*rtl_k3\\.vcd;different: [0-9]+ of [0-9]+ signals differ"

@@ -164,7 +164,8 @@ BrdfBlock::Result BrdfBlock::evaluate(uint32_t n_code, uint32_t cos_bits) const 
     for (const auto& sq : sq_) y = sq->eval(y, j);
   } else {
     using Factor = MulSplit<fmt::kCosFrac>::Factor;
-    const M m = Mul1Join::eval(MulSplit<fmt::kCosFrac>::eval(Factor(c), Factor(OneMinus::eval(c))));
+    const M m = JoinSelect::eval(
+        Mul1Join::eval(MulSplit<fmt::kCosFrac>::eval(Factor(c), Factor(OneMinus::eval(c)))));
     y = SpecSelect::eval(Add2Resolve::eval(Add2Chunks::eval(Add2Csa::eval(Mul2Split::eval(a, m), c))));
     for (const auto& sq : split_sq_) y = sq->eval(y, j);
   }

@@ -33,7 +33,7 @@ struct PipeStageValues {
   uint32_t a_line[2];  // the PROM word after stages 3 and 4
   uint32_t e_q2;       // 1 - c
   uint32_t m_lo_q3, m_hi_q3;
-  uint32_t m_q4;  // c (1 - c)
+  uint32_t m_low_q4, m_top0_q4, m_top1_q4;  // c (1 - c) in chunks
   uint32_t p00, p01, p10, p11;  // p00_q5 .. p11_q5
   uint64_t sum, carry;          // sum_q6, carry_q6
   uint64_t chunks_q7;

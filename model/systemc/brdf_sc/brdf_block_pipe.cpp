@@ -34,7 +34,7 @@ constexpr int kCandidatesBits = 3 + 2 * fmt::kOutBits;
 
 uint64_t packed_chunks(const Chunks& c) {
   constexpr int kU0 = kChunkBits + 1, kU1 = kU1Bits + 1;
-  return packed<uint64_t>({{c.l0_carry, 1}, {c.l1_carry, 2}, {c.l2_carry, 2}, {c.u0_sum0, kU0},
+  return packed<uint64_t>({{c.l0_fit, 1}, {c.l1_fit, 2}, {c.l2_fit, 2}, {c.u0_sum0, kU0},
                            {c.u0_sum1, kU0}, {c.u1_sum0, kU1}, {c.u1_sum1, kU1}, {c.sign, 2}});
 }
 
@@ -58,12 +58,13 @@ void BrdfBlock::comb_pipelined() {
   range_.comb(range_err_n());
   c_line_.comb(rg2_.q());
   a_line_.comb(prom_.q());
-  // Stages 3 and 4: c (1 - c) in two pieces, then joined.
+  // Stages 3 and 4: c (1 - c) in two pieces, then their sum in chunks.
   mul1_split_.comb(MulFactor(c_line_.q(0)), MulFactor(one_minus_.q()));
   mul1_join_.comb(mul1_split_.q());
-  // Stage 5: a c (1 - c) in four pieces; 6: ADD2 carry-save; 7: its chunks;
-  // 8: their carries and both candidates; 9: the output register.
-  mul2_split_.comb(Prom::a_field(a_line_.q(1)), mul1_join_.q());
+  // Stage 5: the sum's upper chunk picked, a c (1 - c) in four pieces; 6:
+  // ADD2 carry-save; 7: its chunks; 8: their carries and both candidates;
+  // 9: the output register.
+  mul2_split_.comb(Prom::a_field(a_line_.q(1)), JoinSelect::eval(mul1_join_.q()));
   add2_csa_.comb(mul2_split_.q(), c_line_.q(3));
   add2_chunks_.comb(add2_csa_.q());
   add2_resolve_.comb(add2_chunks_.q());
@@ -86,7 +87,10 @@ PipeStageValues BrdfBlock::pipe_stages() const {
   p.e_q2 = static_cast<uint32_t>(one_minus_.q());
   p.m_lo_q3 = static_cast<uint32_t>(mul1_split_.q().lo);
   p.m_hi_q3 = static_cast<uint32_t>(mul1_split_.q().hi);
-  p.m_q4 = static_cast<uint32_t>(mul1_join_.q());
+  const JoinChunks join = mul1_join_.q();
+  p.m_low_q4 = static_cast<uint32_t>(join.low);
+  p.m_top0_q4 = static_cast<uint32_t>(join.top0);
+  p.m_top1_q4 = static_cast<uint32_t>(join.top1);
   const Mul2Pieces pieces = mul2_split_.q();
   p.p00 = static_cast<uint32_t>(pieces.p00);
   p.p01 = static_cast<uint32_t>(pieces.p01);
@@ -114,8 +118,8 @@ struct ChunkField {
   const char* name;
   int bits;
 };
-constexpr ChunkField kChunkFields[7] = {{"l1_carry", 2},
-                                        {"l2_carry", 2},
+constexpr ChunkField kChunkFields[7] = {{"l1_fit", 2},
+                                        {"l2_fit", 2},
                                         {"u0_sum0", kChunkBits + 1},
                                         {"u0_sum1", kChunkBits + 1},
                                         {"u1_sum0", kU1Bits + 1},
@@ -124,9 +128,9 @@ constexpr ChunkField kChunkFields[7] = {{"l1_carry", 2},
 
 TracedChunks traced(const Chunks& c) {
   TracedChunks t;
-  t.l0_carry = c.l0_carry;
-  const uint64_t fields[7] = {c.l1_carry, c.l2_carry, c.u0_sum0, c.u0_sum1,
-                              c.u1_sum0,  c.u1_sum1,  c.sign};
+  t.l0_fit = c.l0_fit;
+  const uint64_t fields[7] = {c.l1_fit,  c.l2_fit,  c.u0_sum0, c.u0_sum1,
+                              c.u1_sum0, c.u1_sum1, c.sign};
   for (int f = 0; f < 7; ++f) t.fields[f] = static_cast<uint32_t>(fields[f]);
   t.packed = packed_chunks(c);
   return t;
@@ -191,11 +195,14 @@ void BrdfBlock::update_traced_pipe(const StageValues& v) {
   t.m_hi_d = static_cast<uint32_t>(m_pieces.hi);
   t.m_lo_q3 = p.m_lo_q3;
   t.m_hi_q3 = p.m_hi_q3;
-  t.m_d = MulJoin<fmt::kCosFrac>::eval(mul1_split_.q());
-  t.m_kept = static_cast<uint32_t>(Mul1Join::eval(mul1_split_.q()));
-  t.m_q4 = p.m_q4;
-  // Stage 5: MUL2's pieces, a register each.
-  const Mul2Pieces d = Mul2Split::eval(Prom::a_field(a_line_.q(1)), mul1_join_.q());
+  const JoinChunks join_d = Mul1Join::eval(mul1_split_.q());
+  t.join_d = {static_cast<uint32_t>(join_d.low), static_cast<uint32_t>(join_d.top0),
+              static_cast<uint32_t>(join_d.top1)};
+  t.join_q = {p.m_low_q4, p.m_top0_q4, p.m_top1_q4};
+  // Stage 5: the upper chunk picked, MUL2's pieces, a register each.
+  const M m = JoinSelect::eval(mul1_join_.q());
+  t.m = static_cast<uint32_t>(m);
+  const Mul2Pieces d = Mul2Split::eval(Prom::a_field(a_line_.q(1)), m);
   const uint64_t pd[4] = {d.p00, d.p01, d.p10, d.p11}, pq[4] = {p.p00, p.p01, p.p10, p.p11};
   for (int i = 0; i < 4; ++i) {
     t.p_d[i] = static_cast<uint32_t>(pd[i]);
@@ -263,7 +270,8 @@ void trace_lines(const Tracer& tr, const TracedPipe& t, int word_bits, int squar
   tr.u32(t.j_q7, j_bits, {gj + "j_q7"});
 }
 
-// Stages 2 .. 5: ADD1, MUL1's pieces and their join, MUL2's pieces.
+// Stages 2 .. 5: ADD1, MUL1's pieces and their join in two stages, MUL2's
+// pieces.
 void trace_products(const Tracer& tr, const TracedPipe& t) {
   const std::string g = "g_pipe.";
   tr.u32(t.e_d, fmt::kRg2Bits, {g + "e_d", g + "add1.e_o", g + "e_q.d_i"});
@@ -275,9 +283,17 @@ void trace_products(const Tracer& tr, const TracedPipe& t) {
   tr.u32(t.m_lo_q3, kLo, {g + "m_lo_q3", g + "m_lo_q.q_o", g + "m_lo_q.q", g + "mul1_join.lo_i"});
   tr.u32(t.m_hi_d, kHi, {g + "m_hi_d", g + "mul1.hi_o", g + "m_hi_q.d_i"});
   tr.u32(t.m_hi_q3, kHi, {g + "m_hi_q3", g + "m_hi_q.q_o", g + "m_hi_q.q", g + "mul1_join.hi_i"});
-  tr.u64(t.m_d, 2 * fmt::kCosFrac, {g + "m_d", g + "mul1_join.prod_o"});
-  tr.u32(t.m_kept, fmt::kDiffBits, {g + "m_q.d_i"});
-  tr.u32(t.m_q4, fmt::kDiffBits, {g + "m_q4", g + "m_q.q_o", g + "m_q.q", g + "mul2.m_i"});
+  constexpr int kLow = kJoinLowBits + 1, kTop = kJoinTopBits;
+  tr.u32(t.join_d.low, kLow, {g + "m_low_d", g + "mul1_join.low_o", g + "m_low_q.d_i"});
+  tr.u32(t.join_q.low, kLow,
+         {g + "m_low_q4", g + "m_low_q.q_o", g + "m_low_q.q", g + "mul1_select.low_i"});
+  tr.u32(t.join_d.top0, kTop, {g + "m_top0_d", g + "mul1_join.top0_o", g + "m_top0_q.d_i"});
+  tr.u32(t.join_q.top0, kTop,
+         {g + "m_top0_q4", g + "m_top0_q.q_o", g + "m_top0_q.q", g + "mul1_select.top0_i"});
+  tr.u32(t.join_d.top1, kTop, {g + "m_top1_d", g + "mul1_join.top1_o", g + "m_top1_q.d_i"});
+  tr.u32(t.join_q.top1, kTop,
+         {g + "m_top1_q4", g + "m_top1_q.q_o", g + "m_top1_q.q", g + "mul1_select.top1_i"});
+  tr.u32(t.m, fmt::kDiffBits, {g + "m", g + "mul1_select.prod_o", g + "mul2.m_i"});
   const char* const piece[4] = {"p00", "p01", "p10", "p11"};
   for (int i = 0; i < 4; ++i) {
     const int bits = i % 2 == 0 ? kPieceLowBits : kPieceHighBits;
@@ -300,8 +316,8 @@ void trace_add2(const Tracer& tr, const TracedPipe& t) {
   tr.u64(t.q6.sum, kProdBits, {g + "sum_q6", g + "sum_q.q_o", g + "sum_q.q", g + "add2_chunks.sum_i"});
   tr.u64(t.q6.carry, kProdBits,
          {g + "carry_q6", g + "carry_q.q_o", g + "carry_q.q", g + "add2_chunks.carry_i"});
-  tr.flag(t.chunks_d.l0_carry, {g + "l0_carry", g + "add2_chunks.l0_carry_o"});
-  tr.flag(t.chunks_q.l0_carry, {g + "add2_resolve.l0_carry_i"});
+  tr.flag(t.chunks_d.l0_fit, {g + "l0_fit", g + "add2_chunks.l0_fit_o"});
+  tr.flag(t.chunks_q.l0_fit, {g + "add2_resolve.l0_fit_i"});
   for (int f = 0; f < 7; ++f) {
     const std::string name = kChunkFields[f].name;
     tr.u32(t.chunks_d.fields[f], kChunkFields[f].bits, {g + name, g + "add2_chunks." + name + "_o"});

@@ -5,7 +5,8 @@
 // (rtl/brdf_one_minus.v .. brdf_square_join.v), each register part loading
 // its eval() every cycle. Another arithmetic than the paper's parts, with
 // the same output bits: c (1 - c) instead of c^2 - c, products in pieces,
-// ADD2 as a carry-save pair added in chunks of at most 10 bits.
+// ADD2 as a carry-save pair added in chunks of at most 10 bits, each carry
+// out kept as its complement (a chunk's fit bit).
 #pragma once
 
 #include <cstdint>
@@ -18,25 +19,30 @@ namespace brdf::sc {
 // Bit i of v, by a shift (operator[] takes a proxy from SystemC's pool).
 inline bool bit_of(uint64_t v, int i) { return ((v >> i) & 1) != 0; }
 
-// The two sums of a chunk, carry out on top: [0] for a carry in of 0, [1] of 1.
+// The two sums of a chunk, offset by 2^W: its W bits, and on top the
+// complement of its carry out (1 where the sum fits in W bits). [0] for a
+// carry in of 0, [1] of 1.
 template <int W>
 struct ChunkSums {
   sc_dt::sc_uint<W + 1> sum0, sum1;
 };
 
-// One chunk of a carry-select adder (brdf_chunk_add.v): a + b and a + b + 1,
-// the second as ({a, 1} + {b, 1}) >> 1, as the RTL writes it.
+// One chunk of a carry-select adder (brdf_chunk_add.v): 2^W + a + b and
+// 2^W + a + b + 1 (mod 2^(W+1)), the second as ({1, a, 1} + {b, 1}) >> 1,
+// as the RTL writes it.
 template <int W>
 struct ChunkAdd {
   static ChunkSums<W> eval(sc_dt::sc_uint<W> a, sc_dt::sc_uint<W> b) {
-    const sc_dt::sc_uint<W + 2> with_one = ((uint64_t{a} << 1) | 1) + ((uint64_t{b} << 1) | 1);
-    return {sc_dt::sc_uint<W + 1>(uint64_t{a} + b), sc_dt::sc_uint<W + 1>(with_one >> 1)};
+    constexpr uint64_t kOffset = uint64_t{1} << W;
+    const sc_dt::sc_uint<W + 2> with_one =
+        ((uint64_t{a} << 1) | 1) + ((uint64_t{b} << 1) | 1) + (kOffset << 1);
+    return {sc_dt::sc_uint<W + 1>(kOffset + a + b), sc_dt::sc_uint<W + 1>(with_one >> 1)};
   }
 };
 
 // [h]: the bit at `at` of the sum for a carry in of h.
 template <int W>
-sc_dt::sc_uint<2> carry_pair(const ChunkSums<W>& s, int at) {
+sc_dt::sc_uint<2> bit_pair(const ChunkSums<W>& s, int at) {
   return sc_dt::sc_uint<2>((uint64_t{bit_of(s.sum1, at)} << 1) | bit_of(s.sum0, at));
 }
 
@@ -63,57 +69,84 @@ class MulSplit : public RegisterPart<ProductPieces<F>> {
   void comb(Factor x, Factor y) { this->set_next(eval(x, y)); }
 };
 
-// The pieces joined (brdf_mul_join.v): lo's low Split bits, and above them
-// lo + hi in two chunks side by side, the upper one for either carry in,
-// picked by the lower one's carry out.
-template <int F>
-struct MulJoin {
-  static constexpr int kSumBits = 2 * F - kPieceSplit;  // lo + hi above Split
-  static constexpr int kChunk = kSumBits / 2;
-  static constexpr int kTop = kSumBits - kChunk;
-  static sc_dt::sc_uint<2 * F> eval(const ProductPieces<F>& p) {
+// The pieces joined in two steps, of which the low PW bits are kept:
+// their sum above Split in two chunks side by side (brdf_join_chunks.v),
+// the lower one with its fit bit on top, the upper one for either carry
+// in; then the upper chunk of the lower one's carry (brdf_join_select.v).
+// A squaring stage's join takes both at once (brdf_mul_join.v); MUL1
+// registers the chunks between them.
+template <int F, int PW>
+struct JoinChunksOf {
+  static constexpr int kChunk = (2 * F - kPieceSplit) / 2;  // the lower chunk
+  static constexpr int kLowBits = kPieceSplit + kChunk;     // below the upper chunk
+  static constexpr int kTopBits = PW - kLowBits;
+  struct Value {
+    sc_dt::sc_uint<kLowBits + 1> low;
+    sc_dt::sc_uint<kTopBits> top0, top1;
+  };
+  static Value eval(const ProductPieces<F>& p) {
+    using Chunk = sc_dt::sc_uint<kChunk>;
+    using Top = sc_dt::sc_uint<kTopBits>;
     const uint64_t lo_high = p.lo >> kPieceSplit;
-    const sc_dt::sc_uint<kChunk + 1> low =
-        uint64_t{sc_dt::sc_uint<kChunk>(lo_high)} + sc_dt::sc_uint<kChunk>(p.hi);
-    const ChunkSums<kTop> top = ChunkAdd<kTop>::eval(lo_high >> kChunk, p.hi >> kChunk);
-    // x y < 2^2F: the top chunk's carry out leaves the result.
-    const uint64_t top_sum = bit_of(low, kChunk) ? top.sum1 : top.sum0;
-    return sc_dt::sc_uint<2 * F>((top_sum << (kPieceSplit + kChunk)) |
-                                 (uint64_t{sc_dt::sc_uint<kChunk>(low)} << kPieceSplit) |
-                                 sc_dt::sc_uint<kPieceSplit>(p.lo));
+    const uint64_t low = (uint64_t{1} << kChunk) + Chunk(lo_high) + Chunk(p.hi);
+    // x y < 2^PW: the upper chunk's bits from PW up leave the result.
+    const ChunkSums<kTopBits> top =
+        ChunkAdd<kTopBits>::eval(Top(lo_high >> kChunk), Top(p.hi >> kChunk));
+    return {sc_dt::sc_uint<kLowBits + 1>((low << kPieceSplit) | sc_dt::sc_uint<kPieceSplit>(p.lo)),
+            Top(top.sum0), Top(top.sum1)};
+  }
+  static sc_dt::sc_uint<PW> select(const Value& j) {
+    const uint64_t top = bit_of(j.low, kLowBits) ? j.top0 : j.top1;
+    return sc_dt::sc_uint<PW>((top << kLowBits) | sc_dt::sc_uint<kLowBits>(j.low));
   }
 };
 
-// m = c (1 - c) in UQ0.2f: at most 1/4, so kDiffBits hold it (m_q4).
+template <int F>
+struct MulJoin {
+  using Chunks = JoinChunksOf<F, 2 * F>;
+  static sc_dt::sc_uint<2 * F> eval(const ProductPieces<F>& p) {
+    return Chunks::select(Chunks::eval(p));
+  }
+};
+
+// m = c (1 - c) in UQ0.2f: at most 1/4, so kDiffBits hold it (m, MUL2's input).
 using M = sc_dt::sc_uint<fmt::kDiffBits>;
 
-// ADD1 first (brdf_one_minus.v) and its register e_q2: e = 1.0 - c in two
-// chunks side by side. The low byte borrows exactly when it is not 0; the
-// upper bits are then the complement of c's (c is below 1.0), else 1.0's
-// upper bits minus c's.
+// ADD1 first (brdf_one_minus.v) and its register e_q2: e = 1.0 - c as
+// ~(c - 1) + 1.0, c - 1 as c plus the constant of all ones (one carry
+// chain), its complement with the top bit kept (+ 1.0 flips it).
 class OneMinus : public RegisterPart<C> {
  public:
   using RegisterPart::RegisterPart;
-  static constexpr int kLowBits = 8;
   static C eval(C c) {
-    using Low = sc_dt::sc_uint<kLowBits>;
-    using High = sc_dt::sc_uint<fmt::kRg2Bits - kLowBits>;
-    const Low low = uint64_t{0} - Low(c);
-    const uint64_t upper = c >> kLowBits;
-    const High high = Low(c) != 0 ? High(sc_dt::sc_uint<fmt::kRg2Bits - kLowBits - 1>(~upper))
-                                  : High((uint64_t{1} << (fmt::kRg2Bits - kLowBits - 1)) - upper);
-    return C((uint64_t{high} << kLowBits) | low);
+    constexpr int kTop = fmt::kRg2Bits - 1;
+    const C c_less_one = C(uint64_t{c} + ((uint64_t{1} << fmt::kRg2Bits) - 1));
+    const sc_dt::sc_uint<kTop> below = ~uint64_t{c_less_one};
+    return C((uint64_t{bit_of(c_less_one, kTop)} << kTop) | below);
   }
   void comb(C c) { set_next(eval(c)); }
 };
 
-// MUL1's pieces joined and its register m_q4: c (1 - c) in 2f bits, of
-// which kDiffBits hold it (e = 1.0 has c = 0: 16 bits hold both factors).
-class Mul1Join : public RegisterPart<M> {
+// MUL1's pieces joined, first stage (brdf_join_chunks.v), and its registers
+// m_low_q4, m_top0_q4, m_top1_q4: of c (1 - c) (kDiffBits hold it; e = 1.0
+// has c = 0: 16 bits hold both factors) the low 12 + 10 bits with the
+// lower chunk's fit bit on top, and the upper chunk for either carry in.
+using Mul1Chunks = JoinChunksOf<fmt::kCosFrac, fmt::kDiffBits>;
+using JoinChunks = Mul1Chunks::Value;
+inline constexpr int kJoinLowBits = Mul1Chunks::kLowBits;
+inline constexpr int kJoinTopBits = Mul1Chunks::kTopBits;
+
+class Mul1Join : public RegisterPart<JoinChunks> {
  public:
   using RegisterPart::RegisterPart;
-  static M eval(const ProductPieces<fmt::kCosFrac>& p) { return M(MulJoin<fmt::kCosFrac>::eval(p)); }
+  static JoinChunks eval(const ProductPieces<fmt::kCosFrac>& p) { return Mul1Chunks::eval(p); }
   void comb(const ProductPieces<fmt::kCosFrac>& p) { set_next(eval(p)); }
+};
+
+// The pieces joined, second stage (brdf_join_select.v), in front of MUL2:
+// m, the upper chunk of the lower one's carry.
+struct JoinSelect {
+  static M eval(const JoinChunks& j) { return Mul1Chunks::select(j); }
 };
 
 // MUL2 (brdf_mul2_split.v) in four pieces and their registers p00_q5 .. p11_q5:
@@ -179,15 +212,16 @@ class Add2Csa : public RegisterPart<CarrySave> {
 // ADD2's chunks (brdf_add2_chunks.v) and their register chunks_q7: of the
 // pair's sum only the output bits [S + OutW - 1 : S] and the sign are kept,
 // the bits below S for their carry: L0 [9:0] (carry in 0), L1 [19:10],
-// L2 [S-1:20] carries out only; U0 [S+9:S], U1 [S+OutW-1:S+10] sums and
-// carries out; U2 [ProdW-1:S+OutW] its top bit. Each for either carry in.
+// L2 [S-1:20] fit bits only; U0 [S+9:S], U1 [S+OutW-1:S+10] sums and fit
+// bits; U2 [ProdW-1:S+OutW] its top bit. Each for either carry in; a fit
+// bit is the complement of the chunk's carry out.
 inline constexpr int kChunkBits = 10;
 inline constexpr int kL2Bits = kAlignShift - 2 * kChunkBits;
 inline constexpr int kU1Bits = fmt::kOutBits - kChunkBits;
 inline constexpr int kU2Bits = kProdBits - kAlignShift - fmt::kOutBits;
 struct Chunks {
-  bool l0_carry;
-  sc_dt::sc_uint<2> l1_carry, l2_carry;  // [h]: the carry out for a carry in of h
+  bool l0_fit;
+  sc_dt::sc_uint<2> l1_fit, l2_fit;  // [h]: no carry out for a carry in of h
   sc_dt::sc_uint<kChunkBits + 1> u0_sum0, u0_sum1;
   sc_dt::sc_uint<kU1Bits + 1> u1_sum0, u1_sum1;
   sc_dt::sc_uint<2> sign;  // [h]: U2's top bit for a carry in of h
@@ -198,22 +232,24 @@ class Add2Chunks : public RegisterPart<Chunks> {
   using RegisterPart::RegisterPart;
   static Chunks eval(const CarrySave& cs) {
     const uint64_t s = cs.sum, k = cs.carry;
-    const uint64_t l0 = uint64_t{sc_dt::sc_uint<kChunkBits>(s)} + sc_dt::sc_uint<kChunkBits>(k);
+    const uint64_t l0 = (uint64_t{1} << kChunkBits) + sc_dt::sc_uint<kChunkBits>(s) +
+                        sc_dt::sc_uint<kChunkBits>(k);
     const auto l1 = ChunkAdd<kChunkBits>::eval(s >> kChunkBits, k >> kChunkBits);
     const auto l2 = ChunkAdd<kL2Bits>::eval(s >> (2 * kChunkBits), k >> (2 * kChunkBits));
     const auto u0 = ChunkAdd<kChunkBits>::eval(s >> kAlignShift, k >> kAlignShift);
     constexpr int kU1At = kAlignShift + kChunkBits, kU2At = kAlignShift + fmt::kOutBits;
     const auto u1 = ChunkAdd<kU1Bits>::eval(s >> kU1At, k >> kU1At);
     const auto u2 = ChunkAdd<kU2Bits>::eval(s >> kU2At, k >> kU2At);
-    return {bit_of(l0, kChunkBits), carry_pair(l1, kChunkBits), carry_pair(l2, kL2Bits), u0.sum0,
-            u0.sum1, u1.sum0, u1.sum1, carry_pair(u2, kU2Bits - 1)};
+    return {bit_of(l0, kChunkBits), bit_pair(l1, kChunkBits), bit_pair(l2, kL2Bits), u0.sum0,
+            u0.sum1, u1.sum0, u1.sum1, bit_pair(u2, kU2Bits - 1)};
   }
   void comb(const CarrySave& cs) { set_next(eval(cs)); }
 };
 
 // ADD2's resolve (brdf_add2_resolve.v) and its register candidates_q8: the
-// true carry into bit S from the low chunks' carries, and for either value
-// of it the output bits and whether the sum is negative.
+// true carry into bit S from the low chunks' fit bits (a chunk carries
+// where it does not fit), and for either value of it the output bits and
+// whether the sum is negative.
 struct Candidates {
   bool carry;
   sc_dt::sc_uint<2> neg;  // [h]: the sum is negative for a carry h into bit S
@@ -224,14 +260,15 @@ class Add2Resolve : public RegisterPart<Candidates> {
  public:
   using RegisterPart::RegisterPart;
   static Candidates eval(const Chunks& ch) {
-    const bool carry_20 = bit_of(ch.l1_carry, ch.l0_carry);
+    const bool carry_10 = !ch.l0_fit;
+    const bool carry_20 = !bit_of(ch.l1_fit, carry_10);
     // U0's carry out picks U1's sum, whose carry out picks the sign.
-    const uint64_t u1_for0 = bit_of(ch.u0_sum0, kChunkBits) ? ch.u1_sum1 : ch.u1_sum0;
-    const uint64_t u1_for1 = bit_of(ch.u0_sum1, kChunkBits) ? ch.u1_sum1 : ch.u1_sum0;
-    const sc_dt::sc_uint<2> neg((uint64_t{bit_of(ch.sign, bit_of(u1_for1, kU1Bits))} << 1) |
-                                bit_of(ch.sign, bit_of(u1_for0, kU1Bits)));
+    const uint64_t u1_for0 = bit_of(ch.u0_sum0, kChunkBits) ? ch.u1_sum0 : ch.u1_sum1;
+    const uint64_t u1_for1 = bit_of(ch.u0_sum1, kChunkBits) ? ch.u1_sum0 : ch.u1_sum1;
+    const sc_dt::sc_uint<2> neg((uint64_t{bit_of(ch.sign, !bit_of(u1_for1, kU1Bits))} << 1) |
+                                bit_of(ch.sign, !bit_of(u1_for0, kU1Bits)));
     const uint64_t low_mask = (uint64_t{1} << kChunkBits) - 1;
-    return {bit_of(ch.l2_carry, carry_20), neg, Spec((u1_for0 << kChunkBits) | (ch.u0_sum0 & low_mask)),
+    return {!bit_of(ch.l2_fit, carry_20), neg, Spec((u1_for0 << kChunkBits) | (ch.u0_sum0 & low_mask)),
             Spec((u1_for1 << kChunkBits) | (ch.u0_sum1 & low_mask))};
   }
   void comb(const Chunks& ch) { set_next(eval(ch)); }

@@ -14,8 +14,8 @@ namespace brdf::sc {
 
 // One register of ADD2's chunks (chunks_q7) or the wires that load it.
 struct TracedChunks {
-  bool l0_carry = false;
-  uint32_t fields[7] = {};  // l1_carry .. sign, as chunks_q7 holds them
+  bool l0_fit = false;
+  uint32_t fields[7] = {};  // l1_fit .. sign, as chunks_q7 holds them
   uint64_t packed = 0;
 };
 
@@ -36,8 +36,13 @@ struct TracedPipe {
   uint32_t j_d = 0, j_line = 0, j_q7 = 0;
   // Stages 2 .. 5.
   uint32_t e_d = 0, e_q2 = 0, mul1_x = 0, mul1_y = 0;
-  uint32_t m_lo_d = 0, m_lo_q3 = 0, m_hi_d = 0, m_hi_q3 = 0, m_kept = 0, m_q4 = 0;
-  uint64_t m_d = 0;
+  uint32_t m_lo_d = 0, m_lo_q3 = 0, m_hi_d = 0, m_hi_q3 = 0;
+  // MUL1's join: its chunks, their registers, and m picked from them.
+  struct Join {
+    uint32_t low = 0, top0 = 0, top1 = 0;
+  };
+  Join join_d, join_q;
+  uint32_t m = 0;
   uint32_t p_d[4] = {}, p_q[4] = {};  // p00, p01, p10, p11
   // Stages 6 .. 9.
   // ADD2's w, its first row of full adders (s1, k1), its pair and the
