@@ -56,7 +56,7 @@ wave_configuration(_k2 102 87 79 --squarings 2)
 wave_configuration(_k3 103 100 89 --squarings 3)
 # The pipelined block (Pipeline = 1, k = 0, latency 9): the SystemC model
 # also traces g_pipe's registers and wires under the RTL's names.
-wave_configuration(_p1 105 205 282 --pipeline 1)
+wave_configuration(_p1 105 222 296 --pipeline 1)
 # The segmented quadratic (--seg, latency 4): BrdfSeg traces its ports,
 # every register and the wires of ADDR and MUL2 under brdf_seg's names.
 wave_configuration(_seg 100 74 74 --seg)
