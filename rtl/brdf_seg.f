@@ -7,5 +7,4 @@ rtl/brdf_seg.v
 rtl/brdf_seg_addr.v
 rtl/brdf_seg_mul2.v
 rtl/brdf_seg_rg.v
-rtl/brdf_one_minus.v
 rtl/brdf_prom.v

@@ -2,7 +2,8 @@
 // registers of n and cos, holding what ADDR's multiplier takes, so that the
 // clamp of n and 1 - c stay out of edge 2's path to the PROM:
 //   n_q = n mapped to 1..1000 (0 as 1, above 1000 as 1000), the range flag
-//   s_q = 1.0 - c, c = cos saturated to [0, 1.0] as brdf_rg2 saturates it
+//   s_q = 1.0 - c, c = cos saturated to [0, 1.0] as brdf_rg2 saturates it (one
+//   subtraction: off the critical path, it needs no chunked form)
 // Every register resets to 0 but s_q, to 1.0: the c = 0 that brdf_rg2
 // resets to, so that the outputs are 0 after a reset as brdf_block's.
 `default_nettype none
@@ -31,12 +32,7 @@ module brdf_seg_rg #(
   wire [NW-1:0] n_d   = below ? N_MIN : above ? N_MAX : n_i;
   // cos < 0 (the sign bit) gives 0, cos >= 1.0 (the integer bit) 1.0.
   wire [CW-1:0] c_d   = cos_i[CosW-1] ? {CW{1'b0}} : cos_i[CosW-2] ? ONE : cos_i[CW-1:0];
-  wire [CW-1:0] s_d;
-
-  brdf_one_minus one_minus (
-    .c_i (c_d),
-    .e_o (s_d)
-  );
+  wire [CW-1:0] s_d   = ONE - c_d;
 
   reg [NW-1:0] n_q;
   reg [CW-1:0] s_q;

@@ -288,8 +288,8 @@ if(TARGET brdf-seg-exhaustive)
   string(REPLACE ";" "|" seg_netlist_arg "${seg_netlist}")
   set(seg_sample_regex)
   set(seg_mutant_tests mutation.rtl_seg_seg8_netlist_lint)
-  foreach(case "none;0" "16_rg_cos_bit_stuck;16;rg,const1" "21_mul2_sum_bit_inverted;21;mul2,inv"
-               "17_mul1_product_bit_inverted;17;mul1,inv")
+  foreach(case "none;0" "08_rg_bit_stuck;8;rg,const1" "21_addr_bit_inverted;21;addr,inv"
+               "05_mul2_bit_inverted;5;mul2,inv")
     list(GET case 0 name)
     list(GET case 1 mutant)
     set(run -DUNIT=seg -DFILE_LIST=${BRDF_DATAPATH_seg_FILE_LIST}

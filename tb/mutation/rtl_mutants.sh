@@ -266,7 +266,7 @@ else
     # MUL1 shares brdf_seg.v with the registers; RG holds its 1 - c.
     mul1_lines=$(lines_of brdf_seg.v '^ *wire \[QW-1:0\] +qm_d ')
     [ -n "$mul1_lines" ] || die "cannot find MUL1's line in rtl/brdf_seg.v"
-    rules="one_minus=rg seg_rg=rg seg_addr=addr seg_mul2=mul2 prom=prom seg=mul1/top"
+    rules="seg_rg=rg seg_addr=addr seg_mul2=mul2 prom=prom seg=mul1/top"
     splits="seg:$mul1_lines"
   else
     # MUL and RND share brdf_pow.v, OUT brdf_pow_exp2.v.

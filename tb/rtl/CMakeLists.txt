@@ -200,11 +200,11 @@ add_test(NAME rtl_file_list_pow_complete
   COMMAND ${CMAKE_COMMAND} -DFILE_LIST=${BRDF_RTL_DIR}/brdf_pow.f ${pow_only}
           "-DEXCLUDE_REGEX=^brdf_seg.*\\.v$" ${check_list})
 # The segmented quadratic: its own parts and those it shares with the block
-# (1 - c, the PROM); every other .v left out.
+# (the PROM); every other .v left out.
 file(GLOB rtl_sources RELATIVE ${BRDF_RTL_DIR} ${BRDF_RTL_DIR}/*.v)
 set(not_seg "")
 foreach(name IN LISTS rtl_sources)
-  if(NOT name MATCHES "^brdf_seg.*\\.v$" AND NOT name MATCHES "^brdf_(one_minus|prom)\\.v$")
+  if(NOT name MATCHES "^brdf_seg.*\\.v$" AND NOT name MATCHES "^brdf_prom\\.v$")
     list(APPEND not_seg ${name})
   endif()
 endforeach()

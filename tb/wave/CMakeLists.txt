@@ -59,7 +59,7 @@ wave_configuration(_k3 103 100 89 --squarings 3)
 wave_configuration(_p1 105 222 296 --pipeline 1)
 # The segmented quadratic (--seg, latency 4): BrdfSeg traces its ports,
 # every register and the wires of ADDR and MUL2 under brdf_seg's names.
-wave_configuration(_seg 100 74 74 --seg)
+wave_configuration(_seg 100 74 66 --seg)
 # The k = 2 golden against the k = 3 run: the extra stage is caught.
 wave_test(wave_bites_squarings 1
   "sq3\\.square\\.j_i: cycle 0: only in [^ ]*rtl_k3\\.vcd;different: [0-9]+ of [0-9]+ signals differ"
