@@ -493,20 +493,16 @@ int run_jobs(Shared& sh, std::vector<Job>& jobs, std::optional<brdf::wave::Trace
 
   uint64_t vectors = 0;
   for (const Job& j : jobs) vectors += j.vectors;
-  const auto t1 = std::chrono::steady_clock::now();
-  std::vector<uint32_t> sums(jobs.size());
-  brdf::parallel_for(jobs.size(), jobs.size(),
-                     [&](size_t i) { sums[i] = run_golden(sh, jobs[i].n_lo, jobs[i].n_hi); });
-  const double golden_s = brdf::seconds_since(t1);
-  uint32_t checksum = 0;
-  for (uint32_t s : sums) checksum += s;
+  const GoldenAlone golden =
+      time_golden_alone(jobs, [&](uint32_t lo, uint32_t hi) { return run_golden(sh, lo, hi); });
+  const double golden_s = golden.seconds;
 
   std::printf("%s: %llu vectors (n %u..%u x %zu cos codes), all equal, %u thread(s)\n", kTool,
               static_cast<unsigned long long>(vectors), jobs.front().n_lo, jobs.back().n_hi,
               sh.cos_codes->size(), static_cast<unsigned>(jobs.size()));
   std::printf("%s: RTL + golden: %.2f s, %.3g vectors/s\n", kTool, rtl_s, vectors / rtl_s);
   std::printf("%s: golden alone: %.2f s, %.3g vectors/s (checksum %08x); RTL run / golden = %.1f\n",
-              kTool, golden_s, vectors / golden_s, checksum, rtl_s / golden_s);
+              kTool, golden_s, vectors / golden_s, golden.checksum, rtl_s / golden_s);
   timing.rtl_s += rtl_s;
   timing.golden_s += golden_s;
   return 0;

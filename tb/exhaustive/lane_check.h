@@ -18,6 +18,7 @@
 
 #include "brdf/cli.h"
 #include "brdf/format.h"
+#include "brdf/parallel.h"
 #include "brdf/stopwatch.h"
 #include "brdf/verilated_block.h"
 
@@ -64,6 +65,25 @@ struct Job {
   std::optional<Mismatch> mismatch;
   std::string refused;  // why the job could not run
 };
+
+// The golden model alone over the jobs' ranges, one thread a job, for the
+// runs' reference figure: run(n_lo, n_hi) returns a checksum of its outputs
+// (so that the loop is not optimised away); the seconds and their sum.
+struct GoldenAlone {
+  double seconds = 0;
+  uint32_t checksum = 0;
+};
+template <typename Run>
+GoldenAlone time_golden_alone(const std::vector<Job>& jobs, Run run) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<uint32_t> sums(jobs.size());
+  brdf::parallel_for(jobs.size(), jobs.size(),
+                     [&](size_t i) { sums[i] = run(jobs[i].n_lo, jobs[i].n_hi); });
+  GoldenAlone g;
+  g.seconds = brdf::seconds_since(t0);
+  for (uint32_t s : sums) g.checksum += s;
+  return g;
+}
 
 // n_lo..n_hi in at most `threads` jobs of nearly equal size.
 inline std::vector<Job> split_jobs(uint32_t n_lo, uint32_t n_hi, unsigned threads) {

@@ -300,16 +300,11 @@ int load_configs(const Options& o, Shared& sh) {
 void time_golden(const Shared& sh, const std::vector<Job>& jobs, double rtl_s) {
   double golden_s = 0;
   for (int k = 0; k < kConfigs; ++k) {
-    const auto t1 = std::chrono::steady_clock::now();
-    std::vector<uint32_t> sums(jobs.size());
-    brdf::parallel_for(jobs.size(), jobs.size(), [&](size_t i) {
-      sums[i] = run_golden(sh.golden[k], jobs[i].n_lo, jobs[i].n_hi);
-    });
-    const double s = brdf::seconds_since(t1);
-    uint32_t checksum = 0;
-    for (uint32_t x : sums) checksum += x;
-    std::printf("%s: %s: golden alone %.2f s (checksum %08x)\n", kTool, kModelIds[k], s, checksum);
-    golden_s += s;
+    const GoldenAlone g = time_golden_alone(
+        jobs, [&](uint32_t lo, uint32_t hi) { return run_golden(sh.golden[k], lo, hi); });
+    std::printf("%s: %s: golden alone %.2f s (checksum %08x)\n", kTool, kModelIds[k], g.seconds,
+                g.checksum);
+    golden_s += g.seconds;
   }
   std::printf("%s: golden alone, every configuration: %.2f s; RTL run / golden = %.1f\n", kTool,
               golden_s, rtl_s / golden_s);

@@ -230,14 +230,9 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(vectors), n_lo, n_hi, kCosCodes);
   std::printf("%s: RTL + golden: %.2f s on %zu thread(s)\n", kTool, rtl_s, jobs.size());
   if (!o.time_golden) return 0;
-  const auto t1 = std::chrono::steady_clock::now();
-  std::vector<uint32_t> sums(jobs.size());
-  brdf::parallel_for(jobs.size(), jobs.size(),
-                     [&](size_t i) { sums[i] = run_golden(sh, jobs[i].n_lo, jobs[i].n_hi); });
-  const double golden_s = brdf::seconds_since(t1);
-  uint32_t checksum = 0;
-  for (uint32_t x : sums) checksum += x;
-  std::printf("%s: golden alone %.2f s (checksum %08x); RTL run / golden = %.1f\n", kTool, golden_s,
-              checksum, rtl_s / golden_s);
+  const GoldenAlone g =
+      time_golden_alone(jobs, [&](uint32_t lo, uint32_t hi) { return run_golden(sh, lo, hi); });
+  std::printf("%s: golden alone %.2f s (checksum %08x); RTL run / golden = %.1f\n", kTool,
+              g.seconds, g.checksum, rtl_s / g.seconds);
   return 0;
 }
